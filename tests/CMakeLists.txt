@@ -1,0 +1,27 @@
+# The whole suite runs through ctest: GoogleTest cases (one executable, discovered per test) and
+# the Python tests of tools/ and analysis/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(HAZSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "Python with Debian's h5py/matplotlib/numpy (a pyenv python3 on PATH lacks them)")
+
+file(GLOB HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} test_support.cpp)
+target_link_libraries(hazsim_tests PRIVATE libhazsim hazsim_warnings GTest::gtest_main GTest::gmock
+                      fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(hazsim_tests PRIVATE
+  HAZSIM_CLI="$<TARGET_FILE:hazsim_cli>"
+  HAZSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  HAZSIM_PYTHON="${HAZSIM_PYTHON}")
+add_dependencies(hazsim_tests hazsim_cli)
+gtest_discover_tests(hazsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+file(GLOB HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
+foreach(test_file ${HAZSIM_PYTHON_TESTS})
+  get_filename_component(test_name ${test_file} NAME_WE)
+  add_test(NAME python.${test_name} COMMAND ${HAZSIM_PYTHON} -m unittest -v ${test_file}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.${test_name} PROPERTIES
+    ENVIRONMENT "HAZSIM_CLI=$<TARGET_FILE:hazsim_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+endforeach()

@@ -1,0 +1,48 @@
+#pragma once
+// Shared helpers for the GoogleTest suite: temporary directories, running the CLI, and the real
+// data prepared by the set-up (tests that need it fail with a clear message when it is missing).
+
+#include "hazsim/dataset.hpp"
+#include "hazsim/embeddings.hpp"
+#include "hazsim/subprocess.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hazsim::testing {
+
+//! A fresh directory, removed with its content at the end of the test.
+class TempDir {
+public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+private:
+  std::filesystem::path path_;
+};
+
+//! Writes `content` to `path` (creating directories).
+void write_text(const std::filesystem::path& path, const std::string& content);
+
+//! Runs the built `hazsim` with `arguments`; `environment` entries ("NAME=value") are added.
+ProcessResult run_hazsim(const std::vector<std::string>& arguments,
+                         const std::vector<std::string>& environment = {});
+
+//! The number of lines in `text` (a final line without newline counts).
+int line_count(const std::string& text);
+
+//! The real dataset and GloVe store, as prepared by `make setup` (loaded once per process).
+const Dataset& real_dataset();
+const EmbeddingStore& real_embeddings();
+std::filesystem::path real_dataset_file();
+std::filesystem::path real_embedding_file();
+
+//! A copy of the first `bytes` bytes of a file: a truncated input.
+void truncate_copy(const std::filesystem::path& from, const std::filesystem::path& to, std::size_t bytes);
+
+} // namespace hazsim::testing
