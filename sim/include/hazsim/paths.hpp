@@ -1,0 +1,47 @@
+#pragma once
+//! \file paths.hpp
+//! Where hazsim finds its input data and keeps what it derives from it. The same order is used by
+//! the set-up (tools/setup.sh asks `hazsim data locate`) and by every command.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace hazsim::paths {
+
+//! A directory holding `hazard_dataset/` and `school_graph/`, and how it was found.
+struct DataRoot {
+  std::filesystem::path directory;
+  std::string source; //!< "$HAZSIM_DATA", "../shared/data" or "upstream clones in the cache"
+};
+
+//! The data directory, searched in this order: `$HAZSIM_DATA`; `../shared/data` beside the source
+//! tree (development and CI machines); the upstream clones the set-up makes in the cache.
+//! Returns nothing when no candidate holds the data; throws InputError when `$HAZSIM_DATA` is set
+//! but does not hold it (an explicit choice is never silently replaced).
+std::optional<DataRoot> locate_data();
+
+//! `$HAZSIM_CACHE`, else `$XDG_CACHE_HOME/hazsim`, else `~/.cache/hazsim`.
+std::filesystem::path cache_directory();
+
+//! Where the set-up clones the upstream repositories and links them as a data root.
+std::filesystem::path upstream_data_root();
+
+//! The source tree hazsim was built from (for tools/ scripts and ../shared/data).
+std::filesystem::path source_directory();
+
+//! Files inside a data root.
+std::filesystem::path dataset_pickle(const std::filesystem::path& data_root);
+std::filesystem::path school_graph_directory(const std::filesystem::path& data_root);
+
+//! Derived files in the cache.
+std::filesystem::path default_dataset_file();       //!< the imported dataset (HDF5)
+std::filesystem::path default_embedding_store();    //!< GloVe 6B-100d as a hazsim store (HDF5)
+std::filesystem::path default_embedding_source();   //!< the JSON unpacked from the npm package
+
+//! The dataset file to use: `explicit_path` if given, else the default in the cache.
+std::filesystem::path dataset_file(const std::string& explicit_path);
+//! The embedding store to use: `explicit_path` if given, else the default in the cache.
+std::filesystem::path embedding_store(const std::string& explicit_path);
+
+} // namespace hazsim::paths
