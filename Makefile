@@ -1,0 +1,36 @@
+# hazsim — the two commands a newcomer needs are `make experiment` and `make test`.
+# Both run the set-up first (tools/setup.sh): missing Debian packages, data, build.
+
+BUILD ?= build
+JOBS ?= $(shell nproc)
+export HAZSIM_BUILD_DIR := $(abspath $(BUILD))
+
+.PHONY: all setup build test experiment bench clean help
+
+all: build
+
+help:
+	@echo "make experiment  set up, then run the paper's experiment and print where the results are"
+	@echo "make test        set up, then run the whole test suite through ctest"
+	@echo "make setup       install missing packages, fetch and prepare the data, build"
+	@echo "make build       configure and build only"
+	@echo "make bench       set up, then run the benchmarks (timings, not tests)"
+	@echo "make clean       remove the build directory (the data cache stays)"
+
+setup:
+	@tools/setup.sh
+
+build:
+	@tools/setup.sh build
+
+test: setup
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+experiment: setup
+	@tools/experiment.sh
+
+bench: setup
+	@tools/bench.sh
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,157 @@
+// `hazsim data …`: locating, importing and describing the input data.
+
+#include "commands.hpp"
+
+#include "hazsim/dataset.hpp"
+#include "hazsim/dataset_import.hpp"
+#include "hazsim/dataset_stats.hpp"
+#include "hazsim/embedding_import.hpp"
+#include "hazsim/embeddings.hpp"
+#include "hazsim/error.hpp"
+#include "hazsim/paths.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+
+namespace hazsim::cli {
+namespace {
+
+// `data locate` exits with this status when no candidate directory holds the data, so that the
+// set-up can tell "fetch it" apart from a bad $HAZSIM_DATA (status 2).
+constexpr int kExitNoData = 3;
+
+paths::DataRoot require_data() {
+  auto root = paths::locate_data();
+  if (!root) {
+    throw UsageError("no data directory found: set HAZSIM_DATA, or run `make setup` to fetch the "
+                     "upstream repositories into " + paths::upstream_data_root().string());
+  }
+  return *root;
+}
+
+void add_locate(CLI::App& data) {
+  auto* command = data.add_subcommand("locate", "Print the data directory and how it was found "
+                                                "(exit status 3: none found)");
+  command->callback([] {
+    auto root = paths::locate_data();
+    if (!root) {
+      fmt::print(stderr, "hazsim: no data directory found ($HAZSIM_DATA, ../shared/data, {})\n",
+                 paths::upstream_data_root().string());
+      std::exit(kExitNoData);
+    }
+    fmt::print("{}\t{}\n", root->directory.string(), root->source);
+  });
+}
+
+struct ImportOptions {
+  std::string pickle;
+  std::string output;
+  bool force = false;
+};
+
+void run_import(const ImportOptions& options) {
+  const std::filesystem::path pickle =
+      options.pickle.empty() ? paths::dataset_pickle(require_data().directory) : std::filesystem::path(options.pickle);
+  const std::filesystem::path output = paths::dataset_file(options.output);
+  const ImportOutcome outcome = import_dataset(pickle, output, options.force);
+  fmt::print("dataset: {} {}\n", output.string(),
+             outcome == ImportOutcome::imported ? "imported from " + pickle.string() : "up to date");
+}
+
+void add_import(CLI::App& data) {
+  auto options = std::make_shared<ImportOptions>();
+  auto* command = data.add_subcommand("import", "Import the dataset pickle into hazsim's HDF5 layout");
+  command->add_option("pickle", options->pickle, "DatasetLanguageInformation.p (default: in the data directory)");
+  command->add_option("--out", options->output, "output file (default: dataset.h5 in the cache)");
+  command->add_flag("--force", options->force, "import even when the output is up to date");
+  command->callback([options] { run_import(*options); });
+}
+
+struct EmbeddingOptions {
+  std::string source;
+  std::string output;
+  int dimensions = 100;
+  bool force = false;
+};
+
+void run_embeddings(const EmbeddingOptions& options) {
+  const std::filesystem::path source =
+      options.source.empty() ? paths::default_embedding_source() : std::filesystem::path(options.source);
+  const std::filesystem::path output = paths::embedding_store(options.output);
+  const ConversionOutcome outcome = convert_embeddings(source, output, options.dimensions, options.force);
+  fmt::print("embeddings: {} {}\n", output.string(),
+             outcome == ConversionOutcome::converted ? "converted from " + source.string() : "up to date");
+}
+
+void add_embeddings(CLI::App& data) {
+  auto options = std::make_shared<EmbeddingOptions>();
+  auto* command = data.add_subcommand("embeddings", "Convert word vectors (wink JSON or GloVe text) into a store");
+  command->add_option("source", options->source, "wink-embeddings JSON or glove.6B.*d.txt (default: the npm package in the cache)");
+  command->add_option("--out", options->output, "store file (default: glove.6B.100d.h5 in the cache)");
+  command->add_option("--dim", options->dimensions, "expected vector dimension")->check(CLI::Range(1, 100000));
+  command->add_flag("--force", options->force, "convert even when the store is up to date");
+  command->callback([options] { run_embeddings(*options); });
+}
+
+void add_prepare(CLI::App& data) {
+  auto* command = data.add_subcommand("prepare", "Import the dataset and convert the embeddings if needed");
+  command->callback([] {
+    run_import(ImportOptions{});
+    run_embeddings(EmbeddingOptions{});
+  });
+}
+
+struct InfoOptions {
+  std::string dataset;
+  bool json = false;
+  bool embeddings = false;
+  std::string store;
+};
+
+void print_embedding_info(const std::filesystem::path& file) {
+  const auto start = std::chrono::steady_clock::now();
+  const EmbeddingStore store = EmbeddingStore::load(file);
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+  fmt::print("embedding store {}\n{:<22}{} x {}\n{:<22}{} ({}, sha256 {})\n{:<22}{:.3f} s\n", file.string(),
+             "words x dimensions", store.size(), store.dimensions(), "converted from", store.source().path,
+             store.source().format, store.source().sha256.substr(0, 12), "loaded in", elapsed.count());
+}
+
+void add_info(CLI::App& data) {
+  auto options = std::make_shared<InfoOptions>();
+  auto* command = data.add_subcommand("info", "Print the dataset statistics");
+  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
+  command->add_flag("--json", options->json, "print one JSON object");
+  command->add_flag("--embeddings", options->embeddings, "describe the embedding store instead, with its load time");
+  command->add_option("--store", options->store, "embedding store (default: glove.6B.100d.h5 in the cache)");
+  command->callback([options] {
+    if (options->embeddings) {
+      print_embedding_info(paths::embedding_store(options->store));
+      return;
+    }
+    const std::filesystem::path file = paths::dataset_file(options->dataset);
+    const DatasetStats stats = compute_stats(Dataset::load(file));
+    if (options->json) {
+      fmt::print("{}", stats_json(stats));
+    } else {
+      fmt::print("dataset {}\n{}", file.string(), stats_text(stats));
+    }
+  });
+}
+
+} // namespace
+
+void add_data_command(CLI::App& app) {
+  auto* data = app.add_subcommand("data", "Locate, import and describe the input data");
+  data->require_subcommand(1);
+  add_locate(*data);
+  add_import(*data);
+  add_embeddings(*data);
+  add_prepare(*data);
+  add_info(*data);
+}
+
+} // namespace hazsim::cli

@@ -1,0 +1,36 @@
+// hazsim: the command line. A thin layer over libhazsim; see `hazsim --help`.
+
+#include "commands.hpp"
+
+#include "hazsim/error.hpp"
+#include "hazsim/version.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+  CLI::App app{"hazsim: risk-aware escape planning in hazardous buildings, with danger estimated\n"
+               "from vision and language (IROS 2022) and a parallel Monte Carlo engine.",
+               "hazsim"};
+  app.set_version_flag("--version", hazsim::version_text());
+  app.require_subcommand(1);
+  hazsim::cli::add_data_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int status = app.exit(error);
+    return status == 0 ? 0 : hazsim::kExitBadInput;
+  } catch (const hazsim::InputError& error) {
+    fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    return hazsim::kExitBadInput;
+  } catch (const hazsim::UsageError& error) {
+    fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    return hazsim::kExitBadInput;
+  } catch (const std::exception& error) {
+    fmt::print(stderr, "hazsim: internal error (please report): {}\n", error.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,143 @@
+// The `hazsim` binary's data commands: output, exit status and one-line errors.
+
+#include "hazsim/paths.hpp"
+
+#include "test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace hazsim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::run_hazsim;
+using testing::TempDir;
+
+// Every bad input: exit status 2, one line on stderr naming the file, nothing on stdout.
+void expect_one_line_error(const ProcessResult& result, const std::string& expected) {
+  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
+  EXPECT_EQ(testing::line_count(result.standard_error), 1) << result.standard_error;
+  EXPECT_THAT(result.standard_error, HasSubstr(expected));
+  EXPECT_EQ(result.standard_output, "");
+}
+
+TEST(CliData, VersionNamesRevisionAndBuildOptions) {
+  const ProcessResult result = run_hazsim({"--version"});
+  EXPECT_EQ(result.exit_status, 0);
+  EXPECT_THAT(result.standard_output, StartsWith("hazsim 0."));
+  EXPECT_THAT(result.standard_output, HasSubstr("git revision: "));
+  EXPECT_THAT(result.standard_output, HasSubstr("OpenMP: on"));
+  EXPECT_THAT(result.standard_output, HasSubstr("MPI: off"));
+}
+
+TEST(CliData, InfoJsonHasThePublishedCounts) {
+  const ProcessResult result = run_hazsim({"data", "info", "--json", "--dataset", testing::real_dataset_file()});
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  const auto stats = nlohmann::json::parse(result.standard_output);
+  EXPECT_EQ(stats["images"], 1002);
+  EXPECT_EQ(stats["movies"], 17);
+  EXPECT_EQ(stats["scenes"], 74);
+  EXPECT_EQ(stats["splits"], nlohmann::json::parse(R"({"train":795,"val":106,"test":101})"));
+  EXPECT_EQ(stats["split_scenes"], nlohmann::json::parse(R"({"train":56,"val":10,"test":8})"));
+  EXPECT_EQ(stats["keyword_tuples"], 44992);
+  EXPECT_EQ(stats["unique_keywords"], 4720);
+  EXPECT_EQ(stats["mode_counts"], nlohmann::json::parse("[158, 172, 172, 201, 299]"));
+  EXPECT_EQ(stats["images_15_votes"], 991);
+  EXPECT_EQ(stats["images_14_votes"], 11);
+  EXPECT_EQ(stats["tied_images"], 138);
+}
+
+TEST(CliData, MissingDatasetFile) {
+  TempDir dir;
+  expect_one_line_error(run_hazsim({"data", "info", "--dataset", (dir / "none.h5").string()}),
+                        "none.h5: no such file");
+}
+
+TEST(CliData, TruncatedDatasetFile) {
+  TempDir dir;
+  testing::truncate_copy(testing::real_dataset_file(), dir / "cut.h5", 100000);
+  expect_one_line_error(run_hazsim({"data", "info", "--dataset", (dir / "cut.h5").string()}), "cut.h5: ");
+}
+
+TEST(CliData, DatasetOfAnotherLayoutVersion) {
+  TempDir dir;
+  // An embedding store is an HDF5 file of another filetype; the check names both.
+  testing::write_text(dir / "g.txt", "fire 1 2\n");
+  ASSERT_EQ(run_hazsim({"data", "embeddings", (dir / "g.txt").string(), "--dim", "2", "--out",
+                        (dir / "s.h5").string()}).exit_status, 0);
+  expect_one_line_error(run_hazsim({"data", "info", "--dataset", (dir / "s.h5").string()}),
+                        "s.h5: is a 'hazsim-embeddings' file, expected 'hazsim-dataset'");
+}
+
+TEST(CliData, GloveFileOfTheWrongDimension) {
+  TempDir dir;
+  testing::write_text(dir / "glove.6B.50d.txt", "fire 1 2 3\n");
+  expect_one_line_error(run_hazsim({"data", "embeddings", (dir / "glove.6B.50d.txt").string(), "--out",
+                                    (dir / "s.h5").string()}),
+                        "glove.6B.50d.txt: line 1: 3 values, expected 100");
+  EXPECT_TRUE(fs::is_empty(dir.path()) || !fs::exists(dir / "s.h5"));
+}
+
+TEST(CliData, MissingPickle) {
+  TempDir dir;
+  expect_one_line_error(run_hazsim({"data", "import", (dir / "none.p").string(), "--out", (dir / "d.h5").string()}),
+                        "none.p: ");
+  EXPECT_FALSE(fs::exists(dir / "d.h5"));
+}
+
+TEST(CliData, TruncatedPickleLeavesNoOutput) {
+  TempDir dir;
+  const auto data = paths::locate_data();
+  ASSERT_TRUE(data.has_value());
+  testing::truncate_copy(paths::dataset_pickle(data->directory), dir / "cut.p", 5000);
+  expect_one_line_error(run_hazsim({"data", "import", (dir / "cut.p").string(), "--out", (dir / "d.h5").string()}),
+                        "cut.p: truncated or corrupt pickle");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
+}
+
+TEST(CliData, PickleWithAForeignGlobalIsRefused) {
+  TempDir dir;
+  // protocol 2: GLOBAL 'os system', the argument tuple, REDUCE — loading it would run a command.
+  const fs::path marker = dir / "ran";
+  const std::string command = "touch " + marker.string();
+  std::string pickle = "\x80\x02" "cos\nsystem\n" "X";
+  const auto size = static_cast<std::uint32_t>(command.size());
+  pickle.append(reinterpret_cast<const char*>(&size), 4);
+  pickle += command + "\x85" "R.";
+  testing::write_text(dir / "evil.p", pickle);
+  expect_one_line_error(run_hazsim({"data", "import", (dir / "evil.p").string(), "--out", (dir / "d.h5").string()}),
+                        "evil.p: refusing to load global 'os.system'");
+  EXPECT_FALSE(fs::exists(marker));
+  EXPECT_FALSE(fs::exists(dir / "d.h5"));
+}
+
+TEST(CliData, ImportIsSkippedWhenUpToDate) {
+  TempDir dir;
+  const auto data = paths::locate_data();
+  ASSERT_TRUE(data.has_value());
+  const std::string out = (dir / "d.h5").string();
+  const std::string pickle = paths::dataset_pickle(data->directory).string();
+  const ProcessResult first = run_hazsim({"data", "import", pickle, "--out", out});
+  ASSERT_EQ(first.exit_status, 0) << first.standard_error;
+  EXPECT_THAT(first.standard_output, HasSubstr("imported"));
+  const ProcessResult second = run_hazsim({"data", "import", pickle, "--out", out});
+  EXPECT_THAT(second.standard_output, HasSubstr("up to date"));
+}
+
+TEST(CliData, BadHazsimDataIsNamed) {
+  TempDir dir;
+  const ProcessResult result = run_hazsim({"data", "locate"}, {"HAZSIM_DATA=" + dir.path().string()});
+  expect_one_line_error(result, "HAZSIM_DATA is set, but this directory has no");
+}
+
+TEST(CliData, UnknownOptionsAreUsageErrors) {
+  const ProcessResult result = run_hazsim({"data", "info", "--no-such-option"});
+  EXPECT_EQ(result.exit_status, 2);
+}
+
+} // namespace
+} // namespace hazsim
