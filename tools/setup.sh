@@ -62,6 +62,8 @@ step_packages() {
 }
 
 step_build() {
+  # Started from make, the inner build would echo every directory change; it needs no job server.
+  unset MAKEFLAGS MFLAGS MAKELEVEL
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
