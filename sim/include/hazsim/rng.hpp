@@ -1,0 +1,57 @@
+#pragma once
+//! \file rng.hpp
+//! Counter-based random streams (Random123's Philox4x64-10). A stream is a pure function of its
+//! key — (seed, purpose) — and its counter — (a, b, c), e.g. (run, vertex, visit) — so the numbers
+//! a Monte Carlo run sees never depend on the thread that runs it, nor on the order of runs, and
+//! run r sees the same world under every planner, modality and τ. Distributions are written here,
+//! not taken from <random>, whose algorithms differ between standard libraries.
+
+#include <cstdint>
+#include <vector>
+
+namespace hazsim {
+
+//! What a stream is used for. Distinct purposes give independent streams for the same (a, b, c).
+//! Values are part of the results' reproducibility: never renumber, only add.
+enum class RandomPurpose : std::uint64_t {
+  test = 0,
+  start_choice = 1,       //!< (run): which start vertex
+  image_choice = 2,       //!< (run, vertex): which image of the segment's pool
+  survival = 3,           //!< (run, vertex, visit): the danger draw on entering a vertex
+  static_world = 4,       //!< (run, vertex): the once-per-run danger of a static world
+  word_sampling = 5,      //!< (run, vertex): which keywords the human says
+  planner = 6,            //!< (run, step): a planner's own randomness
+  vision_surrogate = 7,   //!< (image): the surrogate CNN's noise
+  fusion_table = 8,       //!< (repeat, image): keywords drawn for Table III
+  user = 1000,            //!< first value free for extensions
+};
+
+class RandomStream {
+public:
+  RandomStream(std::uint64_t seed, RandomPurpose purpose, std::uint64_t a = 0, std::uint64_t b = 0,
+               std::uint64_t c = 0);
+
+  //! 64 uniformly random bits.
+  std::uint64_t next_u64();
+  //! Uniform on [0, 1) with 53 random bits.
+  double uniform();
+  //! Uniform on {0, …, n − 1} without modulo bias (Lemire's method); n must be > 0.
+  std::uint64_t below(std::uint64_t n);
+  //! Standard normal (Box–Muller; the second value of each pair is kept for the next call).
+  double normal();
+
+private:
+  void refill();
+
+  std::uint64_t key_[2];
+  std::uint64_t counter_[4]; // (a, b, c, block)
+  std::uint64_t block_[4]{};
+  int used_ = 4;
+  bool has_spare_normal_ = false;
+  double spare_normal_ = 0;
+};
+
+//! k distinct indices of {0, …, n − 1} in random order (partial Fisher–Yates); k ≤ n.
+std::vector<std::uint32_t> sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint32_t k);
+
+} // namespace hazsim

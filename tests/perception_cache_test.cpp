@@ -1,0 +1,87 @@
+#include "hazsim/error.hpp"
+#include "hazsim/language_cache.hpp"
+#include "hazsim/vision_cache.hpp"
+
+#include "test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace hazsim {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::TempDir;
+
+StoredLikelihood small_likelihood() {
+  const std::vector<std::uint32_t> scenes{0, 0, 1, 1};
+  const std::vector<int> truth{1, 2, 1, 2};
+  const std::vector<int> predicted{1, 2, 2, 2};
+  return stored_likelihood(cross_validate_fixed_predictions(scenes, 2, truth, predicted, 2), "mode");
+}
+
+TEST(LanguageCache, RoundTrips) {
+  TempDir dir;
+  LanguageCache cache;
+  cache.kind = {KeywordKind::single_word, KeywordKind::out_of_vocabulary, KeywordKind::multi_word};
+  cache.prediction = {5, 0, 2};
+  cache.probabilities = {DangerPmf{0, 0, 0, 0.25, 0.75}, DangerPmf{}, DangerPmf{0.1, 0.6, 0.1, 0.1, 0.1}};
+  cache.likelihood = small_likelihood();
+  cache.model = "SVM-rbf";
+  cache.model_parameters = R"({"C":1})";
+  cache.trained_on = "train";
+  cache.provenance = Provenance{"a", "b", "c", "d"};
+  cache.save(dir / "l.h5");
+  const LanguageCache loaded = LanguageCache::load(dir / "l.h5", 3);
+  EXPECT_EQ(loaded.kind, cache.kind);
+  EXPECT_EQ(loaded.prediction, cache.prediction);
+  EXPECT_EQ(loaded.probabilities[0], cache.probabilities[0]);
+  EXPECT_EQ(loaded.likelihood.mean.row_major(), cache.likelihood.mean.row_major());
+  EXPECT_EQ(loaded.likelihood.per_fold.size(), 2u);
+  EXPECT_EQ(loaded.likelihood.counts, cache.likelihood.counts);
+  EXPECT_EQ(loaded.likelihood.truth, "mode");
+  EXPECT_EQ(loaded.provenance.inputs_key, "d");
+  EXPECT_TRUE(loaded.usable(0));
+  EXPECT_FALSE(loaded.usable(1));
+  EXPECT_FALSE(loaded.usable(2));
+  EXPECT_THROW(LanguageCache::load(dir / "l.h5", 4), InputError); // another dataset
+}
+
+TEST(LanguageCache, RefusesAPredictionForAnUnknownWord) {
+  TempDir dir;
+  LanguageCache cache;
+  cache.kind = {KeywordKind::out_of_vocabulary};
+  cache.prediction = {3};
+  cache.probabilities = {DangerPmf{0, 0, 1, 0, 0}};
+  cache.likelihood = small_likelihood();
+  cache.save(dir / "l.h5");
+  EXPECT_THROW(LanguageCache::load(dir / "l.h5", 1), InputError);
+}
+
+TEST(VisionCache, RoundTripsAndChecksPmfs) {
+  TempDir dir;
+  VisionCache cache;
+  cache.prediction = {4, 0};
+  cache.confidence = {DangerPmf{0.1, 0.1, 0.1, 0.6, 0.1}, DangerPmf{}};
+  cache.likelihood = small_likelihood();
+  cache.source = "surrogate";
+  cache.source_detail = "like VGG-13";
+  cache.save(dir / "v.h5");
+  const VisionCache loaded = VisionCache::load(dir / "v.h5", 2);
+  EXPECT_TRUE(loaded.is_surrogate());
+  EXPECT_TRUE(loaded.has_prediction(0));
+  EXPECT_FALSE(loaded.has_prediction(1));
+  EXPECT_EQ(loaded.confidence[0], cache.confidence[0]);
+
+  cache.confidence[0] = DangerPmf{0.5, 0.1, 0.1, 0.6, 0.1}; // sums to 1.4
+  cache.save(dir / "bad.h5");
+  try {
+    VisionCache::load(dir / "bad.h5", 2);
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("bad.h5: /images/confidence: row 0: does not sum to 1"));
+  }
+}
+
+} // namespace
+} // namespace hazsim
