@@ -39,6 +39,13 @@ std::filesystem::path default_dataset_file();       //!< the imported dataset (H
 std::filesystem::path default_embedding_store();    //!< GloVe 6B-100d as a hazsim store (HDF5)
 std::filesystem::path default_embedding_source();   //!< the JSON unpacked from the npm package
 
+//! Where commands write their outputs: `$HAZSIM_RESULTS`, else `results` in the working directory.
+std::filesystem::path results_directory();
+//! `<results>/perception`: the perception caches, tables and plots.
+std::filesystem::path perception_directory();
+std::filesystem::path default_language_cache(); //!< `<results>/perception/language_cache.h5`
+std::filesystem::path default_vision_cache();   //!< `<results>/perception/vision_cache.h5`
+
 //! The dataset file to use: `explicit_path` if given, else the default in the cache.
 std::filesystem::path dataset_file(const std::string& explicit_path);
 //! The embedding store to use: `explicit_path` if given, else the default in the cache.
