@@ -1,0 +1,100 @@
+// `hazsim map …`: describing and converting maps.
+
+#include "commands.hpp"
+
+#include "hazsim/error.hpp"
+#include "hazsim/graph_stats.hpp"
+#include "hazsim/map_io.hpp"
+#include "hazsim/paths.hpp"
+#include "hazsim/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <memory>
+
+namespace hazsim::cli {
+namespace {
+
+// Where a map comes from: a file, the authors' school graph in the data directory, or a scenario.
+struct MapChoice {
+  std::string file;
+  std::string edges;
+  bool school = false;
+  std::string scenario;
+};
+
+void add_map_choice(CLI::App& command, MapChoice& choice) {
+  command.add_option("file", choice.file, "a node-link .json map, or the authors' *VGraph*.txt vertex file");
+  command.add_option("--edges", choice.edges, "the authors' edge file (default: the VGraph file's EGraph twin)");
+  command.add_flag("--school", choice.school, "the authors' school graph from the data directory");
+  command.add_option("--scenario", choice.scenario, "the map of a scenario, with its added vertices and exits");
+}
+
+struct LoadedMap {
+  Graph graph;
+  std::string name;
+};
+
+LoadedMap load_map(const MapChoice& choice) {
+  const int given = (choice.file.empty() ? 0 : 1) + (choice.school ? 1 : 0) + (choice.scenario.empty() ? 0 : 1);
+  if (given != 1) {
+    throw UsageError("give exactly one map: FILE, --school or --scenario SCENARIO");
+  }
+  if (choice.school) {
+    const auto root = paths::locate_data();
+    if (!root) {
+      throw UsageError("no data directory found: set HAZSIM_DATA, or run `make setup`");
+    }
+    const auto directory = paths::school_graph_directory(root->directory);
+    return {read_authors_graph(directory / "School_Image_VGraph_original.txt",
+                               directory / "School_Image_EGraph_original.txt"),
+            "school (authors' graph)"};
+  }
+  if (!choice.scenario.empty()) {
+    Scenario scenario = load_scenario(choice.scenario, PlannerRegistry::with_builtins());
+    return {std::move(scenario.graph), scenario.name};
+  }
+  const std::filesystem::path file(choice.file);
+  return {read_map(file, choice.edges), file.stem().string()};
+}
+
+void add_info(CLI::App& map) {
+  auto choice = std::make_shared<MapChoice>();
+  auto json = std::make_shared<bool>(false);
+  auto* command = map.add_subcommand("info", "Print a map's vertices, arcs, components, degrees and diameter");
+  add_map_choice(*command, *choice);
+  command->add_flag("--json", *json, "print one JSON object");
+  command->callback([choice, json] {
+    const LoadedMap loaded = load_map(*choice);
+    const GraphStats stats = compute_graph_stats(loaded.graph);
+    if (*json) {
+      fmt::print("{}", graph_stats_json(stats, loaded.graph));
+    } else {
+      fmt::print("map {}\n{}", loaded.name, graph_stats_text(stats, loaded.graph));
+    }
+  });
+}
+
+void add_export(CLI::App& map) {
+  auto choice = std::make_shared<MapChoice>();
+  auto output = std::make_shared<std::string>();
+  auto* command = map.add_subcommand("export", "Write a map as NetworkX node-link JSON");
+  add_map_choice(*command, *choice);
+  command->add_option("--out", *output, "output .json file")->required();
+  command->callback([choice, output] {
+    const LoadedMap loaded = load_map(*choice);
+    write_node_link(loaded.graph, *output, loaded.name);
+    fmt::print("map: {} ({} vertices, {} links)\n", *output, loaded.graph.vertex_count(), loaded.graph.links().size());
+  });
+}
+
+} // namespace
+
+void add_map_command(CLI::App& app) {
+  auto* map = app.add_subcommand("map", "Describe and convert building maps");
+  map->require_subcommand(1);
+  add_info(*map);
+  add_export(*map);
+}
+
+} // namespace hazsim::cli

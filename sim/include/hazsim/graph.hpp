@@ -1,0 +1,143 @@
+#pragma once
+//! \file graph.hpp
+//! The building map: a directed graph G = (V, A) whose vertices are locations and whose arcs are
+//! the possibility to walk from one to another (paper Sec. VIII-A). Maps are written as links;
+//! an undirected link becomes two arcs. Vertices keep the id they were written with, so messages
+//! and outputs name them as the user does; inside hazsim a vertex is its index 0..|V|−1.
+//!
+//! Arcs are stored in compressed rows sorted by (source, target), so every traversal visits
+//! neighbours in increasing index order: this is what makes planners' tie-breaking deterministic.
+//! Memory is O(|V| + |A|); nothing in this module is quadratic in |V|.
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+namespace hazsim {
+
+using VertexIndex = std::uint32_t;
+using ArcIndex = std::uint32_t;
+//! "No vertex": what a planner returns when no exit can be reached.
+inline constexpr VertexIndex kNoVertex = std::numeric_limits<VertexIndex>::max();
+
+//! One location of the map.
+struct Vertex {
+  std::string id;          //!< the id as written in the map file (an integer id as its decimal text)
+  bool integer_id = false; //!< written as an integer (kept so that an export writes it back alike)
+  bool has_position = false;
+  double x = 0, y = 0;     //!< metres, when has_position
+  std::optional<int> floor;
+  std::string room;        //!< e.g. "Cafe", "H2"; empty when unknown
+  bool exit = false;       //!< reaching this vertex alive ends the mission successfully
+};
+
+//! One link as written: an undirected link is walked both ways, a directed one from source to target.
+struct Link {
+  VertexIndex source = 0;
+  VertexIndex target = 0;
+  std::optional<double> length; //!< given in the file; otherwise derived (see Graph::link_length)
+};
+
+//! An arc: a link walked in one direction.
+struct Arc {
+  VertexIndex source = 0;
+  VertexIndex target = 0;
+  double length = 1;
+};
+
+class Graph {
+public:
+  //! Builds a graph from checked vertices and links (use GraphBuilder, which checks them).
+  Graph(std::vector<Vertex> vertices, std::vector<Link> links, bool directed);
+  Graph() = default;
+
+  std::size_t vertex_count() const { return vertices_.size(); }
+  std::size_t arc_count() const { return arcs_.size(); }
+  bool directed() const { return directed_; }
+
+  const Vertex& vertex(VertexIndex v) const { return vertices_[v]; }
+  const std::vector<Vertex>& vertices() const { return vertices_; }
+  const std::vector<Link>& links() const { return links_; }
+  const Arc& arc(ArcIndex a) const { return arcs_[a]; }
+
+  //! The vertex written with this id, if any.
+  std::optional<VertexIndex> find(std::string_view id) const;
+
+  //! Arcs leaving v, sorted by target index.
+  std::span<const ArcIndex> out_arcs(VertexIndex v) const;
+  //! Arcs entering v, sorted by source index (the reversed graph, for searches from the exits).
+  std::span<const ArcIndex> in_arcs(VertexIndex v) const;
+  //! The arc v → w, if there is one.
+  std::optional<ArcIndex> find_arc(VertexIndex v, VertexIndex w) const;
+
+  bool is_exit(VertexIndex v) const { return vertices_[v].exit; }
+  //! Exit vertices in increasing index order.
+  const std::vector<VertexIndex>& exits() const { return exits_; }
+
+  //! A link's length: the given length, else the Euclidean distance of its end points when both
+  //! have positions, else 1 (a map without geometry counts hops). Floors are not a distance: give
+  //! stairs an explicit length.
+  double link_length(const Link& link) const;
+
+private:
+  void build_arcs();
+
+  std::vector<Vertex> vertices_;
+  std::vector<Link> links_;
+  bool directed_ = false;
+  std::vector<Arc> arcs_;               // sorted by (source, target)
+  std::vector<std::uint32_t> out_begin_; // per vertex, plus one past the end
+  std::vector<ArcIndex> out_arc_ids_;
+  std::vector<std::uint32_t> in_begin_;
+  std::vector<ArcIndex> in_arc_ids_;
+  std::vector<VertexIndex> exits_;
+  std::unordered_map<std::string, VertexIndex> index_of_id_;
+};
+
+//! Assembles a graph from vertices and links read from a file, checking every element as it
+//! comes: each problem is an InputError naming `origin` (the file) and the element's `place`.
+class GraphBuilder {
+public:
+  GraphBuilder(std::string origin, bool directed);
+  //! Starts from an existing graph, to add vertices and links to it (scenario map additions).
+  GraphBuilder(std::string origin, const Graph& base);
+
+  //! Rejects a duplicate id and non-finite coordinates.
+  VertexIndex add_vertex(Vertex vertex, std::string_view place);
+  //! Rejects unknown ids, self-loops, a duplicate link and a length that is not finite and ≥ 0.
+  void add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
+                std::string_view place);
+  //! Marks the vertex with this id as an exit (or not).
+  void set_exit(std::string_view id, bool exit, std::string_view place);
+  //! Makes exactly these ids the exits.
+  void replace_exits(const std::vector<std::string>& ids, std::string_view place);
+
+  std::size_t vertex_count() const { return vertices_.size(); }
+  //! The vertex with this id; an InputError at `place` if there is none.
+  VertexIndex require(std::string_view id, std::string_view place) const;
+
+  //! The graph; an empty map is an InputError.
+  Graph build() &&;
+
+private:
+  std::string origin_;
+  bool directed_;
+  std::vector<Vertex> vertices_;
+  std::vector<Link> links_;
+  std::unordered_map<std::string, VertexIndex> index_of_id_;
+  std::unordered_map<std::uint64_t, std::size_t> link_of_pair_; // (min, max) or (source, target) → link
+};
+
+//! Vertices reachable from `start` along arcs (breadth first), as a membership mask.
+std::vector<bool> reachable_from(const Graph& graph, VertexIndex start);
+
+//! Throws InputError(origin, place, …) unless some exit is reachable from every start.
+void require_reachable_exit(const Graph& graph, std::span<const VertexIndex> starts, std::string_view origin,
+                            std::string_view place);
+
+} // namespace hazsim
