@@ -2,6 +2,7 @@
 
 #include "hazsim/error.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <mutex>
 #include <numeric>
@@ -287,6 +288,57 @@ void Node::write(std::string_view name, std::span<const T> data, std::vector<hsi
   }
 }
 
+template <class T>
+void Node::create_growable(std::string_view name, const std::vector<hsize_t>& row_shape, hsize_t chunk_rows) const {
+  std::vector<hsize_t> dims{0};
+  dims.insert(dims.end(), row_shape.begin(), row_shape.end());
+  std::vector<hsize_t> max_dims = dims;
+  max_dims[0] = H5S_UNLIMITED;
+  std::vector<hsize_t> chunk = dims;
+  chunk[0] = std::max<hsize_t>(chunk_rows, 1);
+  Id space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max_dims.data()));
+  Id properties = dataset_properties();
+  if (H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()) < 0) {
+    fail(name, "cannot set the chunk shape " + shape_text(chunk));
+  }
+  Id dataset(H5Dcreate2(id(), cstr(name).c_str(), native_type<T>(), space.get(), H5P_DEFAULT, properties.get(),
+                        H5P_DEFAULT));
+  if (dataset.get() < 0) {
+    fail(name, "cannot create dataset");
+  }
+}
+
+template <class T>
+void Node::append_rows(std::string_view name, std::span<const T> data) const {
+  Id dataset = open_dataset(name);
+  std::vector<hsize_t> dims = shape(name);
+  if (dims.empty()) {
+    fail(name, "internal error: not a growable dataset");
+  }
+  const hsize_t row_size = element_count(std::vector<hsize_t>(dims.begin() + 1, dims.end()));
+  if (row_size == 0 || data.size() % row_size != 0) {
+    fail(name, "internal error: " + std::to_string(data.size()) + " values are not whole rows");
+  }
+  const hsize_t rows = data.size() / row_size;
+  if (rows == 0) {
+    return;
+  }
+  std::vector<hsize_t> start(dims.size(), 0);
+  start[0] = dims[0];
+  std::vector<hsize_t> count = dims;
+  count[0] = rows;
+  dims[0] += rows;
+  if (H5Dset_extent(dataset.get(), dims.data()) < 0) {
+    fail(name, "cannot extend dataset");
+  }
+  Id file_space(H5Dget_space(dataset.get()));
+  Id memory_space(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr));
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0 ||
+      H5Dwrite(dataset.get(), native_type<T>(), memory_space.get(), file_space.get(), H5P_DEFAULT, data.data()) < 0) {
+    fail(name, "cannot append to dataset");
+  }
+}
+
 Id Node::open_dataset(std::string_view name) const {
   if (!has(name)) {
     fail(name, "missing dataset");
@@ -402,7 +454,9 @@ std::vector<std::string> Node::read_strings(std::string_view name) const {
   template void Node::write<T>(std::string_view, std::span<const T>, std::vector<hsize_t>) const; \
   template std::vector<T> Node::read<T>(std::string_view, std::vector<hsize_t>*) const;            \
   template std::vector<T> Node::read_shaped<T>(std::string_view, const std::vector<hsize_t>&) const; \
-  template void Node::read_into<T>(std::string_view, std::span<T>, const std::vector<hsize_t>&) const;
+  template void Node::read_into<T>(std::string_view, std::span<T>, const std::vector<hsize_t>&) const; \
+  template void Node::create_growable<T>(std::string_view, const std::vector<hsize_t>&, hsize_t) const; \
+  template void Node::append_rows<T>(std::string_view, std::span<const T>) const;
 HAZSIM_H5_INSTANTIATE(std::int8_t)
 HAZSIM_H5_INSTANTIATE(std::uint8_t)
 HAZSIM_H5_INSTANTIATE(std::int32_t)

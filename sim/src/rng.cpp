@@ -68,17 +68,22 @@ double RandomStream::normal() {
 }
 
 std::vector<std::uint32_t> sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint32_t k) {
+  std::vector<std::uint32_t> pool;
+  sample_without_replacement(stream, n, k, pool);
+  return pool;
+}
+
+void sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint32_t k, std::vector<std::uint32_t>& out) {
   if (k > n) {
     throw std::invalid_argument("sample_without_replacement: k > n");
   }
-  std::vector<std::uint32_t> pool(n);
-  std::iota(pool.begin(), pool.end(), 0u);
+  out.resize(n);
+  std::iota(out.begin(), out.end(), 0u);
   for (std::uint32_t i = 0; i < k; ++i) {
     const auto j = i + static_cast<std::uint32_t>(stream.below(n - i));
-    std::swap(pool[i], pool[j]);
+    std::swap(out[i], out[j]);
   }
-  pool.resize(k);
-  return pool;
+  out.resize(k);
 }
 
 } // namespace hazsim

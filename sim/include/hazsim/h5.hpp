@@ -80,6 +80,14 @@ public:
   template <class T>
   void read_into(std::string_view name, std::span<T> destination, const std::vector<hsize_t>& expected) const;
 
+  //! Creates an empty dataset of shape [0, row_shape…] that grows along its first axis, stored in
+  //! chunks of `chunk_rows` rows: results written block by block, never held whole in memory.
+  template <class T>
+  void create_growable(std::string_view name, const std::vector<hsize_t>& row_shape, hsize_t chunk_rows) const;
+  //! Appends whole rows to a growable dataset (data.size() a multiple of the row size).
+  template <class T>
+  void append_rows(std::string_view name, std::span<const T> data) const;
+
   //! Variable-length UTF-8 string datasets (h5py: `ds.asstr()[...]`).
   void write_strings(std::string_view name, const std::vector<std::string>& values) const;
   std::vector<std::string> read_strings(std::string_view name) const;

@@ -23,6 +23,7 @@ enum class RandomPurpose : std::uint64_t {
   planner = 6,            //!< (run, step): a planner's own randomness
   vision_surrogate = 7,   //!< (image): the surrogate CNN's noise
   fusion_table = 8,       //!< (repeat, image): keywords drawn for Table III
+  fixed_image_choice = 9, //!< (vertex): the image of a vertex when images are fixed for all runs
   user = 1000,            //!< first value free for extensions
 };
 
@@ -53,5 +54,8 @@ private:
 
 //! k distinct indices of {0, …, n − 1} in random order (partial Fisher–Yates); k ≤ n.
 std::vector<std::uint32_t> sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint32_t k);
+//! The same draw into a caller-owned buffer (no allocation once it has grown): `out` holds the
+//! k indices afterwards, equal to what the function above returns for the same stream.
+void sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint32_t k, std::vector<std::uint32_t>& out);
 
 } // namespace hazsim
