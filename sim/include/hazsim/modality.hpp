@@ -1,0 +1,36 @@
+#pragma once
+//! \file modality.hpp
+//! What the team can sense (DESIGN.md "Mission"), named as in the paper's Fig. 8:
+//!   no-sensor        nothing: every belief stays uniform
+//!   vision           the robot's CNN estimate y_V of each observed vertex
+//!   L-k              k keywords the human says about it (k = 1, 2, …), each classified to y_L
+//!   VL-k             both, fused with Bayes' rule
+//!   full-knowledge   the paper's: the whole map known from the start as δ(mode_j)
+//!   oracle           the whole map known from the start as the true PMFs p_j (our upper bound)
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace hazsim {
+
+enum class ModalityKind { no_sensor, vision, language, vision_language, full_knowledge, oracle };
+
+struct Modality {
+  ModalityKind kind = ModalityKind::no_sensor;
+  int words = 0; //!< k for L-k and VL-k; 0 otherwise
+
+  bool uses_vision() const { return kind == ModalityKind::vision || kind == ModalityKind::vision_language; }
+  bool uses_language() const { return kind == ModalityKind::language || kind == ModalityKind::vision_language; }
+  //! Full knowledge and the oracle know every vertex from the start; nothing is observed.
+  bool knows_map() const { return kind == ModalityKind::full_knowledge || kind == ModalityKind::oracle; }
+  //! "no-sensor", "vision", "L-3", "VL-10", "full-knowledge", "oracle".
+  std::string name() const;
+  bool operator==(const Modality&) const = default;
+};
+
+//! Parses a modality name; nullopt for anything else (k must be a positive integer without sign
+//! or leading zeros: "L-0", "VL-01" and "L-x" are refused).
+std::optional<Modality> parse_modality(std::string_view name);
+
+} // namespace hazsim

@@ -1,0 +1,166 @@
+#pragma once
+// Small synthetic inputs for the simulator's tests: a five-image dataset with keyword tuples, the
+// matching language and vision caches with known likelihoods, a diamond-shaped map and a scenario
+// over them, all written into a TempDir. Header-only (the test CMakeLists globs *_test.cpp).
+
+#include "hazsim/dataset.hpp"
+#include "hazsim/experiment_loader.hpp"
+#include "hazsim/language_cache.hpp"
+#include "hazsim/vision_cache.hpp"
+
+#include "test_support.hpp"
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <string>
+
+namespace hazsim::testing {
+
+// Images: 0, 1 calm (test scene "Calm/Room_1"); 2, 3 on fire (test scene "Fire/Hall_2");
+// 4 in a training scene ("Train/Other_3").
+inline Dataset small_dataset() {
+  const auto image = [](std::string movie, std::string scene, std::string path, Split split, DangerVotes votes) {
+    Image result;
+    result.movie = std::move(movie);
+    result.scene = std::move(scene);
+    result.key = path;
+    result.img_path = std::move(path);
+    result.split = split;
+    result.votes = votes;
+    result.mode = ground_truth_level(votes);
+    return result;
+  };
+  std::vector<Image> images{
+      image("Calm", "Room_1", "test/calm/img0.png", Split::test, {15, 0, 0, 0, 0}),
+      image("Calm", "Room_1", "test/calm/img1.png", Split::test, {10, 5, 0, 0, 0}),
+      image("Fire", "Hall_2", "test/fire/img2.png", Split::test, {0, 0, 3, 4, 8}),
+      image("Fire", "Hall_2", "test/fire/img3.png", Split::test, {0, 3, 3, 3, 6}),
+      image("Train", "Other_3", "train/other/img4.png", Split::train, {1, 2, 9, 2, 1}),
+  };
+  std::vector<KeywordTuple> keywords{
+      {0, "calm", 1},  {0, "quiet", 1},  {0, "empty room", 1}, {0, "safe", 2},
+      {1, "calm", 1},  {1, "dust", 2},   {1, "chairs", 1},     {1, "dim light", 2},
+      {2, "fire", 5},  {2, "smoke", 4},  {2, "heat", 5},       {2, "burning hall", 5},
+      {3, "flames", 5}, {3, "smoke", 4}, {3, "danger", 4},     {3, "run", 5},
+      {4, "boxes", 3}, {4, "mess", 3},
+  };
+  return Dataset::from_records(std::move(images), std::move(keywords), "synthetic", "small dataset");
+}
+
+// l(i | d): `diagonal` on the diagonal, the rest of each column spread evenly.
+inline StoredLikelihood diagonal_likelihood(double diagonal) {
+  std::array<std::array<double, kDangerLevels>, kDangerLevels> rows{};
+  for (int i = 0; i < kDangerLevels; ++i) {
+    for (int d = 0; d < kDangerLevels; ++d) {
+      rows[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)] = i == d ? diagonal : (1 - diagonal) / 4;
+    }
+  }
+  return StoredLikelihood{LikelihoodMatrix::from_rows(rows), {}, {}, "mode"};
+}
+
+inline DangerPmf one_hot(int level) {
+  DangerPmf pmf{};
+  pmf[static_cast<std::size_t>(level - 1)] = 1;
+  return pmf;
+}
+
+// Single words are classified as their rating; multi-word tuples are not usable.
+inline LanguageCache small_language_cache(const Dataset& dataset) {
+  LanguageCache cache;
+  for (const KeywordTuple& tuple : dataset.keywords()) {
+    const bool single = tuple.text.find(' ') == std::string::npos;
+    cache.kind.push_back(single ? KeywordKind::single_word : KeywordKind::multi_word);
+    cache.prediction.push_back(static_cast<std::int8_t>(tuple.rating));
+    cache.probabilities.push_back(one_hot(tuple.rating));
+  }
+  cache.likelihood = diagonal_likelihood(0.6);
+  cache.model = "synthetic";
+  cache.model_parameters = "{}";
+  cache.trained_on = "train";
+  cache.provenance = Provenance{"synthetic", "", "test", "language-key"};
+  return cache;
+}
+
+inline constexpr std::array<std::int8_t, 5> kSmallVisionPredictions{1, 2, 5, 4, 3};
+
+inline VisionCache small_vision_cache(bool surrogate = true) {
+  VisionCache cache;
+  for (std::int8_t prediction : kSmallVisionPredictions) {
+    cache.prediction.push_back(prediction);
+    cache.confidence.push_back(one_hot(prediction));
+  }
+  cache.likelihood = diagonal_likelihood(0.7);
+  cache.source = surrogate ? "surrogate" : "import";
+  cache.source_detail = "synthetic test cache";
+  cache.provenance = Provenance{"synthetic", "", "test", "vision-key"};
+  return cache;
+}
+
+// A diamond: s → a → e and s → b → e, plus a dead end s → d. Edges are undirected.
+inline std::string diamond_map_json() {
+  return R"({"directed": false, "multigraph": false, "graph": {},
+ "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "a", "x": 1, "y": 1}, {"id": "b", "x": 1, "y": -1},
+           {"id": "e", "x": 2, "y": 0, "exit": true}, {"id": "d", "x": -1, "y": 0}],
+ "links": [{"source": "s", "target": "a"}, {"source": "a", "target": "e"},
+           {"source": "s", "target": "b"}, {"source": "b", "target": "e"},
+           {"source": "s", "target": "d", "length": 3}]}
+)";
+}
+
+// All the files of a small experiment in one directory.
+struct SmallInputs {
+  TempDir dir;
+  Dataset dataset = small_dataset();
+  ExperimentFiles files;
+
+  SmallInputs() {
+    dataset.save(dir / "dataset.h5");
+    small_language_cache(dataset).save(dir / "language.h5");
+    small_vision_cache().save(dir / "vision.h5");
+    write_text(dir / "diamond.json", diamond_map_json());
+    files = ExperimentFiles{(dir / "dataset.h5").string(), (dir / "language.h5").string(),
+                            (dir / "vision.h5").string()};
+  }
+
+  //! A scenario on the diamond: a calm route via a, a burning route via b.
+  std::string scenario_text(const std::string& planners = kPlanners, const std::string& extra = "") const {
+    return fmt::format(R"(name = "small"
+seed = 7
+runs = 40
+taus = [2, 4]
+start = "s"
+{}
+[map]
+file = "diamond.json"
+
+[[segments]]
+name = "calm"
+vertices = ["s", "a", "d", "e"]
+scenes = ["Calm/Room_1"]
+
+[[segments]]
+name = "fire"
+vertices = ["b"]
+scenes = ["Fire/Hall_2"]
+{})",
+                       extra, planners);
+  }
+
+  std::filesystem::path write_scenario(const std::string& text, const std::string& name = "small.toml") const {
+    write_text(dir / name, text);
+    return dir / name;
+  }
+
+  static constexpr const char* kPlanners = R"(
+[[planners]]
+name = "risk-aware"
+modalities = ["no-sensor", "vision", "L-2", "VL-2", "full-knowledge", "oracle"]
+
+[[planners]]
+name = "shortest-path"
+modalities = ["no-sensor"]
+)";
+};
+
+} // namespace hazsim::testing
