@@ -6,6 +6,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(Boost 1.74 REQUIRED) # header-only Boost.Math: the exact binomial tail of McNemar's test
 if(HAZSIM_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()

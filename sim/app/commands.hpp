@@ -7,5 +7,8 @@
 namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
+void add_map_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
+void add_run_command(CLI::App& app);
 
 } // namespace hazsim::cli

@@ -16,6 +16,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", hazsim::version_text());
   app.require_subcommand(1);
   hazsim::cli::add_data_command(app);
+  hazsim::cli::add_map_command(app);
+  hazsim::cli::add_sweep_command(app);
+  hazsim::cli::add_run_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,45 @@
+#pragma once
+//! \file stats.hpp
+//! The statistics of a sweep: success rates with Wilson score intervals, and paired comparisons of
+//! two cells over the same runs with the exact McNemar test.
+
+#include <cstdint>
+
+namespace hazsim {
+
+//! z of a two-sided 95 % interval: Φ⁻¹(0.975).
+inline constexpr double kZ95 = 1.959963984540054;
+
+struct Interval {
+  double low = 0;
+  double high = 0;
+};
+
+//! The Wilson score interval of a binomial proportion (successes of n trials); [0, 1] for n = 0.
+//! Unlike the Wald interval it stays inside [0, 1] and keeps its coverage near 0 and 1, where the
+//! success rates of the hardest and easiest cells lie.
+Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z = kZ95);
+
+//! The four counts of a paired comparison of cell A with baseline B over the same runs.
+struct PairedCounts {
+  std::uint64_t both = 0;          //!< A and B succeed
+  std::uint64_t only_a = 0;        //!< A succeeds, B fails (discordant)
+  std::uint64_t only_b = 0;        //!< B succeeds, A fails (discordant)
+  std::uint64_t neither = 0;
+  std::uint64_t total() const { return both + only_a + only_b + neither; }
+};
+
+struct PairedComparison {
+  double difference = 0;        //!< rate(A) − rate(B) = (only_a − only_b) / n
+  Interval difference_interval; //!< 95 % Wald interval of the paired difference
+  double mcnemar_p = 1;         //!< exact two-sided McNemar p-value
+};
+
+//! The exact McNemar test: under H0 the discordant pairs split Binomial(b + c, ½), and
+//! p = min(1, 2 · P(X ≤ min(b, c))) — computed with Boost.Math's binomial CDF (regularised
+//! incomplete beta), accurate for any count. p = 1 when there are no discordant pairs.
+double mcnemar_exact_p(std::uint64_t only_a, std::uint64_t only_b);
+
+PairedComparison compare_paired(const PairedCounts& counts, double z = kZ95);
+
+} // namespace hazsim

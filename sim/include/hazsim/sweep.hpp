@@ -1,0 +1,79 @@
+#pragma once
+//! \file sweep.hpp
+//! The parallel Monte Carlo engine: every run of every cell of an experiment. Runs are spread over
+//! OpenMP threads in blocks; each thread samples a run's world once and simulates it in every cell,
+//! so all cells of run r share one world. Records are handed to a sink block by block, in run
+//! order, from one thread (HDF5 is not thread-safe); per-cell totals are integer counts and sums
+//! taken in run order. Results are therefore bit-identical for any number of threads, and memory
+//! is O(block · cells + threads · |V|) however many runs there are.
+
+#include "hazsim/experiment.hpp"
+#include "hazsim/mission.hpp"
+#include "hazsim/planner.hpp"
+#include "hazsim/stats.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace hazsim {
+
+//! Totals of one cell.
+struct CellTotals {
+  std::uint64_t runs = 0;
+  std::uint64_t successes = 0;
+  std::uint64_t hazard = 0;
+  std::uint64_t step_cap = 0;
+  std::uint64_t stranded = 0;
+  std::uint64_t steps = 0;   //!< summed over runs
+  std::uint64_t replans = 0; //!< summed over runs
+  double time = 0;           //!< summed over runs, in run order
+  double path_length = 0;    //!< summed over runs, in run order
+  PairedCounts versus_baseline; //!< against Experiment::baseline_cell (all zero without one)
+};
+
+//! A block of consecutive runs: records[(run − first_run) · cells + cell].
+struct RunBlock {
+  std::uint64_t first_run = 0;
+  std::uint64_t runs = 0;
+  std::size_t cells = 0;
+  std::span<const MissionRecord> records;
+  std::span<const VertexIndex> starts; //!< per run of the block
+};
+
+//! Receives the records, block after block in run order (from one thread).
+class SweepSink {
+public:
+  virtual ~SweepSink() = default;
+  virtual void write_block(const RunBlock& block) = 0;
+};
+
+struct SweepProgress {
+  std::uint64_t runs_done = 0;
+  std::uint64_t runs_total = 0;
+  double seconds = 0;
+};
+
+struct SweepOptions {
+  std::uint64_t block_runs = 0; //!< runs per block; 0: about 1/20 of the runs, at most 2¹⁵
+  SweepSink* sink = nullptr;    //!< optional
+  std::function<void(const SweepProgress&)> progress; //!< optional, called after every block
+};
+
+struct SweepOutcome {
+  std::vector<CellTotals> totals;
+  std::uint64_t missions = 0;
+  std::uint64_t replans = 0;
+  double seconds = 0; //!< wall time of the simulation (not of loading)
+  int threads = 1;
+};
+
+//! Runs the sweep. An exception in any mission (e.g. a PlannerError) stops it and is rethrown
+//! (the one of the lowest run, so the same error is reported whatever the threads).
+SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options = {});
+
+//! The block size run_sweep uses for `runs` runs of `cells` cells when asked for `requested` (0 = auto).
+std::uint64_t sweep_block_runs(std::uint64_t runs, std::size_t cells, std::uint64_t requested);
+
+} // namespace hazsim

@@ -1,0 +1,181 @@
+// The `hazsim map`, `sweep` and `run` commands: outputs, bit-identity across thread counts,
+// replays, and one-line errors without partial output.
+
+#include "hazsim/h5.hpp"
+#include "hazsim/file_io.hpp"
+
+#include "sim_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <regex>
+
+namespace hazsim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::run_hazsim;
+using testing::SmallInputs;
+
+void expect_one_line_error(const ProcessResult& result, const std::string& expected) {
+  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
+  EXPECT_EQ(testing::line_count(result.standard_error), 1) << result.standard_error;
+  EXPECT_THAT(result.standard_error, StartsWith("hazsim: error: "));
+  EXPECT_THAT(result.standard_error, HasSubstr(expected));
+  EXPECT_EQ(result.standard_output, "");
+}
+
+std::vector<std::string> input_options(const SmallInputs& inputs) {
+  return {"--dataset", inputs.files.dataset, "--language-cache", inputs.files.language_cache, "--vision-cache",
+          inputs.files.vision_cache};
+}
+
+ProcessResult sweep(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
+                    const std::vector<std::string>& environment = {}) {
+  std::vector<std::string> arguments{"sweep", scenario.string(), "--out", out.string()};
+  const auto options = input_options(inputs);
+  arguments.insert(arguments.end(), options.begin(), options.end());
+  return run_hazsim(arguments, environment);
+}
+
+TEST(CliMap, InfoOfTheSchool) {
+  const ProcessResult text = run_hazsim({"map", "info", "--school"});
+  ASSERT_EQ(text.exit_status, 0) << text.standard_error;
+  EXPECT_THAT(text.standard_output, HasSubstr("vertices            53\n"));
+  EXPECT_THAT(text.standard_output, HasSubstr("arcs                130 (65 links"));
+  EXPECT_THAT(text.standard_output, HasSubstr("components          1\n"));
+  EXPECT_THAT(text.standard_output, HasSubstr("degree              1 – 4\n"));
+  EXPECT_THAT(text.standard_output, HasSubstr("diameter            24 arcs"));
+  const ProcessResult json = run_hazsim({"map", "info", "--school", "--json"});
+  const auto stats = nlohmann::json::parse(json.standard_output);
+  EXPECT_EQ(stats["vertices"], 53);
+  EXPECT_EQ(stats["links"], 65);
+  EXPECT_EQ(stats["components"], 1);
+}
+
+TEST(CliMap, ExportThenInfoIsTheSameMap) {
+  testing::TempDir dir;
+  const fs::path scenario = fs::path(HAZSIM_TEST_SOURCE_DIR) / ".." / "scenarios" / "iros22.toml";
+  const ProcessResult exported = run_hazsim({"map", "export", "--scenario", scenario.string(), "--out", (dir / "s.json").string()});
+  ASSERT_EQ(exported.exit_status, 0) << exported.standard_error;
+  EXPECT_THAT(exported.standard_output, HasSubstr("54 vertices, 66 links"));
+  const ProcessResult original = run_hazsim({"map", "info", "--scenario", scenario.string(), "--json"});
+  const ProcessResult again = run_hazsim({"map", "info", (dir / "s.json").string(), "--json"});
+  ASSERT_EQ(again.exit_status, 0) << again.standard_error;
+  EXPECT_EQ(again.standard_output, original.standard_output);
+  EXPECT_THAT(again.standard_output, HasSubstr("\"1\",\n    \"54\""));
+}
+
+TEST(CliMap, ErrorsAreOneLine) {
+  testing::TempDir dir;
+  testing::write_text(dir / "bad.json", R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 3}]})");
+  expect_one_line_error(run_hazsim({"map", "info", (dir / "bad.json").string()}), "bad.json: links[0]: unknown vertex id '3'");
+  expect_one_line_error(run_hazsim({"map", "info", (dir / "none.json").string()}), "none.json: cannot open");
+  expect_one_line_error(run_hazsim({"map", "info"}), "give exactly one map");
+  const ProcessResult failed = run_hazsim({"map", "export", (dir / "bad.json").string(), "--out", (dir / "out.json").string()});
+  EXPECT_EQ(failed.exit_status, 2);
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+TEST(CliSweep, WritesResultsAndSummaries) {
+  SmallInputs inputs;
+  const fs::path out = inputs.dir / "out";
+  const ProcessResult result = sweep(inputs, inputs.write_scenario(inputs.scenario_text()), out);
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_THAT(result.standard_output, HasSubstr("risk-aware VL-2"));
+  EXPECT_THAT(result.standard_output, HasSubstr("SURROGATE"));
+  EXPECT_THAT(result.standard_output, HasSubstr("missions/s"));
+  EXPECT_THAT(result.standard_error, HasSubstr("sweep: 40/40 runs (100%)")); // not a terminal: plain lines
+  const std::string csv = read_file(out / "summary.csv");
+  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high\n"));
+  EXPECT_EQ(testing::line_count(csv), 1 + 14 + 1); // header, 14 cells, the surrogate note
+  EXPECT_THAT(read_file(out / "summary.md"), HasSubstr("## τ = 4"));
+  EXPECT_TRUE(fs::exists(out / "results.h5"));
+}
+
+// The acceptance test of the engine: results.h5 is the same with one thread and with two.
+TEST(CliSweep, ResultsAreBitIdenticalOnOneAndTwoThreads) {
+  SmallInputs inputs;
+  std::string text = inputs.scenario_text();
+  text = std::regex_replace(text, std::regex("runs = 40"), "runs = 500");
+  text = std::regex_replace(text, std::regex("start = \"s\""), "start = [\"s\", \"a\", \"b\", \"d\"]");
+  const fs::path scenario = inputs.write_scenario(text);
+  ASSERT_EQ(sweep(inputs, scenario, inputs.dir / "one", {"OMP_NUM_THREADS=1"}).exit_status, 0);
+  ASSERT_EQ(sweep(inputs, scenario, inputs.dir / "two", {"OMP_NUM_THREADS=2"}).exit_status, 0);
+  const h5::Node one = h5::Node::open_file(inputs.dir / "one" / "results.h5");
+  const h5::Node two = h5::Node::open_file(inputs.dir / "two" / "results.h5");
+  for (const char* name : {"successes", "runs", "hazard", "step_cap", "stranded", "both", "only_cell", "only_baseline"}) {
+    EXPECT_EQ(one.group("cells").read<std::uint64_t>(name), two.group("cells").read<std::uint64_t>(name)) << name;
+  }
+  for (const char* name : {"rate", "ci_low", "ci_high", "mean_steps", "mean_time", "mean_path_length", "mcnemar_p"}) {
+    EXPECT_EQ(one.group("cells").read<double>(name), two.group("cells").read<double>(name)) << name; // exact
+  }
+  for (const char* name : {"steps", "replans", "final_vertex", "start"}) {
+    EXPECT_EQ(one.group("runs").read<std::uint32_t>(name), two.group("runs").read<std::uint32_t>(name)) << name;
+  }
+  for (const char* name : {"time", "path_length"}) {
+    EXPECT_EQ(one.group("runs").read<double>(name), two.group("runs").read<double>(name)) << name;
+  }
+  EXPECT_EQ(one.group("runs").read<std::uint8_t>("end"), two.group("runs").read<std::uint8_t>("end"));
+  EXPECT_EQ(read_file(inputs.dir / "one" / "summary.csv"), read_file(inputs.dir / "two" / "summary.csv"));
+  EXPECT_EQ(read_file(inputs.dir / "one" / "results.h5"), read_file(inputs.dir / "two" / "results.h5")); // byte for byte
+}
+
+TEST(CliRun, ReplaysTheSweptMissionWithItsTrace) {
+  SmallInputs inputs;
+  const fs::path scenario = inputs.write_scenario(inputs.scenario_text());
+  ASSERT_EQ(sweep(inputs, scenario, inputs.dir / "out").exit_status, 0);
+  const h5::Node results = h5::Node::open_file(inputs.dir / "out" / "results.h5");
+  const auto modalities = results.group("cells").read_strings("modality");
+  const auto taus = results.group("cells").read<std::int32_t>("tau");
+  const auto steps = results.group("runs").read<std::uint32_t>("steps");
+  const auto ends = results.group("runs").read<std::uint8_t>("end");
+  const std::size_t cells = modalities.size();
+  const char* end_names[] = {"exit", "hazard", "step-cap", "stranded"};
+  for (std::size_t c : {3u, 7u, 9u}) { // vision τ=4, VL-2 τ=4, full-knowledge τ=4
+    for (std::uint64_t run : {0u, 17u, 39u}) {
+      std::vector<std::string> arguments{"run", scenario.string(), "--planner", "risk-aware", "--modality", modalities[c],
+                                         "--tau", std::to_string(taus[c]), "--run", std::to_string(run), "--trace",
+                                         "--json", (inputs.dir / "trace.json").string()};
+      const auto options = input_options(inputs);
+      arguments.insert(arguments.end(), options.begin(), options.end());
+      const ProcessResult replay = run_hazsim(arguments);
+      ASSERT_EQ(replay.exit_status, 0) << replay.standard_error;
+      const std::string expected = "run " + std::to_string(run) + ": " + end_names[ends[run * cells + c]] +
+                                   " at vertex ";
+      EXPECT_THAT(replay.standard_output, HasSubstr(expected));
+      EXPECT_THAT(replay.standard_output, HasSubstr("after " + std::to_string(steps[run * cells + c]) + " steps"));
+      EXPECT_THAT(replay.standard_output, HasSubstr("observe"));
+      const auto trace = nlohmann::json::parse(read_file(inputs.dir / "trace.json"));
+      EXPECT_EQ(trace["record"]["steps"], steps[run * cells + c]);
+      EXPECT_EQ(trace["path"].size(), steps[run * cells + c] + 1);
+      EXPECT_EQ(trace["vertices"].size(), 5u);
+    }
+  }
+}
+
+TEST(CliSweep, ScenarioErrorsAreOneLineAndLeaveNoOutput) {
+  SmallInputs inputs;
+  std::string text = inputs.scenario_text();
+  text = std::regex_replace(text, std::regex("taus = \\[2, 4\\]"), "taus = [2, 7]");
+  const fs::path out = inputs.dir / "out";
+  expect_one_line_error(sweep(inputs, inputs.write_scenario(text), out), "small.toml: line 4 (taus[1]): 7 is out of range 1..5");
+  EXPECT_FALSE(fs::exists(out));
+  expect_one_line_error(sweep(inputs, inputs.dir / "none.toml", out), "none.toml: cannot open");
+  std::vector<std::string> arguments{"run", inputs.write_scenario(inputs.scenario_text()).string(), "--planner", "risk-aware",
+                                     "--modality", "VL-9", "--tau", "2", "--run", "0"};
+  const auto options = input_options(inputs);
+  arguments.insert(arguments.end(), options.begin(), options.end());
+  expect_one_line_error(run_hazsim(arguments), "the scenario has no cell risk-aware/VL-9/τ=2");
+  arguments[9] = "40";
+  arguments[5] = "VL-2";
+  expect_one_line_error(run_hazsim(arguments), "--run 40 is outside the scenario's runs 0..39");
+}
+
+} // namespace
+} // namespace hazsim

@@ -1,0 +1,222 @@
+// The Monte Carlo engine: bit-identical results on any thread count and block size, paired
+// worlds, replays equal to the sweep, results.h5 and the summaries.
+
+#include "hazsim/experiment_loader.hpp"
+#include "hazsim/h5.hpp"
+#include "hazsim/mission.hpp"
+#include "hazsim/results_file.hpp"
+#include "hazsim/sweep.hpp"
+#include "hazsim/sweep_summary.hpp"
+
+#include "sim_fixtures.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace hazsim {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+using testing::SmallInputs;
+
+// Keeps every record, in run order.
+class RecordingSink final : public SweepSink {
+public:
+  void write_block(const RunBlock& block) override {
+    EXPECT_EQ(block.first_run, runs);
+    records.insert(records.end(), block.records.begin(), block.records.end());
+    starts.insert(starts.end(), block.starts.begin(), block.starts.end());
+    runs += block.runs;
+  }
+  std::vector<MissionRecord> records;
+  std::vector<VertexIndex> starts;
+  std::uint64_t runs = 0;
+};
+
+class SweepTest : public ::testing::Test {
+protected:
+  SmallInputs inputs;
+  PlannerRegistry registry = PlannerRegistry::with_builtins();
+
+  //! The small scenario with 300 runs; `starts` replaces its start line.
+  std::unique_ptr<LoadedExperiment> load(const std::string& starts = "start = \"s\"") {
+    std::string text = inputs.scenario_text();
+    text.replace(text.find("start = \"s\""), std::string("start = \"s\"").size(), starts);
+    return load_experiment(inputs.write_scenario(text), inputs.files, registry, 300);
+  }
+
+  RecordingSink sweep(const Experiment& experiment, int threads, std::uint64_t block_runs = 0) {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+    RecordingSink sink;
+    SweepOptions options;
+    options.sink = &sink;
+    options.block_runs = block_runs;
+    run_sweep(experiment, registry, options);
+    return sink;
+  }
+
+  void TearDown() override {
+#ifdef _OPENMP
+    omp_set_num_threads(omp_get_num_procs());
+#endif
+  }
+};
+
+bool bitwise_equal(const MissionRecord& a, const MissionRecord& b) {
+  return a.end == b.end && a.steps == b.steps && a.replans == b.replans && a.final_vertex == b.final_vertex &&
+         std::memcmp(&a.time, &b.time, sizeof(double)) == 0 &&
+         std::memcmp(&a.path_length, &b.path_length, sizeof(double)) == 0;
+}
+
+TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecord) {
+  const auto loaded = load("start = [\"s\", \"a\", \"b\", \"d\"]\nexits = [\"e\", \"d\"]");
+  const Experiment& experiment = *loaded->experiment;
+  const RecordingSink one = sweep(experiment, 1);
+  const RecordingSink two = sweep(experiment, 2, 7);
+  const RecordingSink four = sweep(experiment, 4, 300);
+  ASSERT_EQ(one.records.size(), 300u * experiment.cells().size());
+  for (const RecordingSink* other : {&two, &four}) {
+    ASSERT_EQ(other->records.size(), one.records.size());
+    for (std::size_t i = 0; i < one.records.size(); ++i) {
+      ASSERT_TRUE(bitwise_equal(one.records[i], other->records[i])) << "record " << i;
+    }
+    EXPECT_EQ(other->starts, one.starts);
+  }
+}
+
+TEST_F(SweepTest, EveryCellOfARunSharesItsWorld) {
+  const auto loaded = load();
+  const Experiment& experiment = *loaded->experiment;
+  const RecordingSink sink = sweep(experiment, 2);
+  const std::size_t cells = experiment.cells().size();
+  // Risk-aware without sensing and the hop-count baseline make the same choices, so in the same
+  // world they must have the same outcome run by run — only paired worlds give that.
+  for (std::size_t c = 0; c < cells; ++c) {
+    const auto baseline = experiment.baseline_cell(c);
+    if (!baseline || experiment.cells()[c].modality.kind != ModalityKind::no_sensor) {
+      continue;
+    }
+    for (std::uint64_t run = 0; run < sink.runs; ++run) {
+      ASSERT_EQ(sink.records[run * cells + c], sink.records[run * cells + *baseline]) << "run " << run;
+    }
+  }
+}
+
+TEST_F(SweepTest, AReplayIsTheSweepsMission) {
+  const auto loaded = load("start = [\"s\", \"a\", \"b\"]");
+  const Experiment& experiment = *loaded->experiment;
+  const RecordingSink sink = sweep(experiment, 2);
+  const std::size_t cells = experiment.cells().size();
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::uint64_t run : {0u, 1u, 17u, 123u, 299u}) {
+      std::vector<TraceEntry> trace;
+      const MissionRecord replay = replay_mission(experiment, registry, c, run, &trace);
+      EXPECT_TRUE(bitwise_equal(replay, sink.records[run * cells + c])) << experiment.cell_name(c) << " run " << run;
+      EXPECT_FALSE(trace.empty());
+    }
+  }
+}
+
+TEST_F(SweepTest, TotalsAndStatisticsAgreeWithTheRecords) {
+  const auto loaded = load();
+  const Experiment& experiment = *loaded->experiment;
+  RecordingSink sink;
+  SweepOptions options;
+  options.sink = &sink;
+  std::vector<std::uint64_t> progress;
+  options.progress = [&](const SweepProgress& p) { progress.push_back(p.runs_done); };
+  const SweepOutcome outcome = run_sweep(experiment, registry, options);
+  EXPECT_EQ(progress.back(), 300u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  const std::size_t cells = experiment.cells().size();
+  const auto summaries = summarise_cells(experiment, outcome);
+  for (std::size_t c = 0; c < cells; ++c) {
+    std::uint64_t successes = 0;
+    for (std::uint64_t run = 0; run < 300; ++run) {
+      successes += sink.records[run * cells + c].success() ? 1 : 0;
+    }
+    EXPECT_EQ(outcome.totals[c].successes, successes);
+    EXPECT_EQ(outcome.totals[c].runs, 300u);
+    EXPECT_EQ(summaries[c].interval.low, wilson_interval(successes, 300).low);
+    if (summaries[c].baseline) {
+      const PairedCounts& paired = outcome.totals[c].versus_baseline;
+      EXPECT_EQ(paired.total(), 300u);
+      EXPECT_EQ(paired.both + paired.only_a, successes);
+      EXPECT_NEAR(summaries[c].versus_baseline.difference,
+                  summaries[c].rate - summaries[*summaries[c].baseline].rate, 1e-12);
+    }
+  }
+  const std::string csv = summary_csv(experiment, summaries);
+  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high\nrisk-aware,no-sensor,2,300,"));
+  EXPECT_THAT(csv, HasSubstr("# vision: surrogate")); // the synthetic vision cache says it is a surrogate
+  EXPECT_THAT(summary_markdown(experiment, summaries), HasSubstr("SURROGATE"));
+  EXPECT_THAT(summary_text(experiment, summaries), HasSubstr("risk-aware VL-2"));
+}
+
+TEST_F(SweepTest, ResultsFileHoldsRunsCellsMapAndProvenance) {
+  const auto loaded = load();
+  const Experiment& experiment = *loaded->experiment;
+  const auto file = inputs.dir / "out" / "results.h5";
+  SweepOutcome outcome;
+  {
+    ResultsWriter writer(file, experiment);
+    SweepOptions options;
+    options.sink = &writer;
+    options.block_runs = 64; // 300 runs: blocks of 64, 64, 64, 64, 44
+    outcome = run_sweep(experiment, registry, options);
+    EXPECT_FALSE(std::filesystem::exists(file)); // nothing in place before the sweep is complete
+    writer.finish(summarise_cells(experiment, outcome));
+  }
+  const h5::Node root = h5::Node::open_file(file);
+  h5::require_layout(root, kResultsFiletype, kResultsVersion);
+  EXPECT_EQ(root.string_attribute("vision_source"), "surrogate");
+  EXPECT_EQ(root.int_attribute("runs"), 300);
+  EXPECT_THAT(root.string_attribute("scenario_text"), HasSubstr("name = \"small\""));
+  EXPECT_EQ(root.string_attribute("provenance_inputs_key"), sweep_inputs_key(experiment));
+  const std::size_t cells = experiment.cells().size();
+  const auto success = root.group("runs").read_shaped<std::uint8_t>("success", {300, cells});
+  const auto successes = root.group("cells").read_shaped<std::uint64_t>("successes", {cells});
+  for (std::size_t c = 0; c < cells; ++c) {
+    std::uint64_t total = 0;
+    for (std::size_t run = 0; run < 300; ++run) {
+      total += success[run * cells + c];
+    }
+    EXPECT_EQ(total, successes[c]);
+    EXPECT_EQ(total, outcome.totals[c].successes);
+  }
+  EXPECT_EQ(root.group("cells").read_strings("modality")[1], "no-sensor");
+  EXPECT_EQ(root.group("map").read_strings("id").size(), 5u);
+  EXPECT_EQ(root.group("runs").shape("start"), (std::vector<hsize_t>{300}));
+}
+
+TEST_F(SweepTest, AFailedSweepLeavesNoResultsFile) {
+  const auto loaded = load();
+  const auto file = inputs.dir / "failed" / "results.h5";
+  {
+    ResultsWriter writer(file, *loaded->experiment);
+    // The writer goes out of scope without finish(): the sweep was interrupted.
+  }
+  EXPECT_FALSE(std::filesystem::exists(file));
+  EXPECT_TRUE(std::filesystem::is_empty(inputs.dir / "failed"));
+}
+
+TEST(SweepBlocks, AboutTwentyBlocksBoundedInSize) {
+  EXPECT_EQ(sweep_block_runs(1000, 16, 0), 50u);
+  EXPECT_EQ(sweep_block_runs(7, 16, 0), 1u);
+  EXPECT_EQ(sweep_block_runs(1'000'000'000, 60, 0), 1u << 15);
+  EXPECT_EQ(sweep_block_runs(10, 3, 64), 10u);
+}
+
+} // namespace
+} // namespace hazsim
