@@ -16,6 +16,7 @@ option(HAZSIM_BUILD_BENCHMARKS "Build the benchmarks (make bench)" ON)
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
 
 add_subdirectory(sim)
 if(HAZSIM_BUILD_TESTS)
