@@ -121,7 +121,7 @@ TEST(Dataset, RefusesASceneInTwoSplits) {
     Dataset::from_records(images, {}, "", "x.json");
     FAIL() << "accepted a scene in two splits";
   } catch (const InputError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("x.json: image 1: scene M/S is in both train and val"));
+    EXPECT_THAT(error.what(), HasSubstr("x.json: image 1 (M/S/1): scene M/S is in both train and val"));
   }
 }
 

@@ -30,10 +30,13 @@ std::optional<Split> parse_split(std::string_view name) {
 
 namespace {
 
-std::string image_place(std::size_t index) { return "image " + std::to_string(index); }
+// "image 7 (Movie/Scene/key)": the row, and where the image sits in the original pickle.
+std::string image_place(std::size_t index, const Image& image) {
+  return "image " + std::to_string(index) + " (" + image.movie + "/" + image.scene + "/" + image.key + ")";
+}
 
 void check_image(const Image& image, std::size_t index, std::string_view origin) {
-  auto fail = [&](const std::string& problem) { throw InputError(origin, image_place(index), problem); };
+  auto fail = [&](const std::string& problem) { throw InputError(origin, image_place(index, image), problem); };
   if (image.movie.empty() || image.scene.empty() || image.img_path.empty()) {
     fail("empty movie, scene or img_path");
   }
@@ -64,14 +67,14 @@ Dataset Dataset::from_records(std::vector<Image> images, std::vector<KeywordTupl
     Image& image = images[i];
     check_image(image, i, origin);
     if (!dataset.image_by_path_.emplace(image.img_path, i).second) {
-      throw InputError(origin, image_place(i), "duplicate img_path '" + image.img_path + "'");
+      throw InputError(origin, image_place(i, image), "duplicate img_path '" + image.img_path + "'");
     }
     auto [it, added] = scene_index.emplace(std::pair(image.movie, image.scene),
                                            static_cast<std::uint32_t>(dataset.scenes_.size()));
     if (added) {
       dataset.scenes_.push_back(Scene{image.movie, image.scene, image.split});
     } else if (dataset.scenes_[it->second].split != image.split) {
-      throw InputError(origin, image_place(i),
+      throw InputError(origin, image_place(i, image),
                        "scene " + dataset.scenes_[it->second].id() + " is in both " +
                            std::string(split_name(dataset.scenes_[it->second].split)) + " and " +
                            std::string(split_name(image.split)));

@@ -9,11 +9,25 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <unordered_map>
 
 namespace hazsim {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A word listed twice would make lookups depend on which copy the index kept.
+class DuplicateCheck {
+public:
+  //! The 1-based position where `word` was seen before, or 0 for a new word.
+  std::size_t seen_at(const std::string& word, std::size_t position) {
+    const auto [it, added] = first_.emplace(word, position);
+    return added ? 0 : it->second;
+  }
+
+private:
+  std::unordered_map<std::string, std::size_t> first_;
+};
 
 // Collects "vectors": {word: [v1 … vd, l2norm, index]} and "dimensions" from the wink JSON; all
 // other members ("words", "unkVector", …) are skipped.
@@ -28,7 +42,7 @@ public:
   bool number_integer(number_integer_t value) override { return number(static_cast<double>(value)); }
   bool number_unsigned(number_unsigned_t value) override { return number(static_cast<double>(value)); }
   bool number_float(number_float_t value, const string_t&) override { return number(value); }
-  bool string(string_t&) override { return scalar(); }
+  bool string(string_t&) override { return in_vector() ? fail("vectors['" + word_ + "']", "a value is not a number") : scalar(); }
   bool binary(binary_t&) override { return scalar(); }
 
   bool start_object(std::size_t) override {
@@ -60,6 +74,10 @@ public:
       if (row_.size() < static_cast<std::size_t>(expected_)) {
         return fail("vectors['" + word_ + "']", std::to_string(row_.size()) + " values, expected " +
                                                      std::to_string(expected_));
+      }
+      if (const std::size_t previous = duplicates_.seen_at(word_, table_.words.size() + 1)) {
+        return fail("vectors['" + word_ + "']", "the word appears twice (entries " + std::to_string(previous) +
+                                                     " and " + std::to_string(table_.words.size() + 1) + ")");
       }
       table_.words.push_back(word_);
       table_.values.insert(table_.values.end(), row_.begin(), row_.begin() + expected_);
@@ -115,6 +133,7 @@ private:
   std::string word_;
   std::vector<float> row_;
   EmbeddingTable table_;
+  DuplicateCheck duplicates_;
   std::string error_place_;
   std::string error_;
 };
@@ -135,6 +154,7 @@ EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
   }
   EmbeddingTable table;
   table.dimensions = expected_dimensions;
+  DuplicateCheck duplicates;
   std::string line;
   std::size_t line_number = 0;
   while (std::getline(in, line)) {
@@ -167,7 +187,11 @@ EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
                        std::to_string(count) + " values, expected " + std::to_string(expected_dimensions) +
                            " (a GloVe file of another dimension?)");
     }
-    table.words.push_back(line.substr(0, word_end));
+    std::string word = line.substr(0, word_end);
+    if (const std::size_t previous = duplicates.seen_at(word, line_number)) {
+      throw InputError(path.string(), place, "the word '" + word + "' already appeared on line " + std::to_string(previous));
+    }
+    table.words.push_back(std::move(word));
   }
   if (table.words.empty()) {
     throw InputError(path.string(), "", "no word vectors (empty file?)");

@@ -420,7 +420,7 @@ void stamp_layout(const Node& root, std::string_view filetype, std::int64_t vers
 
 void require_layout(const Node& root, std::string_view filetype, std::int64_t version) {
   if (!root.has_attribute("filetype")) {
-    throw InputError(root.file_name(), "", "not a hazsim " + cstr(filetype) + " file (no 'filetype' attribute)");
+    throw InputError(root.file_name(), "", "not a " + cstr(filetype) + " file (no 'filetype' attribute)");
   }
   const std::string actual = root.string_attribute("filetype");
   if (actual != filetype) {
