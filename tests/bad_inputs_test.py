@@ -1,0 +1,77 @@
+"""The bad-input catalogue: every file under tests/bad_inputs/ beside its NAME.expect.
+
+An .expect file holds
+    args: the hazsim arguments, with {input} for the case file and {out} for an empty directory
+    error: text the one-line message must contain
+For every case hazsim must exit with status 2, print nothing on stdout and exactly one line on
+stderr ("hazsim: error: …" containing the expected text), leave the case file unchanged and create
+nothing — neither under {out} nor in the results directory.
+"""
+
+import hashlib
+import os
+import shlex
+import subprocess
+import tempfile
+import unittest
+
+CATALOGUE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bad_inputs")
+HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(os.path.dirname(CATALOGUE), "..", "build", "hazsim"))
+
+
+def cases():
+    for directory, _, files in sorted(os.walk(CATALOGUE)):
+        for name in sorted(files):
+            if name.endswith(".expect"):
+                yield os.path.join(directory, name)
+
+
+def read_expectation(path):
+    fields = {}
+    with open(path, encoding="utf-8") as stream:
+        for line in stream:
+            if line.strip():
+                key, _, value = line.partition(":")
+                fields[key.strip()] = value.strip()
+    return fields["args"], fields["error"]
+
+
+def digest(path):
+    with open(path, "rb") as stream:
+        return hashlib.sha256(stream.read()).hexdigest()
+
+
+def listing(directory):
+    return sorted(os.path.relpath(os.path.join(root, name), directory)
+                  for root, _, names in os.walk(directory) for name in names)
+
+
+class BadInputCatalogueTest(unittest.TestCase):
+    def test_catalogue_is_large_enough(self):
+        self.assertGreaterEqual(len(list(cases())), 40)
+
+    def test_every_case_fails_cleanly(self):
+        for expect in cases():
+            case = expect[: -len(".expect")]
+            with self.subTest(case=os.path.relpath(case, CATALOGUE)):
+                self.assertTrue(os.path.exists(case), f"{case} is missing")
+                args_template, error = read_expectation(expect)
+                with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as results:
+                    args = [arg.replace("{input}", case).replace("{out}", out) for arg in shlex.split(args_template)]
+                    before = digest(case)
+                    environment = dict(os.environ, HAZSIM_RESULTS=results)
+                    run = subprocess.run([HAZSIM, *args], capture_output=True, text=True, env=environment,
+                                         timeout=120)
+                    self.assertEqual(run.returncode, 2, run.stderr)
+                    self.assertEqual(run.stdout, "")
+                    lines = run.stderr.splitlines()
+                    self.assertEqual(len(lines), 1, run.stderr)
+                    self.assertTrue(lines[0].startswith("hazsim: error: "), lines[0])
+                    self.assertIn(error, lines[0])
+                    self.assertEqual(digest(case), before, "the input was modified")
+                    self.assertEqual(listing(out), [], "output was created")
+                    self.assertEqual(listing(results), [], "results were created")
+
+
+if __name__ == "__main__":
+    unittest.main()
