@@ -5,7 +5,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 export HAZSIM_BUILD_DIR := $(abspath $(BUILD))
 
-.PHONY: all setup build test experiment bench clean help
+.PHONY: all setup build test experiment bench test-sanitize fuzz clean help
 
 all: build
 
@@ -15,6 +15,8 @@ help:
 	@echo "make setup       install missing packages, fetch and prepare the data, build"
 	@echo "make build       configure and build only"
 	@echo "make bench       set up, then run the benchmarks (timings, not tests)"
+	@echo "make test-sanitize  the suite under ASan+UBSan, threaded tests under TSan, fuzz smoke"
+	@echo "make fuzz        every fuzz target for FUZZ_SECONDS (default 60) each"
 	@echo "make clean       remove the build directory (the data cache stays)"
 
 setup:
@@ -32,5 +34,11 @@ experiment: setup
 bench: setup
 	@tools/bench.sh
 
+test-sanitize: setup
+	@tools/sanitize.sh
+
+fuzz: setup
+	@tools/fuzz.sh
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-tsan build-fuzz

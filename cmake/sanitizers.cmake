@@ -15,3 +15,13 @@ elseif(HAZSIM_SANITIZE STREQUAL "thread")
 elseif(NOT HAZSIM_SANITIZE STREQUAL "")
   message(FATAL_ERROR "HAZSIM_SANITIZE must be empty, 'address' or 'thread', not '${HAZSIM_SANITIZE}'")
 endif()
+
+# HAZSIM_FUZZ: libFuzzer targets for every reader of user files (tests/fuzz/, clang only). The
+# whole build gets coverage instrumentation; pair it with HAZSIM_SANITIZE=address.
+option(HAZSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (requires clang)" OFF)
+if(HAZSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HAZSIM_FUZZ needs clang (libFuzzer); configure with CXX=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

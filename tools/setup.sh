@@ -26,6 +26,10 @@ PACKAGES=(
   python3 python3-h5py python3-matplotlib python3-numpy
 )
 
+# Only for `make test-sanitize` and `make fuzz`: clang's sanitizer runtimes and libFuzzer, and LLVM's
+# OpenMP runtime with its Archer tool, which lets ThreadSanitizer see OpenMP's synchronisation.
+ANALYSIS_PACKAGES=(clang-14 libclang-rt-14-dev libomp-14-dev)
+
 say() { printf '[setup] %s\n' "$*"; }
 timed() { # timed NAME COMMAND...: runs a step and reports its wall time
   local name=$1 start end
@@ -47,9 +51,8 @@ as_root() {
   fi
 }
 
-step_packages() {
-  local wanted=("${PACKAGES[@]}") missing=() package
-  command -v npm >/dev/null 2>&1 || wanted+=(npm)
+install_missing() { # install_missing PACKAGE...: apt-get install what is not installed yet
+  local wanted=("$@") missing=() package
   for package in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q 'install ok installed' || missing+=("$package")
   done
@@ -61,6 +64,16 @@ step_packages() {
   export DEBIAN_FRONTEND=noninteractive
   as_root apt-get update -q
   as_root apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+step_packages() {
+  local wanted=("${PACKAGES[@]}")
+  command -v npm >/dev/null 2>&1 || wanted+=(npm)
+  install_missing "${wanted[@]}"
+}
+
+step_analysis_packages() {
+  install_missing "${ANALYSIS_PACKAGES[@]}"
 }
 
 step_build() {
@@ -131,7 +144,8 @@ main() {
   for step in "${steps[@]}"; do
     case "$step" in
       packages|build|data|glove|prepare) timed "$step" "step_$step" ;;
-      *) say "unknown step '$step' (packages, build, data, glove, prepare)"; exit 2 ;;
+      analysis-packages) timed "$step" step_analysis_packages ;;
+      *) say "unknown step '$step' (packages, build, data, glove, prepare, analysis-packages)"; exit 2 ;;
     esac
   done
 }

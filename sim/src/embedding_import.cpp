@@ -140,11 +140,14 @@ private:
 
 } // namespace
 
-EmbeddingTable read_wink_json(const fs::path& path, int expected_dimensions) {
-  const std::string text = read_file(path);
-  WinkHandler handler(path.string(), expected_dimensions);
+EmbeddingTable parse_wink_json(std::string_view text, std::string_view origin, int expected_dimensions) {
+  WinkHandler handler(std::string(origin), expected_dimensions);
   nlohmann::json::sax_parse(text, &handler);
   return handler.take();
+}
+
+EmbeddingTable read_wink_json(const fs::path& path, int expected_dimensions) {
+  return parse_wink_json(read_file(path), path.string(), expected_dimensions);
 }
 
 EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
@@ -152,6 +155,11 @@ EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
   if (!in) {
     throw InputError(path.string(), "", "cannot open");
   }
+  return read_glove_text(in, path.string(), expected_dimensions);
+}
+
+EmbeddingTable read_glove_text(std::istream& in, std::string_view origin, int expected_dimensions) {
+  const std::string file(origin);
   EmbeddingTable table;
   table.dimensions = expected_dimensions;
   DuplicateCheck duplicates;
@@ -165,7 +173,7 @@ EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
     const std::string place = "line " + std::to_string(line_number);
     const auto word_end = line.find(' ');
     if (word_end == std::string::npos || word_end == 0) {
-      throw InputError(path.string(), place, "expected a word followed by numbers");
+      throw InputError(file, place, "expected a word followed by numbers");
     }
     const char* cursor = line.data() + word_end;
     const char* const end = line.data() + line.size();
@@ -176,25 +184,25 @@ EmbeddingTable read_glove_text(const fs::path& path, int expected_dimensions) {
       float value = 0;
       const auto [next, status] = std::from_chars(cursor, end, value);
       if (status != std::errc() || !std::isfinite(value)) {
-        throw InputError(path.string(), place, "value " + std::to_string(count + 1) + " is not a finite number");
+        throw InputError(file, place, "value " + std::to_string(count + 1) + " is not a finite number");
       }
       table.values.push_back(value);
       ++count;
       cursor = next;
     }
     if (count != expected_dimensions) {
-      throw InputError(path.string(), place,
+      throw InputError(file, place,
                        std::to_string(count) + " values, expected " + std::to_string(expected_dimensions) +
                            " (a GloVe file of another dimension?)");
     }
     std::string word = line.substr(0, word_end);
     if (const std::size_t previous = duplicates.seen_at(word, line_number)) {
-      throw InputError(path.string(), place, "the word '" + word + "' already appeared on line " + std::to_string(previous));
+      throw InputError(file, place, "the word '" + word + "' already appeared on line " + std::to_string(previous));
     }
     table.words.push_back(std::move(word));
   }
   if (table.words.empty()) {
-    throw InputError(path.string(), "", "no word vectors (empty file?)");
+    throw InputError(file, "", "no word vectors (empty file?)");
   }
   return table;
 }

@@ -13,6 +13,13 @@ template <class T> LargeBuffer<T>::LargeBuffer(std::size_t count) : size_(count)
   if (count == 0) {
     return;
   }
+  if (count * sizeof(T) < kHugePage) {
+    data_.reset(static_cast<T*>(std::malloc(count * sizeof(T)))); // small: huge pages would only waste memory
+    if (!data_) {
+      throw std::bad_alloc();
+    }
+    return;
+  }
   // aligned_alloc needs a size that is a multiple of the alignment.
   const std::size_t bytes = (count * sizeof(T) + kHugePage - 1) / kHugePage * kHugePage;
   void* memory = std::aligned_alloc(kHugePage, bytes);

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# `make test-sanitize`: the whole ctest suite under AddressSanitizer + UndefinedBehaviorSanitizer,
+# the multi-threaded tests under ThreadSanitizer, and a short smoke run of every fuzz target.
+# All three builds use clang-14: TSan needs LLVM's libomp with its Archer tool to understand
+# OpenMP (GCC's libgomp is not instrumented, so TSan would report its barriers as races).
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$ROOT"
+JOBS=${JOBS:-$(nproc)}
+# Tests that run threads carry one of these words in their name.
+THREADED_TESTS=${HAZSIM_THREADED_TESTS:-'Parallel|Threads|CrossValidation'}
+
+tools/setup.sh analysis-packages
+unset MAKEFLAGS MFLAGS MAKELEVEL
+
+configure() { # configure DIR SANITIZER [extra cmake args]
+  local dir=$1 sanitizer=$2
+  shift 2
+  [ -f "$dir/CMakeCache.txt" ] || CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAZSIM_SANITIZE="$sanitizer" "$@" >/dev/null
+  cmake --build "$dir" -j "$JOBS" | grep -E 'error|warning:' || true
+}
+
+echo "== ASan + UBSan: the whole suite"
+configure build-asan address
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:check_initialization_order=1 \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan -j "$JOBS" --output-on-failure
+
+echo "== TSan: the multi-threaded tests ($THREADED_TESTS)"
+configure build-tsan thread
+OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so OMP_NUM_THREADS=2 \
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+  ctest --test-dir build-tsan -R "$THREADED_TESTS" --output-on-failure
+
+echo "== Fuzz smoke (${FUZZ_SMOKE_SECONDS:-5} s per target)"
+FUZZ_SECONDS=${FUZZ_SMOKE_SECONDS:-5} tools/fuzz.sh
