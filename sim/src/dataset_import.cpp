@@ -65,6 +65,8 @@ Dataset dataset_from_import_json(std::string_view json_text, std::string_view or
     document = json::parse(json_text);
   } catch (const json::parse_error& error) {
     throw InputError(origin, "byte " + std::to_string(error.byte), "invalid JSON from the importer");
+  } catch (const json::exception& error) { // e.g. out_of_range: a number too large for a double
+    throw InputError(origin, "", std::string("invalid JSON from the importer: ") + error.what());
   }
   if (!document.is_object() || document.value("format", "") != kJsonFormat ||
       document.value("version", 0) != kJsonVersion) {
