@@ -6,6 +6,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# Boost.Math (header-only): Brent's minimiser for the surrogate CNN's temperature.
+find_package(Boost 1.74 REQUIRED)
 if(HAZSIM_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()

@@ -22,7 +22,7 @@ target_include_directories(libhazsim SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(libhazsim
   PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES}
   PRIVATE hazsim_warnings fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-          OpenSSL::Crypto Random123::Random123 libsvm::libsvm liblinear::liblinear)
+          OpenSSL::Crypto Boost::headers Random123::Random123 libsvm::libsvm liblinear::liblinear)
 if(HAZSIM_OPENMP)
   target_link_libraries(libhazsim PUBLIC OpenMP::OpenMP_CXX)
 endif()
