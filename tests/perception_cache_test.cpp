@@ -66,9 +66,11 @@ TEST(VisionCache, RoundTripsAndChecksPmfs) {
   cache.likelihood = small_likelihood();
   cache.source = "surrogate";
   cache.source_detail = "like VGG-13";
+  cache.source_parameters = R"({"like":"VGG-13"})";
   cache.save(dir / "v.h5");
   const VisionCache loaded = VisionCache::load(dir / "v.h5", 2);
   EXPECT_TRUE(loaded.is_surrogate());
+  EXPECT_EQ(loaded.source_parameters, cache.source_parameters);
   EXPECT_TRUE(loaded.has_prediction(0));
   EXPECT_FALSE(loaded.has_prediction(1));
   EXPECT_EQ(loaded.confidence[0], cache.confidence[0]);

@@ -14,6 +14,7 @@ void VisionCache::save(const fs::path& path) const {
     write_provenance(file, provenance);
     file.set_attribute("source", source);
     file.set_attribute("source_detail", source_detail);
+    file.set_attribute("source_parameters", source_parameters);
     write_estimates(file.create_group("images"), "confidence", prediction, confidence);
     write_likelihood(file.create_group("likelihood"), likelihood);
   }
@@ -30,6 +31,9 @@ VisionCache VisionCache::load(const fs::path& path, std::size_t image_count) {
     file.fail("", "attribute 'source' is '" + cache.source + "', expected 'import' or 'surrogate'");
   }
   cache.source_detail = file.string_attribute("source_detail");
+  if (file.has_attribute("source_parameters")) {
+    cache.source_parameters = file.string_attribute("source_parameters");
+  }
   read_estimates(file.group("images"), "confidence", image_count, cache.prediction, cache.confidence);
   cache.likelihood = read_likelihood(file.group("likelihood"));
   return cache;

@@ -28,6 +28,10 @@ struct VisionCache {
 
   std::string source;        //!< "import" (real CNN outputs) or "surrogate"
   std::string source_detail; //!< import: file and its SHA-256; surrogate: row, parameters, seed
+  //! The same as a JSON object, for programs: surrogate {"model", "like", "target", "seed",
+  //! "noise_sd", "lapse_rate", "temperature", "smoothing", "fit"}; import {"file", "sha256",
+  //! "format", "rows"}. Empty in files written before it existed.
+  std::string source_parameters;
   Provenance provenance;
 
   bool is_surrogate() const { return source == "surrogate"; }
