@@ -8,4 +8,12 @@ namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
 
+//! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
+//! so that each perception part registers itself independently).
+CLI::App& perceive_group(CLI::App& app);
+//! `hazsim perceive vision`: the vision cache from imported CNN outputs or the surrogate CNN.
+void add_perceive_vision_command(CLI::App& perceive);
+//! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
+void add_perceive_fusion_command(CLI::App& perceive);
+
 } // namespace hazsim::cli

@@ -1,0 +1,179 @@
+// `hazsim perceive fusion --table`: Table III — vision, language and their Bayesian fusion on the
+// test images, from the vision and language caches.
+
+#include "commands.hpp"
+
+#include "hazsim/dataset.hpp"
+#include "hazsim/error.hpp"
+#include "hazsim/file_io.hpp"
+#include "hazsim/fusion_table.hpp"
+#include "hazsim/fusion_table_report.hpp"
+#include "hazsim/hash.hpp"
+#include "hazsim/language_cache.hpp"
+#include "hazsim/paths.hpp"
+#include "hazsim/version.hpp"
+#include "hazsim/vision_cache.hpp"
+#include "hazsim/vision_perception.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <charconv>
+#include <cmath>
+#include <memory>
+
+namespace hazsim::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct FusionOptions {
+  bool table = false;
+  int repeats = 200;
+  std::uint64_t seed = 1;
+  int max_words = 10;
+  std::string prior = "uniform";
+  double floor = FusionSettings{}.likelihood_floor;
+  std::string vision;
+  std::string language;
+  std::string dataset;
+  std::string output;
+};
+
+// The share of each ground-truth level among the train+val images: a prior learnt without the test set.
+DangerPmf train_and_val_prior(const Dataset& dataset) {
+  DangerPmf counts{};
+  double total = 0;
+  for (const Image& image : dataset.images()) {
+    if (image.split != Split::test) {
+      counts[static_cast<std::size_t>(image.mode - 1)] += 1;
+      total += 1;
+    }
+  }
+  for (double& c : counts) {
+    c /= total;
+  }
+  return counts;
+}
+
+DangerPmf parse_prior(const std::string& text, const Dataset& dataset) {
+  if (text == "uniform") {
+    return FusionSettings{}.prior;
+  }
+  if (text == "train+val") {
+    return train_and_val_prior(dataset);
+  }
+  DangerPmf prior{};
+  std::size_t level = 0, start = 0;
+  double total = 0;
+  while (start <= text.size()) {
+    const auto comma = std::min(text.find(',', start), text.size());
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data() + start, text.data() + comma, value);
+    if (level == kDangerLevels || error != std::errc{} || end != text.data() + comma || !(value > 0) ||
+        !std::isfinite(value)) {
+      throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5",
+                                   text));
+    }
+    prior[level++] = value;
+    total += value;
+    start = comma + 1;
+  }
+  if (level != kDangerLevels) {
+    throw UsageError(fmt::format("--prior '{}': expected five numbers, found {}", text, level));
+  }
+  for (double& p : prior) {
+    p /= total; // normalised, as the confidences of an import are
+  }
+  return prior;
+}
+
+void require_cache_file(const fs::path& file, std::string_view what, std::string_view command) {
+  if (!fs::exists(file)) {
+    throw UsageError(fmt::format("no {} cache at {}: run `{}` first (or pass its file)", what, file.string(), command));
+  }
+}
+
+void require_same_dataset(const fs::path& file, const Provenance& provenance, const Dataset& dataset) {
+  if (provenance.dataset_sha256 != dataset.source_sha256()) {
+    throw InputError(file.string(), "provenance_dataset_sha256",
+                     fmt::format("made from another dataset ({}…, this one is {}…); rebuild it",
+                                 provenance.dataset_sha256.substr(0, 12), dataset.source_sha256().substr(0, 12)));
+  }
+}
+
+Provenance table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
+                            const FusionTableSettings& settings) {
+  const std::string inputs =
+      fmt::format("{} {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\nfloor {:.17g}\n",
+                  kFusionTableFiletype, kFusionTableVersion, vision.provenance.inputs_key,
+                  language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
+                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
+  return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
+                    std::string(build_info().git_revision), sha256_bytes(inputs)};
+}
+
+void run_table(const FusionOptions& options) {
+  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
+  const fs::path vision_file = options.vision.empty() ? paths::default_vision_cache() : fs::path(options.vision);
+  const fs::path language_file =
+      options.language.empty() ? paths::default_language_cache() : fs::path(options.language);
+  require_cache_file(vision_file, "vision", "hazsim perceive vision");
+  require_cache_file(language_file, "language", "hazsim perceive language");
+  const VisionCache vision = VisionCache::load(vision_file, dataset.images().size());
+  const LanguageCache language = LanguageCache::load(language_file, dataset.keywords().size());
+  require_same_dataset(vision_file, vision.provenance, dataset);
+  require_same_dataset(language_file, language.provenance, dataset);
+
+  FusionTableSettings settings;
+  settings.repeats = options.repeats;
+  settings.seed = options.seed;
+  settings.max_words = options.max_words;
+  settings.fusion.prior = parse_prior(options.prior, dataset);
+  settings.fusion.likelihood_floor = options.floor;
+  const FusionTable table = compute_fusion_table(fusion_table_inputs(dataset, vision, language), settings);
+  const FusionTableSources sources{vision.source, vision_source_label(vision), vision.source_detail, language.model,
+                                   language.trained_on};
+
+  const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
+  write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table));
+  write_file_atomically(directory / "fusion_table.md", fusion_table_markdown(table, sources));
+  save_fusion_table(directory / "fusion_table.h5", table, sources, table_provenance(dataset, vision, language, settings));
+  fmt::print("{}\nwritten: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(table, sources), directory.string());
+}
+
+} // namespace
+
+void add_perceive_fusion_command(CLI::App& perceive) {
+  auto options = std::make_shared<FusionOptions>();
+  auto* command = perceive.add_subcommand(
+      "fusion", "Bayesian fusion of vision and language: p(d | y_V, y_L1..y_Lm) ∝ l_V(y_V|d) Π l_L(y_Lk|d) p(d)");
+  command->add_flag("--table", options->table,
+                    "measure Table III on the test images (rows vision, language, VL-1 … VL-<max-words>)");
+  command->add_option("--repeats", options->repeats, "R: draws of the words, each over every test image")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "seed of the word draws")->capture_default_str();
+  command->add_option("--max-words", options->max_words, "largest m of the VL-m rows")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  command->add_option("--prior", options->prior,
+                      "p(d): 'uniform' (the paper's), 'train+val' (the share of each D̃ among train+val images) or "
+                      "five positive numbers p1,…,p5 (normalised)")
+      ->capture_default_str();
+  command->add_option("--floor", options->floor, "likelihood floor: entries below it are raised to it")
+      ->check(CLI::Range(1e-300, 0.999999))
+      ->capture_default_str();
+  command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
+  command->add_option("--language", options->language,
+                      "language cache (default: <results>/perception/language_cache.h5)");
+  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
+  command->add_option("--out", options->output, "directory of the table files (default: <results>/perception)");
+  command->callback([options] {
+    if (!options->table) {
+      throw UsageError("perceive fusion: nothing to do; pass --table to measure Table III");
+    }
+    run_table(*options);
+  });
+}
+
+} // namespace hazsim::cli
