@@ -1,0 +1,52 @@
+"""Opening hazsim's HDF5 outputs from Python: layout checks and default locations.
+
+Every hazsim file carries root attributes `filetype` and `version` (docs/data-formats.md); a
+reader refuses anything else with one line naming the file, as the C++ side does.
+"""
+
+import os
+import sys
+
+import h5py
+
+
+class LayoutError(Exception):
+    """A file that is missing or not of the expected hazsim layout."""
+
+
+def open_layout(path, filetype, version):
+    """Opens `path` read-only after checking its `filetype` and `version` attributes."""
+    if not os.path.exists(path):
+        raise LayoutError(f"{path}: no such file")
+    try:
+        handle = h5py.File(path, "r")
+    except OSError as error:
+        raise LayoutError(f"{path}: not an HDF5 file ({error})") from None
+    found_type = handle.attrs.get("filetype")
+    found_version = handle.attrs.get("version")
+    if isinstance(found_type, bytes):
+        found_type = found_type.decode()
+    if found_type != filetype or found_version != version:
+        handle.close()
+        raise LayoutError(f"{path}: is '{found_type}' version {found_version}, expected '{filetype}' version {version}")
+    return handle
+
+
+def text_attribute(handle, name, default=""):
+    """A string attribute as str (h5py returns str or bytes depending on how it was written)."""
+    value = handle.attrs.get(name, default)
+    return value.decode() if isinstance(value, bytes) else str(value)
+
+
+def perception_directory():
+    """`$HAZSIM_RESULTS/perception`, else `results/perception` (paths.hpp's rule)."""
+    return os.path.join(os.environ.get("HAZSIM_RESULTS", "results"), "perception")
+
+
+def run(main):
+    """Runs `main()`; a LayoutError becomes one line on stderr and exit status 2."""
+    try:
+        main()
+    except LayoutError as error:
+        print(f"{os.path.basename(sys.argv[0])}: error: {error}", file=sys.stderr)
+        sys.exit(2)

@@ -1,0 +1,93 @@
+"""Fusion metrics against the number of words the human says, with ±1 sd bands over the draws.
+
+Reads only the fusion table result (`hazsim-fusion-table`, version 1, written by
+`hazsim perceive fusion --table`). m = 0 is vision alone; VL-m fuses vision with m words; the
+language-only row (one word) is drawn as a dashed level with its band; the paper's Table III is
+marked where it has values. A surrogate vision source is named in the title.
+
+    /usr/bin/python3 analysis/plot_fusion.py [--table FILE] [--out PNG]
+"""
+
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from hazsim_files import open_layout, perception_directory, run, text_attribute  # noqa: E402
+
+PANELS = [("top-1 accuracy (%)", 0, 100.0), ("RMSE (levels)", 1, 1.0), ("off-by-1 accuracy (%)", 2, 100.0)]
+
+
+def read_table(path):
+    with open_layout(path, "hazsim-fusion-table", 1) as table:
+        rows = {
+            "modality": [m.decode() if isinstance(m, bytes) else m for m in table["modality"][...]],
+            "words": table["words"][...],
+            "mean": table["mean"][...],
+            "sd": table["sd"][...],
+            "paper": table["paper"][...],
+        }
+        rows["repeats"] = int(table.attrs["repeats"])
+        rows["images"] = int(table.attrs["images"])
+        rows["vision_source"] = text_attribute(table, "vision_source")
+        rows["vision_label"] = text_attribute(table, "vision_label")
+        rows["language_model"] = text_attribute(table, "language_model")
+    return rows
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--table", default=os.path.join(perception_directory(), "fusion_table.h5"))
+    parser.add_argument("--out", default=os.path.join(perception_directory(), "fusion_vs_words.png"))
+    arguments = parser.parse_args()
+    table = read_table(arguments.table)
+
+    modality = table["modality"]
+    vision = modality.index("vision")
+    language = modality.index("language")
+    fused = [i for i, name in enumerate(modality) if name.startswith("VL-")]
+    curve = [vision] + fused  # m = 0 is vision alone
+    words = np.array([0] + [int(table["words"][i]) for i in fused])
+
+    figure, axes = plt.subplots(1, 3, figsize=(14, 4.4), constrained_layout=True)
+    for axis, (label, column, scale) in zip(axes, PANELS):
+        mean = table["mean"][curve, column] * scale
+        sd = table["sd"][curve, column] * scale
+        axis.fill_between(words, mean - sd, mean + sd, color="tab:blue", alpha=0.25, linewidth=0)
+        axis.plot(words, mean, "o-", color="tab:blue", label="vision + m words (measured, ±1 sd)")
+        language_mean = table["mean"][language, column] * scale
+        language_sd = table["sd"][language, column] * scale
+        axis.axhspan(language_mean - language_sd, language_mean + language_sd, color="tab:orange", alpha=0.15)
+        axis.axhline(language_mean, color="tab:orange", linestyle="--", label="language only, 1 word (±1 sd)")
+        paper = table["paper"][curve, column] * scale
+        known = ~np.isnan(paper)
+        axis.plot(words[known], paper[known], "s", color="black", fillstyle="none", markersize=7,
+                  label="paper, Table III")
+        paper_language = table["paper"][language, column] * scale
+        if not np.isnan(paper_language):
+            axis.axhline(paper_language, color="black", linestyle=":", linewidth=1, label="paper, language only")
+        axis.set_xticks(words)
+        axis.set_xlabel("words said by the human, m (0 = vision alone)")
+        axis.set_ylabel(label)
+        axis.grid(alpha=0.3)
+    handles, labels = axes[0].get_legend_handles_labels()
+    figure.legend(handles, labels, fontsize=9, loc="lower center", ncol=len(labels), bbox_to_anchor=(0.5, -0.01))
+    figure.get_layout_engine().set(rect=(0, 0.07, 1, 0.93))  # room for the legend below the panels
+    surrogate = " — vision from a SURROGATE CNN" if table["vision_source"] == "surrogate" else ""
+    figure.suptitle(
+        f"Bayesian fusion on {table['images']} test images{surrogate}\n"
+        f"vision: {table['vision_label']}; language: {table['language_model']}; "
+        f"mean ± sd over {table['repeats']} draws of words", fontsize=11)
+    os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
+    temporary = arguments.out + ".tmp.png"
+    figure.savefig(temporary, dpi=130)
+    os.replace(temporary, arguments.out)  # no half-written PNG
+    print(f"written: {arguments.out}")
+
+
+if __name__ == "__main__":
+    run(main)
