@@ -44,18 +44,21 @@ std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
 
 std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources) {
   std::string text = caption(table, sources) + "\n";
+  text += fmt::format("{:<10} {:^41}   {:^22}   {}\n", "", fmt::format("measured, mean ± sd over {} draws", table.settings.repeats),
+                      "paper (Table III)", "images with");
   text += fmt::format("{:<10} {:>13} {:>13} {:>13}   {:>6} {:>6} {:>8}   {}\n", "modality", "top-1 %", "RMSE",
-                      "off-by-1 %", "paper:", "RMSE", "off-by-1", "images with < m words");
+                      "off-by-1 %", "top-1", "RMSE", "off-by-1", "< m words");
   for (const FusionTableRow& row : table.rows) {
     text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}\n", row.modality,
                         100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
                         100 * row.sd.off_by_one, paper_cells(row, "—"),
                         row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
   }
-  text += fmt::format("\nvision and language rows score y_V and y_L themselves; VL-m scores the fused MAP.\n"
-                      "vision-only MAP differs from y_V on {} of {} images; one-word MAP differs from y_L on {:.1f} % "
-                      "of draws.\n",
-                      table.vision_map_differs, table.images, 100 * table.language_map_differs);
+  text += fmt::format(
+      "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's D̃; the "
+      "paper's\nlanguage row repeats its Table II, words against their annotator's rating); VL-m scores the fused MAP.\n"
+      "vision-only MAP differs from y_V on {} of {} images; one-word MAP differs from y_L on {:.1f} % of draws.\n",
+      table.vision_map_differs, table.images, 100 * table.language_map_differs);
   return text;
 }
 
