@@ -125,6 +125,37 @@ TEST(CliPerceiveFusion, TableWritesTheThreeFilesAndNamesTheSurrogate) {
   EXPECT_TRUE(fs::exists(perception / "fusion_table.h5"));
 }
 
+TEST(CliPerceiveFusion, PerfectEstimatesOnASyntheticDatasetGiveAPerfectTable) {
+  // Every estimate is the image's D̃: every row must score 100 % top-1, RMSE 0, sd 0.
+  TempDir dir;
+  const Dataset dataset = testing::synthetic_dataset();
+  dataset.save(dir / "dataset.h5");
+  std::string csv;
+  for (const Image& image : dataset.images()) {
+    csv += image.img_path + "," + std::to_string(image.mode) + "\n";
+  }
+  testing::write_text(dir / "perfect.csv", csv);
+  const std::string data = (dir / "dataset.h5").string();
+  ASSERT_EQ(run_hazsim({"perceive", "vision", "--dataset", data, "--import", (dir / "perfect.csv").string(), "--folds",
+                        "3", "--out", (dir / "v.h5").string()})
+                .exit_status,
+            0);
+  testing::synthetic_language_cache(dataset, [&](const KeywordTuple& tuple) { return dataset.images()[tuple.image].mode; })
+      .save(dir / "l.h5");
+  const ProcessResult result =
+      run_hazsim({"perceive", "fusion", "--table", "--dataset", data, "--vision", (dir / "v.h5").string(), "--language",
+                  (dir / "l.h5").string(), "--repeats", "7", "--max-words", "8", "--out", (dir / "table").string()});
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_THAT(result.standard_output, ::testing::Not(HasSubstr("SURROGATE")));
+  const std::string table = read_file(dir / "table" / "fusion_table.csv");
+  EXPECT_EQ(testing::line_count(table), 1 + 2 + 8);
+  EXPECT_THAT(table, HasSubstr("\nvision,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
+  EXPECT_THAT(table, HasSubstr("\nlanguage,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
+  EXPECT_THAT(table, HasSubstr("\nVL-8,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
+  // 6 words per image: VL-7 and VL-8 say all 6 for each of the 16 test images.
+  EXPECT_THAT(result.standard_output, ::testing::ContainsRegex("VL-7 .* 16\n"));
+}
+
 TEST(CliPerceiveFusion, RefusesWhatItCannotDo) {
   TempDir dir;
   expect_one_line_error(run_hazsim({"perceive", "fusion"}, results_in(dir)), "pass --table");

@@ -39,12 +39,14 @@ struct FusionTableImage {
   std::vector<int> words; //!< y_L of each usable keyword, in dataset order
 };
 
+//! Everything the table reads: the test images and the two mean likelihoods.
 struct FusionTableInputs {
   std::vector<FusionTableImage> images;
   LikelihoodMatrix vision_likelihood = LikelihoodMatrix::uniform();
   LikelihoodMatrix language_likelihood = LikelihoodMatrix::uniform();
 };
 
+//! How the table is measured.
 struct FusionTableSettings {
   int repeats = 200;        //!< R
   std::uint64_t seed = 1;   //!< of the word draws
@@ -52,6 +54,7 @@ struct FusionTableSettings {
   FusionSettings fusion;    //!< prior and likelihood floor
 };
 
+//! One row: a modality over every repeat.
 struct FusionTableRow {
   std::string modality;                  //!< "vision", "language", "VL-1", …
   int words = 0;                         //!< words said (0 for vision)
@@ -61,6 +64,7 @@ struct FusionTableRow {
   std::size_t images_short_of_words = 0; //!< images with fewer usable words than `words`
 };
 
+//! The measured table.
 struct FusionTable {
   FusionTableSettings settings;
   std::size_t images = 0;

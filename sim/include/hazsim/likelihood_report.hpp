@@ -10,11 +10,13 @@
 
 namespace hazsim {
 
+//! The two observations, measured.
 struct LikelihoodShape {
   int rows_peaking_on_diagonal = 0; //!< rows i (of 5) with argmax_d l(i | d) = i
   bool extremes_highest = false;    //!< min(l(1|1), l(5|5)) > max(l(2|2), l(3|3), l(4|4))
 };
 
+//! Measures them for one likelihood.
 LikelihoodShape likelihood_shape(const LikelihoodMatrix& likelihood);
 
 //! The matrix with estimate rows and truth columns, indented by `indent`, and its shape.

@@ -26,8 +26,10 @@ namespace hazsim {
 //! What the rows of an import hold.
 enum class VisionImportFormat { confidences, classes };
 
+//! "confidences" or "classes".
 std::string_view vision_import_format_name(VisionImportFormat format);
 
+//! The outputs of one import, laid out per dataset image.
 struct ImportedVisionOutputs {
   VisionImportFormat format = VisionImportFormat::confidences;
   std::size_t rows = 0;                //!< prediction rows read

@@ -19,8 +19,10 @@
 
 namespace hazsim {
 
+//! Where the vision estimates come from.
 enum class VisionSourceKind { surrogate, import };
 
+//! What `hazsim perceive vision` was asked to build.
 struct VisionRequest {
   VisionSourceKind source = VisionSourceKind::surrogate;
   std::string like = "VGG-13";        //!< surrogate: the Table I row to imitate
@@ -29,6 +31,7 @@ struct VisionRequest {
   int folds = 9;                      //!< K of the K-fold likelihood
 };
 
+//! A built (or reused) cache.
 struct VisionBuild {
   VisionCache cache;
   bool rebuilt = false; //!< false when the cache on disk was up to date

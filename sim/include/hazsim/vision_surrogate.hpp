@@ -32,6 +32,7 @@ namespace hazsim {
 //! or its noise stream changes meaning, so that caches made by the old definition are rebuilt.
 inline constexpr std::string_view kVisionSurrogateModel = "hazsim-vision-surrogate-1";
 
+//! The surrogate's parameters (σ, ρ, T, α of the file comment).
 struct SurrogateParameters {
   double noise_sd = 1.0;    //!< σ > 0, on the scale of log-probabilities
   double lapse_rate = 0.0;  //!< ρ in [0, 1]

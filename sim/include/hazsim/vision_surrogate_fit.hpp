@@ -37,6 +37,7 @@ struct MetricTarget {
   double off_by_one = 0;
 };
 
+//! The result of a fit.
 struct SurrogateFit {
   SurrogateParameters parameters;
   DangerMetrics expected; //!< expected metrics on the fitted images at the fitted parameters
