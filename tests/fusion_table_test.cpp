@@ -122,7 +122,7 @@ TEST(FusionTable, RowsOfARepeatArePairedOnTheSameWords) {
   EXPECT_GT(row(table, "language").sd.top1, 0.0);
 }
 
-TEST(FusionTable, IsReproducibleForASeedOnAnyThreadCountAndDiffersAcrossSeeds) {
+TEST(FusionTable, IsReproducibleOnAnyNumberOfThreadsAndDiffersAcrossSeeds) {
   FusionTableInputs inputs;
   inputs.vision_likelihood = diagonal(0.45);
   inputs.language_likelihood = diagonal(0.35);
