@@ -22,7 +22,7 @@ UPSTREAM=${HAZSIM_UPSTREAM_BASE:-https://github.com}
 PACKAGES=(
   g++ cmake make git ca-certificates pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
-  librandom123-dev libtomlplusplus-dev nlohmann-json3-dev libsvm-dev liblinear-dev libssl-dev libboost-dev
+  librandom123-dev libtomlplusplus-dev libboost-dev nlohmann-json3-dev libsvm-dev liblinear-dev libssl-dev
   python3 python3-h5py python3-matplotlib python3-numpy
 )
 
