@@ -26,7 +26,10 @@ target_link_libraries(libhazsim
 if(HAZSIM_OPENMP)
   target_link_libraries(libhazsim PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# Eigen's own OpenMP GEMM would make results depend on the thread count; hazsim parallelises
+# above it (folds, models, binary problems).
 target_compile_definitions(libhazsim PRIVATE
+  EIGEN_DONT_PARALLELIZE
   HAZSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAZSIM_VERSION="${PROJECT_VERSION}"
   HAZSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

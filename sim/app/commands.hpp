@@ -8,4 +8,10 @@ namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
 
+//! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
+//! so that each perception part registers itself independently).
+CLI::App& perceive_group(CLI::App& app);
+//! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
+void add_perceive_language_commands(CLI::App& perceive);
+
 } // namespace hazsim::cli

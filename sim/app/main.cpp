@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", hazsim::version_text());
   app.require_subcommand(1);
   hazsim::cli::add_data_command(app);
+  hazsim::cli::add_perceive_language_commands(hazsim::cli::perceive_group(app));
 
   try {
     app.parse(argc, argv);

@@ -1,9 +1,9 @@
 #include "hazsim/cross_validation.hpp"
 
 #include "hazsim/error.hpp"
+#include "hazsim/parallel_tasks.hpp"
 
 #include <algorithm>
-#include <exception>
 #include <numeric>
 #include <string>
 
@@ -98,37 +98,27 @@ CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t
   result.folds = assign_scene_folds(scene_of_item, scene_count, folds);
   const auto fold_count = static_cast<std::size_t>(folds);
   result.counts.assign(fold_count, ConfusionCounts{});
-  std::vector<std::exception_ptr> failures(fold_count);
-
-#pragma omp parallel for schedule(dynamic, 1)
-  for (int f = 0; f < folds; ++f) {
-    try {
-      std::vector<std::size_t> training, held_out;
-      for (std::size_t item = 0; item < scene_of_item.size(); ++item) {
-        (result.folds.fold_of_scene[scene_of_item[item]] == f ? held_out : training).push_back(item);
-      }
-      const std::vector<int> predicted = predict(training, held_out);
-      if (predicted.size() != held_out.size()) {
-        throw std::logic_error("fold predictor returned the wrong number of predictions");
-      }
-      ConfusionCounts& counts = result.counts[static_cast<std::size_t>(f)];
-      for (std::size_t j = 0; j < held_out.size(); ++j) {
-        const int estimate = predicted[j];
-        const int level = truth[held_out[j]];
-        if (!is_danger_level(estimate) || !is_danger_level(level)) {
-          throw std::logic_error("fold predictor or truth outside 1..5");
-        }
-        ++counts[static_cast<std::size_t>(estimate - 1)][static_cast<std::size_t>(level - 1)];
-      }
-    } catch (...) {
-      failures[static_cast<std::size_t>(f)] = std::current_exception(); // exceptions must not leave an OpenMP region
+  // Folds are tasks, so that a cross-validation started inside other parallel work (beside the
+  // final model's fit, say) shares that team's threads instead of running on one of them.
+  run_tasks(fold_count, [&](std::size_t f) {
+    std::vector<std::size_t> training, held_out;
+    for (std::size_t item = 0; item < scene_of_item.size(); ++item) {
+      (result.folds.fold_of_scene[scene_of_item[item]] == static_cast<int>(f) ? held_out : training).push_back(item);
     }
-  }
-  for (const std::exception_ptr& failure : failures) {
-    if (failure) {
-      std::rethrow_exception(failure);
+    const std::vector<int> predicted = predict(training, held_out);
+    if (predicted.size() != held_out.size()) {
+      throw std::logic_error("fold predictor returned the wrong number of predictions");
     }
-  }
+    ConfusionCounts& counts = result.counts[f];
+    for (std::size_t j = 0; j < held_out.size(); ++j) {
+      const int estimate = predicted[j];
+      const int level = truth[held_out[j]];
+      if (!is_danger_level(estimate) || !is_danger_level(level)) {
+        throw std::logic_error("fold predictor or truth outside 1..5");
+      }
+      ++counts[static_cast<std::size_t>(estimate - 1)][static_cast<std::size_t>(level - 1)];
+    }
+  });
   for (const ConfusionCounts& counts : result.counts) {
     result.per_fold.push_back(normalise_columns(counts));
   }

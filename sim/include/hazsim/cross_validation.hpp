@@ -42,8 +42,8 @@ struct CrossValidatedLikelihood {
   SceneFolds folds;
 };
 
-//! Runs the K folds (in parallel with OpenMP) and assembles the likelihood. A true level that no
-//! fold contains gets a uniform column in `mean`.
+//! Runs the K folds (in parallel, as OpenMP tasks: see parallel_tasks.hpp) and assembles the
+//! likelihood. A true level that no fold contains gets a uniform column in `mean`.
 CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t> scene_of_item,
                                                    std::size_t scene_count, std::span<const int> truth,
                                                    int folds, const FoldPredictor& predict);

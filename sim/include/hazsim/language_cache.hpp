@@ -4,12 +4,14 @@
 //! every keyword tuple of the dataset and the cross-validated language likelihood l_L. The
 //! simulator reads nothing of language perception but this file.
 
+#include "hazsim/classifier.hpp"
 #include "hazsim/danger.hpp"
 #include "hazsim/likelihood_io.hpp"
 #include "hazsim/provenance.hpp"
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,12 +32,19 @@ struct LanguageCache {
   std::vector<KeywordKind> kind;
   std::vector<std::int8_t> prediction; //!< y_L in 1..5; 0 when out of vocabulary
   std::vector<DangerPmf> probabilities; //!< class probabilities; all zero when out of vocabulary
+  std::vector<std::string> text;        //!< the normalised keyword (trimmed, lower-cased); may be
+                                        //!< empty in files written before it was stored
 
   StoredLikelihood likelihood; //!< l_L(i | d)
 
   std::string model;            //!< e.g. "SVM-rbf"
   std::string model_parameters; //!< JSON object of the model's parameters
   std::string trained_on;       //!< which tuples trained the final model: "train" or "train+val"
+  //! The fitted final model that made `prediction` (what `hazsim perceive word` asks); null when
+  //! the file holds none.
+  std::shared_ptr<const Classifier> classifier;
+  //! JSON object: how the cache was built (model, folds, truth, seed, …) and the tuple counts.
+  std::string build_settings;
   Provenance provenance;
 
   //! True for keywords a simulated human may say: single words with a prediction.
