@@ -19,4 +19,7 @@ void add_perceive_vision_command(CLI::App& perceive);
 //! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
 void add_perceive_fusion_command(CLI::App& perceive);
 
+//! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
+void add_perceive_language_commands(CLI::App& perceive);
+
 } // namespace hazsim::cli
