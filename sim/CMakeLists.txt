@@ -12,7 +12,7 @@ add_custom_target(hazsim_git_revision
 add_library(libhazsim SHARED ${HAZSIM_SOURCES} ${GIT_REVISION_FILE})
 add_library(hazsim::hazsim ALIAS libhazsim)
 add_dependencies(libhazsim hazsim_git_revision)
-set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim VERSION ${PROJECT_VERSION}
+set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(libhazsim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -39,7 +39,9 @@ target_compile_definitions(libhazsim PRIVATE
 # The command line: a thin main over the library, one file per subcommand.
 file(GLOB HAZSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(hazsim_cli ${HAZSIM_APP_SOURCES})
-set_target_properties(hazsim_cli PROPERTIES OUTPUT_NAME hazsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The installed CLI finds the installed library beside it (plug-ins link the same library).
+set_target_properties(hazsim_cli PROPERTIES OUTPUT_NAME hazsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(hazsim_cli PRIVATE libhazsim hazsim_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
 # Installation, so that planners written outside sim/ (see examples/) can build against it.
