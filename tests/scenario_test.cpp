@@ -142,6 +142,14 @@ TEST_F(ScenarioTest, VerticesStartsAndExits) {
   text = with("start = \"s\"", "start = \"z\"", text);
   text = with(R"(vertices = ["s", "a", "d", "e"])", R"(vertices = ["s", "a", "d", "e", "z"])", text);
   EXPECT_THAT(error(text), HasSubstr("line 5 (start): no exit is reachable from the start 'z'"));
+  // A map without exit flags and a scenario without `exits`: no exit at all.
+  std::string map = testing::diamond_map_json();
+  map.replace(map.find(", \"exit\": true"), std::string(", \"exit\": true").size(), "");
+  testing::write_text(inputs.dir / "no_exit.json", map);
+  EXPECT_THAT(error(with("file = \"diamond.json\"", "file = \"no_exit.json\"")),
+              HasSubstr("line 5 (start): the map has no exit"));
+  text = with("file = \"diamond.json\"", "file = \"diamond.json\"\n\n[[map.vertices]]\nid = \"q\"\ncolour = 1\n");
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "colour") + " (map.vertices[0].colour): unknown key"));
 }
 
 TEST_F(ScenarioTest, MapAdditionsAreChecked) {
