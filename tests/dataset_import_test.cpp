@@ -30,7 +30,7 @@ TEST(DatasetImportJson, WrongTypesAndShapesAreInputErrors) {
     dataset_from_import_json(text, "x.json");
     FAIL();
   } catch (const InputError& error) {
-    EXPECT_THAT(error.what(), HasSubstr("x.json: images[0]: field 'mode' has the wrong type"));
+    EXPECT_THAT(error.what(), HasSubstr("x.json: images[0]: field 'mode' must be an integer"));
   }
   EXPECT_THROW(dataset_from_import_json(R"({"format":"other","version":1})", "x.json"), InputError);
   EXPECT_THROW(dataset_from_import_json("[]", "x.json"), InputError);
@@ -41,6 +41,25 @@ TEST(DatasetImportJson, WrongTypesAndShapesAreInputErrors) {
 TEST(DatasetImportJson, NumberOverflowIsAnInputError) {
   EXPECT_THROW(dataset_from_import_json("11122e312", "x.json"), InputError);
   EXPECT_THROW(dataset_from_import_json(R"({"format":"hazsim-dataset-json","version":1e999})", "x.json"), InputError);
+}
+
+// Found by the dataset_json fuzz target under UBSan: a vote count of 8.9e22 was converted to int
+// by nlohmann-json (undefined behaviour); a rating of 2^32 + 5 would have wrapped to 5.
+TEST(DatasetImportJson, CountsAndRatingsMustBeIntegersInRange) {
+  std::string text = kOneImage;
+  text.replace(text.find("[0,1,2,12,0]"), 12, "[0,1,2,12,8.9e22]");
+  EXPECT_THROW(dataset_from_import_json(text, "x.json"), InputError);
+  text = kOneImage;
+  text.replace(text.find("[0,1,2,12,0]"), 12, "[0,1,2,12.5,0]");
+  EXPECT_THROW(dataset_from_import_json(text, "x.json"), InputError);
+  text = kOneImage;
+  text.replace(text.find("[\"fire\",5]"), 10, "[\"fire\",4294967301]");
+  try {
+    dataset_from_import_json(text, "x.json");
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("images[0].language: a rating must be an integer"));
+  }
 }
 
 } // namespace

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>
+#include <limits>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -18,17 +19,36 @@ namespace {
 constexpr std::string_view kJsonFormat = "hazsim-dataset-json";
 constexpr int kJsonVersion = 1;
 
-// Reads one field, turning nlohmann's type errors into a message with the image's place.
-template <class T> T field(const json& object, const char* name, std::string_view origin, const std::string& place) {
+const json& member(const json& object, const char* name, std::string_view origin, const std::string& place) {
   auto it = object.find(name);
   if (it == object.end()) {
     throw InputError(origin, place, std::string("missing field '") + name + "'");
   }
+  return *it;
+}
+
+// Reads one field, turning nlohmann's type errors into a message with the image's place.
+template <class T> T field(const json& object, const char* name, std::string_view origin, const std::string& place) {
   try {
-    return it->get<T>();
+    return member(object, name, origin, place).get<T>();
   } catch (const json::exception&) {
     throw InputError(origin, place, std::string("field '") + name + "' has the wrong type");
   }
+}
+
+// An integer in int range. nlohmann's get<int>() would also accept a float (undefined behaviour
+// beyond int range) or wrap a large integer.
+int checked_int(const json& value, std::string_view origin, const std::string& place, const std::string& what) {
+  if (!value.is_number_integer() || value.get<long long>() < std::numeric_limits<int>::min() ||
+      value.get<long long>() > std::numeric_limits<int>::max() ||
+      (value.is_number_unsigned() && value.get<unsigned long long>() > std::numeric_limits<int>::max())) {
+    throw InputError(origin, place, what + " must be an integer");
+  }
+  return value.get<int>();
+}
+
+int int_field(const json& object, const char* name, std::string_view origin, const std::string& place) {
+  return checked_int(member(object, name, origin, place), origin, place, std::string("field '") + name + "'");
 }
 
 Image image_from_json(const json& entry, std::size_t index, std::string_view origin) {
@@ -46,12 +66,14 @@ Image image_from_json(const json& entry, std::size_t index, std::string_view ori
     throw InputError(origin, place, "unknown split");
   }
   image.split = *split;
-  const auto votes = field<std::vector<int>>(entry, "votes", origin, place);
-  if (votes.size() != kDangerLevels) {
+  const json& votes = member(entry, "votes", origin, place);
+  if (!votes.is_array() || votes.size() != kDangerLevels) {
     throw InputError(origin, place, "votes must hold 5 counts");
   }
-  std::copy(votes.begin(), votes.end(), image.votes.begin());
-  image.mode = field<int>(entry, "mode", origin, place);
+  for (std::size_t level = 0; level < kDangerLevels; ++level) {
+    image.votes[level] = checked_int(votes[level], origin, place, "each vote count");
+  }
+  image.mode = int_field(entry, "mode", origin, place);
   image.entropy = field<double>(entry, "entropy", origin, place);
   image.median = field<double>(entry, "median", origin, place);
   return image;
@@ -82,11 +104,16 @@ Dataset dataset_from_import_json(std::string_view json_text, std::string_view or
     const json& entry = (*images_json)[i];
     images.push_back(image_from_json(entry, i, origin));
     const std::string place = "images[" + std::to_string(i) + "].language";
-    for (const json& pair : field<json>(entry, "language", origin, place)) {
-      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string() || !pair[1].is_number_integer()) {
+    const json& language = member(entry, "language", origin, place);
+    if (!language.is_array()) {
+      throw InputError(origin, place, "expected an array of [keyword, rating] pairs");
+    }
+    for (const json& pair : language) {
+      if (!pair.is_array() || pair.size() != 2 || !pair[0].is_string()) {
         throw InputError(origin, place, "expected [keyword, rating] pairs");
       }
-      keywords.push_back(KeywordTuple{static_cast<std::uint32_t>(i), pair[0].get<std::string>(), pair[1].get<int>()});
+      keywords.push_back(KeywordTuple{static_cast<std::uint32_t>(i), pair[0].get<std::string>(),
+                                      checked_int(pair[1], origin, place, "a rating")});
     }
   }
   return Dataset::from_records(std::move(images), std::move(keywords),
