@@ -43,6 +43,13 @@ TEST(DatasetImportJson, NumberOverflowIsAnInputError) {
   EXPECT_THROW(dataset_from_import_json(R"({"format":"hazsim-dataset-json","version":1e999})", "x.json"), InputError);
 }
 
+// Found by the dataset_json fuzz target: a "format" member that is not a string made
+// json::value() throw type_error, which escaped as a crash.
+TEST(DatasetImportJson, FormatOfTheWrongTypeIsAnInputError) {
+  EXPECT_THROW(dataset_from_import_json(R"({"format":[1],"version":1})", "x.json"), InputError);
+  EXPECT_THROW(dataset_from_import_json(R"({"format":"hazsim-dataset-json","version":"1"})", "x.json"), InputError);
+}
+
 // Found by the dataset_json fuzz target under UBSan: a vote count of 8.9e22 was converted to int
 // by nlohmann-json (undefined behaviour); a rating of 2^32 + 5 would have wrapped to 5.
 TEST(DatasetImportJson, CountsAndRatingsMustBeIntegersInRange) {

@@ -90,8 +90,9 @@ Dataset dataset_from_import_json(std::string_view json_text, std::string_view or
   } catch (const json::exception& error) { // e.g. out_of_range: a number too large for a double
     throw InputError(origin, "", std::string("invalid JSON from the importer: ") + error.what());
   }
-  if (!document.is_object() || document.value("format", "") != kJsonFormat ||
-      document.value("version", 0) != kJsonVersion) {
+  auto format = document.is_object() ? document.find("format") : document.end();
+  auto version = document.is_object() ? document.find("version") : document.end();
+  if (format == document.end() || version == document.end() || *format != kJsonFormat || *version != kJsonVersion) {
     throw InputError(origin, "", "not hazsim-dataset-json version 1");
   }
   const auto images_json = document.find("images");
