@@ -29,8 +29,10 @@ UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 
 echo "== TSan: the multi-threaded tests ($THREADED_TESTS)"
 configure build-tsan thread
+# ignore_noninstrumented_modules: libomp itself is not instrumented; without it TSan reports its
+# thread start-up (pthread_mutex_init vs lock) as a race, at random (Archer asks for the option).
 OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so OMP_NUM_THREADS=2 \
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1 \
   ctest --test-dir build-tsan -R "$THREADED_TESTS" --output-on-failure
 
 echo "== Fuzz smoke (${FUZZ_SMOKE_SECONDS:-5} s per target)"
