@@ -65,6 +65,7 @@ void run_table(const LanguageOptions& options, const Dataset& dataset, const Emb
   print_counts(tuples);
   ClassifierSettings settings;
   settings.svm_cache_mb = options.svm_cache_mb;
+  settings.seed = options.seed;
   const auto rows = measure_language_table(dataset, features, tuples, table_model_names(), settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print("\nTable II: fitted on the {} train tuples, evaluated on the {} test tuples against their ratings eta\n",
@@ -157,7 +158,7 @@ void add_language(CLI::App& perceive) {
       ->capture_default_str();
   command->add_option("--train-on", options->train_on, "tuples that train the final model: 'train' or 'train+val'")
       ->capture_default_str();
-  command->add_option("--seed", options->seed, "seed of libsvm's probability calibration")->capture_default_str();
+  command->add_option("--seed", options->seed, "seed of the models' randomness: the order of k-NN's equidistant tuples, libsvm's probability calibration")->capture_default_str();
   command->add_option("--svm-cache-mb", options->svm_cache_mb, "libsvm kernel cache per binary problem (speed only)")
       ->check(CLI::Range(1.0, 100000.0))
       ->capture_default_str();

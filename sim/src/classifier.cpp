@@ -36,7 +36,7 @@ std::unique_ptr<Classifier> make_svm(std::string_view name, SvmKernel kernel, co
 
 std::unique_ptr<Classifier> make_classifier(std::string_view name, const ClassifierSettings& settings) {
   if (name == "1-NN" || name == "3-NN" || name == "5-NN" || name == "11-NN") {
-    return std::make_unique<NearestNeighbourClassifier>(std::stoi(std::string(name)));
+    return std::make_unique<NearestNeighbourClassifier>(std::stoi(std::string(name)), settings.seed);
   }
   if (name == "LR") {
     return std::make_unique<LogisticRegressionClassifier>();

@@ -1,7 +1,9 @@
 #include "hazsim/knn_classifier.hpp"
 
 #include "hazsim/error.hpp"
+#include "hazsim/pairwise_sums.hpp"
 #include "hazsim/parallel_tasks.hpp"
+#include "hazsim/rng.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +28,7 @@ constexpr Eigen::Index kQueryBlock = 256;
 
 } // namespace
 
-NearestNeighbourClassifier::NearestNeighbourClassifier(int k) : k_(k) {
+NearestNeighbourClassifier::NearestNeighbourClassifier(int k, std::uint64_t tie_seed) : k_(k), tie_seed_(tie_seed) {
   if (k < 1) {
     throw std::invalid_argument("k-NN: k must be at least 1");
   }
@@ -39,7 +41,8 @@ std::string NearestNeighbourClassifier::parameters_json() const {
   json["k"] = k_;
   json["metric"] = "euclidean";
   json["weights"] = "uniform";
-  json["distance_ties"] = "earlier training tuple first";
+  json["distance_ties"] = "seeded random order of the training tuples";
+  json["tie_seed"] = tie_seed_;
   json["vote_ties"] = "lowest level";
   return json.dump();
 }
@@ -48,11 +51,15 @@ void NearestNeighbourClassifier::fit(const FeatureMatrix& features, std::span<co
   if (static_cast<std::size_t>(features.rows()) != labels.size() || features.rows() == 0) {
     throw std::invalid_argument("k-NN fit: features and labels differ in length, or are empty");
   }
-  // Group identical vectors (exact bytes), keeping the order of first appearance.
+  // Visit the rows in the tie order; group identical vectors (exact bytes) in order of first visit.
+  RandomStream stream(tie_seed_, RandomPurpose::knn_tie_break);
+  const std::vector<std::uint32_t> tie_order = sample_without_replacement(
+      stream, static_cast<std::uint32_t>(features.rows()), static_cast<std::uint32_t>(features.rows()));
   std::unordered_map<std::string_view, std::size_t> distinct_of;
   std::vector<Eigen::Index> first_row;
   std::vector<std::vector<std::int8_t>> members;
-  for (Eigen::Index r = 0; r < features.rows(); ++r) {
+  for (const std::uint32_t row : tie_order) {
+    const auto r = static_cast<Eigen::Index>(row);
     if (!is_danger_level(labels[static_cast<std::size_t>(r)])) {
       throw std::invalid_argument("k-NN fit: label outside 1..5");
     }
@@ -71,7 +78,6 @@ void NearestNeighbourClassifier::fit(const FeatureMatrix& features, std::span<co
     labels_.insert(labels_.end(), members[v].begin(), members[v].end());
     label_begin_.push_back(labels_.size());
   }
-  distinct_norms_ = distinct_.rowwise().squaredNorm();
   fitted_ = true;
 }
 
@@ -87,10 +93,8 @@ std::vector<std::array<int, kDangerLevels>> NearestNeighbourClassifier::neighbou
   run_tasks(blocks, [&](std::size_t block) {
     const Eigen::Index begin = static_cast<Eigen::Index>(block) * kQueryBlock;
     const Eigen::Index rows = std::min(kQueryBlock, features.rows() - begin);
-    const auto queries = features.middleRows(begin, rows);
-    // |q − t|² = |q|² − 2 q·t + |t|²; |q|² is the same for every t and does not change the order.
-    const Eigen::MatrixXd distance =
-        (-2.0 * (queries * distinct_.transpose())).rowwise() + distinct_norms_.transpose();
+    const FeatureMatrix queries = features.middleRows(begin, rows);
+    const Eigen::MatrixXd distance = pairwise_squared_distances(queries, distinct_); // exact sums, no cancellation
     std::vector<std::size_t> order(static_cast<std::size_t>(distinct_.rows()));
     for (Eigen::Index q = 0; q < rows; ++q) {
       std::iota(order.begin(), order.end(), std::size_t{0});
@@ -143,6 +147,7 @@ void NearestNeighbourClassifier::save(const h5::Node& group) const {
   group.set_attribute("name", name());
   group.set_attribute("parameters", parameters_json());
   group.set_attribute("k", static_cast<std::int64_t>(k_));
+  group.set_attribute("tie_seed", static_cast<std::int64_t>(tie_seed_));
   const std::vector<double> vectors(distinct_.data(), distinct_.data() + distinct_.size());
   group.write("distinct_vectors", vectors,
               {static_cast<hsize_t>(distinct_.rows()), static_cast<hsize_t>(distinct_.cols())});
@@ -155,7 +160,8 @@ std::unique_ptr<NearestNeighbourClassifier> NearestNeighbourClassifier::load(con
   if (k < 1 || k > 1000000) {
     group.fail("", "implausible k");
   }
-  auto model = std::make_unique<NearestNeighbourClassifier>(static_cast<int>(k));
+  auto model = std::make_unique<NearestNeighbourClassifier>(
+      static_cast<int>(k), static_cast<std::uint64_t>(group.int_attribute("tie_seed")));
   std::vector<hsize_t> shape;
   const auto vectors = group.read<double>("distinct_vectors", &shape);
   if (shape.size() != 2 || shape[0] == 0 || shape[1] == 0) {
@@ -174,7 +180,6 @@ std::unique_ptr<NearestNeighbourClassifier> NearestNeighbourClassifier::load(con
   }
   model->distinct_ = Eigen::Map<const FeatureMatrix>(vectors.data(), static_cast<Eigen::Index>(shape[0]),
                                                      static_cast<Eigen::Index>(shape[1]));
-  model->distinct_norms_ = model->distinct_.rowwise().squaredNorm();
   model->label_begin_.assign(begin.begin(), begin.end());
   model->labels_ = labels;
   model->fitted_ = true;

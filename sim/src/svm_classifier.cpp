@@ -1,5 +1,6 @@
 #include "hazsim/svm_classifier.hpp"
 
+#include "hazsim/pairwise_sums.hpp"
 #include "hazsim/parallel_tasks.hpp"
 
 #include <libsvm/svm.h>
@@ -118,21 +119,52 @@ double scale_gamma(const FeatureMatrix& features) {
   return variance > 0 ? 1.0 / (static_cast<double>(features.cols()) * variance) : 1.0;
 }
 
-Eigen::MatrixXd SvmKernelFunction::matrix(const FeatureMatrix& a, const FeatureMatrix& b) const {
-  Eigen::MatrixXd dot = a * b.transpose();
+namespace {
+
+// base^times by repeated squaring, as libsvm's powi.
+double libsvm_powi(double base, int times) {
+  double tmp = base, result = 1.0;
+  for (int t = times; t > 0; t /= 2) {
+    if (t % 2 == 1) {
+      result *= tmp;
+    }
+    tmp = tmp * tmp;
+  }
+  return result;
+}
+
+} // namespace
+
+Eigen::MatrixXd SvmKernelFunction::gram(const FeatureMatrix& vectors) const {
+  Eigen::MatrixXd values = gram_dot_products(vectors);
   switch (kernel) {
-  case SvmKernel::linear: return dot;
+  case SvmKernel::linear: break;
   case SvmKernel::polynomial:
-    return (gamma * dot.array() + coef0).unaryExpr([this](double base) { return std::pow(base, degree); }).matrix();
+    values = values.unaryExpr([this](double product) { return libsvm_powi(gamma * product + coef0, degree); });
+    break;
   case SvmKernel::rbf: {
-    const Eigen::VectorXd a_norms = a.rowwise().squaredNorm();
-    const Eigen::VectorXd b_norms = b.rowwise().squaredNorm();
-    Eigen::MatrixXd distance = (-2.0 * dot).colwise() + a_norms;
-    distance.rowwise() += b_norms.transpose();
-    return (-gamma * distance.array().max(0.0)).exp().matrix();
+    const Eigen::VectorXd squares = values.diagonal(); // ⟨v, v⟩, as libsvm's x_square
+    for (Eigen::Index j = 0; j < values.cols(); ++j) {
+      for (Eigen::Index i = 0; i < values.rows(); ++i) {
+        values(i, j) = std::exp(-gamma * (squares(i) + squares(j) - 2 * values(i, j)));
+      }
+    }
+    break;
   }
   }
-  return dot;
+  return values;
+}
+
+Eigen::MatrixXd SvmKernelFunction::matrix(const FeatureMatrix& a, const FeatureMatrix& b) const {
+  switch (kernel) {
+  case SvmKernel::linear: return pairwise_dot_products(a, b);
+  case SvmKernel::polynomial:
+    return pairwise_dot_products(a, b).unaryExpr(
+        [this](double product) { return libsvm_powi(gamma * product + coef0, degree); });
+  case SvmKernel::rbf:
+    return pairwise_squared_distances(a, b).unaryExpr([this](double distance) { return std::exp(-gamma * distance); });
+  }
+  return {};
 }
 
 // A fitted one-vs-one model in libsvm's layout, with the memory hazsim owns. Support vectors are
@@ -257,7 +289,7 @@ struct TrainingSet {
   std::vector<svm_node*> x; // per grouped position
 
   TrainingSet(const FeatureMatrix& features, std::span<const int> labels, const SvmKernelFunction& kernel)
-      : distinct(features), kernel_rows(kernel.matrix(distinct.vectors, distinct.vectors)), groups(labels) {
+      : distinct(features), kernel_rows(kernel.gram(distinct.vectors)), groups(labels) {
     for (std::size_t row : groups.order) {
       x.push_back(kernel_rows.row(distinct.of_row[row]));
     }

@@ -50,7 +50,8 @@ struct ClassifierSettings {
   //! Fit what predict_probabilities needs (libsvm: Platt scaling by an internal 5-fold CV, ~5× the
   //! fitting time). The table and the cross-validated likelihood need only levels.
   bool probabilities = false;
-  //! Seed of libsvm's probability calibration (it draws its folds with C rand()).
+  //! Seed of a model's randomness: the order of a k-NN's equidistant tuples, libsvm's probability
+  //! calibration (which draws its folds with C rand()).
   std::uint64_t seed = 1;
   //! libsvm's kernel cache per binary problem, in MB (a time/memory trade-off; no effect on results).
   double svm_cache_mb = 1000;

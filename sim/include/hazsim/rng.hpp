@@ -23,6 +23,7 @@ enum class RandomPurpose : std::uint64_t {
   planner = 6,            //!< (run, step): a planner's own randomness
   vision_surrogate = 7,   //!< (image): the surrogate CNN's noise
   fusion_table = 8,       //!< (repeat, image): keywords drawn for Table III
+  knn_tie_break = 9,      //!< (): the random order of a k-NN's equidistant training tuples
   user = 1000,            //!< first value free for extensions
 };
 

@@ -6,10 +6,11 @@
 //!
 //! Kernel values come from hazsim, the optimisation from libsvm. The training data repeats words
 //! (31K tuples, 2.5K distinct vectors), so the kernel between every pair of distinct training
-//! vectors is computed once (Eigen: one matrix product and an element-wise map) and handed to
-//! libsvm as its documented precomputed kernel, each tuple's row naming its distinct vector; libsvm's
-//! solver then looks kernel values up instead of evaluating them one sparse dot product at a time.
-//! Results equal libsvm's own kernels up to rounding.
+//! vectors is computed once and handed to libsvm as its documented precomputed kernel, each
+//! tuple's row naming its distinct vector; libsvm's solver then looks kernel values up instead of
+//! evaluating them one sparse dot product at a time. The values are computed with libsvm's own
+//! formulas in libsvm's order of operations, so the fitted model and its predictions are bit for
+//! bit those of libsvm evaluating the kernels itself (a test checks this).
 //!
 //! libsvm trains its k(k − 1)/2 binary problems one after the other. Without probabilities this
 //! class trains them as parallel tasks, each with libsvm's own svm_train on exactly the binary
@@ -79,15 +80,18 @@ private:
 //! scikit-learn's gamma = "scale": 1 / (columns · Var(all values)), or 1 when the variance is 0.
 double scale_gamma(const FeatureMatrix& features);
 
-//! A kernel with its resolved parameters.
+//! A kernel with its resolved parameters, evaluated as libsvm evaluates it: sums in feature order,
+//! (γ⟨x, y⟩ + coef0)^degree by libsvm's repeated squaring.
 struct SvmKernelFunction {
   SvmKernel kernel = SvmKernel::rbf;
   double gamma = 1;
   int degree = 3;
   double coef0 = 0;
 
-  //! K(aᵢ, bⱼ) for every row i of `a` and j of `b`: ⟨a, b⟩, (γ⟨a, b⟩ + coef0)^degree or
-  //! exp(−γ‖a − b‖²) with ‖a − b‖² = ‖a‖² + ‖b‖² − 2⟨a, b⟩ (clamped at 0).
+  //! K(vᵢ, vⱼ) for all rows of `vectors` as libsvm's training computes it (the RBF from
+  //! ‖x‖² + ‖y‖² − 2⟨x, y⟩). Symmetric bit for bit.
+  Eigen::MatrixXd gram(const FeatureMatrix& vectors) const;
+  //! K(aᵢ, bⱼ) as libsvm's prediction computes it (the RBF from Σ (x − y)²).
   Eigen::MatrixXd matrix(const FeatureMatrix& a, const FeatureMatrix& b) const;
 };
 
