@@ -23,7 +23,8 @@ enum class RandomPurpose : std::uint64_t {
   planner = 6,            //!< (run, step): a planner's own randomness
   vision_surrogate = 7,   //!< (image): the surrogate CNN's noise
   fusion_table = 8,       //!< (repeat, image): keywords drawn for Table III
-  fixed_image_choice = 9, //!< (vertex): the image of a vertex when images are fixed for all runs
+  knn_tie_break = 9,      //!< (): the random order of a k-NN's equidistant training tuples
+  fixed_image_choice = 10, //!< (vertex): the image of a vertex when images are fixed for all runs
   user = 1000,            //!< first value free for extensions
 };
 
