@@ -86,7 +86,7 @@ def main():
     axis.set_aspect("equal")
     axis.set_xlabel("x (m)")
     axis.set_ylabel("y (m)")
-    axis.legend(loc="lower left", fontsize=8)
+    axis.legend(loc="lower left", fontsize=8, markerscale=0.5)
     title = (f"{trace['scenario']}, run {trace['run']}: {trace['planner']} with {trace['modality']}, τ = {trace['tau']}"
              f" — {end['end']} after {end['steps']} arcs, {end['path_length']:.1f} m")
     uses_vision = trace["modality"] == "vision" or trace["modality"].startswith("VL-")
