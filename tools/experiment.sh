@@ -12,6 +12,10 @@ echo "== Dataset (hazsim data info)"
 "$HAZSIM" data info
 
 echo
+echo "== Language perception: the language cache (hazsim perceive language)"
+"$HAZSIM" perceive language
+
+echo
 if [ -n "${HAZSIM_VISION_IMPORT:-}" ]; then
   echo "== Vision perception from $HAZSIM_VISION_IMPORT (hazsim perceive vision --import)"
   "$HAZSIM" perceive vision --import "$HAZSIM_VISION_IMPORT"

@@ -11,6 +11,8 @@ void add_data_command(CLI::App& app);
 //! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
 //! so that each perception part registers itself independently).
 CLI::App& perceive_group(CLI::App& app);
+//! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
+void add_perceive_language_commands(CLI::App& perceive);
 //! `hazsim perceive vision`: the vision cache from imported CNN outputs or the surrogate CNN.
 void add_perceive_vision_command(CLI::App& perceive);
 //! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
