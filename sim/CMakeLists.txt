@@ -22,11 +22,14 @@ target_include_directories(libhazsim SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(libhazsim
   PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES}
   PRIVATE hazsim_warnings fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-          OpenSSL::Crypto Random123::Random123 libsvm::libsvm liblinear::liblinear)
+          OpenSSL::Crypto Boost::headers Random123::Random123 libsvm::libsvm liblinear::liblinear)
 if(HAZSIM_OPENMP)
   target_link_libraries(libhazsim PUBLIC OpenMP::OpenMP_CXX)
 endif()
+# Eigen's own OpenMP GEMM would make results depend on the thread count; hazsim parallelises
+# above it (folds, models, binary problems).
 target_compile_definitions(libhazsim PRIVATE
+  EIGEN_DONT_PARALLELIZE
   HAZSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAZSIM_VERSION="${PROJECT_VERSION}"
   HAZSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
