@@ -119,7 +119,8 @@ TEST(CliPerceiveFusion, TableWritesTheThreeFilesAndNamesTheSurrogate) {
   EXPECT_THAT(result.standard_output, HasSubstr("VL-10"));
   const fs::path perception = dir / "results" / "perception";
   const std::string csv = read_file(perception / "fusion_table.csv");
-  EXPECT_TRUE(csv.starts_with("modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd\nvision,"));
+  EXPECT_TRUE(csv.starts_with("modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\nvision,"));
+  EXPECT_THAT(csv, HasSubstr(",surrogate\n"));
   EXPECT_EQ(testing::line_count(csv), 13);
   EXPECT_TRUE(fs::exists(perception / "fusion_table.md"));
   EXPECT_TRUE(fs::exists(perception / "fusion_table.h5"));
@@ -149,9 +150,9 @@ TEST(CliPerceiveFusion, PerfectEstimatesOnASyntheticDatasetGiveAPerfectTable) {
   EXPECT_THAT(result.standard_output, ::testing::Not(HasSubstr("SURROGATE")));
   const std::string table = read_file(dir / "table" / "fusion_table.csv");
   EXPECT_EQ(testing::line_count(table), 1 + 2 + 8);
-  EXPECT_THAT(table, HasSubstr("\nvision,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
-  EXPECT_THAT(table, HasSubstr("\nlanguage,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
-  EXPECT_THAT(table, HasSubstr("\nVL-8,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000\n"));
+  EXPECT_THAT(table, HasSubstr("\nvision,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
+  EXPECT_THAT(table, HasSubstr("\nlanguage,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
+  EXPECT_THAT(table, HasSubstr("\nVL-8,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
   // 6 words per image: VL-7 and VL-8 say all 6 for each of the 16 test images.
   EXPECT_THAT(result.standard_output, ::testing::ContainsRegex("VL-7 .* 16\n"));
 }

@@ -135,7 +135,7 @@ void run_table(const FusionOptions& options) {
                                    language.trained_on};
 
   const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
-  write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table));
+  write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table, sources));
   write_file_atomically(directory / "fusion_table.md", fusion_table_markdown(table, sources));
   save_fusion_table(directory / "fusion_table.h5", table, sources, table_provenance(dataset, vision, language, settings));
   fmt::print("{}\nwritten: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(table, sources), directory.string());

@@ -62,12 +62,14 @@ std::string fusion_table_text(const FusionTable& table, const FusionTableSources
   return text;
 }
 
-std::string fusion_table_csv(const FusionTable& table) {
-  std::string csv = "modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd\n";
+std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources) {
+  // The seven columns, then where the vision estimates came from: every row is derived
+  // from them, and a surrogate must be named wherever its outputs appear.
+  std::string csv = "modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n";
   for (const FusionTableRow& row : table.rows) {
-    csv += fmt::format("{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f}\n", row.modality, 100 * row.mean.top1,
+    csv += fmt::format("{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{}\n", row.modality, 100 * row.mean.top1,
                        100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
-                       100 * row.sd.off_by_one);
+                       100 * row.sd.off_by_one, sources.vision_source);
   }
   return csv;
 }

@@ -25,9 +25,9 @@ struct FusionTableSources {
 //! The aligned table with the paper's Table III beside it.
 std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources);
 
-//! `modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd`, one line per row; top-1 and
+//! `modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source`, one line per row; top-1 and
 //! off-by-1 in percent, RMSE in levels.
-std::string fusion_table_csv(const FusionTable& table);
+std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources);
 
 //! A Markdown copy of the text table.
 std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources);
