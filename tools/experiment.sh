@@ -15,7 +15,7 @@ echo "== Dataset (hazsim data info)"
 "$HAZSIM" data info
 
 echo
-echo "== Language perception (hazsim perceive language)"
+echo "== Language perception: the language cache (hazsim perceive language)"
 "$HAZSIM" perceive language
 
 echo

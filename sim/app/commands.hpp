@@ -7,19 +7,21 @@
 namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
+//! `hazsim map info|export`: describing and converting maps.
 void add_map_command(CLI::App& app);
+//! `hazsim sweep`: every (planner, modality, τ) cell of a scenario; results.h5 and summaries.
 void add_sweep_command(CLI::App& app);
+//! `hazsim run`: one mission of a sweep replayed, with its event trace.
 void add_run_command(CLI::App& app);
 
 //! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
 //! so that each perception part registers itself independently).
 CLI::App& perceive_group(CLI::App& app);
+//! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
+void add_perceive_language_commands(CLI::App& perceive);
 //! `hazsim perceive vision`: the vision cache from imported CNN outputs or the surrogate CNN.
 void add_perceive_vision_command(CLI::App& perceive);
 //! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
 void add_perceive_fusion_command(CLI::App& perceive);
-
-//! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
-void add_perceive_language_commands(CLI::App& perceive);
 
 } // namespace hazsim::cli
