@@ -1,13 +1,41 @@
 #!/usr/bin/env bash
 # `make bench`: measurements that are too slow or too noisy for tests. Numbers are reported, never
 # asserted; compare ratios within one run (the machines are shared).
+#   HAZSIM_BENCH_SKLEARN=0        skip the scikit-learn reference (it takes about 10 minutes)
+#   HAZSIM_BENCH_SKLEARN_FOLDS=9  also time scikit-learn's 9-fold SVM-rbf likelihood (longer still)
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
+CACHE=${HAZSIM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/hazsim}
 cd "$ROOT"
 
 echo "== Embedding store, loaded by a fresh process (target: under 1 s)"
 for run in 1 2 3; do "$BUILD/hazsim" data info --embeddings | grep 'loaded in'; done
 
 echo "== Data loading, repeated in one process (Google Benchmark)"
-"$BUILD/bench/hazsim_bench" --benchmark_min_time=1
+"$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Load' --benchmark_min_time=1
+
+echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
+echo "   SVM-rbf fit per libsvm kernel cache size (MB); one run each, wall seconds, $(nproc) cores"
+hazsim_output=$("$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Language|BM_SvmRbf' | tee /dev/stderr)
+hazsim_table=$(awk '/^BM_LanguageTable/ { print $2 }' <<<"$hazsim_output")
+hazsim_folds=$(awk '/^BM_LanguageLikelihood9Fold/ { print $2 }' <<<"$hazsim_output")
+
+[ "${HAZSIM_BENCH_SKLEARN:-1}" = 0 ] && exit 0
+echo "== scikit-learn 1.2 on the same features, for comparison (hazsim does not use it)"
+if ! /usr/bin/python3 -c 'import sklearn' 2>/dev/null; then
+  echo "installing Debian's python3-sklearn for this comparison"
+  if [ "$(id -u)" = 0 ]; then apt-get install -y -q --no-install-recommends python3-sklearn >/dev/null
+  else sudo -n apt-get install -y -q --no-install-recommends python3-sklearn >/dev/null; fi
+fi
+folds=()
+[ -n "${HAZSIM_BENCH_SKLEARN_FOLDS:-}" ] && folds=(--folds "$HAZSIM_BENCH_SKLEARN_FOLDS")
+sklearn_output=$(/usr/bin/python3 bench/sklearn_language.py "$CACHE/dataset.h5" "$CACHE/glove.6B.100d.h5" "${folds[@]}" | tee /dev/stderr)
+sklearn_table=$(awk '/^sklearn table/ { print $(NF - 1) }' <<<"$sklearn_output")
+sklearn_folds=$(awk '/-fold SVM-rbf likelihood/ { print $(NF - 9) }' <<<"$sklearn_output")
+awk -v h="$hazsim_table" -v s="$sklearn_table" \
+  'BEGIN { printf "Table II: hazsim %.1f s, scikit-learn %.1f s: scikit-learn takes %.1f times as long\n", h, s, s / h }'
+if [ -n "$sklearn_folds" ]; then
+  awk -v h="$hazsim_folds" -v s="$sklearn_folds" \
+    'BEGIN { printf "9-fold likelihood: hazsim %.1f s, scikit-learn %.1f s: %.1f times as long\n", h, s, s / h }'
+fi

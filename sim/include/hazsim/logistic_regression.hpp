@@ -1,7 +1,7 @@
 #pragma once
 //! \file logistic_regression.hpp
 //! L2-regularised logistic regression for the word classifier (Table II "LR"): liblinear's primal
-//! trust-region Newton solver (L2R_LR, C = 1, eps = 0.01), one-vs-rest over the levels — liblinear
+//! trust-region Newton solver (L2R_LR, C = 1), one-vs-rest over the levels — liblinear
 //! has no multinomial logistic regression. A bias feature of value 1 is appended (liblinear's -B 1,
 //! so the intercept is regularised like the weights). Rows are presented in level order, so a tie
 //! of the decision values goes to the lower level. Probabilities are liblinear's: the one-vs-rest
@@ -15,7 +15,8 @@ namespace hazsim {
 
 struct LogisticRegressionParameters {
   double C = 1;
-  double tolerance = 0.01; //!< liblinear's eps for L2R_LR
+  //! liblinear's eps: scikit-learn's tol (liblinear's own default, 0.01, stops further from the optimum)
+  double tolerance = 1e-4;
   double bias = 1;         //!< value of the appended bias feature
 };
 
