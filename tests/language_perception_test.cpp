@@ -13,6 +13,10 @@
 #include <numeric>
 #include <set>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace hazsim {
 namespace {
 
@@ -175,6 +179,24 @@ TEST(LanguageCache, BuildSaveLoadRoundTrip) {
     EXPECT_EQ(loaded.text[t], features.texts[features.text_of_tuple[t]]);
   }
   EXPECT_EQ(loaded.prediction[0], 1); // "d1w0" in a level-1 image
+}
+
+TEST(LanguageCache, TheSameOnAnyThreadCount) {
+#ifdef _OPENMP
+  SyntheticLanguageFiles files;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const LanguageCache one = build_language_cache(files.dataset, files.store, fast_settings(), "r");
+  omp_set_num_threads(std::max(threads, 3));
+  const LanguageCache many = build_language_cache(files.dataset, files.store, fast_settings(), "r");
+  omp_set_num_threads(threads);
+  EXPECT_EQ(one.prediction, many.prediction);
+  EXPECT_EQ(one.probabilities, many.probabilities);
+  EXPECT_EQ(one.likelihood.mean.row_major(), many.likelihood.mean.row_major());
+  EXPECT_EQ(one.likelihood.counts, many.likelihood.counts);
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
 }
 
 TEST(LanguageCache, InputsKeyChangesWithEveryInputAndParameter) {

@@ -1,5 +1,6 @@
 #include "hazsim/svm_classifier.hpp"
 
+#include "hazsim/error.hpp"
 #include "hazsim/pairwise_sums.hpp"
 #include "hazsim/parallel_tasks.hpp"
 
@@ -280,6 +281,18 @@ struct GroupedRows {
   }
 };
 
+// The kernel table holds (distinct vectors)² values: 2.6K words take 110 MB, 16K would take 4 GB.
+const FeatureMatrix& require_affordable(const FeatureMatrix& distinct) {
+  constexpr double kLimitBytes = 4e9;
+  const auto n = static_cast<double>(distinct.rows());
+  if (n * (n + 2) * sizeof(svm_node) > kLimitBytes) {
+    throw UsageError("SVM: " + std::to_string(distinct.rows()) + " distinct training vectors need a " +
+                     std::to_string(static_cast<long long>(n * (n + 2) * sizeof(svm_node) / 1e9)) +
+                     " GB kernel table (limit 4 GB)");
+  }
+  return distinct;
+}
+
 // What every binary problem of one fit shares: the kernel rows of the distinct vectors and, per
 // grouped training row, its row pointer and distinct vector.
 struct TrainingSet {
@@ -289,7 +302,7 @@ struct TrainingSet {
   std::vector<svm_node*> x; // per grouped position
 
   TrainingSet(const FeatureMatrix& features, std::span<const int> labels, const SvmKernelFunction& kernel)
-      : distinct(features), kernel_rows(kernel.gram(distinct.vectors)), groups(labels) {
+      : distinct(features), kernel_rows(kernel.gram(require_affordable(distinct.vectors))), groups(labels) {
     for (std::size_t row : groups.order) {
       x.push_back(kernel_rows.row(distinct.of_row[row]));
     }

@@ -10,7 +10,9 @@
 //! tuple's row naming its distinct vector; libsvm's solver then looks kernel values up instead of
 //! evaluating them one sparse dot product at a time. The values are computed with libsvm's own
 //! formulas in libsvm's order of operations, so the fitted model and its predictions are bit for
-//! bit those of libsvm evaluating the kernels itself (a test checks this).
+//! bit those of libsvm evaluating the kernels itself (a test checks this). The table grows with the
+//! square of the distinct training vectors (2.6K words: 110 MB); a fit that would need more than
+//! 4 GB is refused with a UsageError.
 //!
 //! libsvm trains its k(k − 1)/2 binary problems one after the other. Without probabilities this
 //! class trains them as parallel tasks, each with libsvm's own svm_train on exactly the binary
