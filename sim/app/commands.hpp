@@ -13,5 +13,9 @@ void add_data_command(CLI::App& app);
 CLI::App& perceive_group(CLI::App& app);
 //! `hazsim perceive language` (the language cache, `--table`: Table II) and `hazsim perceive word`.
 void add_perceive_language_commands(CLI::App& perceive);
+//! `hazsim perceive vision`: the vision cache from imported CNN outputs or the surrogate CNN.
+void add_perceive_vision_command(CLI::App& perceive);
+//! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
+void add_perceive_fusion_command(CLI::App& perceive);
 
 } // namespace hazsim::cli
