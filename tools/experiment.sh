@@ -15,8 +15,12 @@ echo "== Dataset (hazsim data info)"
 "$HAZSIM" data info
 
 echo
-echo "== Language perception: the language cache (hazsim perceive language)"
+echo "== Language perception: the cache, rebuilt only when an input changes (hazsim perceive language)"
 "$HAZSIM" perceive language
+
+echo
+echo "== Table II: the word classifiers on the test tuples (hazsim perceive language --table)"
+"$HAZSIM" perceive language --table
 
 echo
 if [ -n "${HAZSIM_VISION_IMPORT:-}" ]; then
