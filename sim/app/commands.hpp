@@ -7,6 +7,12 @@
 namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
+//! `hazsim map info|export`: describing and converting maps.
+void add_map_command(CLI::App& app);
+//! `hazsim sweep`: every (planner, modality, τ) cell of a scenario; results.h5 and summaries.
+void add_sweep_command(CLI::App& app);
+//! `hazsim run`: one mission of a sweep replayed, with its event trace.
+void add_run_command(CLI::App& app);
 
 //! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
 //! so that each perception part registers itself independently).
