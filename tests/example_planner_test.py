@@ -57,7 +57,7 @@ class ExamplePlanner(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         with open(os.path.join(out, "summary.csv"), encoding="utf-8") as handle:
             rows = handle.read().splitlines()
-        self.assertEqual(rows[0], "planner,modality,tau,runs,successes,rate,ci_low,ci_high")
+        self.assertEqual(rows[0], "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source")
         greedy = [row for row in rows if row.startswith("greedy,")]
         self.assertEqual(len(greedy), 8)  # two modalities × four τ
         self.assertTrue(all(row.split(",")[3] == "60" for row in greedy))

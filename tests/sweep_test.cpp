@@ -158,8 +158,9 @@ TEST_F(SweepTest, TotalsAndStatisticsAgreeWithTheRecords) {
     }
   }
   const std::string csv = summary_csv(experiment, summaries);
-  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high\nrisk-aware,no-sensor,2,300,"));
-  EXPECT_THAT(csv, HasSubstr("# vision: surrogate")); // the synthetic vision cache says it is a surrogate
+  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source\n"
+                              "risk-aware,no-sensor,2,300,"));
+  EXPECT_THAT(csv, HasSubstr(",surrogate\n")); // the synthetic vision cache says it is a surrogate
   EXPECT_THAT(summary_markdown(experiment, summaries), HasSubstr("SURROGATE"));
   EXPECT_THAT(summary_text(experiment, summaries), HasSubstr("risk-aware VL-2"));
 }

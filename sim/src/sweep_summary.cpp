@@ -42,11 +42,9 @@ std::string vision_source_note(const Experiment& experiment) {
 std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells) {
   std::string text = std::string(kSummaryCsvHeader) + "\n";
   for (const CellSummary& cell : cells) {
-    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f}\n", cell.planner, cell.modality, cell.tau,
-                        cell.totals.runs, cell.totals.successes, cell.rate, cell.interval.low, cell.interval.high);
-  }
-  if (experiment.vision_is_surrogate()) {
-    text += "# vision: surrogate CNN estimates, not a real network (see summary.md and results.h5)\n";
+    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{}\n", cell.planner, cell.modality, cell.tau,
+                        cell.totals.runs, cell.totals.successes, cell.rate, cell.interval.low, cell.interval.high,
+                        experiment.vision_source());
   }
   return text;
 }

@@ -59,6 +59,8 @@ public:
 
   //! True when the vision cache is the calibrated surrogate, not a real CNN's outputs.
   bool vision_is_surrogate() const { return inputs_.vision && inputs_.vision->is_surrogate(); }
+  //! Where the vision estimates come from: "surrogate", "import", or "none" when no modality uses them.
+  std::string_view vision_source() const { return inputs_.vision ? std::string_view(inputs_.vision->source) : "none"; }
 
 private:
   void resolve_pools();

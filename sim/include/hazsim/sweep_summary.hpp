@@ -1,7 +1,7 @@
 #pragma once
 //! \file sweep_summary.hpp
 //! Per-cell statistics of a sweep and the tables made from them: `summary.csv` (header
-//! `planner,modality,tau,runs,successes,rate,ci_low,ci_high`), `summary.md`, and the table the CLI
+//! `planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source`), `summary.md`, and the table the CLI
 //! prints. A surrogate vision cache is named in every one of them.
 
 #include "hazsim/experiment.hpp"
@@ -28,9 +28,10 @@ struct CellSummary {
 std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome);
 
 //! The CSV header line, without newline.
-inline constexpr const char* kSummaryCsvHeader = "planner,modality,tau,runs,successes,rate,ci_low,ci_high";
+inline constexpr const char* kSummaryCsvHeader = "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source";
 
-//! summary.csv; when the vision estimates come from the surrogate a final comment line says so.
+//! summary.csv; the last column names the vision source on every row ("surrogate", "import" or
+//! "none"), so that no copy of a cell hides that its estimates came from the surrogate.
 std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells);
 //! summary.md: the scenario, the inputs and one table per τ with the paired comparisons.
 std::string summary_markdown(const Experiment& experiment, const std::vector<CellSummary>& cells);
