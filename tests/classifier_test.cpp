@@ -248,7 +248,7 @@ TEST(Svm, ParallelBinaryProblemsAssembleLibsvmsOwnModel) {
   EXPECT_EQ(pairs.predict(features), whole.predict(features));
 }
 
-TEST(Svm, ResultsDoNotDependOnTheThreadCount) {
+TEST(Svm, SameResultsOnAnyNumberOfThreads) {
 #ifdef _OPENMP
   FeatureMatrix features;
   std::vector<int> labels;

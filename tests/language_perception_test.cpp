@@ -181,7 +181,7 @@ TEST(LanguageCache, BuildSaveLoadRoundTrip) {
   EXPECT_EQ(loaded.prediction[0], 1); // "d1w0" in a level-1 image
 }
 
-TEST(LanguageCache, TheSameOnAnyThreadCount) {
+TEST(LanguageCache, SameOnAnyNumberOfThreads) {
 #ifdef _OPENMP
   SyntheticLanguageFiles files;
   const int threads = omp_get_max_threads();

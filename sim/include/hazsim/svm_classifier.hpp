@@ -23,9 +23,12 @@
 //! With probabilities the whole model is trained by one svm_train call with libsvm's -b 1: Platt
 //! scaling of each binary problem from an internal 5-fold cross-validation whose folds libsvm
 //! draws with C rand(). Such fits are seeded (srand) and serialised with a lock, so they are
-//! reproducible; they run on one thread while other work (the folds of a cross-validation) can use
-//! the others. Predicted levels always come from the pairwise vote (as scikit-learn's predict), so
-//! they agree with the models fitted without probabilities; the probabilities' argmax can differ.
+//! reproducible as long as nothing else in the process calls rand() meanwhile (nothing in hazsim
+//! does); they run on one thread while other work (the folds of a cross-validation) can use the
+//! others. hazsim asks for probabilities only where they are stored: the language cache's final
+//! model. Table II and the K-fold likelihood need levels only and skip the ~5× cost. Predicted
+//! levels always come from the pairwise vote (as scikit-learn's predict), so they agree with the
+//! models fitted without probabilities; the probabilities' argmax can differ.
 
 #include "hazsim/classifier.hpp"
 
