@@ -17,7 +17,12 @@ echo "== Data loading, repeated in one process (Google Benchmark)"
 
 echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
 echo "   SVM-rbf fit per libsvm kernel cache size (MB); one run each, wall seconds, $(nproc) cores"
-hazsim_output=$("$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Language|BM_SvmRbf' | tee /dev/stderr)
+# Each part's output is shown as it comes and kept for the comparison (a `tee /dev/stderr` would
+# reopen, and so truncate, a log file that stderr is redirected to).
+shown=$(mktemp)
+trap 'rm -f "$shown"' EXIT
+"$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Language|BM_SvmRbf' | tee "$shown"
+hazsim_output=$(cat "$shown")
 hazsim_table=$(awk '/^BM_LanguageTable/ { print $2 }' <<<"$hazsim_output")
 hazsim_folds=$(awk '/^BM_LanguageLikelihood9Fold/ { print $2 }' <<<"$hazsim_output")
 
@@ -30,9 +35,10 @@ if ! /usr/bin/python3 -c 'import sklearn' 2>/dev/null; then
 fi
 folds=()
 [ -n "${HAZSIM_BENCH_SKLEARN_FOLDS:-}" ] && folds=(--folds "$HAZSIM_BENCH_SKLEARN_FOLDS")
-sklearn_output=$(/usr/bin/python3 bench/sklearn_language.py "$CACHE/dataset.h5" "$CACHE/glove.6B.100d.h5" "${folds[@]}" | tee /dev/stderr)
+/usr/bin/python3 bench/sklearn_language.py "$CACHE/dataset.h5" "$CACHE/glove.6B.100d.h5" "${folds[@]}" | tee "$shown"
+sklearn_output=$(cat "$shown")
 sklearn_table=$(awk '/^sklearn table/ { print $(NF - 1) }' <<<"$sklearn_output")
-sklearn_folds=$(awk '/-fold SVM-rbf likelihood/ { print $(NF - 9) }' <<<"$sklearn_output")
+sklearn_folds=$(awk '/-fold SVM-rbf likelihood/ { print $5 }' <<<"$sklearn_output")
 awk -v h="$hazsim_table" -v s="$sklearn_table" \
   'BEGIN { printf "Table II: hazsim %.1f s, scikit-learn %.1f s: scikit-learn takes %.1f times as long\n", h, s, s / h }'
 if [ -n "$sklearn_folds" ]; then
