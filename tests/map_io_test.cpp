@@ -97,6 +97,10 @@ TEST(NodeLink, ErrorsNameTheFileAndTheElement) {
               HasSubstr("links[1]: duplicate link"));
   EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 2, "length": -1}]})"),
               HasSubstr("links[0]: negative length"));
+  EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 2, "length": 1e300}]})"),
+              HasSubstr("links[0]: length 1e+300 is above 1e+12 m"));
+  EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1, "x": 0, "y": -2e12}], "links": []})"),
+              HasSubstr("nodes[0]: vertex '1' lies at (0, -2e+12), beyond ±1e+12 m"));
   EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 2, "length": 1e999}]})"),
               HasSubstr("m.json: line 1, column 82: number 1e999 is not finite (it overflows a double)"));
   EXPECT_THAT(node_link_error("{\"nodes\": [{\"id\": 1,\n \"x\": -1e999, \"y\": 0}], \"links\": []}"),

@@ -2,6 +2,8 @@
 
 #include "hazsim/error.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -117,6 +119,11 @@ VertexIndex GraphBuilder::add_vertex(Vertex vertex, std::string_view place) {
   if (vertex.has_position && !(std::isfinite(vertex.x) && std::isfinite(vertex.y))) {
     throw InputError(origin_, place, "vertex '" + vertex.id + "' has a non-finite coordinate");
   }
+  if (vertex.has_position && (std::abs(vertex.x) > kMaxMapCoordinate || std::abs(vertex.y) > kMaxMapCoordinate)) {
+    throw InputError(origin_, place,
+                     fmt::format("vertex '{}' lies at ({:g}, {:g}), beyond ±{:g} m", vertex.id, vertex.x, vertex.y,
+                                 kMaxMapCoordinate));
+  }
   if (vertices_.size() >= kNoVertex - 1) {
     throw InputError(origin_, place, "too many vertices");
   }
@@ -148,7 +155,10 @@ void GraphBuilder::add_link(std::string_view source_id, std::string_view target_
     throw InputError(origin_, place, "length is not finite");
   }
   if (length && *length < 0) {
-    throw InputError(origin_, place, "negative length " + std::to_string(*length));
+    throw InputError(origin_, place, fmt::format("negative length {:g}", *length));
+  }
+  if (length && *length > kMaxLinkLength) {
+    throw InputError(origin_, place, fmt::format("length {:g} is above {:g} m", *length, kMaxLinkLength));
   }
   const bool swap = !directed_ && target < source;
   const std::uint64_t key = swap ? pair_key(target, source) : pair_key(source, target);

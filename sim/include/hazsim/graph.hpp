@@ -25,6 +25,12 @@ using ArcIndex = std::uint32_t;
 //! "No vertex": what a planner returns when no exit can be reached.
 inline constexpr VertexIndex kNoVertex = std::numeric_limits<VertexIndex>::max();
 
+//! The largest coordinate magnitude and the longest given link length a map may hold, in metres
+//! (10¹² m, far beyond any building): with them every derived length, and every sum of lengths
+//! and times along a mission, stays a finite number.
+inline constexpr double kMaxMapCoordinate = 1e12;
+inline constexpr double kMaxLinkLength = 1e12;
+
 //! One location of the map.
 struct Vertex {
   std::string id;          //!< the id as written in the map file (an integer id as its decimal text)
@@ -107,9 +113,10 @@ public:
   //! Starts from an existing graph, to add vertices and links to it (scenario map additions).
   GraphBuilder(std::string origin, const Graph& base);
 
-  //! Rejects a duplicate id and non-finite coordinates.
+  //! Rejects a duplicate id and coordinates that are not finite or beyond ±kMaxMapCoordinate.
   VertexIndex add_vertex(Vertex vertex, std::string_view place);
-  //! Rejects unknown ids, self-loops, a duplicate link and a length that is not finite and ≥ 0.
+  //! Rejects unknown ids, self-loops, a duplicate link and a length that is not finite, negative
+  //! or above kMaxLinkLength.
   void add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
                 std::string_view place);
   //! Marks the vertex with this id as an exit (or not).
