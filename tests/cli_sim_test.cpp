@@ -82,6 +82,35 @@ TEST(CliMap, ErrorsAreOneLine) {
   EXPECT_FALSE(fs::exists(dir / "out.json"));
 }
 
+TEST(CliMap, GenerateGridWritesAMapThatLoads) {
+  testing::TempDir dir;
+  const std::string file = (dir / "grid.json").string();
+  const ProcessResult generated = run_hazsim({"map", "generate", "grid", "--rows", "5", "--cols", "4", "--out", file});
+  ASSERT_EQ(generated.exit_status, 0) << generated.standard_error;
+  EXPECT_THAT(generated.standard_output, HasSubstr("20 vertices, 31 links, exits 2, 8, 11, 18; centre vertex 10"));
+  const ProcessResult info = run_hazsim({"map", "info", file, "--json"});
+  ASSERT_EQ(info.exit_status, 0) << info.standard_error;
+  const auto stats = nlohmann::json::parse(info.standard_output);
+  EXPECT_EQ(stats["vertices"], 20);
+  EXPECT_EQ(stats["exits"].size(), 4u);
+}
+
+TEST(CliMap, GenerateGridRefusesBadArgumentsInOneLine) {
+  testing::TempDir dir;
+  const std::string file = (dir / "grid.json").string();
+  expect_one_line_error(run_hazsim({"map", "generate", "grid", "--rows", "0", "--cols", "4", "--out", file}),
+                        "a grid needs at least one row and one column, not 0 × 4");
+  expect_one_line_error(run_hazsim({"map", "generate", "grid", "--rows", "-3", "--cols", "4", "--out", file}),
+                        "--rows");
+  expect_one_line_error(run_hazsim({"map", "generate", "grid", "--rows", "5000", "--cols", "5000", "--out", file}),
+                        "25000000 vertices; at most 10000000");
+  expect_one_line_error(run_hazsim({"map", "generate", "grid", "--rows", "3", "--cols", "3", "--spacing", "0",
+                                    "--out", file}),
+                        "the spacing must be positive");
+  expect_one_line_error(run_hazsim({"map", "generate", "grid", "--rows", "3", "--out", file}), "--cols is required");
+  EXPECT_FALSE(fs::exists(file));
+}
+
 TEST(CliSweep, WritesResultsAndSummaries) {
   SmallInputs inputs;
   const fs::path out = inputs.dir / "out";

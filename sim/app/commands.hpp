@@ -7,7 +7,7 @@
 namespace hazsim::cli {
 
 void add_data_command(CLI::App& app);
-//! `hazsim map info|export`: describing and converting maps.
+//! `hazsim map info|export|generate`: describing, converting and generating maps.
 void add_map_command(CLI::App& app);
 //! `hazsim sweep`: every (planner, modality, τ) cell of a scenario; results.h5 and summaries.
 void add_sweep_command(CLI::App& app);

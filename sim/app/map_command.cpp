@@ -1,9 +1,10 @@
-// `hazsim map …`: describing and converting maps.
+// `hazsim map …`: describing, converting and generating maps.
 
 #include "commands.hpp"
 
 #include "hazsim/error.hpp"
 #include "hazsim/graph_stats.hpp"
+#include "hazsim/map_generators.hpp"
 #include "hazsim/map_io.hpp"
 #include "hazsim/paths.hpp"
 #include "hazsim/scenario.hpp"
@@ -58,6 +59,14 @@ LoadedMap load_map(const MapChoice& choice) {
   return {read_map(file, choice.edges), file.stem().string()};
 }
 
+std::string exit_ids(const Graph& graph) {
+  std::string ids;
+  for (VertexIndex exit : graph.exits()) {
+    ids += (ids.empty() ? "" : ", ") + graph.vertex(exit).id;
+  }
+  return ids;
+}
+
 void add_info(CLI::App& map) {
   auto choice = std::make_shared<MapChoice>();
   auto json = std::make_shared<bool>(false);
@@ -88,13 +97,34 @@ void add_export(CLI::App& map) {
   });
 }
 
+void add_generate(CLI::App& map) {
+  auto* generate = map.add_subcommand("generate", "Write a map made by a rule, as node-link JSON");
+  generate->require_subcommand(1);
+  auto spec = std::make_shared<GridSpec>();
+  auto output = std::make_shared<std::string>();
+  auto* grid = generate->add_subcommand(
+      "grid", "An R x C grid of 4-neighbour links, spacing metres apart; exits in the middle of each outer wall");
+  // Ranges are checked by grid_map, whose message names the problem.
+  grid->add_option("--rows", spec->rows, "rows R (≥ 1)")->required();
+  grid->add_option("--cols", spec->columns, "columns C (≥ 1; R·C ≤ 10⁷)")->required();
+  grid->add_option("--spacing", spec->spacing, "metres between neighbours (default 1)");
+  grid->add_option("--out", *output, "output .json file")->required();
+  grid->callback([spec, output] {
+    const Graph graph = grid_map(*spec);
+    write_node_link(graph, *output, fmt::format("grid {}x{}", spec->rows, spec->columns));
+    fmt::print("map: {} ({} × {} grid: {} vertices, {} links, exits {}; centre vertex {})\n", *output, spec->rows,
+               spec->columns, graph.vertex_count(), graph.links().size(), exit_ids(graph), grid_centre(*spec));
+  });
+}
+
 } // namespace
 
 void add_map_command(CLI::App& app) {
-  auto* map = app.add_subcommand("map", "Describe and convert building maps");
+  auto* map = app.add_subcommand("map", "Describe, convert and generate building maps");
   map->require_subcommand(1);
   add_info(*map);
   add_export(*map);
+  add_generate(*map);
 }
 
 } // namespace hazsim::cli
