@@ -15,6 +15,10 @@ int main(int argc, char** argv) {
                "hazsim"};
   app.set_version_flag("--version", hazsim::version_text());
   app.require_subcommand(1);
+  // A command-line mistake is bad input like any other: one line, exit status 2.
+  app.failure_message([](const CLI::App*, const CLI::Error& error) {
+    return fmt::format("hazsim: error: {} (see --help)\n", error.what());
+  });
   hazsim::cli::add_data_command(app);
   hazsim::cli::add_perceive_language_commands(hazsim::cli::perceive_group(app));
   hazsim::cli::add_perceive_vision_command(hazsim::cli::perceive_group(app));
