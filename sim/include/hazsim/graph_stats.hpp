@@ -28,8 +28,9 @@ struct GraphStats {
   bool strongly_connected = false;     //!< every vertex reaches every other
 };
 
-//! Above this many vertices the diameters are lower bounds (all-pairs search is O(V·A)).
-inline constexpr std::size_t kExactDiameterLimit = 20000;
+//! Above this many vertices the diameters are lower bounds (all-pairs search is O(V·A)): at 2000
+//! vertices the exact search takes well under a second, at 10⁴ (a 100 × 100 grid) about a minute.
+inline constexpr std::size_t kExactDiameterLimit = 2000;
 
 GraphStats compute_graph_stats(const Graph& graph);
 
