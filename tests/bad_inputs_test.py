@@ -1,7 +1,8 @@
 """The bad-input catalogue: every file under tests/bad_inputs/ beside its NAME.expect.
 
 An .expect file holds
-    args: the hazsim arguments, with {input} for the case file and {out} for an empty directory
+    args: the hazsim arguments, with {input} for the case file, {here} for its directory (where
+          helper files such as a scenario naming the case lie) and {out} for an empty directory
     error: text the one-line message must contain
 For every case hazsim must exit with status 2, print nothing on stdout and exactly one line on
 stderr ("hazsim: error: …" containing the expected text), leave the case file unchanged and create
@@ -48,7 +49,7 @@ def listing(directory):
 
 class BadInputCatalogueTest(unittest.TestCase):
     def test_catalogue_is_large_enough(self):
-        self.assertGreaterEqual(len(list(cases())), 40)
+        self.assertGreaterEqual(len(list(cases())), 90)
 
     def test_every_case_fails_cleanly(self):
         for expect in cases():
@@ -57,7 +58,8 @@ class BadInputCatalogueTest(unittest.TestCase):
                 self.assertTrue(os.path.exists(case), f"{case} is missing")
                 args_template, error = read_expectation(expect)
                 with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as results:
-                    args = [arg.replace("{input}", case).replace("{out}", out) for arg in shlex.split(args_template)]
+                    args = [arg.replace("{input}", case).replace("{here}", os.path.dirname(case)).replace("{out}", out)
+                            for arg in shlex.split(args_template)]
                     before = digest(case)
                     environment = dict(os.environ, HAZSIM_RESULTS=results)
                     run = subprocess.run([HAZSIM, *args], capture_output=True, text=True, env=environment,

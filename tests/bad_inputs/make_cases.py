@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the binary cases of the bad-input catalogue (pickles and HDF5 files).
+"""Writes the binary cases of the bad-input catalogue (pickles, HDF5 datasets and perception caches).
 
 Run with Debian's python3 (h5py) from this directory; the files it writes are committed, so the
 catalogue does not depend on this script at test time. Every case is synthetic: nothing here is
@@ -111,6 +111,31 @@ def datasets():
         stream.write(whole[: len(whole) // 3])
 
 
+def cache_file(name, filetype, version=1):
+    """A perception cache that fails its layout check (the simulator checks filetype and version first)."""
+    with h5py.File(os.path.join(HERE, "caches", name), "w") as f:
+        f.attrs["filetype"] = filetype
+        f.attrs["version"] = np.int64(version)
+        f.create_group("images")
+
+
+def caches():
+    os.makedirs(os.path.join(HERE, "caches"), exist_ok=True)
+    cache_file("vision_version_2.h5", "hazsim-vision-cache", version=2)
+    cache_file("vision_is_a_language_cache.h5", "hazsim-language-cache")
+    cache_file("language_version_0.h5", "hazsim-language-cache", version=0)
+    cache_file("language_is_a_dataset.h5", "hazsim-dataset")
+    with h5py.File(os.path.join(HERE, "caches", "vision_no_filetype.h5"), "w") as f:
+        f.create_group("images")
+    with open(os.path.join(HERE, "caches", "vision_version_2.h5"), "rb") as stream:
+        whole = stream.read()
+    with open(os.path.join(HERE, "caches", "language_truncated.h5"), "wb") as stream:
+        stream.write(whole[: len(whole) // 3])
+    with open(os.path.join(HERE, "caches", "vision_binary_junk.h5"), "wb") as stream:
+        stream.write(bytes(range(256)) * 4)
+
+
 if __name__ == "__main__":
     pickles()
     datasets()
+    caches()
