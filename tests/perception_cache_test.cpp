@@ -7,6 +7,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace hazsim {
 namespace {
 
@@ -83,6 +85,66 @@ TEST(VisionCache, RoundTripsAndChecksPmfs) {
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("bad.h5: /images/confidence: row 0: does not sum to 1"));
   }
+}
+
+
+// Every PMF read from a cache is checked: finite, non-negative, summing to 1 within 1e-9 where
+// there is a prediction, all zero where there is none; each fold's likelihood column likewise.
+std::string vision_load_error(const VisionCache& cache) {
+  TempDir dir;
+  cache.save(dir / "bad.h5");
+  try {
+    VisionCache::load(dir / "bad.h5", cache.prediction.size());
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "the cache loaded";
+  return "";
+}
+
+VisionCache two_image_vision_cache() {
+  VisionCache cache;
+  cache.prediction = {4, 0};
+  cache.confidence = {DangerPmf{0.1, 0.1, 0.1, 0.6, 0.1}, DangerPmf{}};
+  cache.likelihood = small_likelihood();
+  cache.source = "surrogate";
+  cache.source_detail = "test";
+  return cache;
+}
+
+TEST(VisionCache, RefusesPmfsThatAreNotPmfs) {
+  VisionCache cache = two_image_vision_cache();
+  cache.confidence[0] = DangerPmf{0.1, 0.1, 0.1, 0.6, 0.1 + 1e-7};
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("/images/confidence: row 0: does not sum to 1 within 1e-9"));
+  cache = two_image_vision_cache();
+  cache.confidence[0] = DangerPmf{0.1, 0.1, -0.1, 0.8, 0.1};
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("row 0: negative or non-finite value"));
+  cache = two_image_vision_cache();
+  cache.confidence[0][2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("row 0: negative or non-finite value"));
+  cache = two_image_vision_cache();
+  cache.confidence[1] = DangerPmf{0, 1, 0, 0, 0};
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("row 1: has no prediction (level 0) but non-zero values"));
+  cache = two_image_vision_cache();
+  cache.prediction[1] = 6;
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("/images/prediction: row 1: level 6 outside 0..5"));
+}
+
+TEST(VisionCache, RefusesAFoldLikelihoodThatIsNotColumnStochastic) {
+  VisionCache cache = two_image_vision_cache();
+  auto matrix = LikelihoodMatrix::uniform();
+  cache.likelihood.per_fold = {matrix, matrix};
+  cache.likelihood.counts = {ConfusionCounts{}, ConfusionCounts{}};
+  {
+    TempDir dir;
+    cache.save(dir / "good.h5");
+    EXPECT_NO_THROW(VisionCache::load(dir / "good.h5", 2));
+  }
+  matrix.at(2, 3) = 0.5; // column 3 now sums to 1.3
+  cache.likelihood.per_fold[1] = matrix;
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("/likelihood/per_fold: fold 1: a column is neither a PMF"));
+  cache.likelihood.mean = matrix;
+  EXPECT_THAT(vision_load_error(cache), HasSubstr("/likelihood/mean: is not a likelihood"));
 }
 
 } // namespace

@@ -216,6 +216,22 @@ TEST_F(ScenarioTest, VisionNeedsAnEstimateOfEveryPoolImage) {
                                      "but image test/fire/img3.png"));
 }
 
+TEST_F(ScenarioTest, LanguageNeedsAUsableWordOfEveryPoolImage) {
+  LanguageCache language = testing::small_language_cache(inputs.dataset);
+  for (std::size_t k = 0; k < inputs.dataset.keywords().size(); ++k) {
+    if (inputs.dataset.keywords()[k].image == 2 && language.kind[k] == KeywordKind::single_word) {
+      language.kind[k] = KeywordKind::out_of_vocabulary; // "fire", "smoke", "heat": no vector, no prediction
+      language.prediction[k] = 0;
+      language.probabilities[k] = DangerPmf{};
+    }
+  }
+  language.save(inputs.dir / "language.h5");
+  const std::string text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nmodalities = [\"VL-1\"]\n");
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "VL-1") + " (planners[0].modalities[0]): VL-1 needs words a human "
+                                     "can say about every pool image, but image test/fire/img2.png of scene "
+                                     "Fire/Hall_2 has no usable single word"));
+}
+
 TEST_F(ScenarioTest, PlannersByNameWithCheckedParameters) {
   std::string text = inputs.scenario_text("\n[[planners]]\nname = \"a-star\"\nmodalities = [\"vision\"]\n");
   EXPECT_THAT(error(text), HasSubstr("(planners[0].name): unknown planner 'a-star' (known: risk-aware, shortest-path)"));

@@ -87,6 +87,10 @@ void Experiment::resolve_pools() {
       const auto& images = images_of_scene[found->second];
       pool.insert(pool.end(), images.begin(), images.end());
     }
+    if (pool.empty()) { // a scene without images cannot come from a dataset file, but be sure
+      throw InputError(scenario_.file.string(), fmt::format("line {} (segments[{}])", segment.line, s),
+                       "segment '" + segment.name + "' has no image to draw: its scenes hold no test image");
+    }
     std::sort(pool.begin(), pool.end());
     dataset_pools.push_back(std::move(pool));
   }
@@ -134,6 +138,12 @@ void Experiment::check_modalities() const {
         throw InputError(scenario_.file.string(), place,
                          fmt::format("{} needs a vision estimate of every pool image, but {} has none in {}",
                                      modality.name(), describe(*without_vision), inputs_.vision_file));
+      }
+      if (modality.uses_language() && model.word_count(fewest) == 0) {
+        throw InputError(scenario_.file.string(), place,
+                         fmt::format("{} needs words a human can say about every pool image, but {} has no usable "
+                                     "single word (none of its keywords is a single word with a prediction in {})",
+                                     modality.name(), describe(fewest), inputs_.language_file));
       }
       if (modality.uses_language() && static_cast<std::uint32_t>(modality.words) > model.word_count(fewest)) {
         throw InputError(scenario_.file.string(), place,

@@ -6,6 +6,24 @@ namespace hazsim {
 namespace {
 constexpr auto kCells = static_cast<std::size_t>(kDangerLevels * kDangerLevels);
 constexpr auto kLevels = static_cast<hsize_t>(kDangerLevels);
+
+// One fold's l(i|d): each column a PMF, or all zero when the fold held no item of level d.
+bool is_fold_likelihood(const LikelihoodMatrix& matrix) {
+  for (int d = 1; d <= kDangerLevels; ++d) {
+    double sum = 0;
+    for (int i = 1; i <= kDangerLevels; ++i) {
+      const double value = matrix(i, d);
+      if (!std::isfinite(value) || value < 0) {
+        return false;
+      }
+      sum += value;
+    }
+    if (sum != 0 && std::abs(sum - 1.0) > 1e-9) {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 StoredLikelihood stored_likelihood(const CrossValidatedLikelihood& likelihood, std::string truth) {
@@ -52,6 +70,10 @@ StoredLikelihood read_likelihood(const h5::Node& group) {
   }
   for (std::size_t f = 0; f < k; ++f) {
     likelihood.per_fold.push_back(matrix_at(per_fold, f * kCells));
+    if (!is_fold_likelihood(likelihood.per_fold.back())) {
+      group.fail("per_fold", "fold " + std::to_string(f) +
+                                 ": a column is neither a PMF (finite, ≥ 0, sum 1 within 1e-9) nor all zero");
+    }
     ConfusionCounts fold_counts{};
     for (std::size_t cell = 0; cell < kCells; ++cell) {
       fold_counts[cell / kDangerLevels][cell % kDangerLevels] = counts[f * kCells + cell];

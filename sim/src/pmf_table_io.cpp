@@ -1,5 +1,7 @@
 #include "hazsim/pmf_table_io.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <string>
 
@@ -36,7 +38,11 @@ void read_estimates(const h5::Node& group, std::string_view pmf_name, std::size_
       total += value;
     }
     if (prediction[i] != 0 && std::abs(total - 1.0) > 1e-9) {
-      group.fail(pmf_name, "row " + std::to_string(i) + ": does not sum to 1 (sum " + std::to_string(total) + ")");
+      group.fail(pmf_name, fmt::format("row {}: does not sum to 1 within 1e-9 (sum {:.17g})", i, total));
+    }
+    // A row without an estimate holds no PMF; a non-zero one means the two datasets disagree.
+    if (prediction[i] == 0 && total != 0) {
+      group.fail(pmf_name, fmt::format("row {}: has no prediction (level 0) but non-zero values", i));
     }
   }
 }
