@@ -36,6 +36,9 @@ echo
 echo "== Replanning: one risk-aware replan on the school and on grids (Google Benchmark)"
 "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Replan' --benchmark_min_time=1
 
+echo
+tools/grid_bench.sh
+
 echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
 echo "   SVM-rbf fit per libsvm kernel cache size (MB); one run each, wall seconds, $(nproc) cores"
 # Each part's output is shown as it comes and kept for the comparison (a `tee /dev/stderr` would

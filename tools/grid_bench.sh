@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Resource limits on a large generated map (part of `make bench`; runs alone too): a 316 × 317 grid
+# (100,172 vertices, exits in the middle of each outer wall) is generated, loaded, and swept for 10
+# runs per cell from its centre. Reports wall time and peak resident memory of each step (GNU time)
+# beside the sweep's own peak-memory line; the limit to compare against is 2 GiB.
+#   GRID_ROWS, GRID_COLS   grid size (default 316 × 317)
+#   GRID_RUNS              runs per cell (default 10)
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
+RESULTS="${HAZSIM_RESULTS:-results}"
+ROWS=${GRID_ROWS:-316}
+COLS=${GRID_COLS:-317}
+RUNS=${GRID_RUNS:-10}
+cd "$ROOT"
+WORK=$(mktemp -d)
+trap 'rm -rf "$WORK"' EXIT
+
+# Runs a command under GNU time; prints its wall time and peak RSS, keeps its output in $WORK/out.
+measured() {
+  local label=$1
+  shift
+  /usr/bin/time -v -o "$WORK/time" "$@" >"$WORK/out"
+  awk -v label="$label" -F': ' '
+    /Elapsed \(wall clock\)/ { n = split($2, t, ":"); wall = (n == 3 ? t[1] * 3600 + t[2] * 60 + t[3] : t[1] * 60 + t[2]) }
+    /Maximum resident set size/ { rss = $2 / 1024 }
+    END { printf "   %-28s wall %7.2f s, peak RSS %7.1f MiB\n", label, wall, rss }' "$WORK/time"
+}
+
+echo "== A ${ROWS} × ${COLS} grid map: generate, load, and a ${RUNS}-run sweep (limit: 2 GiB)"
+measured "map generate grid" "$BUILD/hazsim" map generate grid --rows "$ROWS" --cols "$COLS" --out "$WORK/grid.json"
+sed 's/^/   /' "$WORK/out"
+centre=$(grep -oP 'centre vertex \K[0-9]+' "$WORK/out")
+measured "map info (load + statistics)" "$BUILD/hazsim" map info "$WORK/grid.json"
+
+# The western half burns, the rest is intact; modalities that need perception caches only when
+# they exist (make experiment builds them).
+modalities='"no-sensor", "full-knowledge", "oracle"'
+caches=()
+if [ -f "$RESULTS/perception/language_cache.h5" ] && [ -f "$RESULTS/perception/vision_cache.h5" ]; then
+  modalities='"no-sensor", "vision", "VL-3", "full-knowledge", "oracle"'
+  caches=(--language-cache "$RESULTS/perception/language_cache.h5" --vision-cache "$RESULTS/perception/vision_cache.h5")
+fi
+{
+  printf 'name = "grid-bench"\nseed = 1\nruns = %s\ntaus = [2]\nstart = %s\n\n[map]\nfile = "grid.json"\n\n' "$RUNS" "$centre"
+  printf '[[segments]]\nname = "west, burning"\nscenes = ["TheFinalDestination/BurningRoom_111"]\nvertices = ['
+  awk -v rows="$ROWS" -v cols="$COLS" 'BEGIN { sep = ""; for (r = 0; r < rows; ++r) for (c = 0; c < cols / 2 - 1; ++c) { printf "%s%d", sep, r * cols + c; sep = ", " } }'
+  printf ']\n\n[[segments]]\nname = "the rest"\nvertices = "remaining"\nscenes = ["Titanic/FancyInterior_59"]\n\n'
+  printf '[[planners]]\nname = "risk-aware"\nmodalities = [%s]\n\n' "$modalities"
+  printf '[[planners]]\nname = "shortest-path"\nmodalities = ["no-sensor"]\n'
+} >"$WORK/grid.toml"
+measured "sweep (${RUNS} runs per cell)" "$BUILD/hazsim" sweep "$WORK/grid.toml" --out "$WORK/results" --quiet "${caches[@]}"
+grep '^simulated' "$WORK/out" | sed 's/^/   /'
