@@ -100,6 +100,10 @@ TEST(Fusion, SurvivalProbabilitySumsUpToTau) {
   EXPECT_NEAR(survival_probability(pmf, 1), 0.1, 1e-15);
   EXPECT_NEAR(survival_probability(pmf, 3), 0.6, 1e-15);
   EXPECT_NEAR(survival_probability(pmf, 5), 1.0, 1e-15);
+  // Rounding can make a PMF's entries sum to a little above 1; a probability stays at most 1.
+  const DangerPmf rounded{std::nextafter(0.5, 1.0), std::nextafter(0.5, 1.0), 0, 0, 0};
+  EXPECT_GT(rounded[0] + rounded[1], 1.0);
+  EXPECT_EQ(survival_probability(rounded, 5), 1.0);
   EXPECT_EQ(most_probable_level(pmf), 3);
 }
 

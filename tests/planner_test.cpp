@@ -119,6 +119,20 @@ TEST(RiskAware, ClampsAtEpsilonSoThatOneDeadlyVertexBeatsTwo) {
   EXPECT_THROW(RiskAwarePlanner(0.0), std::invalid_argument);
 }
 
+// Fuzz finding (scenario_toml): a fused PMF summing to 1 + 1 ulp gave ŝ > 1 at τ = 5, a weight
+// −log ŝ < 0, and the search around a cycle of such vertices never settled.
+TEST(RiskAware, SurvivalAboveOneWeighsNothingAndTheSearchEnds) {
+  const Graph graph = ladder();
+  Beliefs beliefs(graph);
+  const double above_one = std::nextafter(1.0, 2.0);
+  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+    beliefs.set(graph, graph.vertex(v).id.c_str(), above_one);
+  }
+  RiskAwarePlanner planner;
+  EXPECT_EQ(planner.weight(above_one), 0.0);
+  EXPECT_NE(ask(planner, graph, beliefs, "s"), kNoVertex);
+}
+
 TEST(RiskAware, RecomputesWhenTheBeliefRevisionChanges) {
   const Graph graph = ladder();
   Beliefs beliefs(graph);

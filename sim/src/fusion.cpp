@@ -59,7 +59,9 @@ double survival_probability(const DangerPmf& pmf, int tau) {
   for (int d = 1; d <= std::min(tau, kDangerLevels); ++d) {
     survival += pmf[static_cast<std::size_t>(d - 1)];
   }
-  return survival;
+  // A PMF's entries may sum to 1 + a few ulps; a probability above 1 would make a planner's
+  // weight -log s negative (a negative cycle for a shortest-path search).
+  return std::min(survival, 1.0);
 }
 
 int most_probable_level(const DangerPmf& pmf) {

@@ -12,7 +12,9 @@ RiskAwarePlanner::RiskAwarePlanner(double epsilon) : epsilon_(epsilon) {
   }
 }
 
-double RiskAwarePlanner::weight(double survival) const { return -std::log(std::max(survival, epsilon_)); }
+// Clamped to [epsilon, 1] so that every weight is finite and ≥ 0, as the search requires (a
+// survival of 1 + 1e-16 gave -2e-16, and a cycle of such arcs never settled).
+double RiskAwarePlanner::weight(double survival) const { return -std::log(std::clamp(survival, epsilon_, 1.0)); }
 
 void RiskAwarePlanner::begin_mission(const MissionStart& start) {
   (void)start;

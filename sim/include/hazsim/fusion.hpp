@@ -43,7 +43,7 @@ private:
   int observations_ = 0;
 };
 
-//! Σ_{d ≤ τ} pmf(d): the estimated chance of surviving a location at tolerance τ.
+//! Σ_{d ≤ τ} pmf(d), at most 1: the estimated chance of surviving a location at tolerance τ.
 double survival_probability(const DangerPmf& pmf, int tau);
 
 //! The level with the highest probability; ties go to the lower level.

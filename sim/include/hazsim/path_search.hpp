@@ -7,7 +7,8 @@
 //! Costs are compared lexicographically as (cost, arcs): among equally cheap paths the one with
 //! fewer arcs wins, and a remaining tie goes to the successor with the lower vertex index. This
 //! makes every choice deterministic, including when all costs are zero (τ = 5, ŝ = 1 everywhere).
-//! The search object owns its work arrays and reuses them, so a replan allocates nothing.
+//! The search object owns its work arrays and reuses them, so a replan allocates nothing. Costs must
+//! be non-negative (a negative cycle would never settle).
 
 #include "hazsim/graph.hpp"
 

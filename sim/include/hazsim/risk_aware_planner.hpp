@@ -27,7 +27,7 @@ public:
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
 
-  //! The weight of entering a vertex whose estimated survival is ŝ: −log max(ŝ, ε).
+  //! The weight of entering a vertex whose estimated survival is ŝ: −log clamp(ŝ, ε, 1), never negative.
   double weight(double survival) const;
 
 private:
