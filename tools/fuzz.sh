@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make fuzz`: every libFuzzer target in tests/fuzz for FUZZ_SECONDS (default 60) each, starting
 # from its seed corpus (copied, so the committed seeds stay as they are). Prints executions per
-# target; a crash stops the run and leaves the reproducer in build-fuzz/findings/<target>/.
+# target; a crash, or an input running over 30 s (a hang), stops the run and leaves the reproducer
+# in build-fuzz/findings/<target>/.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
@@ -21,7 +22,7 @@ for corpus in tests/fuzz/corpus/*/; do
   mkdir -p "$work" "$findings"
   cp -n "$corpus"* "$work/" 2>/dev/null || true
   log="$BUILD/findings/$target.log"
-  if ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -max_total_time="$SECONDS_PER_TARGET" \
+  if ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -max_total_time="$SECONDS_PER_TARGET" -timeout=30 \
        -artifact_prefix="$findings/" -print_final_stats=1 "$work" >"$log" 2>&1; then
     printf '%-16s %10s executions in %s s, corpus %s files\n' "$target" \
       "$(grep -oP 'stat::number_of_executed_units:\s*\K[0-9]+' "$log")" "$SECONDS_PER_TARGET" "$(ls "$work" | wc -l)"
