@@ -15,6 +15,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using testing::line_count;
+using testing::expect_one_line_error;
 using testing::run_hazsim;
 using testing::SyntheticLanguageFiles;
 
@@ -29,13 +30,6 @@ struct CliWorld {
   }
   ProcessResult run(const std::vector<std::string>& arguments) const { return run_hazsim(inputs(arguments), environment); }
 };
-
-void expect_one_line_error(const ProcessResult& result, const std::string& part) {
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_THAT(result.standard_error, StartsWith("hazsim: error: "));
-  EXPECT_THAT(result.standard_error, HasSubstr(part));
-  EXPECT_EQ(line_count(result.standard_error), 1) << result.standard_error;
-}
 
 TEST(CliPerceiveLanguage, BuildsOnceThenIsUpToDateAndRebuildsWhenAParameterChanges) {
   CliWorld world;

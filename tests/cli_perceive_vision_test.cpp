@@ -17,15 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using testing::expect_one_line_error;
 using testing::run_hazsim;
 using testing::TempDir;
-
-void expect_one_line_error(const ProcessResult& result, const std::string& expected) {
-  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
-  EXPECT_EQ(testing::line_count(result.standard_error), 1) << result.standard_error;
-  EXPECT_THAT(result.standard_error, HasSubstr(expected));
-  EXPECT_EQ(result.standard_output, "");
-}
 
 std::vector<std::string> results_in(const TempDir& dir) { return {"HAZSIM_RESULTS=" + (dir / "results").string()}; }
 

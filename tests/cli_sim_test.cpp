@@ -19,16 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using testing::expect_one_line_error;
 using testing::run_hazsim;
 using testing::SmallInputs;
-
-void expect_one_line_error(const ProcessResult& result, const std::string& expected) {
-  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
-  EXPECT_EQ(testing::line_count(result.standard_error), 1) << result.standard_error;
-  EXPECT_THAT(result.standard_error, StartsWith("hazsim: error: "));
-  EXPECT_THAT(result.standard_error, HasSubstr(expected));
-  EXPECT_EQ(result.standard_output, "");
-}
 
 std::vector<std::string> input_options(const SmallInputs& inputs) {
   return {"--dataset", inputs.files.dataset, "--language-cache", inputs.files.language_cache, "--vision-cache",

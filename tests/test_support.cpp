@@ -2,6 +2,7 @@
 
 #include "hazsim/paths.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -43,6 +44,14 @@ int line_count(const std::string& text) {
   }
   int lines = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   return text.back() == '\n' ? lines : lines + 1;
+}
+
+void expect_one_line_error(const ProcessResult& result, const std::string& expected) {
+  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
+  EXPECT_EQ(line_count(result.standard_error), 1) << result.standard_error;
+  EXPECT_THAT(result.standard_error, ::testing::StartsWith("hazsim: error: "));
+  EXPECT_THAT(result.standard_error, ::testing::HasSubstr(expected));
+  EXPECT_EQ(result.standard_output, "");
 }
 
 namespace {

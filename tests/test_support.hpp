@@ -36,6 +36,10 @@ ProcessResult run_hazsim(const std::vector<std::string>& arguments,
 //! The number of lines in `text` (a final line without newline counts).
 int line_count(const std::string& text);
 
+//! What every bad input must give: exit status 2, one line on stderr starting "hazsim: error: "
+//! and containing `expected`, nothing on stdout (no partial output).
+void expect_one_line_error(const ProcessResult& result, const std::string& expected);
+
 //! The real dataset and GloVe store, as prepared by `make setup` (loaded once per process).
 const Dataset& real_dataset();
 const EmbeddingStore& real_embeddings();

@@ -128,11 +128,12 @@ void run_cache(const LanguageOptions& options, const std::filesystem::path& data
     return;
   }
   const EmbeddingStore store = EmbeddingStore::load(store_file);
-  print_counts(language_tuples(dataset, keyword_features(dataset, store)));
   LanguageBuildTimes times;
   const LanguageCache cache =
       build_language_cache(dataset, store, settings, std::string(build_info().git_revision), &times);
   cache.save(output);
+  // Printed only once the cache is saved, so that a refused request prints nothing on stdout.
+  print_counts(language_tuples(dataset, keyword_features(dataset, store)));
   fmt::print("language cache: {} built in {:.1f} s ({}-fold likelihood {:.1f} s, final model with probabilities "
              "{:.1f} s, concurrently; {} threads)\n",
              output.string(), times.total, settings.folds, times.likelihood, times.final_model, available_threads());
