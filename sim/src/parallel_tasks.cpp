@@ -12,13 +12,12 @@ namespace {
 
 void run_as_taskloop(std::size_t count, const std::function<void(std::size_t)>& body,
                      std::vector<std::exception_ptr>& failures) {
-  const auto n = static_cast<long long>(count);
 #pragma omp taskloop grainsize(1) shared(body, failures)
-  for (long long i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {
     try {
-      body(static_cast<std::size_t>(i));
+      body(i);
     } catch (...) {
-      failures[static_cast<std::size_t>(i)] = std::current_exception(); // must not leave the task
+      failures[i] = std::current_exception(); // must not leave the task
     }
   }
 }
