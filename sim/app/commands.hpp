@@ -6,6 +6,12 @@
 
 namespace hazsim::cli {
 
+//! Thrown by a command that has said why it stops and ends with a status of its own (130 after
+//! SIGINT, as shells do); main returns `status` and prints nothing more.
+struct CommandExit {
+  int status = 1;
+};
+
 void add_data_command(CLI::App& app);
 //! `hazsim map info|export`: describing and converting maps.
 void add_map_command(CLI::App& app);

@@ -18,7 +18,8 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
       ->check(CLI::Range(1, 4096));
 }
 
-std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override) {
+std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override,
+                                                std::optional<RecordsMode> records_override) {
 #ifdef _OPENMP
   if (options.threads > 0) {
     omp_set_num_threads(options.threads);
@@ -29,7 +30,7 @@ std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options
   for (const std::string& plugin : options.plugins) {
     session->plugins.push_back(std::make_unique<PluginLibrary>(plugin, session->registry));
   }
-  session->loaded = load_experiment(options.scenario, options.files, session->registry, runs_override);
+  session->loaded = load_experiment(options.scenario, options.files, session->registry, runs_override, records_override);
   return session;
 }
 

@@ -30,6 +30,7 @@ struct ExperimentSession {
   const Experiment& experiment() const { return *loaded->experiment; }
 };
 
-std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override = 0);
+std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override = 0,
+                                                std::optional<RecordsMode> records_override = std::nullopt);
 
 } // namespace hazsim::cli

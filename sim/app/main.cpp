@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     const int status = app.exit(error);
     return status == 0 ? 0 : hazsim::kExitBadInput;
+  } catch (const hazsim::cli::CommandExit& exit) {
+    return exit.status;
   } catch (const hazsim::InputError& error) {
     fmt::print(stderr, "hazsim: error: {}\n", error.what());
     return hazsim::kExitBadInput;

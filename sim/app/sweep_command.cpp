@@ -1,17 +1,27 @@
-// `hazsim sweep SCENARIO`: every (planner, modality, τ) cell of a scenario, in parallel.
+// `hazsim sweep SCENARIO`: every (planner, modality, τ) cell of a scenario, in parallel, through
+// a crash-safe journal (sweep_journal.hpp): `--resume` continues an interrupted sweep, SIGINT and
+// SIGTERM stop it after the current block with the command that continues it.
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
 
+#include "hazsim/error.hpp"
 #include "hazsim/file_io.hpp"
 #include "hazsim/paths.hpp"
 #include "hazsim/resource_usage.hpp"
+#include "hazsim/result_guard.hpp"
 #include "hazsim/results_file.hpp"
 #include "hazsim/sweep.hpp"
+#include "hazsim/sweep_journal.hpp"
 #include "hazsim/sweep_summary.hpp"
+#include "hazsim/test_kill_point.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <csignal>
 #include <cstdio>
 #include <memory>
 #include <unistd.h>
@@ -24,6 +34,9 @@ struct SweepCommandOptions {
   std::string output;
   std::uint64_t runs = 0;
   std::uint64_t block_runs = 0;
+  std::string records; //!< "" = the scenario's
+  bool resume = false;
+  bool restart = false;
   bool quiet = false;
 };
 
@@ -52,30 +65,173 @@ std::function<void(const SweepProgress&)> progress_printer(bool quiet) {
   };
 }
 
-void run(const SweepCommandOptions& options) {
-  const auto session = open_session(options.experiment, options.runs);
-  const Experiment& experiment = session->experiment();
-  const std::filesystem::path directory =
-      options.output.empty() ? paths::results_directory() / experiment.scenario().name : std::filesystem::path(options.output);
+// SIGINT and SIGTERM only set this flag (a handler may touch nothing else); the sweep polls it
+// between blocks. It has static storage because a signal handler can reach nothing else.
+std::atomic<bool> stop_requested{false};
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void request_stop(int signal) {
+  stop_signal.store(signal);
+  stop_requested.store(true);
+}
+
+// Installs request_stop for SIGINT and SIGTERM while it lives. SA_RESETHAND: a second Ctrl-C
+// kills at once (the journal is consistent at every moment, so that is safe too).
+class StopOnSignals {
+public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = SA_RESETHAND;
+    sigaction(SIGINT, &action, &previous_interrupt_);
+    sigaction(SIGTERM, &action, &previous_terminate_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &previous_interrupt_, nullptr);
+    sigaction(SIGTERM, &previous_terminate_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+private:
+  struct sigaction previous_interrupt_ {};
+  struct sigaction previous_terminate_ {};
+};
+
+std::string shell_quoted(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_./=:@%+,-").find(c) != std::string_view::npos;
+  });
+  if (plain) {
+    return word;
+  }
+  std::string quoted = "'";
+  for (char c : word) {
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return quoted + "'";
+}
+
+// This very command line with --resume (and without --restart), to be run from the same directory.
+std::string resume_command() {
+  std::string command = "cd " + shell_quoted(std::filesystem::current_path().string()) + " &&";
+  std::string arguments;
+  try {
+    arguments = read_file("/proc/self/cmdline");
+  } catch (const InputError&) {
+    return "the same `hazsim sweep` command with --resume"; // no /proc: say it in words
+  }
+  std::size_t begin = 0;
+  while (begin < arguments.size()) {
+    const std::size_t end = arguments.find('\0', begin);
+    const std::string word = arguments.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    if (word != "--resume" && word != "--restart") {
+      command += " " + shell_quoted(word);
+    }
+    begin = end == std::string::npos ? arguments.size() : end + 1;
+  }
+  return command + " --resume";
+}
+
+// The journal to write to: a new one, or (with --resume) the interrupted sweep's, once checked.
+SweepJournal open_journal(const SweepCommandOptions& options, const Experiment& experiment,
+                          const std::filesystem::path& directory) {
+  const std::uint64_t runs = experiment.scenario().runs;
+  const std::size_t cells = experiment.cells().size();
+  if (options.resume) {
+    if (!SweepJournal::exists(directory)) {
+      const bool complete = std::filesystem::exists(directory / "results.h5");
+      throw UsageError(fmt::format("nothing to resume in {}: it holds no interrupted sweep{}", directory.string(),
+                                   complete ? " (its results.h5 is from a finished one)" : ""));
+    }
+    const JournalHeader found = SweepJournal::read_header(directory);
+    const std::uint64_t block_runs =
+        options.block_runs > 0 ? sweep_block_runs(runs, cells, options.block_runs) : found.block_runs;
+    if (const std::optional<std::string> refusal = resume_refusal(found, journal_header(experiment, block_runs))) {
+      throw UsageError(fmt::format("cannot resume the sweep in {}: {}", directory.string(), *refusal));
+    }
+    return SweepJournal::open(directory, experiment);
+  }
+  if (SweepJournal::exists(directory)) {
+    if (!options.restart) {
+      const JournalHeader found = SweepJournal::read_header(directory);
+      throw UsageError(fmt::format("{} holds an interrupted sweep of '{}' ({} runs): continue it with --resume, or "
+                                   "discard it with --restart",
+                                   directory.string(), found.scenario_name, found.runs));
+    }
+    std::filesystem::remove_all(SweepJournal::directory_of(directory));
+  }
+  return SweepJournal::create(directory, journal_header(experiment, sweep_block_runs(runs, cells, options.block_runs)),
+                              experiment);
+}
+
+void report_interruption(const SweepOutcome& outcome, const Experiment& experiment,
+                         const std::filesystem::path& directory) {
+  const int signal = stop_signal.load();
+  if (isatty(fileno(stderr)) == 1) {
+    fmt::print(stderr, "\n"); // end the progress bar's line
+  }
+  fmt::print(stderr, "hazsim: stopped by {} after {} of {} runs; the finished blocks are kept in {}\n",
+             signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.runs_done, experiment.scenario().runs,
+             SweepJournal::directory_of(directory).string());
+  fmt::print(stderr, "hazsim: to continue: {}\n", resume_command());
+  throw CommandExit{128 + (signal == 0 ? SIGINT : signal)};
+}
+
+// results.h5 from the journal's blocks (one in memory at a time), then the summaries.
+void write_results(const Experiment& experiment, const SweepJournal& journal, const SweepOutcome& outcome,
+                   const std::filesystem::path& directory, const std::vector<CellSummary>& cells) {
+  require_finite_cells(experiment, cells, (directory / "summary.csv").string());
   ResultsWriter writer(directory / "results.h5", experiment);
-  SweepOptions sweep;
-  sweep.block_runs = options.block_runs;
-  sweep.sink = &writer;
-  sweep.progress = progress_printer(options.quiet);
-  const SweepOutcome outcome = run_sweep(experiment, session->registry, sweep);
-  const std::vector<CellSummary> cells = summarise_cells(experiment, outcome);
+  journal.replay_records([&writer](const RunBlock& block) { writer.write_block(block); });
   writer.finish(cells);
   write_file_atomically(directory / "summary.csv", summary_csv(experiment, cells));
   write_file_atomically(directory / "summary.md", summary_markdown(experiment, cells));
+  (void)outcome;
+}
+
+void run(const SweepCommandOptions& options) {
+  const std::optional<RecordsMode> records =
+      options.records.empty() ? std::nullopt : parse_records_mode(options.records);
+  const auto session = open_session(options.experiment, options.runs, records);
+  const Experiment& experiment = session->experiment();
+  const std::filesystem::path directory =
+      options.output.empty() ? paths::results_directory() / experiment.scenario().name : std::filesystem::path(options.output);
+  SweepJournal journal = open_journal(options, experiment, directory);
+  if (journal.runs_done() > 0 && !options.quiet) {
+    fmt::print(stderr, "sweep: resuming at run {} of {}\n", journal.runs_done(), experiment.scenario().runs);
+  }
+  SweepOptions sweep;
+  sweep.block_runs = journal.header().block_runs;
+  sweep.sink = &journal;
+  sweep.progress = progress_printer(options.quiet);
+  sweep.first_run = journal.runs_done();
+  sweep.initial_totals = journal.totals();
+  sweep.stop_requested = &stop_requested;
+  const SweepOutcome outcome = [&] {
+    const StopOnSignals stop_on_signals;
+    return run_sweep(experiment, session->registry, sweep);
+  }();
+  if (outcome.interrupted) {
+    report_interruption(outcome, experiment, directory);
+  }
+  const std::vector<CellSummary> cells = summarise_cells(experiment, outcome);
+  write_results(experiment, journal, outcome, directory, cells);
+  test_kill_point("results-committed", 0);
+  journal.remove();
 
   fmt::print("{}", summary_text(experiment, cells));
   fmt::print("results: {}\nsummary: {}\n         {}\n", (directory / "results.h5").string(),
              (directory / "summary.csv").string(), (directory / "summary.md").string());
   const double seconds = std::max(outcome.seconds, 1e-9);
-  fmt::print("simulated {} missions ({} cells × {} runs) in {:.3f} s on {} threads: {:.0f} missions/s, "
+  const std::uint64_t simulated = outcome.missions_simulated;
+  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {:.0f} missions/s, "
              "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB\n",
-             outcome.missions, cells.size(), experiment.scenario().runs, outcome.seconds, outcome.threads,
-             static_cast<double>(outcome.missions) / seconds,
+             simulated, cells.size(), (simulated / std::max<std::size_t>(cells.size(), 1)),
+             sweep.first_run > 0 ? fmt::format(", resumed at run {}", sweep.first_run) : std::string(),
+             outcome.seconds, outcome.threads, static_cast<double>(simulated) / seconds,
              outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
              static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0));
 }
@@ -91,6 +247,15 @@ void add_sweep_command(CLI::App& app) {
   command->add_option("--runs", options->runs, "override the scenario's number of runs")->check(CLI::PositiveNumber);
   command->add_option("--block-runs", options->block_runs, "runs per block written (default: about 1/20 of the runs)")
       ->check(CLI::PositiveNumber);
+  command->add_option("--records", options->records,
+                      "all: keep every run's record in results.h5; none: per-cell results only, O(block) memory "
+                      "(default: the scenario's `records`, else all)")
+      ->check(CLI::IsMember({"all", "none"}));
+  auto* resume = command->add_flag("--resume", options->resume,
+                                   "continue the interrupted sweep in the output directory (same scenario, inputs and "
+                                   "hazsim; refused otherwise)");
+  command->add_flag("--restart", options->restart, "discard an interrupted sweep in the output directory and start afresh")
+      ->excludes(resume);
   command->add_flag("--quiet", options->quiet, "no progress display");
   command->callback([options] { run(*options); });
 }

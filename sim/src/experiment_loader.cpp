@@ -21,10 +21,14 @@ fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, 
 } // namespace
 
 std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file, const ExperimentFiles& files,
-                                                  const PlannerRegistry& registry, std::uint64_t runs_override) {
+                                                  const PlannerRegistry& registry, std::uint64_t runs_override,
+                                                  std::optional<RecordsMode> records_override) {
   Scenario scenario = load_scenario(scenario_file, registry);
   if (runs_override > 0) {
     scenario.runs = runs_override;
+  }
+  if (records_override) {
+    scenario.records = *records_override;
   }
   auto loaded = std::make_unique<LoadedExperiment>();
   PerceptionInputs inputs;

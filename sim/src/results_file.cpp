@@ -2,6 +2,8 @@
 
 #include "hazsim/hash.hpp"
 #include "hazsim/provenance.hpp"
+#include "hazsim/result_guard.hpp"
+#include "hazsim/test_kill_point.hpp"
 #include "hazsim/version.hpp"
 
 #include <fmt/format.h>
@@ -33,6 +35,9 @@ ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& expe
   file_.emplace(h5::Node::create_file(output_.temporary_path()));
   write_metadata();
   write_map();
+  if (experiment.scenario().records == RecordsMode::none) {
+    return; // per-cell results only
+  }
   const std::size_t cells = experiment.cells().size();
   const hsize_t chunk = chunk_rows(cells, experiment.scenario().runs);
   const h5::Node runs = file_->create_group("runs");
@@ -63,6 +68,7 @@ void ResultsWriter::write_metadata() const {
   root.set_attribute("scenario_resolved", resolved_scenario_json(scenario));
   root.set_attribute("seed", static_cast<std::int64_t>(scenario.seed));
   root.set_attribute("runs", static_cast<std::int64_t>(scenario.runs));
+  root.set_attribute("records", records_mode_name(scenario.records));
   root.set_attribute("dataset_file", inputs.dataset_file);
   root.set_attribute("language_cache", inputs.language ? inputs.language_file : "none");
   root.set_attribute("language_model", inputs.language ? inputs.language->model : "none");
@@ -123,6 +129,11 @@ void ResultsWriter::write_block(const RunBlock& block) {
   if (block.first_run != runs_written_) {
     throw std::logic_error("ResultsWriter: blocks out of order");
   }
+  require_finite_block(experiment_, block, output_.destination().string());
+  runs_written_ += block.runs;
+  if (experiment_.scenario().records == RecordsMode::none) {
+    return;
+  }
   const std::size_t n = block.records.size();
   std::vector<std::uint8_t> success(n), end(n);
   std::vector<std::uint32_t> steps(n), replans(n), final_vertex(n);
@@ -146,10 +157,10 @@ void ResultsWriter::write_block(const RunBlock& block) {
   runs.append_rows<double>("time", time);
   runs.append_rows<double>("path_length", path_length);
   runs.append_rows<std::uint32_t>("final_vertex", final_vertex);
-  runs_written_ += block.runs;
 }
 
 void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
+  require_finite_cells(experiment_, cells, output_.destination().string());
   const h5::Node group = file_->create_group("cells");
   std::vector<std::string> planner, planner_name, modality;
   std::vector<std::int32_t> tau;
@@ -211,6 +222,7 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   group.write("only_baseline", only_baseline);
   group.write("neither", neither);
   file_.reset(); // close before the rename
+  test_kill_point("results-temporary", 0);
   output_.commit();
 }
 

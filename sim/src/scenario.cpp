@@ -23,6 +23,18 @@ std::string_view world_model_name(WorldModel model) {
 
 std::string_view image_draw_name(ImageDraw draw) { return draw == ImageDraw::per_run ? "per-run" : "fixed"; }
 
+std::string_view records_mode_name(RecordsMode mode) { return mode == RecordsMode::all ? "all" : "none"; }
+
+std::optional<RecordsMode> parse_records_mode(std::string_view text) {
+  if (text == "all") {
+    return RecordsMode::all;
+  }
+  if (text == "none") {
+    return RecordsMode::none;
+  }
+  return std::nullopt;
+}
+
 namespace {
 
 constexpr std::int64_t kMaxRuns = 1'000'000'000'000; // 10¹²: far beyond any sweep, far below overflow
@@ -477,6 +489,14 @@ Scenario parse_scenario(const std::string& text, const fs::path& file, const Pla
     }
     scenario.images = value == "fixed" ? ImageDraw::fixed : ImageDraw::per_run;
   }
+  if (const toml::node* records = reader.get("records")) {
+    const std::string value = reader.text(*records, "records");
+    const std::optional<RecordsMode> mode = parse_records_mode(value);
+    if (!mode) {
+      reader.fail(*records, "records", "must be \"all\" or \"none\", not \"" + value + "\"");
+    }
+    scenario.records = *mode;
+  }
   if (const toml::node* speed = reader.get("speed")) {
     scenario.speed = reader.number(*speed, "speed");
     if (!(scenario.speed > 0)) {
@@ -601,6 +621,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["images"] = image_draw_name(scenario.images);
   document["step_cap"] = scenario.step_cap;
   document["speed"] = scenario.speed;
+  document["records"] = records_mode_name(scenario.records);
   document["map"] = scenario.map_source;
   document["vertices"] = graph.vertex_count();
   document["starts"] = ids(scenario.starts);

@@ -81,9 +81,13 @@ SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& regi
   const std::size_t cells = experiment.cells().size();
   const std::uint64_t runs = scenario.runs;
   const std::uint64_t block_runs = sweep_block_runs(runs, cells, options.block_runs);
+  if (options.first_run > runs || (options.first_run > 0 && options.initial_totals.size() != cells)) {
+    throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+  }
 
   SweepOutcome outcome;
-  outcome.totals.assign(cells, CellTotals{});
+  outcome.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells) : options.initial_totals;
+  outcome.runs_done = options.first_run;
   outcome.threads = thread_count();
   std::vector<MissionRecord> records(block_runs * cells);
   std::vector<VertexIndex> starts(block_runs);
@@ -110,7 +114,7 @@ SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& regi
       }
     }
 #pragma omp barrier
-    for (std::uint64_t first = 0; first < runs && !stop; first += block_runs) {
+    for (std::uint64_t first = options.first_run; first < runs && !stop; first += block_runs) {
       const std::uint64_t count = std::min(block_runs, runs - first);
 #pragma omp for schedule(dynamic, 1)
       for (std::int64_t offset = 0; offset < static_cast<std::int64_t>(count); ++offset) {
@@ -139,16 +143,27 @@ SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& regi
         if (failure) {
           stop = true;
         } else {
-          const RunBlock block{first, count, cells, std::span<const MissionRecord>(records.data(), count * cells),
-                               std::span<const VertexIndex>(starts.data(), count)};
+          const RunBlock block{first,
+                               count,
+                               cells,
+                               std::span<const MissionRecord>(records.data(), count * cells),
+                               std::span<const VertexIndex>(starts.data(), count),
+                               std::span<const CellTotals>(outcome.totals)};
           try {
             add_block_totals(experiment, block, outcome.totals);
             if (options.sink) {
               options.sink->write_block(block);
             }
+            outcome.runs_done = first + count;
+            outcome.missions_simulated += count * cells;
             if (options.progress) {
               const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
               options.progress(SweepProgress{first + count, runs, elapsed.count()});
+            }
+            // Checked only here, between blocks: what the sink holds is then a whole prefix of runs.
+            if (options.stop_requested && options.stop_requested->load() && outcome.runs_done < runs) {
+              outcome.interrupted = true;
+              stop = true;
             }
           } catch (...) {
             failure = std::current_exception();

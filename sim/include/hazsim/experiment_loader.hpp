@@ -32,9 +32,11 @@ struct LoadedExperiment {
   std::optional<Experiment> experiment;
 };
 
-//! Loads and resolves a scenario file. `runs_override` > 0 replaces the scenario's run count.
+//! Loads and resolves a scenario file. `runs_override` > 0 replaces the scenario's run count,
+//! `records_override` its `records` key (both before the experiment, and so its inputs key, is made).
 std::unique_ptr<LoadedExperiment> load_experiment(const std::filesystem::path& scenario_file,
                                                   const ExperimentFiles& files, const PlannerRegistry& registry,
-                                                  std::uint64_t runs_override = 0);
+                                                  std::uint64_t runs_override = 0,
+                                                  std::optional<RecordsMode> records_override = std::nullopt);
 
 } // namespace hazsim

@@ -2,7 +2,8 @@
 //! \file results_file.hpp
 //! `results.h5` (`hazsim-results`, version 1; layout in docs/data-formats.md): the resolved
 //! scenario and the inputs' provenance as root attributes, the map, every run's record per cell
-//! in datasets that grow block by block along the run axis, and per-cell counts and statistics.
+//! in datasets that grow block by block along the run axis (unless the scenario's records mode is
+//! "none"), and per-cell counts and statistics. No NaN or infinity is written (result_guard.hpp).
 //! The file is written under a temporary name and renamed into place when the sweep is complete.
 
 #include "hazsim/atomic_file.hpp"
@@ -24,7 +25,7 @@ public:
   //! Starts the file: metadata, map and empty run datasets.
   ResultsWriter(const std::filesystem::path& destination, const Experiment& experiment);
 
-  //! Appends a block of runs.
+  //! Appends a block of runs (with records "none": only checks them).
   void write_block(const RunBlock& block) override;
   //! Writes the per-cell results and puts the file in place.
   void finish(const std::vector<CellSummary>& cells);

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,8 +35,17 @@ enum class ImageDraw {
   fixed,   //!< one draw per vertex for the whole experiment (the same images in every run)
 };
 
+//! Which results a sweep keeps (the per-cell results are always kept).
+enum class RecordsMode {
+  all,  //!< every run's record per cell (results.h5 `runs/*`): O(runs · cells) disk
+  none, //!< per-cell results only: O(block) memory and disk however many runs
+};
+
 std::string_view world_model_name(WorldModel model);
 std::string_view image_draw_name(ImageDraw draw);
+std::string_view records_mode_name(RecordsMode mode);
+//! "all" or "none"; anything else is nullopt.
+std::optional<RecordsMode> parse_records_mode(std::string_view text);
 
 struct SegmentSpec {
   std::string name;
@@ -67,6 +77,7 @@ struct Scenario {
   ImageDraw images = ImageDraw::per_run;
   std::uint64_t step_cap = 0; //!< arcs walked before a mission is stopped (default 4·|V|)
   double speed = 1.0;         //!< metres per second: arc time = length / speed
+  RecordsMode records = RecordsMode::all; //!< what `hazsim sweep` writes besides the cells
 
   Graph graph;                //!< with the scenario's added vertices and links and its exits
   std::string map_source;     //!< what the map was read from, e.g. the files and their SHA-256

@@ -12,6 +12,7 @@
 #include "hazsim/planner.hpp"
 #include "hazsim/stats.hpp"
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -40,6 +41,7 @@ struct RunBlock {
   std::size_t cells = 0;
   std::span<const MissionRecord> records;
   std::span<const VertexIndex> starts; //!< per run of the block
+  std::span<const CellTotals> totals;  //!< per cell, over runs 0 .. first_run + runs − 1 (cumulative)
 };
 
 //! Receives the records, block after block in run order (from one thread).
@@ -59,17 +61,27 @@ struct SweepOptions {
   std::uint64_t block_runs = 0; //!< runs per block; 0: about 1/20 of the runs, at most 2¹⁵
   SweepSink* sink = nullptr;    //!< optional
   std::function<void(const SweepProgress&)> progress; //!< optional, called after every block
+  //! Resuming: runs 0 .. first_run − 1 are done and `initial_totals` are their totals, exactly as
+  //! an earlier sweep had them after that run (so the result is bit-identical to an unbroken one).
+  std::uint64_t first_run = 0;
+  std::vector<CellTotals> initial_totals; //!< empty: all zero (required when first_run > 0)
+  //! Polled after every block; when it reads true the sweep stops there (a consistent state:
+  //! every finished block is with the sink) and the outcome says it was interrupted.
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct SweepOutcome {
-  std::vector<CellTotals> totals;
-  std::uint64_t missions = 0;
-  std::uint64_t replans = 0;
+  std::vector<CellTotals> totals; //!< over runs 0 .. runs_done − 1
+  std::uint64_t runs_done = 0;    //!< including the runs of an earlier, resumed sweep
+  bool interrupted = false;       //!< stopped on request before the last run
+  std::uint64_t missions = 0;     //!< in totals
+  std::uint64_t replans = 0;      //!< in totals
+  std::uint64_t missions_simulated = 0; //!< by this call (not restored from a checkpoint)
   double seconds = 0; //!< wall time of the simulation (not of loading)
   int threads = 1;
 };
 
-//! Runs the sweep. An exception in any mission (e.g. a PlannerError) stops it and is rethrown
+//! Runs the sweep (or its remainder from options.first_run). An exception in any mission (e.g. a PlannerError) stops it and is rethrown
 //! (the one of the lowest run, so the same error is reported whatever the threads).
 SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options = {});
 

@@ -1,0 +1,459 @@
+// Crash-safe, resumable sweeps: a sweep killed (SIGKILL) at named points and at an arbitrary
+// moment, or stopped by SIGINT, resumes to results identical to an unbroken sweep's, cell by cell,
+// run by run and byte for byte; resuming is refused for another scenario or hazsim; records
+// "none" streams; no NaN reaches a result file.
+
+#include "hazsim/file_io.hpp"
+#include "hazsim/h5.hpp"
+#include "hazsim/result_guard.hpp"
+#include "hazsim/results_file.hpp"
+#include "hazsim/sweep.hpp"
+#include "hazsim/sweep_journal.hpp"
+
+#include "sim_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <fcntl.h>
+#include <regex>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
+
+extern char** environ;
+
+namespace hazsim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using testing::run_hazsim;
+using testing::SmallInputs;
+using testing::write_text;
+
+constexpr int kKilled = 128 + SIGKILL;
+
+// 600 runs from four starts in blocks of 50: twelve blocks, well under a second.
+std::string resume_scenario(const SmallInputs& inputs, std::uint64_t runs = 600, const std::string& extra = "") {
+  std::string text = inputs.scenario_text("", extra);
+  text = std::regex_replace(text, std::regex("runs = 40"), "runs = " + std::to_string(runs));
+  text = std::regex_replace(text, std::regex("start = \"s\""), "start = [\"s\", \"a\", \"b\", \"d\"]");
+  return text + SmallInputs::kPlanners;
+}
+
+std::vector<std::string> sweep_arguments(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
+                                         const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> arguments{"sweep",     scenario.string(),     "--out",          out.string(),
+                                     "--dataset", inputs.files.dataset,  "--language-cache", inputs.files.language_cache,
+                                     "--vision-cache", inputs.files.vision_cache, "--quiet"};
+  if (std::find(extra.begin(), extra.end(), "--block-runs") == extra.end()) {
+    arguments.insert(arguments.end(), {"--block-runs", "50"});
+  }
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  return arguments;
+}
+
+ProcessResult sweep(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
+                    const std::vector<std::string>& extra = {}, const std::vector<std::string>& environment = {}) {
+  return run_hazsim(sweep_arguments(inputs, scenario, out, extra), environment);
+}
+
+std::vector<fs::path> block_files(const fs::path& out) {
+  std::vector<fs::path> files;
+  const fs::path journal = SweepJournal::directory_of(out);
+  if (fs::exists(journal)) {
+    for (const auto& entry : fs::directory_iterator(journal)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("block-") && name.ends_with(".h5")) { // not a temporary
+        files.push_back(entry.path());
+      }
+    }
+  }
+  return files;
+}
+
+// The final results of two sweeps are the same: every cell, every run, every byte.
+void expect_same_results(const fs::path& expected, const fs::path& actual) {
+  ASSERT_TRUE(fs::exists(actual / "results.h5"));
+  const h5::Node a = h5::Node::open_file(expected / "results.h5");
+  const h5::Node b = h5::Node::open_file(actual / "results.h5");
+  for (const char* name : {"runs", "successes", "hazard", "step_cap", "stranded", "both", "only_cell", "only_baseline"}) {
+    EXPECT_EQ(a.group("cells").read<std::uint64_t>(name), b.group("cells").read<std::uint64_t>(name)) << name;
+  }
+  for (const char* name : {"rate", "ci_low", "ci_high", "mean_steps", "mean_time", "mean_path_length", "mcnemar_p"}) {
+    EXPECT_EQ(a.group("cells").read<double>(name), b.group("cells").read<double>(name)) << name; // exact
+  }
+  EXPECT_EQ(a.has("runs"), b.has("runs"));
+  if (a.has("runs") && b.has("runs")) {
+    for (const char* name : {"start", "steps", "replans", "final_vertex"}) {
+      EXPECT_EQ(a.group("runs").read<std::uint32_t>(name), b.group("runs").read<std::uint32_t>(name)) << name;
+    }
+    for (const char* name : {"success", "end"}) {
+      EXPECT_EQ(a.group("runs").read<std::uint8_t>(name), b.group("runs").read<std::uint8_t>(name)) << name;
+    }
+    for (const char* name : {"time", "path_length"}) {
+      EXPECT_EQ(a.group("runs").read<double>(name), b.group("runs").read<double>(name)) << name;
+    }
+  }
+  EXPECT_EQ(read_file(expected / "summary.csv"), read_file(actual / "summary.csv"));
+  EXPECT_EQ(read_file(expected / "summary.md"), read_file(actual / "summary.md"));
+  EXPECT_EQ(read_file(expected / "results.h5"), read_file(actual / "results.h5")); // byte for byte
+  EXPECT_FALSE(fs::exists(SweepJournal::directory_of(actual))) << "the journal is removed at the end";
+}
+
+// A sweep started in the background: the tests kill it from outside at a moment of their choice.
+class BackgroundSweep {
+public:
+  BackgroundSweep(const std::vector<std::string>& arguments, const fs::path& error_file) {
+    std::vector<std::string> argv{HAZSIM_CLI};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    std::vector<char*> pointers;
+    for (std::string& word : argv) {
+      pointers.push_back(word.data());
+    }
+    pointers.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, error_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    const int status = posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, pointers.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (status != 0) {
+      throw std::runtime_error("cannot start hazsim");
+    }
+  }
+  ~BackgroundSweep() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  BackgroundSweep(const BackgroundSweep&) = delete;
+  BackgroundSweep& operator=(const BackgroundSweep&) = delete;
+
+  void signal(int number) const { ::kill(pid_, number); }
+  //! The exit status, or 128 + signal number.
+  int wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+  }
+  bool running() const { return ::waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+private:
+  pid_t pid_ = -1;
+};
+
+// Waits (at most 60 s) until the sweep in `out` has saved at least `blocks` blocks.
+void wait_for_blocks(const BackgroundSweep& sweep, const fs::path& out, std::size_t blocks) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (block_files(out).size() < blocks && sweep.running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+struct ResumeFixture : ::testing::Test {
+  SmallInputs inputs;
+  fs::path scenario = inputs.write_scenario(resume_scenario(inputs));
+  fs::path reference = inputs.dir / "reference";
+
+  void SetUp() override { ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0); }
+};
+
+using SweepResume = ResumeFixture;
+
+TEST_F(SweepResume, AnUnbrokenSweepLeavesResultsAndNoJournal) {
+  EXPECT_TRUE(fs::exists(reference / "results.h5"));
+  EXPECT_FALSE(fs::exists(SweepJournal::directory_of(reference)));
+  const ProcessResult again = sweep(inputs, scenario, reference, {"--resume"});
+  EXPECT_EQ(again.exit_status, 2);
+  EXPECT_THAT(again.standard_error, HasSubstr("nothing to resume in " + reference.string() +
+                                              ": it holds no interrupted sweep (its results.h5 is from a finished one)"));
+}
+
+// Each named point in turn (HAZSIM_TEST_KILL_AT): the process SIGKILLs itself there, is resumed
+// and ends identical to the unbroken sweep.
+TEST_F(SweepResume, KilledAtEveryNamedPointResumesIdentically) {
+  const std::vector<std::string> points{
+      "block-temporary:0",  // early: the first block written but not renamed, nothing saved
+      "block-committed:0",  // the first block saved
+      "block-temporary:5",  // during a block write, between the temporary and the rename
+      "block-committed:7",  // between blocks
+      "block-committed:11", // the last block saved, results.h5 not yet written
+      "results-temporary:0", // results.h5 written under its temporary name, not renamed
+      "results-committed:0", // results.h5 and summaries in place, the journal not yet removed
+  };
+  for (const std::string& point : points) {
+    SCOPED_TRACE(point);
+    const fs::path out = inputs.dir / ("killed-" + std::regex_replace(point, std::regex(":"), "-"));
+    EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=" + point}).exit_status, kKilled);
+    EXPECT_EQ(fs::exists(out / "results.h5"), point == "results-committed:0");
+    ASSERT_TRUE(SweepJournal::exists(out));
+    const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume"});
+    ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+    expect_same_results(reference, out);
+  }
+}
+
+// Killed, resumed, killed again in the resumed sweep, resumed again.
+TEST_F(SweepResume, KilledTwiceResumesIdentically) {
+  const fs::path out = inputs.dir / "twice";
+  EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=block-temporary:3"}).exit_status, kKilled);
+  EXPECT_EQ(block_files(out).size(), 3u);
+  EXPECT_EQ(sweep(inputs, scenario, out, {"--resume"}, {"HAZSIM_TEST_KILL_AT=block-committed:8"}).exit_status, kKilled);
+  EXPECT_EQ(block_files(out).size(), 9u);
+  const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume", "--quiet"});
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  EXPECT_THAT(resumed.standard_output, HasSubstr("resumed at run 450"));
+  expect_same_results(reference, out);
+}
+
+// A leftover temporary (a block write the kill interrupted) is removed on resume.
+TEST_F(SweepResume, StrayTemporariesAreRemovedOnResume) {
+  const fs::path out = inputs.dir / "stray";
+  EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=block-committed:2"}).exit_status, kKilled);
+  write_text(SweepJournal::directory_of(out) / "block-0000000000150.h5.tmp-1-0", "half a file");
+  ASSERT_EQ(sweep(inputs, scenario, out, {"--resume"}).exit_status, 0);
+  expect_same_results(reference, out);
+}
+
+// An externally timed SIGKILL, once blocks are being saved (most likely while missions run),
+// on two threads.
+TEST_F(SweepResume, KilledFromOutsideOnTwoThreadsResumesIdentically) {
+  const fs::path big_scenario = inputs.write_scenario(resume_scenario(inputs, 4000), "big.toml");
+  const fs::path unbroken = inputs.dir / "big-reference";
+  ASSERT_EQ(sweep(inputs, big_scenario, unbroken, {"--threads", "2"}).exit_status, 0);
+  const fs::path out = inputs.dir / "big";
+  {
+    BackgroundSweep background(sweep_arguments(inputs, big_scenario, out, {"--threads", "2"}), inputs.dir / "err.txt");
+    wait_for_blocks(background, out, 3);
+    std::this_thread::sleep_for(std::chrono::microseconds(700));
+    background.signal(SIGKILL);
+    EXPECT_EQ(background.wait(), kKilled) << "the sweep ended before the kill; make the scenario bigger";
+  }
+  EXPECT_FALSE(fs::exists(out / "results.h5"));
+  const ProcessResult resumed = sweep(inputs, big_scenario, out, {"--resume", "--threads", "1"});
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  expect_same_results(unbroken, out);
+}
+
+// SIGINT: the sweep stops after the current block, says how far it got and how to resume, exits
+// 130 and writes no results; the resumed sweep is identical.
+TEST_F(SweepResume, InterruptedOnTwoThreadsStopsConsistentlyAndResumes) {
+  const fs::path big_scenario = inputs.write_scenario(resume_scenario(inputs, 4000), "big.toml");
+  const fs::path unbroken = inputs.dir / "big-reference";
+  ASSERT_EQ(sweep(inputs, big_scenario, unbroken, {"--threads", "2"}).exit_status, 0);
+  const fs::path out = inputs.dir / "big";
+  const fs::path errors = inputs.dir / "sigint.txt";
+  {
+    BackgroundSweep background(sweep_arguments(inputs, big_scenario, out, {"--threads", "2"}), errors);
+    wait_for_blocks(background, out, 2);
+    background.signal(SIGINT);
+    EXPECT_EQ(background.wait(), 130);
+  }
+  const std::string message = read_file(errors);
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(message, match, std::regex(R"(stopped by SIGINT after (\d+) of 4000 runs)"))) << message;
+  const std::uint64_t done = std::stoull(match[1]);
+  EXPECT_EQ(done % 50, 0u);
+  EXPECT_EQ(block_files(out).size(), done / 50) << "every finished block, and only those, is saved";
+  EXPECT_THAT(message, HasSubstr("to continue: cd "));
+  EXPECT_THAT(message, HasSubstr(" --resume\n"));
+  EXPECT_FALSE(fs::exists(out / "results.h5"));
+  EXPECT_FALSE(fs::exists(out / "summary.csv"));
+  const ProcessResult resumed = sweep(inputs, big_scenario, out, {"--resume", "--threads", "2"});
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  expect_same_results(unbroken, out);
+}
+
+TEST_F(SweepResume, RefusedForAnotherScenarioVersionOrRecordsMode) {
+  const fs::path out = inputs.dir / "refused";
+  EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status, kKilled);
+  const auto expect_refusal = [&](const ProcessResult& result, const std::string& expected) {
+    EXPECT_EQ(result.exit_status, 2) << result.standard_error;
+    EXPECT_EQ(testing::line_count(result.standard_error), 1) << result.standard_error;
+    EXPECT_THAT(result.standard_error, HasSubstr("hazsim: error: cannot resume the sweep in " + out.string() + ": "));
+    EXPECT_THAT(result.standard_error, HasSubstr(expected));
+    EXPECT_FALSE(fs::exists(out / "results.h5"));
+  };
+  std::string other = resume_scenario(inputs);
+  other = std::regex_replace(other, std::regex("seed = 7"), "seed = 8");
+  const fs::path other_scenario = inputs.write_scenario(other, "other.toml");
+  expect_refusal(sweep(inputs, other_scenario, out, {"--resume"}), "it is a sweep of another scenario ('small' from ");
+  expect_refusal(sweep(inputs, scenario, out, {"--resume", "--records", "none"}),
+                 "it keeps records \"all\", not \"none\" (give the same --records)");
+  expect_refusal(sweep(inputs, scenario, out, {"--resume", "--runs", "700"}), "it is a sweep of 600 runs, not 700");
+  expect_refusal(sweep(inputs, scenario, out, {"--resume", "--block-runs", "60"}),
+                 "it is written in blocks of 50 runs, not 60");
+
+  // Another hazsim: the journal is edited to look as if an older version had started it.
+  const fs::path header = SweepJournal::directory_of(out) / "journal.json";
+  const std::string original = read_file(header);
+  write_text(header, std::regex_replace(original, std::regex(R"("hazsim_version": "[^"]*")"),
+                                        R"("hazsim_version": "0.0.1-old")"));
+  expect_refusal(sweep(inputs, scenario, out, {"--resume"}), "it was started by hazsim 0.0.1-old (revision ");
+  write_text(header, original);
+
+  // Without --resume the interrupted sweep is not overwritten; --restart discards it.
+  const ProcessResult fresh = sweep(inputs, scenario, out);
+  EXPECT_EQ(fresh.exit_status, 2);
+  EXPECT_THAT(fresh.standard_error, HasSubstr(out.string() + " holds an interrupted sweep of 'small' (600 runs): "
+                                              "continue it with --resume, or discard it with --restart"));
+  ASSERT_EQ(sweep(inputs, other_scenario, out, {"--restart"}).exit_status, 0);
+  EXPECT_FALSE(fs::exists(SweepJournal::directory_of(out)));
+  ASSERT_EQ(sweep(inputs, scenario, out).exit_status, 0);
+  expect_same_results(reference, out);
+}
+
+// Records "none": per-cell results only (identical to the full sweep's), at most one block file
+// in the journal, and resuming works.
+TEST_F(SweepResume, WithoutRecordsStreamsAndResumes) {
+  const fs::path unbroken = inputs.dir / "none-reference";
+  ASSERT_EQ(sweep(inputs, scenario, unbroken, {"--records", "none"}).exit_status, 0);
+  const h5::Node full = h5::Node::open_file(reference / "results.h5");
+  const h5::Node cells_only = h5::Node::open_file(unbroken / "results.h5");
+  EXPECT_FALSE(cells_only.has("runs"));
+  EXPECT_EQ(cells_only.string_attribute("records"), "none");
+  EXPECT_EQ(full.string_attribute("records"), "all");
+  for (const char* name : {"successes", "both", "only_cell"}) {
+    EXPECT_EQ(full.group("cells").read<std::uint64_t>(name), cells_only.group("cells").read<std::uint64_t>(name));
+  }
+  EXPECT_EQ(full.group("cells").read<double>("mean_time"), cells_only.group("cells").read<double>("mean_time"));
+  EXPECT_EQ(read_file(reference / "summary.csv"), read_file(unbroken / "summary.csv"));
+
+  for (const std::string point : {"block-committed:6", "block-temporary:9"}) {
+    SCOPED_TRACE(point);
+    const fs::path out = inputs.dir / ("none-" + point.substr(6, 3));
+    EXPECT_EQ(sweep(inputs, scenario, out, {"--records", "none"}, {"HAZSIM_TEST_KILL_AT=" + point}).exit_status, kKilled);
+    EXPECT_EQ(block_files(out).size(), 1u) << "only the latest checkpoint is kept";
+    ASSERT_EQ(sweep(inputs, scenario, out, {"--records", "none", "--resume"}).exit_status, 0);
+    expect_same_results(unbroken, out);
+  }
+}
+
+// The scenario key does the same as --records, and is checked.
+TEST(SweepRecords, ScenarioKeyIsReadAndChecked) {
+  SmallInputs inputs;
+  const fs::path out = inputs.dir / "out";
+  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 100, "records = \"none\""));
+  ASSERT_EQ(sweep(inputs, scenario, out).exit_status, 0);
+  EXPECT_FALSE(h5::Node::open_file(out / "results.h5").has("runs"));
+  const ProcessResult bad = sweep(inputs, inputs.write_scenario(resume_scenario(inputs, 100, "records = \"some\""), "bad.toml"), out);
+  EXPECT_EQ(bad.exit_status, 2);
+  EXPECT_THAT(bad.standard_error, HasSubstr("bad.toml: line 6 (records): must be \"all\" or \"none\", not \"some\""));
+}
+
+// A billion runs are accepted (64-bit run counters; streams keyed by the 64-bit run number).
+TEST(SweepRecords, ABillionRunsAreAccepted) {
+  SmallInputs inputs;
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const Scenario scenario = load_scenario(inputs.write_scenario(resume_scenario(inputs, 1'000'000'000)), registry);
+  EXPECT_EQ(scenario.runs, 1'000'000'000u);
+  EXPECT_EQ(sweep_block_runs(scenario.runs, 14, 0), 1u << 15) << "blocks stay small however many runs";
+}
+
+// In the library: a sweep resumed from the totals of an earlier one's block equals the unbroken sweep.
+TEST(SweepResumeEngine, ResumedFromTotalsEqualsUnbrokenOnTwoThreads) {
+  SmallInputs inputs;
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const auto loaded = load_experiment(inputs.write_scenario(resume_scenario(inputs, 300)), inputs.files, registry);
+  const Experiment& experiment = *loaded->experiment;
+  struct KeepAt final : SweepSink {
+    std::uint64_t at = 0;
+    std::vector<CellTotals> totals;
+    void write_block(const RunBlock& block) override {
+      if (block.first_run + block.runs == at) {
+        totals.assign(block.totals.begin(), block.totals.end());
+      }
+    }
+  } keep;
+  keep.at = 150;
+  const SweepOutcome unbroken = run_sweep(experiment, registry, [&] {
+    SweepOptions options;
+    options.block_runs = 30;
+    options.sink = &keep;
+    return options;
+  }());
+  SweepOptions resumed_options;
+  resumed_options.block_runs = 30;
+  resumed_options.first_run = 150;
+  resumed_options.initial_totals = keep.totals;
+  const SweepOutcome resumed = run_sweep(experiment, registry, resumed_options);
+  ASSERT_EQ(resumed.totals.size(), unbroken.totals.size());
+  for (std::size_t c = 0; c < unbroken.totals.size(); ++c) {
+    EXPECT_EQ(resumed.totals[c].successes, unbroken.totals[c].successes);
+    EXPECT_EQ(resumed.totals[c].steps, unbroken.totals[c].steps);
+    EXPECT_EQ(resumed.totals[c].time, unbroken.totals[c].time); // exact: running sums in run order
+    EXPECT_EQ(resumed.totals[c].path_length, unbroken.totals[c].path_length);
+    EXPECT_EQ(resumed.totals[c].versus_baseline.only_a, unbroken.totals[c].versus_baseline.only_a);
+  }
+  EXPECT_EQ(resumed.missions_simulated, 150 * unbroken.totals.size());
+  EXPECT_EQ(resumed.runs_done, 300u);
+}
+
+// A stop request is honoured between blocks.
+TEST(SweepResumeEngine, StopRequestEndsAfterTheCurrentBlock) {
+  SmallInputs inputs;
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const auto loaded = load_experiment(inputs.write_scenario(resume_scenario(inputs, 300)), inputs.files, registry);
+  std::atomic<bool> stop{true};
+  SweepOptions options;
+  options.block_runs = 30;
+  options.stop_requested = &stop;
+  const SweepOutcome outcome = run_sweep(*loaded->experiment, registry, options);
+  EXPECT_TRUE(outcome.interrupted);
+  EXPECT_EQ(outcome.runs_done, 30u);
+  EXPECT_EQ(outcome.totals[0].runs, 30u);
+}
+
+// The write-time guard: a record with NaN time or infinite length is refused, and nothing is written.
+TEST(ResultGuard, NonFiniteRecordsAndCellsAreNeverWritten) {
+  SmallInputs inputs;
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const auto loaded = load_experiment(inputs.write_scenario(resume_scenario(inputs, 2)), inputs.files, registry);
+  const Experiment& experiment = *loaded->experiment;
+  const std::size_t cells = experiment.cells().size();
+  std::vector<MissionRecord> records(2 * cells);
+  records[cells + 1].time = std::nan("");
+  const std::vector<VertexIndex> starts{0, 0};
+  const std::vector<CellTotals> totals(cells);
+  const RunBlock block{0, 2, cells, records, starts, totals};
+  {
+    ResultsWriter writer(inputs.dir / "out" / "results.h5", experiment);
+    try {
+      writer.write_block(block);
+      ADD_FAILURE() << "a NaN record was written";
+    } catch (const NonFiniteResult& error) {
+      EXPECT_THAT(error.what(), HasSubstr("results.h5: time of run 1, cell " + experiment.cell_name(1) +
+                                          ": non-finite value nan (not written)"));
+    }
+  }
+  EXPECT_FALSE(fs::exists(inputs.dir / "out" / "results.h5"));
+
+  {
+    SweepJournal journal = SweepJournal::create(inputs.dir / "journal", journal_header(experiment, 2), experiment);
+    records[cells + 1].time = 1;
+    records[3].path_length = INFINITY;
+    EXPECT_THROW(journal.write_block(block), NonFiniteResult);
+    EXPECT_TRUE(block_files(inputs.dir / "journal").empty());
+  }
+
+  SweepOutcome outcome;
+  outcome.totals.assign(cells, CellTotals{});
+  outcome.totals[2].runs = 2;
+  outcome.totals[2].time = -INFINITY;
+  std::vector<CellSummary> summary = summarise_cells(experiment, outcome);
+  EXPECT_THROW(require_finite_cells(experiment, summary, "summary.csv"), NonFiniteResult);
+  summary = summarise_cells(experiment, SweepOutcome{std::vector<CellTotals>(cells)});
+  summary[0].versus_baseline.mcnemar_p = std::nan("");
+  EXPECT_THROW(require_finite_cells(experiment, summary, "summary.csv"), NonFiniteResult);
+}
+
+} // namespace
+} // namespace hazsim
