@@ -181,15 +181,14 @@ void report_interruption(const SweepOutcome& outcome, const Experiment& experime
 }
 
 // results.h5 from the journal's blocks (one in memory at a time), then the summaries.
-void write_results(const Experiment& experiment, const SweepJournal& journal, const SweepOutcome& outcome,
-                   const std::filesystem::path& directory, const std::vector<CellSummary>& cells) {
+void write_results(const Experiment& experiment, const SweepJournal& journal, const std::filesystem::path& directory,
+                   const std::vector<CellSummary>& cells) {
   require_finite_cells(experiment, cells, (directory / "summary.csv").string());
   ResultsWriter writer(directory / "results.h5", experiment);
   journal.replay_records([&writer](const RunBlock& block) { writer.write_block(block); });
   writer.finish(cells);
   write_file_atomically(directory / "summary.csv", summary_csv(experiment, cells));
   write_file_atomically(directory / "summary.md", summary_markdown(experiment, cells));
-  (void)outcome;
 }
 
 void run(const SweepCommandOptions& options) {
@@ -212,13 +211,22 @@ void run(const SweepCommandOptions& options) {
   sweep.stop_requested = &stop_requested;
   const SweepOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;
-    return run_sweep(experiment, session->registry, sweep);
+    try {
+      return run_sweep(experiment, session->registry, sweep);
+    } catch (...) {
+      // A failure before any block was saved leaves nothing worth resuming; after, the saved
+      // blocks are kept (a full disk, say, can be freed and the sweep resumed).
+      if (journal.runs_done() == 0) {
+        journal.remove();
+      }
+      throw;
+    }
   }();
   if (outcome.interrupted) {
     report_interruption(outcome, experiment, directory);
   }
   const std::vector<CellSummary> cells = summarise_cells(experiment, outcome);
-  write_results(experiment, journal, outcome, directory, cells);
+  write_results(experiment, journal, directory, cells);
   test_kill_point("results-committed", 0);
   journal.remove();
 

@@ -20,10 +20,11 @@ void fsync_path(const fs::path& path, int flags) {
     throw InputError(path.string(), "", std::string("cannot open for sync: ") + std::strerror(errno));
   }
   const int status = ::fsync(fd);
+  const int fsync_errno = errno; // before close() can change it
   ::close(fd);
   // Some file systems refuse fsync on a directory (EINVAL); the rename is still atomic there.
-  if (status != 0 && errno != EINVAL) {
-    throw InputError(path.string(), "", std::string("fsync failed: ") + std::strerror(errno));
+  if (status != 0 && fsync_errno != EINVAL) {
+    throw InputError(path.string(), "", std::string("fsync failed: ") + std::strerror(fsync_errno));
   }
 }
 } // namespace
