@@ -6,7 +6,9 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 SECONDS_PER_TARGET=${FUZZ_SECONDS:-60}
-BUILD=build-fuzz
+# FUZZ_BUILD: a build tree configured with HAZSIM_FUZZ=ON (make test-sanitize passes its ASan tree,
+# which has the fuzz targets too); made here, without tests and benchmarks, when it does not exist.
+BUILD=${FUZZ_BUILD:-build-fuzz}
 
 tools/setup.sh analysis-packages >/dev/null
 unset MAKEFLAGS MFLAGS MAKELEVEL

@@ -22,13 +22,15 @@ configure() { # configure DIR SANITIZER [extra cmake args]
 }
 
 echo "== ASan + UBSan: the whole suite"
-configure build-asan address
+# The same tree builds the fuzz targets (coverage instrumentation does not change what the tests
+# check), so the fuzz smoke run below needs no third build.
+configure build-asan address -DHAZSIM_FUZZ=ON -DHAZSIM_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:check_initialization_order=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-asan -j "$JOBS" --output-on-failure
 
 echo "== TSan: the multi-threaded tests ($THREADED_TESTS)"
-configure build-tsan thread
+configure build-tsan thread -DHAZSIM_BUILD_BENCHMARKS=OFF
 # ignore_noninstrumented_modules: libomp itself is not instrumented; without it TSan reports its
 # thread start-up (pthread_mutex_init vs lock) as a race, at random (Archer asks for the option).
 OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so OMP_NUM_THREADS=2 \
@@ -36,4 +38,4 @@ TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modu
   ctest --test-dir build-tsan -R "$THREADED_TESTS" --output-on-failure
 
 echo "== Fuzz smoke (${FUZZ_SMOKE_SECONDS:-5} s per target)"
-FUZZ_SECONDS=${FUZZ_SMOKE_SECONDS:-5} tools/fuzz.sh
+FUZZ_BUILD=build-asan FUZZ_SECONDS=${FUZZ_SMOKE_SECONDS:-5} tools/fuzz.sh
