@@ -115,6 +115,19 @@ TEST(Embeddings, WinkJsonOfAnotherDimensionIsRefused) {
   }
 }
 
+// Found by fuzzing (wink_json): a dimension beyond any integer was cast to long long for the
+// message, which is undefined behaviour.
+TEST(Embeddings, WinkJsonWithAHugeDimensionIsRefused) {
+  TempDir dir;
+  write_text(dir / "w.json", R"({"precision":8,"dimensions":3.06e25,"words":[],"vectors":{}})");
+  try {
+    convert_embeddings(dir / "w.json", dir / "s.h5", 100, false);
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("w.json: dimensions: the file holds 3.06e+25-d vectors, expected 100"));
+  }
+}
+
 TEST(Embeddings, TruncatedWinkJsonIsRefused) {
   TempDir dir;
   const std::string text = kWink;

@@ -4,6 +4,7 @@
 #include "hazsim/file_io.hpp"
 #include "hazsim/hash.hpp"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <charconv>
@@ -106,8 +107,8 @@ private:
 
   bool number(double value) {
     if (depth_ == 1 && top_key_ == "dimensions" && value != expected_) {
-      return fail("dimensions", "the file holds " + std::to_string(static_cast<long long>(value)) +
-                                    "-d vectors, expected " + std::to_string(expected_));
+      // {:g}, not an integer cast: the value may be any double (a cast of 3e25 is undefined).
+      return fail("dimensions", fmt::format("the file holds {:g}-d vectors, expected {}", value, expected_));
     }
     if (in_vector()) {
       if (!std::isfinite(value)) {
