@@ -235,11 +235,14 @@ void run(const SweepCommandOptions& options) {
              (directory / "summary.csv").string(), (directory / "summary.md").string());
   const double seconds = std::max(outcome.seconds, 1e-9);
   const std::uint64_t simulated = outcome.missions_simulated;
-  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {:.0f} missions/s, "
+  const double rate = static_cast<double>(simulated) / seconds;
+  // Whole missions per second on ordinary maps; slow sweeps (huge maps) keep two decimals.
+  const std::string rate_text = rate >= 10 ? fmt::format("{:.0f}", rate) : fmt::format("{:.2f}", rate);
+  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {} missions/s, "
              "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB\n",
              simulated, cells.size(), (simulated / std::max<std::size_t>(cells.size(), 1)),
              sweep.first_run > 0 ? fmt::format(", resumed at run {}", sweep.first_run) : std::string(),
-             outcome.seconds, outcome.threads, static_cast<double>(simulated) / seconds,
+             outcome.seconds, outcome.threads, rate_text,
              outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
              static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0));
 }
