@@ -2,6 +2,7 @@
 
 #include "hazsim/hash.hpp"
 #include "hazsim/provenance.hpp"
+#include "hazsim/record_columns.hpp"
 #include "hazsim/result_guard.hpp"
 #include "hazsim/test_kill_point.hpp"
 #include "hazsim/version.hpp"
@@ -134,29 +135,16 @@ void ResultsWriter::write_block(const RunBlock& block) {
   if (experiment_.scenario().records == RecordsMode::none) {
     return;
   }
-  const std::size_t n = block.records.size();
-  std::vector<std::uint8_t> success(n), end(n);
-  std::vector<std::uint32_t> steps(n), replans(n), final_vertex(n);
-  std::vector<double> time(n), path_length(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const MissionRecord& record = block.records[i];
-    success[i] = record.success() ? 1 : 0;
-    end[i] = static_cast<std::uint8_t>(record.end);
-    steps[i] = record.steps;
-    replans[i] = record.replans;
-    final_vertex[i] = record.final_vertex;
-    time[i] = record.time;
-    path_length[i] = record.path_length;
-  }
+  const RecordColumns columns = RecordColumns::of(block.records);
   const h5::Node runs = file_->group("runs");
   runs.append_rows<std::uint32_t>("start", block.starts);
-  runs.append_rows<std::uint8_t>("success", success);
-  runs.append_rows<std::uint8_t>("end", end);
-  runs.append_rows<std::uint32_t>("steps", steps);
-  runs.append_rows<std::uint32_t>("replans", replans);
-  runs.append_rows<double>("time", time);
-  runs.append_rows<double>("path_length", path_length);
-  runs.append_rows<std::uint32_t>("final_vertex", final_vertex);
+  runs.append_rows<std::uint8_t>("success", columns.success);
+  runs.append_rows<std::uint8_t>("end", columns.end);
+  runs.append_rows<std::uint32_t>("steps", columns.steps);
+  runs.append_rows<std::uint32_t>("replans", columns.replans);
+  runs.append_rows<double>("time", columns.time);
+  runs.append_rows<double>("path_length", columns.path_length);
+  runs.append_rows<std::uint32_t>("final_vertex", columns.final_vertex);
 }
 
 void ResultsWriter::finish(const std::vector<CellSummary>& cells) {

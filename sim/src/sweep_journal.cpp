@@ -5,6 +5,7 @@
 #include "hazsim/file_io.hpp"
 #include "hazsim/h5.hpp"
 #include "hazsim/hash.hpp"
+#include "hazsim/record_columns.hpp"
 #include "hazsim/result_guard.hpp"
 #include "hazsim/results_file.hpp"
 #include "hazsim/test_kill_point.hpp"
@@ -145,26 +146,14 @@ std::vector<CellTotals> read_totals(const h5::Node& group, std::size_t cells) {
 
 void write_records(const h5::Node& group, const RunBlock& block) {
   const std::vector<hsize_t> shape{block.runs, block.cells};
-  const std::size_t n = block.records.size();
-  std::vector<std::uint8_t> end(n);
-  std::vector<std::uint32_t> steps(n), replans(n), final_vertex(n);
-  std::vector<double> time(n), path_length(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const MissionRecord& record = block.records[i];
-    end[i] = static_cast<std::uint8_t>(record.end);
-    steps[i] = record.steps;
-    replans[i] = record.replans;
-    final_vertex[i] = record.final_vertex;
-    time[i] = record.time;
-    path_length[i] = record.path_length;
-  }
+  const RecordColumns columns = RecordColumns::of(block.records);
   group.write<std::uint32_t>("start", block.starts);
-  group.write("end", end, shape);
-  group.write("steps", steps, shape);
-  group.write("replans", replans, shape);
-  group.write("final_vertex", final_vertex, shape);
-  group.write("time", time, shape);
-  group.write("path_length", path_length, shape);
+  group.write("end", columns.end, shape);
+  group.write("steps", columns.steps, shape);
+  group.write("replans", columns.replans, shape);
+  group.write("final_vertex", columns.final_vertex, shape);
+  group.write("time", columns.time, shape);
+  group.write("path_length", columns.path_length, shape);
 }
 
 std::vector<MissionRecord> read_records(const h5::Node& group, std::uint64_t runs, std::size_t cells) {
