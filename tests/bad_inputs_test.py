@@ -7,12 +7,17 @@ An .expect file holds
 For every case hazsim must exit with status 2, print nothing on stdout and exactly one line on
 stderr ("hazsim: error: …" containing the expected text), leave the case file unchanged and create
 nothing — neither under {out} nor in the results directory.
+
+The binary cases (pickles, HDF5 files) are not committed: each run copies the catalogue into a
+temporary directory and writes them there with bad_inputs/make_cases.py.
 """
 
 import hashlib
 import os
 import shlex
+import shutil
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -20,8 +25,8 @@ CATALOGUE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "bad_inputs
 HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(os.path.dirname(CATALOGUE), "..", "build", "hazsim"))
 
 
-def cases():
-    for directory, _, files in sorted(os.walk(CATALOGUE)):
+def cases(catalogue):
+    for directory, _, files in sorted(os.walk(catalogue)):
         for name in sorted(files):
             if name.endswith(".expect"):
                 yield os.path.join(directory, name)
@@ -48,13 +53,24 @@ def listing(directory):
 
 
 class BadInputCatalogueTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.workspace = tempfile.TemporaryDirectory()
+        cls.catalogue = os.path.join(cls.workspace.name, "bad_inputs")
+        shutil.copytree(CATALOGUE, cls.catalogue, ignore=shutil.ignore_patterns("__pycache__"))
+        subprocess.run([sys.executable, os.path.join(CATALOGUE, "make_cases.py"), cls.catalogue], check=True)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.workspace.cleanup()
+
     def test_catalogue_is_large_enough(self):
-        self.assertGreaterEqual(len(list(cases())), 90)
+        self.assertGreaterEqual(len(list(cases(CATALOGUE))), 90)
 
     def test_every_case_fails_cleanly(self):
-        for expect in cases():
+        for expect in cases(self.catalogue):
             case = expect[: -len(".expect")]
-            with self.subTest(case=os.path.relpath(case, CATALOGUE)):
+            with self.subTest(case=os.path.relpath(case, self.catalogue)):
                 self.assertTrue(os.path.exists(case), f"{case} is missing")
                 args_template, error = read_expectation(expect)
                 with tempfile.TemporaryDirectory() as out, tempfile.TemporaryDirectory() as results:
