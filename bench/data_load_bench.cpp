@@ -1,8 +1,8 @@
 // How long the prepared inputs take to load (the embedding store's target: under 1 s).
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/paths.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include <benchmark/benchmark.h>
 

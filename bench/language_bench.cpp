@@ -3,12 +3,12 @@
 // probabilities, concurrently) and, for one SVM-rbf fit, the effect of libsvm's kernel cache.
 // One iteration each: these take tens of seconds to minutes. Counters give each model's seconds.
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/language_likelihood.hpp"
-#include "hazsim/language_perception.hpp"
-#include "hazsim/language_table.hpp"
-#include "hazsim/paths.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/language/language_likelihood.hpp"
+#include "hazsim/language/language_perception.hpp"
+#include "hazsim/language/language_table.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 # libhazsim: every module of the simulator. The CLI, the tests, the benchmarks and the examples
 # all link this one library, so nothing is compiled twice.
-file(GLOB HAZSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE HAZSIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
 set(GIT_REVISION_FILE ${CMAKE_CURRENT_BINARY_DIR}/git_revision.cpp)
 add_custom_target(hazsim_git_revision

@@ -1,5 +1,5 @@
-#include "hazsim/atomic_file.hpp"
-#include "hazsim/file_io.hpp"
+#include "hazsim/io/atomic_file.hpp"
+#include "hazsim/io/file_io.hpp"
 
 #include "test_support.hpp"
 

@@ -1,8 +1,8 @@
-#include "hazsim/classifier.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/knn_classifier.hpp"
-#include "hazsim/logistic_regression.hpp"
-#include "hazsim/svm_classifier.hpp"
+#include "hazsim/language/classifier.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/language/knn_classifier.hpp"
+#include "hazsim/language/logistic_regression.hpp"
+#include "hazsim/language/svm_classifier.hpp"
 
 #include "language_test_data.hpp"
 #include "test_support.hpp"

@@ -1,6 +1,6 @@
 // The `hazsim` binary's data commands: output, exit status and one-line errors.
 
-#include "hazsim/paths.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include "test_support.hpp"
 

@@ -2,9 +2,9 @@
 // files, exit status and one-line errors. The language cache here is a synthetic stand-in built
 // by the test (the real one is `hazsim perceive language`'s); only the plumbing is checked.
 
-#include "hazsim/file_io.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/vision_cache.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include "synthetic_data.hpp"
 #include "test_support.hpp"

@@ -1,8 +1,8 @@
 // The `hazsim map`, `sweep` and `run` commands: outputs, bit-identity across thread counts,
 // replays, and one-line errors without partial output.
 
-#include "hazsim/h5.hpp"
-#include "hazsim/file_io.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/io/file_io.hpp"
 
 #include "sim_fixtures.hpp"
 #include "test_support.hpp"

@@ -1,5 +1,5 @@
-#include "hazsim/cross_validation.hpp"
-#include "hazsim/error.hpp"
+#include "hazsim/perception/cross_validation.hpp"
+#include "hazsim/core/error.hpp"
 
 #include <gtest/gtest.h>
 

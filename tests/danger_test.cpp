@@ -1,4 +1,4 @@
-#include "hazsim/danger.hpp"
+#include "hazsim/core/danger.hpp"
 
 #include <gtest/gtest.h>
 

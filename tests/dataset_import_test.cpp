@@ -1,5 +1,5 @@
-#include "hazsim/dataset_import.hpp"
-#include "hazsim/error.hpp"
+#include "hazsim/data/dataset_import.hpp"
+#include "hazsim/core/error.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
-#include "hazsim/dataset.hpp"
-#include "hazsim/dataset_stats.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/h5.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/dataset_stats.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/h5.hpp"
 
 #include "test_support.hpp"
 

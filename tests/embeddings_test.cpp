@@ -1,6 +1,6 @@
-#include "hazsim/embedding_import.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/error.hpp"
+#include "hazsim/data/embedding_import.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/error.hpp"
 
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "hazsim/fusion.hpp"
+#include "hazsim/fusion/fusion.hpp"
 
 #include <gtest/gtest.h>
 

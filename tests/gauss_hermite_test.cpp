@@ -1,4 +1,4 @@
-#include "hazsim/gauss_hermite.hpp"
+#include "hazsim/core/gauss_hermite.hpp"
 
 #include <gtest/gtest.h>
 

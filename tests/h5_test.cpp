@@ -1,5 +1,5 @@
-#include "hazsim/error.hpp"
-#include "hazsim/h5.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/h5.hpp"
 
 #include "test_support.hpp"
 

@@ -1,4 +1,4 @@
-#include "hazsim/keyword_text.hpp"
+#include "hazsim/data/keyword_text.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "hazsim/error.hpp"
-#include "hazsim/language_data.hpp"
-#include "hazsim/language_likelihood.hpp"
-#include "hazsim/language_perception.hpp"
-#include "hazsim/language_table.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/language/language_data.hpp"
+#include "hazsim/language/language_likelihood.hpp"
+#include "hazsim/language/language_perception.hpp"
+#include "hazsim/language/language_table.hpp"
 
 #include "language_test_data.hpp"
 #include "test_support.hpp"

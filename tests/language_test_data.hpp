@@ -2,10 +2,10 @@
 // A small synthetic world for language-perception tests: words whose vectors cluster by danger
 // level, a dataset whose annotators say them, and both written to files like the real ones.
 
-#include "hazsim/classifier.hpp"
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/rng.hpp"
+#include "hazsim/language/classifier.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/rng.hpp"
 
 #include "test_support.hpp"
 

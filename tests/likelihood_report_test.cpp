@@ -1,4 +1,4 @@
-#include "hazsim/likelihood_report.hpp"
+#include "hazsim/perception/likelihood_report.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
 // Generated maps (`hazsim map generate grid`): counts, positions, lengths, the border exits, the
 // centre vertex and the refused specifications.
 
-#include "hazsim/error.hpp"
-#include "hazsim/graph_stats.hpp"
-#include "hazsim/map_generators.hpp"
-#include "hazsim/map_io.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/map/graph_stats.hpp"
+#include "hazsim/map/map_generators.hpp"
+#include "hazsim/map/map_io.hpp"
 
 #include <gtest/gtest.h>
 

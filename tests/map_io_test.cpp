@@ -1,10 +1,10 @@
 // Maps: the graph builder's checks, the authors' text format, node-link JSON and its errors.
 
-#include "hazsim/error.hpp"
-#include "hazsim/graph.hpp"
-#include "hazsim/graph_stats.hpp"
-#include "hazsim/map_io.hpp"
-#include "hazsim/paths.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/map/graph.hpp"
+#include "hazsim/map/graph_stats.hpp"
+#include "hazsim/map/map_io.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include "sim_fixtures.hpp"
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-#include "hazsim/metrics.hpp"
+#include "hazsim/perception/metrics.hpp"
 
 #include <gtest/gtest.h>
 

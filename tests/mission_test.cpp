@@ -1,11 +1,11 @@
 // One mission: beliefs per modality against hand-computed values, survival draws, the event
 // sequence, and the ways a mission ends.
 
-#include "hazsim/experiment_loader.hpp"
-#include "hazsim/fusion.hpp"
-#include "hazsim/mission.hpp"
-#include "hazsim/sweep.hpp"
-#include "hazsim/world.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/engine/world.hpp"
 
 #include "sim_fixtures.hpp"
 

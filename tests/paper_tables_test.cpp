@@ -1,4 +1,4 @@
-#include "hazsim/paper_tables.hpp"
+#include "hazsim/perception/paper_tables.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "hazsim/error.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/vision_cache.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include "test_support.hpp"
 

@@ -1,10 +1,10 @@
 // Planners on hand-made graphs with known safest paths; the multi-target search; the registry.
 
-#include "hazsim/map_io.hpp"
-#include "hazsim/path_search.hpp"
-#include "hazsim/planner.hpp"
-#include "hazsim/risk_aware_planner.hpp"
-#include "hazsim/shortest_path_planner.hpp"
+#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/path_search.hpp"
+#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/risk_aware_planner.hpp"
+#include "hazsim/planners/shortest_path_planner.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "hazsim/rng.hpp"
+#include "hazsim/core/rng.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Scenario files: what they resolve to, and every error with its key and line.
 
-#include "hazsim/error.hpp"
-#include "hazsim/experiment.hpp"
-#include "hazsim/experiment_loader.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/scenario.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/scenario/scenario.hpp"
 
 #include "sim_fixtures.hpp"
 

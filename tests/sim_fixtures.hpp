@@ -3,10 +3,10 @@
 // matching language and vision caches with known likelihoods, a diamond-shaped map and a scenario
 // over them, all written into a TempDir. Header-only (the test CMakeLists globs *_test.cpp).
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/experiment_loader.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/vision_cache.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include "test_support.hpp"
 

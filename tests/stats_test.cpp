@@ -1,6 +1,6 @@
 // Wilson intervals and the exact McNemar test against hand-computed values.
 
-#include "hazsim/stats.hpp"
+#include "hazsim/core/stats.hpp"
 
 #include <gtest/gtest.h>
 

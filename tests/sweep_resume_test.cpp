@@ -3,12 +3,12 @@
 // run by run and byte for byte; resuming is refused for another scenario or hazsim; records
 // "none" streams; no NaN reaches a result file.
 
-#include "hazsim/file_io.hpp"
-#include "hazsim/h5.hpp"
-#include "hazsim/result_guard.hpp"
-#include "hazsim/results_file.hpp"
-#include "hazsim/sweep.hpp"
-#include "hazsim/sweep_journal.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/results/result_guard.hpp"
+#include "hazsim/results/results_file.hpp"
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/results/sweep_journal.hpp"
 
 #include "sim_fixtures.hpp"
 #include "test_support.hpp"

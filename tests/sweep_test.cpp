@@ -1,12 +1,12 @@
 // The Monte Carlo engine: bit-identical results on any thread count and block size, paired
 // worlds, replays equal to the sweep, results.h5 and the summaries.
 
-#include "hazsim/experiment_loader.hpp"
-#include "hazsim/h5.hpp"
-#include "hazsim/mission.hpp"
-#include "hazsim/results_file.hpp"
-#include "hazsim/sweep.hpp"
-#include "hazsim/sweep_summary.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/results/results_file.hpp"
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/results/sweep_summary.hpp"
 
 #include "sim_fixtures.hpp"
 

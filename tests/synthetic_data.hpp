@@ -2,10 +2,10 @@
 // Small synthetic datasets and perception caches for tests that must not depend on the real
 // data: every number in them is known to the test.
 
-#include "hazsim/cross_validation.hpp"
-#include "hazsim/dataset.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/rng.hpp"
+#include "hazsim/perception/cross_validation.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/core/rng.hpp"
 
 #include <fmt/format.h>
 

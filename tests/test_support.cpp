@@ -1,6 +1,6 @@
 #include "test_support.hpp"
 
-#include "hazsim/paths.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // Shared helpers for the GoogleTest suite: temporary directories, running the CLI, and the real
 // data prepared by the set-up (tests that need it fail with a clear message when it is missing).
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/subprocess.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/subprocess.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
-#include "hazsim/error.hpp"
-#include "hazsim/vision_import.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/vision/vision_import.hpp"
 
 #include "synthetic_data.hpp"
 

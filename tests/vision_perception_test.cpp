@@ -1,5 +1,5 @@
-#include "hazsim/error.hpp"
-#include "hazsim/vision_perception.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/vision/vision_perception.hpp"
 
 #include "synthetic_data.hpp"
 #include "test_support.hpp"

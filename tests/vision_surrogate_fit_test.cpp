@@ -1,4 +1,4 @@
-#include "hazsim/vision_surrogate_fit.hpp"
+#include "hazsim/vision/vision_surrogate_fit.hpp"
 
 #include "synthetic_data.hpp"
 

@@ -1,4 +1,4 @@
-#include "hazsim/vision_surrogate.hpp"
+#include "hazsim/vision/vision_surrogate.hpp"
 
 #include <gtest/gtest.h>
 

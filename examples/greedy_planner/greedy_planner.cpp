@@ -4,8 +4,8 @@
 // `slack` = n it also accepts neighbours up to n arcs worse than the best one. Ties are broken at
 // random, from the planner's own stream, so that the choice does not depend on vertex numbering.
 
-#include <hazsim/path_search.hpp>
-#include <hazsim/planner.hpp>
+#include <hazsim/map/path_search.hpp>
+#include <hazsim/planners/planner.hpp>
 
 #include <memory>
 #include <vector>

@@ -2,13 +2,13 @@
 
 #include "commands.hpp"
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/dataset_import.hpp"
-#include "hazsim/dataset_stats.hpp"
-#include "hazsim/embedding_import.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/paths.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/dataset_import.hpp"
+#include "hazsim/data/dataset_stats.hpp"
+#include "hazsim/data/embedding_import.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/paths.hpp"
 
 #include <fmt/format.h>
 

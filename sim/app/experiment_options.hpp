@@ -1,8 +1,8 @@
 #pragma once
 // Options shared by `hazsim sweep` and `hazsim run`: input files, plug-ins and threads.
 
-#include "hazsim/experiment_loader.hpp"
-#include "hazsim/plugin.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/planners/plugin.hpp"
 
 #include <CLI/CLI.hpp>
 

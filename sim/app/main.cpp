@@ -2,8 +2,8 @@
 
 #include "commands.hpp"
 
-#include "hazsim/error.hpp"
-#include "hazsim/version.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/version.hpp"
 
 #include <fmt/format.h>
 

@@ -2,12 +2,12 @@
 
 #include "commands.hpp"
 
-#include "hazsim/error.hpp"
-#include "hazsim/graph_stats.hpp"
-#include "hazsim/map_generators.hpp"
-#include "hazsim/map_io.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/scenario.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/map/graph_stats.hpp"
+#include "hazsim/map/map_generators.hpp"
+#include "hazsim/map/map_io.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/scenario/scenario.hpp"
 
 #include <fmt/format.h>
 

@@ -3,17 +3,17 @@
 
 #include "commands.hpp"
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/fusion_table.hpp"
-#include "hazsim/fusion_table_report.hpp"
-#include "hazsim/hash.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/version.hpp"
-#include "hazsim/vision_cache.hpp"
-#include "hazsim/vision_perception.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/fusion/fusion_table_report.hpp"
+#include "hazsim/core/hash.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/core/version.hpp"
+#include "hazsim/vision/vision_cache.hpp"
+#include "hazsim/vision/vision_perception.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

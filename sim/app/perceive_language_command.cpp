@@ -4,16 +4,16 @@
 
 #include "commands.hpp"
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/keyword_text.hpp"
-#include "hazsim/language_perception.hpp"
-#include "hazsim/language_table.hpp"
-#include "hazsim/likelihood_report.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/version.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/data/keyword_text.hpp"
+#include "hazsim/language/language_perception.hpp"
+#include "hazsim/language/language_table.hpp"
+#include "hazsim/perception/likelihood_report.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/core/version.hpp"
 
 #include <fmt/format.h>
 

@@ -3,13 +3,13 @@
 
 #include "commands.hpp"
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/error.hpp"
-#include "hazsim/likelihood_report.hpp"
-#include "hazsim/paper_tables.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/vision_perception.hpp"
-#include "hazsim/vision_surrogate_fit.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/perception/likelihood_report.hpp"
+#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/vision/vision_perception.hpp"
+#include "hazsim/vision/vision_surrogate_fit.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -3,11 +3,11 @@
 #include "commands.hpp"
 #include "experiment_options.hpp"
 
-#include "hazsim/error.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/fusion.hpp"
-#include "hazsim/mission.hpp"
-#include "hazsim/sweep_summary.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/results/sweep_summary.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -5,16 +5,16 @@
 #include "commands.hpp"
 #include "experiment_options.hpp"
 
-#include "hazsim/error.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/paths.hpp"
-#include "hazsim/resource_usage.hpp"
-#include "hazsim/result_guard.hpp"
-#include "hazsim/results_file.hpp"
-#include "hazsim/sweep.hpp"
-#include "hazsim/sweep_journal.hpp"
-#include "hazsim/sweep_summary.hpp"
-#include "hazsim/test_kill_point.hpp"
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/core/resource_usage.hpp"
+#include "hazsim/results/result_guard.hpp"
+#include "hazsim/results/results_file.hpp"
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/results/sweep_journal.hpp"
+#include "hazsim/results/sweep_summary.hpp"
+#include "hazsim/core/fault_injection.hpp"
 
 #include <fmt/format.h>
 
@@ -227,7 +227,7 @@ void run(const SweepCommandOptions& options) {
   }
   const std::vector<CellSummary> cells = summarise_cells(experiment, outcome);
   write_results(experiment, journal, directory, cells);
-  test_kill_point("results-committed", 0);
+  crash_at_kill_point("results-committed", 0);
   journal.remove();
 
   fmt::print("{}", summary_text(experiment, cells));

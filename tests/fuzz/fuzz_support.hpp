@@ -3,7 +3,7 @@
 // with an InputError (hazsim's one-line message); anything else escaping — another exception, a
 // crash, a sanitizer report — is a finding.
 
-#include "hazsim/error.hpp"
+#include "hazsim/core/error.hpp"
 
 #include <cstddef>
 #include <cstdint>

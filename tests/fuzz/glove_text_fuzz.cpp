@@ -1,7 +1,7 @@
 // GloVe text files (`word v1 … vd` per line), read with d = 3.
 #include "fuzz_support.hpp"
 
-#include "hazsim/embedding_import.hpp"
+#include "hazsim/data/embedding_import.hpp"
 
 #include <sstream>
 

@@ -7,13 +7,13 @@
 
 #include "fuzz_support.hpp"
 
-#include "hazsim/cross_validation.hpp"
-#include "hazsim/dataset.hpp"
-#include "hazsim/embeddings.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/h5.hpp"
-#include "hazsim/language_cache.hpp"
-#include "hazsim/vision_cache.hpp"
+#include "hazsim/perception/cross_validation.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/data/embeddings.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include <fuzzer/FuzzedDataProvider.h>
 #include <hdf5.h>

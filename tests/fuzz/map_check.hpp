@@ -3,7 +3,7 @@
 // hazsim relies on, and that an export reads back as the same map. A broken invariant aborts
 // (a finding), just as a crash or a sanitizer report does.
 
-#include "hazsim/graph.hpp"
+#include "hazsim/map/graph.hpp"
 
 namespace hazsim::fuzz {
 

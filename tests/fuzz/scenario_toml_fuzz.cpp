@@ -10,11 +10,11 @@
 // "Train/Other_3" (train).
 #include "fuzz_support.hpp"
 
-#include "hazsim/experiment.hpp"
-#include "hazsim/file_io.hpp"
-#include "hazsim/mission.hpp"
-#include "hazsim/scenario.hpp"
-#include "hazsim/sweep.hpp"
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/scenario/scenario.hpp"
+#include "hazsim/engine/sweep.hpp"
 
 #include <algorithm>
 #include <array>

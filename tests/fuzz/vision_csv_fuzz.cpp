@@ -4,8 +4,8 @@
 // non-negative, summing to 1 within 1e-9) whose most confident level is the prediction.
 #include "fuzz_support.hpp"
 
-#include "hazsim/dataset.hpp"
-#include "hazsim/vision_import.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/vision/vision_import.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,0 +1,51 @@
+#pragma once
+//! \file event_queue.hpp
+//! The discrete-event queue of a mission. Events are ordered by (time, sequence number): events at
+//! the same time happen in the order they were scheduled, so a mission is a deterministic sequence
+//! whatever the number of events due at one instant (and several teams could share one queue).
+
+#include "hazsim/map/graph.hpp"
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+namespace hazsim {
+
+enum class EventKind : std::uint8_t {
+  observe,        //!< the team observes the not-yet-observed out-neighbours of `vertex`
+  replan,         //!< the planner chooses the next vertex
+  depart,         //!< the team leaves `vertex` along `arc`
+  arrive,         //!< the team reaches `vertex`
+  survival_check, //!< the danger of `vertex` is drawn: survive iff D ≤ τ
+  exit,           //!< the team is out, alive (mission success)
+  death,          //!< the danger exceeded τ
+  step_cap,       //!< the mission walked the step cap without getting out
+  stranded,       //!< the planner sees no way to an exit
+};
+
+std::string_view event_name(EventKind kind);
+
+struct Event {
+  double time = 0;
+  std::uint64_t sequence = 0;
+  EventKind kind = EventKind::observe;
+  VertexIndex vertex = kNoVertex;
+  ArcIndex arc = 0; //!< for depart and arrive
+};
+
+class EventQueue {
+public:
+  //! Empties the queue and restarts the sequence numbers.
+  void clear();
+  void schedule(double time, EventKind kind, VertexIndex vertex, ArcIndex arc = 0);
+  bool empty() const { return heap_.empty(); }
+  //! Removes and returns the earliest event (ties: the first scheduled).
+  Event next();
+
+private:
+  std::vector<Event> heap_;
+  std::uint64_t sequence_ = 0;
+};
+
+} // namespace hazsim

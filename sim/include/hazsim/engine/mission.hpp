@@ -1,0 +1,71 @@
+#pragma once
+//! \file mission.hpp
+//! One mission: a team led by a planner from the run's start towards an exit, as a sequence of
+//! discrete events (event_queue.hpp). At the start and on every arrival the team observes the
+//! out-neighbours it has not observed yet, as its modality allows; the planner picks the next
+//! vertex; walking an arc takes length / speed; entering vertex j the team survives iff the danger
+//! drawn for that entry is ≤ τ. The mission ends at an exit (success), on a deadly draw, at the
+//! step cap, or when the planner sees no way out.
+
+#include "hazsim/engine/event_queue.hpp"
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/planners/planner.hpp"
+#include "hazsim/engine/world.hpp"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hazsim {
+
+enum class MissionEnd : std::uint8_t {
+  exit = 0,     //!< reached an exit alive: success
+  hazard = 1,   //!< killed by the danger at the final vertex
+  step_cap = 2, //!< walked the step cap without getting out (a looping planner)
+  stranded = 3, //!< the planner saw no way to an exit
+};
+
+std::string_view mission_end_name(MissionEnd end);
+
+//! What a sweep records of every mission.
+struct MissionRecord {
+  MissionEnd end = MissionEnd::exit;
+  std::uint32_t steps = 0;        //!< arcs walked
+  std::uint32_t replans = 0;      //!< planner calls
+  double time = 0;                //!< seconds, at the end
+  double path_length = 0;         //!< metres walked
+  VertexIndex final_vertex = 0;   //!< the exit, the deadly vertex, or where it stopped
+  bool success() const { return end == MissionEnd::exit; }
+  bool operator==(const MissionRecord&) const = default;
+};
+
+//! One line of a mission's event trace.
+struct TraceEntry {
+  Event event;
+  std::string detail;
+};
+
+//! Per-thread work arrays for missions, sized O(|V|) and reused from mission to mission.
+struct MissionWorkspace {
+  std::vector<DangerPmf> belief;
+  std::vector<double> survival;
+  std::vector<std::uint8_t> observed;
+  std::vector<std::uint32_t> visits;
+  std::vector<std::uint32_t> word_scratch;
+  EventQueue events;
+};
+
+//! Simulates `cell` of the experiment in `world` with `planner` (an instance made for that
+//! cell's planner spec). With `trace`, every event is appended with a readable detail.
+MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
+                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace = nullptr);
+
+//! Replays run `run` of `cell` from scratch — the same computation the sweep makes.
+MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
+                             std::uint64_t run, std::vector<TraceEntry>* trace = nullptr);
+
+//! "t=12.300 arrive 16 …" lines for a trace, naming vertices by their ids.
+std::string format_trace(const Experiment& experiment, const std::vector<TraceEntry>& trace);
+
+} // namespace hazsim

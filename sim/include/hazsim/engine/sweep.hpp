@@ -1,0 +1,91 @@
+#pragma once
+//! \file sweep.hpp
+//! The parallel Monte Carlo engine: every run of every cell of an experiment. Runs are spread over
+//! OpenMP threads in blocks; each thread samples a run's world once and simulates it in every cell,
+//! so all cells of run r share one world. Records are handed to a sink block by block, in run
+//! order, from one thread (HDF5 is not thread-safe); per-cell totals are integer counts and sums
+//! taken in run order. Results are therefore bit-identical for any number of threads, and memory
+//! is O(block · cells + threads · |V|) however many runs there are.
+
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/planners/planner.hpp"
+#include "hazsim/core/stats.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace hazsim {
+
+//! Totals of one cell.
+struct CellTotals {
+  std::uint64_t runs = 0;
+  std::uint64_t successes = 0;
+  std::uint64_t hazard = 0;
+  std::uint64_t step_cap = 0;
+  std::uint64_t stranded = 0;
+  std::uint64_t steps = 0;   //!< summed over runs
+  std::uint64_t replans = 0; //!< summed over runs
+  double time = 0;           //!< summed over runs, in run order
+  double path_length = 0;    //!< summed over runs, in run order
+  PairedCounts versus_baseline; //!< against Experiment::baseline_cell (all zero without one)
+};
+
+//! A block of consecutive runs: records[(run − first_run) · cells + cell].
+struct RunBlock {
+  std::uint64_t first_run = 0;
+  std::uint64_t runs = 0;
+  std::size_t cells = 0;
+  std::span<const MissionRecord> records;
+  std::span<const VertexIndex> starts; //!< per run of the block
+  std::span<const CellTotals> totals;  //!< per cell, over runs 0 .. first_run + runs − 1 (cumulative)
+};
+
+//! Receives the records, block after block in run order (from one thread).
+class SweepSink {
+public:
+  virtual ~SweepSink() = default;
+  virtual void write_block(const RunBlock& block) = 0;
+};
+
+struct SweepProgress {
+  std::uint64_t runs_done = 0;
+  std::uint64_t runs_total = 0;
+  double seconds = 0;
+};
+
+struct SweepOptions {
+  std::uint64_t block_runs = 0; //!< runs per block; 0: about 1/20 of the runs, at most 2¹⁵
+  SweepSink* sink = nullptr;    //!< optional
+  std::function<void(const SweepProgress&)> progress; //!< optional, called after every block
+  //! Resuming: runs 0 .. first_run − 1 are done and `initial_totals` are their totals, exactly as
+  //! an earlier sweep had them after that run (so the result is bit-identical to an unbroken one).
+  std::uint64_t first_run = 0;
+  std::vector<CellTotals> initial_totals; //!< empty: all zero (required when first_run > 0)
+  //! Polled after every block; when it reads true the sweep stops there (a consistent state:
+  //! every finished block is with the sink) and the outcome says it was interrupted.
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+struct SweepOutcome {
+  std::vector<CellTotals> totals; //!< over runs 0 .. runs_done − 1
+  std::uint64_t runs_done = 0;    //!< including the runs of an earlier, resumed sweep
+  bool interrupted = false;       //!< stopped on request before the last run
+  std::uint64_t missions = 0;     //!< in totals
+  std::uint64_t replans = 0;      //!< in totals
+  std::uint64_t missions_simulated = 0; //!< by this call (not restored from a checkpoint)
+  double seconds = 0; //!< wall time of the simulation (not of loading)
+  int threads = 1;
+};
+
+//! Runs the sweep (or its remainder from options.first_run). An exception in any mission (e.g. a PlannerError) stops it and is rethrown
+//! (the one of the lowest run, so the same error is reported whatever the threads).
+SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options = {});
+
+//! The block size run_sweep uses for `runs` runs of `cells` cells when asked for `requested` (0 = auto).
+std::uint64_t sweep_block_runs(std::uint64_t runs, std::size_t cells, std::uint64_t requested);
+
+} // namespace hazsim

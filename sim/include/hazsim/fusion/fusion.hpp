@@ -1,0 +1,52 @@
+#pragma once
+//! \file fusion.hpp
+//! Bayesian fusion of danger estimates (paper Eq. 10–11): assuming the estimates are
+//! conditionally independent given the true danger d,
+//!   p(D = d | y_V, y_L¹ … y_Lᵐ) ∝ l_V(y_V | d) · Πₖ l_L(y_Lᵏ | d) · p(d),
+//! accumulated in log space so that any number of words can be fused without underflow. The one
+//! implementation used by the fusion table and by the simulator's beliefs.
+
+#include "hazsim/core/danger.hpp"
+#include "hazsim/perception/likelihood_matrix.hpp"
+
+namespace hazsim {
+
+struct FusionSettings {
+  //! p(d); uniform by default, as in the paper.
+  DangerPmf prior{0.2, 0.2, 0.2, 0.2, 0.2};
+  //! Likelihood entries below this are raised to it. A likelihood estimated from a few hundred
+  //! samples has zeros that are sampling artefacts; unfloored, one such zero would rule a level
+  //! out for good whatever the other estimates say.
+  double likelihood_floor = 1e-3;
+};
+
+//! A posterior over danger levels, updated one estimate at a time.
+class DangerPosterior {
+public:
+  //! Starts at the prior; throws std::invalid_argument for a prior that is not a PMF with
+  //! positive entries or a floor outside (0, 1).
+  explicit DangerPosterior(const FusionSettings& settings = {});
+
+  //! Multiplies in l(estimate | d) for every d.
+  void observe(const LikelihoodMatrix& likelihood, int estimate);
+
+  //! The normalised posterior.
+  DangerPmf pmf() const;
+  //! The maximum a posteriori level; ties go to the lower level.
+  int map_estimate() const;
+  //! Number of estimates fused so far.
+  int observations() const { return observations_; }
+
+private:
+  std::array<double, kDangerLevels> log_weight_{};
+  double floor_;
+  int observations_ = 0;
+};
+
+//! Σ_{d ≤ τ} pmf(d), at most 1: the estimated chance of surviving a location at tolerance τ.
+double survival_probability(const DangerPmf& pmf, int tau);
+
+//! The level with the highest probability; ties go to the lower level.
+int most_probable_level(const DangerPmf& pmf);
+
+} // namespace hazsim

@@ -1,0 +1,43 @@
+#pragma once
+//! \file fusion_table_report.hpp
+//! The fusion table (fusion_table.hpp) as the terminal shows it, as CSV and Markdown, and as a
+//! versioned HDF5 result (`hazsim-fusion-table`, documented in docs/data-formats.md) that the
+//! plots in analysis/ read. Every form names the vision source, so that a table made with the
+//! surrogate CNN says so.
+
+#include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/io/provenance.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace hazsim {
+
+//! What the table's estimates came from.
+struct FusionTableSources {
+  std::string vision_source;  //!< "surrogate" or "import" (VisionCache::source)
+  std::string vision_label;   //!< e.g. "surrogate CNN like VGG-13"
+  std::string vision_detail;  //!< VisionCache::source_detail
+  std::string language_model; //!< LanguageCache::model
+  std::string language_trained_on;
+};
+
+//! The aligned table with the paper's Table III beside it.
+std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources);
+
+//! `modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source`, one line per row; top-1 and
+//! off-by-1 in percent, RMSE in levels.
+std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources);
+
+//! A Markdown copy of the text table.
+std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources);
+
+//! Writes the `hazsim-fusion-table` file atomically.
+void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
+                       const Provenance& provenance);
+
+//! Filetype and version of that file.
+inline constexpr std::string_view kFusionTableFiletype = "hazsim-fusion-table";
+inline constexpr std::int64_t kFusionTableVersion = 1;
+
+} // namespace hazsim

@@ -1,0 +1,48 @@
+#pragma once
+//! \file map_io.hpp
+//! Reading and writing maps.
+//!
+//! The authors' school graph (basfora/milp_sim, `School_Image_{V,E}Graph_original.txt`): two text
+//! files, each a title line, a column line (`ID X Y`, `ID v1 v2`) and one whitespace-separated row
+//! per vertex (id, x, y) or undirected edge (id, v1, v2).
+//!
+//! hazsim's own format is JSON in NetworkX's node-link layout, so that maps can be written with
+//! `networkx.node_link_data(G)`:
+//! ```json
+//! {"directed": false, "multigraph": false, "graph": {"name": "…"},
+//!  "nodes": [{"id": 1, "x": 0.0, "y": 2.5, "floor": 0, "room": "Cafe", "exit": true}, …],
+//!  "links": [{"source": 1, "target": 2, "length": 3.0}, …]}
+//! ```
+//! Ids are integers or strings; every node attribute but `id` is optional. NetworkX 3.4 may write
+//! the link list under "edges": both names are read. Unknown keys are errors (a misspelt `lenght`
+//! would otherwise silently become a Euclidean length).
+
+#include "hazsim/map/graph.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace hazsim {
+
+//! Reads the authors' vertex and edge files.
+Graph read_authors_graph(const std::filesystem::path& vertices_file, const std::filesystem::path& edges_file);
+
+//! Parses node-link JSON text; `origin` names it in messages.
+Graph parse_node_link(const std::string& text, const std::string& origin);
+//! Reads a node-link JSON file.
+Graph read_node_link(const std::filesystem::path& file);
+
+//! The node-link JSON of a graph (ids written back as integers when they were read as integers;
+//! only lengths that were given are written, so a reload derives the same lengths).
+std::string node_link_json(const Graph& graph, const std::string& name = "");
+//! Writes node-link JSON atomically.
+void write_node_link(const Graph& graph, const std::filesystem::path& file, const std::string& name = "");
+
+//! The edge file that belongs to an authors' vertex file: "…VGraph…" with "VGraph" → "EGraph".
+std::filesystem::path authors_edges_file(const std::filesystem::path& vertices_file);
+
+//! Reads a map by its file name: `.json` is node-link; anything else is the authors' vertex file,
+//! with its edge file beside it (authors_edges_file) unless `edges_file` is given.
+Graph read_map(const std::filesystem::path& file, const std::filesystem::path& edges_file = {});
+
+} // namespace hazsim

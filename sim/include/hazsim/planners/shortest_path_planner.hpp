@@ -1,0 +1,34 @@
+#pragma once
+//! \file shortest_path_planner.hpp
+//! The paper's baseline: the shortest path to the nearest exit, ignoring danger. `metric` is
+//! "hops" (arcs, the default: the school graph's arcs are corridor segments of similar length)
+//! or "length" (arc lengths). Ties: see path_search.hpp.
+
+#include "hazsim/map/path_search.hpp"
+#include "hazsim/planners/planner.hpp"
+
+#include <vector>
+
+namespace hazsim {
+
+enum class PathMetric { hops, length };
+
+class ShortestPathPlanner final : public Planner {
+public:
+  explicit ShortestPathPlanner(PathMetric metric = PathMetric::hops) : metric_(metric) {}
+
+  void begin_mission(const MissionStart& start) override;
+  VertexIndex next_vertex(const PlanningQuery& query) override;
+
+private:
+  PathMetric metric_;
+  std::vector<double> arc_cost_;
+  TargetSearch search_;
+  const Graph* searched_graph_ = nullptr; // the costs ignore beliefs: one search per map suffices
+  std::vector<VertexIndex> searched_exits_;
+};
+
+//! Registers `shortest-path` (parameter: metric = "hops" | "length").
+void register_shortest_path_planner(PlannerRegistry& registry);
+
+} // namespace hazsim

@@ -1,0 +1,105 @@
+#pragma once
+//! \file sweep_journal.hpp
+//! The journal that makes a sweep crash-safe and resumable: `<out>/sweep.journal/` holds
+//! `journal.json` (what the sweep is: hazsim's version and revision, the inputs key, the
+//! scenario's SHA-256, runs, block size, cells, records mode) and one HDF5 file per finished block
+//! (`block-<first run>.h5`, layout `hazsim-sweep-block` v1 in docs/data-formats.md) with the
+//! block's records and the CUMULATIVE per-cell totals after it. Every file is written under a
+//! temporary name, fsynced, renamed and the directory fsynced (AtomicFile), so after a crash the
+//! journal holds whole blocks only. Resuming restores the totals of the last block exactly; as the
+//! totals are running sums in run order, the resumed sweep's results are bit-identical to an
+//! unbroken one's. With records "none" only the latest block file is kept (O(1) files).
+//!
+//! Fault injection for the tests: HAZSIM_TEST_KILL_AT=<point>:<block index> makes the process
+//! SIGKILL itself at a named point (see kill_points in sweep_journal.cpp and docs/data-formats.md).
+
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/scenario/scenario.hpp"
+#include "hazsim/engine/sweep.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+inline constexpr std::string_view kJournalFormat = "hazsim-sweep-journal";
+inline constexpr std::int64_t kJournalVersion = 1;
+inline constexpr std::string_view kBlockFiletype = "hazsim-sweep-block";
+inline constexpr std::int64_t kBlockVersion = 1;
+
+//! What `journal.json` says about the sweep it belongs to.
+struct JournalHeader {
+  std::string format{kJournalFormat};
+  std::int64_t version = kJournalVersion;
+  std::string hazsim_version;
+  std::string git_revision;
+  std::string inputs_key; //!< sweep_inputs_key(experiment)
+  std::string scenario_name;
+  std::string scenario_file;
+  std::string scenario_sha256;
+  std::uint64_t runs = 0;
+  std::uint64_t block_runs = 0;
+  std::uint64_t cells = 0;
+  RecordsMode records = RecordsMode::all;
+};
+
+//! The header a sweep of `experiment` in blocks of `block_runs` runs writes.
+JournalHeader journal_header(const Experiment& experiment, std::uint64_t block_runs);
+
+//! Why a journal cannot be resumed by a sweep that expects `expected` (one sentence), or nullopt.
+std::optional<std::string> resume_refusal(const JournalHeader& found, const JournalHeader& expected);
+
+class SweepJournal final : public SweepSink {
+public:
+  //! `<out>/sweep.journal`.
+  static std::filesystem::path directory_of(const std::filesystem::path& out);
+  //! Whether `out` holds a journal (an interrupted sweep).
+  static bool exists(const std::filesystem::path& out);
+  //! Starts a journal in `out` (which must not hold one).
+  static SweepJournal create(const std::filesystem::path& out, const JournalHeader& header,
+                             const Experiment& experiment);
+  //! Reads only `journal.json` of the journal in `out` (to describe or check it).
+  static JournalHeader read_header(const std::filesystem::path& out);
+  //! Opens the journal in `out` to continue it: removes temporaries left by a crash, finds the
+  //! last whole block (with records: the longest chain of consecutive blocks from run 0) and
+  //! removes block files that cannot be used. The caller has checked the header.
+  static SweepJournal open(const std::filesystem::path& out, const Experiment& experiment);
+
+  SweepJournal(SweepJournal&&) noexcept;
+  SweepJournal& operator=(SweepJournal&&) = delete;
+  ~SweepJournal() override;
+
+  const JournalHeader& header() const { return header_; }
+  //! Runs 0 .. runs_done() − 1 are in the journal.
+  std::uint64_t runs_done() const { return runs_done_; }
+  //! The per-cell totals over those runs (all zero when none is done).
+  const std::vector<CellTotals>& totals() const { return totals_; }
+
+  //! Writes the block's file atomically (and, without records, removes the previous one).
+  void write_block(const RunBlock& block) override;
+  //! Hands every block's records to `visit` in run order, one block in memory at a time
+  //! (records "all" only; with "none" there is nothing to replay).
+  void replay_records(const std::function<void(const RunBlock&)>& visit) const;
+  //! Deletes the journal (after the results are in place).
+  void remove();
+
+private:
+  SweepJournal(std::filesystem::path directory, JournalHeader header, const Experiment& experiment);
+  std::filesystem::path block_path(std::uint64_t first_run) const;
+  void lock();
+
+  std::filesystem::path directory_;
+  JournalHeader header_;
+  const Experiment* experiment_;
+  std::uint64_t runs_done_ = 0;
+  std::vector<CellTotals> totals_;
+  std::vector<std::uint64_t> blocks_; //!< first runs of the block files kept, ascending
+  std::string kill_at_;               //!< HAZSIM_TEST_KILL_AT, read once
+  int lock_fd_ = -1;
+};
+
+} // namespace hazsim

@@ -1,0 +1,44 @@
+#pragma once
+//! \file sweep_summary.hpp
+//! Per-cell statistics of a sweep and the tables made from them: `summary.csv` (header
+//! `planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source`), `summary.md`, and the table the CLI
+//! prints. A surrogate vision cache is named in every one of them.
+
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/core/stats.hpp"
+#include "hazsim/engine/sweep.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+struct CellSummary {
+  std::string planner;  //!< the planner's label
+  std::string modality;
+  int tau = 0;
+  CellTotals totals;
+  double rate = 0;
+  Interval interval;                   //!< 95 % Wilson
+  std::optional<std::size_t> baseline; //!< the baseline cell with the same τ
+  PairedComparison versus_baseline;    //!< meaningful when baseline is set
+};
+
+std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome);
+
+//! The CSV header line, without newline.
+inline constexpr const char* kSummaryCsvHeader = "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source";
+
+//! summary.csv; the last column names the vision source on every row ("surrogate", "import" or
+//! "none"), so that no copy of a cell hides that its estimates came from the surrogate.
+std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells);
+//! summary.md: the scenario, the inputs and one table per τ with the paired comparisons.
+std::string summary_markdown(const Experiment& experiment, const std::vector<CellSummary>& cells);
+//! A compact table for the terminal: one row per planner/modality, one column per τ.
+std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells);
+
+//! One sentence naming where the vision estimates came from ("" when no cell uses vision).
+std::string vision_source_note(const Experiment& experiment);
+
+} // namespace hazsim

@@ -1,0 +1,83 @@
+#pragma once
+//! \file experiment.hpp
+//! A scenario resolved against the data: each segment's pool of test-set images, the observation
+//! model built from the perception caches, and the cells — one per (planner, modality, τ) — that a
+//! sweep runs. Resolution makes the checks that need the data (scene names, test split, vision
+//! predictions, the words a human can say), reporting the scenario's lines.
+
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/sensing/observation_model.hpp"
+#include "hazsim/scenario/scenario.hpp"
+#include "hazsim/vision/vision_cache.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+//! One cell of the sweep.
+struct Cell {
+  std::uint32_t planner = 0; //!< index into Scenario::planners
+  Modality modality;
+  int tau = 0;
+};
+
+//! The caches an experiment reads, with what to say about where they came from.
+struct PerceptionInputs {
+  const Dataset* dataset = nullptr;
+  const LanguageCache* language = nullptr; //!< null when no modality needs words
+  const VisionCache* vision = nullptr;     //!< null when no modality needs vision
+  std::string dataset_file, language_file, vision_file;
+};
+
+class Experiment {
+public:
+  //! Resolves `scenario`; InputError (with the scenario's line) when it does not fit the data.
+  Experiment(Scenario scenario, const PerceptionInputs& inputs);
+
+  const Scenario& scenario() const { return scenario_; }
+  const Graph& graph() const { return scenario_.graph; }
+  const ObservationModel& observations() const { return *observations_; }
+  const PerceptionInputs& inputs() const { return inputs_; }
+
+  //! Cells in order: planners as listed, each planner's modalities as listed, τ as listed.
+  const std::vector<Cell>& cells() const { return cells_; }
+  //! "risk-aware/VL-10/τ=3".
+  std::string cell_name(std::size_t cell) const;
+  //! The baseline cell with the same τ (the baseline planner's first modality), if there is a
+  //! baseline and `cell` is not it.
+  std::optional<std::size_t> baseline_cell(std::size_t cell) const;
+
+  //! Pool images (ObservationModel indices) of a segment.
+  std::span<const std::uint32_t> pool(std::uint32_t segment) const { return pools_[segment]; }
+  //! With ImageDraw::fixed: each vertex's pool image for every run.
+  std::span<const std::uint32_t> fixed_images() const { return fixed_images_; }
+
+  //! True when the vision cache is the calibrated surrogate, not a real CNN's outputs.
+  bool vision_is_surrogate() const { return inputs_.vision && inputs_.vision->is_surrogate(); }
+  //! Where the vision estimates come from: "surrogate", "import", or "none" when no modality uses them.
+  std::string_view vision_source() const { return inputs_.vision ? std::string_view(inputs_.vision->source) : "none"; }
+
+private:
+  void resolve_pools();
+  void check_modalities() const;
+  void build_cells();
+
+  Scenario scenario_;
+  PerceptionInputs inputs_;
+  std::vector<std::vector<std::uint32_t>> pools_;
+  std::vector<std::uint32_t> pool_dataset_images_;
+  std::optional<ObservationModel> observations_;
+  std::vector<Cell> cells_;
+  std::vector<std::uint32_t> fixed_images_;
+};
+
+//! Whether any modality of the scenario needs the vision or the language cache.
+bool scenario_needs_vision(const Scenario& scenario);
+bool scenario_needs_language(const Scenario& scenario);
+
+} // namespace hazsim

@@ -1,0 +1,42 @@
+#pragma once
+//! \file experiment_loader.hpp
+//! Loading everything a sweep or a replay needs: the scenario, the dataset and — only when a
+//! modality needs them — the language and vision caches, through Dataset::load,
+//! LanguageCache::load and VisionCache::load.
+
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/planners/planner.hpp"
+#include "hazsim/vision/vision_cache.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace hazsim {
+
+//! Input files; empty strings select the defaults of paths.hpp.
+struct ExperimentFiles {
+  std::string dataset;
+  std::string language_cache;
+  std::string vision_cache;
+};
+
+//! An experiment and the data it points into (kept together; not movable).
+struct LoadedExperiment {
+  Dataset dataset;
+  std::optional<LanguageCache> language;
+  std::optional<VisionCache> vision;
+  std::optional<Experiment> experiment;
+};
+
+//! Loads and resolves a scenario file. `runs_override` > 0 replaces the scenario's run count,
+//! `records_override` its `records` key (both before the experiment, and so its inputs key, is made).
+std::unique_ptr<LoadedExperiment> load_experiment(const std::filesystem::path& scenario_file,
+                                                  const ExperimentFiles& files, const PlannerRegistry& registry,
+                                                  std::uint64_t runs_override = 0,
+                                                  std::optional<RecordsMode> records_override = std::nullopt);
+
+} // namespace hazsim

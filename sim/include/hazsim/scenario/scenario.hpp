@@ -1,0 +1,100 @@
+#pragma once
+//! \file scenario.hpp
+//! Scenario files (TOML, read with toml++): the map, starts and exits, hazard segments and their
+//! scene pools, τ values, runs, seed, world model, and the planners with their modalities. The
+//! keys are documented in scenarios/README.md; `scenarios/iros22.toml` is the paper's experiment.
+//!
+//! Every problem — a syntax error, an unknown key, a wrong type, a value out of range, an unknown
+//! vertex — is an InputError "FILE: line N (key): problem". Checks that need the dataset or the
+//! perception caches (scene names, the number of words a human can say) are made by Experiment,
+//! which reports the same lines, kept here in `line` fields.
+
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/map/graph.hpp"
+#include "hazsim/sensing/modality.hpp"
+#include "hazsim/planners/planner.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+//! How danger is drawn when the team enters a vertex.
+enum class WorldModel {
+  per_transition, //!< a fresh draw D_j ~ p_j at every entry (the paper's model)
+  static_world,   //!< one draw per vertex and run: re-entering a vertex meets the same danger
+};
+
+//! How each vertex's image is chosen.
+enum class ImageDraw {
+  per_run, //!< every run draws one image of the vertex's segment pool
+  fixed,   //!< one draw per vertex for the whole experiment (the same images in every run)
+};
+
+//! Which results a sweep keeps (the per-cell results are always kept).
+enum class RecordsMode {
+  all,  //!< every run's record per cell (results.h5 `runs/*`): O(runs · cells) disk
+  none, //!< per-cell results only: O(block) memory and disk however many runs
+};
+
+std::string_view world_model_name(WorldModel model);
+std::string_view image_draw_name(ImageDraw draw);
+std::string_view records_mode_name(RecordsMode mode);
+//! "all" or "none"; anything else is nullopt.
+std::optional<RecordsMode> parse_records_mode(std::string_view text);
+
+struct SegmentSpec {
+  std::string name;
+  std::vector<VertexIndex> vertices;
+  std::vector<std::string> scenes; //!< "movie/scene" ids
+  std::vector<int> scene_lines;
+  int line = 0;          //!< of the [[segments]] table
+  int vertices_line = 0; //!< of its `vertices` key
+};
+
+struct PlannerSpec {
+  std::string label; //!< unique within the scenario; names the cells (default: the planner name)
+  std::string name;  //!< the registered planner
+  PlannerParameters parameters;
+  std::vector<Modality> modalities;
+  std::vector<int> modality_lines;
+  int line = 0;
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string text;        //!< the file's content, recorded in the results
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 0;
+  std::uint64_t runs = 0;
+  std::vector<int> taus;
+  WorldModel world = WorldModel::per_transition;
+  ImageDraw images = ImageDraw::per_run;
+  std::uint64_t step_cap = 0; //!< arcs walked before a mission is stopped (default 4·|V|)
+  double speed = 1.0;         //!< metres per second: arc time = length / speed
+  RecordsMode records = RecordsMode::all; //!< what `hazsim sweep` writes besides the cells
+
+  Graph graph;                //!< with the scenario's added vertices and links and its exits
+  std::string map_source;     //!< what the map was read from, e.g. the files and their SHA-256
+  std::vector<VertexIndex> starts;
+  std::vector<SegmentSpec> segments;
+  std::vector<std::uint32_t> segment_of_vertex;
+  std::vector<PlannerSpec> planners;
+  std::string baseline;       //!< the label of the planner every cell is compared with ("" = none)
+  FusionSettings fusion;
+};
+
+//! Reads and checks a scenario file. Planner names and parameters are checked against `registry`.
+Scenario load_scenario(const std::filesystem::path& file, const PlannerRegistry& registry);
+//! The same from text; `file` names it in messages and anchors relative map paths.
+Scenario parse_scenario(const std::string& text, const std::filesystem::path& file, const PlannerRegistry& registry);
+
+//! The resolved scenario (defaults filled in, ids instead of indices) as one JSON object.
+std::string resolved_scenario_json(const Scenario& scenario);
+
+} // namespace hazsim

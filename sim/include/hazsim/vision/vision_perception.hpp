@@ -1,0 +1,67 @@
+#pragma once
+//! \file vision_perception.hpp
+//! Building the vision perception cache (vision_cache.hpp) from one of its two sources — a real
+//! CNN's outputs imported from CSV (vision_import.hpp), or the calibrated surrogate fitted to a
+//! row of Table I on train+val (vision_surrogate_fit.hpp) — with the vision likelihood l_V
+//! cross-validated over the scenes of train+val by the code the language likelihood uses.
+//! A cache is rebuilt only when its inputs key (dataset, source, parameters) changes.
+
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/perception/metrics.hpp"
+#include "hazsim/vision/vision_cache.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hazsim {
+
+//! Where the vision estimates come from.
+enum class VisionSourceKind { surrogate, import };
+
+//! What `hazsim perceive vision` was asked to build.
+struct VisionRequest {
+  VisionSourceKind source = VisionSourceKind::surrogate;
+  std::string like = "VGG-13";        //!< surrogate: the Table I row to imitate
+  std::uint64_t seed = 1;             //!< surrogate: the noise seed
+  std::filesystem::path import_file;  //!< import: the CSV file
+  int folds = 9;                      //!< K of the K-fold likelihood
+};
+
+//! A built (or reused) cache.
+struct VisionBuild {
+  VisionCache cache;
+  bool rebuilt = false; //!< false when the cache on disk was up to date
+};
+
+//! Builds the cache for `request` and writes it to `output` atomically, unless a cache with the
+//! same inputs key is already there (and `force` is false). Throws UsageError for an unknown
+//! Table I row or folds that cannot be made, InputError for a bad import file.
+VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& request,
+                               const std::filesystem::path& output, bool force);
+
+//! l_V: the confusion of `prediction` against D̃ over the train+val images that have a prediction
+//! (prediction 0 = none), by scene folds (cross_validate_fixed_predictions).
+StoredLikelihood vision_likelihood(const Dataset& dataset, std::span<const std::int8_t> prediction, int folds);
+
+//! The images of `split`, in dataset order.
+std::vector<std::size_t> images_of_split(const Dataset& dataset, Split split);
+
+//! Metrics of the cached y_V against D̃ over those of `images` that have a prediction.
+DangerMetrics vision_metrics(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images);
+
+//! Those of `images` without a prediction.
+std::vector<std::size_t> images_without_prediction(const VisionCache& cache, std::span<const std::size_t> images);
+
+//! Refuses (UsageError) to run `purpose` when an image it needs has no vision prediction: the
+//! message counts them and names the first.
+void require_vision_predictions(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images,
+                                std::string_view purpose);
+
+//! "surrogate CNN like VGG-13" or "imported CNN outputs": how tables and plots name the source.
+std::string vision_source_label(const VisionCache& cache);
+
+} // namespace hazsim

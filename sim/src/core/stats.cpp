@@ -1,0 +1,52 @@
+#include "hazsim/core/stats.hpp"
+
+#include <boost/math/distributions/binomial.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hazsim {
+
+Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z) {
+  if (n == 0) {
+    return {0.0, 1.0};
+  }
+  const double trials = static_cast<double>(n);
+  const double p = static_cast<double>(successes) / trials;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2 * trials)) / (1 + z2 / trials);
+  const double half = z / (1 + z2 / trials) * std::sqrt(p * (1 - p) / trials + z2 / (4 * trials * trials));
+  // At p = 0 or 1 one bound is exactly 0 or 1; rounding must not move it outside.
+  return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
+}
+
+double mcnemar_exact_p(std::uint64_t only_a, std::uint64_t only_b) {
+  const std::uint64_t discordant = only_a + only_b;
+  if (discordant == 0) {
+    return 1.0;
+  }
+  const boost::math::binomial_distribution<double> split(static_cast<double>(discordant), 0.5);
+  const double tail = boost::math::cdf(split, static_cast<double>(std::min(only_a, only_b)));
+  return std::min(1.0, 2.0 * tail);
+}
+
+PairedComparison compare_paired(const PairedCounts& counts, double z) {
+  PairedComparison comparison;
+  const std::uint64_t n = counts.total();
+  if (n == 0) {
+    comparison.difference_interval = {-1.0, 1.0};
+    return comparison;
+  }
+  const double trials = static_cast<double>(n);
+  const double b = static_cast<double>(counts.only_a);
+  const double c = static_cast<double>(counts.only_b);
+  comparison.difference = (b - c) / trials;
+  const double variance = ((b + c) - (b - c) * (b - c) / trials) / (trials * trials);
+  const double half = z * std::sqrt(std::max(0.0, variance));
+  comparison.difference_interval = {std::max(-1.0, comparison.difference - half),
+                                    std::min(1.0, comparison.difference + half)};
+  comparison.mcnemar_p = mcnemar_exact_p(counts.only_a, counts.only_b);
+  return comparison;
+}
+
+} // namespace hazsim

@@ -1,0 +1,245 @@
+#include "hazsim/engine/mission.hpp"
+
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/core/rng.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+
+std::string_view mission_end_name(MissionEnd end) {
+  switch (end) {
+  case MissionEnd::exit: return "exit";
+  case MissionEnd::hazard: return "hazard";
+  case MissionEnd::step_cap: return "step-cap";
+  case MissionEnd::stranded: return "stranded";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string pmf_text(const DangerPmf& pmf) {
+  return fmt::format("[{:.3f} {:.3f} {:.3f} {:.3f} {:.3f}]", pmf[0], pmf[1], pmf[2], pmf[3], pmf[4]);
+}
+
+// The state of one mission while its events are processed.
+class MissionRun {
+public:
+  MissionRun(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
+             MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
+      : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
+        cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
+        planner_(planner), work_(workspace), trace_(trace) {}
+
+  MissionRecord run() {
+    initialise_beliefs();
+    work_.events.clear();
+    planner_.begin_mission(MissionStart{graph_, world_.start, cell_.tau, graph_.exits()});
+    record_.final_vertex = world_.start;
+    current_ = world_.start;
+    work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
+    while (!finished_) {
+      handle(work_.events.next());
+    }
+    return record_;
+  }
+
+private:
+  void initialise_beliefs() {
+    const std::size_t n = graph_.vertex_count();
+    work_.belief.resize(n);
+    work_.survival.resize(n);
+    work_.observed.assign(n, cell_.modality.knows_map() ? 1 : 0);
+    work_.visits.assign(n, 0);
+    if (cell_.modality.knows_map()) {
+      for (VertexIndex v = 0; v < n; ++v) {
+        set_belief(v, model_.initial_belief(cell_.modality, world_.image[v]));
+      }
+    } else {
+      const DangerPmf prior = model_.initial_belief(cell_.modality, 0);
+      const double prior_survival = survival_probability(prior, cell_.tau);
+      std::fill(work_.belief.begin(), work_.belief.end(), prior);
+      std::fill(work_.survival.begin(), work_.survival.end(), prior_survival);
+    }
+  }
+
+  void set_belief(VertexIndex v, const DangerPmf& belief) {
+    work_.belief[v] = belief;
+    work_.survival[v] = survival_probability(belief, cell_.tau);
+  }
+
+  void log(const Event& event, std::string detail) {
+    if (trace_) {
+      trace_->push_back(TraceEntry{event, std::move(detail)});
+    }
+  }
+
+  void finish(const Event& event, MissionEnd end) {
+    record_.end = end;
+    record_.time = event.time;
+    record_.final_vertex = event.vertex;
+    finished_ = true;
+    log(event, std::string(mission_end_name(end)));
+  }
+
+  void handle(const Event& event) {
+    switch (event.kind) {
+    case EventKind::observe: observe(event); break;
+    case EventKind::replan: replan(event); break;
+    case EventKind::depart: depart(event); break;
+    case EventKind::arrive: arrive(event); break;
+    case EventKind::survival_check: check_survival(event); break;
+    case EventKind::exit: finish(event, MissionEnd::exit); break;
+    case EventKind::death: finish(event, MissionEnd::hazard); break;
+    case EventKind::step_cap: finish(event, MissionEnd::step_cap); break;
+    case EventKind::stranded: finish(event, MissionEnd::stranded); break;
+    }
+  }
+
+  void observe(const Event& event) {
+    std::string detail;
+    const bool senses = cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
+    for (ArcIndex a : graph_.out_arcs(event.vertex)) {
+      const VertexIndex w = graph_.arc(a).target;
+      if (work_.observed[w]) {
+        continue;
+      }
+      work_.observed[w] = 1;
+      if (!senses) {
+        continue;
+      }
+      // The words said about w are the same in every cell of this run.
+      RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
+      ObservationDetail observation;
+      set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
+                                   trace_ ? &observation : nullptr));
+      ++belief_revision_;
+      if (trace_) {
+        detail += describe_observation(w, observation);
+      }
+    }
+    log(event, detail.empty() ? "nothing new" : detail);
+    work_.events.schedule(event.time, EventKind::replan, event.vertex);
+  }
+
+  std::string describe_observation(VertexIndex w, const ObservationDetail& observation) const {
+    std::string words;
+    const auto& keywords = experiment_.inputs().dataset->keywords();
+    for (const auto& [keyword, estimate] : observation.words) {
+      words += fmt::format("{}{}→{}", words.empty() ? "" : " ", keywords[keyword].text, estimate);
+    }
+    std::string text = fmt::format("\n      {}:", graph_.vertex(w).id);
+    if (observation.vision) {
+      text += fmt::format(" y_V={}", observation.vision);
+    }
+    if (!words.empty()) {
+      text += " words=[" + words + "]";
+    }
+    return text + fmt::format(" belief={} ŝ={:.4f}", pmf_text(work_.belief[w]), work_.survival[w]);
+  }
+
+  void replan(const Event& event) {
+    if (record_.steps >= experiment_.scenario().step_cap) {
+      work_.events.schedule(event.time, EventKind::step_cap, event.vertex);
+      log(event, "step cap reached");
+      return;
+    }
+    RandomStream random(experiment_.scenario().seed, RandomPurpose::planner, world_.run, record_.steps);
+    const PlanningQuery query{graph_,       event.vertex, work_.belief, work_.survival, belief_revision_,
+                              cell_.tau,    graph_.exits(), record_.steps, random};
+    const VertexIndex next = planner_.next_vertex(query);
+    ++record_.replans;
+    if (next == kNoVertex) {
+      log(event, "no way to an exit");
+      work_.events.schedule(event.time, EventKind::stranded, event.vertex);
+      return;
+    }
+    const auto arc = next < graph_.vertex_count() ? graph_.find_arc(event.vertex, next) : std::nullopt;
+    if (!arc) {
+      throw PlannerError(fmt::format("planner '{}' ({}) returned {}, which is not a neighbour of vertex '{}' "
+                                     "(run {}, step {}, {})",
+                                     spec_.label, spec_.name,
+                                     next < graph_.vertex_count() ? "vertex '" + graph_.vertex(next).id + "'"
+                                                                  : fmt::format("index {}", next),
+                                     graph_.vertex(event.vertex).id, world_.run, record_.steps,
+                                     cell_.modality.name()));
+    }
+    log(event, trace_ ? fmt::format("next {} (ŝ={:.4f})", graph_.vertex(next).id, work_.survival[next]) : "");
+    work_.events.schedule(event.time, EventKind::depart, event.vertex, *arc);
+  }
+
+  void depart(const Event& event) {
+    const Arc& arc = graph_.arc(event.arc);
+    ++record_.steps;
+    log(event, trace_ ? fmt::format("→ {} ({:.2f} m)", graph_.vertex(arc.target).id, arc.length) : "");
+    work_.events.schedule(event.time + arc.length / experiment_.scenario().speed, EventKind::arrive, arc.target,
+                          event.arc);
+  }
+
+  void arrive(const Event& event) {
+    record_.path_length += graph_.arc(event.arc).length;
+    current_ = event.vertex;
+    log(event, "");
+    work_.events.schedule(event.time, EventKind::survival_check, event.vertex);
+  }
+
+  void check_survival(const Event& event) {
+    const std::uint32_t visit = work_.visits[event.vertex]++;
+    const int danger = danger_on_entry(experiment_, world_, event.vertex, visit);
+    const bool survives = danger <= cell_.tau;
+    if (trace_) {
+      const PoolImage& image = model_.image(world_.image[event.vertex]);
+      log(event, fmt::format("D={} {} τ={} (visit {}, image {}, p={})", danger, survives ? "≤" : ">", cell_.tau,
+                             visit, experiment_.inputs().dataset->images()[image.dataset_index].img_path,
+                             pmf_text(image.truth)));
+    }
+    const EventKind next = !survives ? EventKind::death
+                           : graph_.is_exit(event.vertex) ? EventKind::exit
+                                                          : EventKind::observe;
+    work_.events.schedule(event.time, next, event.vertex);
+  }
+
+  const Experiment& experiment_;
+  const Graph& graph_;
+  const ObservationModel& model_;
+  const Cell& cell_;
+  const PlannerSpec& spec_;
+  const World& world_;
+  Planner& planner_;
+  MissionWorkspace& work_;
+  std::vector<TraceEntry>* trace_;
+  MissionRecord record_;
+  VertexIndex current_ = 0;
+  std::uint64_t belief_revision_ = 0;
+  bool finished_ = false;
+};
+
+} // namespace
+
+MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
+                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace) {
+  return MissionRun(experiment, cell, world, planner, workspace, trace).run();
+}
+
+MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
+                             std::uint64_t run, std::vector<TraceEntry>* trace) {
+  const PlannerSpec& spec = experiment.scenario().planners[experiment.cells()[cell].planner];
+  const std::unique_ptr<Planner> planner = registry.create(spec.name, spec.parameters);
+  World world;
+  sample_world(experiment, run, world);
+  MissionWorkspace workspace;
+  return simulate_mission(experiment, cell, world, *planner, workspace, trace);
+}
+
+std::string format_trace(const Experiment& experiment, const std::vector<TraceEntry>& trace) {
+  std::string text;
+  for (const TraceEntry& entry : trace) {
+    const Event& event = entry.event;
+    text += fmt::format("t={:9.3f}  #{:<4} {:<9} {:<6} {}\n", event.time, event.sequence, event_name(event.kind),
+                        experiment.graph().vertex(event.vertex).id, entry.detail);
+  }
+  return text;
+}
+
+} // namespace hazsim

@@ -1,0 +1,195 @@
+#include "hazsim/fusion/fusion_table.hpp"
+
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/core/rng.hpp"
+#include "hazsim/vision/vision_cache.hpp"
+#include "hazsim/vision/vision_perception.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hazsim {
+namespace {
+
+// Row order: vision, language, VL-1 … VL-M.
+constexpr std::size_t kVisionRow = 0, kLanguageRow = 1, kFirstFusedRow = 2;
+
+// The estimates of one repeat: estimates[row][image].
+struct RepeatEstimates {
+  std::vector<std::vector<int>> estimates;
+  std::size_t language_map_differs = 0;
+};
+
+RepeatEstimates run_repeat(const FusionTableInputs& inputs, const FusionTableSettings& settings, std::uint64_t repeat) {
+  const auto max_words = static_cast<std::size_t>(settings.max_words);
+  RepeatEstimates result;
+  result.estimates.assign(kFirstFusedRow + max_words, std::vector<int>(inputs.images.size(), 0));
+  for (std::size_t i = 0; i < inputs.images.size(); ++i) {
+    const FusionTableImage& image = inputs.images[i];
+    const auto available = static_cast<std::uint32_t>(image.words.size());
+    RandomStream stream(settings.seed, RandomPurpose::fusion_table, repeat, image.image);
+    const std::vector<std::uint32_t> order =
+        sample_without_replacement(stream, available, std::min(available, static_cast<std::uint32_t>(max_words)));
+
+    result.estimates[kVisionRow][i] = image.vision;
+    DangerPosterior language_only(settings.fusion);
+    if (!order.empty()) {
+      const int word = image.words[order[0]];
+      language_only.observe(inputs.language_likelihood, word);
+      result.estimates[kLanguageRow][i] = word;
+      result.language_map_differs += language_only.map_estimate() != word ? 1 : 0;
+    } else {
+      result.estimates[kLanguageRow][i] = language_only.map_estimate(); // nothing said: the prior's MAP
+    }
+
+    DangerPosterior fused(settings.fusion);
+    fused.observe(inputs.vision_likelihood, image.vision);
+    for (std::size_t m = 1; m <= max_words; ++m) {
+      if (m <= order.size()) {
+        fused.observe(inputs.language_likelihood, image.words[order[m - 1]]);
+      }
+      result.estimates[kFirstFusedRow + m - 1][i] = fused.map_estimate();
+    }
+  }
+  return result;
+}
+
+DangerMetrics mean_of(const std::vector<DangerMetrics>& values) {
+  DangerMetrics mean;
+  for (const DangerMetrics& v : values) { // fixed order
+    mean.top1 += v.top1;
+    mean.rmse += v.rmse;
+    mean.off_by_one += v.off_by_one;
+  }
+  const auto n = static_cast<double>(values.size());
+  mean.count = values.front().count;
+  mean.top1 /= n;
+  mean.rmse /= n;
+  mean.off_by_one /= n;
+  return mean;
+}
+
+DangerMetrics sd_of(const std::vector<DangerMetrics>& values, const DangerMetrics& mean) {
+  DangerMetrics sd;
+  sd.count = mean.count;
+  if (values.size() < 2) {
+    return sd;
+  }
+  for (const DangerMetrics& v : values) {
+    sd.top1 += (v.top1 - mean.top1) * (v.top1 - mean.top1);
+    sd.rmse += (v.rmse - mean.rmse) * (v.rmse - mean.rmse);
+    sd.off_by_one += (v.off_by_one - mean.off_by_one) * (v.off_by_one - mean.off_by_one);
+  }
+  const auto dof = static_cast<double>(values.size() - 1);
+  sd.top1 = std::sqrt(sd.top1 / dof);
+  sd.rmse = std::sqrt(sd.rmse / dof);
+  sd.off_by_one = std::sqrt(sd.off_by_one / dof);
+  return sd;
+}
+
+std::vector<FusionTableRow> empty_rows(const FusionTableInputs& inputs, int max_words) {
+  std::vector<FusionTableRow> rows;
+  rows.push_back({"vision", 0, {}, {}, {}, 0});
+  rows.push_back({"language", 1, {}, {}, {}, 0});
+  for (int m = 1; m <= max_words; ++m) {
+    rows.push_back({fmt::format("VL-{}", m), m, {}, {}, {}, 0});
+  }
+  for (FusionTableRow& row : rows) {
+    for (const FusionTableImage& image : inputs.images) {
+      row.images_short_of_words += image.words.size() < static_cast<std::size_t>(row.words) ? 1 : 0;
+    }
+  }
+  return rows;
+}
+
+void check(const FusionTableInputs& inputs, const FusionTableSettings& settings) {
+  if (settings.repeats < 1 || settings.max_words < 1) {
+    throw std::invalid_argument("fusion table: need at least one repeat and one word");
+  }
+  if (inputs.images.empty()) {
+    throw std::invalid_argument("fusion table: no images");
+  }
+  for (const FusionTableImage& image : inputs.images) {
+    if (!is_danger_level(image.vision) || !is_danger_level(image.truth) ||
+        std::any_of(image.words.begin(), image.words.end(), [](int w) { return !is_danger_level(w); })) {
+      throw std::invalid_argument("fusion table: an estimate or truth outside 1..5");
+    }
+  }
+}
+
+} // namespace
+
+FusionTable compute_fusion_table(const FusionTableInputs& inputs, const FusionTableSettings& settings) {
+  check(inputs, settings);
+  [[maybe_unused]] const DangerPosterior validated(settings.fusion); // a bad prior or floor fails before any work
+  const auto repeats = static_cast<std::size_t>(settings.repeats);
+  std::vector<RepeatEstimates> per_repeat(repeats);
+  std::vector<std::exception_ptr> failures(repeats);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::size_t r = 0; r < repeats; ++r) {
+    try {
+      per_repeat[r] = run_repeat(inputs, settings, r);
+    } catch (...) {
+      failures[r] = std::current_exception(); // exceptions must not leave an OpenMP region
+    }
+  }
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) {
+      std::rethrow_exception(failure);
+    }
+  }
+
+  FusionTable table;
+  table.settings = settings;
+  table.images = inputs.images.size();
+  table.rows = empty_rows(inputs, settings.max_words);
+  std::vector<int> truth;
+  for (const FusionTableImage& image : inputs.images) {
+    truth.push_back(image.truth);
+  }
+  std::size_t language_differs = 0;
+  for (const RepeatEstimates& repeat : per_repeat) {
+    for (std::size_t row = 0; row < table.rows.size(); ++row) {
+      table.rows[row].per_repeat.push_back(danger_metrics(repeat.estimates[row], truth));
+    }
+    language_differs += repeat.language_map_differs;
+  }
+  for (FusionTableRow& row : table.rows) {
+    row.mean = mean_of(row.per_repeat);
+    row.sd = sd_of(row.per_repeat, row.mean);
+  }
+  for (const FusionTableImage& image : inputs.images) {
+    DangerPosterior vision_only(settings.fusion);
+    vision_only.observe(inputs.vision_likelihood, image.vision);
+    table.vision_map_differs += vision_only.map_estimate() != image.vision ? 1 : 0;
+  }
+  table.language_map_differs =
+      static_cast<double>(language_differs) / static_cast<double>(repeats * inputs.images.size());
+  return table;
+}
+
+FusionTableInputs fusion_table_inputs(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language) {
+  const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
+  require_vision_predictions(dataset, vision, test, "the fusion table");
+  FusionTableInputs inputs;
+  inputs.vision_likelihood = vision.likelihood.mean;
+  inputs.language_likelihood = language.likelihood.mean;
+  for (std::size_t i : test) {
+    FusionTableImage image{i, dataset.images()[i].mode, vision.prediction[i], {}};
+    const auto keywords = dataset.keywords_of(i);
+    const std::size_t first = static_cast<std::size_t>(keywords.data() - dataset.keywords().data());
+    for (std::size_t k = first; k < first + keywords.size(); ++k) {
+      if (language.usable(k) && language.prediction[k] != 0) {
+        image.words.push_back(language.prediction[k]);
+      }
+    }
+    inputs.images.push_back(std::move(image));
+  }
+  return inputs;
+}
+
+} // namespace hazsim

@@ -1,0 +1,149 @@
+#include "hazsim/fusion/fusion_table_report.hpp"
+
+#include "hazsim/io/atomic_file.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/perception/paper_tables.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hazsim {
+namespace {
+
+bool is_surrogate(const FusionTableSources& sources) { return sources.vision_source == "surrogate"; }
+
+std::string prior_text(const DangerPmf& prior) {
+  const bool uniform = std::all_of(prior.begin(), prior.end(), [&](double p) { return std::abs(p - 0.2) < 1e-12; });
+  return uniform ? "uniform" : fmt::format("{:.4g}", fmt::join(prior, ", "));
+}
+
+std::string caption(const FusionTable& table, const FusionTableSources& sources) {
+  return fmt::format(
+      "Table III (measured): danger of the {} test images; mean ± sd over R = {} draws of words (seed {})\n"
+      "vision:   {}{}\n          {}\n"
+      "language: {} (trained on {}); usable words: single-word keywords with a prediction\n"
+      "fusion:   MAP of l_V · Π l_L · prior, prior {}, likelihood floor {:g}\n",
+      table.images, table.settings.repeats, table.settings.seed, sources.vision_label,
+      is_surrogate(sources) ? " — a SURROGATE, not a real CNN" : "", sources.vision_detail, sources.language_model,
+      sources.language_trained_on, prior_text(table.settings.fusion.prior), table.settings.fusion.likelihood_floor);
+}
+
+std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
+  const auto paper = find_paper_table_three_row(row.modality);
+  if (!paper) {
+    return fmt::format("{:>6} {:>6} {:>8}", missing, missing, missing);
+  }
+  return fmt::format("{:6.1f} {:6.2f} {:8.1f}", paper->top1_percent, paper->rmse, paper->off_by_one_percent);
+}
+
+} // namespace
+
+std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources) {
+  std::string text = caption(table, sources) + "\n";
+  text += fmt::format("{:<10} {:^41}   {:^22}   {}\n", "", fmt::format("measured, mean ± sd over {} draws", table.settings.repeats),
+                      "paper (Table III)", "images with");
+  text += fmt::format("{:<10} {:>13} {:>13} {:>13}   {:>6} {:>6} {:>8}   {}\n", "modality", "top-1 %", "RMSE",
+                      "off-by-1 %", "top-1", "RMSE", "off-by-1", "< m words");
+  for (const FusionTableRow& row : table.rows) {
+    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}\n", row.modality,
+                        100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
+                        100 * row.sd.off_by_one, paper_cells(row, "—"),
+                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
+  }
+  text += fmt::format(
+      "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's D̃; the "
+      "paper's\nlanguage row repeats its Table II, words against their annotator's rating); VL-m scores the fused MAP.\n"
+      "vision-only MAP differs from y_V on {} of {} images; one-word MAP differs from y_L on {:.1f} % of draws.\n",
+      table.vision_map_differs, table.images, 100 * table.language_map_differs);
+  return text;
+}
+
+std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources) {
+  // The seven columns, then where the vision estimates came from: every row is derived
+  // from them, and a surrogate must be named wherever its outputs appear.
+  std::string csv = "modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n";
+  for (const FusionTableRow& row : table.rows) {
+    csv += fmt::format("{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{}\n", row.modality, 100 * row.mean.top1,
+                       100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
+                       100 * row.sd.off_by_one, sources.vision_source);
+  }
+  return csv;
+}
+
+std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources) {
+  std::string md = fmt::format("# Table III (measured){}\n\n", is_surrogate(sources) ? " — vision from a SURROGATE CNN" : "");
+  md += "```\n" + caption(table, sources) + "```\n\n";
+  md += "| modality | top-1 % | RMSE | off-by-1 % | paper top-1 | paper RMSE | paper off-by-1 | images with < m words |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const FusionTableRow& row : table.rows) {
+    const auto paper = find_paper_table_three_row(row.modality);
+    md += fmt::format("| {} | {:.1f} ± {:.1f} | {:.2f} ± {:.2f} | {:.1f} ± {:.1f} | {} | {} | {} | {} |\n", row.modality,
+                      100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
+                      100 * row.sd.off_by_one, paper ? fmt::format("{:.1f}", paper->top1_percent) : "—",
+                      paper ? fmt::format("{:.2f}", paper->rmse) : "—",
+                      paper ? fmt::format("{:.1f}", paper->off_by_one_percent) : "—",
+                      row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
+  }
+  return md;
+}
+
+void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
+                       const Provenance& provenance) {
+  const auto rows = static_cast<hsize_t>(table.rows.size());
+  const auto repeats = static_cast<hsize_t>(table.settings.repeats);
+  std::vector<std::string> modality;
+  std::vector<std::int32_t> words;
+  std::vector<std::int64_t> short_of_words;
+  std::vector<double> per_repeat, mean, sd, paper;
+  auto append = [](std::vector<double>& to, const DangerMetrics& m) {
+    to.insert(to.end(), {m.top1, m.rmse, m.off_by_one});
+  };
+  for (const FusionTableRow& row : table.rows) {
+    modality.push_back(row.modality);
+    words.push_back(row.words);
+    short_of_words.push_back(static_cast<std::int64_t>(row.images_short_of_words));
+    for (const DangerMetrics& m : row.per_repeat) {
+      append(per_repeat, m);
+    }
+    append(mean, row.mean);
+    append(sd, row.sd);
+    const auto published = find_paper_table_three_row(row.modality);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    paper.insert(paper.end(), {published ? published->top1_percent / 100 : nan, published ? published->rmse : nan,
+                               published ? published->off_by_one_percent / 100 : nan});
+  }
+  AtomicFile output(path);
+  {
+    const h5::Node file = h5::Node::create_file(output.temporary_path());
+    h5::stamp_layout(file, kFusionTableFiletype, kFusionTableVersion);
+    write_provenance(file, provenance);
+    file.set_attribute("metrics", "top1,rmse,off_by_1");
+    file.set_attribute("repeats", static_cast<std::int64_t>(table.settings.repeats));
+    file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
+    file.set_attribute("images", static_cast<std::int64_t>(table.images));
+    file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
+    file.set_attribute("vision_source", sources.vision_source);
+    file.set_attribute("vision_label", sources.vision_label);
+    file.set_attribute("vision_detail", sources.vision_detail);
+    file.set_attribute("language_model", sources.language_model);
+    file.set_attribute("language_trained_on", sources.language_trained_on);
+    file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
+    file.set_attribute("language_map_differs", table.language_map_differs);
+    const auto& prior = table.settings.fusion.prior;
+    file.write("prior", std::vector<double>(prior.begin(), prior.end()));
+    file.write_strings("modality", modality);
+    file.write("words", words);
+    file.write("images_short_of_words", short_of_words);
+    file.write("per_repeat", per_repeat, {rows, repeats, 3});
+    file.write("mean", mean, {rows, 3});
+    file.write("sd", sd, {rows, 3});
+    file.write("paper", paper, {rows, 3});
+  }
+  output.commit();
+}
+
+} // namespace hazsim

@@ -1,0 +1,128 @@
+#include "hazsim/language/language_table.hpp"
+
+#include "hazsim/core/parallel_tasks.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <optional>
+
+namespace hazsim {
+namespace {
+
+constexpr std::array<PaperMetrics, 9> kTableTwo{{
+    {"1-NN", 27.2, 1.72, 64.5},
+    {"3-NN", 28.8, 1.79, 61.0},
+    {"5-NN", 30.8, 1.70, 66.3},
+    {"11-NN", 32.4, 1.58, 68.4},
+    {"LR", 36.9, 1.67, 67.1},
+    {"SVM-linear", 37.1, 1.68, 66.8},
+    {"SVM-poly", 37.1, 1.64, 68.5},
+    {"SVM-rbf", 37.6, 1.63, 68.5},
+    {"Randomized", 20.0, 2.0, 52.0},
+}};
+
+std::optional<PaperMetrics> paper_row(std::string_view model) {
+  const auto row = std::find_if(kTableTwo.begin(), kTableTwo.end(),
+                                [&](const PaperMetrics& candidate) { return candidate.name == model; });
+  return row == kTableTwo.end() ? std::nullopt : std::optional<PaperMetrics>(*row);
+}
+
+// The SVMs take longest (the linear kernel most): starting them first balances the threads.
+int expected_cost(std::string_view model) {
+  if (model == "SVM-linear") {
+    return 3;
+  }
+  if (model.starts_with("SVM-")) {
+    return 2;
+  }
+  return model == "LR" ? 1 : 0;
+}
+
+} // namespace
+
+std::span<const PaperMetrics> paper_table_two() { return kTableTwo; }
+
+std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, const KeywordFeatures& features,
+                                                     const LanguageTuples& tuples,
+                                                     std::span<const std::string> models,
+                                                     const ClassifierSettings& settings) {
+  ClassifierSettings table_settings = settings;
+  table_settings.probabilities = false; // the table needs levels only
+  std::vector<std::unique_ptr<Classifier>> classifiers;
+  for (const std::string& model : models) {
+    classifiers.push_back(make_classifier(model, table_settings)); // unknown names fail before any fit
+  }
+  const std::vector<std::size_t> train = tuples.of({Split::train});
+  const std::vector<std::size_t> test = tuples.of({Split::test});
+  const FeatureMatrix train_features = tuple_features(features, train);
+  const std::vector<int> train_ratings = tuple_ratings(dataset, train);
+  const std::vector<int> test_ratings = tuple_ratings(dataset, test);
+
+  std::vector<std::size_t> start_order(models.size());
+  for (std::size_t i = 0; i < start_order.size(); ++i) {
+    start_order[i] = i;
+  }
+  std::stable_sort(start_order.begin(), start_order.end(), [&](std::size_t a, std::size_t b) {
+    return expected_cost(models[a]) > expected_cost(models[b]);
+  });
+  std::vector<LanguageTableRow> rows(models.size());
+  run_tasks(models.size(), [&](std::size_t task) {
+    const std::size_t m = start_order[task];
+    const auto start = std::chrono::steady_clock::now();
+    classifiers[m]->fit(train_features, train_ratings);
+    const std::vector<int> predicted = predict_tuples(*classifiers[m], features, test);
+    rows[m].model = models[m];
+    rows[m].metrics = danger_metrics(predicted, test_ratings);
+    rows[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  });
+  return rows;
+}
+
+std::string language_table_csv(std::span<const LanguageTableRow> rows) {
+  std::string csv = "model,top1,rmse,off_by_1\n";
+  for (const LanguageTableRow& row : rows) {
+    csv += fmt::format("{},{:.2f},{:.4f},{:.2f}\n", row.model, 100 * row.metrics.top1, row.metrics.rmse,
+                       100 * row.metrics.off_by_one);
+  }
+  return csv;
+}
+
+namespace {
+// The paper's three numbers for a model as text ("-" where the paper has no such row).
+std::array<std::string, 3> paper_cells(const std::string& model) {
+  const auto paper = paper_row(model);
+  if (!paper) {
+    return {"-", "-", "-"};
+  }
+  return {fmt::format("{:.1f}", paper->top1_percent), fmt::format("{:.2f}", paper->rmse),
+          fmt::format("{:.1f}", paper->off_by_one_percent)};
+}
+} // namespace
+
+std::string language_table_markdown(std::span<const LanguageTableRow> rows) {
+  std::string text = "| model | top-1 % | RMSE | off-by-1 % | paper top-1 % | paper RMSE | paper off-by-1 % |\n"
+                     "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  for (const LanguageTableRow& row : rows) {
+    const auto paper = paper_cells(row.model);
+    text += fmt::format("| {} | {:.1f} | {:.2f} | {:.1f} | {} | {} | {} |\n", row.model, 100 * row.metrics.top1,
+                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2]);
+  }
+  return text;
+}
+
+std::string language_table_text(std::span<const LanguageTableRow> rows) {
+  std::string text = fmt::format("{:<12}{:>22}   {:>22}\n{:<12}{:>8}{:>7}{:>9}   {:>8}{:>7}{:>9}\n", "",
+                                 "hazsim (test tuples)", "paper (Table II)", "model", "top-1", "RMSE",
+                                 "off-by-1", "top-1", "RMSE", "off-by-1");
+  for (const LanguageTableRow& row : rows) {
+    const auto paper = paper_cells(row.model);
+    text += fmt::format("{:<12}{:>8.1f}{:>7.2f}{:>9.1f}   {:>8}{:>7}{:>9}\n", row.model, 100 * row.metrics.top1,
+                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2]);
+  }
+  return text;
+}
+
+} // namespace hazsim

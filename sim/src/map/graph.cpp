@@ -1,0 +1,228 @@
+#include "hazsim/map/graph.hpp"
+
+#include "hazsim/core/error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+namespace hazsim {
+
+Graph::Graph(std::vector<Vertex> vertices, std::vector<Link> links, bool directed)
+    : vertices_(std::move(vertices)), links_(std::move(links)), directed_(directed) {
+  index_of_id_.reserve(vertices_.size());
+  for (VertexIndex v = 0; v < vertices_.size(); ++v) {
+    index_of_id_.emplace(vertices_[v].id, v);
+    if (vertices_[v].exit) {
+      exits_.push_back(v);
+    }
+  }
+  build_arcs();
+}
+
+double Graph::link_length(const Link& link) const {
+  if (link.length) {
+    return *link.length;
+  }
+  const Vertex& a = vertices_[link.source];
+  const Vertex& b = vertices_[link.target];
+  if (a.has_position && b.has_position) {
+    return std::hypot(a.x - b.x, a.y - b.y);
+  }
+  return 1.0;
+}
+
+void Graph::build_arcs() {
+  arcs_.clear();
+  arcs_.reserve(links_.size() * (directed_ ? 1 : 2));
+  for (const Link& link : links_) {
+    const double length = link_length(link);
+    arcs_.push_back(Arc{link.source, link.target, length});
+    if (!directed_) {
+      arcs_.push_back(Arc{link.target, link.source, length});
+    }
+  }
+  std::sort(arcs_.begin(), arcs_.end(), [](const Arc& a, const Arc& b) {
+    return a.source != b.source ? a.source < b.source : a.target < b.target;
+  });
+  const std::size_t n = vertices_.size();
+  out_begin_.assign(n + 1, 0);
+  in_begin_.assign(n + 1, 0);
+  for (const Arc& arc : arcs_) {
+    ++out_begin_[arc.source + 1];
+    ++in_begin_[arc.target + 1];
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    out_begin_[v + 1] += out_begin_[v];
+    in_begin_[v + 1] += in_begin_[v];
+  }
+  out_arc_ids_.resize(arcs_.size());
+  in_arc_ids_.resize(arcs_.size());
+  std::vector<std::uint32_t> in_fill(in_begin_.begin(), in_begin_.end() - 1);
+  // Arcs are sorted by source, so the in-lists fill in increasing source order.
+  for (ArcIndex a = 0; a < arcs_.size(); ++a) {
+    out_arc_ids_[a] = a;
+    in_arc_ids_[in_fill[arcs_[a].target]++] = a;
+  }
+}
+
+std::optional<VertexIndex> Graph::find(std::string_view id) const {
+  const auto found = index_of_id_.find(std::string(id));
+  if (found == index_of_id_.end()) {
+    return std::nullopt;
+  }
+  return found->second;
+}
+
+std::span<const ArcIndex> Graph::out_arcs(VertexIndex v) const {
+  return {out_arc_ids_.data() + out_begin_[v], out_begin_[v + 1] - out_begin_[v]};
+}
+
+std::span<const ArcIndex> Graph::in_arcs(VertexIndex v) const {
+  return {in_arc_ids_.data() + in_begin_[v], in_begin_[v + 1] - in_begin_[v]};
+}
+
+std::optional<ArcIndex> Graph::find_arc(VertexIndex v, VertexIndex w) const {
+  const auto arcs = out_arcs(v);
+  const auto found = std::lower_bound(arcs.begin(), arcs.end(), w,
+                                      [this](ArcIndex a, VertexIndex target) { return arcs_[a].target < target; });
+  if (found == arcs.end() || arcs_[*found].target != w) {
+    return std::nullopt;
+  }
+  return *found;
+}
+
+namespace {
+std::uint64_t pair_key(VertexIndex a, VertexIndex b) { return (static_cast<std::uint64_t>(a) << 32) | b; }
+} // namespace
+
+GraphBuilder::GraphBuilder(std::string origin, bool directed) : origin_(std::move(origin)), directed_(directed) {}
+
+GraphBuilder::GraphBuilder(std::string origin, const Graph& base)
+    : origin_(std::move(origin)), directed_(base.directed()), vertices_(base.vertices()), links_(base.links()) {
+  for (VertexIndex v = 0; v < vertices_.size(); ++v) {
+    index_of_id_.emplace(vertices_[v].id, v);
+  }
+  for (std::size_t l = 0; l < links_.size(); ++l) {
+    const Link& link = links_[l];
+    const bool swap = !directed_ && link.target < link.source;
+    link_of_pair_.emplace(swap ? pair_key(link.target, link.source) : pair_key(link.source, link.target), l);
+  }
+}
+
+VertexIndex GraphBuilder::add_vertex(Vertex vertex, std::string_view place) {
+  if (vertex.id.empty()) {
+    throw InputError(origin_, place, "empty vertex id");
+  }
+  if (vertex.has_position && !(std::isfinite(vertex.x) && std::isfinite(vertex.y))) {
+    throw InputError(origin_, place, "vertex '" + vertex.id + "' has a non-finite coordinate");
+  }
+  if (vertex.has_position && (std::abs(vertex.x) > kMaxMapCoordinate || std::abs(vertex.y) > kMaxMapCoordinate)) {
+    throw InputError(origin_, place,
+                     fmt::format("vertex '{}' lies at ({:g}, {:g}), beyond ±{:g} m", vertex.id, vertex.x, vertex.y,
+                                 kMaxMapCoordinate));
+  }
+  if (vertices_.size() >= kNoVertex - 1) {
+    throw InputError(origin_, place, "too many vertices");
+  }
+  const auto index = static_cast<VertexIndex>(vertices_.size());
+  const auto [where, inserted] = index_of_id_.emplace(vertex.id, index);
+  if (!inserted) {
+    throw InputError(origin_, place, "duplicate vertex id '" + vertex.id + "'");
+  }
+  vertices_.push_back(std::move(vertex));
+  return index;
+}
+
+VertexIndex GraphBuilder::require(std::string_view id, std::string_view place) const {
+  const auto found = index_of_id_.find(std::string(id));
+  if (found == index_of_id_.end()) {
+    throw InputError(origin_, place, "unknown vertex id '" + std::string(id) + "'");
+  }
+  return found->second;
+}
+
+void GraphBuilder::add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
+                            std::string_view place) {
+  const VertexIndex source = require(source_id, place);
+  const VertexIndex target = require(target_id, place);
+  if (source == target) {
+    throw InputError(origin_, place, "self-loop at vertex '" + std::string(source_id) + "'");
+  }
+  if (length && !std::isfinite(*length)) {
+    throw InputError(origin_, place, "length is not finite");
+  }
+  if (length && *length < 0) {
+    throw InputError(origin_, place, fmt::format("negative length {:g}", *length));
+  }
+  if (length && *length > kMaxLinkLength) {
+    throw InputError(origin_, place, fmt::format("length {:g} is above {:g} m", *length, kMaxLinkLength));
+  }
+  const bool swap = !directed_ && target < source;
+  const std::uint64_t key = swap ? pair_key(target, source) : pair_key(source, target);
+  if (!link_of_pair_.emplace(key, links_.size()).second) {
+    throw InputError(origin_, place,
+                     "duplicate link '" + std::string(source_id) + "' – '" + std::string(target_id) + "'");
+  }
+  links_.push_back(Link{source, target, length});
+}
+
+void GraphBuilder::set_exit(std::string_view id, bool exit, std::string_view place) {
+  vertices_[require(id, place)].exit = exit;
+}
+
+void GraphBuilder::replace_exits(const std::vector<std::string>& ids, std::string_view place) {
+  std::vector<VertexIndex> chosen;
+  for (const std::string& id : ids) {
+    chosen.push_back(require(id, place));
+  }
+  for (Vertex& vertex : vertices_) {
+    vertex.exit = false;
+  }
+  for (VertexIndex v : chosen) {
+    vertices_[v].exit = true;
+  }
+}
+
+Graph GraphBuilder::build() && {
+  if (vertices_.empty()) {
+    throw InputError(origin_, "", "the map has no vertices");
+  }
+  return Graph(std::move(vertices_), std::move(links_), directed_);
+}
+
+std::vector<bool> reachable_from(const Graph& graph, VertexIndex start) {
+  std::vector<bool> seen(graph.vertex_count(), false);
+  std::deque<VertexIndex> frontier{start};
+  seen[start] = true;
+  while (!frontier.empty()) {
+    const VertexIndex v = frontier.front();
+    frontier.pop_front();
+    for (ArcIndex a : graph.out_arcs(v)) {
+      const VertexIndex w = graph.arc(a).target;
+      if (!seen[w]) {
+        seen[w] = true;
+        frontier.push_back(w);
+      }
+    }
+  }
+  return seen;
+}
+
+void require_reachable_exit(const Graph& graph, std::span<const VertexIndex> starts, std::string_view origin,
+                            std::string_view place) {
+  if (graph.exits().empty()) {
+    throw InputError(origin, place, "the map has no exit");
+  }
+  for (VertexIndex start : starts) {
+    const std::vector<bool> seen = reachable_from(graph, start);
+    const bool any = std::any_of(graph.exits().begin(), graph.exits().end(), [&](VertexIndex e) { return seen[e]; });
+    if (!any) {
+      throw InputError(origin, place, "no exit is reachable from the start '" + graph.vertex(start).id + "'");
+    }
+  }
+}
+
+} // namespace hazsim

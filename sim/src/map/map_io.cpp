@@ -1,0 +1,420 @@
+#include "hazsim/map/map_io.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+// ---------------------------------------------------------------- the authors' text format
+
+std::vector<std::string> split_fields(const std::string& line) {
+  std::istringstream stream(line);
+  std::vector<std::string> fields;
+  for (std::string field; stream >> field;) {
+    fields.push_back(field);
+  }
+  return fields;
+}
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return std::tolower(c); });
+  return text;
+}
+
+std::string line_place(std::size_t line) { return "line " + std::to_string(line); }
+
+std::optional<long long> parse_integer(const std::string& field) {
+  long long value = 0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (error != std::errc() || end != field.data() + field.size()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+std::optional<double> parse_real(const std::string& field) {
+  double value = 0;
+  const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+  if (error != std::errc() || end != field.data() + field.size()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+// The rows of an authors' file after its title and column lines, with their line numbers.
+struct TextTable {
+  std::vector<std::pair<std::size_t, std::vector<std::string>>> rows;
+};
+
+TextTable read_text_table(const fs::path& file, const std::vector<std::string>& columns) {
+  std::istringstream stream(read_file(file));
+  TextTable table;
+  std::size_t number = 0;
+  bool seen_title = false;
+  bool seen_columns = false;
+  for (std::string line; std::getline(stream, line);) {
+    ++number;
+    std::vector<std::string> fields = split_fields(line);
+    if (fields.empty()) {
+      continue;
+    }
+    if (!seen_title) {
+      seen_title = true; // e.g. "SS-2 0-0 BL Gazebo": a free-text title
+      continue;
+    }
+    if (!seen_columns) {
+      std::vector<std::string> wanted;
+      for (const std::string& column : columns) {
+        wanted.push_back(lower(column));
+      }
+      std::vector<std::string> got;
+      for (const std::string& field : fields) {
+        got.push_back(lower(field));
+      }
+      if (got != wanted) {
+        std::string expected;
+        for (const std::string& column : columns) {
+          expected += (expected.empty() ? "" : " ") + column;
+        }
+        throw InputError(file.string(), line_place(number), "expected the column line '" + expected + "'");
+      }
+      seen_columns = true;
+      continue;
+    }
+    if (fields.size() != columns.size()) {
+      throw InputError(file.string(), line_place(number),
+                       "expected " + std::to_string(columns.size()) + " fields, found " + std::to_string(fields.size()));
+    }
+    table.rows.emplace_back(number, std::move(fields));
+  }
+  if (!seen_columns) {
+    throw InputError(file.string(), "", "empty or truncated: no title and column lines");
+  }
+  return table;
+}
+
+std::string integer_field(const fs::path& file, std::size_t line, const std::string& field, const char* what) {
+  const auto value = parse_integer(field);
+  if (!value) {
+    throw InputError(file.string(), line_place(line), std::string(what) + " '" + field + "' is not an integer");
+  }
+  return std::to_string(*value);
+}
+
+double real_field(const fs::path& file, std::size_t line, const std::string& field, const char* what) {
+  const auto value = parse_real(field);
+  if (!value) {
+    throw InputError(file.string(), line_place(line), std::string(what) + " '" + field + "' is not a number");
+  }
+  if (!std::isfinite(*value)) {
+    throw InputError(file.string(), line_place(line), std::string(what) + " is not finite");
+  }
+  return *value;
+}
+
+// ---------------------------------------------------------------- node-link JSON
+
+std::string json_type_name(const json& value) { return value.type_name(); }
+
+// "line 3, column 9" for a byte offset of the text.
+std::string text_position(const std::string& text, std::size_t byte) {
+  std::size_t line = 1;
+  std::size_t column = 1;
+  for (std::size_t i = 0; i < std::min(byte, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+json parse_json(const std::string& text, const std::string& origin) {
+  try {
+    return json::parse(text);
+  } catch (const json::out_of_range& error) {
+    // "number overflow parsing '1e999'": nlohmann gives no position, but names the literal.
+    const std::string message = error.what();
+    const auto open = message.find('\'');
+    const auto close = message.rfind('\'');
+    if (open != std::string::npos && close > open + 1) {
+      const std::string literal = message.substr(open + 1, close - open - 1);
+      const auto at = text.find(literal);
+      throw InputError(origin, at == std::string::npos ? "" : text_position(text, at),
+                       "number " + literal + " is not finite (it overflows a double)");
+    }
+    throw InputError(origin, "", "a number is out of range");
+  } catch (const json::parse_error& error) {
+    const std::string message = error.what();
+    // error.byte is one past the character that failed.
+    const std::size_t at = std::min<std::size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
+    const bool non_finite = text.compare(at, 3, "NaN") == 0 || text.compare(at, 8, "Infinity") == 0;
+    const std::string place = text_position(text, at);
+    if (non_finite) {
+      throw InputError(origin, place, "non-finite number (NaN and Infinity are not JSON)");
+    }
+    const auto colon = message.find(": ", message.find("parse error"));
+    throw InputError(origin, place, "invalid JSON: " + (colon == std::string::npos ? message : message.substr(colon + 2)));
+  }
+}
+
+// Checks that an object has only the known keys.
+void require_known_keys(const json& object, std::initializer_list<std::string_view> known, const std::string& origin,
+                        const std::string& place, std::string_view what) {
+  for (const auto& [key, value] : object.items()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      std::string list;
+      for (std::string_view name : known) {
+        list += (list.empty() ? "" : ", ") + std::string(name);
+      }
+      throw InputError(origin, place, "unknown " + std::string(what) + " '" + key + "' (known: " + list + ")");
+    }
+  }
+}
+
+std::string id_text(const json& value, const std::string& origin, const std::string& place, const char* what,
+                    bool* integer = nullptr) {
+  if (value.is_number_integer()) {
+    if (integer) {
+      *integer = true;
+    }
+    return value.is_number_unsigned() ? std::to_string(value.get<std::uint64_t>())
+                                      : std::to_string(value.get<std::int64_t>());
+  }
+  if (value.is_string()) {
+    if (integer) {
+      *integer = false;
+    }
+    return value.get<std::string>();
+  }
+  throw InputError(origin, place, std::string(what) + " must be an integer or a string, not " + json_type_name(value));
+}
+
+double finite_number(const json& value, const std::string& origin, const std::string& place, const char* what) {
+  if (!value.is_number()) {
+    throw InputError(origin, place, std::string(what) + " must be a number, not " + json_type_name(value));
+  }
+  const double number = value.get<double>();
+  if (!std::isfinite(number)) {
+    throw InputError(origin, place, std::string(what) + " is not finite");
+  }
+  return number;
+}
+
+Vertex node_from_json(const json& node, const std::string& origin, const std::string& place) {
+  if (!node.is_object()) {
+    throw InputError(origin, place, "a node must be an object, not " + json_type_name(node));
+  }
+  require_known_keys(node, {"id", "x", "y", "floor", "room", "exit"}, origin, place, "node attribute");
+  if (!node.contains("id")) {
+    throw InputError(origin, place, "node without 'id'");
+  }
+  Vertex vertex;
+  vertex.id = id_text(node["id"], origin, place, "id", &vertex.integer_id);
+  const std::string named = place + " (id " + vertex.id + ")";
+  if (node.contains("x") != node.contains("y")) {
+    throw InputError(origin, named, "has only one of 'x' and 'y'");
+  }
+  if (node.contains("x")) {
+    vertex.has_position = true;
+    vertex.x = finite_number(node["x"], origin, named, "x");
+    vertex.y = finite_number(node["y"], origin, named, "y");
+  }
+  if (node.contains("floor")) {
+    if (!node["floor"].is_number_integer()) {
+      throw InputError(origin, named, "floor must be an integer");
+    }
+    vertex.floor = node["floor"].get<int>();
+  }
+  if (node.contains("room")) {
+    if (!node["room"].is_string()) {
+      throw InputError(origin, named, "room must be a string");
+    }
+    vertex.room = node["room"].get<std::string>();
+  }
+  if (node.contains("exit")) {
+    if (!node["exit"].is_boolean()) {
+      throw InputError(origin, named, "exit must be true or false");
+    }
+    vertex.exit = node["exit"].get<bool>();
+  }
+  return vertex;
+}
+
+bool optional_flag(const json& document, const char* key, bool fallback, const std::string& origin) {
+  if (!document.contains(key)) {
+    return fallback;
+  }
+  if (!document[key].is_boolean()) {
+    throw InputError(origin, key, "must be true or false");
+  }
+  return document[key].get<bool>();
+}
+
+} // namespace
+
+Graph read_authors_graph(const fs::path& vertices_file, const fs::path& edges_file) {
+  GraphBuilder builder(vertices_file.string(), /*directed=*/false);
+  for (const auto& [line, fields] : read_text_table(vertices_file, {"ID", "X", "Y"}).rows) {
+    Vertex vertex;
+    vertex.id = integer_field(vertices_file, line, fields[0], "vertex id");
+    vertex.integer_id = true;
+    vertex.has_position = true;
+    vertex.x = real_field(vertices_file, line, fields[1], "x");
+    vertex.y = real_field(vertices_file, line, fields[2], "y");
+    builder.add_vertex(std::move(vertex), line_place(line));
+  }
+  GraphBuilder edges(edges_file.string(), std::move(builder).build());
+  std::unordered_map<std::string, std::size_t> line_of_edge_id;
+  for (const auto& [line, fields] : read_text_table(edges_file, {"ID", "v1", "v2"}).rows) {
+    const std::string edge_id = integer_field(edges_file, line, fields[0], "edge id");
+    if (const auto [where, inserted] = line_of_edge_id.emplace(edge_id, line); !inserted) {
+      throw InputError(edges_file.string(), line_place(line),
+                       "duplicate edge id " + edge_id + " (first on line " + std::to_string(where->second) + ")");
+    }
+    edges.add_link(integer_field(edges_file, line, fields[1], "v1"), integer_field(edges_file, line, fields[2], "v2"),
+                   std::nullopt, line_place(line));
+  }
+  return std::move(edges).build();
+}
+
+Graph parse_node_link(const std::string& text, const std::string& origin) {
+  const json document = parse_json(text, origin);
+  if (!document.is_object()) {
+    throw InputError(origin, "", "a node-link map is a JSON object, not " + json_type_name(document));
+  }
+  require_known_keys(document, {"directed", "multigraph", "graph", "nodes", "links", "edges"}, origin, "", "key");
+  if (optional_flag(document, "multigraph", false, origin)) {
+    throw InputError(origin, "multigraph", "multigraphs are not supported (parallel links have no meaning here)");
+  }
+  if (document.contains("graph") && !document["graph"].is_object()) {
+    throw InputError(origin, "graph", "must be an object");
+  }
+  if (document.contains("links") && document.contains("edges")) {
+    throw InputError(origin, "", "both 'links' and 'edges' are given");
+  }
+  const char* link_key = document.contains("edges") ? "edges" : "links";
+  if (!document.contains("nodes") || !document["nodes"].is_array()) {
+    throw InputError(origin, "nodes", "missing or not an array");
+  }
+  if (!document.contains(link_key) || !document[link_key].is_array()) {
+    throw InputError(origin, "links", "missing or not an array");
+  }
+  GraphBuilder builder(origin, optional_flag(document, "directed", false, origin));
+  const json& nodes = document["nodes"];
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const std::string place = "nodes[" + std::to_string(i) + "]";
+    builder.add_vertex(node_from_json(nodes[i], origin, place), place);
+  }
+  const json& links = document[link_key];
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string place = std::string(link_key) + "[" + std::to_string(i) + "]";
+    const json& link = links[i];
+    if (!link.is_object()) {
+      throw InputError(origin, place, "a link must be an object, not " + json_type_name(link));
+    }
+    require_known_keys(link, {"source", "target", "length"}, origin, place, "link attribute");
+    if (!link.contains("source") || !link.contains("target")) {
+      throw InputError(origin, place, "a link needs 'source' and 'target'");
+    }
+    std::optional<double> length;
+    if (link.contains("length")) {
+      if (!link["length"].is_number()) {
+        throw InputError(origin, place, "length must be a number, not " + json_type_name(link["length"]));
+      }
+      length = link["length"].get<double>();
+    }
+    builder.add_link(id_text(link["source"], origin, place, "source"), id_text(link["target"], origin, place, "target"),
+                     length, place);
+  }
+  return std::move(builder).build();
+}
+
+Graph read_node_link(const fs::path& file) { return parse_node_link(read_file(file), file.string()); }
+
+std::string node_link_json(const Graph& graph, const std::string& name) {
+  using ordered = nlohmann::ordered_json;
+  ordered document;
+  document["directed"] = graph.directed();
+  document["multigraph"] = false;
+  document["graph"] = ordered::object();
+  if (!name.empty()) {
+    document["graph"]["name"] = name;
+  }
+  const auto id_value = [&](VertexIndex v) {
+    const Vertex& vertex = graph.vertex(v);
+    return vertex.integer_id ? ordered(std::stoll(vertex.id)) : ordered(vertex.id);
+  };
+  ordered nodes = ordered::array();
+  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+    const Vertex& vertex = graph.vertex(v);
+    ordered node;
+    node["id"] = id_value(v);
+    if (vertex.has_position) {
+      node["x"] = vertex.x;
+      node["y"] = vertex.y;
+    }
+    if (vertex.floor) {
+      node["floor"] = *vertex.floor;
+    }
+    if (!vertex.room.empty()) {
+      node["room"] = vertex.room;
+    }
+    if (vertex.exit) {
+      node["exit"] = true;
+    }
+    nodes.push_back(std::move(node));
+  }
+  ordered links = ordered::array();
+  for (const Link& link : graph.links()) {
+    ordered entry;
+    entry["source"] = id_value(link.source);
+    entry["target"] = id_value(link.target);
+    if (link.length) {
+      entry["length"] = *link.length;
+    }
+    links.push_back(std::move(entry));
+  }
+  document["nodes"] = std::move(nodes);
+  document["links"] = std::move(links);
+  return document.dump(1) + "\n";
+}
+
+void write_node_link(const Graph& graph, const fs::path& file, const std::string& name) {
+  write_file_atomically(file, node_link_json(graph, name));
+}
+
+fs::path authors_edges_file(const fs::path& vertices_file) {
+  std::string name = vertices_file.filename().string();
+  const auto at = name.find("VGraph");
+  if (at == std::string::npos) {
+    throw InputError(vertices_file.string(), "",
+                     "not a node-link .json map, and not an authors' vertex file (its name has no 'VGraph' to "
+                     "find the edge file by); give the edge file explicitly");
+  }
+  name.replace(at, 6, "EGraph");
+  return vertices_file.parent_path() / name;
+}
+
+Graph read_map(const fs::path& file, const fs::path& edges_file) {
+  if (file.extension() == ".json") {
+    return read_node_link(file);
+  }
+  return read_authors_graph(file, edges_file.empty() ? authors_edges_file(file) : edges_file);
+}
+
+} // namespace hazsim

@@ -1,0 +1,86 @@
+#include "hazsim/perception/paper_tables.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+
+namespace hazsim {
+namespace {
+
+constexpr std::array<PaperMetrics, 16> kTableOne{{
+    {"VGG-11", 43.6, 1.46, 67.3},
+    {"VGG-13", 47.5, 1.24, 79.2},
+    {"VGG-16", 46.5, 1.52, 71.3},
+    {"ResNet-50", 39.6, 1.55, 68.3},
+    {"ResNet-101", 45.5, 1.40, 75.2},
+    {"ResNet-152", 42.6, 1.59, 70.3},
+    {"DenseNet-121", 30.7, 1.78, 63.4},
+    {"DenseNet-169", 38.6, 1.73, 65.3},
+    {"DenseNet-201", 32.7, 1.76, 63.4},
+    {"EfficientNet-b0", 44.6, 1.45, 72.3},
+    {"EfficientNet-b1", 31.7, 1.85, 61.4},
+    {"EfficientNet-b2", 34.7, 1.56, 68.3},
+    {"EfficientNet-b3", 36.6, 1.58, 72.3},
+    {"EfficientNet-b4", 47.5, 1.49, 72.3},
+    {"EfficientNet-b5", 34.7, 1.70, 63.4},
+    {"Randomized", 20.0, 2.0, 52.0},
+}};
+
+constexpr std::array<PaperMetrics, 7> kTableThree{{
+    {"vision", 47.5, 1.24, 79.2},
+    {"language", 37.6, 1.63, 68.5},
+    {"VL-1", 46.5, 1.30, 78.2},
+    {"VL-2", 47.5, 1.13, 84.2},
+    {"VL-3", 44.6, 1.27, 80.2},
+    {"VL-4", 47.5, 1.11, 83.2},
+    {"VL-5", 48.5, 1.03, 83.2},
+}};
+
+std::string lower(std::string_view text) {
+  std::string result(text);
+  std::transform(result.begin(), result.end(), result.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return result;
+}
+
+// The paper writes "VGGNet-13" in Table I and "VGG-13" in the text.
+std::string canonical_row_name(std::string_view name) {
+  std::string result = lower(name);
+  if (result.starts_with("vggnet-")) {
+    result.erase(3, 3);
+  }
+  return result;
+}
+
+std::optional<PaperMetrics> find_row(std::span<const PaperMetrics> table, const std::string& key) {
+  const auto row = std::find_if(table.begin(), table.end(),
+                                [&](const PaperMetrics& candidate) { return canonical_row_name(candidate.name) == key; });
+  if (row == table.end()) {
+    return std::nullopt;
+  }
+  return *row;
+}
+
+} // namespace
+
+std::span<const PaperMetrics> paper_table_one() { return kTableOne; }
+
+std::optional<PaperMetrics> find_paper_table_one_row(std::string_view name) {
+  return find_row(kTableOne, canonical_row_name(name));
+}
+
+std::string paper_table_one_names() {
+  std::string names;
+  for (const PaperMetrics& row : kTableOne) {
+    names += (names.empty() ? "" : ", ") + std::string(row.name);
+  }
+  return names;
+}
+
+std::span<const PaperMetrics> paper_table_three() { return kTableThree; }
+
+std::optional<PaperMetrics> find_paper_table_three_row(std::string_view modality) {
+  return find_row(kTableThree, canonical_row_name(modality));
+}
+
+} // namespace hazsim

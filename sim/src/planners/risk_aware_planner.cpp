@@ -1,0 +1,49 @@
+#include "hazsim/planners/risk_aware_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace hazsim {
+
+RiskAwarePlanner::RiskAwarePlanner(double epsilon) : epsilon_(epsilon) {
+  if (!(epsilon > 0 && epsilon < 1)) {
+    throw std::invalid_argument("risk-aware: epsilon must lie in (0, 1)");
+  }
+}
+
+// Clamped to [epsilon, 1] so that every weight is finite and ≥ 0, as the search requires (a
+// survival of 1 + 1e-16 gave -2e-16, and a cycle of such arcs never settled).
+double RiskAwarePlanner::weight(double survival) const { return -std::log(std::clamp(survival, epsilon_, 1.0)); }
+
+void RiskAwarePlanner::begin_mission(const MissionStart& start) {
+  (void)start;
+  searched_ = false;
+}
+
+VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
+  // Beliefs change only when the team observes something new; until then the last search holds.
+  if (!searched_ || query.belief_revision != searched_revision_) {
+    entry_cost_.resize(query.survival.size());
+    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
+                   [this](double s) { return weight(s); });
+    search_.run_vertex_costs(query.graph, entry_cost_, query.exits);
+    searched_revision_ = query.belief_revision;
+    searched_ = true;
+  }
+  return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
+}
+
+void register_risk_aware_planner(PlannerRegistry& registry) {
+  registry.add("risk-aware",
+               "the paper's receding-horizon planner: safest path on weights -log max(s, epsilon), first arc, replan",
+               [](const PlannerParameters& parameters) {
+                 const double epsilon = parameters.number("epsilon", RiskAwarePlanner::kDefaultEpsilon);
+                 if (!(epsilon > 0 && epsilon < 1)) {
+                   throw PlannerParameterError("epsilon", "must lie in (0, 1)");
+                 }
+                 return std::make_unique<RiskAwarePlanner>(epsilon);
+               });
+}
+
+} // namespace hazsim

@@ -1,0 +1,37 @@
+#include "hazsim/planners/shortest_path_planner.hpp"
+
+#include <algorithm>
+
+namespace hazsim {
+
+void ShortestPathPlanner::begin_mission(const MissionStart& start) {
+  const bool same = searched_graph_ == &start.graph && arc_cost_.size() == start.graph.arc_count() &&
+                    std::equal(start.exits.begin(), start.exits.end(), searched_exits_.begin(), searched_exits_.end());
+  if (same) {
+    return;
+  }
+  arc_cost_.resize(start.graph.arc_count());
+  for (ArcIndex a = 0; a < start.graph.arc_count(); ++a) {
+    arc_cost_[a] = metric_ == PathMetric::hops ? 1.0 : start.graph.arc(a).length;
+  }
+  search_.run_arc_costs(start.graph, arc_cost_, start.exits);
+  searched_graph_ = &start.graph;
+  searched_exits_.assign(start.exits.begin(), start.exits.end());
+}
+
+VertexIndex ShortestPathPlanner::next_vertex(const PlanningQuery& query) {
+  return search_.best_successor_arc_costs(query.graph, arc_cost_, query.current);
+}
+
+void register_shortest_path_planner(PlannerRegistry& registry) {
+  registry.add("shortest-path", "the paper's baseline: shortest path to the nearest exit, ignoring danger",
+               [](const PlannerParameters& parameters) {
+                 const std::string metric = parameters.text("metric", "hops");
+                 if (metric != "hops" && metric != "length") {
+                   throw PlannerParameterError("metric", "must be \"hops\" or \"length\", not \"" + metric + "\"");
+                 }
+                 return std::make_unique<ShortestPathPlanner>(metric == "hops" ? PathMetric::hops : PathMetric::length);
+               });
+}
+
+} // namespace hazsim

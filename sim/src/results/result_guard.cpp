@@ -1,0 +1,55 @@
+#include "hazsim/results/result_guard.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace hazsim {
+namespace {
+
+void require_finite(double value, std::string_view destination, const std::string& what) {
+  if (!std::isfinite(value)) {
+    throw NonFiniteResult(fmt::format("{}: {}: non-finite value {} (not written)", destination, what, value));
+  }
+}
+
+} // namespace
+
+void require_finite_block(const Experiment& experiment, const RunBlock& block, std::string_view destination) {
+  for (std::uint64_t r = 0; r < block.runs; ++r) {
+    for (std::size_t c = 0; c < block.cells; ++c) {
+      const MissionRecord& record = block.records[r * block.cells + c];
+      if (!std::isfinite(record.time) || !std::isfinite(record.path_length)) {
+        const std::string where = fmt::format("run {}, cell {}", block.first_run + r, experiment.cell_name(c));
+        require_finite(record.time, destination, "time of " + where);
+        require_finite(record.path_length, destination, "path length of " + where);
+      }
+    }
+  }
+  for (std::size_t c = 0; c < block.totals.size(); ++c) {
+    require_finite(block.totals[c].time, destination, "summed time of cell " + experiment.cell_name(c));
+    require_finite(block.totals[c].path_length, destination, "summed path length of cell " + experiment.cell_name(c));
+  }
+}
+
+void require_finite_cells(const Experiment& experiment, const std::vector<CellSummary>& cells,
+                          std::string_view destination) {
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const CellSummary& cell = cells[c];
+    const std::string name = experiment.cell_name(c);
+    const auto check = [&](double value, std::string_view statistic) {
+      require_finite(value, destination, fmt::format("{} of cell {}", statistic, name));
+    };
+    check(cell.rate, "success rate");
+    check(cell.interval.low, "ci_low");
+    check(cell.interval.high, "ci_high");
+    check(cell.totals.time, "summed time");
+    check(cell.totals.path_length, "summed path length");
+    check(cell.versus_baseline.difference, "difference");
+    check(cell.versus_baseline.difference_interval.low, "difference_ci_low");
+    check(cell.versus_baseline.difference_interval.high, "difference_ci_high");
+    check(cell.versus_baseline.mcnemar_p, "mcnemar_p");
+  }
+}
+
+} // namespace hazsim

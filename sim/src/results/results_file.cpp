@@ -1,0 +1,217 @@
+#include "hazsim/results/results_file.hpp"
+
+#include "hazsim/core/hash.hpp"
+#include "hazsim/io/provenance.hpp"
+#include "hazsim/results/record_columns.hpp"
+#include "hazsim/results/result_guard.hpp"
+#include "hazsim/core/fault_injection.hpp"
+#include "hazsim/core/version.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+// Chunks of about 64 KiB of the widest record field (8 bytes × cells).
+hsize_t chunk_rows(std::size_t cells, std::uint64_t runs) {
+  const hsize_t rows = std::max<hsize_t>(1, 8192 / std::max<std::size_t>(cells, 1));
+  return std::min<hsize_t>(rows, std::max<std::uint64_t>(runs, 1));
+}
+} // namespace
+
+std::string sweep_inputs_key(const Experiment& experiment) {
+  const PerceptionInputs& inputs = experiment.inputs();
+  std::string canonical = "hazsim-results v" + std::to_string(kResultsVersion) + "\n";
+  canonical += "hazsim " + std::string(build_info().version) + "\n";
+  canonical += "scenario " + resolved_scenario_json(experiment.scenario()) + "\n";
+  canonical += "dataset " + inputs.dataset->source_sha256() + "\n";
+  canonical += "language " + (inputs.language ? inputs.language->provenance.inputs_key : std::string("none")) + "\n";
+  canonical += "vision " + (inputs.vision ? inputs.vision->provenance.inputs_key : std::string("none")) + "\n";
+  return sha256_bytes(canonical);
+}
+
+ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& experiment)
+    : experiment_(experiment), output_(destination) {
+  file_.emplace(h5::Node::create_file(output_.temporary_path()));
+  write_metadata();
+  write_map();
+  if (experiment.scenario().records == RecordsMode::none) {
+    return; // per-cell results only
+  }
+  const std::size_t cells = experiment.cells().size();
+  const hsize_t chunk = chunk_rows(cells, experiment.scenario().runs);
+  const h5::Node runs = file_->create_group("runs");
+  runs.create_growable<std::uint32_t>("start", {}, chunk);
+  runs.create_growable<std::uint8_t>("success", {cells}, chunk);
+  runs.create_growable<std::uint8_t>("end", {cells}, chunk);
+  runs.set_attribute("end_names", "exit,hazard,step-cap,stranded");
+  runs.create_growable<std::uint32_t>("steps", {cells}, chunk);
+  runs.create_growable<std::uint32_t>("replans", {cells}, chunk);
+  runs.create_growable<double>("time", {cells}, chunk);
+  runs.create_growable<double>("path_length", {cells}, chunk);
+  runs.create_growable<std::uint32_t>("final_vertex", {cells}, chunk);
+}
+
+void ResultsWriter::write_metadata() const {
+  const h5::Node& root = *file_;
+  const Scenario& scenario = experiment_.scenario();
+  const PerceptionInputs& inputs = experiment_.inputs();
+  h5::stamp_layout(root, kResultsFiletype, kResultsVersion);
+  write_provenance(root, Provenance{inputs.dataset->source_sha256(),
+                                    inputs.language ? inputs.language->provenance.embeddings_sha256 : "",
+                                    std::string(build_info().git_revision), sweep_inputs_key(experiment_)});
+  root.set_attribute("hazsim_version", std::string(build_info().version));
+  root.set_attribute("scenario_name", scenario.name);
+  root.set_attribute("scenario_file", scenario.file.string());
+  root.set_attribute("scenario_sha256", sha256_bytes(scenario.text));
+  root.set_attribute("scenario_text", scenario.text);
+  root.set_attribute("scenario_resolved", resolved_scenario_json(scenario));
+  root.set_attribute("seed", static_cast<std::int64_t>(scenario.seed));
+  root.set_attribute("runs", static_cast<std::int64_t>(scenario.runs));
+  root.set_attribute("records", records_mode_name(scenario.records));
+  root.set_attribute("dataset_file", inputs.dataset_file);
+  root.set_attribute("language_cache", inputs.language ? inputs.language_file : "none");
+  root.set_attribute("language_model", inputs.language ? inputs.language->model : "none");
+  root.set_attribute("language_inputs_key", inputs.language ? inputs.language->provenance.inputs_key : "");
+  root.set_attribute("vision_cache", inputs.vision ? inputs.vision_file : "none");
+  root.set_attribute("vision_source", inputs.vision ? inputs.vision->source : "none");
+  root.set_attribute("vision_source_detail", inputs.vision ? inputs.vision->source_detail : "");
+  root.set_attribute("vision_inputs_key", inputs.vision ? inputs.vision->provenance.inputs_key : "");
+  root.set_attribute("vision_is_surrogate", static_cast<std::int64_t>(experiment_.vision_is_surrogate() ? 1 : 0));
+}
+
+void ResultsWriter::write_map() const {
+  const Graph& graph = experiment_.graph();
+  const Scenario& scenario = experiment_.scenario();
+  const h5::Node map = file_->create_group("map");
+  map.set_attribute("directed", static_cast<std::int64_t>(graph.directed() ? 1 : 0));
+  map.set_attribute("source", scenario.map_source);
+  std::vector<std::string> ids;
+  std::vector<double> x, y;
+  std::vector<std::uint8_t> positioned, exit;
+  for (const Vertex& vertex : graph.vertices()) {
+    ids.push_back(vertex.id);
+    x.push_back(vertex.has_position ? vertex.x : 0.0); // 0 where has_position is 0: no NaN in results
+    y.push_back(vertex.has_position ? vertex.y : 0.0);
+    positioned.push_back(vertex.has_position ? 1 : 0);
+    exit.push_back(vertex.exit ? 1 : 0);
+  }
+  map.write_strings("id", ids);
+  map.write("x", x);
+  map.write("y", y);
+  map.write("has_position", positioned);
+  map.write("exit", exit);
+  map.write("segment", scenario.segment_of_vertex);
+  std::vector<std::uint32_t> source, target;
+  std::vector<double> length;
+  for (const Link& link : graph.links()) {
+    source.push_back(link.source);
+    target.push_back(link.target);
+    length.push_back(graph.link_length(link));
+  }
+  map.write("link_source", source);
+  map.write("link_target", target);
+  map.write("link_length", length);
+  std::vector<std::string> names, scenes;
+  for (const SegmentSpec& segment : scenario.segments) {
+    names.push_back(segment.name);
+    std::string list;
+    for (const std::string& scene : segment.scenes) {
+      list += (list.empty() ? "" : ",") + scene;
+    }
+    scenes.push_back(list);
+  }
+  map.write_strings("segment_names", names);
+  map.write_strings("segment_scenes", scenes);
+}
+
+void ResultsWriter::write_block(const RunBlock& block) {
+  if (block.first_run != runs_written_) {
+    throw std::logic_error("ResultsWriter: blocks out of order");
+  }
+  require_finite_block(experiment_, block, output_.destination().string());
+  runs_written_ += block.runs;
+  if (experiment_.scenario().records == RecordsMode::none) {
+    return;
+  }
+  const RecordColumns columns = RecordColumns::of(block.records);
+  const h5::Node runs = file_->group("runs");
+  runs.append_rows<std::uint32_t>("start", block.starts);
+  runs.append_rows<std::uint8_t>("success", columns.success);
+  runs.append_rows<std::uint8_t>("end", columns.end);
+  runs.append_rows<std::uint32_t>("steps", columns.steps);
+  runs.append_rows<std::uint32_t>("replans", columns.replans);
+  runs.append_rows<double>("time", columns.time);
+  runs.append_rows<double>("path_length", columns.path_length);
+  runs.append_rows<std::uint32_t>("final_vertex", columns.final_vertex);
+}
+
+void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
+  require_finite_cells(experiment_, cells, output_.destination().string());
+  const h5::Node group = file_->create_group("cells");
+  std::vector<std::string> planner, planner_name, modality;
+  std::vector<std::int32_t> tau;
+  std::vector<std::uint64_t> runs, successes, hazard, step_cap, stranded, both, only_cell, only_baseline, neither;
+  std::vector<std::int64_t> baseline;
+  std::vector<double> rate, ci_low, ci_high, mean_steps, mean_time, mean_length, difference, difference_low,
+      difference_high, mcnemar_p;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const CellSummary& cell = cells[c];
+    const CellTotals& totals = cell.totals;
+    const double n = static_cast<double>(std::max<std::uint64_t>(totals.runs, 1));
+    planner.push_back(cell.planner);
+    planner_name.push_back(experiment_.scenario().planners[experiment_.cells()[c].planner].name);
+    modality.push_back(cell.modality);
+    tau.push_back(cell.tau);
+    runs.push_back(totals.runs);
+    successes.push_back(totals.successes);
+    hazard.push_back(totals.hazard);
+    step_cap.push_back(totals.step_cap);
+    stranded.push_back(totals.stranded);
+    rate.push_back(cell.rate);
+    ci_low.push_back(cell.interval.low);
+    ci_high.push_back(cell.interval.high);
+    mean_steps.push_back(static_cast<double>(totals.steps) / n);
+    mean_time.push_back(totals.time / n);
+    mean_length.push_back(totals.path_length / n);
+    baseline.push_back(cell.baseline ? static_cast<std::int64_t>(*cell.baseline) : -1);
+    difference.push_back(cell.versus_baseline.difference);
+    difference_low.push_back(cell.baseline ? cell.versus_baseline.difference_interval.low : 0.0);
+    difference_high.push_back(cell.baseline ? cell.versus_baseline.difference_interval.high : 0.0);
+    mcnemar_p.push_back(cell.versus_baseline.mcnemar_p);
+    both.push_back(totals.versus_baseline.both);
+    only_cell.push_back(totals.versus_baseline.only_a);
+    only_baseline.push_back(totals.versus_baseline.only_b);
+    neither.push_back(totals.versus_baseline.neither);
+  }
+  group.write_strings("planner", planner);
+  group.write_strings("planner_name", planner_name);
+  group.write_strings("modality", modality);
+  group.write("tau", tau);
+  group.write("runs", runs);
+  group.write("successes", successes);
+  group.write("hazard", hazard);
+  group.write("step_cap", step_cap);
+  group.write("stranded", stranded);
+  group.write("rate", rate);
+  group.write("ci_low", ci_low);
+  group.write("ci_high", ci_high);
+  group.write("mean_steps", mean_steps);
+  group.write("mean_time", mean_time);
+  group.write("mean_path_length", mean_length);
+  group.write("baseline", baseline);
+  group.write("difference", difference);
+  group.write("difference_ci_low", difference_low);
+  group.write("difference_ci_high", difference_high);
+  group.write("mcnemar_p", mcnemar_p);
+  group.write("both", both);
+  group.write("only_cell", only_cell);
+  group.write("only_baseline", only_baseline);
+  group.write("neither", neither);
+  file_.reset(); // close before the rename
+  crash_at_kill_point("results-temporary", 0);
+  output_.commit();
+}
+
+} // namespace hazsim

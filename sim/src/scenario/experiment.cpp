@@ -1,0 +1,189 @@
+#include "hazsim/scenario/experiment.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/rng.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+namespace hazsim {
+
+bool scenario_needs_vision(const Scenario& scenario) {
+  for (const PlannerSpec& planner : scenario.planners) {
+    for (const Modality& modality : planner.modalities) {
+      if (modality.uses_vision()) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool scenario_needs_language(const Scenario& scenario) {
+  for (const PlannerSpec& planner : scenario.planners) {
+    for (const Modality& modality : planner.modalities) {
+      if (modality.uses_language()) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
+    : scenario_(std::move(scenario)), inputs_(inputs) {
+  if (!inputs_.dataset) {
+    throw std::invalid_argument("Experiment: no dataset");
+  }
+  if (scenario_needs_vision(scenario_) && !inputs_.vision) {
+    throw std::invalid_argument("Experiment: the scenario needs the vision cache");
+  }
+  if (scenario_needs_language(scenario_) && !inputs_.language) {
+    throw std::invalid_argument("Experiment: the scenario needs the language cache");
+  }
+  resolve_pools();
+  observations_.emplace(*inputs_.dataset, inputs_.language, inputs_.vision, pool_dataset_images_, scenario_.fusion);
+  check_modalities();
+  build_cells();
+  if (scenario_.images == ImageDraw::fixed) {
+    for (VertexIndex v = 0; v < graph().vertex_count(); ++v) {
+      const auto& pool = pools_[scenario_.segment_of_vertex[v]];
+      RandomStream stream(scenario_.seed, RandomPurpose::fixed_image_choice, v);
+      fixed_images_.push_back(pool[stream.below(pool.size())]);
+    }
+  }
+}
+
+void Experiment::resolve_pools() {
+  const Dataset& dataset = *inputs_.dataset;
+  std::map<std::string, std::uint32_t, std::less<>> scene_index;
+  for (std::uint32_t s = 0; s < dataset.scenes().size(); ++s) {
+    scene_index.emplace(dataset.scenes()[s].id(), s);
+  }
+  std::vector<std::vector<std::uint32_t>> images_of_scene(dataset.scenes().size());
+  for (std::uint32_t i = 0; i < dataset.images().size(); ++i) {
+    images_of_scene[dataset.images()[i].scene_index].push_back(i);
+  }
+  // Pool images are numbered in increasing dataset order, whatever the segments' order.
+  std::vector<std::vector<std::uint32_t>> dataset_pools;
+  for (std::size_t s = 0; s < scenario_.segments.size(); ++s) {
+    const SegmentSpec& segment = scenario_.segments[s];
+    std::vector<std::uint32_t> pool;
+    for (std::size_t k = 0; k < segment.scenes.size(); ++k) {
+      const std::string place = fmt::format("line {} (segments[{}].scenes[{}])", segment.scene_lines[k], s, k);
+      const auto found = scene_index.find(segment.scenes[k]);
+      if (found == scene_index.end()) {
+        throw InputError(scenario_.file.string(), place, "the dataset has no scene '" + segment.scenes[k] + "'");
+      }
+      const Scene& scene = dataset.scenes()[found->second];
+      if (scene.split != Split::test) {
+        throw InputError(scenario_.file.string(), place,
+                         fmt::format("scene '{}' is in the {} split; hazard pools draw test-set images only (the "
+                                     "perception models were fitted on train and val)",
+                                     segment.scenes[k], split_name(scene.split)));
+      }
+      const auto& images = images_of_scene[found->second];
+      pool.insert(pool.end(), images.begin(), images.end());
+    }
+    if (pool.empty()) { // a scene without images cannot come from a dataset file, but be sure
+      throw InputError(scenario_.file.string(), fmt::format("line {} (segments[{}])", segment.line, s),
+                       "segment '" + segment.name + "' has no image to draw: its scenes hold no test image");
+    }
+    std::sort(pool.begin(), pool.end());
+    dataset_pools.push_back(std::move(pool));
+  }
+  for (const auto& pool : dataset_pools) {
+    pool_dataset_images_.insert(pool_dataset_images_.end(), pool.begin(), pool.end());
+  }
+  std::sort(pool_dataset_images_.begin(), pool_dataset_images_.end());
+  pool_dataset_images_.erase(std::unique(pool_dataset_images_.begin(), pool_dataset_images_.end()),
+                             pool_dataset_images_.end());
+  for (const auto& pool : dataset_pools) {
+    std::vector<std::uint32_t> local;
+    for (std::uint32_t image : pool) {
+      local.push_back(static_cast<std::uint32_t>(
+          std::lower_bound(pool_dataset_images_.begin(), pool_dataset_images_.end(), image) -
+          pool_dataset_images_.begin()));
+    }
+    pools_.push_back(std::move(local));
+  }
+}
+
+void Experiment::check_modalities() const {
+  const Dataset& dataset = *inputs_.dataset;
+  const ObservationModel& model = *observations_;
+  // The image with the fewest usable words, and the one without a vision estimate, if any.
+  std::uint32_t fewest = 0;
+  std::optional<std::uint32_t> without_vision;
+  for (std::uint32_t i = 0; i < model.image_count(); ++i) {
+    if (model.word_count(i) < model.word_count(fewest)) {
+      fewest = i;
+    }
+    if (model.image(i).vision == 0 && !without_vision) {
+      without_vision = i;
+    }
+  }
+  const auto describe = [&](std::uint32_t pool_image) {
+    const Image& image = dataset.images()[model.image(pool_image).dataset_index];
+    return fmt::format("image {} of scene {}/{}", image.img_path, image.movie, image.scene);
+  };
+  for (std::size_t p = 0; p < scenario_.planners.size(); ++p) {
+    const PlannerSpec& planner = scenario_.planners[p];
+    for (std::size_t m = 0; m < planner.modalities.size(); ++m) {
+      const Modality& modality = planner.modalities[m];
+      const std::string place = fmt::format("line {} (planners[{}].modalities[{}])", planner.modality_lines[m], p, m);
+      if (modality.uses_vision() && without_vision) {
+        throw InputError(scenario_.file.string(), place,
+                         fmt::format("{} needs a vision estimate of every pool image, but {} has none in {}",
+                                     modality.name(), describe(*without_vision), inputs_.vision_file));
+      }
+      if (modality.uses_language() && model.word_count(fewest) == 0) {
+        throw InputError(scenario_.file.string(), place,
+                         fmt::format("{} needs words a human can say about every pool image, but {} has no usable "
+                                     "single word (none of its keywords is a single word with a prediction in {})",
+                                     modality.name(), describe(fewest), inputs_.language_file));
+      }
+      if (modality.uses_language() && static_cast<std::uint32_t>(modality.words) > model.word_count(fewest)) {
+        throw InputError(scenario_.file.string(), place,
+                         fmt::format("k = {} is outside 1..{}: a human can say only {} single words about {}",
+                                     modality.words, model.word_count(fewest), model.word_count(fewest),
+                                     describe(fewest)));
+      }
+    }
+  }
+}
+
+void Experiment::build_cells() {
+  for (std::uint32_t p = 0; p < scenario_.planners.size(); ++p) {
+    for (const Modality& modality : scenario_.planners[p].modalities) {
+      for (int tau : scenario_.taus) {
+        cells_.push_back(Cell{p, modality, tau});
+      }
+    }
+  }
+}
+
+std::string Experiment::cell_name(std::size_t cell) const {
+  const Cell& c = cells_[cell];
+  return fmt::format("{}/{}/τ={}", scenario_.planners[c.planner].label, c.modality.name(), c.tau);
+}
+
+std::optional<std::size_t> Experiment::baseline_cell(std::size_t cell) const {
+  if (scenario_.baseline.empty()) {
+    return std::nullopt;
+  }
+  const Cell& c = cells_[cell];
+  for (std::size_t b = 0; b < cells_.size(); ++b) {
+    const Cell& candidate = cells_[b];
+    const PlannerSpec& planner = scenario_.planners[candidate.planner];
+    if (planner.label == scenario_.baseline && candidate.modality == planner.modalities.front() &&
+        candidate.tau == c.tau) {
+      return b == cell ? std::nullopt : std::optional<std::size_t>(b);
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace hazsim

@@ -1,0 +1,89 @@
+#include "hazsim/sensing/observation_model.hpp"
+
+namespace hazsim {
+
+ObservationModel::ObservationModel(const Dataset& dataset, const LanguageCache* language, const VisionCache* vision,
+                                   std::span<const std::uint32_t> images, const FusionSettings& fusion)
+    : has_vision_(vision != nullptr), has_language_(language != nullptr), fusion_(fusion),
+      prior_(DangerPosterior(fusion).pmf()) {
+  if (vision) {
+    vision_likelihood_ = vision->likelihood.mean;
+  }
+  if (language) {
+    language_likelihood_ = language->likelihood.mean;
+  }
+  const KeywordTuple* first_keyword = dataset.keywords().data();
+  for (std::uint32_t index : images) {
+    const Image& source = dataset.images()[index];
+    PoolImage image;
+    image.dataset_index = index;
+    image.truth = pmf_from_votes(source.votes);
+    double cumulative = 0;
+    for (int d = 0; d + 1 < kDangerLevels; ++d) {
+      cumulative += image.truth[static_cast<std::size_t>(d)];
+      image.cdf[static_cast<std::size_t>(d)] = cumulative;
+    }
+    image.mode = source.mode;
+    image.vision = vision ? vision->prediction[index] : 0;
+    image.words_begin = static_cast<std::uint32_t>(word_prediction_.size());
+    if (language) {
+      for (const KeywordTuple& tuple : dataset.keywords_of(index)) {
+        const auto keyword = static_cast<std::size_t>(&tuple - first_keyword);
+        if (language->usable(keyword)) {
+          word_prediction_.push_back(language->prediction[keyword]);
+          word_keyword_.push_back(static_cast<std::uint32_t>(keyword));
+        }
+      }
+    }
+    image.words_end = static_cast<std::uint32_t>(word_prediction_.size());
+    images_.push_back(image);
+  }
+}
+
+DangerPmf ObservationModel::initial_belief(const Modality& modality, std::uint32_t pool_image) const {
+  const PoolImage& image = images_[pool_image];
+  if (modality.kind == ModalityKind::oracle) {
+    return image.truth;
+  }
+  if (modality.kind == ModalityKind::full_knowledge) {
+    DangerPmf delta{};
+    delta[static_cast<std::size_t>(image.mode - 1)] = 1.0;
+    return delta;
+  }
+  return prior_;
+}
+
+DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool_image, RandomStream& words,
+                                    std::vector<std::uint32_t>& scratch, ObservationDetail* detail) const {
+  const PoolImage& image = images_[pool_image];
+  DangerPosterior posterior(fusion_);
+  if (modality.uses_vision() && image.vision != 0) {
+    posterior.observe(vision_likelihood_, image.vision);
+    if (detail) {
+      detail->vision = image.vision;
+    }
+  }
+  if (modality.uses_language()) {
+    const std::uint32_t available = image.words_end - image.words_begin;
+    sample_without_replacement(words, available, static_cast<std::uint32_t>(modality.words), scratch);
+    for (std::uint32_t pick : scratch) {
+      const std::uint32_t at = image.words_begin + pick;
+      posterior.observe(language_likelihood_, word_prediction_[at]);
+      if (detail) {
+        detail->words.emplace_back(word_keyword_[at], word_prediction_[at]);
+      }
+    }
+  }
+  return posterior.pmf();
+}
+
+int ObservationModel::draw_danger(std::uint32_t pool_image, double u) const {
+  const PoolImage& image = images_[pool_image];
+  int level = 1;
+  for (double bound : image.cdf) {
+    level += u >= bound ? 1 : 0;
+  }
+  return level;
+}
+
+} // namespace hazsim
