@@ -1,11 +1,13 @@
 // The cost of one replan of the risk-aware planner (weights −log ŝ, one search from the exits,
 // the best successor), on the school map of scenarios/iros22.toml and on generated grids.
 
+#include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/map/map_io.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/scenario/scenario.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
 
 #include <benchmark/benchmark.h>
 

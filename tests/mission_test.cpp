@@ -50,9 +50,10 @@ private:
 
 PlannerRegistry test_registry() {
   PlannerRegistry registry = PlannerRegistry::with_builtins();
-  registry.add("scripted", "follows a fixed path", [](const PlannerParameters& parameters) {
-    return std::make_unique<ScriptedPlanner>(parameters.text("path", ""));
-  });
+  registry.add("scripted", "follows a fixed path", {ParameterSpec::text("path", "", {}, "the vertex ids to walk")},
+               [](const PlannerParameters& parameters) {
+                 return std::make_unique<ScriptedPlanner>(parameters.text("path"));
+               });
   return registry;
 }
 

@@ -2,7 +2,7 @@
 
 #include "hazsim/map/map_io.hpp"
 #include "hazsim/map/path_search.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/planners/shortest_path_planner.hpp"
 
@@ -196,15 +196,57 @@ TEST(Registry, MakesBuiltinsAndChecksParameters) {
   EXPECT_THROW(registry.create("shortest-path", metric), PlannerParameterError);
 }
 
-TEST(Registry, RefusesDuplicateNames) {
+TEST(Registry, RefusesDuplicateNamesAndBadDeclarations) {
   PlannerRegistry registry = PlannerRegistry::with_builtins();
-  EXPECT_THROW(registry.add("risk-aware", "again", [](const PlannerParameters&) {
-    return std::make_unique<RiskAwarePlanner>();
-  }),
+  const auto make = [](const PlannerParameters&) { return std::make_unique<RiskAwarePlanner>(); };
+  EXPECT_THROW(registry.add("risk-aware", "again", {}, make), std::invalid_argument);
+  EXPECT_THROW(registry.add("twice", "x", {ParameterSpec::flag("a", true, ""), ParameterSpec::flag("a", false, "")}, make),
                std::invalid_argument);
-  registry.add("mine", "a test planner", [](const PlannerParameters&) { return std::make_unique<RiskAwarePlanner>(); });
+  EXPECT_THROW(registry.add("bad-default", "x", {ParameterSpec::integer("n", -1, "").at_least(0)}, make),
+               std::invalid_argument);
+  registry.add("mine", "a test planner", {}, make);
   EXPECT_TRUE(registry.contains("mine"));
-  EXPECT_EQ(registry.description("mine"), "a test planner");
+  EXPECT_EQ(registry.info("mine").description, "a test planner");
+}
+
+TEST(Registry, ResolvesDefaultsWithoutMakingAPlanner) {
+  int made = 0;
+  PlannerRegistry registry;
+  registry.add("counted", "counts its constructions",
+               {ParameterSpec::number("rate", 0.5, "a rate").at_least(0).at_most(1),
+                ParameterSpec::integer("depth", 3, "a depth").at_least(1),
+                ParameterSpec::text("mode", "fast", {"fast", "slow"}, "a mode"), ParameterSpec::flag("on", false, "")},
+               [&made](const PlannerParameters&) {
+                 ++made;
+                 return std::make_unique<RiskAwarePlanner>();
+               });
+  PlannerParameters given;
+  given.set("rate", std::int64_t{1}); // a TOML integer is a number too
+  const PlannerParameters resolved = registry.resolve("counted", given);
+  EXPECT_EQ(made, 0);
+  EXPECT_EQ(resolved.number("rate"), 1.0);
+  EXPECT_EQ(resolved.integer("depth"), 3);
+  EXPECT_EQ(resolved.text("mode"), "fast");
+  EXPECT_FALSE(resolved.flag("on"));
+  EXPECT_EQ(resolved.as_text().at("rate"), "1");
+  given.set("depth", 2.5);
+  EXPECT_THROW(registry.resolve("counted", given), PlannerParameterError);
+  given.set("depth", std::int64_t{0});
+  try {
+    registry.resolve("counted", given);
+    FAIL();
+  } catch (const PlannerParameterError& error) {
+    EXPECT_EQ(error.key(), "depth");
+    EXPECT_THAT(error.what(), HasSubstr("must lie in 1.., not 0"));
+  }
+}
+
+TEST(Registry, DescribesRanges) {
+  EXPECT_EQ(ParameterSpec::number("e", 0.5, "").greater_than(0).less_than(1).range_text(), "(0, 1)");
+  EXPECT_EQ(ParameterSpec::number("e", 0.5, "").at_least(0).range_text(), "[0, ∞)");
+  EXPECT_EQ(ParameterSpec::integer("n", 0, "").at_least(0).at_most(1000).range_text(), "0..1000");
+  EXPECT_EQ(ParameterSpec::text("m", "a", {"a", "b"}, "").range_text(), "\"a\" or \"b\"");
+  EXPECT_EQ(ParameterSpec::flag("f", true, "").range_text(), "true or false");
 }
 
 } // namespace

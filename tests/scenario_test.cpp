@@ -5,6 +5,7 @@
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/scenario.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
 
 #include "sim_fixtures.hpp"
 

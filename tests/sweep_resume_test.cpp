@@ -3,6 +3,7 @@
 // run by run and byte for byte; resuming is refused for another scenario or hazsim; records
 // "none" streams; no NaN reaches a result file.
 
+#include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/results/result_guard.hpp"

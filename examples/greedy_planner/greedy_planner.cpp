@@ -5,7 +5,7 @@
 // random, from the planner's own stream, so that the choice does not depend on vertex numbering.
 
 #include <hazsim/map/path_search.hpp>
-#include <hazsim/planners/planner.hpp>
+#include <hazsim/planners/planner_registry.hpp>
 
 #include <memory>
 #include <vector>
@@ -58,14 +58,14 @@ private:
 
 } // namespace
 
-// The entry point `hazsim --plugin` looks for. Registration names the planner for scenarios.
+// The entry point `hazsim --plugin` looks for. Registration names the planner for scenarios and
+// declares its parameter, which hazsim checks (type, range) before it makes a planner.
 extern "C" void hazsim_register_planners(hazsim::PlannerRegistry& registry) {
-  registry.add("greedy", "one arc ahead: the safest neighbour that gets closer to an exit (parameter: slack)",
+  registry.add("greedy", "one arc ahead: the safest neighbour that gets closer to an exit",
+               {hazsim::ParameterSpec::integer("slack", 0, "also admit neighbours up to this many arcs worse")
+                    .at_least(0)
+                    .at_most(1000)},
                [](const hazsim::PlannerParameters& parameters) -> std::unique_ptr<hazsim::Planner> {
-                 const std::int64_t slack = parameters.integer("slack", 0);
-                 if (slack < 0 || slack > 1000) {
-                   throw hazsim::PlannerParameterError("slack", "must lie in 0..1000");
-                 }
-                 return std::make_unique<GreedyPlanner>(slack);
+                 return std::make_unique<GreedyPlanner>(parameters.integer("slack"));
                });
 }

@@ -2,12 +2,14 @@
 
 #include "commands.hpp"
 
+#include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/map/graph_stats.hpp"
 #include "hazsim/map/map_generators.hpp"
 #include "hazsim/map/map_io.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/scenario.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
 
 #include <fmt/format.h>
 

@@ -14,6 +14,7 @@
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/scenario/scenario.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/engine/sweep.hpp"
 
 #include <algorithm>
@@ -131,7 +132,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const Data inputs;
   fuzz::expect_clean([&] {
     Scenario scenario = parse_scenario(std::string(fuzz::as_text(data, size)), inputs.directory / "fuzz.toml",
-                                       inputs.registry);
+                                       inputs.registry, read_referenced_map);
     (void)resolved_scenario_json(scenario);
     scenario.runs = std::min(scenario.runs, kMaxRuns);
     scenario.step_cap = std::min(scenario.step_cap, kMaxSteps);

@@ -1,5 +1,7 @@
 #include "hazsim/planners/risk_aware_planner.hpp"
 
+#include "hazsim/planners/planner_registry.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -37,12 +39,12 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
 void register_risk_aware_planner(PlannerRegistry& registry) {
   registry.add("risk-aware",
                "the paper's receding-horizon planner: safest path on weights -log max(s, epsilon), first arc, replan",
+               {ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
+                                      "estimated survival is clamped below at epsilon before the logarithm")
+                    .greater_than(0)
+                    .less_than(1)},
                [](const PlannerParameters& parameters) {
-                 const double epsilon = parameters.number("epsilon", RiskAwarePlanner::kDefaultEpsilon);
-                 if (!(epsilon > 0 && epsilon < 1)) {
-                   throw PlannerParameterError("epsilon", "must lie in (0, 1)");
-                 }
-                 return std::make_unique<RiskAwarePlanner>(epsilon);
+                 return std::make_unique<RiskAwarePlanner>(parameters.number("epsilon"));
                });
 }
 

@@ -1,5 +1,7 @@
 #include "hazsim/planners/shortest_path_planner.hpp"
 
+#include "hazsim/planners/planner_registry.hpp"
+
 #include <algorithm>
 
 namespace hazsim {
@@ -25,12 +27,11 @@ VertexIndex ShortestPathPlanner::next_vertex(const PlanningQuery& query) {
 
 void register_shortest_path_planner(PlannerRegistry& registry) {
   registry.add("shortest-path", "the paper's baseline: shortest path to the nearest exit, ignoring danger",
+               {ParameterSpec::text("metric", "hops", {"hops", "length"},
+                                    "what a path's length counts: arcs (hops) or metres (length)")},
                [](const PlannerParameters& parameters) {
-                 const std::string metric = parameters.text("metric", "hops");
-                 if (metric != "hops" && metric != "length") {
-                   throw PlannerParameterError("metric", "must be \"hops\" or \"length\", not \"" + metric + "\"");
-                 }
-                 return std::make_unique<ShortestPathPlanner>(metric == "hops" ? PathMetric::hops : PathMetric::length);
+                 return std::make_unique<ShortestPathPlanner>(parameters.text("metric") == "hops" ? PathMetric::hops
+                                                                                                  : PathMetric::length);
                });
 }
 

@@ -10,28 +10,6 @@
 
 namespace hazsim {
 
-bool scenario_needs_vision(const Scenario& scenario) {
-  for (const PlannerSpec& planner : scenario.planners) {
-    for (const Modality& modality : planner.modalities) {
-      if (modality.uses_vision()) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
-bool scenario_needs_language(const Scenario& scenario) {
-  for (const PlannerSpec& planner : scenario.planners) {
-    for (const Modality& modality : planner.modalities) {
-      if (modality.uses_language()) {
-        return true;
-      }
-    }
-  }
-  return false;
-}
-
 Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
     : scenario_(std::move(scenario)), inputs_(inputs) {
   if (!inputs_.dataset) {

@@ -1,4 +1,5 @@
 #include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"

@@ -9,7 +9,7 @@
 
 #include "hazsim/engine/event_queue.hpp"
 #include "hazsim/scenario/experiment.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/engine/world.hpp"
 
 #include <cstdint>

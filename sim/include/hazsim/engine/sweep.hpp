@@ -9,7 +9,7 @@
 
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/engine/mission.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/core/stats.hpp"
 
 #include <atomic>

@@ -4,7 +4,7 @@
 //! `extern "C" void hazsim_register_planners(hazsim::PlannerRegistry&)` (see examples/ and
 //! docs/writing-a-planner.md). `hazsim sweep --plugin LIB` loads it before reading the scenario.
 
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 
 #include <filesystem>
 

@@ -18,6 +18,8 @@
 
 namespace hazsim {
 
+class PlannerRegistry;
+
 class RiskAwarePlanner final : public Planner {
 public:
   static constexpr double kDefaultEpsilon = 1e-6;

@@ -11,6 +11,8 @@
 
 namespace hazsim {
 
+class PlannerRegistry;
+
 enum class PathMetric { hops, length };
 
 class ShortestPathPlanner final : public Planner {

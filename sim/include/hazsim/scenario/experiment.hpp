@@ -76,8 +76,5 @@ private:
   std::vector<std::uint32_t> fixed_images_;
 };
 
-//! Whether any modality of the scenario needs the vision or the language cache.
-bool scenario_needs_vision(const Scenario& scenario);
-bool scenario_needs_language(const Scenario& scenario);
 
 } // namespace hazsim

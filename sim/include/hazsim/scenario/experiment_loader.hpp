@@ -7,7 +7,7 @@
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/language/language_cache.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
 #include <filesystem>

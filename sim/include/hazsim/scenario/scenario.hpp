@@ -12,7 +12,8 @@
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/sensing/modality.hpp"
-#include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/scenario/map_source.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -59,7 +60,7 @@ struct SegmentSpec {
 struct PlannerSpec {
   std::string label; //!< unique within the scenario; names the cells (default: the planner name)
   std::string name;  //!< the registered planner
-  PlannerParameters parameters;
+  PlannerParameters parameters; //!< resolved: every declared parameter, defaults filled in
   std::vector<Modality> modalities;
   std::vector<int> modality_lines;
   int line = 0;
@@ -89,10 +90,16 @@ struct Scenario {
   FusionSettings fusion;
 };
 
-//! Reads and checks a scenario file. Planner names and parameters are checked against `registry`.
-Scenario load_scenario(const std::filesystem::path& file, const PlannerRegistry& registry);
-//! The same from text; `file` names it in messages and anchors relative map paths.
-Scenario parse_scenario(const std::string& text, const std::filesystem::path& file, const PlannerRegistry& registry);
+//! Reads and checks a scenario from its text; `file` names it in messages. Planner names and
+//! parameters are checked against `registry` (and completed with their defaults); the base map is
+//! read by `resolve_map` (scenario_loader.hpp's read_referenced_map reads it from disk), so this
+//! function itself does no I/O. load_scenario (scenario_loader.hpp) reads a file.
+Scenario parse_scenario(const std::string& text, const std::filesystem::path& file, const PlannerRegistry& registry,
+                        const MapResolver& resolve_map);
+
+//! Whether any modality of the scenario needs the vision or the language cache.
+bool scenario_needs_vision(const Scenario& scenario);
+bool scenario_needs_language(const Scenario& scenario);
 
 //! The resolved scenario (defaults filled in, ids instead of indices) as one JSON object.
 std::string resolved_scenario_json(const Scenario& scenario);

@@ -29,6 +29,9 @@ struct Modality {
   bool operator==(const Modality&) const = default;
 };
 
+//! The modality names a scenario may use, for messages.
+inline constexpr std::string_view kModalityNames = "no-sensor, vision, L-k, VL-k with k ≥ 1, full-knowledge, oracle";
+
 //! Parses a modality name; nullopt for anything else (k must be a positive integer without sign
 //! or leading zeros: "L-0", "VL-01" and "L-x" are refused).
 std::optional<Modality> parse_modality(std::string_view name);

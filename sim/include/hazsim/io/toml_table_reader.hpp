@@ -1,0 +1,75 @@
+#pragma once
+//! \file toml_table_reader.hpp
+//! Reading one TOML table (toml++) the way every hazsim configuration file is read: each key is
+//! looked up by name and remembered, so that `finish()` can refuse every key that nobody read
+//! (unknown keys are errors, never silently ignored), and every problem becomes an InputError
+//! "FILE: line N (path.to.key): problem".
+
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <string_view>
+
+namespace hazsim {
+
+//! "a table", "an integer", … for messages.
+std::string toml_type_name(const toml::node& node);
+//! The line a node starts on.
+int toml_line(const toml::node& node);
+//! "key[i]".
+std::string indexed_key(std::string_view key, std::size_t i);
+//! Parses TOML text; a syntax error is an InputError with its line.
+toml::table parse_toml(const std::string& text, const std::filesystem::path& file);
+
+class TomlTableReader {
+public:
+  //! `path` is the table's dotted key path in messages ("" for the root, "map", "planners[1]").
+  TomlTableReader(const toml::table& table, std::string path, const std::filesystem::path& file);
+
+  std::string key_path(std::string_view key) const;
+  //! "line N (path.key)".
+  std::string place(int line, std::string_view key) const;
+  [[noreturn]] void fail(const toml::node& node, std::string_view key, const std::string& problem) const;
+  [[noreturn]] void fail_at(int line, std::string_view key, const std::string& problem) const;
+  int table_line() const { return toml_line(table_); }
+  const std::string& file() const { return file_; }
+  const toml::table& table() const { return table_; }
+
+  //! The node of `key`, or null; either way the key counts as read.
+  const toml::node* get(std::string_view key);
+  //! The node of `key`; a missing key is an error at the table's line.
+  const toml::node& require(std::string_view key);
+  //! Marks a key read without looking at it (a key handled elsewhere).
+  void accept(std::string_view key) { read_.insert(std::string(key)); }
+
+  std::int64_t integer(const toml::node& node, std::string_view key, std::int64_t low, std::int64_t high) const;
+  std::int64_t integer(std::string_view key, std::int64_t low, std::int64_t high);
+  std::int64_t integer_or(std::string_view key, std::int64_t fallback, std::int64_t low, std::int64_t high);
+  //! An integer or a float, finite.
+  double number(const toml::node& node, std::string_view key) const;
+  std::string text(const toml::node& node, std::string_view key) const;
+  std::string text_or(std::string_view key, std::string fallback);
+  //! A string that must be one of `choices`.
+  std::string choice(const toml::node& node, std::string_view key, std::initializer_list<std::string_view> choices) const;
+  bool flag(const toml::node& node, std::string_view key) const;
+  const toml::array& array(const toml::node& node, std::string_view key, bool allow_empty = false) const;
+  //! The table a key holds ([name] or an inline table).
+  const toml::table& subtable(const toml::node& node, std::string_view key) const;
+  //! A vertex id: an integer (as its decimal text) or a string.
+  std::string vertex_id(const toml::node& node, std::string_view key) const;
+
+  //! Refuses every key that was not read.
+  void finish() const;
+
+private:
+  const toml::table& table_;
+  std::string path_;
+  std::string file_;
+  std::set<std::string> read_;
+};
+
+} // namespace hazsim

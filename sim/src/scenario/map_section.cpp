@@ -1,0 +1,89 @@
+// The `[map]` section of a scenario: which map, and what the scenario adds to it.
+
+#include "scenario_sections.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim::scenario_sections {
+namespace {
+
+Vertex vertex_from_table(TomlTableReader& reader) {
+  Vertex vertex;
+  const toml::node& id = reader.require("id");
+  vertex.id = reader.vertex_id(id, "id");
+  vertex.integer_id = id.is_integer();
+  const toml::node* x = reader.get("x");
+  const toml::node* y = reader.get("y");
+  if ((x == nullptr) != (y == nullptr)) {
+    reader.fail_at(reader.table_line(), x ? "y" : "x", "give both x and y, or neither");
+  }
+  if (x) {
+    vertex.has_position = true;
+    vertex.x = reader.number(*x, "x");
+    vertex.y = reader.number(*y, "y");
+  }
+  if (const toml::node* floor = reader.get("floor")) {
+    vertex.floor = static_cast<int>(reader.integer(*floor, "floor", -1000, 1000));
+  }
+  vertex.room = reader.text_or("room", "");
+  if (const toml::node* exit = reader.get("exit")) {
+    vertex.exit = reader.flag(*exit, "exit");
+  }
+  reader.finish();
+  return vertex;
+}
+
+// Calls `read(entry_reader)` for every table of the array `key` ([[map.vertices]], [[map.links]]).
+template <class Read> std::size_t for_each_entry(TomlTableReader& map, std::string_view key, Read&& read) {
+  const toml::node* node = map.get(key);
+  if (!node) {
+    return 0;
+  }
+  const toml::array& list = map.array(*node, key);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const toml::table* table = list[i].as_table();
+    if (!table) {
+      map.fail(list[i], indexed_key(key, i), fmt::format("must be a table ([[{}]])", map.key_path(key)));
+    }
+    TomlTableReader entry(*table, map.key_path(indexed_key(key, i)), map.file());
+    read(entry);
+  }
+  return list.size();
+}
+
+} // namespace
+
+Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source) {
+  MapReference reference;
+  reference.scenario_file = map.file();
+  const toml::node& file = map.require("file");
+  reference.file = map.text(file, "file");
+  reference.file_place = map.place(toml_line(file), "file");
+  if (const toml::node* edges = map.get("edges")) {
+    reference.edges = map.text(*edges, "edges");
+    reference.edges_place = map.place(toml_line(*edges), "edges");
+  }
+  ResolvedMap base = resolve(reference);
+  source = std::move(base.source);
+  GraphBuilder builder(map.file(), base.graph);
+  const std::size_t added_vertices = for_each_entry(map, "vertices", [&](TomlTableReader& entry) {
+    builder.add_vertex(vertex_from_table(entry), entry.place(entry.table_line(), ""));
+  });
+  const std::size_t added_links = for_each_entry(map, "links", [&](TomlTableReader& entry) {
+    const std::string source_id = entry.vertex_id(entry.require("source"), "source");
+    const std::string target_id = entry.vertex_id(entry.require("target"), "target");
+    std::optional<double> length;
+    if (const toml::node* node = entry.get("length")) {
+      length = entry.number(*node, "length");
+    }
+    entry.finish();
+    builder.add_link(source_id, target_id, length, entry.place(entry.table_line(), ""));
+  });
+  map.finish();
+  if (added_vertices + added_links > 0) {
+    source += fmt::format("; the scenario adds {} vertices and {} links", added_vertices, added_links);
+  }
+  return std::move(builder).build();
+}
+
+} // namespace hazsim::scenario_sections

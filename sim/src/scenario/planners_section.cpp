@@ -1,0 +1,118 @@
+// The `[[planners]]` of a scenario (checked against each planner's declared parameters, without
+// making a planner) and the `baseline` they are compared with.
+
+#include "scenario_sections.hpp"
+
+#include "hazsim/core/error.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <map>
+
+namespace hazsim::scenario_sections {
+namespace {
+
+PlannerParameters::Value parameter_value(const TomlTableReader& reader, const toml::node& node, std::string_view key) {
+  if (node.is_boolean()) {
+    return node.as_boolean()->get();
+  }
+  if (node.is_integer()) {
+    return node.as_integer()->get();
+  }
+  if (node.is_floating_point()) {
+    return node.as_floating_point()->get();
+  }
+  if (node.is_string()) {
+    return std::string(node.as_string()->get());
+  }
+  reader.fail(node, key, "a planner parameter must be a boolean, integer, float or string, not " + toml_type_name(node));
+}
+
+std::vector<Modality> read_modalities(TomlTableReader& reader, std::vector<int>& lines) {
+  const toml::node& node = reader.require("modalities");
+  const toml::array& list = reader.array(node, "modalities");
+  std::vector<Modality> modalities;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = indexed_key("modalities", i);
+    const std::string text = reader.text(list[i], key);
+    const auto modality = parse_modality(text);
+    if (!modality) {
+      reader.fail(list[i], key, "unknown modality '" + text + "' (known: " + std::string(kModalityNames) + ")");
+    }
+    if (std::find(modalities.begin(), modalities.end(), *modality) != modalities.end()) {
+      reader.fail(list[i], key, "modality '" + text + "' is listed twice");
+    }
+    modalities.push_back(*modality);
+    lines.push_back(toml_line(list[i]));
+  }
+  return modalities;
+}
+
+PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registry) {
+  PlannerSpec spec;
+  spec.line = reader.table_line();
+  const toml::node& name = reader.require("name");
+  spec.name = reader.text(name, "name");
+  if (!registry.contains(spec.name)) {
+    reader.fail(name, "name", fmt::format("unknown planner '{}' (known: {})", spec.name, fmt::join(registry.names(), ", ")));
+  }
+  spec.label = reader.text_or("label", spec.name);
+  spec.modalities = read_modalities(reader, spec.modality_lines);
+  // Every other key is one of the planner's parameters.
+  PlannerParameters given;
+  std::map<std::string, int> parameter_line;
+  for (auto&& [key, node] : reader.table()) {
+    const std::string k(key.str());
+    if (k == "name" || k == "label" || k == "modalities") {
+      continue;
+    }
+    given.set(k, parameter_value(reader, node, k));
+    parameter_line[k] = static_cast<int>(key.source().begin.line);
+    reader.accept(k);
+  }
+  try {
+    spec.parameters = registry.resolve(spec.name, given);
+  } catch (const PlannerParameterError& error) {
+    const auto line = parameter_line.find(error.key());
+    reader.fail_at(line == parameter_line.end() ? spec.line : line->second, error.key(), error.what());
+  }
+  reader.finish();
+  return spec;
+}
+
+} // namespace
+
+void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scenario& scenario) {
+  const toml::node& node = root.require("planners");
+  const toml::array& planners = root.array(node, "planners");
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    const toml::table* table = planners[i].as_table();
+    if (!table) {
+      root.fail(planners[i], indexed_key("planners", i), "must be a table ([[planners]])");
+    }
+    TomlTableReader reader(*table, indexed_key("planners", i), root.file());
+    PlannerSpec spec = read_planner(reader, registry);
+    for (const PlannerSpec& other : scenario.planners) {
+      if (other.label == spec.label) {
+        reader.fail_at(spec.line, "label", "planner label '" + spec.label + "' is used twice (give one a different label)");
+      }
+    }
+    scenario.planners.push_back(std::move(spec));
+  }
+  const auto labelled = [&](const std::string& label) {
+    return std::any_of(scenario.planners.begin(), scenario.planners.end(),
+                       [&](const PlannerSpec& p) { return p.label == label; });
+  };
+  if (const toml::node* baseline = root.get("baseline")) {
+    scenario.baseline = root.text(*baseline, "baseline");
+    if (!scenario.baseline.empty() && !labelled(scenario.baseline)) {
+      root.fail(*baseline, "baseline", "no planner is labelled '" + scenario.baseline + "'");
+    }
+  } else if (labelled("shortest-path")) {
+    scenario.baseline = "shortest-path";
+  }
+}
+
+} // namespace hazsim::scenario_sections

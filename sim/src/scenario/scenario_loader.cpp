@@ -1,0 +1,50 @@
+#include "hazsim/scenario/scenario_loader.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/hash.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/map/map_io.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+// "@data/…" is relative to the data directory; anything else to the scenario's directory.
+fs::path resolve_path(const std::string& path, const MapReference& reference, const std::string& place) {
+  constexpr std::string_view data_prefix = "@data/";
+  if (path.starts_with(data_prefix)) {
+    const auto root = paths::locate_data();
+    if (!root) {
+      throw InputError(reference.scenario_file.string(), place,
+                       "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)");
+    }
+    return root->directory / path.substr(data_prefix.size());
+  }
+  const fs::path given(path);
+  return given.is_absolute() ? given : reference.scenario_file.parent_path() / given;
+}
+
+} // namespace
+
+ResolvedMap read_referenced_map(const MapReference& reference) {
+  const fs::path map_file = resolve_path(reference.file, reference, reference.file_place);
+  const fs::path edges_file =
+      reference.edges.empty() ? fs::path() : resolve_path(reference.edges, reference, reference.edges_place);
+  ResolvedMap resolved{read_map(map_file, edges_file), ""};
+  resolved.source = fmt::format("{} (sha256 {})", map_file.string(), sha256_file(map_file));
+  if (map_file.extension() != ".json") {
+    const fs::path edges = edges_file.empty() ? authors_edges_file(map_file) : edges_file;
+    resolved.source += fmt::format(", {} (sha256 {})", edges.string(), sha256_file(edges));
+  }
+  return resolved;
+}
+
+Scenario load_scenario(const fs::path& file, const PlannerRegistry& registry) {
+  return parse_scenario(read_file(file), file, registry, read_referenced_map);
+}
+
+} // namespace hazsim
