@@ -1,6 +1,6 @@
 #pragma once
 //! \file modality.hpp
-//! What the team can sense (DESIGN.md "Mission"), named as in the paper's Fig. 8:
+//! What the team can sense (docs/semantics.md §3.3), named as in the paper's Fig. 8:
 //!   no-sensor        nothing: every belief stays uniform
 //!   vision           the robot's CNN estimate y_V of each observed vertex
 //!   L-k              k keywords the human says about it (k = 1, 2, …), each classified to y_L

@@ -1,8 +1,8 @@
 #pragma once
 //! \file observation_model.hpp
-//! What each sensing modality tells the team about a vertex showing a given image (DESIGN.md
-//! "Mission"): the perception caches' estimates, fused into a belief with DangerPosterior — the
-//! one fusion implementation — starting from the uniform prior.
+//! What each sensing modality tells the team about a vertex showing a given image
+//! (docs/semantics.md §3.3): the perception caches' estimates, fused into a belief with
+//! DangerPosterior — the one fusion implementation — starting from the uniform prior.
 //!
 //! The model holds only the images that can appear on the map (the segments' pools), indexed
 //! 0..n−1 ("pool images"), each with its true PMF p_j, its ground-truth level, the CNN's y_V and
