@@ -19,6 +19,8 @@ void add_map_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 //! `hazsim run`: one mission of a sweep replayed, with its event trace.
 void add_run_command(CLI::App& app);
+//! `hazsim planners`: the registered planners and their declared parameters.
+void add_planners_command(CLI::App& app);
 
 //! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
 //! so that each perception part registers itself independently).

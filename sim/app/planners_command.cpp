@@ -1,0 +1,80 @@
+// `hazsim planners`: every registered planner (built-ins and `--plugin` libraries) with its
+// declared parameters, as a scenario's `[[planners]]` table may set them.
+
+#include "commands.hpp"
+
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/planners/plugin.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <variant>
+
+namespace hazsim::cli {
+namespace {
+
+struct PlannersOptions {
+  std::vector<std::string> plugins;
+  bool json = false;
+};
+
+nlohmann::ordered_json value_json(const ParameterValue& value) {
+  return std::visit([](const auto& v) { return nlohmann::ordered_json(v); }, value);
+}
+
+nlohmann::ordered_json planners_json(const PlannerRegistry& registry) {
+  nlohmann::ordered_json planners = nlohmann::ordered_json::array();
+  for (const std::string& name : registry.names()) {
+    const PlannerInfo& info = registry.info(name);
+    nlohmann::ordered_json parameters = nlohmann::ordered_json::array();
+    for (const ParameterSpec& spec : info.parameters) {
+      parameters.push_back({{"name", spec.name},
+                            {"type", parameter_type_name(spec.type)},
+                            {"default", value_json(spec.default_value)},
+                            {"range", spec.range_text()},
+                            {"doc", spec.doc}});
+    }
+    planners.push_back({{"name", name}, {"description", info.description}, {"parameters", parameters}});
+  }
+  return planners;
+}
+
+void print_planners(const PlannerRegistry& registry) {
+  for (const std::string& name : registry.names()) {
+    const PlannerInfo& info = registry.info(name);
+    fmt::print("{}\n  {}\n", name, info.description);
+    if (info.parameters.empty()) {
+      fmt::print("  (no parameters)\n");
+    }
+    for (const ParameterSpec& spec : info.parameters) {
+      fmt::print("  {} = {}  ({}, {}): {}\n", spec.name, parameter_value_text(spec.default_value),
+                 parameter_type_name(spec.type), spec.range_text(), spec.doc);
+    }
+  }
+}
+
+} // namespace
+
+void add_planners_command(CLI::App& app) {
+  auto options = std::make_shared<PlannersOptions>();
+  auto* command = app.add_subcommand("planners", "List the registered planners and their parameters (name = default, "
+                                                 "type, allowed values: what it does)");
+  command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
+  command->add_flag("--json", options->json, "print one JSON array instead");
+  command->callback([options] {
+    PlannerRegistry registry = PlannerRegistry::with_builtins();
+    std::vector<std::unique_ptr<PluginLibrary>> plugins; // outlive the registry's use below
+    for (const std::string& plugin : options->plugins) {
+      plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
+    }
+    if (options->json) {
+      fmt::print("{}\n", planners_json(registry).dump(1));
+    } else {
+      print_planners(registry);
+    }
+  });
+}
+
+} // namespace hazsim::cli
