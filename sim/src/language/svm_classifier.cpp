@@ -1,7 +1,8 @@
 #include "hazsim/language/svm_classifier.hpp"
 
+#include "svm_model.hpp"
+
 #include "hazsim/core/error.hpp"
-#include "hazsim/language/pairwise_sums.hpp"
 #include "hazsim/core/parallel_tasks.hpp"
 
 #include <libsvm/svm.h>
@@ -24,15 +25,6 @@ void print_nothing(const char*) {}
 void silence_libsvm() {
   static std::once_flag once; // libsvm's print hook is process-wide; set it once, before any fit
   std::call_once(once, [] { svm_set_print_string_function(&print_nothing); });
-}
-
-const char* kernel_name(SvmKernel kernel) {
-  switch (kernel) {
-  case SvmKernel::linear: return "linear";
-  case SvmKernel::polynomial: return "poly";
-  case SvmKernel::rbf: return "rbf";
-  }
-  return "?";
 }
 
 void check_training_data(const FeatureMatrix& features, std::span<const int> labels, const std::string& name) {
@@ -101,155 +93,63 @@ private:
 
 } // namespace
 
-double scale_gamma(const FeatureMatrix& features) {
-  const auto n = static_cast<double>(features.size());
-  if (n == 0) {
-    return 1.0;
+void SvmClassifier::Model::bind() {
+  sv_nodes.clear();
+  for (int b : sv_basis) {
+    sv_nodes.push_back(svm_node{0, static_cast<double>(b + 1)});
+    sv_nodes.push_back(svm_node{-1, 0.0});
   }
-  double sum = 0; // two passes in a fixed order: the same γ for the same data, bit for bit
-  for (Eigen::Index i = 0; i < features.size(); ++i) {
-    sum += features.data()[i];
+  sv_pointers.clear();
+  for (std::size_t s = 0; s < sv_basis.size(); ++s) {
+    sv_pointers.push_back(sv_nodes.data() + 2 * s);
   }
-  const double mean = sum / n;
-  double squares = 0;
-  for (Eigen::Index i = 0; i < features.size(); ++i) {
-    const double deviation = features.data()[i] - mean;
-    squares += deviation * deviation;
+  coefficient_rows.clear();
+  for (auto& row : coefficients) {
+    coefficient_rows.push_back(row.data());
   }
-  const double variance = squares / n;
-  return variance > 0 ? 1.0 / (static_cast<double>(features.cols()) * variance) : 1.0;
+  view = svm_model{};
+  view.param.svm_type = C_SVC;
+  view.param.kernel_type = PRECOMPUTED;
+  view.param.probability = probability_a.empty() ? 0 : 1;
+  view.nr_class = static_cast<int>(classes());
+  view.l = static_cast<int>(support_vectors());
+  view.SV = sv_pointers.data();
+  view.sv_coef = coefficient_rows.data();
+  view.rho = rho.data();
+  view.probA = probability_a.empty() ? nullptr : probability_a.data();
+  view.probB = probability_b.empty() ? nullptr : probability_b.data();
+  view.label = label.data();
+  view.nSV = support_count.data();
+  view.free_sv = 0;
 }
 
-namespace {
-
-// base^times by repeated squaring, as libsvm's powi.
-double libsvm_powi(double base, int times) {
-  double tmp = base, result = 1.0;
-  for (int t = times; t > 0; t /= 2) {
-    if (t % 2 == 1) {
-      result *= tmp;
+void SvmClassifier::Model::set_support_vectors(const FeatureMatrix& distinct,
+                                              const std::vector<std::uint32_t>& distinct_of_sv) {
+  std::vector<int> renumbered(static_cast<std::size_t>(distinct.rows()), -1);
+  std::vector<Eigen::Index> kept;
+  sv_basis.clear();
+  for (std::uint32_t v : distinct_of_sv) {
+    if (renumbered[v] < 0) {
+      renumbered[v] = static_cast<int>(kept.size());
+      kept.push_back(v);
     }
-    tmp = tmp * tmp;
+    sv_basis.push_back(renumbered[v]);
   }
-  return result;
+  basis.resize(static_cast<Eigen::Index>(kept.size()), distinct.cols());
+  for (std::size_t b = 0; b < kept.size(); ++b) {
+    basis.row(static_cast<Eigen::Index>(b)) = distinct.row(kept[b]);
+  }
 }
 
-} // namespace
-
-Eigen::MatrixXd SvmKernelFunction::gram(const FeatureMatrix& vectors) const {
-  Eigen::MatrixXd values = gram_dot_products(vectors);
-  switch (kernel) {
-  case SvmKernel::linear: break;
-  case SvmKernel::polynomial:
-    values = values.unaryExpr([this](double product) { return libsvm_powi(gamma * product + coef0, degree); });
-    break;
-  case SvmKernel::rbf: {
-    const Eigen::VectorXd squares = values.diagonal(); // ⟨v, v⟩, as libsvm's x_square
-    for (Eigen::Index j = 0; j < values.cols(); ++j) {
-      for (Eigen::Index i = 0; i < values.rows(); ++i) {
-        values(i, j) = std::exp(-gamma * (squares(i) + squares(j) - 2 * values(i, j)));
-      }
-    }
-    break;
+std::vector<svm_node> SvmClassifier::Model::query_rows(const FeatureMatrix& queries) const {
+  const Eigen::MatrixXd values = kernel.matrix(queries, basis);
+  const auto width = static_cast<std::size_t>(basis.rows()) + 2;
+  std::vector<svm_node> nodes(static_cast<std::size_t>(queries.rows()) * width);
+  for (Eigen::Index q = 0; q < queries.rows(); ++q) {
+    PrecomputedRows::write_row(nodes.data() + static_cast<std::size_t>(q) * width, 0.0, values.row(q));
   }
-  }
-  return values;
+  return nodes;
 }
-
-Eigen::MatrixXd SvmKernelFunction::matrix(const FeatureMatrix& a, const FeatureMatrix& b) const {
-  switch (kernel) {
-  case SvmKernel::linear: return pairwise_dot_products(a, b);
-  case SvmKernel::polynomial:
-    return pairwise_dot_products(a, b).unaryExpr(
-        [this](double product) { return libsvm_powi(gamma * product + coef0, degree); });
-  case SvmKernel::rbf:
-    return pairwise_squared_distances(a, b).unaryExpr([this](double distance) { return std::exp(-gamma * distance); });
-  }
-  return {};
-}
-
-// A fitted one-vs-one model in libsvm's layout, with the memory hazsim owns. Support vectors are
-// precomputed-kernel references to rows of `basis` (the distinct training vectors that are support
-// vectors); `view` is the svm_model libsvm's predict functions read.
-struct SvmClassifier::Model {
-  SvmKernelFunction kernel;
-  FeatureMatrix basis;
-  std::vector<int> sv_basis;          // basis row of each support vector
-  std::vector<int> label;             // classes, ascending levels
-  std::vector<int> support_count;     // support vectors per class (libsvm's nSV)
-  std::vector<double> rho;            // one per pair
-  std::vector<double> probability_a, probability_b; // Platt sigmoids per pair (empty: none)
-  std::vector<std::vector<double>> coefficients;    // k − 1 rows, one value per support vector
-
-  std::vector<svm_node> sv_nodes;
-  std::vector<svm_node*> sv_pointers;
-  std::vector<double*> coefficient_rows;
-  svm_model view{};
-
-  std::size_t classes() const { return label.size(); }
-  std::size_t support_vectors() const { return sv_basis.size(); }
-  int dimensions() const { return static_cast<int>(basis.cols()); }
-
-  // Points `view` at the vectors above; call once they are complete.
-  void bind() {
-    sv_nodes.clear();
-    for (int b : sv_basis) {
-      sv_nodes.push_back(svm_node{0, static_cast<double>(b + 1)});
-      sv_nodes.push_back(svm_node{-1, 0.0});
-    }
-    sv_pointers.clear();
-    for (std::size_t s = 0; s < sv_basis.size(); ++s) {
-      sv_pointers.push_back(sv_nodes.data() + 2 * s);
-    }
-    coefficient_rows.clear();
-    for (auto& row : coefficients) {
-      coefficient_rows.push_back(row.data());
-    }
-    view = svm_model{};
-    view.param.svm_type = C_SVC;
-    view.param.kernel_type = PRECOMPUTED;
-    view.param.probability = probability_a.empty() ? 0 : 1;
-    view.nr_class = static_cast<int>(classes());
-    view.l = static_cast<int>(support_vectors());
-    view.SV = sv_pointers.data();
-    view.sv_coef = coefficient_rows.data();
-    view.rho = rho.data();
-    view.probA = probability_a.empty() ? nullptr : probability_a.data();
-    view.probB = probability_b.empty() ? nullptr : probability_b.data();
-    view.label = label.data();
-    view.nSV = support_count.data();
-    view.free_sv = 0;
-  }
-
-  // Keeps only the distinct training vectors the support vectors use, renumbered in order.
-  void set_support_vectors(const FeatureMatrix& distinct, const std::vector<std::uint32_t>& distinct_of_sv) {
-    std::vector<int> renumbered(static_cast<std::size_t>(distinct.rows()), -1);
-    std::vector<Eigen::Index> kept;
-    sv_basis.clear();
-    for (std::uint32_t v : distinct_of_sv) {
-      if (renumbered[v] < 0) {
-        renumbered[v] = static_cast<int>(kept.size());
-        kept.push_back(v);
-      }
-      sv_basis.push_back(renumbered[v]);
-    }
-    basis.resize(static_cast<Eigen::Index>(kept.size()), distinct.cols());
-    for (std::size_t b = 0; b < kept.size(); ++b) {
-      basis.row(static_cast<Eigen::Index>(b)) = distinct.row(kept[b]);
-    }
-  }
-
-  // Kernel rows of queries against the basis, in libsvm's precomputed layout (one row per query).
-  std::vector<svm_node> query_rows(const FeatureMatrix& queries) const {
-    const Eigen::MatrixXd values = kernel.matrix(queries, basis);
-    const auto width = static_cast<std::size_t>(basis.rows()) + 2;
-    std::vector<svm_node> nodes(static_cast<std::size_t>(queries.rows()) * width);
-    for (Eigen::Index q = 0; q < queries.rows(); ++q) {
-      PrecomputedRows::write_row(nodes.data() + static_cast<std::size_t>(q) * width, 0.0, values.row(q));
-    }
-    return nodes;
-  }
-};
 
 namespace {
 
@@ -442,7 +342,7 @@ std::string SvmClassifier::parameters_json() const {
   nlohmann::ordered_json json;
   json["library"] = "libsvm " + std::to_string(LIBSVM_VERSION) + " (precomputed kernel)";
   json["type"] = "C-SVC";
-  json["kernel"] = kernel_name(parameters_.kernel);
+  json["kernel"] = svm_kernel_name(parameters_.kernel);
   json["C"] = parameters_.C;
   if (parameters_.kernel != SvmKernel::linear) {
     json["gamma"] = "scale";
@@ -572,127 +472,6 @@ std::vector<double> SvmClassifier::decision_values(std::span<const double> featu
   std::vector<double> values(model.rho.size());
   svm_predict_values(&model.view, x.data(), values.data());
   return values;
-}
-
-void SvmClassifier::save(const h5::Node& group) const {
-  const Model& model = fitted();
-  group.set_attribute("name", name_);
-  group.set_attribute("parameters", parameters_json());
-  group.set_attribute("kernel", kernel_name(parameters_.kernel));
-  group.set_attribute("C", parameters_.C);
-  group.set_attribute("gamma", model.kernel.gamma);
-  group.set_attribute("degree", static_cast<std::int64_t>(parameters_.degree));
-  group.set_attribute("coef0", parameters_.coef0);
-  group.set_attribute("tolerance", parameters_.tolerance);
-  group.set_attribute("shrinking", static_cast<std::int64_t>(parameters_.shrinking));
-  group.set_attribute("probability_seed", static_cast<std::int64_t>(settings_.seed));
-  std::vector<double> coefficients;
-  for (const auto& row : model.coefficients) {
-    coefficients.insert(coefficients.end(), row.begin(), row.end());
-  }
-  group.write<std::int32_t>("labels", std::vector<std::int32_t>(model.label.begin(), model.label.end()));
-  group.write<std::int32_t>("support_counts",
-                            std::vector<std::int32_t>(model.support_count.begin(), model.support_count.end()));
-  group.write("basis", std::vector<double>(model.basis.data(), model.basis.data() + model.basis.size()),
-              {static_cast<hsize_t>(model.basis.rows()), static_cast<hsize_t>(model.basis.cols())});
-  group.write<std::int32_t>("support_vector_basis",
-                            std::vector<std::int32_t>(model.sv_basis.begin(), model.sv_basis.end()));
-  group.write("coefficients", coefficients,
-              {static_cast<hsize_t>(model.classes() - 1), static_cast<hsize_t>(model.support_vectors())});
-  group.write("rho", model.rho);
-  if (has_probabilities()) {
-    group.write("probability_a", model.probability_a);
-    group.write("probability_b", model.probability_b);
-  }
-}
-
-namespace {
-SvmKernel parse_kernel(const h5::Node& group) {
-  const std::string kernel = group.string_attribute("kernel");
-  for (SvmKernel k : {SvmKernel::linear, SvmKernel::polynomial, SvmKernel::rbf}) {
-    if (kernel == kernel_name(k)) {
-      return k;
-    }
-  }
-  group.fail("", "unknown SVM kernel '" + kernel + "'");
-}
-
-void require_finite(const h5::Node& group, std::string_view name, const std::vector<double>& values) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) {
-      group.fail(name, "element " + std::to_string(i) + " is not finite");
-    }
-  }
-}
-
-std::vector<int> read_labels(const h5::Node& group) {
-  const auto labels = group.read<std::int32_t>("labels");
-  if (labels.size() < 2 || labels.size() > static_cast<std::size_t>(kDangerLevels) ||
-      !std::is_sorted(labels.begin(), labels.end()) || std::adjacent_find(labels.begin(), labels.end()) != labels.end() ||
-      !std::all_of(labels.begin(), labels.end(), [](std::int32_t level) { return is_danger_level(level); })) {
-    group.fail("labels", "must be 2 to 5 distinct ascending danger levels");
-  }
-  return {labels.begin(), labels.end()};
-}
-} // namespace
-
-std::unique_ptr<SvmClassifier> SvmClassifier::load(const h5::Node& group) {
-  SvmParameters parameters;
-  parameters.kernel = parse_kernel(group);
-  parameters.C = group.double_attribute("C");
-  parameters.degree = static_cast<int>(group.int_attribute("degree"));
-  parameters.coef0 = group.double_attribute("coef0");
-  parameters.tolerance = group.double_attribute("tolerance");
-  parameters.shrinking = group.int_attribute("shrinking") != 0;
-  ClassifierSettings settings;
-  settings.probabilities = group.has("probability_a");
-  settings.seed = static_cast<std::uint64_t>(group.int_attribute("probability_seed"));
-
-  auto model = std::make_unique<Model>();
-  model->kernel = SvmKernelFunction{parameters.kernel, group.double_attribute("gamma"), parameters.degree, parameters.coef0};
-  model->label = read_labels(group);
-  const std::size_t k = model->label.size();
-  std::vector<hsize_t> shape;
-  const auto basis = group.read<double>("basis", &shape);
-  if (shape.size() != 2 || shape[0] == 0 || shape[1] == 0) {
-    group.fail("basis", "must be a non-empty [vectors, dimensions] matrix");
-  }
-  require_finite(group, "basis", basis);
-  model->basis = Eigen::Map<const FeatureMatrix>(basis.data(), static_cast<Eigen::Index>(shape[0]),
-                                                 static_cast<Eigen::Index>(shape[1]));
-  const auto sv_basis = group.read<std::int32_t>("support_vector_basis");
-  const std::size_t l = sv_basis.size();
-  for (std::size_t s = 0; s < l; ++s) {
-    if (sv_basis[s] < 0 || static_cast<hsize_t>(sv_basis[s]) >= shape[0]) {
-      group.fail("support_vector_basis", "element " + std::to_string(s) + " is not a row of basis");
-    }
-  }
-  model->sv_basis.assign(sv_basis.begin(), sv_basis.end());
-  const auto counts = group.read_shaped<std::int32_t>("support_counts", {k});
-  if (std::any_of(counts.begin(), counts.end(), [](std::int32_t c) { return c < 0; }) ||
-      static_cast<std::size_t>(std::accumulate(counts.begin(), counts.end(), 0LL)) != l) {
-    group.fail("support_counts", "must be non-negative and sum to the number of support vectors");
-  }
-  model->support_count.assign(counts.begin(), counts.end());
-  const std::size_t pairs = k * (k - 1) / 2;
-  const auto coefficients = group.read_shaped<double>("coefficients", {k - 1, l});
-  model->rho = group.read_shaped<double>("rho", {pairs});
-  require_finite(group, "coefficients", coefficients);
-  require_finite(group, "rho", model->rho);
-  for (std::size_t row = 0; row + 1 < k; ++row) {
-    model->coefficients.emplace_back(coefficients.begin() + static_cast<std::ptrdiff_t>(row * l),
-                                     coefficients.begin() + static_cast<std::ptrdiff_t>((row + 1) * l));
-  }
-  if (settings.probabilities) {
-    model->probability_a = group.read_shaped<double>("probability_a", {pairs});
-    model->probability_b = group.read_shaped<double>("probability_b", {pairs});
-    require_finite(group, "probability_a", model->probability_a);
-    require_finite(group, "probability_b", model->probability_b);
-  }
-  model->bind();
-  auto classifier = std::make_unique<SvmClassifier>(group.string_attribute("name"), parameters, settings);
-  classifier->model_ = std::move(model);
-  return classifier;
 }
 
 } // namespace hazsim

@@ -9,10 +9,10 @@
 //! vectors is computed once and handed to libsvm as its documented precomputed kernel, each
 //! tuple's row naming its distinct vector; libsvm's solver then looks kernel values up instead of
 //! evaluating them one sparse dot product at a time. The values are computed with libsvm's own
-//! formulas in libsvm's order of operations, so the fitted model and its predictions are bit for
-//! bit those of libsvm evaluating the kernels itself (a test checks this). The table grows with the
-//! square of the distinct training vectors (2.6K words: 110 MB); a fit that would need more than
-//! 4 GB is refused with a UsageError.
+//! formulas in libsvm's order of operations (svm_kernel.hpp), so the fitted model and its
+//! predictions are bit for bit those of libsvm evaluating the kernels itself (a test checks this).
+//! The table grows with the square of the distinct training vectors (2.6K words: 110 MB); a fit
+//! that would need more than 4 GB is refused with a UsageError.
 //!
 //! libsvm trains its k(k − 1)/2 binary problems one after the other. Without probabilities this
 //! class trains them as parallel tasks, each with libsvm's own svm_train on exactly the binary
@@ -31,12 +31,11 @@
 //! models fitted without probabilities; the probabilities' argmax can differ.
 
 #include "hazsim/language/classifier.hpp"
+#include "hazsim/language/svm_kernel.hpp"
 
 #include <memory>
 
 namespace hazsim {
-
-enum class SvmKernel { linear, polynomial, rbf };
 
 struct SvmParameters {
   SvmKernel kernel = SvmKernel::rbf;
@@ -80,24 +79,6 @@ private:
   SvmParameters parameters_;
   ClassifierSettings settings_;
   std::unique_ptr<Model> model_;
-};
-
-//! scikit-learn's gamma = "scale": 1 / (columns · Var(all values)), or 1 when the variance is 0.
-double scale_gamma(const FeatureMatrix& features);
-
-//! A kernel with its resolved parameters, evaluated as libsvm evaluates it: sums in feature order,
-//! (γ⟨x, y⟩ + coef0)^degree by libsvm's repeated squaring.
-struct SvmKernelFunction {
-  SvmKernel kernel = SvmKernel::rbf;
-  double gamma = 1;
-  int degree = 3;
-  double coef0 = 0;
-
-  //! K(vᵢ, vⱼ) for all rows of `vectors` as libsvm's training computes it (the RBF from
-  //! ‖x‖² + ‖y‖² − 2⟨x, y⟩). Symmetric bit for bit.
-  Eigen::MatrixXd gram(const FeatureMatrix& vectors) const;
-  //! K(aᵢ, bⱼ) as libsvm's prediction computes it (the RBF from Σ (x − y)²).
-  Eigen::MatrixXd matrix(const FeatureMatrix& a, const FeatureMatrix& b) const;
 };
 
 } // namespace hazsim
