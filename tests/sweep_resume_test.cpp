@@ -356,7 +356,7 @@ TEST(SweepRecords, ABillionRunsAreAccepted) {
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
   const Scenario scenario = load_scenario(inputs.write_scenario(resume_scenario(inputs, 1'000'000'000)), registry);
   EXPECT_EQ(scenario.runs, 1'000'000'000u);
-  EXPECT_EQ(sweep_block_runs(scenario.runs, 14, 0), 1u << 15) << "blocks stay small however many runs";
+  EXPECT_EQ(sweep_block_runs(scenario.runs, 0), 1u << 15) << "blocks stay small however many runs";
 }
 
 // In the library: a sweep resumed from the totals of an earlier one's block equals the unbroken sweep.
@@ -392,7 +392,7 @@ TEST(SweepResumeEngine, ResumedFromTotalsEqualsUnbrokenOnTwoThreads) {
     EXPECT_EQ(resumed.totals[c].steps, unbroken.totals[c].steps);
     EXPECT_EQ(resumed.totals[c].time, unbroken.totals[c].time); // exact: running sums in run order
     EXPECT_EQ(resumed.totals[c].path_length, unbroken.totals[c].path_length);
-    EXPECT_EQ(resumed.totals[c].versus_baseline.only_a, unbroken.totals[c].versus_baseline.only_a);
+    EXPECT_EQ(resumed.totals[c].versus_baseline.only_cell, unbroken.totals[c].versus_baseline.only_cell);
   }
   EXPECT_EQ(resumed.missions_simulated, 150 * unbroken.totals.size());
   EXPECT_EQ(resumed.runs_done, 300u);

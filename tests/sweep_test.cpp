@@ -152,7 +152,7 @@ TEST_F(SweepTest, TotalsAndStatisticsAgreeWithTheRecords) {
     if (summaries[c].baseline) {
       const PairedCounts& paired = outcome.totals[c].versus_baseline;
       EXPECT_EQ(paired.total(), 300u);
-      EXPECT_EQ(paired.both + paired.only_a, successes);
+      EXPECT_EQ(paired.both + paired.only_cell, successes);
       EXPECT_NEAR(summaries[c].versus_baseline.difference,
                   summaries[c].rate - summaries[*summaries[c].baseline].rate, 1e-12);
     }
@@ -213,10 +213,10 @@ TEST_F(SweepTest, AFailedSweepLeavesNoResultsFile) {
 }
 
 TEST(SweepBlocks, AboutTwentyBlocksBoundedInSize) {
-  EXPECT_EQ(sweep_block_runs(1000, 16, 0), 50u);
-  EXPECT_EQ(sweep_block_runs(7, 16, 0), 1u);
-  EXPECT_EQ(sweep_block_runs(1'000'000'000, 60, 0), 1u << 15);
-  EXPECT_EQ(sweep_block_runs(10, 3, 64), 10u);
+  EXPECT_EQ(sweep_block_runs(1000, 0), 50u);
+  EXPECT_EQ(sweep_block_runs(7, 0), 1u);
+  EXPECT_EQ(sweep_block_runs(1'000'000'000, 0), 1u << 15);
+  EXPECT_EQ(sweep_block_runs(10, 64), 10u);
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 // `hazsim sweep SCENARIO`: every (planner, modality, τ) cell of a scenario, in parallel, through
-// a crash-safe journal (sweep_journal.hpp): `--resume` continues an interrupted sweep, SIGINT and
-// SIGTERM stop it after the current block with the command that continues it.
+// the library's crash-safe sweep (resumable_sweep.hpp): `--resume` continues an interrupted sweep;
+// here SIGINT and SIGTERM stop it after the current block, with the command that continues it.
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
@@ -9,12 +9,8 @@
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/resource_usage.hpp"
-#include "hazsim/results/result_guard.hpp"
-#include "hazsim/results/results_file.hpp"
-#include "hazsim/engine/sweep.hpp"
-#include "hazsim/results/sweep_journal.hpp"
+#include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
-#include "hazsim/core/fault_injection.hpp"
 
 #include <fmt/format.h>
 
@@ -135,60 +131,36 @@ std::string resume_command() {
   return command + " --resume";
 }
 
-// The journal to write to: a new one, or (with --resume) the interrupted sweep's, once checked.
-SweepJournal open_journal(const SweepCommandOptions& options, const Experiment& experiment,
-                          const std::filesystem::path& directory) {
-  const std::uint64_t runs = experiment.scenario().runs;
-  const std::size_t cells = experiment.cells().size();
-  if (options.resume) {
-    if (!SweepJournal::exists(directory)) {
-      const bool complete = std::filesystem::exists(directory / "results.h5");
-      throw UsageError(fmt::format("nothing to resume in {}: it holds no interrupted sweep{}", directory.string(),
-                                   complete ? " (its results.h5 is from a finished one)" : ""));
-    }
-    const JournalHeader found = SweepJournal::read_header(directory);
-    const std::uint64_t block_runs =
-        options.block_runs > 0 ? sweep_block_runs(runs, cells, options.block_runs) : found.block_runs;
-    if (const std::optional<std::string> refusal = resume_refusal(found, journal_header(experiment, block_runs))) {
-      throw UsageError(fmt::format("cannot resume the sweep in {}: {}", directory.string(), *refusal));
-    }
-    return SweepJournal::open(directory, experiment);
-  }
-  if (SweepJournal::exists(directory)) {
-    if (!options.restart) {
-      const JournalHeader found = SweepJournal::read_header(directory);
-      throw UsageError(fmt::format("{} holds an interrupted sweep of '{}' ({} runs): continue it with --resume, or "
-                                   "discard it with --restart",
-                                   directory.string(), found.scenario_name, found.runs));
-    }
-    std::filesystem::remove_all(SweepJournal::directory_of(directory));
-  }
-  return SweepJournal::create(directory, journal_header(experiment, sweep_block_runs(runs, cells, options.block_runs)),
-                              experiment);
-}
-
-void report_interruption(const SweepOutcome& outcome, const Experiment& experiment,
-                         const std::filesystem::path& directory) {
+void report_interruption(const ResumableSweepOutcome& outcome, const Experiment& experiment) {
   const int signal = stop_signal.load();
   if (isatty(fileno(stderr)) == 1) {
     fmt::print(stderr, "\n"); // end the progress bar's line
   }
   fmt::print(stderr, "hazsim: stopped by {} after {} of {} runs; the finished blocks are kept in {}\n",
-             signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.runs_done, experiment.scenario().runs,
-             SweepJournal::directory_of(directory).string());
+             signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.sweep.runs_done, experiment.scenario().runs,
+             outcome.journal.string());
   fmt::print(stderr, "hazsim: to continue: {}\n", resume_command());
   throw CommandExit{128 + (signal == 0 ? SIGINT : signal)};
 }
 
-// results.h5 from the journal's blocks (one in memory at a time), then the summaries.
-void write_results(const Experiment& experiment, const SweepJournal& journal, const std::filesystem::path& directory,
-                   const std::vector<CellSummary>& cells) {
-  require_finite_cells(experiment, cells, (directory / "summary.csv").string());
-  ResultsWriter writer(directory / "results.h5", experiment);
-  journal.replay_records([&writer](const RunBlock& block) { writer.write_block(block); });
-  writer.finish(cells);
-  write_file_atomically(directory / "summary.csv", summary_csv(experiment, cells));
-  write_file_atomically(directory / "summary.md", summary_markdown(experiment, cells));
+void print_report(const Experiment& experiment, const ResumableSweepOutcome& result) {
+  const SweepOutcome& outcome = result.sweep;
+  fmt::print("{}", summary_text(experiment, result.cells));
+  fmt::print("results: {}\nsummary: {}\n         {}\n", result.results.string(), result.summary_csv.string(),
+             result.summary_md.string());
+  const double seconds = std::max(outcome.seconds, 1e-9);
+  const std::uint64_t simulated = outcome.missions_simulated;
+  const double rate = static_cast<double>(simulated) / seconds;
+  // Whole missions per second on ordinary maps; slow sweeps (huge maps) keep two decimals.
+  const std::string rate_text = rate >= 10 ? fmt::format("{:.0f}", rate) : fmt::format("{:.2f}", rate);
+  const std::size_t cells = result.cells.size();
+  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {} missions/s, "
+             "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB\n",
+             simulated, cells, (simulated / std::max<std::size_t>(cells, 1)),
+             result.resumed_at > 0 ? fmt::format(", resumed at run {}", result.resumed_at) : std::string(),
+             outcome.seconds, outcome.threads, rate_text,
+             outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
+             static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0));
 }
 
 void run(const SweepCommandOptions& options) {
@@ -196,55 +168,26 @@ void run(const SweepCommandOptions& options) {
       options.records.empty() ? std::nullopt : parse_records_mode(options.records);
   const auto session = open_session(options.experiment, options.runs, records);
   const Experiment& experiment = session->experiment();
-  const std::filesystem::path directory =
-      options.output.empty() ? paths::results_directory() / experiment.scenario().name : std::filesystem::path(options.output);
-  SweepJournal journal = open_journal(options, experiment, directory);
-  if (journal.runs_done() > 0 && !options.quiet) {
-    fmt::print(stderr, "sweep: resuming at run {} of {}\n", journal.runs_done(), experiment.scenario().runs);
-  }
-  SweepOptions sweep;
-  sweep.block_runs = journal.header().block_runs;
-  sweep.sink = &journal;
+  ResumableSweepOptions sweep;
+  sweep.directory = options.output.empty() ? paths::results_directory() / experiment.scenario().name
+                                           : std::filesystem::path(options.output);
+  sweep.policy = options.resume ? JournalPolicy::resume : options.restart ? JournalPolicy::restart : JournalPolicy::fresh;
+  sweep.block_runs = options.block_runs;
   sweep.progress = progress_printer(options.quiet);
-  sweep.first_run = journal.runs_done();
-  sweep.initial_totals = journal.totals();
-  sweep.stop_requested = &stop_requested;
-  const SweepOutcome outcome = [&] {
-    const StopOnSignals stop_on_signals;
-    try {
-      return run_sweep(experiment, session->registry, sweep);
-    } catch (...) {
-      // A failure before any block was saved leaves nothing worth resuming; after, the saved
-      // blocks are kept (a full disk, say, can be freed and the sweep resumed).
-      if (journal.runs_done() == 0) {
-        journal.remove();
-      }
-      throw;
+  sweep.resuming = [&](std::uint64_t runs_done) {
+    if (!options.quiet) {
+      fmt::print(stderr, "sweep: resuming at run {} of {}\n", runs_done, experiment.scenario().runs);
     }
+  };
+  sweep.stop_requested = &stop_requested;
+  const ResumableSweepOutcome outcome = [&] {
+    const StopOnSignals stop_on_signals;
+    return run_resumable_sweep(experiment, session->registry, sweep);
   }();
-  if (outcome.interrupted) {
-    report_interruption(outcome, experiment, directory);
+  if (outcome.interrupted()) {
+    report_interruption(outcome, experiment);
   }
-  const std::vector<CellSummary> cells = summarise_cells(experiment, outcome);
-  write_results(experiment, journal, directory, cells);
-  crash_at_kill_point("results-committed", 0);
-  journal.remove();
-
-  fmt::print("{}", summary_text(experiment, cells));
-  fmt::print("results: {}\nsummary: {}\n         {}\n", (directory / "results.h5").string(),
-             (directory / "summary.csv").string(), (directory / "summary.md").string());
-  const double seconds = std::max(outcome.seconds, 1e-9);
-  const std::uint64_t simulated = outcome.missions_simulated;
-  const double rate = static_cast<double>(simulated) / seconds;
-  // Whole missions per second on ordinary maps; slow sweeps (huge maps) keep two decimals.
-  const std::string rate_text = rate >= 10 ? fmt::format("{:.0f}", rate) : fmt::format("{:.2f}", rate);
-  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {} missions/s, "
-             "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB\n",
-             simulated, cells.size(), (simulated / std::max<std::size_t>(cells.size(), 1)),
-             sweep.first_run > 0 ? fmt::format(", resumed at run {}", sweep.first_run) : std::string(),
-             outcome.seconds, outcome.threads, rate_text,
-             outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
-             static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0));
+  print_report(experiment, outcome);
 }
 
 } // namespace

@@ -20,13 +20,13 @@ Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z) {
   return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
-double mcnemar_exact_p(std::uint64_t only_a, std::uint64_t only_b) {
-  const std::uint64_t discordant = only_a + only_b;
+double mcnemar_exact_p(std::uint64_t only_cell, std::uint64_t only_baseline) {
+  const std::uint64_t discordant = only_cell + only_baseline;
   if (discordant == 0) {
     return 1.0;
   }
   const boost::math::binomial_distribution<double> split(static_cast<double>(discordant), 0.5);
-  const double tail = boost::math::cdf(split, static_cast<double>(std::min(only_a, only_b)));
+  const double tail = boost::math::cdf(split, static_cast<double>(std::min(only_cell, only_baseline)));
   return std::min(1.0, 2.0 * tail);
 }
 
@@ -38,14 +38,14 @@ PairedComparison compare_paired(const PairedCounts& counts, double z) {
     return comparison;
   }
   const double trials = static_cast<double>(n);
-  const double b = static_cast<double>(counts.only_a);
-  const double c = static_cast<double>(counts.only_b);
+  const double b = static_cast<double>(counts.only_cell);
+  const double c = static_cast<double>(counts.only_baseline);
   comparison.difference = (b - c) / trials;
   const double variance = ((b + c) - (b - c) * (b - c) / trials) / (trials * trials);
   const double half = z * std::sqrt(std::max(0.0, variance));
   comparison.difference_interval = {std::max(-1.0, comparison.difference - half),
                                     std::min(1.0, comparison.difference + half)};
-  comparison.mcnemar_p = mcnemar_exact_p(counts.only_a, counts.only_b);
+  comparison.mcnemar_p = mcnemar_exact_p(counts.only_cell, counts.only_baseline);
   return comparison;
 }
 

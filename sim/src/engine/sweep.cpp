@@ -15,14 +15,13 @@
 
 namespace hazsim {
 
-std::uint64_t sweep_block_runs(std::uint64_t runs, std::size_t cells, std::uint64_t requested) {
+std::uint64_t sweep_block_runs(std::uint64_t runs, std::uint64_t requested) {
   if (requested > 0) {
     return std::min(requested, runs);
   }
   // About twenty blocks give a live progress display; 2¹⁵ runs bound a block's records
   // (32 bytes each) to 1 MiB per cell.
   constexpr std::uint64_t most = 1u << 15;
-  (void)cells;
   return std::clamp<std::uint64_t>((runs + 19) / 20, 1, std::min(most, runs));
 }
 
@@ -59,7 +58,7 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
         const bool a = record.success();
         const bool b = row[*baseline[c]].success();
         PairedCounts& paired = total.versus_baseline;
-        (a && b ? paired.both : a ? paired.only_a : b ? paired.only_b : paired.neither) += 1;
+        (a && b ? paired.both : a ? paired.only_cell : b ? paired.only_baseline : paired.neither) += 1;
       }
     }
   }
@@ -80,7 +79,7 @@ SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& regi
   const Scenario& scenario = experiment.scenario();
   const std::size_t cells = experiment.cells().size();
   const std::uint64_t runs = scenario.runs;
-  const std::uint64_t block_runs = sweep_block_runs(runs, cells, options.block_runs);
+  const std::uint64_t block_runs = sweep_block_runs(runs, options.block_runs);
   if (options.first_run > runs || (options.first_run > 0 && options.initial_totals.size() != cells)) {
     throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
   }

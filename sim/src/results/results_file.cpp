@@ -1,6 +1,7 @@
 #include "hazsim/results/results_file.hpp"
 
 #include "hazsim/core/hash.hpp"
+#include "hazsim/results/cell_totals_io.hpp"
 #include "hazsim/io/provenance.hpp"
 #include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
@@ -19,17 +20,6 @@ hsize_t chunk_rows(std::size_t cells, std::uint64_t runs) {
   return std::min<hsize_t>(rows, std::max<std::uint64_t>(runs, 1));
 }
 } // namespace
-
-std::string sweep_inputs_key(const Experiment& experiment) {
-  const PerceptionInputs& inputs = experiment.inputs();
-  std::string canonical = "hazsim-results v" + std::to_string(kResultsVersion) + "\n";
-  canonical += "hazsim " + std::string(build_info().version) + "\n";
-  canonical += "scenario " + resolved_scenario_json(experiment.scenario()) + "\n";
-  canonical += "dataset " + inputs.dataset->source_sha256() + "\n";
-  canonical += "language " + (inputs.language ? inputs.language->provenance.inputs_key : std::string("none")) + "\n";
-  canonical += "vision " + (inputs.vision ? inputs.vision->provenance.inputs_key : std::string("none")) + "\n";
-  return sha256_bytes(canonical);
-}
 
 ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& experiment)
     : experiment_(experiment), output_(destination) {
@@ -152,48 +142,36 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   const h5::Node group = file_->create_group("cells");
   std::vector<std::string> planner, planner_name, modality;
   std::vector<std::int32_t> tau;
-  std::vector<std::uint64_t> runs, successes, hazard, step_cap, stranded, both, only_cell, only_baseline, neither;
   std::vector<std::int64_t> baseline;
+  std::vector<CellTotals> totals;
   std::vector<double> rate, ci_low, ci_high, mean_steps, mean_time, mean_length, difference, difference_low,
       difference_high, mcnemar_p;
   for (std::size_t c = 0; c < cells.size(); ++c) {
     const CellSummary& cell = cells[c];
-    const CellTotals& totals = cell.totals;
-    const double n = static_cast<double>(std::max<std::uint64_t>(totals.runs, 1));
+    const CellTotals& total = cell.totals;
+    const double n = static_cast<double>(std::max<std::uint64_t>(total.runs, 1));
     planner.push_back(cell.planner);
     planner_name.push_back(experiment_.scenario().planners[experiment_.cells()[c].planner].name);
     modality.push_back(cell.modality);
     tau.push_back(cell.tau);
-    runs.push_back(totals.runs);
-    successes.push_back(totals.successes);
-    hazard.push_back(totals.hazard);
-    step_cap.push_back(totals.step_cap);
-    stranded.push_back(totals.stranded);
+    totals.push_back(total);
     rate.push_back(cell.rate);
     ci_low.push_back(cell.interval.low);
     ci_high.push_back(cell.interval.high);
-    mean_steps.push_back(static_cast<double>(totals.steps) / n);
-    mean_time.push_back(totals.time / n);
-    mean_length.push_back(totals.path_length / n);
+    mean_steps.push_back(static_cast<double>(total.steps) / n);
+    mean_time.push_back(total.time / n);
+    mean_length.push_back(total.path_length / n);
     baseline.push_back(cell.baseline ? static_cast<std::int64_t>(*cell.baseline) : -1);
     difference.push_back(cell.versus_baseline.difference);
     difference_low.push_back(cell.baseline ? cell.versus_baseline.difference_interval.low : 0.0);
     difference_high.push_back(cell.baseline ? cell.versus_baseline.difference_interval.high : 0.0);
     mcnemar_p.push_back(cell.versus_baseline.mcnemar_p);
-    both.push_back(totals.versus_baseline.both);
-    only_cell.push_back(totals.versus_baseline.only_a);
-    only_baseline.push_back(totals.versus_baseline.only_b);
-    neither.push_back(totals.versus_baseline.neither);
   }
   group.write_strings("planner", planner);
   group.write_strings("planner_name", planner_name);
   group.write_strings("modality", modality);
   group.write("tau", tau);
-  group.write("runs", runs);
-  group.write("successes", successes);
-  group.write("hazard", hazard);
-  group.write("step_cap", step_cap);
-  group.write("stranded", stranded);
+  write_cell_totals(group, totals);
   group.write("rate", rate);
   group.write("ci_low", ci_low);
   group.write("ci_high", ci_high);
@@ -205,10 +183,6 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   group.write("difference_ci_low", difference_low);
   group.write("difference_ci_high", difference_high);
   group.write("mcnemar_p", mcnemar_p);
-  group.write("both", both);
-  group.write("only_cell", only_cell);
-  group.write("only_baseline", only_baseline);
-  group.write("neither", neither);
   file_.reset(); // close before the rename
   crash_at_kill_point("results-temporary", 0);
   output_.commit();

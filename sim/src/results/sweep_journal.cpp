@@ -7,8 +7,8 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
-#include "hazsim/results/results_file.hpp"
 #include "hazsim/core/fault_injection.hpp"
+#include "hazsim/results/cell_totals_io.hpp"
 #include "hazsim/core/version.hpp"
 
 #include <fmt/format.h>
@@ -92,56 +92,6 @@ std::optional<std::uint64_t> block_first_run(const std::string& name) {
     return std::nullopt;
   }
   return value;
-}
-
-template <class Field>
-std::vector<Field> column(std::span<const CellTotals> totals, Field CellTotals::*field) {
-  std::vector<Field> values;
-  for (const CellTotals& total : totals) {
-    values.push_back(total.*field);
-  }
-  return values;
-}
-
-std::vector<std::uint64_t> paired_column(std::span<const CellTotals> totals, std::uint64_t PairedCounts::*field) {
-  std::vector<std::uint64_t> values;
-  for (const CellTotals& total : totals) {
-    values.push_back(total.versus_baseline.*field);
-  }
-  return values;
-}
-
-void write_totals(const h5::Node& group, std::span<const CellTotals> totals) {
-  group.write("runs", column(totals, &CellTotals::runs));
-  group.write("successes", column(totals, &CellTotals::successes));
-  group.write("hazard", column(totals, &CellTotals::hazard));
-  group.write("step_cap", column(totals, &CellTotals::step_cap));
-  group.write("stranded", column(totals, &CellTotals::stranded));
-  group.write("steps", column(totals, &CellTotals::steps));
-  group.write("replans", column(totals, &CellTotals::replans));
-  group.write("time", column(totals, &CellTotals::time));
-  group.write("path_length", column(totals, &CellTotals::path_length));
-  group.write("both", paired_column(totals, &PairedCounts::both));
-  group.write("only_a", paired_column(totals, &PairedCounts::only_a));
-  group.write("only_b", paired_column(totals, &PairedCounts::only_b));
-  group.write("neither", paired_column(totals, &PairedCounts::neither));
-}
-
-std::vector<CellTotals> read_totals(const h5::Node& group, std::size_t cells) {
-  const auto counts = [&](const char* name) { return group.read_shaped<std::uint64_t>(name, {cells}); };
-  const auto sums = [&](const char* name) { return group.read_shaped<double>(name, {cells}); };
-  const auto runs = counts("runs"), successes = counts("successes"), hazard = counts("hazard"),
-             step_cap = counts("step_cap"), stranded = counts("stranded"), steps = counts("steps"),
-             replans = counts("replans"), both = counts("both"), only_a = counts("only_a"), only_b = counts("only_b"),
-             neither = counts("neither");
-  const auto time = sums("time"), path_length = sums("path_length");
-  std::vector<CellTotals> totals(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    totals[c] = CellTotals{runs[c],    successes[c], hazard[c],      step_cap[c],
-                           stranded[c], steps[c],    replans[c],     time[c],
-                           path_length[c], PairedCounts{both[c], only_a[c], only_b[c], neither[c]}};
-  }
-  return totals;
 }
 
 void write_records(const h5::Node& group, const RunBlock& block) {
@@ -333,7 +283,7 @@ SweepJournal SweepJournal::open(const fs::path& out, const Experiment& experimen
   if (!found.empty()) {
     const std::uint64_t last = found.back();
     const h5::Node root = open_block(journal.block_path(last), header, last);
-    journal.totals_ = read_totals(root.group("totals"), header.cells);
+    journal.totals_ = read_cell_totals(root.group("totals"), header.cells);
     journal.runs_done_ = last + runs_of_block(header, last);
   }
   journal.blocks_ = std::move(found);
@@ -361,7 +311,7 @@ void SweepJournal::write_block(const RunBlock& block) {
       root.set_attribute("runs", static_cast<std::int64_t>(block.runs));
       root.set_attribute("cells", static_cast<std::int64_t>(block.cells));
       root.set_attribute("inputs_key", header_.inputs_key);
-      write_totals(root.create_group("totals"), block.totals);
+      write_cell_totals(root.create_group("totals"), block.totals);
       if (header_.records == RecordsMode::all) {
         write_records(root.create_group("runs"), block);
       }
@@ -388,7 +338,7 @@ void SweepJournal::replay_records(const std::function<void(const RunBlock&)>& vi
     const std::uint64_t runs = runs_of_block(header_, first);
     const std::vector<MissionRecord> records = read_records(root.group("runs"), runs, header_.cells);
     const std::vector<VertexIndex> starts = root.group("runs").read_shaped<VertexIndex>("start", {runs});
-    const std::vector<CellTotals> totals = read_totals(root.group("totals"), header_.cells);
+    const std::vector<CellTotals> totals = read_cell_totals(root.group("totals"), header_.cells);
     visit(RunBlock{first, runs, header_.cells, records, starts, totals});
   }
 }

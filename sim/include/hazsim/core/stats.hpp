@@ -23,14 +23,14 @@ Interval wilson_interval(std::uint64_t successes, std::uint64_t n, double z = kZ
 //! The four counts of a paired comparison of cell A with baseline B over the same runs.
 struct PairedCounts {
   std::uint64_t both = 0;          //!< A and B succeed
-  std::uint64_t only_a = 0;        //!< A succeeds, B fails (discordant)
-  std::uint64_t only_b = 0;        //!< B succeeds, A fails (discordant)
+  std::uint64_t only_cell = 0;     //!< A succeeds, B fails (discordant)
+  std::uint64_t only_baseline = 0; //!< B succeeds, A fails (discordant)
   std::uint64_t neither = 0;
-  std::uint64_t total() const { return both + only_a + only_b + neither; }
+  std::uint64_t total() const { return both + only_cell + only_baseline + neither; }
 };
 
 struct PairedComparison {
-  double difference = 0;        //!< rate(A) − rate(B) = (only_a − only_b) / n
+  double difference = 0;        //!< rate(A) − rate(B) = (only_cell − only_baseline) / n
   Interval difference_interval; //!< 95 % Wald interval of the paired difference
   double mcnemar_p = 1;         //!< exact two-sided McNemar p-value
 };
@@ -38,7 +38,7 @@ struct PairedComparison {
 //! The exact McNemar test: under H0 the discordant pairs split Binomial(b + c, ½), and
 //! p = min(1, 2 · P(X ≤ min(b, c))) — computed with Boost.Math's binomial CDF (regularised
 //! incomplete beta), accurate for any count. p = 1 when there are no discordant pairs.
-double mcnemar_exact_p(std::uint64_t only_a, std::uint64_t only_b);
+double mcnemar_exact_p(std::uint64_t only_cell, std::uint64_t only_baseline);
 
 PairedComparison compare_paired(const PairedCounts& counts, double z = kZ95);
 

@@ -85,7 +85,7 @@ struct SweepOutcome {
 //! (the one of the lowest run, so the same error is reported whatever the threads).
 SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options = {});
 
-//! The block size run_sweep uses for `runs` runs of `cells` cells when asked for `requested` (0 = auto).
-std::uint64_t sweep_block_runs(std::uint64_t runs, std::size_t cells, std::uint64_t requested);
+//! The block size run_sweep uses for `runs` runs when asked for `requested` (0 = auto).
+std::uint64_t sweep_block_runs(std::uint64_t runs, std::uint64_t requested);
 
 } // namespace hazsim

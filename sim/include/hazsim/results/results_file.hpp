@@ -40,8 +40,5 @@ private:
   std::uint64_t runs_written_ = 0;
 };
 
-//! The SHA-256 key of everything that determines a sweep's results (resolved scenario, dataset,
-//! caches' keys, hazsim's version): equal keys mean equal results.
-std::string sweep_inputs_key(const Experiment& experiment);
 
 } // namespace hazsim

@@ -11,7 +11,7 @@
 //! unbroken one's. With records "none" only the latest block file is kept (O(1) files).
 //!
 //! Fault injection for the tests: HAZSIM_TEST_KILL_AT=<point>:<block index> makes the process
-//! SIGKILL itself at a named point (see kill_points in sweep_journal.cpp and docs/data-formats.md).
+//! SIGKILL itself at a named point (core/fault_injection.hpp, docs/data-formats.md).
 
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/scenario/scenario.hpp"
@@ -29,7 +29,7 @@ namespace hazsim {
 inline constexpr std::string_view kJournalFormat = "hazsim-sweep-journal";
 inline constexpr std::int64_t kJournalVersion = 1;
 inline constexpr std::string_view kBlockFiletype = "hazsim-sweep-block";
-inline constexpr std::int64_t kBlockVersion = 1;
+inline constexpr std::int64_t kBlockVersion = 2; // 2: paired counts named only_cell/only_baseline
 
 //! What `journal.json` says about the sweep it belongs to.
 struct JournalHeader {
@@ -98,7 +98,6 @@ private:
   std::uint64_t runs_done_ = 0;
   std::vector<CellTotals> totals_;
   std::vector<std::uint64_t> blocks_; //!< first runs of the block files kept, ascending
-  std::string kill_at_;               //!< HAZSIM_TEST_KILL_AT, read once
   int lock_fd_ = -1;
 };
 

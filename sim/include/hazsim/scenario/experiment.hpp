@@ -77,4 +77,9 @@ private:
 };
 
 
+//! The SHA-256 key of everything that determines a sweep's results (resolved scenario, dataset,
+//! caches' keys, hazsim's version): equal keys mean equal results. Recorded in results.h5 and the
+//! sweep journal, which refuses to resume a sweep of other inputs.
+std::string sweep_inputs_key(const Experiment& experiment);
+
 } // namespace hazsim

@@ -1,0 +1,55 @@
+#pragma once
+//! \file resumable_sweep.hpp
+//! A sweep that survives crashes, in the one order that makes it safe: open (or check and
+//! continue) the journal in the output directory, run the remaining blocks into it, then write
+//! `results.h5` from the journal's blocks and the summaries, and only then remove the journal.
+//! After a crash at any point, the same call with `resume` continues from the last saved block and
+//! gives bit-identical results. The CLI (`hazsim sweep`), the Python bindings and MPI all call this.
+
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/results/sweep_summary.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+namespace hazsim {
+
+//! What to do with a directory that already holds an interrupted sweep.
+enum class JournalPolicy {
+  fresh,   //!< start a sweep; refuse (UsageError) when the directory holds an interrupted one
+  resume,  //!< continue the interrupted sweep; refuse when there is none or it is another sweep's
+  restart, //!< discard an interrupted sweep, if any, and start afresh
+};
+
+struct ResumableSweepOptions {
+  std::filesystem::path directory; //!< where the journal, results.h5, summary.csv and summary.md go
+  JournalPolicy policy = JournalPolicy::fresh;
+  //! Runs per block; 0: the journal's when resuming, else about 1/20 of the runs (sweep_block_runs).
+  std::uint64_t block_runs = 0;
+  std::function<void(const SweepProgress&)> progress; //!< optional, after every block
+  //! Called once before the first block when a sweep is resumed, with the runs already done.
+  std::function<void(std::uint64_t)> resuming;
+  //! Polled between blocks; when it reads true the sweep stops with every finished block saved.
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+struct ResumableSweepOutcome {
+  SweepOutcome sweep;
+  std::uint64_t resumed_at = 0;   //!< runs restored from the journal (0 for a fresh sweep)
+  std::vector<CellSummary> cells; //!< empty when interrupted
+  bool interrupted() const { return sweep.interrupted; }
+  std::filesystem::path journal;  //!< `<directory>/sweep.journal`: kept when interrupted
+  std::filesystem::path results, summary_csv, summary_md; //!< set when complete
+};
+
+//! Runs (or continues) the sweep of `experiment` in `options.directory`. Refusals — nothing to
+//! resume, another sweep's journal, an interrupted sweep in the way — are UsageErrors saying what
+//! to do. A failure before the first block leaves no journal; after it, the saved blocks are kept.
+ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const PlannerRegistry& registry,
+                                          const ResumableSweepOptions& options);
+
+} // namespace hazsim

@@ -1,0 +1,103 @@
+#include "hazsim/results/resumable_sweep.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/fault_injection.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/results/result_guard.hpp"
+#include "hazsim/results/results_file.hpp"
+#include "hazsim/results/sweep_journal.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+SweepJournal resume_journal(const ResumableSweepOptions& options, const Experiment& experiment) {
+  const fs::path& directory = options.directory;
+  if (!SweepJournal::exists(directory)) {
+    const bool complete = fs::exists(directory / "results.h5");
+    throw UsageError(fmt::format("nothing to resume in {}: it holds no interrupted sweep{}", directory.string(),
+                                 complete ? " (its results.h5 is from a finished one)" : ""));
+  }
+  const JournalHeader found = SweepJournal::read_header(directory);
+  const std::uint64_t block_runs =
+      options.block_runs > 0 ? sweep_block_runs(experiment.scenario().runs, options.block_runs) : found.block_runs;
+  if (const std::optional<std::string> refusal = resume_refusal(found, journal_header(experiment, block_runs))) {
+    throw UsageError(fmt::format("cannot resume the sweep in {}: {}", directory.string(), *refusal));
+  }
+  return SweepJournal::open(directory, experiment);
+}
+
+// The journal to write to: a new one, or (with resume) the interrupted sweep's, once checked.
+SweepJournal open_journal(const ResumableSweepOptions& options, const Experiment& experiment) {
+  const fs::path& directory = options.directory;
+  if (options.policy == JournalPolicy::resume) {
+    return resume_journal(options, experiment);
+  }
+  if (SweepJournal::exists(directory)) {
+    if (options.policy != JournalPolicy::restart) {
+      const JournalHeader found = SweepJournal::read_header(directory);
+      throw UsageError(fmt::format("{} holds an interrupted sweep of '{}' ({} runs): continue it with --resume, or "
+                                   "discard it with --restart",
+                                   directory.string(), found.scenario_name, found.runs));
+    }
+    fs::remove_all(SweepJournal::directory_of(directory));
+  }
+  const std::uint64_t block_runs = sweep_block_runs(experiment.scenario().runs, options.block_runs);
+  return SweepJournal::create(directory, journal_header(experiment, block_runs), experiment);
+}
+
+// results.h5 from the journal's blocks (one in memory at a time), then the summaries.
+void write_results(const Experiment& experiment, const SweepJournal& journal, ResumableSweepOutcome& outcome) {
+  require_finite_cells(experiment, outcome.cells, outcome.summary_csv.string());
+  ResultsWriter writer(outcome.results, experiment);
+  journal.replay_records([&writer](const RunBlock& block) { writer.write_block(block); });
+  writer.finish(outcome.cells);
+  write_file_atomically(outcome.summary_csv, summary_csv(experiment, outcome.cells));
+  write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
+}
+
+} // namespace
+
+ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const PlannerRegistry& registry,
+                                          const ResumableSweepOptions& options) {
+  SweepJournal journal = open_journal(options, experiment);
+  ResumableSweepOutcome outcome;
+  outcome.journal = SweepJournal::directory_of(options.directory);
+  outcome.resumed_at = journal.runs_done();
+  if (outcome.resumed_at > 0 && options.resuming) {
+    options.resuming(outcome.resumed_at);
+  }
+  SweepOptions sweep;
+  sweep.block_runs = journal.header().block_runs;
+  sweep.sink = &journal;
+  sweep.progress = options.progress;
+  sweep.first_run = journal.runs_done();
+  sweep.initial_totals = journal.totals();
+  sweep.stop_requested = options.stop_requested;
+  try {
+    outcome.sweep = run_sweep(experiment, registry, sweep);
+  } catch (...) {
+    // A failure before any block was saved leaves nothing worth resuming; after, the saved
+    // blocks are kept (a full disk, say, can be freed and the sweep resumed).
+    if (journal.runs_done() == 0) {
+      journal.remove();
+    }
+    throw;
+  }
+  if (outcome.sweep.interrupted) {
+    return outcome;
+  }
+  outcome.cells = summarise_cells(experiment, outcome.sweep);
+  outcome.results = options.directory / "results.h5";
+  outcome.summary_csv = options.directory / "summary.csv";
+  outcome.summary_md = options.directory / "summary.md";
+  write_results(experiment, journal, outcome);
+  crash_at_kill_point("results-committed", 0);
+  journal.remove();
+  return outcome;
+}
+
+} // namespace hazsim

@@ -1,0 +1,21 @@
+// The inputs key of an experiment's sweep: what must be equal for two sweeps to give equal results.
+
+#include "hazsim/scenario/experiment.hpp"
+
+#include "hazsim/core/hash.hpp"
+#include "hazsim/core/version.hpp"
+
+namespace hazsim {
+
+std::string sweep_inputs_key(const Experiment& experiment) {
+  const PerceptionInputs& inputs = experiment.inputs();
+  std::string canonical = "hazsim-sweep-inputs v1\n";
+  canonical += "hazsim " + std::string(build_info().version) + "\n";
+  canonical += "scenario " + resolved_scenario_json(experiment.scenario()) + "\n";
+  canonical += "dataset " + inputs.dataset->source_sha256() + "\n";
+  canonical += "language " + (inputs.language ? inputs.language->provenance.inputs_key : std::string("none")) + "\n";
+  canonical += "vision " + (inputs.vision ? inputs.vision->provenance.inputs_key : std::string("none")) + "\n";
+  return sha256_bytes(canonical);
+}
+
+} // namespace hazsim
