@@ -7,7 +7,6 @@
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/scenario/scenario.hpp"
-#include "hazsim/scenario/scenario_loader.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -9,7 +9,6 @@
 #include "hazsim/map/map_io.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/scenario.hpp"
-#include "hazsim/scenario/scenario_loader.hpp"
 
 #include <fmt/format.h>
 

@@ -8,6 +8,8 @@
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/fusion/fusion_table.hpp"
 #include "hazsim/fusion/fusion_table_report.hpp"
+#include "hazsim/fusion/prior.hpp"
+#include "hazsim/perception/cache_checks.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/core/paths.hpp"
@@ -39,77 +41,32 @@ struct FusionOptions {
   std::string output;
 };
 
-// The share of each ground-truth level among the train+val images: a prior learnt without the test set.
-DangerPmf train_and_val_prior(const Dataset& dataset) {
-  DangerPmf counts{};
-  double total = 0;
-  for (const Image& image : dataset.images()) {
-    if (image.split != Split::test) {
-      counts[static_cast<std::size_t>(image.mode - 1)] += 1;
-      total += 1;
-    }
+// --prior: a named prior or five positive numbers p1,…,p5 (normalised).
+PriorSpec parse_prior_option(const std::string& text) {
+  if (const auto named = parse_named_prior(text); named && named->kind != PriorKind::test_mean) {
+    return *named;
   }
-  for (double& c : counts) {
-    c /= total;
-  }
-  return counts;
-}
-
-DangerPmf parse_prior(const std::string& text, const Dataset& dataset) {
-  if (text == "uniform") {
-    return FusionSettings{}.prior;
-  }
-  if (text == "train+val") {
-    return train_and_val_prior(dataset);
-  }
-  DangerPmf prior{};
+  DangerPmf values{};
   std::size_t level = 0, start = 0;
-  double total = 0;
   while (start <= text.size()) {
     const auto comma = std::min(text.find(',', start), text.size());
     double value = 0;
     const auto [end, error] = std::from_chars(text.data() + start, text.data() + comma, value);
-    if (level == kDangerLevels || error != std::errc{} || end != text.data() + comma || !(value > 0) ||
-        !std::isfinite(value)) {
+    if (level == kDangerLevels || error != std::errc{} || end != text.data() + comma) {
       throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5",
                                    text));
     }
-    prior[level++] = value;
-    total += value;
+    values[level++] = value;
     start = comma + 1;
   }
   if (level != kDangerLevels) {
     throw UsageError(fmt::format("--prior '{}': expected five numbers, found {}", text, level));
   }
-  for (double& p : prior) {
-    p /= total; // normalised, as the confidences of an import are
+  const auto prior = prior_from_values(values);
+  if (!prior) {
+    throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5", text));
   }
-  return prior;
-}
-
-void require_cache_file(const fs::path& file, std::string_view what, std::string_view command) {
-  if (!fs::exists(file)) {
-    throw UsageError(fmt::format("no {} cache at {}: run `{}` first (or pass its file)", what, file.string(), command));
-  }
-}
-
-void require_same_dataset(const fs::path& file, const Provenance& provenance, const Dataset& dataset) {
-  if (provenance.dataset_sha256 != dataset.source_sha256()) {
-    throw InputError(file.string(), "provenance_dataset_sha256",
-                     fmt::format("made from another dataset ({}…, this one is {}…); rebuild it",
-                                 provenance.dataset_sha256.substr(0, 12), dataset.source_sha256().substr(0, 12)));
-  }
-}
-
-Provenance table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
-                            const FusionTableSettings& settings) {
-  const std::string inputs =
-      fmt::format("{} {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\nfloor {:.17g}\n",
-                  kFusionTableFiletype, kFusionTableVersion, vision.provenance.inputs_key,
-                  language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
-                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
-  return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
-                    std::string(build_info().git_revision), sha256_bytes(inputs)};
+  return *prior;
 }
 
 void run_table(const FusionOptions& options) {
@@ -128,7 +85,7 @@ void run_table(const FusionOptions& options) {
   settings.repeats = options.repeats;
   settings.seed = options.seed;
   settings.max_words = options.max_words;
-  settings.fusion.prior = parse_prior(options.prior, dataset);
+  settings.fusion.prior = prior_pmf(parse_prior_option(options.prior), dataset);
   settings.fusion.likelihood_floor = options.floor;
   const FusionTable table = compute_fusion_table(fusion_table_inputs(dataset, vision, language), settings);
   const FusionTableSources sources{vision.source, vision_source_label(vision), vision.source_detail, language.model,
@@ -137,7 +94,7 @@ void run_table(const FusionOptions& options) {
   const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
   write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table, sources));
   write_file_atomically(directory / "fusion_table.md", fusion_table_markdown(table, sources));
-  save_fusion_table(directory / "fusion_table.h5", table, sources, table_provenance(dataset, vision, language, settings));
+  save_fusion_table(directory / "fusion_table.h5", table, sources, fusion_table_provenance(dataset, vision, language, settings));
   fmt::print("{}\nwritten: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(table, sources), directory.string());
 }
 

@@ -39,20 +39,11 @@ struct LanguageOptions {
   bool force = false;
 };
 
-std::string embeddings_sha256(const std::filesystem::path& store) {
-  const auto source = EmbeddingStore::recorded_source(store);
-  if (!source) {
-    throw InputError(store.string(), "", "not a readable hazsim embedding store (run `make setup` or "
-                                         "`hazsim data embeddings`)");
-  }
-  return source->sha256;
-}
-
-void print_counts(const LanguageTuples& tuples) {
+void print_counts(const std::array<LanguageSplitCounts, kSplitCount>& counts) {
   fmt::print("training tuples (W, eta): single-word keywords with a GloVe vector\n");
   fmt::print("  {:<6}{:>8}{:>13}{:>24}{:>8}\n", "split", "tuples", "single word", "not in GloVe (dropped)", "used");
   for (Split split : {Split::train, Split::val, Split::test}) {
-    const LanguageSplitCounts& c = tuples.counts[static_cast<std::size_t>(split)];
+    const LanguageSplitCounts& c = counts[static_cast<std::size_t>(split)];
     fmt::print("  {:<6}{:>8}{:>13}{:>24}{:>8}\n", split_name(split), c.tuples, c.single_word, c.out_of_vocabulary,
                c.used);
   }
@@ -62,7 +53,7 @@ void run_table(const LanguageOptions& options, const Dataset& dataset, const Emb
   const auto start = std::chrono::steady_clock::now();
   const KeywordFeatures features = keyword_features(dataset, store);
   const LanguageTuples tuples = language_tuples(dataset, features);
-  print_counts(tuples);
+  print_counts(tuples.counts);
   ClassifierSettings settings;
   settings.svm_cache_mb = options.svm_cache_mb;
   settings.seed = options.seed;
@@ -120,24 +111,19 @@ void run_cache(const LanguageOptions& options, const std::filesystem::path& data
   const std::filesystem::path output =
       options.output.empty() ? paths::default_language_cache() : std::filesystem::path(options.output);
   const Dataset dataset = Dataset::load(dataset_file);
-  const std::string key = language_inputs_key(dataset.source_sha256(), embeddings_sha256(store_file), settings);
-  if (!options.force && recorded_language_inputs_key(output) == key) {
-    const LanguageCache cache = LanguageCache::load(output, dataset.keywords().size());
-    fmt::print("language cache: {} up to date (inputs key {})\n", output.string(), key.substr(0, 12));
-    print_cache_summary(cache);
-    return;
+  const LanguageBuild build = build_or_reuse_language_cache(dataset, store_file, settings, output, options.force);
+  if (!build.rebuilt) {
+    fmt::print("language cache: {} up to date (inputs key {})\n", output.string(),
+               build.cache.provenance.inputs_key.substr(0, 12));
+  } else {
+    // Printed only once the cache is saved, so that a refused request prints nothing on stdout.
+    print_counts(recorded_split_counts(build.cache));
+    fmt::print("language cache: {} built in {:.1f} s ({}-fold likelihood {:.1f} s, final model with probabilities "
+               "{:.1f} s, concurrently; {} threads)\n",
+               output.string(), build.times.total, settings.folds, build.times.likelihood, build.times.final_model,
+               available_threads());
   }
-  const EmbeddingStore store = EmbeddingStore::load(store_file);
-  LanguageBuildTimes times;
-  const LanguageCache cache =
-      build_language_cache(dataset, store, settings, std::string(build_info().git_revision), &times);
-  cache.save(output);
-  // Printed only once the cache is saved, so that a refused request prints nothing on stdout.
-  print_counts(language_tuples(dataset, keyword_features(dataset, store)));
-  fmt::print("language cache: {} built in {:.1f} s ({}-fold likelihood {:.1f} s, final model with probabilities "
-             "{:.1f} s, concurrently; {} threads)\n",
-             output.string(), times.total, settings.folds, times.likelihood, times.final_model, available_threads());
-  print_cache_summary(cache);
+  print_cache_summary(build.cache);
 }
 
 void add_language(CLI::App& perceive) {
@@ -185,28 +171,12 @@ struct WordOptions {
   std::string store;
 };
 
-LanguageCache load_cache_for_words(const WordOptions& options, const std::filesystem::path& store_file) {
-  const std::filesystem::path cache_file =
-      options.cache.empty() ? paths::default_language_cache() : std::filesystem::path(options.cache);
-  if (!std::filesystem::exists(cache_file)) {
-    throw UsageError("no language cache at " + cache_file.string() + ": run `hazsim perceive language` first");
-  }
-  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
-  LanguageCache cache = LanguageCache::load(cache_file, dataset.keywords().size());
-  if (!cache.classifier) {
-    throw InputError(cache_file.string(), "/model", "holds no fitted model: rebuild with `hazsim perceive language --force`");
-  }
-  if (cache.provenance.embeddings_sha256 != embeddings_sha256(store_file) ||
-      cache.provenance.dataset_sha256 != dataset.source_sha256()) {
-    throw InputError(cache_file.string(), "provenance", "built from another dataset or other word vectors than "
-                                                        "the current ones (stale): run `hazsim perceive language`");
-  }
-  return cache;
-}
-
 void run_words(const WordOptions& options) {
   const std::filesystem::path store_file = paths::embedding_store(options.store);
-  const LanguageCache cache = load_cache_for_words(options, store_file);
+  const std::filesystem::path cache_file =
+      options.cache.empty() ? paths::default_language_cache() : std::filesystem::path(options.cache);
+  const LanguageCache cache =
+      load_current_language_cache(cache_file, Dataset::load(paths::dataset_file(options.dataset)), store_file);
   const EmbeddingStore store = EmbeddingStore::load(store_file);
   FeatureMatrix features(static_cast<Eigen::Index>(options.words.size()), store.dimensions());
   std::vector<std::string> labels;

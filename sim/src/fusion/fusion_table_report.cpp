@@ -1,5 +1,8 @@
 #include "hazsim/fusion/fusion_table_report.hpp"
 
+#include "hazsim/core/hash.hpp"
+#include "hazsim/core/version.hpp"
+#include "hazsim/data/dataset.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/perception/paper_tables.hpp"
@@ -144,6 +147,17 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
     file.write("paper", paper, {rows, 3});
   }
   output.commit();
+}
+
+Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
+                                   const FusionTableSettings& settings) {
+  const std::string inputs =
+      fmt::format("{} {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\nfloor {:.17g}\n",
+                  kFusionTableFiletype, kFusionTableVersion, vision.provenance.inputs_key,
+                  language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
+                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
+  return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
+                    std::string(build_info().git_revision), sha256_bytes(inputs)};
 }
 
 } // namespace hazsim

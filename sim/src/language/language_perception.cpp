@@ -1,5 +1,7 @@
 #include "hazsim/language/language_perception.hpp"
 
+#include "hazsim/core/version.hpp"
+
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/parallel_tasks.hpp"
@@ -154,6 +156,65 @@ std::optional<std::string> recorded_language_inputs_key(const std::filesystem::p
   } catch (const InputError&) {
     return std::nullopt;
   }
+}
+
+std::array<LanguageSplitCounts, kSplitCount> recorded_split_counts(const LanguageCache& cache) {
+  std::array<LanguageSplitCounts, kSplitCount> counts{};
+  const nlohmann::json build = nlohmann::json::parse(cache.build_settings, nullptr, false);
+  if (build.is_discarded() || !build.contains("tuple_counts")) {
+    return counts;
+  }
+  for (Split split : {Split::train, Split::val, Split::test}) {
+    const auto& recorded = build["tuple_counts"][std::string(split_name(split))];
+    LanguageSplitCounts& c = counts[static_cast<std::size_t>(split)];
+    c.tuples = recorded.value("tuples", std::size_t{0});
+    c.single_word = recorded.value("single_word", std::size_t{0});
+    c.out_of_vocabulary = recorded.value("out_of_vocabulary", std::size_t{0});
+    c.used = recorded.value("used", std::size_t{0});
+  }
+  return counts;
+}
+
+std::string embedding_source_sha256(const std::filesystem::path& store_file) {
+  const auto source = EmbeddingStore::recorded_source(store_file);
+  if (!source) {
+    throw InputError(store_file.string(), "", "not a readable hazsim embedding store (run `make setup` or "
+                                              "`hazsim data embeddings`)");
+  }
+  return source->sha256;
+}
+
+LanguageBuild build_or_reuse_language_cache(const Dataset& dataset, const std::filesystem::path& store_file,
+                                            const LanguagePerceptionSettings& settings,
+                                            const std::filesystem::path& output, bool force) {
+  const std::string key = language_inputs_key(dataset.source_sha256(), embedding_source_sha256(store_file), settings);
+  LanguageBuild build;
+  if (!force && recorded_language_inputs_key(output) == key) {
+    build.cache = LanguageCache::load(output, dataset.keywords().size());
+    return build;
+  }
+  const EmbeddingStore store = EmbeddingStore::load(store_file);
+  build.cache = build_language_cache(dataset, store, settings, std::string(build_info().git_revision), &build.times);
+  build.cache.save(output);
+  build.rebuilt = true;
+  return build;
+}
+
+LanguageCache load_current_language_cache(const std::filesystem::path& cache_file, const Dataset& dataset,
+                                          const std::filesystem::path& store_file) {
+  if (!std::filesystem::exists(cache_file)) {
+    throw UsageError("no language cache at " + cache_file.string() + ": run `hazsim perceive language` first");
+  }
+  LanguageCache cache = LanguageCache::load(cache_file, dataset.keywords().size());
+  if (!cache.classifier) {
+    throw InputError(cache_file.string(), "/model", "holds no fitted model: rebuild with `hazsim perceive language --force`");
+  }
+  if (cache.provenance.embeddings_sha256 != embedding_source_sha256(store_file) ||
+      cache.provenance.dataset_sha256 != dataset.source_sha256()) {
+    throw InputError(cache_file.string(), "provenance", "built from another dataset or other word vectors than "
+                                                        "the current ones (stale): run `hazsim perceive language`");
+  }
+  return cache;
 }
 
 } // namespace hazsim

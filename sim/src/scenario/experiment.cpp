@@ -4,6 +4,7 @@
 #include "hazsim/core/rng.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <map>
@@ -146,6 +147,29 @@ void Experiment::build_cells() {
 std::string Experiment::cell_name(std::size_t cell) const {
   const Cell& c = cells_[cell];
   return fmt::format("{}/{}/τ={}", scenario_.planners[c.planner].label, c.modality.name(), c.tau);
+}
+
+std::optional<std::size_t> Experiment::find_cell(std::string_view planner, std::string_view modality, int tau) const {
+  for (std::size_t c = 0; c < cells_.size(); ++c) {
+    const Cell& cell = cells_[c];
+    if (scenario_.planners[cell.planner].label == planner && cell.modality.name() == modality && cell.tau == tau) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+std::size_t Experiment::require_cell(std::string_view planner, std::string_view modality, int tau) const {
+  if (const auto cell = find_cell(planner, modality, tau)) {
+    return *cell;
+  }
+  constexpr std::size_t kExamples = 8;
+  std::vector<std::string> examples;
+  for (std::size_t c = 0; c < cells_.size() && c < kExamples; ++c) {
+    examples.push_back(cell_name(c));
+  }
+  throw UsageError(fmt::format("the scenario has no cell {}/{}/τ={} (cells are planner label/modality/τ, e.g. {}{})",
+                               planner, modality, tau, fmt::join(examples, ", "), cells_.size() > kExamples ? ", …" : ""));
 }
 
 std::optional<std::size_t> Experiment::baseline_cell(std::size_t cell) const {

@@ -7,6 +7,8 @@
 
 #include "hazsim/fusion/fusion_table.hpp"
 #include "hazsim/io/provenance.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include <filesystem>
 #include <string>
@@ -31,6 +33,11 @@ std::string fusion_table_csv(const FusionTable& table, const FusionTableSources&
 
 //! A Markdown copy of the text table.
 std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources);
+
+//! The provenance of a table measured from these caches with these settings: its inputs key
+//! changes exactly when the table would (caches' keys, repeats, seed, words, prior, floor).
+Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
+                                   const FusionTableSettings& settings);
 
 //! Writes the `hazsim-fusion-table` file atomically.
 void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,

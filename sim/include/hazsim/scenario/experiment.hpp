@@ -48,6 +48,10 @@ public:
   const std::vector<Cell>& cells() const { return cells_; }
   //! "risk-aware/VL-10/τ=3".
   std::string cell_name(std::size_t cell) const;
+  //! The cell of planner label `planner`, modality name `modality` and τ, if there is one.
+  std::optional<std::size_t> find_cell(std::string_view planner, std::string_view modality, int tau) const;
+  //! The same, or a UsageError that names a few of the cells there are.
+  std::size_t require_cell(std::string_view planner, std::string_view modality, int tau) const;
   //! The baseline cell with the same τ (the baseline planner's first modality), if there is a
   //! baseline and `cell` is not it.
   std::optional<std::size_t> baseline_cell(std::size_t cell) const;

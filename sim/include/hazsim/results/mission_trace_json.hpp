@@ -1,0 +1,20 @@
+#pragma once
+//! \file mission_trace_json.hpp
+//! One replayed mission as JSON (`hazsim run … --json`): the map, the run's world (each vertex's
+//! image, scene, true PMF and survival at τ), the mission's record, path and events — everything
+//! analysis/plot_map.py draws. The layout is documented in docs/data-formats.md.
+
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+//! The JSON document of run `run` of `cell`, whose replay gave `record` and `trace`.
+std::string mission_trace_json(const Experiment& experiment, std::size_t cell, std::uint64_t run,
+                               const MissionRecord& record, const std::vector<TraceEntry>& trace);
+
+} // namespace hazsim

@@ -1,0 +1,66 @@
+#include "hazsim/results/mission_trace_json.hpp"
+
+#include "hazsim/engine/world.hpp"
+#include "hazsim/fusion/fusion.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace hazsim {
+
+std::string mission_trace_json(const Experiment& experiment, std::size_t cell, std::uint64_t run,
+                               const MissionRecord& record, const std::vector<TraceEntry>& trace) {
+  using json = nlohmann::ordered_json;
+  const Graph& graph = experiment.graph();
+  const Cell& c = experiment.cells()[cell];
+  World world;
+  sample_world(experiment, run, world);
+  json document;
+  document["scenario"] = experiment.scenario().name;
+  document["planner"] = experiment.scenario().planners[c.planner].label;
+  document["modality"] = c.modality.name();
+  document["tau"] = c.tau;
+  document["run"] = run;
+  document["vision_source"] = experiment.inputs().vision ? experiment.inputs().vision->source : "none";
+  document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
+                        {"steps", record.steps}, {"time", record.time}, {"path_length", record.path_length},
+                        {"final_vertex", graph.vertex(record.final_vertex).id}};
+  json vertices = json::array();
+  const auto& dataset = *experiment.inputs().dataset;
+  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+    const Vertex& vertex = graph.vertex(v);
+    const PoolImage& image = experiment.observations().image(world.image[v]);
+    const Image& source = dataset.images()[image.dataset_index];
+    json entry = {{"id", vertex.id}, {"exit", vertex.exit},
+                  {"segment", experiment.scenario().segments[experiment.scenario().segment_of_vertex[v]].name},
+                  {"image", source.img_path}, {"scene", source.movie + "/" + source.scene},
+                  {"truth", image.truth}, {"mode", image.mode},
+                  {"survival", survival_probability(image.truth, c.tau)}};
+    if (vertex.has_position) {
+      entry["x"] = vertex.x;
+      entry["y"] = vertex.y;
+    }
+    vertices.push_back(std::move(entry));
+  }
+  json links = json::array();
+  for (const Link& link : graph.links()) {
+    links.push_back({graph.vertex(link.source).id, graph.vertex(link.target).id});
+  }
+  json path = json::array({graph.vertex(world.start).id});
+  json events = json::array();
+  for (const TraceEntry& entry : trace) {
+    if (entry.event.kind == EventKind::arrive) {
+      path.push_back(graph.vertex(entry.event.vertex).id);
+    }
+    events.push_back({{"time", entry.event.time}, {"sequence", entry.event.sequence},
+                      {"event", event_name(entry.event.kind)}, {"vertex", graph.vertex(entry.event.vertex).id},
+                      {"detail", entry.detail}});
+  }
+  document["start"] = graph.vertex(world.start).id;
+  document["vertices"] = vertices;
+  document["links"] = links;
+  document["path"] = path;
+  document["events"] = events;
+  return document.dump(1) + "\n";
+}
+
+} // namespace hazsim
