@@ -24,7 +24,7 @@ using ::testing::HasSubstr;
 using testing::SmallInputs;
 
 // Follows a fixed list of vertex ids (parameter `path`, comma-separated, without the start);
-// "stop" returns kNoVertex; "teleport" returns a vertex that is no neighbour.
+// "stop" returns kNoVertex; "crash" throws a std::runtime_error, as a buggy plug-in might.
 class ScriptedPlanner final : public Planner {
 public:
   explicit ScriptedPlanner(std::string path) {
@@ -39,6 +39,9 @@ public:
     ++next_;
     if (id == "stop") {
       return kNoVertex;
+    }
+    if (id == "crash") {
+      throw std::runtime_error("the scripted planner crashed");
     }
     return *query.graph.find(id);
   }
@@ -300,6 +303,19 @@ TEST_F(MissionTest, APlannerThatJumpsIsAnErrorNamingIt) {
   } catch (const PlannerError& error) {
     EXPECT_THAT(error.what(), HasSubstr("planner 'jumper' (scripted) returned vertex 'e', which is not a neighbour of "
                                         "vertex 's' (run 0, step 0, no-sensor)"));
+  }
+}
+
+TEST_F(MissionTest, APlannerThatThrowsIsReportedWithItsRunAndStep) {
+  const std::string text = inputs.scenario_text(
+      "\n[[planners]]\nname = \"scripted\"\nlabel = \"buggy\"\npath = \"a,crash\"\nmodalities = [\"no-sensor\"]\n");
+  auto loaded = load(text);
+  try {
+    run_sweep(*loaded->experiment, registry);
+    FAIL();
+  } catch (const PlannerError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("planner 'buggy' (scripted) failed in next_vertex at run 0, step 1 (vertex "
+                                        "'a', no-sensor, τ=2): the scripted planner crashed"));
   }
 }
 

@@ -35,9 +35,9 @@ public:
   MissionRecord run() {
     initialise_beliefs();
     work_.events.clear();
-    planner_.begin_mission(MissionStart{graph_, world_.start, cell_.tau, graph_.exits()});
     record_.final_vertex = world_.start;
     current_ = world_.start;
+    guarded("begin_mission", [&] { planner_.begin_mission(MissionStart{graph_, world_.start, cell_.tau, graph_.exits()}); });
     work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
     while (!finished_) {
       handle(work_.events.next());
@@ -61,6 +61,21 @@ private:
       const double prior_survival = survival_probability(prior, cell_.tau);
       std::fill(work_.belief.begin(), work_.belief.end(), prior);
       std::fill(work_.survival.begin(), work_.survival.end(), prior_survival);
+    }
+  }
+
+  // Runs a call into the planner: any exception from the planner's own code becomes a PlannerError
+  // naming the planner, the run, the step and where the team was, so a bug in a plug-in is
+  // reported as the plug-in's, not as an internal error of hazsim.
+  template <class Call> void guarded(std::string_view what, Call&& call) {
+    try {
+      call();
+    } catch (const PlannerError&) {
+      throw;
+    } catch (const std::exception& error) {
+      throw PlannerError(fmt::format("planner '{}' ({}) failed in {} at run {}, step {} (vertex '{}', {}, τ={}): {}",
+                                     spec_.label, spec_.name, what, world_.run, record_.steps,
+                                     graph_.vertex(current_).id, cell_.modality.name(), cell_.tau, error.what()));
     }
   }
 
@@ -148,7 +163,8 @@ private:
     RandomStream random(experiment_.scenario().seed, RandomPurpose::planner, world_.run, record_.steps);
     const PlanningQuery query{graph_,       event.vertex, work_.belief, work_.survival, belief_revision_,
                               cell_.tau,    graph_.exits(), record_.steps, random};
-    const VertexIndex next = planner_.next_vertex(query);
+    VertexIndex next = kNoVertex;
+    guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
     ++record_.replans;
     if (next == kNoVertex) {
       log(event, "no way to an exit");
@@ -222,10 +238,18 @@ MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, c
   return MissionRun(experiment, cell, world, planner, workspace, trace).run();
 }
 
+std::unique_ptr<Planner> make_planner(const PlannerRegistry& registry, const PlannerSpec& spec) {
+  try {
+    return registry.create(spec.name, spec.parameters);
+  } catch (const std::exception& error) {
+    throw PlannerError(fmt::format("planner '{}' ({}) could not be made: {}", spec.label, spec.name, error.what()));
+  }
+}
+
 MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
                              std::uint64_t run, std::vector<TraceEntry>* trace) {
   const PlannerSpec& spec = experiment.scenario().planners[experiment.cells()[cell].planner];
-  const std::unique_ptr<Planner> planner = registry.create(spec.name, spec.parameters);
+  const std::unique_ptr<Planner> planner = make_planner(registry, spec);
   World world;
   sample_world(experiment, run, world);
   MissionWorkspace workspace;

@@ -103,7 +103,7 @@ SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& regi
     ThreadState state;
     try {
       for (const PlannerSpec& spec : scenario.planners) {
-        state.planners.push_back(registry.create(spec.name, spec.parameters));
+        state.planners.push_back(make_planner(registry, spec));
       }
     } catch (...) {
 #pragma omp critical(hazsim_sweep_failure)

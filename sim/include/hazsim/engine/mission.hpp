@@ -61,6 +61,9 @@ struct MissionWorkspace {
 MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
                                MissionWorkspace& workspace, std::vector<TraceEntry>* trace = nullptr);
 
+//! A planner of `spec` from the registry; a failure of its factory is a PlannerError naming it.
+std::unique_ptr<Planner> make_planner(const PlannerRegistry& registry, const PlannerSpec& spec);
+
 //! Replays run `run` of `cell` from scratch — the same computation the sweep makes.
 MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
                              std::uint64_t run, std::vector<TraceEntry>* trace = nullptr);
