@@ -14,18 +14,31 @@ add_library(hazsim::hazsim ALIAS libhazsim)
 add_dependencies(libhazsim hazsim_git_revision)
 set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The plug-in API: the headers a planner includes, i.e. planners/planner.hpp with everything it
+# includes, and map/path_search.hpp (TargetSearch, used by examples/greedy_planner). Only these
+# are installed; none may reach Eigen, HDF5 or OpenMP (tests/example_planner_test.py checks).
+set(HAZSIM_PLANNER_API_HEADERS
+  hazsim/planners/planner.hpp
+  hazsim/core/danger.hpp
+  hazsim/core/error.hpp
+  hazsim/core/rng.hpp
+  hazsim/map/graph.hpp
+  hazsim/map/path_search.hpp)
+# The build tree sees every header of include/; an install only the plug-in API.
 target_include_directories(libhazsim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-# Public headers use HDF5's C types (h5.hpp) and Eigen; everything else stays private.
-target_include_directories(libhazsim SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_features(libhazsim PUBLIC cxx_std_20)
+# Headers outside the plug-in API use HDF5's C types (h5.hpp), Eigen and OpenMP: public for the
+# CLI, tests and benchmarks, absent from the installed package, which is for planners only.
+target_include_directories(libhazsim SYSTEM PUBLIC "$<BUILD_INTERFACE:${HDF5_C_INCLUDE_DIRS}>")
 target_link_libraries(libhazsim
-  PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES}
+  PUBLIC $<BUILD_INTERFACE:Eigen3::Eigen> "$<BUILD_INTERFACE:${HDF5_C_LIBRARIES}>"
   PRIVATE hazsim_warnings fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
           OpenSSL::Crypto Boost::headers Random123::Random123 libsvm::libsvm liblinear::liblinear
           ${CMAKE_DL_LIBS})
 if(HAZSIM_OPENMP)
-  target_link_libraries(libhazsim PUBLIC OpenMP::OpenMP_CXX)
+  target_link_libraries(libhazsim PUBLIC $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)
 endif()
 # Eigen's own OpenMP GEMM would make results depend on the thread count; hazsim parallelises
 # above it (folds, models, binary problems).
@@ -44,11 +57,15 @@ set_target_properties(hazsim_cli PROPERTIES OUTPUT_NAME hazsim RUNTIME_OUTPUT_DI
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(hazsim_cli PRIVATE libhazsim hazsim_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
 
-# Installation, so that planners written outside sim/ (see examples/) can build against it.
+# Installation: the CLI and the plug-in API (library, planner headers, CMake package, hazsim.pc),
+# so that planners written outside sim/ (see examples/) can build against it.
 include(CMakePackageConfigHelpers)
 install(TARGETS libhazsim hazsim_cli EXPORT hazsimTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/hazsim DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(header IN LISTS HAZSIM_PLANNER_API_HEADERS)
+  cmake_path(GET header PARENT_PATH directory)
+  install(FILES include/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${directory})
+endforeach()
 install(EXPORT hazsimTargets NAMESPACE hazsim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hazsim)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/hazsimConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/hazsimConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hazsim)
@@ -56,3 +73,20 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hazsimConfigVersion
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hazsimConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/hazsimConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hazsim)
+
+# hazsim.pc, for planners built without CMake. It finds the prefix from its own directory, so
+# that an install to any --prefix works; absolute install directories are written as they are.
+file(RELATIVE_PATH HAZSIM_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" HAZSIM_PC_UP ${HAZSIM_PC_UP})
+set(HAZSIM_PC_PREFIX "\${pcfiledir}/${HAZSIM_PC_UP}")
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(HAZSIM_PC_PREFIX ${CMAKE_INSTALL_PREFIX})
+endif()
+foreach(directory LIBDIR INCLUDEDIR)
+  set(HAZSIM_PC_${directory} "\${prefix}/${CMAKE_INSTALL_${directory}}")
+  if(IS_ABSOLUTE "${CMAKE_INSTALL_${directory}}")
+    set(HAZSIM_PC_${directory} ${CMAKE_INSTALL_${directory}})
+  endif()
+endforeach()
+configure_file(${PROJECT_SOURCE_DIR}/cmake/hazsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hazsim.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hazsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
