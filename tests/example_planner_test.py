@@ -1,19 +1,48 @@
 """The planner in examples/greedy_planner: built against the *installed* library with its own
-CMakeLists.txt, loaded by the installed `hazsim` with --plugin, chosen and configured by name
-from a scenario."""
+CMakeLists.txt and with a plain g++ command from hazsim.pc, loaded by the installed `hazsim` with
+--plugin, chosen and configured by name from a scenario. The installed package is the plug-in
+API only: a planner must build with a C++ compiler alone, without Eigen, HDF5 or OpenMP."""
 
+import glob
 import os
 import re
+import shlex
 import subprocess
 import tempfile
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.path.dirname(os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim")))
+EXAMPLE = os.path.join(ROOT, "examples", "greedy_planner")
+
+# What a planner includes; the installed headers are these and what they include.
+PLANNER_API_ENTRY_HEADERS = ["hazsim/planners/planner.hpp", "hazsim/map/path_search.hpp"]
+# Headers of the dependencies a planner must not need, as paths in `g++ -H` output.
+FORBIDDEN_HEADER = re.compile(r"/(eigen3|Eigen|hdf5)/|/(omp|hdf5|H5[^/]*)\.h$")
+# The same dependencies as named in CMake files (targets, variables, library paths).
+FORBIDDEN_WORD = re.compile(r"eigen|hdf5|openmp|gomp", re.IGNORECASE)
 
 
 def run(command, **kwargs):
     return subprocess.run(command, capture_output=True, text=True, **kwargs)
+
+
+def planner_api_headers():
+    """The entry headers and every hazsim header they include, transitively, from the sources."""
+    include = os.path.join(ROOT, "sim", "include")
+    found, pending = set(), list(PLANNER_API_ENTRY_HEADERS)
+    while pending:
+        header = pending.pop()
+        if header not in found:
+            found.add(header)
+            with open(os.path.join(include, header), encoding="utf-8") as handle:
+                pending += re.findall(r'^\s*#\s*include\s*[<"](hazsim/[^>"]+)[>"]', handle.read(), re.MULTILINE)
+    return found
+
+
+def included_files(h_output):
+    """The files in `g++ -H` output (one per line, after as many dots as the nesting depth)."""
+    return [line.split(" ", 1)[1] for line in h_output.splitlines() if re.match(r"\.+ ", line)]
 
 
 class ExamplePlanner(unittest.TestCase):
@@ -22,18 +51,38 @@ class ExamplePlanner(unittest.TestCase):
         cls.directory = tempfile.TemporaryDirectory()
         cls.prefix = os.path.join(cls.directory.name, "prefix")
         cls.plugin_build = os.path.join(cls.directory.name, "build-greedy")
+        cls.pkg_config_build = os.path.join(cls.directory.name, "build-greedy-pkg-config")
+        os.mkdir(cls.pkg_config_build)
+        # Finding Eigen, HDF5 or OpenMP is disabled for the example: its configuration fails if
+        # hazsim's package still asks for them.
         steps = [
             ["cmake", "--install", BUILD, "--prefix", cls.prefix],
-            ["cmake", "-S", os.path.join(ROOT, "examples", "greedy_planner"), "-B", cls.plugin_build,
-             "-DCMAKE_BUILD_TYPE=Release", f"-DCMAKE_PREFIX_PATH={cls.prefix}"],
+            ["cmake", "-S", EXAMPLE, "-B", cls.plugin_build, "-DCMAKE_BUILD_TYPE=Release",
+             f"-DCMAKE_PREFIX_PATH={cls.prefix}", "-DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON",
+             "-DCMAKE_DISABLE_FIND_PACKAGE_HDF5=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON"],
             ["cmake", "--build", cls.plugin_build],
         ]
         for step in steps:
-            result = run(step)
-            if result.returncode != 0:
-                raise AssertionError(f"{' '.join(step)} failed:\n{result.stdout}\n{result.stderr}")
+            cls.check(step)
+        cls.pc_files = glob.glob(os.path.join(cls.prefix, "**", "pkgconfig", "hazsim.pc"), recursive=True)
+        if len(cls.pc_files) != 1:
+            raise AssertionError(f"expected one installed hazsim.pc, found {cls.pc_files}")
+        # The command of docs/writing-a-planner.md, as a user types it.
+        source = shlex.quote(os.path.join(EXAMPLE, "greedy_planner.cpp"))
+        cls.check(f"g++ -std=c++20 -shared -fPIC {source} $(pkg-config --cflags --libs hazsim) -o libgreedy_planner.so",
+                  shell=True, cwd=cls.pkg_config_build,
+                  env=dict(os.environ, PKG_CONFIG_PATH=os.path.dirname(cls.pc_files[0])))
         cls.hazsim = os.path.join(cls.prefix, "bin", "hazsim")
         cls.plugin = os.path.join(cls.plugin_build, "libgreedy_planner.so")
+        cls.pkg_config_plugin = os.path.join(cls.pkg_config_build, "libgreedy_planner.so")
+        cls.summaries = {}
+
+    @staticmethod
+    def check(command, **kwargs):
+        result = run(command, **kwargs)
+        if result.returncode != 0:
+            shown = command if isinstance(command, str) else " ".join(command)
+            raise AssertionError(f"{shown} failed:\n{result.stdout}\n{result.stderr}")
 
     @classmethod
     def tearDownClass(cls):
@@ -41,7 +90,7 @@ class ExamplePlanner(unittest.TestCase):
 
     def scenario(self, slack="0"):
         """The example scenario without perception caches and with few runs."""
-        with open(os.path.join(ROOT, "examples", "greedy_planner", "school.toml"), encoding="utf-8") as handle:
+        with open(os.path.join(EXAMPLE, "school.toml"), encoding="utf-8") as handle:
             text = handle.read()
         text = text.replace("runs = 1000", "runs = 60")
         text = text.replace('["no-sensor", "vision", "VL-10", "oracle"]', '["no-sensor", "oracle"]')
@@ -51,16 +100,55 @@ class ExamplePlanner(unittest.TestCase):
             handle.write(text)
         return path
 
+    def summary(self, plugin):
+        """summary.csv of the short sweep with `plugin` loaded (once per plug-in)."""
+        if plugin not in self.summaries:
+            out = os.path.join(self.directory.name, f"out-{len(self.summaries)}")
+            result = run([self.hazsim, "sweep", self.scenario(), "--plugin", plugin, "--out", out, "--quiet"])
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(os.path.join(out, "summary.csv"), encoding="utf-8") as handle:
+                self.summaries[plugin] = handle.read().splitlines()
+        return self.summaries[plugin]
+
     def test_the_installed_hazsim_runs_the_plugged_in_planner(self):
-        out = os.path.join(self.directory.name, "out")
-        result = run([self.hazsim, "sweep", self.scenario(), "--plugin", self.plugin, "--out", out, "--quiet"])
-        self.assertEqual(result.returncode, 0, result.stderr)
-        with open(os.path.join(out, "summary.csv"), encoding="utf-8") as handle:
-            rows = handle.read().splitlines()
+        rows = self.summary(self.plugin)
         self.assertEqual(rows[0], "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source")
         greedy = [row for row in rows if row.startswith("greedy,")]
         self.assertEqual(len(greedy), 8)  # two modalities × four τ
         self.assertTrue(all(row.split(",")[3] == "60" for row in greedy))
+
+    def test_the_plugin_built_with_pkg_config_runs_the_same_sweep(self):
+        self.assertEqual(self.summary(self.pkg_config_plugin), self.summary(self.plugin))
+
+    def test_only_the_planner_api_headers_are_installed(self):
+        include = os.path.join(self.prefix, "include")
+        installed = {os.path.relpath(os.path.join(directory, name), include)
+                     for directory, _, names in os.walk(include) for name in names}
+        self.assertEqual(installed, planner_api_headers())
+
+    def test_each_installed_header_compiles_alone_without_eigen_hdf5_or_openmp(self):
+        include = os.path.join(self.prefix, "include")
+        for header in sorted(planner_api_headers()):
+            with self.subTest(header=header):
+                result = run(["g++", "-std=c++20", "-fsyntax-only", "-H", "-I", include, "-x", "c++",
+                              os.path.join(include, header)])
+                self.assertEqual(result.returncode, 0, result.stderr)
+                files = included_files(result.stderr)
+                self.assertTrue(any("/c++/" in path for path in files), result.stderr)  # -H was parsed
+                self.assertEqual([path for path in files if FORBIDDEN_HEADER.search(path)], [])
+                hazsim = [path for path in files if "/hazsim/" in path]
+                self.assertTrue(all(path.startswith(include + os.sep) for path in hazsim), hazsim)
+
+    def test_the_installed_package_names_no_eigen_hdf5_or_openmp(self):
+        cmake_directory = os.path.dirname(glob.glob(os.path.join(self.prefix, "**", "hazsimConfig.cmake"),
+                                                    recursive=True)[0])
+        files = glob.glob(os.path.join(cmake_directory, "hazsimTargets*.cmake"))
+        self.assertGreaterEqual(len(files), 2)  # the targets and one file per configuration
+        for path in files + [os.path.join(cmake_directory, "hazsimConfig.cmake")] + self.pc_files:
+            with open(path, encoding="utf-8") as handle:
+                text = handle.read()
+            with self.subTest(file=os.path.basename(path)):
+                self.assertEqual([line for line in text.splitlines() if FORBIDDEN_WORD.search(line)], [])
 
     def test_its_parameters_are_checked_with_the_scenario_line(self):
         scenario = self.scenario(slack="-1")
