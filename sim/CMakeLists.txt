@@ -14,11 +14,13 @@ add_library(hazsim::hazsim ALIAS libhazsim)
 add_dependencies(libhazsim hazsim_git_revision)
 set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# The plug-in API: the headers a planner includes, i.e. planners/planner.hpp with everything it
+# The plug-in API: the headers a planner includes, i.e. planners/planner_registry.hpp with everything it
 # includes, and map/path_search.hpp (TargetSearch, used by examples/greedy_planner). Only these
 # are installed; none may reach Eigen, HDF5 or OpenMP (tests/example_planner_test.py checks).
 set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner.hpp
+  hazsim/planners/planner_parameters.hpp
+  hazsim/planners/planner_registry.hpp
   hazsim/core/danger.hpp
   hazsim/core/error.hpp
   hazsim/core/rng.hpp
