@@ -26,3 +26,7 @@ foreach(test_file ${HAZSIM_PYTHON_TESTS})
   set_tests_properties(python.${test_name} PROPERTIES
     ENVIRONMENT "HAZSIM_CLI=$<TARGET_FILE:hazsim_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
 endforeach()
+# The regression sweep builds the real language cache the first time (about a minute, longer while
+# other tests share the cores). Tests inherit ctest's environment, so HAZSIM_UPDATE_REFERENCE=1
+# reaches it.
+set_tests_properties(python.regression_test PROPERTIES TIMEOUT 1200)
