@@ -1,0 +1,186 @@
+// The contract every registered planner must keep (after OMPL's one fixture that every planner
+// passes), run for each built-in on random graphs and beliefs:
+//   - it answers an out-neighbour of the current vertex, or kNoVertex (only when no exit is
+//     reachable along arcs, for the built-ins, which never give up while a way exists);
+//   - its answer is a function of the query and its random stream (two instances agree, and an
+//     instance agrees with itself after begin_mission, whatever it saw before);
+//   - a mission can follow its answers to an exit when all vertices are safe;
+//   - its declared parameters resolve to their defaults, and an unknown parameter is refused.
+// A plug-in author can run the same checks on a plug-in by registering it in `contract_registry`.
+
+#include "hazsim/map/graph.hpp"
+#include "hazsim/planners/planner_registry.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+namespace hazsim {
+namespace {
+
+PlannerRegistry contract_registry() { return PlannerRegistry::with_builtins(); }
+
+// A random connected-ish directed graph: a random spanning path (so something reaches an exit),
+// extra random arcs both ways, one or two exits, and sometimes a vertex with no way out.
+Graph random_graph(std::uint64_t seed) {
+  RandomStream random(seed, RandomPurpose::test, 1);
+  const std::uint32_t n = 3 + static_cast<std::uint32_t>(random.below(12));
+  GraphBuilder builder("contract", true);
+  for (std::uint32_t v = 0; v < n; ++v) {
+    Vertex vertex;
+    vertex.id = std::to_string(v);
+    vertex.has_position = true;
+    vertex.x = random.uniform() * 10;
+    vertex.y = random.uniform() * 10;
+    builder.add_vertex(vertex, "vertex");
+  }
+  std::set<std::pair<std::uint32_t, std::uint32_t>> links;
+  const auto link = [&](std::uint32_t a, std::uint32_t b) {
+    if (a != b && links.insert({a, b}).second) {
+      builder.add_link(std::to_string(a), std::to_string(b), std::nullopt, "link");
+    }
+  };
+  for (std::uint32_t v = 0; v + 2 < n; ++v) { // vertex n − 1 is left isolated: a dead end
+    link(v, v + 1);
+    link(v + 1, v);
+  }
+  for (std::uint32_t extra = 0; extra < n; ++extra) {
+    link(static_cast<std::uint32_t>(random.below(n - 1)), static_cast<std::uint32_t>(random.below(n - 1)));
+  }
+  link(n - 1, 0); // the dead end can leave, but nothing enters it
+  builder.set_exit(std::to_string(n - 2), true, "exit");
+  if (random.below(2) == 0) {
+    builder.set_exit("0", true, "exit");
+  }
+  return std::move(builder).build();
+}
+
+struct RandomBeliefs {
+  std::vector<DangerPmf> belief;
+  std::vector<double> survival;
+  RandomBeliefs(const Graph& graph, std::uint64_t seed, int tau) {
+    RandomStream random(seed, RandomPurpose::test, 2);
+    for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+      DangerPmf pmf{};
+      double total = 0;
+      for (double& p : pmf) {
+        p = random.uniform() + 1e-3;
+        total += p;
+      }
+      double survives = 0;
+      for (int d = 0; d < kDangerLevels; ++d) {
+        pmf[static_cast<std::size_t>(d)] /= total;
+        survives += d < tau ? pmf[static_cast<std::size_t>(d)] : 0;
+      }
+      belief.push_back(pmf);
+      survival.push_back(std::min(survives, 1.0));
+    }
+  }
+};
+
+VertexIndex ask(Planner& planner, const Graph& graph, const RandomBeliefs& beliefs, VertexIndex at, std::uint64_t step,
+                std::uint64_t revision, int tau) {
+  RandomStream random(99, RandomPurpose::planner, 7, step);
+  const PlanningQuery query{graph, at, beliefs.belief, beliefs.survival, revision, tau, graph.exits(), step, random};
+  return planner.next_vertex(query);
+}
+
+class PlannerContract : public ::testing::TestWithParam<std::string> {
+protected:
+  PlannerRegistry registry = contract_registry();
+  std::unique_ptr<Planner> make() const { return registry.create(GetParam(), PlannerParameters{}); }
+};
+
+TEST_P(PlannerContract, AnswersANeighbourOrNoVertexOnlyWhenNoExitIsReachable) {
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const Graph graph = random_graph(seed);
+    const RandomBeliefs beliefs(graph, seed, 2);
+    const auto planner = make();
+    for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+      if (graph.is_exit(at)) {
+        continue;
+      }
+      planner->begin_mission(MissionStart{graph, at, 2, graph.exits()});
+      const VertexIndex next = ask(*planner, graph, beliefs, at, 0, 1, 2);
+      const bool reachable = std::any_of(graph.exits().begin(), graph.exits().end(),
+                                         [&](VertexIndex exit) { return reachable_from(graph, at)[exit]; });
+      if (next == kNoVertex) {
+        EXPECT_FALSE(reachable) << GetParam() << " gave up at " << at << " (seed " << seed << ")";
+      } else {
+        EXPECT_TRUE(graph.find_arc(at, next).has_value()) << GetParam() << " jumped " << at << " → " << next;
+      }
+    }
+  }
+}
+
+TEST_P(PlannerContract, IsDeterministicAndForgetsOldMissionsAtBeginMission) {
+  for (std::uint64_t seed = 0; seed < 100; ++seed) {
+    const Graph graph = random_graph(seed);
+    const Graph other = random_graph(seed + 1000);
+    const RandomBeliefs beliefs(graph, seed, 3);
+    const RandomBeliefs other_beliefs(other, seed, 1);
+    const auto fresh = make();
+    const auto used = make();
+    // `used` first plans a mission on another map with other beliefs and τ.
+    used->begin_mission(MissionStart{other, 0, 1, other.exits()});
+    (void)ask(*used, other, other_beliefs, 0, 0, 5, 1);
+    for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+      fresh->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+      used->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+      const VertexIndex a = ask(*fresh, graph, beliefs, at, 0, 1, 3);
+      EXPECT_EQ(a, ask(*used, graph, beliefs, at, 0, 1, 3)) << GetParam() << " at " << at << " (seed " << seed << ")";
+      EXPECT_EQ(a, ask(*fresh, graph, beliefs, at, 0, 1, 3)) << GetParam() << " asked twice";
+    }
+  }
+}
+
+TEST_P(PlannerContract, LeadsToAnExitWhenEverythingIsSafe) {
+  for (std::uint64_t seed = 0; seed < 100; ++seed) {
+    const Graph graph = random_graph(seed);
+    std::vector<DangerPmf> belief(graph.vertex_count(), DangerPmf{1, 0, 0, 0, 0});
+    std::vector<double> survival(graph.vertex_count(), 1.0);
+    const auto planner = make();
+    VertexIndex at = 0;
+    planner->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+    std::uint64_t step = 0;
+    for (; step < 4 * graph.vertex_count() && !graph.is_exit(at); ++step) {
+      RandomStream random(5, RandomPurpose::planner, seed, step);
+      const PlanningQuery query{graph, at, belief, survival, 1, 3, graph.exits(), step, random};
+      const VertexIndex next = planner->next_vertex(query);
+      ASSERT_NE(next, kNoVertex) << GetParam() << " (seed " << seed << ")";
+      at = next;
+    }
+    EXPECT_TRUE(graph.is_exit(at)) << GetParam() << " walked " << step << " arcs without reaching an exit";
+  }
+}
+
+TEST_P(PlannerContract, DeclaresItsParametersAndRefusesUnknownOnes) {
+  const PlannerInfo& info = registry.info(GetParam());
+  EXPECT_FALSE(info.description.empty());
+  const PlannerParameters defaults = registry.resolve(GetParam(), PlannerParameters{});
+  EXPECT_EQ(defaults.values().size(), info.parameters.size());
+  for (const ParameterSpec& spec : info.parameters) {
+    EXPECT_FALSE(spec.doc.empty()) << spec.name;
+    EXPECT_EQ(spec.refusal(spec.default_value), std::nullopt) << spec.name;
+  }
+  PlannerParameters unknown;
+  unknown.set("no_such_parameter", std::int64_t{1});
+  try {
+    (void)registry.create(GetParam(), unknown);
+    FAIL() << GetParam() << " accepted an unknown parameter";
+  } catch (const PlannerParameterError& error) {
+    EXPECT_EQ(error.key(), "no_such_parameter");
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("unknown parameter of planner '" + GetParam() + "'"));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRegisteredPlanner, PlannerContract, ::testing::ValuesIn(contract_registry().names()),
+                         [](const ::testing::TestParamInfo<std::string>& param) {
+                           std::string name = param.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
+
+} // namespace
+} // namespace hazsim
