@@ -11,6 +11,7 @@
 #include "hazsim/scenario/scenario.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <memory>
 
@@ -61,11 +62,11 @@ LoadedMap load_map(const MapChoice& choice) {
 }
 
 std::string exit_ids(const Graph& graph) {
-  std::string ids;
+  std::vector<std::string> ids;
   for (VertexIndex exit : graph.exits()) {
-    ids += (ids.empty() ? "" : ", ") + graph.vertex(exit).id;
+    ids.push_back(graph.vertex(exit).id);
   }
-  return ids;
+  return fmt::format("{}", fmt::join(ids, ", "));
 }
 
 void add_info(CLI::App& map) {

@@ -5,6 +5,9 @@
 #include "hazsim/language/logistic_regression.hpp"
 #include "hazsim/language/svm_classifier.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <stdexcept>
 
 namespace hazsim {
@@ -19,13 +22,7 @@ const std::vector<std::string>& table_model_names() {
 }
 
 namespace {
-std::string known_models() {
-  std::string list;
-  for (const std::string& name : table_model_names()) {
-    list += (list.empty() ? "" : ", ") + name;
-  }
-  return list;
-}
+std::string known_models() { return fmt::format("{}", fmt::join(table_model_names(), ", ")); }
 
 std::unique_ptr<Classifier> make_svm(std::string_view name, SvmKernel kernel, const ClassifierSettings& settings) {
   SvmParameters parameters;

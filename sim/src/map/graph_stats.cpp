@@ -1,6 +1,7 @@
 #include "hazsim/map/graph_stats.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -145,11 +146,11 @@ GraphStats compute_graph_stats(const Graph& graph) {
 
 namespace {
 std::string exit_ids(const Graph& graph) {
-  std::string ids;
+  std::vector<std::string> ids;
   for (VertexIndex e : graph.exits()) {
-    ids += (ids.empty() ? "" : ", ") + graph.vertex(e).id;
+    ids.push_back(graph.vertex(e).id);
   }
-  return ids.empty() ? "none" : ids;
+  return ids.empty() ? "none" : fmt::format("{}", fmt::join(ids, ", "));
 }
 } // namespace
 

@@ -3,6 +3,9 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -84,11 +87,8 @@ TextTable read_text_table(const fs::path& file, const std::vector<std::string>& 
         got.push_back(lower(field));
       }
       if (got != wanted) {
-        std::string expected;
-        for (const std::string& column : columns) {
-          expected += (expected.empty() ? "" : " ") + column;
-        }
-        throw InputError(file.string(), line_place(number), "expected the column line '" + expected + "'");
+        throw InputError(file.string(), line_place(number),
+                         fmt::format("expected the column line '{}'", fmt::join(columns, " ")));
       }
       seen_columns = true;
       continue;
@@ -177,11 +177,7 @@ void require_known_keys(const json& object, std::initializer_list<std::string_vi
                         const std::string& place, std::string_view what) {
   for (const auto& [key, value] : object.items()) {
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      std::string list;
-      for (std::string_view name : known) {
-        list += (list.empty() ? "" : ", ") + std::string(name);
-      }
-      throw InputError(origin, place, "unknown " + std::string(what) + " '" + key + "' (known: " + list + ")");
+      throw InputError(origin, place, fmt::format("unknown {} '{}' (known: {})", what, key, fmt::join(known, ", ")));
     }
   }
 }

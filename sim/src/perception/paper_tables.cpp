@@ -1,5 +1,10 @@
 #include "hazsim/perception/paper_tables.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <vector>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -70,11 +75,11 @@ std::optional<PaperMetrics> find_paper_table_one_row(std::string_view name) {
 }
 
 std::string paper_table_one_names() {
-  std::string names;
+  std::vector<std::string_view> names;
   for (const PaperMetrics& row : kTableOne) {
-    names += (names.empty() ? "" : ", ") + std::string(row.name);
+    names.push_back(row.name);
   }
-  return names;
+  return fmt::format("{}", fmt::join(names, ", "));
 }
 
 std::span<const PaperMetrics> paper_table_three() { return kTableThree; }

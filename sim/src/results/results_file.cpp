@@ -9,6 +9,7 @@
 #include "hazsim/core/version.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -106,11 +107,7 @@ void ResultsWriter::write_map() const {
   std::vector<std::string> names, scenes;
   for (const SegmentSpec& segment : scenario.segments) {
     names.push_back(segment.name);
-    std::string list;
-    for (const std::string& scene : segment.scenes) {
-      list += (list.empty() ? "" : ",") + scene;
-    }
-    scenes.push_back(list);
+    scenes.push_back(fmt::format("{}", fmt::join(segment.scenes, ",")));
   }
   map.write_strings("segment_names", names);
   map.write_strings("segment_scenes", scenes);

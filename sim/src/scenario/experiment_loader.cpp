@@ -4,21 +4,27 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 
+#include <fmt/format.h>
+
 namespace hazsim {
 namespace fs = std::filesystem;
 
 namespace {
-fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, const char* what, const char* command) {
+
+// The cache a modality needs, named by the sense it serves ("vision", "language"), which is also
+// the first word of its command-line option and of the command that makes it.
+fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, std::string_view sense) {
   const fs::path file = explicit_path.empty() ? fallback : fs::path(explicit_path);
   std::error_code error;
   if (!fs::exists(file, error)) {
     throw InputError(file.string(), "",
-                     std::string("no such file: the scenario's modalities need the ") + what + " (make it with `" +
-                         command + "`, or name it with --" + (std::string(what) == "vision cache" ? "vision" : "language") +
-                         "-cache)");
+                     fmt::format("no such file: the scenario's modalities need the {0} cache (make it with `hazsim "
+                                 "perceive {0}`, or name it with --{0}-cache)",
+                                 sense));
   }
   return file;
 }
+
 } // namespace
 
 std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file, const ExperimentFiles& files,
@@ -39,14 +45,14 @@ std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file,
   inputs.dataset_file = dataset_file.string();
   if (scenario_needs_language(scenario)) {
     const fs::path file =
-        cache_file(files.language_cache, paths::default_language_cache(), "language cache", "hazsim perceive language");
+        cache_file(files.language_cache, paths::default_language_cache(), "language");
     loaded->language = LanguageCache::load(file, loaded->dataset.keywords().size());
     inputs.language = &*loaded->language;
     inputs.language_file = file.string();
   }
   if (scenario_needs_vision(scenario)) {
     const fs::path file =
-        cache_file(files.vision_cache, paths::default_vision_cache(), "vision cache", "hazsim perceive vision");
+        cache_file(files.vision_cache, paths::default_vision_cache(), "vision");
     loaded->vision = VisionCache::load(file, loaded->dataset.images().size());
     inputs.vision = &*loaded->vision;
     inputs.vision_file = file.string();
