@@ -1,4 +1,5 @@
 #include "hazsim/core/error.hpp"
+#include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 

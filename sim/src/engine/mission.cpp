@@ -1,5 +1,9 @@
 #include "hazsim/engine/mission.hpp"
 
+#include "hazsim/engine/world.hpp"
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/core/rng.hpp"
 

@@ -1,5 +1,9 @@
 #include "hazsim/engine/sweep.hpp"
 
+#include "hazsim/engine/world.hpp"
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
 #include "hazsim/core/version.hpp"
 #include "hazsim/engine/world.hpp"
 

@@ -1,5 +1,7 @@
 #include "hazsim/engine/world.hpp"
 
+#include "hazsim/scenario/experiment.hpp"
+
 #include "hazsim/core/rng.hpp"
 
 namespace hazsim {

@@ -1,5 +1,7 @@
 #include "hazsim/perception/likelihood_io.hpp"
 
+#include "hazsim/perception/cross_validation.hpp"
+
 #include <cmath>
 
 namespace hazsim {

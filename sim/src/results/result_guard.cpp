@@ -1,5 +1,9 @@
 #include "hazsim/results/result_guard.hpp"
 
+#include "hazsim/engine/sweep.hpp"
+#include "hazsim/results/sweep_summary.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>

@@ -8,16 +8,21 @@
 //! step cap, or when the planner sees no way out.
 
 #include "hazsim/engine/event_queue.hpp"
-#include "hazsim/scenario/experiment.hpp"
-#include "hazsim/planners/planner_registry.hpp"
-#include "hazsim/engine/world.hpp"
+#include "hazsim/core/danger.hpp"
+#include "hazsim/planners/planner.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hazsim {
+
+class Experiment;
+class PlannerRegistry;
+struct PlannerSpec;
+struct World;
 
 enum class MissionEnd : std::uint8_t {
   exit = 0,     //!< reached an exit alive: success

@@ -7,9 +7,7 @@
 //! taken in run order. Results are therefore bit-identical for any number of threads, and memory
 //! is O(block · cells + threads · |V|) however many runs there are.
 
-#include "hazsim/scenario/experiment.hpp"
 #include "hazsim/engine/mission.hpp"
-#include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/core/stats.hpp"
 
 #include <atomic>
@@ -19,6 +17,9 @@
 #include <vector>
 
 namespace hazsim {
+
+class Experiment;
+class PlannerRegistry;
 
 //! Totals of one cell.
 struct CellTotals {

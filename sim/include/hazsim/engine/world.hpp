@@ -5,12 +5,14 @@
 //! run (and vertex, and visit) — never by thread, planner, modality or τ — so run r is the same
 //! world in every cell and all comparisons between cells are paired.
 
-#include "hazsim/scenario/experiment.hpp"
+#include "hazsim/map/graph.hpp"
 
 #include <cstdint>
 #include <vector>
 
 namespace hazsim {
+
+class Experiment;
 
 struct World {
   std::uint64_t run = 0;

@@ -33,7 +33,6 @@ SceneFolds assign_scene_folds(std::span<const std::uint32_t> scene_of_item, std:
 using FoldPredictor =
     std::function<std::vector<int>(std::span<const std::size_t> training, std::span<const std::size_t> held_out)>;
 
-using ConfusionCounts = std::array<std::array<std::size_t, kDangerLevels>, kDangerLevels>; //!< [estimate−1][truth−1]
 
 struct CrossValidatedLikelihood {
   LikelihoodMatrix mean;                  //!< average over the folds in which each true level occurs

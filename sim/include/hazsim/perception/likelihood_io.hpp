@@ -6,12 +6,15 @@
 //!   counts    uint64  [K, 5, 5]  the raw confusion counts behind them
 //! with attributes `folds` (K) and `truth` (what "true level" meant, e.g. "mode").
 
-#include "hazsim/perception/cross_validation.hpp"
+#include "hazsim/perception/likelihood_matrix.hpp"
 #include "hazsim/io/h5.hpp"
 
 #include <string>
+#include <vector>
 
 namespace hazsim {
+
+struct CrossValidatedLikelihood;
 
 struct StoredLikelihood {
   LikelihoodMatrix mean;

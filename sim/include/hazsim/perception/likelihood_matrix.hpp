@@ -6,6 +6,7 @@
 #include "hazsim/core/danger.hpp"
 
 #include <array>
+#include <cstddef>
 
 namespace hazsim {
 
@@ -33,5 +34,8 @@ private:
   }
   std::array<double, kDangerLevels * kDangerLevels> values_{};
 };
+
+//! Raw counts of a sensor's estimates against the truth, [estimate − 1][truth − 1].
+using ConfusionCounts = std::array<std::array<std::size_t, kDangerLevels>, kDangerLevels>;
 
 } // namespace hazsim

@@ -6,15 +6,16 @@
 //! validation): it is reported as NonFiniteResult, which the CLI shows as an internal error
 //! (exit status 1) naming the file, the run and the cell, and nothing is written.
 
-#include "hazsim/scenario/experiment.hpp"
-#include "hazsim/engine/sweep.hpp"
-#include "hazsim/results/sweep_summary.hpp"
 
 #include <stdexcept>
 #include <string_view>
 #include <vector>
 
 namespace hazsim {
+
+class Experiment;
+struct RunBlock;
+struct CellSummary;
 
 //! A NaN or an infinity about to be written to a result file.
 class NonFiniteResult : public std::runtime_error {
