@@ -36,7 +36,10 @@ TEST(CliPerceiveVision, SurrogateIsTheDefaultAndSaysSoEverywhere) {
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_THAT(result.standard_output, HasSubstr("written"));
   EXPECT_THAT(result.standard_output, HasSubstr("source: SURROGATE — surrogate CNN (not a real network) like VGG-13"));
-  EXPECT_THAT(result.standard_output, HasSubstr("surrogate fit on 901 train+val images (no test label used)"));
+  EXPECT_THAT(result.standard_output, HasSubstr("surrogate calibrated on the 101 test images (their votes and Table "
+                                                "I's three numbers; no prediction of the paper's)"));
+  EXPECT_THAT(result.standard_output, ::testing::ContainsRegex("surrogate, expected over its noise, test +47\\.[0-9] +1\\.2[2-6]"));
+  EXPECT_TRUE(fs::exists(dir / "results" / "perception" / "vision_calibration.csv"));
   EXPECT_THAT(result.standard_output, ::testing::ContainsRegex("target: paper's VGG-13 \\(Table I, test\\) +47\\.5 +1\\.24 +79\\.2"));
   EXPECT_THAT(result.standard_output, HasSubstr("surrogate, seed 1, test"));
   EXPECT_THAT(result.standard_output, HasSubstr("l_V (9-fold over the scenes of train+val, truth = mode, surrogate)"));

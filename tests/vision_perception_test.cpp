@@ -14,11 +14,13 @@ namespace {
 using ::testing::HasSubstr;
 using testing::TempDir;
 
-VisionRequest surrogate_request(std::uint64_t seed = 1, std::string like = "VGG-13") {
+VisionRequest surrogate_request(std::uint64_t seed = 1, std::string like = "VGG-13",
+                                SurrogateCalibration on = SurrogateCalibration::test) {
   VisionRequest request;
   request.like = std::move(like);
   request.seed = seed;
   request.folds = 3;
+  request.calibrate_on = on;
   return request;
 }
 
@@ -45,7 +47,8 @@ TEST(VisionPerception, SurrogateCacheIsLabelledRebuiltOnlyWhenInputsChange) {
   const auto parameters = nlohmann::json::parse(first.cache.source_parameters);
   EXPECT_EQ(parameters["like"], "VGG-13");
   EXPECT_EQ(parameters["seed"], 1);
-  EXPECT_EQ(parameters["fit"]["splits"], "train+val");
+  EXPECT_EQ(parameters["fit"]["splits"], "test"); // Table I is a test-set table
+  EXPECT_THAT(first.cache.source_detail, HasSubstr("calibrated to Table I's VGG-13 (47.5 / 1.24 / 79.2) on the"));
   EXPECT_EQ(first.cache.likelihood.per_fold.size(), 3u);
   EXPECT_TRUE(std::all_of(first.cache.prediction.begin(), first.cache.prediction.end(),
                           [](std::int8_t y) { return is_danger_level(y); }));
@@ -59,14 +62,36 @@ TEST(VisionPerception, SurrogateCacheIsLabelledRebuiltOnlyWhenInputsChange) {
   EXPECT_TRUE(other_seed.rebuilt);
   EXPECT_NE(other_seed.cache.confidence, first.cache.confidence);
   EXPECT_TRUE(build_vision_cache(dataset, surrogate_request(2, "ResNet-101"), dir / "v.h5", false).rebuilt);
+  EXPECT_TRUE(
+      build_vision_cache(dataset, surrogate_request(2, "ResNet-101", SurrogateCalibration::train_and_val), dir / "v.h5", false)
+          .rebuilt);
 }
 
-TEST(VisionPerception, SurrogateFitNeverLooksAtTestLabels) {
+TEST(VisionPerception, TestCalibrationMatchesTheRowsExpectedTestMetrics) {
+  // On the real test images the paper's chosen network, VGG-13, is matched within a point of
+  // top-1 and off-by-1 and 0.02 of RMSE, in expectation over the surrogate's noise.
+  const Dataset& dataset = testing::real_dataset();
+  const VisionCalibrationRow row = calibrate_surrogate(dataset, "VGG-13", SurrogateCalibration::test, 1);
+  EXPECT_NEAR(100 * row.expected_test.top1, 47.5, 1.0);
+  EXPECT_NEAR(row.expected_test.rmse, 1.24, 0.02);
+  EXPECT_NEAR(100 * row.expected_test.off_by_one, 79.2, 1.0);
+  EXPECT_EQ(row.expected_test.count, 101u);
+  // Matched on train+val instead, the surrogate is stronger than the paper's network on test.
+  const VisionCalibrationRow elsewhere = calibrate_surrogate(dataset, "VGG-13", SurrogateCalibration::train_and_val, 1);
+  EXPECT_GT(elsewhere.expected_test.top1, row.expected_test.top1 + 0.02);
+  const std::string csv = vision_calibration_csv(std::vector<VisionCalibrationRow>{row, elsewhere});
+  EXPECT_THAT(csv, ::testing::StartsWith("row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,"
+                                       "off1_test,sigma,lapse,temperature\nVGG-13,test,"));
+  EXPECT_THAT(csv, HasSubstr("\nVGG-13,train+val,"));
+}
+
+TEST(VisionPerception, TrainAndValCalibrationNeverLooksAtTestLabels) {
   TempDir dir;
   const Dataset dataset = testing::synthetic_dataset();
   const Dataset relabelled = with_other_test_labels(dataset);
-  const VisionCache a = build_vision_cache(dataset, surrogate_request(), dir / "a.h5", false).cache;
-  const VisionCache b = build_vision_cache(relabelled, surrogate_request(), dir / "b.h5", false).cache;
+  const VisionRequest request = surrogate_request(1, "VGG-13", SurrogateCalibration::train_and_val);
+  const VisionCache a = build_vision_cache(dataset, request, dir / "a.h5", false).cache;
+  const VisionCache b = build_vision_cache(relabelled, request, dir / "b.h5", false).cache;
   const auto pa = nlohmann::json::parse(a.source_parameters), pb = nlohmann::json::parse(b.source_parameters);
   EXPECT_EQ(pa["noise_sd"], pb["noise_sd"]);
   EXPECT_EQ(pa["lapse_rate"], pb["lapse_rate"]);

@@ -5,6 +5,7 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
 #include "hazsim/perception/likelihood_report.hpp"
 #include "hazsim/perception/paper_tables.hpp"
 #include "hazsim/core/paths.hpp"
@@ -23,6 +24,8 @@ namespace {
 struct VisionOptions {
   std::string import_file;
   std::string like = "VGG-13";
+  std::string calibrate_on = "test";
+  bool table = false;
   std::uint64_t seed = 1;
   int folds = 9;
   std::string dataset;
@@ -49,9 +52,11 @@ void print_surrogate_fit(const Dataset& dataset, const VisionCache& cache) {
   const auto& fit = parameters.at("fit");
   const auto& target = parameters.at("target");
   const auto& expected = fit.at("expected");
-  fmt::print("surrogate fit on {} train+val images (no test label used): sigma {:.4f}, lapse rate {:.4f}, "
-             "temperature {:.4f}, smoothing {}; misfit {:.3f}, mean KL(p||c) {:.3f}\n",
-             fit.at("images").get<std::size_t>(), parameters.at("noise_sd").get<double>(),
+  const std::string on = fit.at("splits").get<std::string>();
+  fmt::print("surrogate calibrated on the {} {} images (their votes and Table I's three numbers; no prediction of "
+             "the paper's): sigma {:.4f}, lapse rate {:.4f}, temperature {:.4f}, smoothing {}; misfit {:.3g}, mean "
+             "KL(p||c) {:.3f}\n",
+             fit.at("images").get<std::size_t>(), on, parameters.at("noise_sd").get<double>(),
              parameters.at("lapse_rate").get<double>(), parameters.at("temperature").get<double>(),
              parameters.at("smoothing").get<double>(), fit.at("misfit").get<double>(), fit.at("mean_kl").get<double>());
   fmt::print("  {:<46} {:>7} {:>7} {:>9}\n", "", "top-1 %", "RMSE", "off-by-1 %");
@@ -59,28 +64,53 @@ void print_surrogate_fit(const Dataset& dataset, const VisionCache& cache) {
   fmt::print("  {:<46} {:7.1f} {:7.2f} {:9.1f}\n", fmt::format("target: paper's {} (Table I, test)", like),
              100 * target.at("top1").get<double>(), target.at("rmse").get<double>(),
              100 * target.at("off_by_1").get<double>());
-  fmt::print("  {:<46} {:7.1f} {:7.2f} {:9.1f}\n", "surrogate, expected over its noise, train+val",
+  fmt::print("  {:<46} {:7.1f} {:7.2f} {:9.1f}\n", fmt::format("surrogate, expected over its noise, {}", on),
              100 * expected.at("top1").get<double>(), expected.at("rmse").get<double>(),
              100 * expected.at("off_by_1").get<double>());
   const std::string seed = std::to_string(parameters.at("seed").get<std::uint64_t>());
   fmt::print("{}", metrics_line("surrogate, seed " + seed + ", train+val", vision_metrics(dataset, cache, train_and_val(dataset))));
   const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
   fmt::print("{}", metrics_line("surrogate, seed " + seed + ", test", vision_metrics(dataset, cache, test)));
-  // Reported, never fitted: how far this seed's draw is from the surrogate's average on test.
-  std::vector<DangerVotes> votes;
-  std::vector<int> truth;
-  for (std::size_t i : test) {
-    votes.push_back(dataset.images()[i].votes);
-    truth.push_back(dataset.images()[i].mode);
+  if (on != "test") {
+    // Reported, never fitted: the surrogate's average on test when it was matched elsewhere.
+    std::vector<DangerVotes> votes;
+    std::vector<int> truth;
+    for (std::size_t i : test) {
+      votes.push_back(dataset.images()[i].votes);
+      truth.push_back(dataset.images()[i].mode);
+    }
+    SurrogateParameters fitted;
+    fitted.noise_sd = parameters.at("noise_sd").get<double>();
+    fitted.lapse_rate = parameters.at("lapse_rate").get<double>();
+    fitted.temperature = parameters.at("temperature").get<double>();
+    fitted.smoothing = parameters.at("smoothing").get<double>();
+    const DangerMetrics on_test = expected_surrogate_metrics(votes, truth, fitted);
+    fmt::print("  {:<46} {:7.1f} {:7.2f} {:9.1f}   (reported, not fitted)\n",
+               "surrogate, expected over its noise, test", 100 * on_test.top1, on_test.rmse, 100 * on_test.off_by_one);
   }
-  SurrogateParameters fitted;
-  fitted.noise_sd = parameters.at("noise_sd").get<double>();
-  fitted.lapse_rate = parameters.at("lapse_rate").get<double>();
-  fitted.temperature = parameters.at("temperature").get<double>();
-  fitted.smoothing = parameters.at("smoothing").get<double>();
-  const DangerMetrics on_test = expected_surrogate_metrics(votes, truth, fitted);
-  fmt::print("  {:<46} {:7.1f} {:7.2f} {:9.1f}   (reported, not fitted)\n", "surrogate, expected over its noise, test",
-             100 * on_test.top1, on_test.rmse, 100 * on_test.off_by_one);
+}
+
+// vision_calibration.csv: the requested rows calibrated on test and on train+val, side by side.
+void write_calibration_table(const Dataset& dataset, const std::vector<std::string>& rows, std::uint64_t seed) {
+  std::vector<VisionCalibrationRow> table;
+  for (const std::string& row : rows) {
+    for (SurrogateCalibration on : {SurrogateCalibration::test, SurrogateCalibration::train_and_val}) {
+      table.push_back(calibrate_surrogate(dataset, row, on, seed));
+    }
+  }
+  const std::filesystem::path file = paths::perception_directory() / "vision_calibration.csv";
+  write_file_atomically(file, vision_calibration_csv(table));
+  fmt::print("calibration of the surrogate (expected = over its noise on the 101 test images; test = seed {}'s "
+             "draw there), target Table I:\n", seed);
+  fmt::print("  {:<16} {:<10} {:>20} {:>22} {:>20}\n", "row", "calibrated", "top-1 % exp/test/paper",
+             "RMSE exp/test/paper", "off-1 % exp/test/paper");
+  for (const VisionCalibrationRow& r : table) {
+    fmt::print("  {:<16} {:<10} {:>6.1f} {:>6.1f} {:>6.1f} {:>7.2f} {:>6.2f} {:>6.2f} {:>6.1f} {:>6.1f} {:>6.1f}\n", r.row,
+               calibration_name(r.calibrated_on), 100 * r.expected_test.top1, 100 * r.realised_test.top1,
+               r.target.top1_percent, r.expected_test.rmse, r.realised_test.rmse, r.target.rmse,
+               100 * r.expected_test.off_by_one, 100 * r.realised_test.off_by_one, r.target.off_by_one_percent);
+  }
+  fmt::print("wrote {}\n", file.string());
 }
 
 void print_import_summary(const Dataset& dataset, const VisionCache& cache) {
@@ -116,6 +146,7 @@ void run_vision(const VisionOptions& options) {
   request.source = options.import_file.empty() ? VisionSourceKind::surrogate : VisionSourceKind::import;
   request.like = options.like;
   request.seed = options.seed;
+  request.calibrate_on = *parse_calibration(options.calibrate_on);
   request.import_file = options.import_file;
   request.folds = options.folds;
   const std::filesystem::path output =
@@ -127,6 +158,8 @@ void run_vision(const VisionOptions& options) {
   fmt::print("source: {}{}\n", cache.is_surrogate() ? "SURROGATE — " : "", cache.source_detail);
   if (cache.is_surrogate()) {
     print_surrogate_fit(dataset, cache);
+    write_calibration_table(dataset, options.table ? table_one_row_names() : std::vector<std::string>{options.like},
+                            options.seed);
   } else {
     print_import_summary(dataset, cache);
   }
@@ -148,6 +181,14 @@ void add_perceive_vision_command(CLI::App& perceive) {
                                    "surrogate: the Table I row to imitate (" + paper_table_one_names() + ")")
                    ->capture_default_str();
   auto* seed = command->add_option("--seed", options->seed, "surrogate: the noise seed")->capture_default_str();
+  auto* calibrate = command->add_option("--calibrate-on", options->calibrate_on,
+                                        "surrogate: match the row's expected metrics on the 'test' images (Table I is "
+                                        "a test-set table) or on 'train+val'")
+                        ->check(CLI::IsMember({"test", "train+val"}))
+                        ->capture_default_str();
+  auto* table = command->add_flag("--table", options->table,
+                                  "surrogate: write vision_calibration.csv for every Table I row, calibrated on test "
+                                  "and on train+val (otherwise only for --like)");
   command->add_option("--folds", options->folds, "K of the K-fold vision likelihood")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();
@@ -156,6 +197,8 @@ void add_perceive_vision_command(CLI::App& perceive) {
   command->add_flag("--force", options->force, "rebuild even when the cache is up to date");
   like->excludes("--import");
   seed->excludes("--import");
+  calibrate->excludes("--import");
+  table->excludes("--import");
   command->callback([options] { run_vision(*options); });
 }
 

@@ -74,6 +74,16 @@ std::optional<PaperMetrics> find_paper_table_one_row(std::string_view name) {
   return find_row(kTableOne, canonical_row_name(name));
 }
 
+std::vector<std::string> table_one_row_names() {
+  std::vector<std::string> names;
+  for (const PaperMetrics& row : kTableOne) {
+    if (row.name != "Randomized") {
+      names.emplace_back(row.name);
+    }
+  }
+  return names;
+}
+
 std::string paper_table_one_names() {
   std::vector<std::string_view> names;
   for (const PaperMetrics& row : kTableOne) {

@@ -26,6 +26,11 @@ std::string inputs_key(const Dataset& dataset, const VisionRequest& request, con
   if (request.source == VisionSourceKind::surrogate) {
     text += fmt::format("source surrogate\nmodel {}\nlike {}\nseed {}\n", kVisionSurrogateModel, request.like,
                         request.seed);
+    // Added with the test calibration: the train+val key text is unchanged, so caches made before
+    // it stay valid under `--calibrate-on train+val`.
+    if (request.calibrate_on == SurrogateCalibration::test) {
+      text += "calibrated_on test\n";
+    }
   } else {
     text += fmt::format("source import\nsha256 {}\n", import_sha256);
   }
@@ -48,23 +53,39 @@ PaperMetrics table_one_row(const std::string& name) {
   return *row;
 }
 
-// Fits the surrogate on train+val and runs it on every image.
-void fill_from_surrogate(const Dataset& dataset, const VisionRequest& request, VisionCache& cache) {
-  const PaperMetrics row = table_one_row(request.like);
+// The votes, ground truths and dataset indices of the images a surrogate is calibrated on.
+struct CalibrationImages {
   std::vector<DangerVotes> votes;
   std::vector<int> truth;
   std::vector<std::uint64_t> index;
+  SurrogateFitImages view() const { return {votes, truth, index}; }
+};
+
+CalibrationImages calibration_images(const Dataset& dataset, SurrogateCalibration on) {
+  CalibrationImages images;
   for (std::size_t i = 0; i < dataset.images().size(); ++i) {
     const Image& image = dataset.images()[i];
-    if (image.split != Split::test) { // the fit never sees a test label
-      votes.push_back(image.votes);
-      truth.push_back(image.mode);
-      index.push_back(i);
+    if ((image.split == Split::test) == (on == SurrogateCalibration::test)) {
+      images.votes.push_back(image.votes);
+      images.truth.push_back(image.mode);
+      images.index.push_back(i);
     }
   }
-  const MetricTarget target{row.top1_percent / 100, row.rmse, row.off_by_one_percent / 100};
-  const SurrogateFit fit = fit_surrogate({votes, truth, index}, target, request.seed);
+  return images;
+}
+
+MetricTarget target_of(const PaperMetrics& row) {
+  return MetricTarget{row.top1_percent / 100, row.rmse, row.off_by_one_percent / 100};
+}
+
+// Fits the surrogate to the row on the calibration images and runs it on every image.
+void fill_from_surrogate(const Dataset& dataset, const VisionRequest& request, VisionCache& cache) {
+  const PaperMetrics row = table_one_row(request.like);
+  const CalibrationImages images = calibration_images(dataset, request.calibrate_on);
+  const MetricTarget target = target_of(row);
+  const SurrogateFit fit = fit_surrogate(images.view(), target, request.seed);
   const SurrogateParameters& p = fit.parameters;
+  const std::string_view on = calibration_name(request.calibrate_on);
   for (std::size_t i = 0; i < dataset.images().size(); ++i) {
     const SurrogateOutput output = surrogate_output(dataset.images()[i].votes, p, request.seed, i);
     cache.prediction.push_back(static_cast<std::int8_t>(output.level));
@@ -73,8 +94,9 @@ void fill_from_surrogate(const Dataset& dataset, const VisionRequest& request, V
   cache.source = "surrogate";
   cache.source_detail = fmt::format(
       "surrogate CNN (not a real network) like {}: sigma {:.4f}, lapse rate {:.4f}, temperature {:.4f}, smoothing {}; "
-      "seed {}; fitted on {} train+val images",
-      row.name, p.noise_sd, p.lapse_rate, p.temperature, p.smoothing, request.seed, votes.size());
+      "seed {}; calibrated to Table I's {} ({:.1f} / {:.2f} / {:.1f}) on the {} {} images",
+      row.name, p.noise_sd, p.lapse_rate, p.temperature, p.smoothing, request.seed, row.name, row.top1_percent, row.rmse,
+      row.off_by_one_percent, images.votes.size(), on);
   cache.source_parameters =
       json{{"model", kVisionSurrogateModel},
            {"like", row.name},
@@ -85,7 +107,7 @@ void fill_from_surrogate(const Dataset& dataset, const VisionRequest& request, V
            {"temperature", p.temperature},
            {"smoothing", p.smoothing},
            {"fit",
-            {{"images", votes.size()}, {"splits", "train+val"}, {"expected", metrics_json(fit.expected)},
+            {{"images", images.votes.size()}, {"splits", on}, {"expected", metrics_json(fit.expected)},
              {"misfit", fit.misfit}, {"mean_kl", fit.mean_kl}}}}
           .dump();
 }
@@ -121,6 +143,51 @@ bool up_to_date(const fs::path& output, const Dataset& dataset, const std::strin
 }
 
 } // namespace
+
+std::string_view calibration_name(SurrogateCalibration calibration) {
+  return calibration == SurrogateCalibration::test ? "test" : "train+val";
+}
+
+std::optional<SurrogateCalibration> parse_calibration(std::string_view text) {
+  if (text == "test") {
+    return SurrogateCalibration::test;
+  }
+  if (text == "train+val") {
+    return SurrogateCalibration::train_and_val;
+  }
+  return std::nullopt;
+}
+
+VisionCalibrationRow calibrate_surrogate(const Dataset& dataset, const std::string& row, SurrogateCalibration on,
+                                         std::uint64_t seed) {
+  VisionCalibrationRow result;
+  result.target = table_one_row(row);
+  result.row = std::string(result.target.name);
+  result.calibrated_on = on;
+  const CalibrationImages images = calibration_images(dataset, on);
+  result.parameters = fit_surrogate(images.view(), target_of(result.target), seed).parameters;
+  const CalibrationImages test = calibration_images(dataset, SurrogateCalibration::test);
+  result.expected_test = expected_surrogate_metrics(test.votes, test.truth, result.parameters);
+  std::vector<int> predicted;
+  for (std::size_t k = 0; k < test.votes.size(); ++k) {
+    predicted.push_back(surrogate_output(test.votes[k], result.parameters, seed, test.index[k]).level);
+  }
+  result.realised_test = danger_metrics(predicted, test.truth);
+  return result;
+}
+
+std::string vision_calibration_csv(std::span<const VisionCalibrationRow> rows) {
+  std::string csv = "row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,off1_test,sigma,"
+                    "lapse,temperature\n";
+  for (const VisionCalibrationRow& r : rows) {
+    csv += fmt::format("{},{},{:.2f},{:.4f},{:.2f},{:.2f},{:.4f},{:.2f},{:.6f},{:.6f},{:.6f}\n", r.row,
+                       calibration_name(r.calibrated_on), 100 * r.expected_test.top1, r.expected_test.rmse,
+                       100 * r.expected_test.off_by_one, 100 * r.realised_test.top1, r.realised_test.rmse,
+                       100 * r.realised_test.off_by_one, r.parameters.noise_sd, r.parameters.lapse_rate,
+                       r.parameters.temperature);
+  }
+  return csv;
+}
 
 StoredLikelihood vision_likelihood(const Dataset& dataset, std::span<const std::int8_t> prediction, int folds) {
   std::vector<std::uint32_t> scene_of_item;

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hazsim {
 
@@ -27,6 +28,8 @@ std::span<const PaperMetrics> paper_table_one();
 //! "VGG-13". Nothing when there is no such row.
 std::optional<PaperMetrics> find_paper_table_one_row(std::string_view name);
 
+//! The names of Table I's network rows (without the randomized baseline), in the paper's order.
+std::vector<std::string> table_one_row_names();
 //! The names of Table I's rows, comma-separated (for help texts and error messages).
 std::string paper_table_one_names();
 

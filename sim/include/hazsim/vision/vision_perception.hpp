@@ -8,9 +8,12 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/perception/metrics.hpp"
+#include "hazsim/perception/paper_tables.hpp"
 #include "hazsim/vision/vision_cache.hpp"
+#include "hazsim/vision/vision_surrogate.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -22,11 +25,24 @@ namespace hazsim {
 //! Where the vision estimates come from.
 enum class VisionSourceKind { surrogate, import };
 
+//! The images whose votes the surrogate's expected metrics are matched to the Table I row on.
+//! Table I is a test-set table: the paper's networks scored those numbers on the 101 test images,
+//! and the surrogate stands for such a network on exactly those images, so matching its expected
+//! behaviour there is the faithful default (only the row's three numbers and the test images' votes
+//! are used, never a prediction). `train_and_val` matches them on the 901 train+val images instead,
+//! which makes the surrogate stronger on test than the paper's network (fewer hard images there).
+enum class SurrogateCalibration { test, train_and_val };
+
+//! "test" or "train+val".
+std::string_view calibration_name(SurrogateCalibration calibration);
+std::optional<SurrogateCalibration> parse_calibration(std::string_view text);
+
 //! What `hazsim perceive vision` was asked to build.
 struct VisionRequest {
   VisionSourceKind source = VisionSourceKind::surrogate;
   std::string like = "VGG-13";        //!< surrogate: the Table I row to imitate
   std::uint64_t seed = 1;             //!< surrogate: the noise seed
+  SurrogateCalibration calibrate_on = SurrogateCalibration::test; //!< surrogate: where the row is matched
   std::filesystem::path import_file;  //!< import: the CSV file
   int folds = 9;                      //!< K of the K-fold likelihood
 };
@@ -60,6 +76,26 @@ std::vector<std::size_t> images_without_prediction(const VisionCache& cache, std
 //! message counts them and names the first.
 void require_vision_predictions(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images,
                                 std::string_view purpose);
+
+//! One line of `vision_calibration.csv`: a surrogate calibrated to a Table I row on some images, with
+//! its expected metrics over its own noise on the test images and the metrics of its draw there.
+struct VisionCalibrationRow {
+  std::string row;                     //!< the Table I row, e.g. "VGG-13"
+  SurrogateCalibration calibrated_on = SurrogateCalibration::test;
+  DangerMetrics expected_test;         //!< expected over the surrogate's noise, test images
+  DangerMetrics realised_test;         //!< the draw of `seed`, test images
+  SurrogateParameters parameters;
+  PaperMetrics target;                 //!< the row as published
+};
+
+//! Fits the surrogate to Table I row `row` on the chosen images (with the test images' expected and
+//! realised metrics); UsageError for an unknown row.
+VisionCalibrationRow calibrate_surrogate(const Dataset& dataset, const std::string& row, SurrogateCalibration on,
+                                         std::uint64_t seed);
+
+//! `row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,off1_test,sigma,lapse,temperature`
+//! with top-1 and off-by-1 in percent (expected: over the noise on test; test: the seed's draw).
+std::string vision_calibration_csv(std::span<const VisionCalibrationRow> rows);
 
 //! "surrogate CNN like VGG-13" or "imported CNN outputs": how tables and plots name the source.
 std::string vision_source_label(const VisionCache& cache);

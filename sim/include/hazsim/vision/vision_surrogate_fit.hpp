@@ -1,7 +1,9 @@
 #pragma once
 //! \file vision_surrogate_fit.hpp
-//! Fitting the surrogate CNN (vision_surrogate.hpp) to a row of the paper's Table I, on the
-//! training and validation images only — the test labels are never looked at.
+//! Fitting the surrogate CNN (vision_surrogate.hpp) to a row of the paper's Table I on a set of
+//! images: their votes and ground truths D̃ and the row's three numbers, nothing else. Which images
+//! is the caller's choice (vision_perception.hpp's SurrogateCalibration): by default the 101 test
+//! images Table I was measured on, or the train+val images.
 //!
 //! 1. σ and ρ: the surrogate's *expected* metrics over its noise (exact, from
 //!    surrogate_level_distribution) are matched to the row's test metrics by least squares on
