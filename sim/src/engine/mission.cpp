@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include <limits>
+
 namespace hazsim {
 
 std::string_view mission_end_name(MissionEnd end) {
@@ -118,28 +120,63 @@ private:
 
   void observe(const Event& event) {
     std::string detail;
-    const bool senses = cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
-    for (ArcIndex a : graph_.out_arcs(event.vertex)) {
-      const VertexIndex w = graph_.arc(a).target;
-      if (work_.observed[w]) {
-        continue;
+    if (experiment_.scenario().sensing_range == 1) { // the paper's range: the out-neighbours, no search
+      for (ArcIndex a : graph_.out_arcs(event.vertex)) {
+        observe_vertex(graph_.arc(a).target, detail);
       }
-      work_.observed[w] = 1;
-      if (!senses) {
-        continue;
-      }
-      // The words said about w are the same in every cell of this run.
-      RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
-      ObservationDetail observation;
-      set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
-                                   trace_ ? &observation : nullptr));
-      ++belief_revision_;
-      if (trace_) {
-        detail += describe_observation(w, observation);
+    } else {
+      for (VertexIndex w : within_range(event.vertex)) {
+        observe_vertex(w, detail);
       }
     }
     log(event, detail.empty() ? "nothing new" : detail);
     work_.events.schedule(event.time, EventKind::replan, event.vertex);
+  }
+
+  // The vertices within the sensing range of `from` along arcs, nearest first (ties: as the
+  // breadth-first search meets them, out-arcs in increasing target order), `from` excluded.
+  const std::vector<VertexIndex>& within_range(VertexIndex from) {
+    const std::uint32_t range = experiment_.scenario().sensing_range;
+    work_.hops.assign(graph_.vertex_count(), std::numeric_limits<std::uint32_t>::max());
+    work_.in_range.clear();
+    work_.hops[from] = 0;
+    std::size_t head = 0;
+    VertexIndex v = from;
+    while (true) {
+      if (work_.hops[v] < range) {
+        for (ArcIndex a : graph_.out_arcs(v)) {
+          const VertexIndex w = graph_.arc(a).target;
+          if (work_.hops[w] == std::numeric_limits<std::uint32_t>::max()) {
+            work_.hops[w] = work_.hops[v] + 1;
+            work_.in_range.push_back(w);
+          }
+        }
+      }
+      if (head == work_.in_range.size()) {
+        return work_.in_range;
+      }
+      v = work_.in_range[head++];
+    }
+  }
+
+  void observe_vertex(VertexIndex w, std::string& detail) {
+    if (work_.observed[w]) {
+      return;
+    }
+    work_.observed[w] = 1;
+    const bool senses = cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
+    if (!senses) {
+      return;
+    }
+    // The words said about w are the same in every cell of this run.
+    RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
+    ObservationDetail observation;
+    set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
+                                 trace_ ? &observation : nullptr));
+    ++belief_revision_;
+    if (trace_) {
+      detail += describe_observation(w, observation);
+    }
   }
 
   std::string describe_observation(VertexIndex w, const ObservationDetail& observation) const {

@@ -22,6 +22,7 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
   if (scenario_needs_language(scenario_) && !inputs_.language) {
     throw std::invalid_argument("Experiment: the scenario needs the language cache");
   }
+  scenario_.fusion.prior = prior_pmf(scenario_.prior, *inputs_.dataset);
   resolve_pools();
   observations_.emplace(*inputs_.dataset, inputs_.language, inputs_.vision, pool_dataset_images_, scenario_.fusion);
   check_modalities();

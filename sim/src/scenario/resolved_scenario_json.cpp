@@ -55,7 +55,8 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   }
   document["planners"] = planners;
   document["baseline"] = scenario.baseline;
-  document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}, {"prior", "uniform"}};
+  document["sensing_range"] = scenario.sensing_range;
+  document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}, {"prior", scenario.prior.name()}};
   return document.dump();
 }
 

@@ -50,6 +50,31 @@ std::vector<int> read_taus(TomlTableReader& reader) {
   return taus;
 }
 
+// `prior`: "uniform", "test-mean", "train+val", or five positive numbers (normalised).
+PriorSpec read_prior(const TomlTableReader& reader, const toml::node& node) {
+  if (node.is_string()) {
+    const std::string name = reader.choice(node, "prior", {"uniform", "test-mean", "train+val"});
+    return *parse_named_prior(name);
+  }
+  if (!node.is_array()) {
+    reader.fail(node, "prior", "must be \"uniform\", \"test-mean\", \"train+val\" or an array of five positive "
+                               "numbers, not " + toml_type_name(node));
+  }
+  const toml::array& list = reader.array(node, "prior");
+  if (list.size() != kDangerLevels) {
+    reader.fail(node, "prior", fmt::format("an array prior needs five numbers p1..p5, not {}", list.size()));
+  }
+  DangerPmf values{};
+  for (std::size_t d = 0; d < list.size(); ++d) {
+    values[d] = reader.number(list[d], indexed_key("prior", d));
+  }
+  const auto prior = prior_from_values(values);
+  if (!prior) {
+    reader.fail(node, "prior", "every p_d must be positive (a zero would rule a level out whatever is observed)");
+  }
+  return *prior;
+}
+
 // The keys that say how runs are drawn and what is kept: seed, runs, taus, world, images, records, speed.
 void read_run_settings(TomlTableReader& reader, Scenario& scenario) {
   scenario.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
@@ -65,6 +90,10 @@ void read_run_settings(TomlTableReader& reader, Scenario& scenario) {
   }
   if (const toml::node* records = reader.get("records")) {
     scenario.records = *parse_records_mode(reader.choice(*records, "records", {"all", "none"}));
+  }
+  scenario.sensing_range = static_cast<std::uint32_t>(reader.integer_or("sensing_range", 1, 1, kMaxSensingRange));
+  if (const toml::node* prior = reader.get("prior")) {
+    scenario.prior = read_prior(reader, *prior);
   }
   if (const toml::node* speed = reader.get("speed")) {
     scenario.speed = reader.number(*speed, "speed");

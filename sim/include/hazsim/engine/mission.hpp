@@ -58,6 +58,8 @@ struct MissionWorkspace {
   std::vector<std::uint8_t> observed;
   std::vector<std::uint32_t> visits;
   std::vector<std::uint32_t> word_scratch;
+  std::vector<std::uint32_t> hops;        //!< breadth-first distances of a sensing range > 1
+  std::vector<VertexIndex> in_range;      //!< the vertices it reaches
   EventQueue events;
 };
 

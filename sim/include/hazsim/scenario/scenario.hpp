@@ -10,6 +10,7 @@
 //! which reports the same lines, kept here in `line` fields.
 
 #include "hazsim/fusion/fusion.hpp"
+#include "hazsim/fusion/prior.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/sensing/modality.hpp"
 #include "hazsim/planners/planner_registry.hpp"
@@ -79,6 +80,12 @@ struct Scenario {
   std::uint64_t step_cap = 0; //!< arcs walked before a mission is stopped (default 4·|V|)
   double speed = 1.0;         //!< metres per second: arc time = length / speed
   RecordsMode records = RecordsMode::all; //!< what `hazsim sweep` writes besides the cells
+  //! On arrival (and at the start) the team observes every not-yet-observed vertex within this
+  //! many arcs: 1, the paper's, is the out-neighbours.
+  std::uint32_t sensing_range = 1;
+  //! p(d): what an unobserved vertex is believed to be, and the prior every fusion starts from
+  //! (resolved against the dataset by Experiment into `fusion.prior`). Uniform, the paper's.
+  PriorSpec prior;
 
   Graph graph;                //!< with the scenario's added vertices and links and its exits
   std::string map_source;     //!< what the map was read from, e.g. the files and their SHA-256
@@ -87,8 +94,12 @@ struct Scenario {
   std::vector<std::uint32_t> segment_of_vertex;
   std::vector<PlannerSpec> planners;
   std::string baseline;       //!< the label of the planner every cell is compared with ("" = none)
-  FusionSettings fusion;
+  FusionSettings fusion;       //!< its prior is set from `prior` when the experiment is made
 };
+
+//! The largest sensing range a scenario may give (arcs); any range at least a map's hop diameter
+//! observes everything reachable.
+inline constexpr std::uint32_t kMaxSensingRange = 1'000'000;
 
 //! Reads and checks a scenario from its text; `file` names it in messages. Planner names and
 //! parameters are checked against `registry` (and completed with their defaults); the base map is
