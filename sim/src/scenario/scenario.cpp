@@ -75,23 +75,36 @@ PriorSpec read_prior(const TomlTableReader& reader, const toml::node& node) {
   return *prior;
 }
 
+WorldModel read_world(const TomlTableReader& reader, const toml::node& node) {
+  return reader.choice(node, "world", {"per-transition", "static"}) == "static" ? WorldModel::static_world
+                                                                                : WorldModel::per_transition;
+}
+
+ImageDraw read_images(const TomlTableReader& reader, const toml::node& node) {
+  return reader.choice(node, "images", {"per-run", "fixed"}) == "fixed" ? ImageDraw::fixed : ImageDraw::per_run;
+}
+
+std::uint32_t read_sensing_range(const TomlTableReader& reader, const toml::node& node) {
+  return static_cast<std::uint32_t>(reader.integer(node, "sensing_range", 1, kMaxSensingRange));
+}
+
 // The keys that say how runs are drawn and what is kept: seed, runs, taus, world, images, records, speed.
 void read_run_settings(TomlTableReader& reader, Scenario& scenario) {
   scenario.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
   scenario.runs = static_cast<std::uint64_t>(reader.integer("runs", 1, kMaxRuns));
   scenario.taus = read_taus(reader);
   if (const toml::node* world = reader.get("world")) {
-    scenario.world = reader.choice(*world, "world", {"per-transition", "static"}) == "static" ? WorldModel::static_world
-                                                                                               : WorldModel::per_transition;
+    scenario.world = read_world(reader, *world);
   }
   if (const toml::node* images = reader.get("images")) {
-    scenario.images = reader.choice(*images, "images", {"per-run", "fixed"}) == "fixed" ? ImageDraw::fixed
-                                                                                         : ImageDraw::per_run;
+    scenario.images = read_images(reader, *images);
   }
   if (const toml::node* records = reader.get("records")) {
     scenario.records = *parse_records_mode(reader.choice(*records, "records", {"all", "none"}));
   }
-  scenario.sensing_range = static_cast<std::uint32_t>(reader.integer_or("sensing_range", 1, 1, kMaxSensingRange));
+  if (const toml::node* range = reader.get("sensing_range")) {
+    scenario.sensing_range = read_sensing_range(reader, *range);
+  }
   if (const toml::node* prior = reader.get("prior")) {
     scenario.prior = read_prior(reader, *prior);
   }
@@ -154,6 +167,20 @@ Scenario parse_scenario(const std::string& text, const fs::path& file, const Pla
   read_fusion(reader, scenario);
   reader.finish();
   return scenario;
+}
+
+void check_override(const TomlTableReader& reader, std::string_view key, const toml::node& node) {
+  if (key == "sensing_range") {
+    (void)read_sensing_range(reader, node);
+  } else if (key == "prior") {
+    (void)read_prior(reader, node);
+  } else if (key == "world") {
+    (void)read_world(reader, node);
+  } else if (key == "images") {
+    (void)read_images(reader, node);
+  } else {
+    throw std::invalid_argument("check_override: '" + std::string(key) + "' cannot be overridden");
+  }
 }
 
 bool scenario_needs_vision(const Scenario& scenario) {

@@ -11,11 +11,13 @@
 
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/fusion/prior.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/sensing/modality.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/map_source.hpp"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -107,6 +109,14 @@ inline constexpr std::uint32_t kMaxSensingRange = 1'000'000;
 //! function itself does no I/O. load_scenario (scenario_loader.hpp) reads a file.
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file, const PlannerRegistry& registry,
                         const MapResolver& resolve_map);
+
+//! The top-level keys a study's variant may override (study/family.hpp), in the order they are
+//! documented: they change how runs are sensed and drawn, not the map, the hazards or the planners.
+inline constexpr std::array<std::string_view, 4> kOverridableKeys{"sensing_range", "prior", "world", "images"};
+
+//! Checks the value of an overridable top-level key as parse_scenario would, reporting problems
+//! through `reader` (at the node's line, under `key`); std::invalid_argument for another key.
+void check_override(const TomlTableReader& reader, std::string_view key, const toml::node& node);
 
 //! Whether any modality of the scenario needs the vision or the language cache.
 bool scenario_needs_vision(const Scenario& scenario);

@@ -1,0 +1,93 @@
+#pragma once
+//! \file family.hpp
+//! A scenario family (`hazsim study FAMILY.toml`): a base scenario, a generator that makes `count`
+//! scenarios from it by drawing hazards with its own seed, and optional variants that override how
+//! the team senses (e.g. `sensing_range`, `prior`). The family without overrides is variant `base`.
+//! A family file is pre-registered: its seeds are fixed in the file before anything is run, so
+//! its scenarios are a sample of hazard assignments, not a selection. Keys in scenarios/README.md.
+//!
+//! ```toml
+//! name = "school-segments"
+//! base = "../iros22.toml"        # relative to the family file
+//! count = 30
+//! [generator]
+//! kind = "random-segments"       # or "random-blobs", "decision-point"
+//! seed = 1216
+//! [[variants]]
+//! name = "range-2"
+//! sensing_range = 2
+//! ```
+
+#include "hazsim/core/danger.hpp"
+
+#include <toml++/toml.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+enum class GeneratorKind {
+  random_segments, //!< each of the base's segments gets a random test scene, or stays intact
+  random_blobs,    //!< n hazard blobs of radius r arcs at random centres, each vertex hit with probability q
+  decision_point,  //!< one hazard on the baseline's route, with an intact way round it
+};
+
+//! "random-segments", "random-blobs", "decision-point".
+std::string_view generator_kind_name(GeneratorKind kind);
+
+//! How the family's scenarios are drawn. Scenes are test-set "movie/scene" ids.
+struct GeneratorSpec {
+  GeneratorKind kind = GeneratorKind::random_segments;
+  std::uint64_t seed = 0;
+  //! The scene of undamaged places; default: the test scene whose images' mean true danger is lowest.
+  std::string intact_scene;
+  //! The scenes a hazard draws from; default: every other test scene.
+  std::vector<std::string> hazard_scenes;
+  // random-segments
+  double intact_probability = 0.5; //!< a segment stays intact
+  double mixed_probability = 0.5;  //!< a damaged segment's pool also holds the intact images
+  // random-blobs
+  std::uint32_t blobs = 2;
+  double hazard_probability = 0.8; //!< q: a vertex inside a blob is damaged
+  // random-blobs and decision-point
+  std::uint32_t radius = 1; //!< arcs from a blob's centre (links taken both ways)
+  int line = 0;
+};
+
+//! A variant: a name and the top-level scenario keys it overrides (scenario.hpp's kOverridableKeys).
+struct VariantSpec {
+  std::string name;
+  toml::table overrides;
+  int line = 0;
+};
+
+struct FamilySpec {
+  std::filesystem::path file;
+  std::string text; //!< the family file's content
+  std::string name;
+  std::string description;
+  std::filesystem::path base; //!< the base scenario, resolved against the family file's directory
+  std::uint32_t count = 0;
+  std::optional<std::uint64_t> runs; //!< replaces the base's runs
+  GeneratorSpec generator;
+  std::vector<VariantSpec> variants; //!< without `base`, which every family has
+  //! `[[planners]]` that replace the base's (empty: the base's planners).
+  toml::array planners;
+};
+
+//! The largest count of scenarios a family may generate.
+inline constexpr std::uint32_t kMaxFamilyScenarios = 100'000;
+
+//! Reads and checks a family from its text (no I/O; the base is only named here).
+FamilySpec parse_family(const std::string& text, const std::filesystem::path& file);
+//! Reads a family file.
+FamilySpec load_family(const std::filesystem::path& file);
+
+//! The variant names of a family, `base` first.
+std::vector<std::string> variant_names(const FamilySpec& family);
+
+} // namespace hazsim

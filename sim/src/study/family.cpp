@@ -1,0 +1,172 @@
+#include "hazsim/study/family.hpp"
+
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
+#include "hazsim/scenario/scenario.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <limits>
+#include <set>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+std::string_view generator_kind_name(GeneratorKind kind) {
+  switch (kind) {
+  case GeneratorKind::random_segments: return "random-segments";
+  case GeneratorKind::random_blobs: return "random-blobs";
+  case GeneratorKind::decision_point: return "decision-point";
+  }
+  return "?";
+}
+
+namespace {
+
+double probability(TomlTableReader& reader, std::string_view key, double fallback) {
+  const toml::node* node = reader.get(key);
+  if (!node) {
+    return fallback;
+  }
+  const double value = reader.number(*node, key);
+  if (!(value >= 0 && value <= 1)) {
+    reader.fail(*node, key, "must lie in [0, 1]");
+  }
+  return value;
+}
+
+std::vector<std::string> scene_list(TomlTableReader& reader, std::string_view key) {
+  std::vector<std::string> scenes;
+  const toml::node* node = reader.get(key);
+  if (!node) {
+    return scenes;
+  }
+  const toml::array& list = reader.array(*node, key);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string scene = reader.text(list[i], indexed_key(key, i));
+    if (scene.find('/') == std::string::npos) {
+      reader.fail(list[i], indexed_key(key, i), "a scene is named \"movie/scene\", e.g. \"Titanic/InitialHit_142\"");
+    }
+    if (std::find(scenes.begin(), scenes.end(), scene) != scenes.end()) {
+      reader.fail(list[i], indexed_key(key, i), "scene '" + scene + "' is listed twice");
+    }
+    scenes.push_back(scene);
+  }
+  return scenes;
+}
+
+GeneratorSpec read_generator(TomlTableReader& root) {
+  const toml::node& node = root.require("generator");
+  TomlTableReader reader(root.subtable(node, "generator"), "generator", root.file());
+  GeneratorSpec generator;
+  generator.line = reader.table_line();
+  const std::string kind =
+      reader.choice(reader.require("kind"), "kind", {"random-segments", "random-blobs", "decision-point"});
+  generator.kind = kind == "random-segments" ? GeneratorKind::random_segments
+                   : kind == "random-blobs"  ? GeneratorKind::random_blobs
+                                             : GeneratorKind::decision_point;
+  generator.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
+  generator.intact_scene = reader.text_or("intact_scene", "");
+  generator.hazard_scenes = scene_list(reader, "hazard_scenes");
+  // Each kind reads only its own parameters: another kind's key is refused as unknown.
+  switch (generator.kind) {
+  case GeneratorKind::random_segments:
+    generator.intact_probability = probability(reader, "intact_probability", generator.intact_probability);
+    generator.mixed_probability = probability(reader, "mixed_probability", generator.mixed_probability);
+    break;
+  case GeneratorKind::random_blobs:
+    generator.blobs = static_cast<std::uint32_t>(reader.integer_or("blobs", generator.blobs, 1, 1000));
+    generator.radius = static_cast<std::uint32_t>(reader.integer_or("radius", generator.radius, 0, 1000));
+    generator.hazard_probability = probability(reader, "hazard_probability", generator.hazard_probability);
+    break;
+  case GeneratorKind::decision_point:
+    generator.radius = static_cast<std::uint32_t>(reader.integer_or("radius", generator.radius, 0, 1000));
+    break;
+  }
+  reader.finish();
+  return generator;
+}
+
+std::vector<VariantSpec> read_variants(TomlTableReader& root) {
+  std::vector<VariantSpec> variants;
+  const toml::node* node = root.get("variants");
+  if (!node) {
+    return variants;
+  }
+  const toml::array& list = root.array(*node, "variants");
+  std::set<std::string> names{"base"};
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const toml::table* table = list[i].as_table();
+    if (!table) {
+      root.fail(list[i], indexed_key("variants", i), "must be a table ([[variants]])");
+    }
+    TomlTableReader reader(*table, indexed_key("variants", i), root.file());
+    VariantSpec variant;
+    variant.line = reader.table_line();
+    const toml::node& name = reader.require("name");
+    variant.name = reader.text(name, "name");
+    const bool plain = !variant.name.empty() && std::all_of(variant.name.begin(), variant.name.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+    });
+    if (!plain) {
+      reader.fail(name, "name", "a variant name is letters, digits, '-', '_' and '.' (it names files)");
+    }
+    if (!names.insert(variant.name).second) {
+      reader.fail(name, "name", "variant name '" + variant.name + "' is used twice ('base' is the family itself)");
+    }
+    for (std::string_view key : kOverridableKeys) {
+      if (const toml::node* value = reader.get(key)) {
+        check_override(reader, key, *value);
+        variant.overrides.insert_or_assign(key, *value);
+      }
+    }
+    if (variant.overrides.empty()) {
+      reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}",
+                                                   fmt::join(kOverridableKeys, ", ")));
+    }
+    reader.finish();
+    variants.push_back(std::move(variant));
+  }
+  return variants;
+}
+
+} // namespace
+
+FamilySpec parse_family(const std::string& text, const fs::path& file) {
+  const toml::table root = parse_toml(text, file);
+  TomlTableReader reader(root, "", file);
+  FamilySpec family;
+  family.file = file;
+  family.text = text;
+  family.name = reader.text_or("name", file.stem().string());
+  family.description = reader.text_or("description", "");
+  const fs::path base(reader.text(reader.require("base"), "base"));
+  family.base = base.is_absolute() ? base : file.parent_path() / base;
+  family.count = static_cast<std::uint32_t>(reader.integer("count", 1, kMaxFamilyScenarios));
+  if (const toml::node* runs = reader.get("runs")) {
+    family.runs = static_cast<std::uint64_t>(reader.integer(*runs, "runs", 1, 1'000'000'000'000));
+  }
+  family.generator = read_generator(reader);
+  family.variants = read_variants(reader);
+  if (const toml::node* planners = reader.get("planners")) {
+    // Checked where they are used: in every generated scenario, against the registry.
+    family.planners = reader.array(*planners, "planners");
+  }
+  reader.finish();
+  return family;
+}
+
+FamilySpec load_family(const fs::path& file) { return parse_family(read_file(file), file); }
+
+std::vector<std::string> variant_names(const FamilySpec& family) {
+  std::vector<std::string> names{"base"};
+  for (const VariantSpec& variant : family.variants) {
+    names.push_back(variant.name);
+  }
+  return names;
+}
+
+} // namespace hazsim
