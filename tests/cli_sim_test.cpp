@@ -158,6 +158,7 @@ TEST(CliRun, ReplaysTheSweptMissionWithItsTrace) {
   const auto taus = results.group("cells").read<std::int32_t>("tau");
   const auto steps = results.group("runs").read<std::uint32_t>("steps");
   const auto ends = results.group("runs").read<std::uint8_t>("end");
+  const auto replans = results.group("runs").read<std::uint32_t>("replans");
   const std::size_t cells = modalities.size();
   const char* end_names[] = {"exit", "hazard", "step-cap", "stranded"};
   for (std::size_t c : {3u, 7u, 9u}) { // vision τ=4, VL-2 τ=4, full-knowledge τ=4
@@ -178,6 +179,19 @@ TEST(CliRun, ReplaysTheSweptMissionWithItsTrace) {
       EXPECT_EQ(trace["record"]["steps"], steps[run * cells + c]);
       EXPECT_EQ(trace["path"].size(), steps[run * cells + c] + 1);
       EXPECT_EQ(trace["vertices"].size(), 5u);
+      // One decision per planner call, at the vertex the path reached, choosing the path's next one.
+      const auto& decisions = trace["decisions"];
+      EXPECT_EQ(trace["record"]["replans"], replans[run * cells + c]);
+      ASSERT_EQ(decisions.size(), replans[run * cells + c]);
+      for (std::size_t k = 0; k < decisions.size(); ++k) {
+        EXPECT_EQ(decisions[k]["step"], k);
+        EXPECT_EQ(decisions[k]["vertex"], trace["path"][k]);
+        if (k + 1 < trace["path"].size()) {
+          EXPECT_EQ(decisions[k]["chosen"], trace["path"][k + 1]);
+        }
+        EXPECT_EQ(decisions[k]["survival"].size(), 5u);
+        EXPECT_EQ(decisions[k]["observed"].size(), 5u);
+      }
     }
   }
 }

@@ -6,11 +6,13 @@
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/engine/world.hpp"
+#include "hazsim/results/mission_trace_json.hpp"
 
 #include "sim_fixtures.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -291,6 +293,90 @@ TEST_F(MissionTest, EndsAtTheStepCapAndWhenStranded) {
   EXPECT_EQ(stranded.end, MissionEnd::stranded);
   EXPECT_EQ(stranded.steps, 1u);
   EXPECT_EQ(stranded_loaded->experiment->graph().vertex(stranded.final_vertex).id, "a");
+}
+
+// The decisions a trace keeps: one per planner call, each with the ŝ and observed flags the
+// planner saw. A vertex's belief is set once, when it is observed, so at every decision an observed
+// vertex already has its final ŝ and an unobserved one the prior's.
+TEST_F(MissionTest, TraceKeepsTheBeliefsBehindEveryDecision) {
+  const auto loaded = load(inputs.scenario_text());
+  const Experiment& experiment = *loaded->experiment;
+  const Graph& graph = experiment.graph();
+  for (std::size_t c = 0; c < experiment.cells().size(); ++c) {
+    const Cell& cell = experiment.cells()[c];
+    const PlannerSpec& spec = experiment.scenario().planners[cell.planner];
+    const auto planner = registry.create(spec.name, spec.parameters);
+    World world;
+    sample_world(experiment, 3, world);
+    MissionWorkspace workspace;
+    std::vector<TraceEntry> trace;
+    const MissionRecord record = simulate_mission(experiment, c, world, *planner, workspace, &trace);
+    std::vector<VertexIndex> path{world.start};
+    std::vector<const TraceEntry*> decisions;
+    for (const TraceEntry& entry : trace) {
+      if (entry.event.kind == EventKind::arrive) {
+        path.push_back(entry.event.vertex);
+      }
+      if (entry.decision) {
+        EXPECT_EQ(entry.event.kind, EventKind::replan);
+        decisions.push_back(&entry);
+      }
+    }
+    ASSERT_EQ(decisions.size(), record.replans) << experiment.cell_name(c);
+    const double prior = survival_probability(experiment.observations().initial_belief(cell.modality, 0), cell.tau);
+    for (std::size_t k = 0; k < decisions.size(); ++k) {
+      const TraceDecision& decision = *decisions[k]->decision;
+      EXPECT_EQ(decision.step, k);
+      EXPECT_EQ(decisions[k]->event.vertex, path[k]);
+      EXPECT_EQ(decision.chosen, path[k + 1]); // the built-ins never strand on this map
+      ASSERT_EQ(decision.survival.size(), graph.vertex_count());
+      ASSERT_EQ(decision.observed.size(), graph.vertex_count());
+      for (ArcIndex a : graph.out_arcs(path[k])) {
+        EXPECT_EQ(decision.observed[graph.arc(a).target], 1) << "out-neighbours are observed before the choice";
+      }
+      for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+        EXPECT_EQ(decision.survival[v], decision.observed[v] ? workspace.survival[v] : prior)
+            << experiment.cell_name(c) << " decision " << k << " vertex " << graph.vertex(v).id;
+        if (k > 0 && decisions[k - 1]->decision->observed[v]) {
+          EXPECT_EQ(decision.observed[v], 1) << "a vertex stays observed";
+        }
+      }
+    }
+  }
+}
+
+TEST_F(MissionTest, AStrandedDecisionHasNoChosenVertexInTheTraceOrItsJson) {
+  // a is calm (levels 1 and 2 only): the team survives it at τ = 4, then the planner gives up.
+  auto loaded = load(inputs.scenario_text(scripted("a,stop", "\"vision\"")));
+  const Experiment& experiment = *loaded->experiment;
+  const std::size_t cell = experiment.cells().size() - 1; // the scripted planner's vision cell at τ = 4
+  std::vector<TraceEntry> trace;
+  const MissionRecord record = replay_mission(experiment, registry, cell, 0, &trace);
+  ASSERT_EQ(record.end, MissionEnd::stranded);
+  std::vector<TraceDecision> decisions;
+  for (const TraceEntry& entry : trace) {
+    if (entry.decision) {
+      decisions.push_back(*entry.decision);
+    }
+  }
+  ASSERT_EQ(decisions.size(), 2u);
+  EXPECT_EQ(decisions[0].chosen, *experiment.graph().find("a"));
+  EXPECT_EQ(decisions[1].chosen, kNoVertex);
+
+  const auto document = nlohmann::json::parse(mission_trace_json(experiment, cell, 0, record, trace));
+  ASSERT_EQ(document["decisions"].size(), 2u);
+  EXPECT_EQ(document["record"]["replans"], 2);
+  const auto& json_decision = document["decisions"][1];
+  EXPECT_EQ(json_decision["step"], 1);
+  EXPECT_EQ(json_decision["vertex"], "a");
+  EXPECT_TRUE(json_decision["chosen"].is_null());
+  EXPECT_EQ(document["decisions"][0]["chosen"], "a");
+  EXPECT_GT(decisions[1].survival[*experiment.graph().find("b")], 0.0); // vision saw fire at b:
+  EXPECT_LT(decisions[1].survival[*experiment.graph().find("b")], 1.0); // ŝ_b is not a round number
+  // Full precision: the JSON reads back as the very doubles the planner saw.
+  EXPECT_EQ(json_decision["survival"].get<std::vector<double>>(), decisions[1].survival);
+  EXPECT_EQ(json_decision["observed"].get<std::vector<int>>(),
+            std::vector<int>(decisions[1].observed.begin(), decisions[1].observed.end()));
 }
 
 TEST_F(MissionTest, APlannerThatJumpsIsAnErrorNamingIt) {

@@ -90,7 +90,16 @@ private:
 
   void log(const Event& event, std::string detail) {
     if (trace_) {
-      trace_->push_back(TraceEntry{event, std::move(detail)});
+      trace_->push_back(TraceEntry{event, std::move(detail), std::nullopt});
+    }
+  }
+
+  // A planner call with the beliefs it was given. They are copied because the team's later
+  // observations overwrite them in place.
+  void log_decision(const Event& event, std::string detail, VertexIndex chosen) {
+    if (trace_) {
+      trace_->push_back(
+          TraceEntry{event, std::move(detail), TraceDecision{record_.steps, chosen, work_.survival, work_.observed}});
     }
   }
 
@@ -171,7 +180,7 @@ private:
     guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
     ++record_.replans;
     if (next == kNoVertex) {
-      log(event, "no way to an exit");
+      log_decision(event, "no way to an exit", next);
       work_.events.schedule(event.time, EventKind::stranded, event.vertex);
       return;
     }
@@ -185,7 +194,8 @@ private:
                                      graph_.vertex(event.vertex).id, world_.run, record_.steps,
                                      cell_.modality.name()));
     }
-    log(event, trace_ ? fmt::format("next {} (ŝ={:.4f})", graph_.vertex(next).id, work_.survival[next]) : "");
+    log_decision(event, trace_ ? fmt::format("next {} (ŝ={:.4f})", graph_.vertex(next).id, work_.survival[next]) : "",
+                 next);
     work_.events.schedule(event.time, EventKind::depart, event.vertex, *arc);
   }
 

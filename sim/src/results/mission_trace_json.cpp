@@ -22,7 +22,8 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["run"] = run;
   document["vision_source"] = experiment.inputs().vision ? experiment.inputs().vision->source : "none";
   document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
-                        {"steps", record.steps}, {"time", record.time}, {"path_length", record.path_length},
+                        {"steps", record.steps}, {"replans", record.replans}, {"time", record.time},
+                        {"path_length", record.path_length},
                         {"final_vertex", graph.vertex(record.final_vertex).id}};
   json vertices = json::array();
   const auto& dataset = *experiment.inputs().dataset;
@@ -47,6 +48,7 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   }
   json path = json::array({graph.vertex(world.start).id});
   json events = json::array();
+  json decisions = json::array();
   for (const TraceEntry& entry : trace) {
     if (entry.event.kind == EventKind::arrive) {
       path.push_back(graph.vertex(entry.event.vertex).id);
@@ -54,12 +56,20 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
     events.push_back({{"time", entry.event.time}, {"sequence", entry.event.sequence},
                       {"event", event_name(entry.event.kind)}, {"vertex", graph.vertex(entry.event.vertex).id},
                       {"detail", entry.detail}});
+    if (const auto& decision = entry.decision) {
+      // nlohmann writes the shortest text that reads back as the same double: ŝ round-trips exactly.
+      const json chosen = decision->chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision->chosen).id);
+      decisions.push_back({{"step", decision->step}, {"time", entry.event.time},
+                           {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
+                           {"survival", decision->survival}, {"observed", decision->observed}});
+    }
   }
   document["start"] = graph.vertex(world.start).id;
   document["vertices"] = vertices;
   document["links"] = links;
   document["path"] = path;
   document["events"] = events;
+  document["decisions"] = decisions;
   return document.dump(1) + "\n";
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 //! \file mission_trace_json.hpp
 //! One replayed mission as JSON (`hazsim run … --json`): the map, the run's world (each vertex's
-//! image, scene, true PMF and survival at τ), the mission's record, path and events — everything
+//! image, scene, true PMF and survival at τ), the mission's record, path and events, and at every
+//! planner call the estimates ŝ and observed flags of all vertices — everything
 //! analysis/plot_map.py draws. The layout is documented in docs/data-formats.md.
 
 #include "hazsim/engine/mission.hpp"
