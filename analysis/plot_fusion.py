@@ -39,49 +39,78 @@ def read_table(path):
     return rows
 
 
+def panel_data(table, curve, label, column, scale):
+    """One metric: the VL-m curve (m = 0 is vision) with ±1 sd, the language row, the paper's."""
+    mean = table["mean"][curve, column] * scale
+    sd = table["sd"][curve, column] * scale
+    paper = table["paper"][curve, column] * scale
+    language = table["modality"].index("language")
+    language_mean = float(table["mean"][language, column] * scale)
+    language_sd = float(table["sd"][language, column] * scale)
+    paper_language = float(table["paper"][language, column] * scale)
+    return {
+        "label": label, "mean": mean, "low": mean - sd, "high": mean + sd,
+        "language": language_mean, "language_low": language_mean - language_sd,
+        "language_high": language_mean + language_sd,
+        "paper_known": ~np.isnan(paper), "paper": paper,
+        "paper_language": None if np.isnan(paper_language) else paper_language,
+    }
+
+
+def figure_title(table):
+    surrogate = " — vision from a SURROGATE CNN" if table["vision_source"] == "surrogate" else ""
+    return (f"Bayesian fusion on {table['images']} test images{surrogate}\n"
+            f"vision: {table['vision_label']}; language: {table['language_model']}; "
+            f"mean ± sd over {table['repeats']} draws of words")
+
+
+def fusion_figure_data(table):
+    """What the figure draws, in the units of its axes (percent, levels): per metric the curve
+    over m words with its ±1 sd band, the language-only level and band, the paper's values."""
+    modality = table["modality"]
+    fused = [i for i, name in enumerate(modality) if name.startswith("VL-")]
+    curve = [modality.index("vision")] + fused  # m = 0 is vision alone
+    return {
+        "words": np.array([0] + [int(table["words"][i]) for i in fused]),
+        "panels": [panel_data(table, curve, label, column, scale) for label, column, scale in PANELS],
+        "title": figure_title(table),
+    }
+
+
+def draw_panel(axis, words, panel):
+    axis.fill_between(words, panel["low"], panel["high"], color="tab:blue", alpha=0.25, linewidth=0)
+    axis.plot(words, panel["mean"], "o-", color="tab:blue", label="vision + m words (measured, ±1 sd)")
+    axis.axhspan(panel["language_low"], panel["language_high"], color="tab:orange", alpha=0.15)
+    axis.axhline(panel["language"], color="tab:orange", linestyle="--", label="language only, 1 word (±1 sd)")
+    known = panel["paper_known"]
+    axis.plot(words[known], panel["paper"][known], "s", color="black", fillstyle="none", markersize=7,
+              label="paper, Table III")
+    if panel["paper_language"] is not None:
+        axis.axhline(panel["paper_language"], color="black", linestyle=":", linewidth=1, label="paper, language only")
+    axis.set_xticks(words)
+    axis.set_xlabel("words said by the human, m (0 = vision alone)")
+    axis.set_ylabel(panel["label"])
+    axis.grid(alpha=0.3)
+
+
+def draw_fusion(data):
+    """The figure of `fusion_figure_data`: one panel per metric, one legend below them."""
+    figure, axes = plt.subplots(1, len(data["panels"]), figsize=(14, 4.4), constrained_layout=True)
+    for axis, panel in zip(axes, data["panels"]):
+        draw_panel(axis, data["words"], panel)
+    handles, labels = axes[0].get_legend_handles_labels()
+    figure.legend(handles, labels, fontsize=9, loc="lower center", ncol=len(labels), bbox_to_anchor=(0.5, -0.01))
+    figure.get_layout_engine().set(rect=(0, 0.07, 1, 0.93))  # room for the legend below the panels
+    figure.suptitle(data["title"], fontsize=11)
+    return figure
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--table", default=os.path.join(perception_directory(), "fusion_table.h5"))
     parser.add_argument("--out", default=os.path.join(perception_directory(), "fusion_vs_words.png"))
     arguments = parser.parse_args()
-    table = read_table(arguments.table)
-
-    modality = table["modality"]
-    vision = modality.index("vision")
-    language = modality.index("language")
-    fused = [i for i, name in enumerate(modality) if name.startswith("VL-")]
-    curve = [vision] + fused  # m = 0 is vision alone
-    words = np.array([0] + [int(table["words"][i]) for i in fused])
-
-    figure, axes = plt.subplots(1, 3, figsize=(14, 4.4), constrained_layout=True)
-    for axis, (label, column, scale) in zip(axes, PANELS):
-        mean = table["mean"][curve, column] * scale
-        sd = table["sd"][curve, column] * scale
-        axis.fill_between(words, mean - sd, mean + sd, color="tab:blue", alpha=0.25, linewidth=0)
-        axis.plot(words, mean, "o-", color="tab:blue", label="vision + m words (measured, ±1 sd)")
-        language_mean = table["mean"][language, column] * scale
-        language_sd = table["sd"][language, column] * scale
-        axis.axhspan(language_mean - language_sd, language_mean + language_sd, color="tab:orange", alpha=0.15)
-        axis.axhline(language_mean, color="tab:orange", linestyle="--", label="language only, 1 word (±1 sd)")
-        paper = table["paper"][curve, column] * scale
-        known = ~np.isnan(paper)
-        axis.plot(words[known], paper[known], "s", color="black", fillstyle="none", markersize=7,
-                  label="paper, Table III")
-        paper_language = table["paper"][language, column] * scale
-        if not np.isnan(paper_language):
-            axis.axhline(paper_language, color="black", linestyle=":", linewidth=1, label="paper, language only")
-        axis.set_xticks(words)
-        axis.set_xlabel("words said by the human, m (0 = vision alone)")
-        axis.set_ylabel(label)
-        axis.grid(alpha=0.3)
-    handles, labels = axes[0].get_legend_handles_labels()
-    figure.legend(handles, labels, fontsize=9, loc="lower center", ncol=len(labels), bbox_to_anchor=(0.5, -0.01))
-    figure.get_layout_engine().set(rect=(0, 0.07, 1, 0.93))  # room for the legend below the panels
-    surrogate = " — vision from a SURROGATE CNN" if table["vision_source"] == "surrogate" else ""
-    figure.suptitle(
-        f"Bayesian fusion on {table['images']} test images{surrogate}\n"
-        f"vision: {table['vision_label']}; language: {table['language_model']}; "
-        f"mean ± sd over {table['repeats']} draws of words", fontsize=11)
+    figure = draw_fusion(fusion_figure_data(read_table(arguments.table)))
     os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
     temporary = arguments.out + ".tmp.png"
     figure.savefig(temporary, dpi=130)

@@ -33,7 +33,7 @@ def vision_panel(path):
         title = f"vision $l_V$ — SURROGATE CNN like {like}".rstrip()
     else:
         title = "vision $l_V$ — imported CNN outputs"
-    return matrix, title, folds, "$y_V$"
+    return {"matrix": matrix, "title": title, "folds": folds, "estimate": "$y_V$"}
 
 
 def language_panel(path):
@@ -41,10 +41,18 @@ def language_panel(path):
         matrix = cache["likelihood/mean"][...]
         folds = int(cache["likelihood"].attrs["folds"])
         model = text_attribute(cache["model"], "name")
-    return matrix, f"language $l_L$ — {model}", folds, "$y_L$"
+    return {"matrix": matrix, "title": f"language $l_L$ — {model}", "folds": folds, "estimate": "$y_L$"}
 
 
-def draw(axis, matrix, title, folds, estimate, top):
+def likelihood_figure_data(vision_path, language_path):
+    """What the figure draws: each cache's mean likelihood as stored (rows: estimate i, columns:
+    true level d) and the top of the one colour scale both panels share."""
+    panels = [vision_panel(vision_path), language_panel(language_path)]
+    return {"panels": panels, "top": max(float(panel["matrix"].max()) for panel in panels)}
+
+
+def draw_panel(axis, panel, top):
+    matrix = panel["matrix"]
     image = axis.imshow(matrix, cmap="viridis", vmin=0, vmax=top, origin="upper")
     for i in range(5):
         for d in range(5):
@@ -55,9 +63,20 @@ def draw(axis, matrix, title, folds, estimate, top):
     axis.set_xticks(range(5), LEVELS)
     axis.set_yticks(range(5), LEVELS)
     axis.set_xlabel("true danger $D$")
-    axis.set_ylabel(f"estimate {estimate}")
-    axis.set_title(f"{title}\n{folds}-fold over train+val scenes", fontsize=10)
+    axis.set_ylabel(f"estimate {panel['estimate']}")
+    axis.set_title(f"{panel['title']}\n{panel['folds']}-fold over train+val scenes", fontsize=10)
     return image
+
+
+def draw_likelihoods(data):
+    """The figure of `likelihood_figure_data`: one annotated heatmap per cache."""
+    panels = data["panels"]
+    figure, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.6), constrained_layout=True)
+    for axis, panel in zip(np.atleast_1d(axes), panels):
+        image = draw_panel(axis, panel, data["top"])
+        figure.colorbar(image, ax=axis, shrink=0.8, label="$p(y = i \\mid D = d)$")
+    figure.suptitle("Sensing likelihoods (rows: estimate, columns: truth; each column sums to 1)", fontsize=11)
+    return figure
 
 
 def main():
@@ -67,14 +86,7 @@ def main():
     parser.add_argument("--language", default=os.path.join(directory, "language_cache.h5"))
     parser.add_argument("--out", default=os.path.join(directory, "likelihoods.png"))
     arguments = parser.parse_args()
-
-    panels = [vision_panel(arguments.vision), language_panel(arguments.language)]
-    figure, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.6), constrained_layout=True)
-    top = max(float(panel[0].max()) for panel in panels)  # one colour scale for both panels
-    for axis, panel in zip(np.atleast_1d(axes), panels):
-        image = draw(axis, *panel, top)
-        figure.colorbar(image, ax=axis, shrink=0.8, label="$p(y = i \\mid D = d)$")
-    figure.suptitle("Sensing likelihoods (rows: estimate, columns: truth; each column sums to 1)", fontsize=11)
+    figure = draw_likelihoods(likelihood_figure_data(arguments.vision, arguments.language))
     os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
     temporary = arguments.out + ".tmp.png"
     figure.savefig(temporary, dpi=130)
