@@ -1,5 +1,8 @@
-"""Tests of analysis/plot_likelihoods.py and analysis/plot_fusion.py on small files written here
-in the documented layouts (docs/data-formats.md): PNGs appear, a foreign file is refused."""
+"""Tests of the analysis scripts on small files written here in the documented layouts
+(docs/data-formats.md): the likelihood heatmaps, the fusion curves, the success-rate figure
+(synthetic results.h5 cells) and the mission map (a synthetic `hazsim run --json` trace). Each test
+checks the numbers the Figure draws against the numbers in the file, so that a script plotting
+zeros, the wrong column or a transposed matrix fails; PNGs appear; a foreign file is refused."""
 
 import json
 import os
@@ -11,13 +14,20 @@ import unittest
 import h5py
 import numpy as np
 
-ANALYSIS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "analysis")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_checks import (ANALYSIS, analysis_module, axes_by_gid, check_map_figure,  # noqa: E402
+                         errorbar_data, legend_texts)
+
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
-def write_likelihood(group, diagonal):
-    mean = np.full((5, 5), (1 - diagonal) / 4)
-    np.fill_diagonal(mean, diagonal)
+def column_stochastic(seed):
+    """A 5 × 5 likelihood with no symmetry, so that a transposed heatmap shows."""
+    columns = np.random.default_rng(seed).dirichlet(np.ones(5), size=5)
+    return columns.T  # rows: estimate i, columns: true level d
+
+
+def write_likelihood(group, mean):
     group["mean"] = mean
     group["per_fold"] = np.stack([mean, mean])
     group["counts"] = np.ones((2, 5, 5), dtype=np.uint64)
@@ -25,27 +35,30 @@ def write_likelihood(group, diagonal):
     group.attrs["truth"] = "mode"
 
 
-def write_vision_cache(path, source="surrogate"):
+def write_vision_cache(path, mean, source="surrogate"):
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-vision-cache"
         f.attrs["version"] = np.int64(1)
         f.attrs["source"] = source
         f.attrs["source_detail"] = "test"
         f.attrs["source_parameters"] = json.dumps({"like": "VGG-13"}) if source == "surrogate" else "{}"
-        write_likelihood(f.create_group("likelihood"), 0.5)
+        write_likelihood(f.create_group("likelihood"), mean)
 
 
-def write_language_cache(path):
+def write_language_cache(path, mean):
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-language-cache"
         f.attrs["version"] = np.int64(1)
-        write_likelihood(f.create_group("likelihood"), 0.4)
+        write_likelihood(f.create_group("likelihood"), mean)
         f.create_group("model").attrs["name"] = "SVM-rbf"
 
 
+FUSION_MODALITIES = ["vision", "language"] + [f"VL-{m}" for m in range(1, 11)]
+
+
 def write_fusion_table(path):
-    modality = ["vision", "language"] + [f"VL-{m}" for m in range(1, 11)]
-    rows = len(modality)
+    rows = len(FUSION_MODALITIES)
+    rng = np.random.default_rng(3)
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-fusion-table"
         f.attrs["version"] = np.int64(1)
@@ -54,13 +67,57 @@ def write_fusion_table(path):
         f.attrs["vision_source"] = "surrogate"
         f.attrs["vision_label"] = "surrogate CNN like VGG-13"
         f.attrs["language_model"] = "SVM-rbf"
-        f.create_dataset("modality", data=modality, dtype=h5py.string_dtype())
+        f.create_dataset("modality", data=FUSION_MODALITIES, dtype=h5py.string_dtype())
         f["words"] = np.array([0, 1] + list(range(1, 11)), dtype=np.int32)
-        f["mean"] = np.linspace(0.4, 0.6, rows * 3).reshape(rows, 3)
-        f["sd"] = np.full((rows, 3), 0.02)
+        f["mean"] = rng.uniform(0.3, 0.9, (rows, 3))
+        f["sd"] = rng.uniform(0.01, 0.05, (rows, 3))
         paper = np.full((rows, 3), np.nan)
-        paper[:7] = [[0.475, 1.24, 0.792]] * 7
+        paper[:7] = rng.uniform(0.4, 0.8, (7, 3))
         f["paper"] = paper
+
+
+def cells_of(planners, taus):
+    """(planner, modality, τ) per cell in the sweep's order: planner, modality, then τ."""
+    return [(planner, modality, tau) for planner, modalities in planners for modality in modalities for tau in taus]
+
+
+def write_results(path, planners, taus=(1, 2, 3), surrogate=True, baseline="shortest-path", runs=250, seed=5):
+    """A results.h5 with only what plot_success_rate.py reads: per-cell rates with asymmetric
+    intervals and paired differences, all different, so that each drawn number has one source."""
+    cells = cells_of(planners, taus)
+    rng = np.random.default_rng(seed)
+    count = len(cells)
+    rate = rng.uniform(0.1, 0.8, count)
+    low = rate - rng.uniform(0.01, 0.05, count)
+    high = rate + rng.uniform(0.06, 0.12, count)  # never centred: a marker at the centre would fail
+    base = np.full(count, -1, dtype=np.int64)
+    for c, (planner, _, tau) in enumerate(cells):
+        if baseline and planner != baseline:
+            base[c] = next(i for i, cell in enumerate(cells) if cell[0] == baseline and cell[2] == tau)
+    difference = np.where(base >= 0, rng.uniform(-0.1, 0.3, count), 0.0)
+    difference_low = np.where(base >= 0, difference - rng.uniform(0.01, 0.04, count), 0.0)
+    difference_high = np.where(base >= 0, difference + rng.uniform(0.05, 0.09, count), 0.0)
+    with h5py.File(path, "w") as f:
+        f.attrs["filetype"] = "hazsim-results"
+        f.attrs["version"] = np.int64(1)
+        f.attrs["scenario_name"] = "synthetic-escape"
+        f.attrs["runs"] = np.int64(runs)
+        f.attrs["vision_is_surrogate"] = np.int64(1 if surrogate else 0)
+        group = f.create_group("cells")
+        group.create_dataset("planner", data=[c[0] for c in cells], dtype=h5py.string_dtype())
+        group.create_dataset("modality", data=[c[1] for c in cells], dtype=h5py.string_dtype())
+        group["tau"] = np.array([c[2] for c in cells], dtype=np.int32)
+        for name, values in (("rate", rate), ("ci_low", low), ("ci_high", high), ("difference", difference),
+                             ("difference_ci_low", difference_low), ("difference_ci_high", difference_high)):
+            group[name] = values
+        group["baseline"] = base
+    return {"cells": cells, "rate": rate, "low": low, "high": high, "baseline": base, "difference": difference,
+            "difference_low": difference_low, "difference_high": difference_high}
+
+
+FOUR_CURVES = [("risk-aware", ["no-sensor", "vision", "VL-3"]), ("shortest-path", ["no-sensor"])]
+TEN_CURVES = [("risk-aware", ["no-sensor", "vision", "L-1", "VL-1", "VL-2", "VL-3", "VL-5", "VL-10", "oracle"]),
+              ("shortest-path", ["no-sensor"])]
 
 
 def run_script(name, *arguments):
@@ -80,22 +137,258 @@ class PlotTest(unittest.TestCase):
             self.assertEqual(png.read(8), PNG_MAGIC)
         self.assertGreater(os.path.getsize(path), 20000)
 
-    def test_likelihood_heatmaps(self):
-        write_vision_cache(self.path("v.h5"))
-        write_language_cache(self.path("l.h5"))
+
+class LikelihoodPlot(PlotTest):
+    def test_the_heatmaps_draw_the_cached_matrices_unchanged(self):
+        vision, language = column_stochastic(1), column_stochastic(2)
+        write_vision_cache(self.path("v.h5"), vision)
+        write_language_cache(self.path("l.h5"), language)
+        plot = analysis_module("plot_likelihoods")
+        figure = plot.draw_likelihoods(plot.likelihood_figure_data(self.path("v.h5"), self.path("l.h5")))
+        heatmaps = [axis for axis in figure.axes if axis.images]
+        self.assertEqual(len(heatmaps), 2)
+        top = max(vision.max(), language.max())
+        for axis, matrix in zip(heatmaps, (vision, language)):
+            image = axis.images[0]
+            np.testing.assert_array_equal(image.get_array(), matrix)  # row i = estimate, column d = truth
+            self.assertEqual(image.get_clim(), (0, top))  # one colour scale for both
+            self.assertIn("estimate", axis.get_ylabel())
+            self.assertIn("true danger", axis.get_xlabel())
+            printed = {(round(t.get_position()[1]), round(t.get_position()[0])): t.get_text() for t in axis.texts}
+            self.assertEqual(printed, {(i, d): f"{matrix[i, d]:.2f}" for i in range(5) for d in range(5)})
+        self.assertIn("SURROGATE CNN like VGG-13", heatmaps[0].get_title())
+        self.assertIn("SVM-rbf", heatmaps[1].get_title())
+
+    def test_the_png_is_written(self):
+        write_vision_cache(self.path("v.h5"), column_stochastic(1))
+        write_language_cache(self.path("l.h5"), column_stochastic(2))
         result = run_script("plot_likelihoods.py", "--vision", self.path("v.h5"), "--language", self.path("l.h5"),
                             "--out", self.path("out/likelihoods.png"))
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assert_png(self.path("out/likelihoods.png"))
 
-    def test_fusion_curves(self):
+
+class FusionPlot(PlotTest):
+    def test_the_curves_bands_and_marks_are_the_table_s_numbers(self):
+        write_fusion_table(self.path("t.h5"))
+        with h5py.File(self.path("t.h5"), "r") as f:
+            mean, sd, paper = f["mean"][...], f["sd"][...], f["paper"][...]
+        plot = analysis_module("plot_fusion")
+        figure = plot.draw_fusion(plot.fusion_figure_data(plot.read_table(self.path("t.h5"))))
+        curve = [0] + list(range(2, 12))  # vision, then VL-1 … VL-10
+        words = np.arange(11)
+        language = 1
+        for axis, (_, column, scale) in zip(figure.axes, plot.PANELS):
+            lines = {line.get_label(): line for line in axis.get_lines()}
+            measured = lines["vision + m words (measured, ±1 sd)"]
+            np.testing.assert_array_equal(measured.get_xdata(), words)
+            np.testing.assert_allclose(measured.get_ydata(), mean[curve, column] * scale, rtol=1e-12)
+            band = axis.collections[0].get_paths()[0].vertices
+            for m in words:
+                at = band[np.isclose(band[:, 0], m)][:, 1]
+                self.assertAlmostEqual(at.min(), (mean[curve[m], column] - sd[curve[m], column]) * scale, places=9)
+                self.assertAlmostEqual(at.max(), (mean[curve[m], column] + sd[curve[m], column]) * scale, places=9)
+            level = lines["language only, 1 word (±1 sd)"]
+            np.testing.assert_allclose(level.get_ydata(), [mean[language, column] * scale] * 2, rtol=1e-12)
+            span = axis.patches[0].get_xy()[:, 1]
+            self.assertAlmostEqual(span.min(), (mean[language, column] - sd[language, column]) * scale, places=9)
+            self.assertAlmostEqual(span.max(), (mean[language, column] + sd[language, column]) * scale, places=9)
+            marks = lines["paper, Table III"]
+            known = ~np.isnan(paper[curve, column])
+            np.testing.assert_array_equal(marks.get_xdata(), words[known])
+            np.testing.assert_allclose(marks.get_ydata(), paper[curve, column][known] * scale, rtol=1e-12)
+            np.testing.assert_allclose(lines["paper, language only"].get_ydata(),
+                                       [paper[language, column] * scale] * 2, rtol=1e-12)
+        self.assertIn("SURROGATE", figure._suptitle.get_text())
+
+    def test_the_png_is_written(self):
         write_fusion_table(self.path("t.h5"))
         result = run_script("plot_fusion.py", "--table", self.path("t.h5"), "--out", self.path("fusion.png"))
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assert_png(self.path("fusion.png"))
 
+
+class SuccessRatePlot(PlotTest):
+    def figure(self, planners, **options):
+        expected = write_results(self.path("results.h5"), planners, **options)
+        plot = analysis_module("plot_success_rate")
+        data = plot.success_rate_figure_data(plot.read_cells(self.path("results.h5")))
+        return plot.draw_success_rate(data), data, expected
+
+    @staticmethod
+    def key_cells(expected, key):
+        return [c for c, cell in enumerate(expected["cells"]) if cell[:2] == key]
+
+    def assert_curve(self, marker_x, marker_y, bar_x, bottom, top, values, lows, highs):
+        """Markers on their bars (same x, one offset per curve), values and bars from the file."""
+        np.testing.assert_array_equal(bar_x, marker_x)
+        np.testing.assert_allclose(marker_y, 100 * values, rtol=1e-12)
+        np.testing.assert_allclose(bottom, 100 * lows, rtol=1e-12)
+        np.testing.assert_allclose(top, 100 * highs, rtol=1e-12)
+
+    def test_markers_sit_on_their_intervals_and_curves_are_dodged_together(self):
+        figure, data, expected = self.figure(FOUR_CURVES)
+        (rate_axis,) = axes_by_gid(figure, "rate:")
+        keys = [(planner, modality) for planner, modalities in FOUR_CURVES for modality in modalities]
+        self.assertEqual(len(rate_axis.containers), len(keys))
+        offsets = []
+        for container, key in zip(rate_axis.containers, keys):
+            cells = self.key_cells(expected, key)
+            marker_x, marker_y, bar_x, bottom, top = errorbar_data(container)
+            self.assert_curve(marker_x, marker_y, bar_x, bottom, top, expected["rate"][cells],
+                              expected["low"][cells], expected["high"][cells])
+            offset = marker_x - np.array([1, 2, 3])
+            self.assertTrue(np.allclose(offset, offset[0]), "one horizontal offset per curve")
+            offsets.append(offset[0])
+        self.assertEqual(len(set(np.round(offsets, 9))), len(keys), "curves are spread apart")
+        for curve, container in zip(data["facets"][0]["curves"], rate_axis.containers):
+            np.testing.assert_array_equal(errorbar_data(container)[0], curve["x"])  # drawn from the data function
+
+    def test_one_legend_entry_per_curve(self):
+        figure, _, _ = self.figure(FOUR_CURVES)
+        (rate_axis,) = axes_by_gid(figure, "rate:")
+        (gain_axis,) = axes_by_gid(figure, "gain:")
+        legend = legend_texts(gain_axis) or legend_texts(rate_axis)
+        self.assertEqual(legend, ["no-sensor", "vision", "VL-3", "shortest-path (baseline)"])
+        self.assertEqual(len(legend), len(rate_axis.containers))
+        self.assertEqual(figure.legends, [])  # no other legend speaks for these curves
+
+    def test_the_gain_panel_draws_the_paired_differences_and_their_intervals(self):
+        figure, _, expected = self.figure(FOUR_CURVES)
+        (rate_axis,) = axes_by_gid(figure, "rate:")
+        (gain_axis,) = axes_by_gid(figure, "gain:")
+        compared = [("risk-aware", m) for m in FOUR_CURVES[0][1]]  # the baseline itself has no gain
+        self.assertEqual(len(gain_axis.containers), len(compared))
+        for container, rate_container, key in zip(gain_axis.containers, rate_axis.containers, compared):
+            cells = self.key_cells(expected, key)
+            marker_x, marker_y, bar_x, bottom, top = errorbar_data(container)
+            self.assert_curve(marker_x, marker_y, bar_x, bottom, top, expected["difference"][cells],
+                              expected["difference_low"][cells], expected["difference_high"][cells])
+            np.testing.assert_array_equal(marker_x, errorbar_data(rate_container)[0])  # same offset as its rate
+        zero = [line for line in gain_axis.get_lines() if list(line.get_ydata()) == [0.0, 0.0]]
+        self.assertEqual(len(zero), 1, "a zero line")
+
+    def test_facets_per_planner_when_more_than_8_curves(self):
+        figure, data, _ = self.figure(TEN_CURVES)
+        rates, gains = axes_by_gid(figure, "rate:"), axes_by_gid(figure, "gain:")
+        self.assertEqual(len(rates), 2)  # 9 risk-aware curves: 4 + 5, each with the baseline
+        self.assertEqual(len(gains), 2)
+        seen = []
+        for rate_axis, gain_axis in zip(rates, gains):
+            legend = legend_texts(gain_axis)
+            self.assertLessEqual(len(rate_axis.containers), 8)
+            self.assertEqual(len(legend), len(rate_axis.containers))
+            self.assertEqual(legend[-1], "shortest-path (baseline)")  # the reference in every facet
+            self.assertEqual(len(gain_axis.containers), len(legend) - 1)
+            self.assertIn("risk-aware", rate_axis.get_title())
+            seen += legend[:-1]
+        self.assertEqual(seen, TEN_CURVES[0][1])  # each curve in exactly one facet
+
+    def test_facets_name_their_planner_and_eight_curves_stay_in_one_panel(self):
+        figure, _, _ = self.figure([("risk-aware", ["no-sensor", "vision", "VL-1", "VL-2"]),
+                                    ("cautious", ["no-sensor", "vision", "VL-1", "VL-2"]),
+                                    ("shortest-path", ["no-sensor"])])
+        self.assertEqual([axis.get_title() for axis in axes_by_gid(figure, "rate:")], ["risk-aware", "cautious"])
+        figure, _, _ = self.figure([("risk-aware", ["no-sensor", "vision", "VL-1"]),
+                                    ("cautious", ["no-sensor", "vision", "VL-1", "VL-2"]),
+                                    ("shortest-path", ["no-sensor"])])
+        (rate_axis,) = axes_by_gid(figure, "rate:")
+        labels = legend_texts(axes_by_gid(figure, "gain:")[0])
+        self.assertEqual(len(rate_axis.containers), 8)
+        self.assertIn("cautious VL-2", labels)  # one panel with two planners names both in its labels
+        self.assertEqual(len(set(labels)), 8)
+
+    def test_the_title_names_scenario_runs_and_a_surrogate(self):
+        figure, _, _ = self.figure(FOUR_CURVES, runs=250, surrogate=True)
+        title = figure._suptitle.get_text()
+        self.assertIn("synthetic-escape", title)
+        self.assertIn("250 runs per point", title)
+        self.assertIn("SURROGATE", title)
+        figure, _, _ = self.figure(FOUR_CURVES, surrogate=False)
+        self.assertNotIn("SURROGATE", figure._suptitle.get_text())
+
+    def test_without_a_baseline_there_is_no_gain_panel(self):
+        figure, _, _ = self.figure(FOUR_CURVES, baseline="")
+        self.assertEqual(axes_by_gid(figure, "gain:"), [])
+        (rate_axis,) = axes_by_gid(figure, "rate:")
+        self.assertEqual(legend_texts(rate_axis), ["risk-aware no-sensor", "risk-aware vision", "risk-aware VL-3",
+                                                   "shortest-path no-sensor"])
+
+    def test_the_png_is_written(self):
+        write_results(self.path("results.h5"), TEN_CURVES)
+        result = run_script("plot_success_rate.py", self.path("results.h5"), "--out", self.path("rate.png"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(self.path("rate.png"))
+
+
+def synthetic_trace(decisions=9, stranded=True):
+    """A mission on a 3 × 4 grid walking v0 → v1 → … with random ŝ and observed flags per decision;
+    the last decision finds no way out."""
+    rng = np.random.default_rng(11)
+    count = 12
+    ids = [f"v{i}" for i in range(count)]
+    vertices = [{"id": ids[i], "x": float(i % 3) * 4.0, "y": float(i // 3) * 3.0, "exit": i == count - 1,
+                 "survival": float(rng.uniform())} for i in range(count)]
+    links = [[ids[i], ids[i + 1]] for i in range(count - 1)]
+    path = ids[:decisions]
+    observed = np.zeros(count, dtype=int)
+    steps = []
+    for k in range(decisions):
+        observed[k + 1] = 1
+        observed[rng.integers(0, count)] = 1
+        chosen = None if stranded and k == decisions - 1 else ids[k + 1]
+        steps.append({"step": k, "time": 2.5 * k, "vertex": ids[k], "chosen": chosen,
+                      "survival": [float(s) for s in rng.uniform(size=count)],
+                      "observed": [int(o) for o in observed]})
+    return {"scenario": "grid", "planner": "risk-aware", "modality": "VL-2", "tau": 3, "run": 4,
+            "vision_source": "surrogate",
+            "record": {"end": "stranded" if stranded else "exit", "success": not stranded, "steps": decisions - 1,
+                       "replans": decisions, "time": 2.5 * (decisions - 1), "path_length": 4.0 * (decisions - 1),
+                       "final_vertex": path[-1]},
+            "vertices": vertices, "links": links, "start": ids[0], "path": path, "events": [], "decisions": steps}
+
+
+class MapPlot(PlotTest):
+    def test_decision_panels_colour_vertices_by_the_trace_s_survival(self):
+        trace = synthetic_trace()
+        plot = analysis_module("plot_map")
+        data = plot.map_figure_data(trace)
+        self.assertEqual([panel["kind"] for panel in data["panels"]], ["decision"] * 6 + ["truth"])
+        shown = [panel["step"] for panel in data["panels"][:-1]]
+        self.assertEqual((shown[0], shown[-1]), (0, 8))  # spread over the mission, both ends included
+        check_map_figure(self, plot.draw_map(data), trace, shown)
+        self.assertIn("no way to an exit", data["panels"][-2]["title"])
+
+    def test_one_chosen_step(self):
+        trace = synthetic_trace()
+        plot = analysis_module("plot_map")
+        data = plot.map_figure_data(trace, step=3)
+        check_map_figure(self, plot.draw_map(data), trace, [3])
+        self.assertEqual(data["panels"][0]["path"], ["v0", "v1", "v2", "v3"])  # the path so far
+        with open(self.path("trace.json"), "w", encoding="utf-8") as handle:
+            json.dump(trace, handle)
+        result = run_script("plot_map.py", self.path("trace.json"), "--step", "3", "--out", self.path("map.png"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(self.path("map.png"))
+        result = run_script("plot_map.py", self.path("trace.json"), "--step", "30", "--out", self.path("x.png"))
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("no decision at step 30 (the mission's decisions are at steps 0..8)", result.stderr)
+        self.assertFalse(os.path.exists(self.path("x.png")))
+
+    def test_a_trace_without_decisions_is_refused_in_one_line(self):
+        trace = synthetic_trace()
+        del trace["decisions"]
+        with open(self.path("old.json"), "w", encoding="utf-8") as handle:
+            json.dump(trace, handle)
+        result = run_script("plot_map.py", self.path("old.json"), "--out", self.path("x.png"))
+        self.assertEqual(result.returncode, 2)
+        self.assertEqual(result.stderr.count("\n"), 1)
+        self.assertIn("no 'decisions'", result.stderr)
+
+
+class ForeignFiles(PlotTest):
     def test_a_foreign_or_missing_file_is_one_line_and_status_2(self):
-        write_language_cache(self.path("l.h5"))
+        write_language_cache(self.path("l.h5"), column_stochastic(2))
         result = run_script("plot_likelihoods.py", "--vision", self.path("l.h5"), "--language", self.path("l.h5"),
                             "--out", self.path("x.png"))
         self.assertEqual(result.returncode, 2)
