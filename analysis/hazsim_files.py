@@ -38,9 +38,19 @@ def text_attribute(handle, name, default=""):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
+# The repository: this file's directory is its analysis/ folder.
+REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def results_directory():
+    """`$HAZSIM_RESULTS`, else `results` in the repository, whatever the working directory
+    (paths.hpp's rule: hazsim's default is `results` in the source tree it was built from)."""
+    return os.environ.get("HAZSIM_RESULTS") or os.path.join(REPOSITORY, "results")
+
+
 def perception_directory():
-    """`$HAZSIM_RESULTS/perception`, else `results/perception` (paths.hpp's rule)."""
-    return os.path.join(os.environ.get("HAZSIM_RESULTS", "results"), "perception")
+    """`<results>/perception`: the perception caches and tables."""
+    return os.path.join(results_directory(), "perception")
 
 
 def run(main):

@@ -106,6 +106,26 @@ class PlotTest(unittest.TestCase):
         self.assertIn("none.h5: no such file", missing.stderr)
         self.assertFalse(os.path.exists(self.path("x.png")) or os.path.exists(self.path("y.png")))
 
+    def test_default_locations_do_not_depend_on_the_working_directory(self):
+        # Without $HAZSIM_RESULTS: results/perception in the repository, from any directory.
+        environment = {k: v for k, v in os.environ.items() if k != "HAZSIM_RESULTS"}
+        probe = ("import sys; sys.path.insert(0, sys.argv[1]); import hazsim_files; "
+                 "print(hazsim_files.perception_directory())")
+        found = subprocess.run([sys.executable, "-c", probe, ANALYSIS], capture_output=True, text=True,
+                               cwd=self.directory.name, env=environment)
+        self.assertEqual(found.returncode, 0, found.stderr)
+        repository = os.path.dirname(os.path.abspath(ANALYSIS))
+        self.assertEqual(found.stdout.strip(), os.path.join(repository, "results", "perception"))
+        # $HAZSIM_RESULTS overrides it.
+        perception = self.path("elsewhere/perception")
+        os.makedirs(perception)
+        write_fusion_table(os.path.join(perception, "fusion_table.h5"))
+        result = subprocess.run([sys.executable, os.path.join(ANALYSIS, "plot_fusion.py")], capture_output=True,
+                                text=True, cwd=self.directory.name,
+                                env=dict(environment, HAZSIM_RESULTS=self.path("elsewhere")))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(os.path.join(perception, "fusion_vs_words.png"))
+
 
 if __name__ == "__main__":
     unittest.main()

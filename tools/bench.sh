@@ -6,7 +6,7 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
-RESULTS="${HAZSIM_RESULTS:-results}"
+RESULTS="${HAZSIM_RESULTS:-$ROOT/results}" # hazsim's default: results/ in the source tree
 CACHE=${HAZSIM_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/hazsim}
 cd "$ROOT"
 

@@ -8,7 +8,7 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 HAZSIM="${HAZSIM_BUILD_DIR:-$ROOT/build}/hazsim"
 PYTHON=/usr/bin/python3 # Debian's, with h5py and matplotlib
-RESULTS="${HAZSIM_RESULTS:-results}"
+RESULTS="${HAZSIM_RESULTS:-$ROOT/results}" # hazsim's default: results/ in the source tree
 cd "$ROOT"
 
 echo "== Dataset (hazsim data info)"

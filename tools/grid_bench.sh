@@ -8,7 +8,7 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
-RESULTS="${HAZSIM_RESULTS:-results}"
+RESULTS="${HAZSIM_RESULTS:-$ROOT/results}" # hazsim's default: results/ in the source tree
 ROWS=${GRID_ROWS:-316}
 COLS=${GRID_COLS:-317}
 RUNS=${GRID_RUNS:-10}

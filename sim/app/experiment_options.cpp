@@ -10,9 +10,9 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
   command.add_option("scenario", options.scenario, "scenario TOML file")->required();
   command.add_option("--dataset", options.files.dataset, "dataset file (default: dataset.h5 in the cache)");
   command.add_option("--language-cache", options.files.language_cache,
-                     "language cache (default: results/perception/language_cache.h5)");
+                     "language cache (default: <results>/perception/language_cache.h5)");
   command.add_option("--vision-cache", options.files.vision_cache,
-                     "vision cache (default: results/perception/vision_cache.h5)");
+                     "vision cache (default: <results>/perception/vision_cache.h5)");
   command.add_option("--plugin", options.plugins, "a planner plug-in library to load (repeatable)");
   command.add_option("--threads", options.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 4096));

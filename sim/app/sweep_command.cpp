@@ -197,7 +197,7 @@ void add_sweep_command(CLI::App& app) {
   auto* command = app.add_subcommand("sweep", "Run every (planner, modality, τ) cell of a scenario; write "
                                               "results.h5, summary.csv and summary.md");
   add_experiment_options(*command, options->experiment);
-  command->add_option("--out", options->output, "output directory (default: results/<scenario name>)");
+  command->add_option("--out", options->output, "output directory (default: <results>/<scenario name>)");
   command->add_option("--runs", options->runs, "override the scenario's number of runs")->check(CLI::PositiveNumber);
   command->add_option("--block-runs", options->block_runs, "runs per block written (default: about 1/20 of the runs)")
       ->check(CLI::PositiveNumber);

@@ -81,7 +81,9 @@ fs::path results_directory() {
   if (auto explicit_results = environment("HAZSIM_RESULTS")) {
     return *explicit_results;
   }
-  return "results";
+  // Beside the sources, not in the working directory: the caches are found (and reused) whichever
+  // directory a command is started from.
+  return source_directory() / "results";
 }
 
 fs::path perception_directory() { return results_directory() / "perception"; }

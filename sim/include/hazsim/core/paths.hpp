@@ -39,7 +39,8 @@ std::filesystem::path default_dataset_file();       //!< the imported dataset (H
 std::filesystem::path default_embedding_store();    //!< GloVe 6B-100d as a hazsim store (HDF5)
 std::filesystem::path default_embedding_source();   //!< the JSON unpacked from the npm package
 
-//! Where commands write their outputs: `$HAZSIM_RESULTS`, else `results` in the working directory.
+//! Where commands write their outputs and keep their caches: `$HAZSIM_RESULTS`, else `results` in
+//! the source tree (source_directory()), whatever the working directory.
 std::filesystem::path results_directory();
 //! `<results>/perception`: the perception caches, tables and plots.
 std::filesystem::path perception_directory();
