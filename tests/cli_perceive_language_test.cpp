@@ -13,6 +13,7 @@ namespace hazsim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 using testing::line_count;
 using testing::expect_one_line_error;
@@ -73,6 +74,25 @@ TEST(CliPerceiveLanguage, TableWritesCsvAndMarkdown) {
   EXPECT_THAT(csv, StartsWith("model,top1,rmse,off_by_1\n1-NN,"));
   EXPECT_EQ(line_count(csv), 9);
   EXPECT_THAT(read_file(directory / "language_table.md"), HasSubstr("| SVM-linear |"));
+  EXPECT_TRUE(std::filesystem::exists(directory / "language_table.h5"));
+
+  // Nothing changed: the stored table is printed again and the CSV rewritten from it.
+  std::filesystem::remove(directory / "language_table.csv");
+  const ProcessResult again = world.run({"perceive", "language", "--table", "--svm-cache-mb", "5"}); // speed only
+  ASSERT_EQ(again.exit_status, 0) << again.standard_error;
+  EXPECT_THAT(again.standard_output, StartsWith("language table: " + (directory / "language_table.h5").string() +
+                                                " up to date (inputs key "));
+  const auto table_of = [](const std::string& output) {
+    const auto begin = output.find("training tuples");
+    return output.substr(begin, output.find("\nwrote ") - begin);
+  };
+  EXPECT_EQ(table_of(again.standard_output), table_of(table.standard_output));
+  EXPECT_EQ(read_file(directory / "language_table.csv"), csv);
+  const ProcessResult reseeded = world.run({"perceive", "language", "--table", "--seed", "2"});
+  EXPECT_THAT(reseeded.standard_output, Not(HasSubstr("up to date")));
+  const ProcessResult forced = world.run({"perceive", "language", "--table", "--seed", "2", "--force"});
+  EXPECT_THAT(forced.standard_output, Not(HasSubstr("up to date")));
+  EXPECT_THAT(world.run({"perceive", "language", "--table", "--seed", "2"}).standard_output, HasSubstr("up to date"));
 }
 
 TEST(CliPerceiveLanguage, BadRequestsAreOneLineErrors) {

@@ -7,7 +7,6 @@
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/data/embeddings.hpp"
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
 #include "hazsim/data/keyword_text.hpp"
 #include "hazsim/language/language_perception.hpp"
 #include "hazsim/language/language_table.hpp"
@@ -18,7 +17,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <memory>
 
@@ -49,24 +47,29 @@ void print_counts(const std::array<LanguageSplitCounts, kSplitCount>& counts) {
   }
 }
 
-void run_table(const LanguageOptions& options, const Dataset& dataset, const EmbeddingStore& store) {
-  const auto start = std::chrono::steady_clock::now();
-  const KeywordFeatures features = keyword_features(dataset, store);
-  const LanguageTuples tuples = language_tuples(dataset, features);
-  print_counts(tuples.counts);
+void run_table(const LanguageOptions& options, const std::filesystem::path& dataset_file,
+               const std::filesystem::path& store_file) {
   ClassifierSettings settings;
   settings.svm_cache_mb = options.svm_cache_mb;
   settings.seed = options.seed;
-  const auto rows = measure_language_table(dataset, features, tuples, table_model_names(), settings);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const LanguageTableBuild build =
+      measure_or_reuse_language_table(Dataset::load(dataset_file), store_file, table_model_names(), settings,
+                                      paths::perception_directory(), options.force);
+  const LanguageTable& table = build.table;
+  if (!build.rebuilt) {
+    fmt::print("language table: {} up to date (inputs key {})\n", build.file.string(),
+               table.provenance.inputs_key.substr(0, 12));
+  }
+  print_counts(table.counts);
   fmt::print("\nTable II: fitted on the {} train tuples, evaluated on the {} test tuples against their ratings eta\n",
-             tuples.counts[0].used, tuples.counts[2].used);
-  fmt::print("{}", language_table_text(rows));
-  const std::filesystem::path directory = paths::perception_directory();
-  write_file_atomically(directory / "language_table.csv", language_table_csv(rows));
-  write_file_atomically(directory / "language_table.md", language_table_markdown(rows));
-  fmt::print("wrote {} and language_table.md ({:.1f} s, {} threads)\n", (directory / "language_table.csv").string(),
-             seconds, available_threads());
+             table.counts[0].used, table.counts[2].used);
+  fmt::print("{}", language_table_text(table.rows));
+  if (build.rebuilt) {
+    fmt::print("wrote {}, language_table.csv and language_table.md ({:.1f} s, {} threads)\n", build.file.string(),
+               build.seconds, available_threads());
+  } else {
+    fmt::print("wrote {} and language_table.md from it\n", build.csv.string());
+  }
 }
 
 LanguagePerceptionSettings settings_of(const LanguageOptions& options) {
@@ -133,7 +136,7 @@ void add_language(CLI::App& perceive) {
                   "--table measures Table II instead");
   command->add_flag("--table", options->table,
                     "fit the 8 Table II models on train, evaluate on test, print the table and write "
-                    "language_table.csv/.md to the perception directory");
+                    "language_table.h5/.csv/.md to the perception directory (reused while its inputs are unchanged)");
   command->add_option("--model", options->model, "the cache's classifier (1-NN, 3-NN, 5-NN, 11-NN, LR, SVM-linear, "
                                                  "SVM-poly, SVM-rbf)")
       ->capture_default_str();
@@ -152,12 +155,13 @@ void add_language(CLI::App& perceive) {
   command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--store", options->store, "embedding store (default: glove.6B.100d.h5 in the cache)");
   command->add_option("--out", options->output, "cache file (default: <results>/perception/language_cache.h5)");
-  command->add_flag("--force", options->force, "rebuild the cache even when it is up to date");
+  command->add_flag("--force", options->force, "rebuild the cache (with --table: measure the table) even when it is "
+                                                "up to date");
   command->callback([options] {
     const std::filesystem::path dataset_file = paths::dataset_file(options->dataset);
     const std::filesystem::path store_file = paths::embedding_store(options->store);
     if (options->table) {
-      run_table(*options, Dataset::load(dataset_file), EmbeddingStore::load(store_file));
+      run_table(*options, dataset_file, store_file);
     } else {
       run_cache(*options, dataset_file, store_file);
     }

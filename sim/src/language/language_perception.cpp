@@ -15,9 +15,6 @@
 namespace hazsim {
 namespace {
 
-// Raised whenever this module's code changes what a cache holds for the same inputs.
-constexpr int kLanguagePerceptionRevision = 2; // 2: libsvm-order kernels, k-NN tie order, LR tolerance 1e-4
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

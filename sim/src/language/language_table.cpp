@@ -1,8 +1,17 @@
 #include "hazsim/language/language_table.hpp"
 
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/hash.hpp"
 #include "hazsim/core/parallel_tasks.hpp"
+#include "hazsim/core/version.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/language/language_perception.hpp"
+#include "hazsim/language/language_table_file.hpp"
 
 #include <fmt/format.h>
+#include <libsvm/svm.h>
+#include <linear.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -79,6 +88,89 @@ std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, con
     rows[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
   return rows;
+}
+
+std::string language_table_inputs(const std::string& dataset_sha256, const std::string& embeddings_sha256,
+                                  std::span<const std::string> models, const ClassifierSettings& settings) {
+  ClassifierSettings table_settings = settings;
+  table_settings.probabilities = false; // as measure_language_table fits them
+  nlohmann::ordered_json json;
+  json["content"] = fmt::format("{} {}", kLanguageTableFiletype, kLanguageTableVersion);
+  json["hazsim"] = std::string(build_info().version);
+  json["revision"] = kLanguagePerceptionRevision;
+  json["dataset_sha256"] = dataset_sha256;
+  json["embeddings_sha256"] = embeddings_sha256;
+  json["fit"] = "train tuples";
+  json["score"] = "test tuples against their ratings";
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const std::string& model : models) {
+    // An unfitted model's parameters: its hyperparameters and the settings it was made with.
+    list.push_back({{"name", model},
+                    {"parameters", nlohmann::ordered_json::parse(make_classifier(model, table_settings)->parameters_json())}});
+  }
+  json["models"] = list;
+  // svm_cache_mb is left out: it changes the time a fit takes, never its result.
+  json["classifier"] = {{"seed", table_settings.seed}, {"probabilities", table_settings.probabilities}};
+  json["libsvm"] = LIBSVM_VERSION;
+  json["liblinear"] = LIBLINEAR_VERSION;
+  return json.dump();
+}
+
+std::string language_table_inputs_key(const std::string& dataset_sha256, const std::string& embeddings_sha256,
+                                      std::span<const std::string> models, const ClassifierSettings& settings) {
+  return sha256_bytes(language_table_inputs(dataset_sha256, embeddings_sha256, models, settings));
+}
+
+namespace {
+
+// The table in `file` when it holds one made from the inputs with this key; an unreadable file
+// counts as stale (it is measured again and replaced).
+std::optional<LanguageTable> current_table(const std::filesystem::path& file, const std::string& key) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error)) {
+    return std::nullopt;
+  }
+  try {
+    LanguageTable table = load_language_table(file);
+    return table.provenance.inputs_key == key ? std::optional<LanguageTable>(std::move(table)) : std::nullopt;
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+} // namespace
+
+LanguageTableBuild measure_or_reuse_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                   std::span<const std::string> models,
+                                                   const ClassifierSettings& settings,
+                                                   const std::filesystem::path& directory, bool force) {
+  const std::string embeddings_sha256 = embedding_source_sha256(store_file);
+  const std::string inputs = language_table_inputs(dataset.source_sha256(), embeddings_sha256, models, settings);
+  const std::string key = sha256_bytes(inputs);
+  LanguageTableBuild build;
+  build.file = directory / "language_table.h5";
+  build.csv = directory / "language_table.csv";
+  build.markdown = directory / "language_table.md";
+  std::optional<LanguageTable> found = force ? std::nullopt : current_table(build.file, key);
+  if (found) {
+    build.table = std::move(*found);
+  } else {
+    const auto start = std::chrono::steady_clock::now();
+    const EmbeddingStore store = EmbeddingStore::load(store_file);
+    const KeywordFeatures features = keyword_features(dataset, store);
+    const LanguageTuples tuples = language_tuples(dataset, features);
+    build.table.rows = measure_language_table(dataset, features, tuples, models, settings);
+    build.table.counts = tuples.counts;
+    build.table.provenance =
+        Provenance{dataset.source_sha256(), embeddings_sha256, std::string(build_info().git_revision), key};
+    build.table.inputs = inputs;
+    build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    save_language_table(build.file, build.table);
+    build.rebuilt = true;
+  }
+  write_file_atomically(build.csv, language_table_csv(build.table.rows));
+  write_file_atomically(build.markdown, language_table_markdown(build.table.rows));
+  return build;
 }
 
 std::string language_table_csv(std::span<const LanguageTableRow> rows) {

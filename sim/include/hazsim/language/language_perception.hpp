@@ -20,6 +20,11 @@ namespace hazsim {
 //! more than it saves (libsvm's shrinking swaps indices in every cached column).
 inline constexpr double kDefaultSvmCacheMb = 20;
 
+//! Raised whenever the language code (features, classifiers, this module) changes what a cache or
+//! Table II holds for the same inputs; both inputs keys include it.
+//! 2: libsvm-order kernels, k-NN tie order, LR tolerance 1e-4.
+inline constexpr int kLanguagePerceptionRevision = 2;
+
 struct LanguagePerceptionSettings {
   std::string model = "SVM-rbf";                 //!< the final model and the likelihood's
   int folds = 9;                                 //!< K of the likelihood

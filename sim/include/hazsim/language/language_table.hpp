@@ -2,12 +2,17 @@
 //! \file language_table.hpp
 //! Table II of the paper: every word classifier fitted on the training tuples (W, η) and evaluated
 //! on the test tuples against their ratings η (top-1 %, RMSE, off-by-1 %), beside the paper's
-//! published numbers.
+//! published numbers. Fitting the eight models takes minutes, so the measured table is kept
+//! (language_table_file.hpp) with the key of its inputs and measured again only when that key
+//! changes: measure_or_reuse_language_table makes that decision.
 
+#include "hazsim/io/provenance.hpp"
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/perception/metrics.hpp"
 #include "hazsim/perception/paper_tables.hpp"
 
+#include <array>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -31,6 +36,43 @@ std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, con
                                                      const LanguageTuples& tuples,
                                                      std::span<const std::string> models,
                                                      const ClassifierSettings& settings);
+
+//! Table II with what it was measured on: the rows, the tuple counts per split and the inputs.
+struct LanguageTable {
+  std::vector<LanguageTableRow> rows;
+  std::array<LanguageSplitCounts, kSplitCount> counts{}; //!< the training tuples per split
+  //! inputs_key = language_table_inputs_key(…); the dataset's and the word vectors' hashes.
+  Provenance provenance;
+  //! The canonical JSON the inputs key hashes (recorded so that a key can be explained).
+  std::string inputs;
+};
+
+//! The canonical JSON of everything that determines Table II: the layout, hazsim's version and the
+//! language code's revision, the dataset's and the word vectors' hashes, every model with its
+//! parameters, and the classifier settings that change results (the seed; not the speed-only SVM
+//! kernel cache), with libsvm's and liblinear's versions.
+std::string language_table_inputs(const std::string& dataset_sha256, const std::string& embeddings_sha256,
+                                  std::span<const std::string> models, const ClassifierSettings& settings);
+//! Its SHA-256: equal keys mean equal tables.
+std::string language_table_inputs_key(const std::string& dataset_sha256, const std::string& embeddings_sha256,
+                                      std::span<const std::string> models, const ClassifierSettings& settings);
+
+//! Table II measured, or found up to date.
+struct LanguageTableBuild {
+  LanguageTable table;
+  bool rebuilt = false;   //!< false when the file in the directory recorded the same inputs key
+  double seconds = 0;     //!< wall time of the measurement (0 when reused)
+  std::filesystem::path file, csv, markdown; //!< language_table.h5, .csv and .md in the directory
+};
+
+//! Table II for these inputs in `directory`: reused when `language_table.h5` there records the same
+//! inputs key (and `force` is false), else measured from the store (loaded only then) and saved
+//! atomically. Either way `language_table.csv` and `.md` are (re)written from it. A file that
+//! cannot be read is measured again, as any stale cache is.
+LanguageTableBuild measure_or_reuse_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                   std::span<const std::string> models,
+                                                   const ClassifierSettings& settings,
+                                                   const std::filesystem::path& directory, bool force);
 
 //! `model,top1,rmse,off_by_1` with top-1 and off-by-1 in percent.
 std::string language_table_csv(std::span<const LanguageTableRow> rows);
