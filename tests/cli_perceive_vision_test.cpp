@@ -118,6 +118,26 @@ TEST(CliPerceiveFusion, TableWritesTheThreeFilesAndNamesTheSurrogate) {
   EXPECT_EQ(testing::line_count(csv), 13);
   EXPECT_TRUE(fs::exists(perception / "fusion_table.md"));
   EXPECT_TRUE(fs::exists(perception / "fusion_table.h5"));
+
+  // The same request again: the stored table is printed, from the file, as it was.
+  const std::vector<std::string> same{"perceive", "fusion", "--table", "--language", language.string(),
+                                      "--repeats", "20", "--prior", "train+val"};
+  const ProcessResult again = run_hazsim(same, results_in(dir));
+  ASSERT_EQ(again.exit_status, 0) << again.standard_error;
+  EXPECT_THAT(again.standard_output, ::testing::StartsWith("fusion table: " + (perception / "fusion_table.h5").string() +
+                                                           " up to date (inputs key "));
+  const auto table_of = [](const std::string& output) {
+    const auto begin = output.find("Table III");
+    return output.substr(begin, output.rfind("\n\n") - begin);
+  };
+  EXPECT_EQ(table_of(again.standard_output), table_of(result.standard_output));
+  EXPECT_EQ(read_file(perception / "fusion_table.csv"), csv);
+  std::vector<std::string> other_seed = same;
+  other_seed.insert(other_seed.end(), {"--seed", "3"});
+  EXPECT_THAT(run_hazsim(other_seed, results_in(dir)).standard_output, ::testing::Not(HasSubstr("up to date")));
+  EXPECT_THAT(run_hazsim(other_seed, results_in(dir)).standard_output, HasSubstr("up to date"));
+  other_seed.push_back("--force");
+  EXPECT_THAT(run_hazsim(other_seed, results_in(dir)).standard_output, ::testing::Not(HasSubstr("up to date")));
 }
 
 TEST(CliPerceiveFusion, PerfectEstimatesOnASyntheticDatasetGiveAPerfectTable) {

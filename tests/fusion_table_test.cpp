@@ -1,5 +1,6 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/fusion/fusion_table_file.hpp"
 #include "hazsim/fusion/fusion_table_report.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/vision/vision_cache.hpp"

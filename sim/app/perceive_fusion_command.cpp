@@ -5,17 +5,13 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
-#include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/fusion/fusion_table_build.hpp"
 #include "hazsim/fusion/fusion_table_report.hpp"
 #include "hazsim/fusion/prior.hpp"
 #include "hazsim/perception/cache_checks.hpp"
-#include "hazsim/core/hash.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/core/version.hpp"
 #include "hazsim/vision/vision_cache.hpp"
-#include "hazsim/vision/vision_perception.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -39,6 +35,7 @@ struct FusionOptions {
   std::string language;
   std::string dataset;
   std::string output;
+  bool force = false;
 };
 
 // --prior: a named prior or five positive numbers p1,…,p5 (normalised).
@@ -87,15 +84,15 @@ void run_table(const FusionOptions& options) {
   settings.max_words = options.max_words;
   settings.fusion.prior = prior_pmf(parse_prior_option(options.prior), dataset);
   settings.fusion.likelihood_floor = options.floor;
-  const FusionTable table = compute_fusion_table(fusion_table_inputs(dataset, vision, language), settings);
-  const FusionTableSources sources{vision.source, vision_source_label(vision), vision.source_detail, language.model,
-                                   language.trained_on};
-
   const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
-  write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table, sources));
-  write_file_atomically(directory / "fusion_table.md", fusion_table_markdown(table, sources));
-  save_fusion_table(directory / "fusion_table.h5", table, sources, fusion_table_provenance(dataset, vision, language, settings));
-  fmt::print("{}\nwritten: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(table, sources), directory.string());
+  const FusionTableBuild build =
+      measure_or_reuse_fusion_table(dataset, vision, language, settings, directory, options.force);
+  if (!build.rebuilt) {
+    fmt::print("fusion table: {} up to date (inputs key {})\n", build.file.string(),
+               build.stored.provenance.inputs_key.substr(0, 12));
+  }
+  fmt::print("{}\n{}: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(build.stored.table, build.stored.sources),
+             build.rebuilt ? "written" : "reused (csv and md rewritten from it)", directory.string());
 }
 
 } // namespace
@@ -105,7 +102,8 @@ void add_perceive_fusion_command(CLI::App& perceive) {
   auto* command = perceive.add_subcommand(
       "fusion", "Bayesian fusion of vision and language: p(d | y_V, y_L1..y_Lm) ∝ l_V(y_V|d) Π l_L(y_Lk|d) p(d)");
   command->add_flag("--table", options->table,
-                    "measure Table III on the test images (rows vision, language, VL-1 … VL-<max-words>)");
+                    "measure Table III on the test images (rows vision, language, VL-1 … VL-<max-words>); "
+                    "reused from fusion_table.h5 while its inputs are unchanged");
   command->add_option("--repeats", options->repeats, "R: draws of the words, each over every test image")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
@@ -125,6 +123,7 @@ void add_perceive_fusion_command(CLI::App& perceive) {
                       "language cache (default: <results>/perception/language_cache.h5)");
   command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--out", options->output, "directory of the table files (default: <results>/perception)");
+  command->add_flag("--force", options->force, "measure the table even when fusion_table.h5 is up to date");
   command->callback([options] {
     if (!options->table) {
       throw UsageError("perceive fusion: nothing to do; pass --table to measure Table III");

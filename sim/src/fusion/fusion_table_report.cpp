@@ -3,8 +3,7 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/data/dataset.hpp"
-#include "hazsim/io/atomic_file.hpp"
-#include "hazsim/io/h5.hpp"
+#include "hazsim/fusion/fusion_table_file.hpp"
 #include "hazsim/perception/paper_tables.hpp"
 
 #include <fmt/format.h>
@@ -12,7 +11,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace hazsim {
 namespace {
@@ -92,61 +90,6 @@ std::string fusion_table_markdown(const FusionTable& table, const FusionTableSou
                       row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
   }
   return md;
-}
-
-void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
-                       const Provenance& provenance) {
-  const auto rows = static_cast<hsize_t>(table.rows.size());
-  const auto repeats = static_cast<hsize_t>(table.settings.repeats);
-  std::vector<std::string> modality;
-  std::vector<std::int32_t> words;
-  std::vector<std::int64_t> short_of_words;
-  std::vector<double> per_repeat, mean, sd, paper;
-  auto append = [](std::vector<double>& to, const DangerMetrics& m) {
-    to.insert(to.end(), {m.top1, m.rmse, m.off_by_one});
-  };
-  for (const FusionTableRow& row : table.rows) {
-    modality.push_back(row.modality);
-    words.push_back(row.words);
-    short_of_words.push_back(static_cast<std::int64_t>(row.images_short_of_words));
-    for (const DangerMetrics& m : row.per_repeat) {
-      append(per_repeat, m);
-    }
-    append(mean, row.mean);
-    append(sd, row.sd);
-    const auto published = find_paper_table_three_row(row.modality);
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    paper.insert(paper.end(), {published ? published->top1_percent / 100 : nan, published ? published->rmse : nan,
-                               published ? published->off_by_one_percent / 100 : nan});
-  }
-  AtomicFile output(path);
-  {
-    const h5::Node file = h5::Node::create_file(output.temporary_path());
-    h5::stamp_layout(file, kFusionTableFiletype, kFusionTableVersion);
-    write_provenance(file, provenance);
-    file.set_attribute("metrics", "top1,rmse,off_by_1");
-    file.set_attribute("repeats", static_cast<std::int64_t>(table.settings.repeats));
-    file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
-    file.set_attribute("images", static_cast<std::int64_t>(table.images));
-    file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
-    file.set_attribute("vision_source", sources.vision_source);
-    file.set_attribute("vision_label", sources.vision_label);
-    file.set_attribute("vision_detail", sources.vision_detail);
-    file.set_attribute("language_model", sources.language_model);
-    file.set_attribute("language_trained_on", sources.language_trained_on);
-    file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
-    file.set_attribute("language_map_differs", table.language_map_differs);
-    const auto& prior = table.settings.fusion.prior;
-    file.write("prior", std::vector<double>(prior.begin(), prior.end()));
-    file.write_strings("modality", modality);
-    file.write("words", words);
-    file.write("images_short_of_words", short_of_words);
-    file.write("per_repeat", per_repeat, {rows, repeats, 3});
-    file.write("mean", mean, {rows, 3});
-    file.write("sd", sd, {rows, 3});
-    file.write("paper", paper, {rows, 3});
-  }
-  output.commit();
 }
 
 Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,

@@ -1,9 +1,8 @@
 #pragma once
 //! \file fusion_table_report.hpp
-//! The fusion table (fusion_table.hpp) as the terminal shows it, as CSV and Markdown, and as a
-//! versioned HDF5 result (`hazsim-fusion-table`, documented in docs/data-formats.md) that the
-//! plots in analysis/ read. Every form names the vision source, so that a table made with the
-//! surrogate CNN says so.
+//! The fusion table (fusion_table.hpp) as the terminal shows it and as CSV and Markdown, and the
+//! provenance that keys it (its HDF5 file is fusion_table_file.hpp). Every form names the vision
+//! source, so that a table made with the surrogate CNN says so.
 
 #include "hazsim/fusion/fusion_table.hpp"
 #include "hazsim/io/provenance.hpp"
@@ -39,12 +38,5 @@ std::string fusion_table_markdown(const FusionTable& table, const FusionTableSou
 Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
                                    const FusionTableSettings& settings);
 
-//! Writes the `hazsim-fusion-table` file atomically.
-void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
-                       const Provenance& provenance);
-
-//! Filetype and version of that file.
-inline constexpr std::string_view kFusionTableFiletype = "hazsim-fusion-table";
-inline constexpr std::int64_t kFusionTableVersion = 1;
 
 } // namespace hazsim
