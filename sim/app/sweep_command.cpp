@@ -1,6 +1,7 @@
 // `hazsim sweep SCENARIO`: every (planner, modality, τ) cell of a scenario, in parallel, through
-// the library's crash-safe sweep (resumable_sweep.hpp): `--resume` continues an interrupted sweep;
-// here SIGINT and SIGTERM stop it after the current block, with the command that continues it.
+// the library's crash-safe sweep (resumable_sweep.hpp): `--resume` continues an interrupted sweep,
+// `--reuse` returns a finished one of the same inputs; here SIGINT and SIGTERM stop it after the
+// current block, with the command that continues it.
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
@@ -33,6 +34,7 @@ struct SweepCommandOptions {
   std::string records; //!< "" = the scenario's
   bool resume = false;
   bool restart = false;
+  bool reuse = false;
   bool quiet = false;
 };
 
@@ -145,9 +147,16 @@ void report_interruption(const ResumableSweepOutcome& outcome, const Experiment&
 
 void print_report(const Experiment& experiment, const ResumableSweepOutcome& result) {
   const SweepOutcome& outcome = result.sweep;
+  if (result.reused) {
+    fmt::print("reused: {} is a finished sweep of the same inputs (inputs key {}); nothing simulated\n",
+               result.results.string(), sweep_inputs_key(experiment).substr(0, 12));
+  }
   fmt::print("{}", summary_text(experiment, result.cells));
   fmt::print("results: {}\nsummary: {}\n         {}\n", result.results.string(), result.summary_csv.string(),
              result.summary_md.string());
+  if (result.reused) {
+    return;
+  }
   const double seconds = std::max(outcome.seconds, 1e-9);
   const std::uint64_t simulated = outcome.missions_simulated;
   const double rate = static_cast<double>(simulated) / seconds;
@@ -173,6 +182,12 @@ void run(const SweepCommandOptions& options) {
                                            : std::filesystem::path(options.output);
   sweep.policy = options.resume ? JournalPolicy::resume : options.restart ? JournalPolicy::restart : JournalPolicy::fresh;
   sweep.block_runs = options.block_runs;
+  sweep.reuse = options.reuse;
+  sweep.not_reusing = [&](const std::string& reason) {
+    if (!options.quiet) {
+      fmt::print(stderr, "sweep: not reusing {}: {}; running the sweep\n", sweep.directory.string(), reason);
+    }
+  };
   sweep.progress = progress_printer(options.quiet);
   sweep.resuming = [&](std::uint64_t runs_done) {
     if (!options.quiet) {
@@ -210,6 +225,9 @@ void add_sweep_command(CLI::App& app) {
                                    "hazsim; refused otherwise)");
   command->add_flag("--restart", options->restart, "discard an interrupted sweep in the output directory and start afresh")
       ->excludes(resume);
+  command->add_flag("--reuse", options->reuse,
+                    "reuse the results in the output directory when they were made from the same inputs "
+                    "(scenario, --runs, --records, dataset, caches, hazsim version); otherwise run the sweep");
   command->add_flag("--quiet", options->quiet, "no progress display");
   command->callback([options] { run(*options); });
 }

@@ -185,4 +185,27 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   output_.commit();
 }
 
+FinishedResults read_finished_results(const fs::path& path) {
+  const h5::Node file = h5::Node::open_file(path);
+  h5::require_layout(file, kResultsFiletype, kResultsVersion);
+  FinishedResults results;
+  results.inputs_key = read_provenance(file).inputs_key;
+  const std::int64_t runs = file.int_attribute("runs");
+  if (runs < 1) {
+    file.fail("runs", "is not a positive number of runs");
+  }
+  results.runs = static_cast<std::uint64_t>(runs);
+  results.records = file.string_attribute("records");
+  const h5::Node cells = file.group("cells");
+  results.planner = cells.read_strings("planner");
+  const auto count = static_cast<hsize_t>(results.planner.size());
+  results.modality = cells.read_strings("modality");
+  if (results.modality.size() != count) {
+    cells.fail("modality", fmt::format("holds {} rows, expected {}", results.modality.size(), count));
+  }
+  results.tau = cells.read_shaped<std::int32_t>("tau", {count});
+  results.totals = read_cell_totals(cells, count);
+  return results;
+}
+
 } // namespace hazsim

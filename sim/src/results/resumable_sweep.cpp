@@ -49,6 +49,76 @@ SweepJournal open_journal(const ResumableSweepOptions& options, const Experiment
   return SweepJournal::create(directory, journal_header(experiment, block_runs), experiment);
 }
 
+// Why the results in `directory` cannot stand for a sweep of `experiment` (a clause completing
+// "not reusing <directory>: …"), or nothing when they can; then `totals` holds them.
+std::optional<std::string> reuse_refusal(const Experiment& experiment, const fs::path& directory,
+                                         std::vector<CellTotals>& totals) {
+  const fs::path file = directory / "results.h5";
+  if (!fs::exists(file)) {
+    return "it holds no results.h5";
+  }
+  if (SweepJournal::exists(directory)) {
+    return "it holds an interrupted sweep";
+  }
+  FinishedResults found;
+  try {
+    found = read_finished_results(file);
+  } catch (const InputError& error) {
+    return fmt::format("its results.h5 cannot be read ({})", error.what());
+  }
+  const Scenario& scenario = experiment.scenario();
+  if (found.runs != scenario.runs) {
+    return fmt::format("its results.h5 has {} runs per cell, not {}", found.runs, scenario.runs);
+  }
+  if (found.records != records_mode_name(scenario.records)) {
+    return fmt::format("its results.h5 has records '{}', not '{}'", found.records, records_mode_name(scenario.records));
+  }
+  if (found.inputs_key != sweep_inputs_key(experiment)) {
+    return "its results.h5 was made from other inputs (scenario, map, dataset, perception caches or hazsim version)";
+  }
+  // Equal keys imply equal cells; checking them keeps a hand-edited file from being summarised.
+  const auto& cells = experiment.cells();
+  bool same_cells = found.planner.size() == cells.size();
+  for (std::size_t c = 0; same_cells && c < cells.size(); ++c) {
+    same_cells = found.planner[c] == scenario.planners[cells[c].planner].label &&
+                 found.modality[c] == cells[c].modality.name() && found.tau[c] == cells[c].tau &&
+                 found.totals[c].runs == scenario.runs;
+  }
+  if (!same_cells) {
+    return "its results.h5 holds other cells, or cells with other run counts";
+  }
+  totals = std::move(found.totals);
+  return std::nullopt;
+}
+
+// The finished sweep in the directory as the outcome of this one, with its summaries in place.
+ResumableSweepOutcome reused_outcome(const Experiment& experiment, const ResumableSweepOptions& options,
+                                     std::vector<CellTotals> totals) {
+  ResumableSweepOutcome outcome;
+  outcome.reused = true;
+  outcome.journal = SweepJournal::directory_of(options.directory);
+  SweepOutcome& sweep = outcome.sweep;
+  sweep.totals = std::move(totals);
+  sweep.runs_done = experiment.scenario().runs;
+  for (const CellTotals& cell : sweep.totals) {
+    sweep.missions += cell.runs;
+    sweep.replans += cell.replans;
+  }
+  outcome.cells = summarise_cells(experiment, sweep);
+  outcome.results = options.directory / "results.h5";
+  outcome.summary_csv = options.directory / "summary.csv";
+  outcome.summary_md = options.directory / "summary.md";
+  require_finite_cells(experiment, outcome.cells, outcome.summary_csv.string());
+  // Kept as they are when present: they were written from these very cells.
+  if (!fs::exists(outcome.summary_csv)) {
+    write_file_atomically(outcome.summary_csv, summary_csv(experiment, outcome.cells));
+  }
+  if (!fs::exists(outcome.summary_md)) {
+    write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
+  }
+  return outcome;
+}
+
 // results.h5 from the journal's blocks (one in memory at a time), then the summaries.
 void write_results(const Experiment& experiment, const SweepJournal& journal, ResumableSweepOutcome& outcome) {
   require_finite_cells(experiment, outcome.cells, outcome.summary_csv.string());
@@ -63,6 +133,16 @@ void write_results(const Experiment& experiment, const SweepJournal& journal, Re
 
 ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const PlannerRegistry& registry,
                                           const ResumableSweepOptions& options) {
+  if (options.reuse) {
+    std::vector<CellTotals> totals;
+    const std::optional<std::string> refusal = reuse_refusal(experiment, options.directory, totals);
+    if (!refusal) {
+      return reused_outcome(experiment, options, std::move(totals));
+    }
+    if (options.not_reusing) {
+      options.not_reusing(*refusal);
+    }
+  }
   SweepJournal journal = open_journal(options, experiment);
   ResumableSweepOutcome outcome;
   outcome.journal = SweepJournal::directory_of(options.directory);

@@ -4,7 +4,8 @@
 //! scenario and the inputs' provenance as root attributes, the map, every run's record per cell
 //! in datasets that grow block by block along the run axis (unless the scenario's records mode is
 //! "none"), and per-cell counts and statistics. No NaN or infinity is written (result_guard.hpp).
-//! The file is written under a temporary name and renamed into place when the sweep is complete.
+//! The file is written under a temporary name and renamed into place when the sweep is complete;
+//! read_finished_results reads back what a later sweep needs to reuse it.
 
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/scenario/experiment.hpp"
@@ -13,7 +14,10 @@
 #include "hazsim/results/sweep_summary.hpp"
 
 #include <filesystem>
+#include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace hazsim {
 
@@ -40,5 +44,19 @@ private:
   std::uint64_t runs_written_ = 0;
 };
 
+//! What a finished results.h5 records about the sweep that wrote it: enough to tell whether it
+//! stands for another sweep, and that sweep's per-cell totals.
+struct FinishedResults {
+  std::string inputs_key;   //!< `@provenance_inputs_key`: sweep_inputs_key of its experiment
+  std::uint64_t runs = 0;   //!< `@runs`: runs per cell
+  std::string records;      //!< `@records`: "all" or "none"
+  std::vector<std::string> planner, modality; //!< `cells/planner`, `cells/modality`, one per cell
+  std::vector<std::int32_t> tau;              //!< `cells/tau`
+  std::vector<CellTotals> totals;             //!< `cells/*` through read_cell_totals
+};
+
+//! Reads those fields of the results.h5 at `path`; InputError (naming the file and the object)
+//! when it is not a readable `hazsim-results` file of this version.
+FinishedResults read_finished_results(const std::filesystem::path& path);
 
 } // namespace hazsim
