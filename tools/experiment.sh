@@ -2,7 +2,8 @@
 # The main job behind `make experiment`, run after the set-up: the dataset statistics, the
 # perception caches and tables with their plots, then the paper's planning experiment — the sweep
 # of scenarios/iros22.toml, Fig. 8 and the map of one mission — ending with the summary table and
-# the paths of the figures. Caches that are up to date are not rebuilt.
+# the paths of the figures. Every cache, table and sweep whose inputs key is unchanged is reused
+# (the sweep with --reuse), so a second run with nothing changed only prints and redraws the plots.
 # HAZSIM_VISION_IMPORT=preds.csv uses a real CNN's outputs instead of the surrogate CNN.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -19,7 +20,7 @@ echo "== Language perception: the cache, rebuilt only when an input changes (haz
 "$HAZSIM" perceive language
 
 echo
-echo "== Table II: the word classifiers on the test tuples (hazsim perceive language --table)"
+echo "== Table II: the word classifiers on the test tuples, measured only when an input changes (hazsim perceive language --table)"
 "$HAZSIM" perceive language --table
 
 echo
@@ -32,7 +33,7 @@ else
 fi
 
 echo
-echo "== Table III: fusion of vision and words (hazsim perceive fusion --table)"
+echo "== Table III: fusion of vision and words, measured only when an input changes (hazsim perceive fusion --table)"
 "$HAZSIM" perceive fusion --table
 
 echo
@@ -42,8 +43,8 @@ echo "== Perception plots (analysis/)"
 
 OUT="$RESULTS/iros22"
 echo
-echo "== The planning experiment: hazsim sweep scenarios/iros22.toml --out $OUT"
-SUMMARY=$("$HAZSIM" sweep scenarios/iros22.toml --out "$OUT")
+echo "== The planning experiment: hazsim sweep scenarios/iros22.toml --out $OUT --reuse"
+SUMMARY=$("$HAZSIM" sweep scenarios/iros22.toml --out "$OUT" --reuse)
 
 # One mission drawn on the map: run 17 of risk-aware VL-10 at τ = 3.
 "$HAZSIM" run scenarios/iros22.toml --planner risk-aware --modality VL-10 --tau 3 --run 17 \
