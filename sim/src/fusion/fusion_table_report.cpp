@@ -1,6 +1,7 @@
 #include "hazsim/fusion/fusion_table_report.hpp"
 
 #include "hazsim/core/hash.hpp"
+#include "hazsim/core/library_fingerprint.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/fusion/fusion_table_file.hpp"
@@ -95,8 +96,9 @@ std::string fusion_table_markdown(const FusionTable& table, const FusionTableSou
 Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
                                    const FusionTableSettings& settings) {
   const std::string inputs =
-      fmt::format("{} {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\nfloor {:.17g}\n",
-                  kFusionTableFiletype, kFusionTableVersion, vision.provenance.inputs_key,
+      fmt::format("{} {}\nlibrary {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\n"
+                  "floor {:.17g}\n",
+                  kFusionTableFiletype, kFusionTableVersion, library_fingerprint(), vision.provenance.inputs_key,
                   language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
                   fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
   return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
