@@ -1,0 +1,95 @@
+#include "hazsim/study/scenario_generator.hpp"
+
+#include "hazsim/core/error.hpp"
+
+#include "generators.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+namespace hazsim {
+
+namespace {
+
+// The mean true danger Σ d·p(d) of a scene's test images, for the default intact scene.
+std::map<std::string, double> test_scene_mean_danger(const Dataset& dataset) {
+  std::map<std::string, std::pair<double, std::size_t>> sums;
+  for (const Image& image : dataset.images()) {
+    if (image.split != Split::test) {
+      continue;
+    }
+    const DangerPmf pmf = pmf_from_votes(image.votes);
+    double mean = 0;
+    for (int d = 1; d <= kDangerLevels; ++d) {
+      mean += d * pmf[static_cast<std::size_t>(d - 1)];
+    }
+    auto& [sum, count] = sums[dataset.scenes()[image.scene_index].id()];
+    sum += mean;
+    ++count;
+  }
+  std::map<std::string, double> means;
+  for (const auto& [scene, sum_count] : sums) {
+    means[scene] = sum_count.first / static_cast<double>(sum_count.second);
+  }
+  return means;
+}
+
+} // namespace
+
+ResolvedGenerator resolve_generator(const FamilySpec& family, const Dataset& dataset) {
+  const std::map<std::string, double> test_scenes = test_scene_mean_danger(dataset);
+  const std::string place = fmt::format("line {} (generator)", family.generator.line);
+  const auto require_test_scene = [&](const std::string& scene) {
+    if (test_scenes.count(scene) == 0) {
+      throw InputError(family.file.string(), place,
+                       fmt::format("'{}' is not a scene of the dataset's test split (hazards draw test images only)",
+                                   scene));
+    }
+  };
+  ResolvedGenerator resolved{family.generator, family.generator.intact_scene, family.generator.hazard_scenes};
+  if (resolved.intact_scene.empty()) {
+    resolved.intact_scene =
+        std::min_element(test_scenes.begin(), test_scenes.end(), [](const auto& a, const auto& b) {
+          return a.second < b.second;
+        })->first;
+  }
+  require_test_scene(resolved.intact_scene);
+  if (resolved.hazard_scenes.empty()) {
+    for (const auto& [scene, mean] : test_scenes) {
+      if (scene != resolved.intact_scene) {
+        resolved.hazard_scenes.push_back(scene);
+      }
+    }
+  }
+  for (const std::string& scene : resolved.hazard_scenes) {
+    require_test_scene(scene);
+    if (scene == resolved.intact_scene) {
+      throw InputError(family.file.string(), place, "the intact scene '" + scene + "' is also a hazard scene");
+    }
+  }
+  if (resolved.hazard_scenes.empty()) {
+    throw InputError(family.file.string(), place, "no hazard scene to draw from");
+  }
+  return resolved;
+}
+
+GeneratedHazards generate_hazards(const ResolvedGenerator& generator, const Scenario& base, std::uint32_t index,
+                                  const std::string& family_file) {
+  switch (generator.spec.kind) {
+  case GeneratorKind::random_segments: return generators::random_segments(generator, base, index);
+  case GeneratorKind::random_blobs: return generators::random_blobs(generator, base, index);
+  case GeneratorKind::decision_point: return generators::decision_point(generator, base, index, family_file);
+  }
+  throw std::logic_error("generate_hazards: unknown generator");
+}
+
+namespace generators {
+
+GeneratedSegment intact_rest(const ResolvedGenerator& generator) {
+  return GeneratedSegment{"intact", {}, true, {generator.intact_scene}};
+}
+
+} // namespace generators
+} // namespace hazsim
