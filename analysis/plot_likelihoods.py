@@ -1,6 +1,7 @@
 """The vision and language likelihoods l(y | D) as annotated heatmaps, like the paper's Fig. 6.
 
-Reads only the perception caches (`hazsim-vision-cache`, `hazsim-language-cache`, version 1) and
+Reads only the perception caches (`hazsim-vision-cache` version 1, `hazsim-language-cache` version 2)
+and
 writes one PNG with a panel per cache. Rows are the sensor's estimate y, columns the true level D;
 each column sums to 1. A surrogate vision source is named in its panel's title.
 
@@ -37,7 +38,7 @@ def vision_panel(path):
 
 
 def language_panel(path):
-    with open_layout(path, "hazsim-language-cache", 1) as cache:
+    with open_layout(path, "hazsim-language-cache", 2) as cache:
         matrix = cache["likelihood/mean"][...]
         folds = int(cache["likelihood"].attrs["folds"])
         model = text_attribute(cache["model"], "name")

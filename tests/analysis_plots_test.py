@@ -38,7 +38,7 @@ def write_vision_cache(path, source="surrogate"):
 def write_language_cache(path):
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-language-cache"
-        f.attrs["version"] = np.int64(1)
+        f.attrs["version"] = np.int64(2)
         write_likelihood(f.create_group("likelihood"), 0.4)
         f.create_group("model").attrs["name"] = "SVM-rbf"
 
@@ -100,7 +100,7 @@ class PlotTest(unittest.TestCase):
                             "--out", self.path("x.png"))
         self.assertEqual(result.returncode, 2)
         self.assertEqual(result.stderr.count("\n"), 1)
-        self.assertIn("is 'hazsim-language-cache' version 1, expected 'hazsim-vision-cache' version 1", result.stderr)
+        self.assertIn("is 'hazsim-language-cache' version 2, expected 'hazsim-vision-cache' version 1", result.stderr)
         missing = run_script("plot_fusion.py", "--table", self.path("none.h5"), "--out", self.path("y.png"))
         self.assertEqual(missing.returncode, 2)
         self.assertIn("none.h5: no such file", missing.stderr)

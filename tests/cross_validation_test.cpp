@@ -87,5 +87,47 @@ TEST(CrossValidation, PredictorErrorsPropagate) {
                std::logic_error);
 }
 
+TEST(CrossValidation, RecordsEachItemsOutOfFoldPrediction) {
+  // The predictor answers with the number of its training items mod 5, plus 1: each item's
+  // recorded estimate must be its own fold's answer.
+  std::vector<std::uint32_t> scene_of_item;
+  std::vector<int> truth;
+  for (std::uint32_t s = 0; s < 6; ++s) {
+    for (std::uint32_t j = 0; j <= s; ++j) {
+      scene_of_item.push_back(s);
+      truth.push_back(1 + static_cast<int>(j % 5));
+    }
+  }
+  const auto result = cross_validate_likelihood(scene_of_item, 6, truth, 3,
+                                                [](std::span<const std::size_t> training, std::span<const std::size_t> held_out) {
+                                                  return std::vector<int>(held_out.size(), 1 + static_cast<int>(training.size() % 5));
+                                                });
+  ASSERT_EQ(result.held_out_prediction.size(), scene_of_item.size());
+  for (std::size_t item = 0; item < scene_of_item.size(); ++item) {
+    const int fold = result.folds.fold_of_scene[scene_of_item[item]];
+    const std::size_t training = scene_of_item.size() - result.folds.items_per_fold[static_cast<std::size_t>(fold)];
+    EXPECT_EQ(result.held_out_prediction[item], 1 + static_cast<int>(training % 5)) << item;
+  }
+}
+
+TEST(CrossValidation, LeavingAFoldOutAveragesTheOthers) {
+  // Three scenes = three folds; truth 1 everywhere, scene s predicts s + 1 for its items.
+  const std::vector<std::uint32_t> scene_of_item{0, 1, 1, 2};
+  const std::vector<int> truth{1, 1, 1, 2};
+  const std::vector<int> predicted{1, 2, 2, 3};
+  const auto result = cross_validate_fixed_predictions(scene_of_item, 3, truth, predicted, 3);
+  EXPECT_EQ(mean_over_folds(result.per_fold, result.counts).row_major(), result.mean.row_major());
+  EXPECT_EQ(mean_over_folds(result.per_fold, result.counts, -1).row_major(), result.mean.row_major());
+  const int fold_of_scene0 = result.folds.fold_of_scene[0];
+  const LikelihoodMatrix without = mean_over_folds(result.per_fold, result.counts, fold_of_scene0);
+  EXPECT_DOUBLE_EQ(without(1, 1), 0.0); // only scene 0 predicted 1 for truth 1
+  EXPECT_DOUBLE_EQ(without(2, 1), 1.0); // scene 1 remains for level 1 (scene 2 has none)
+  EXPECT_DOUBLE_EQ(result.mean(1, 1), 0.5);
+  // Level 2 lives in scene 2 only: leaving its fold out gives a uniform column.
+  const LikelihoodMatrix without_two = mean_over_folds(result.per_fold, result.counts, result.folds.fold_of_scene[2]);
+  EXPECT_DOUBLE_EQ(without_two(3, 2), 0.2);
+  EXPECT_EQ(normalise_columns(result.counts[0]).row_major(), result.per_fold[0].row_major());
+}
+
 } // namespace
 } // namespace hazsim

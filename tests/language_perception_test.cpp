@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 #include <set>
 
@@ -154,6 +155,8 @@ TEST(LanguageCache, BuildSaveLoadRoundTrip) {
   EXPECT_EQ(loaded.prediction, built.prediction);
   EXPECT_EQ(loaded.probabilities, built.probabilities);
   EXPECT_EQ(loaded.text, built.text);
+  EXPECT_EQ(loaded.cv_prediction, built.cv_prediction);
+  EXPECT_EQ(loaded.cv_fold, built.cv_fold);
   EXPECT_EQ(loaded.model, "SVM-rbf");
   EXPECT_EQ(loaded.trained_on, "train");
   EXPECT_EQ(loaded.build_settings, built.build_settings);
@@ -181,6 +184,42 @@ TEST(LanguageCache, BuildSaveLoadRoundTrip) {
   EXPECT_EQ(loaded.prediction[0], 1); // "d1w0" in a level-1 image
 }
 
+TEST(LanguageCache, OutOfFoldPredictionsAreTheFoldModelsEstimatesBehindTheCounts) {
+  SyntheticLanguageFiles files;
+  const LanguageCache cache = build_language_cache(files.dataset, files.store, fast_settings(), "r");
+  const KeywordFeatures features = keyword_features(files.dataset, files.store);
+  const std::size_t folds = cache.likelihood.per_fold.size();
+  std::vector<ConfusionCounts> counts(folds, ConfusionCounts{});
+  std::vector<std::vector<std::size_t>> in_fold(folds);
+  for (std::size_t t = 0; t < cache.kind.size(); ++t) {
+    const KeywordTuple& tuple = files.dataset.keywords()[t];
+    const Image& image = files.dataset.images()[tuple.image];
+    const bool training_tuple = image.split != Split::test && cache.kind[t] == KeywordKind::single_word;
+    ASSERT_EQ(cache.cv_prediction[t] != 0, training_tuple) << t;
+    ASSERT_EQ(cache.cv_fold[t] >= 0, training_tuple) << t;
+    if (training_tuple) {
+      const auto fold = static_cast<std::size_t>(cache.cv_fold[t]);
+      ++counts[fold][static_cast<std::size_t>(cache.cv_prediction[t] - 1)][static_cast<std::size_t>(image.mode - 1)];
+      in_fold[fold].push_back(t);
+    }
+  }
+  EXPECT_EQ(counts, cache.likelihood.counts); // the likelihood is made of exactly these estimates
+  // Fold 1's estimates are those of a model fitted on the other folds' tuples.
+  std::vector<std::size_t> training;
+  for (std::size_t f = 0; f < folds; ++f) {
+    if (f != 1) {
+      training.insert(training.end(), in_fold[f].begin(), in_fold[f].end());
+    }
+  }
+  std::sort(training.begin(), training.end());
+  const auto model = make_classifier("SVM-rbf");
+  model->fit(tuple_features(features, training), tuple_ratings(files.dataset, training));
+  const std::vector<int> refitted = predict_tuples(*model, features, in_fold[1]);
+  for (std::size_t j = 0; j < in_fold[1].size(); ++j) {
+    EXPECT_EQ(refitted[j], cache.cv_prediction[in_fold[1][j]]);
+  }
+}
+
 TEST(LanguageCache, SameOnAnyNumberOfThreads) {
 #ifdef _OPENMP
   SyntheticLanguageFiles files;
@@ -194,6 +233,7 @@ TEST(LanguageCache, SameOnAnyNumberOfThreads) {
   EXPECT_EQ(one.probabilities, many.probabilities);
   EXPECT_EQ(one.likelihood.mean.row_major(), many.likelihood.mean.row_major());
   EXPECT_EQ(one.likelihood.counts, many.likelihood.counts);
+  EXPECT_EQ(one.cv_prediction, many.cv_prediction);
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif

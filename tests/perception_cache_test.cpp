@@ -29,6 +29,8 @@ TEST(LanguageCache, RoundTrips) {
   cache.kind = {KeywordKind::single_word, KeywordKind::out_of_vocabulary, KeywordKind::multi_word};
   cache.prediction = {5, 0, 2};
   cache.probabilities = {DangerPmf{0, 0, 0, 0.25, 0.75}, DangerPmf{}, DangerPmf{0.1, 0.6, 0.1, 0.1, 0.1}};
+  cache.cv_prediction = {4, 0, 0};
+  cache.cv_fold = {1, -1, -1};
   cache.likelihood = small_likelihood();
   cache.model = "SVM-rbf";
   cache.model_parameters = R"({"C":1})";
@@ -39,6 +41,8 @@ TEST(LanguageCache, RoundTrips) {
   EXPECT_EQ(loaded.kind, cache.kind);
   EXPECT_EQ(loaded.prediction, cache.prediction);
   EXPECT_EQ(loaded.probabilities[0], cache.probabilities[0]);
+  EXPECT_EQ(loaded.cv_prediction, cache.cv_prediction);
+  EXPECT_EQ(loaded.cv_fold, cache.cv_fold);
   EXPECT_EQ(loaded.likelihood.mean.row_major(), cache.likelihood.mean.row_major());
   EXPECT_EQ(loaded.likelihood.per_fold.size(), 2u);
   EXPECT_EQ(loaded.likelihood.counts, cache.likelihood.counts);
@@ -56,9 +60,36 @@ TEST(LanguageCache, RefusesAPredictionForAnUnknownWord) {
   cache.kind = {KeywordKind::out_of_vocabulary};
   cache.prediction = {3};
   cache.probabilities = {DangerPmf{0, 0, 1, 0, 0}};
+  cache.cv_prediction = {0};
+  cache.cv_fold = {-1};
   cache.likelihood = small_likelihood();
   cache.save(dir / "l.h5");
   EXPECT_THROW(LanguageCache::load(dir / "l.h5", 1), InputError);
+}
+
+TEST(LanguageCache, RefusesOutOfFoldPredictionsThatDoNotFit) {
+  TempDir dir;
+  auto cache_with = [](std::vector<std::int8_t> cv, std::vector<std::int32_t> folds) {
+    LanguageCache cache;
+    cache.kind = {KeywordKind::single_word, KeywordKind::multi_word};
+    cache.prediction = {2, 3};
+    cache.probabilities = {DangerPmf{0, 1, 0, 0, 0}, DangerPmf{0, 0, 1, 0, 0}};
+    cache.cv_prediction = std::move(cv);
+    cache.cv_fold = std::move(folds);
+    cache.likelihood = small_likelihood(); // two folds
+    return cache;
+  };
+  cache_with({2, 0}, {1, -1}).save(dir / "good.h5");
+  EXPECT_EQ(LanguageCache::load(dir / "good.h5", 2).cv_fold[0], 1);
+  cache_with({2, 0}, {2, -1}).save(dir / "fold.h5"); // only folds 0 and 1 exist
+  EXPECT_THROW(LanguageCache::load(dir / "fold.h5", 2), InputError);
+  cache_with({2, 0}, {-1, -1}).save(dir / "unfolded.h5");
+  EXPECT_THROW(LanguageCache::load(dir / "unfolded.h5", 2), InputError);
+  cache_with({2, 3}, {0, 0}).save(dir / "multi.h5"); // a multi-word keyword is not a training tuple
+  EXPECT_THROW(LanguageCache::load(dir / "multi.h5", 2), InputError);
+  cache_with({7, 0}, {0, -1}).save(dir / "level.h5");
+  EXPECT_THROW(LanguageCache::load(dir / "level.h5", 2), InputError);
+  EXPECT_THROW(cache_with({2}, {0}).save(dir / "short.h5"), std::logic_error);
 }
 
 TEST(VisionCache, RoundTripsAndChecksPmfs) {

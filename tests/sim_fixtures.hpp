@@ -73,6 +73,8 @@ inline LanguageCache small_language_cache(const Dataset& dataset) {
     cache.kind.push_back(single ? KeywordKind::single_word : KeywordKind::multi_word);
     cache.prediction.push_back(static_cast<std::int8_t>(tuple.rating));
     cache.probabilities.push_back(one_hot(tuple.rating));
+    cache.cv_prediction.push_back(0); // no cross-validation behind this likelihood
+    cache.cv_fold.push_back(-1);
   }
   cache.likelihood = diagonal_likelihood(0.6);
   cache.model = "synthetic";

@@ -86,8 +86,17 @@ LanguageCache synthetic_language_cache(const Dataset& dataset, Predict predict, 
       predicted.push_back(level);
     }
   }
-  cache.likelihood =
-      stored_likelihood(cross_validate_fixed_predictions(scenes, dataset.scenes().size(), truth, predicted, folds), "mode");
+  const CrossValidatedLikelihood likelihood =
+      cross_validate_fixed_predictions(scenes, dataset.scenes().size(), truth, predicted, folds);
+  cache.likelihood = stored_likelihood(likelihood, "mode");
+  // The predictions are fixed, so a tuple's out-of-fold prediction is its prediction.
+  for (const KeywordTuple& tuple : dataset.keywords()) {
+    const std::size_t k = cache.cv_prediction.size();
+    const Image& image = dataset.images()[tuple.image];
+    const bool in_folds = cache.prediction[k] != 0 && image.split != Split::test;
+    cache.cv_prediction.push_back(in_folds ? cache.prediction[k] : 0);
+    cache.cv_fold.push_back(in_folds ? likelihood.folds.fold_of_scene[image.scene_index] : -1);
+  }
   cache.model = "synthetic";
   cache.model_parameters = "{}";
   cache.trained_on = "train";

@@ -3,10 +3,44 @@
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/perception/pmf_table_io.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace hazsim {
 namespace fs = std::filesystem;
+namespace {
+
+// The out-of-fold predictions, checked against the kinds and the likelihood's folds: a tuple has
+// one exactly when it has a fold, and only single words (the training tuples) can have one.
+void read_out_of_fold(const h5::Node& keywords, std::size_t keyword_count, LanguageCache& cache) {
+  cache.cv_prediction = keywords.read_shaped<std::int8_t>("cv_prediction", {keyword_count});
+  cache.cv_fold = keywords.read_shaped<std::int32_t>("cv_fold", {keyword_count});
+  const auto folds = static_cast<std::int32_t>(cache.likelihood.per_fold.size());
+  for (std::size_t k = 0; k < keyword_count; ++k) {
+    const int level = cache.cv_prediction[k];
+    const std::int32_t fold = cache.cv_fold[k];
+    if (level < 0 || level > kDangerLevels) {
+      keywords.fail("cv_prediction", "row " + std::to_string(k) + ": " + std::to_string(level) + " is not in 0..5");
+    }
+    if (level != 0 && cache.kind[k] != KeywordKind::single_word) {
+      keywords.fail("cv_prediction", "row " + std::to_string(k) + ": only a single word can have an out-of-fold prediction");
+    }
+    if ((level == 0) != (fold == -1) || fold < -1 || fold >= folds) {
+      keywords.fail("cv_fold", "row " + std::to_string(k) + ": fold " + std::to_string(fold) +
+                                   " does not fit its prediction " + std::to_string(level) + " and the " +
+                                   std::to_string(folds) + " folds of the likelihood");
+    }
+  }
+}
+
+} // namespace
 
 void LanguageCache::save(const fs::path& path) const {
+  const std::size_t rows = kind.size();
+  if (prediction.size() != rows || probabilities.size() != rows || cv_prediction.size() != rows ||
+      cv_fold.size() != rows || (!text.empty() && text.size() != rows)) {
+    throw std::logic_error("LanguageCache::save: per-tuple vectors of different lengths");
+  }
   AtomicFile output(path);
   {
     const h5::Node file = h5::Node::create_file(output.temporary_path());
@@ -24,6 +58,8 @@ void LanguageCache::save(const fs::path& path) const {
     if (!text.empty()) {
       keywords.write_strings("text", text);
     }
+    keywords.write("cv_prediction", cv_prediction);
+    keywords.write("cv_fold", cv_fold);
     write_likelihood(file.create_group("likelihood"), likelihood);
     const h5::Node model_group = file.create_group("model");
     if (classifier) {
@@ -68,6 +104,7 @@ LanguageCache LanguageCache::load(const fs::path& path, std::size_t keyword_coun
     }
   }
   cache.likelihood = read_likelihood(file.group("likelihood"));
+  read_out_of_fold(keywords, keyword_count, cache);
   const h5::Node model_group = file.group("model");
   cache.model = model_group.string_attribute("name");
   cache.model_parameters = model_group.string_attribute("parameters");

@@ -74,6 +74,20 @@ void predict_every_tuple(const Classifier& model, const KeywordFeatures& feature
   }
 }
 
+// The fold models' estimates of the tuples they held out, for fitting anything else on train+val
+// without letting a tuple's own fold model judge it.
+void record_out_of_fold(const Dataset& dataset, std::span<const std::size_t> pooled,
+                        const CrossValidatedLikelihood& likelihood, LanguageCache& cache) {
+  cache.cv_prediction.assign(cache.kind.size(), 0);
+  cache.cv_fold.assign(cache.kind.size(), -1);
+  for (std::size_t item = 0; item < pooled.size(); ++item) {
+    const std::size_t tuple = pooled[item];
+    const std::uint32_t scene = dataset.images()[dataset.keywords()[tuple].image].scene_index;
+    cache.cv_prediction[tuple] = static_cast<std::int8_t>(likelihood.held_out_prediction[item]);
+    cache.cv_fold[tuple] = likelihood.folds.fold_of_scene[scene];
+  }
+}
+
 } // namespace
 
 std::string language_inputs_key(const std::string& dataset_sha256, const std::string& embeddings_sha256,
@@ -124,6 +138,7 @@ LanguageCache build_language_cache(const Dataset& dataset, const EmbeddingStore&
   LanguageCache cache;
   predict_every_tuple(*final_model, features, cache);
   cache.likelihood = stored_likelihood(likelihood, std::string(truth_name(settings.truth)));
+  record_out_of_fold(dataset, pooled, likelihood, cache);
   cache.model = final_model->name();
   cache.model_parameters = final_model->parameters_json();
   cache.trained_on = settings.trained_on();

@@ -41,8 +41,6 @@ SceneFolds assign_scene_folds(std::span<const std::uint32_t> scene_of_item, std:
   return result;
 }
 
-namespace {
-
 LikelihoodMatrix normalise_columns(const ConfusionCounts& counts) {
   LikelihoodMatrix matrix;
   for (int d = 1; d <= kDangerLevels; ++d) {
@@ -58,13 +56,19 @@ LikelihoodMatrix normalise_columns(const ConfusionCounts& counts) {
   return matrix;
 }
 
-// Averages each column over the folds where that true level occurs, in fold order.
-LikelihoodMatrix average_folds(const std::vector<LikelihoodMatrix>& per_fold, const std::vector<ConfusionCounts>& counts) {
+LikelihoodMatrix mean_over_folds(const std::vector<LikelihoodMatrix>& per_fold, const std::vector<ConfusionCounts>& counts,
+                                 int left_out) {
+  if (per_fold.size() != counts.size()) {
+    throw std::invalid_argument("mean_over_folds: per-fold matrices and counts differ in number");
+  }
   LikelihoodMatrix mean = LikelihoodMatrix::uniform();
   for (int d = 1; d <= kDangerLevels; ++d) {
     std::array<double, kDangerLevels> sum{};
     int folds_with_level = 0;
     for (std::size_t f = 0; f < per_fold.size(); ++f) {
+      if (static_cast<int>(f) == left_out) {
+        continue;
+      }
       std::size_t column_total = 0;
       for (int i = 1; i <= kDangerLevels; ++i) {
         column_total += counts[f][static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(d - 1)];
@@ -86,8 +90,6 @@ LikelihoodMatrix average_folds(const std::vector<LikelihoodMatrix>& per_fold, co
   return mean;
 }
 
-} // namespace
-
 CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t> scene_of_item,
                                                    std::size_t scene_count, std::span<const int> truth,
                                                    int folds, const FoldPredictor& predict) {
@@ -98,6 +100,7 @@ CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t
   result.folds = assign_scene_folds(scene_of_item, scene_count, folds);
   const auto fold_count = static_cast<std::size_t>(folds);
   result.counts.assign(fold_count, ConfusionCounts{});
+  result.held_out_prediction.assign(truth.size(), 0);
   // Folds are tasks, so that a cross-validation started inside other parallel work (beside the
   // final model's fit, say) shares that team's threads instead of running on one of them.
   run_tasks(fold_count, [&](std::size_t f) {
@@ -117,12 +120,13 @@ CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t
         throw std::logic_error("fold predictor or truth outside 1..5");
       }
       ++counts[static_cast<std::size_t>(estimate - 1)][static_cast<std::size_t>(level - 1)];
+      result.held_out_prediction[held_out[j]] = estimate; // each item is held out by one fold only
     }
   });
   for (const ConfusionCounts& counts : result.counts) {
     result.per_fold.push_back(normalise_columns(counts));
   }
-  result.mean = average_folds(result.per_fold, result.counts);
+  result.mean = mean_over_folds(result.per_fold, result.counts);
   return result;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 //! \file language_cache.hpp
 //! The language perception cache (`hazsim-language-cache`): the word classifier's prediction for
-//! every keyword tuple of the dataset and the cross-validated language likelihood l_L. The
+//! every keyword tuple of the dataset, the cross-validated language likelihood l_L, and for the
+//! train+val tuples of that cross-validation the out-of-fold prediction (the estimate of the fold
+//! model that did not see the tuple), which whatever else is fitted on train+val must use. The
 //! simulator reads nothing of language perception but this file.
 
 #include "hazsim/language/classifier.hpp"
@@ -26,7 +28,8 @@ enum class KeywordKind : std::uint8_t {
 
 struct LanguageCache {
   static constexpr std::string_view kFiletype = "hazsim-language-cache";
-  static constexpr std::int64_t kVersion = 1;
+  //! 2: the out-of-fold predictions `cv_prediction` and `cv_fold` were added.
+  static constexpr std::int64_t kVersion = 2;
 
   // Per keyword tuple, in the order of Dataset::keywords().
   std::vector<KeywordKind> kind;
@@ -34,6 +37,13 @@ struct LanguageCache {
   std::vector<DangerPmf> probabilities; //!< class probabilities; all zero when out of vocabulary
   std::vector<std::string> text;        //!< the normalised keyword (trimmed, lower-cased); may be
                                         //!< empty in files written before it was stored
+  //! y_L of the likelihood's fold model that held the tuple out, in 1..5, for the train+val tuples
+  //! of the cross-validation (single words with a vector); 0 for test tuples and tuples without a
+  //! feature or outside the cross-validation.
+  std::vector<std::int8_t> cv_prediction;
+  //! The fold (0..K−1) that held the tuple out, −1 where cv_prediction is 0. Its fold's matrix is
+  //! likelihood.per_fold[cv_fold].
+  std::vector<std::int32_t> cv_fold;
 
   StoredLikelihood likelihood; //!< l_L(i | d)
 
@@ -50,6 +60,8 @@ struct LanguageCache {
   //! True for keywords a simulated human may say: single words with a prediction.
   bool usable(std::size_t keyword) const { return kind[keyword] == KeywordKind::single_word; }
 
+  //! Writes the cache atomically; every per-tuple vector must have kind.size() entries (except
+  //! `text`, which may be empty) — std::logic_error otherwise.
   void save(const std::filesystem::path& path) const;
   //! Reads and checks a cache; `keyword_count` is the dataset's number of tuples (checked).
   static LanguageCache load(const std::filesystem::path& path, std::size_t keyword_count);

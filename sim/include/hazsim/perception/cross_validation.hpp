@@ -39,6 +39,9 @@ struct CrossValidatedLikelihood {
   std::vector<LikelihoodMatrix> per_fold; //!< a level absent from a fold has an all-zero column there
   std::vector<ConfusionCounts> counts;    //!< raw confusion counts per fold
   SceneFolds folds;
+  //! Per item, the estimate of the model that did not see it (the fold model of the item's fold):
+  //! what anything else fitted on these items must use to stay honest.
+  std::vector<int> held_out_prediction;
 };
 
 //! Runs the K folds (in parallel, as OpenMP tasks: see parallel_tasks.hpp) and assembles the
@@ -46,6 +49,16 @@ struct CrossValidatedLikelihood {
 CrossValidatedLikelihood cross_validate_likelihood(std::span<const std::uint32_t> scene_of_item,
                                                    std::size_t scene_count, std::span<const int> truth,
                                                    int folds, const FoldPredictor& predict);
+
+//! A fold's confusion counts normalised per true level: l(i | d) = counts[i][d] / Σ_i counts[i][d];
+//! a level without any count gets an all-zero column.
+LikelihoodMatrix normalise_columns(const ConfusionCounts& counts);
+
+//! The mean of per-fold likelihoods: column d averages, in fold order, the folds whose counts
+//! contain level d; a level in none of them gets a uniform column. `left_out` (a fold index, or
+//! −1 for none) is skipped: the likelihood as it would have been estimated without that fold.
+LikelihoodMatrix mean_over_folds(const std::vector<LikelihoodMatrix>& per_fold,
+                                 const std::vector<ConfusionCounts>& counts, int left_out = -1);
 
 //! The likelihood of fixed predictions (no fitting): per-fold confusion of `predicted` vs
 //! `truth`, averaged — what the vision likelihood is when the CNN's outputs are given.
