@@ -118,5 +118,71 @@ TEST(Fusion, RefusesBadSettings) {
   EXPECT_THROW(posterior.observe(LikelihoodMatrix::uniform(), 0), std::invalid_argument);
 }
 
+TEST(TemperedFusion, ExponentOneIsThePlainPosteriorBitForBit) {
+  // Irregular likelihoods and a non-uniform prior, many words: the default and an explicit
+  // exponent of 1 must give identical log weights, so identical PMFs and MAPs.
+  std::array<std::array<double, 5>, 5> rows{};
+  for (int i = 0; i < 5; ++i) {
+    double total = 0;
+    for (int d = 0; d < 5; ++d) {
+      rows[i][d] = 0.05 + std::fmod(0.37 * (i + 1) * (d + 2), 1.0);
+      total += rows[i][d];
+    }
+  }
+  // Columns must sum to 1: normalise each column.
+  for (int d = 0; d < 5; ++d) {
+    double column = 0;
+    for (int i = 0; i < 5; ++i) column += rows[i][d];
+    for (int i = 0; i < 5; ++i) rows[i][d] /= column;
+  }
+  rows[3][1] = 0; // an entry below the floor
+  const LikelihoodMatrix vision = LikelihoodMatrix::from_rows(rows);
+  const LikelihoodMatrix language = diagonal_heavy(0.37);
+  FusionSettings settings;
+  settings.prior = {0.11, 0.23, 0.31, 0.2, 0.15};
+  DangerPosterior plain(settings), tempered(settings);
+  plain.observe(vision, 4);
+  tempered.observe(vision, 4, 1.0);
+  for (int w = 0; w < 25; ++w) {
+    const int word = 1 + (w * 7 + 3) % 5;
+    plain.observe(language, word);
+    tempered.observe(language, word, 1.0);
+  }
+  EXPECT_EQ(plain.pmf(), tempered.pmf());
+  EXPECT_EQ(plain.map_estimate(), tempered.map_estimate());
+}
+
+TEST(TemperedFusion, AnExponentScalesTheLogLikelihoodAfterTheFloor) {
+  const LikelihoodMatrix likelihood = diagonal_heavy(0.6);
+  // Twice with exponent ½ is once with exponent 1.
+  DangerPosterior halves, once;
+  halves.observe(likelihood, 2, 0.5);
+  halves.observe(likelihood, 2, 0.5);
+  once.observe(likelihood, 2);
+  for (int d = 0; d < 5; ++d) {
+    EXPECT_NEAR(halves.pmf()[d], once.pmf()[d], 1e-14);
+  }
+  // l(2|d)^½: 0.6^½ at d = 2, 0.1^½ elsewhere.
+  DangerPosterior half;
+  half.observe(likelihood, 2, 0.5);
+  const double top = std::sqrt(0.6), other = std::sqrt(0.1);
+  EXPECT_NEAR(half.pmf()[1], top / (top + 4 * other), 1e-14);
+  // The floor first: l = 0 becomes floor^α, not 0^α.
+  std::array<std::array<double, 5>, 5> rows{};
+  rows[0] = {1, 0, 0, 0, 0};
+  for (int i = 1; i < 5; ++i) rows[i] = {0, 0.25, 0.25, 0.25, 0.25};
+  DangerPosterior floored;
+  floored.observe(LikelihoodMatrix::from_rows(rows), 1, 0.5);
+  const double f = std::sqrt(1e-3);
+  EXPECT_NEAR(floored.pmf()[1], f / (1 + 4 * f), 1e-14);
+  // Exponent 0 ignores the estimate.
+  DangerPosterior ignored;
+  ignored.observe(likelihood, 5, 0.0);
+  EXPECT_EQ(ignored.pmf(), DangerPosterior().pmf());
+  EXPECT_THROW(ignored.observe(likelihood, 5, -0.1), std::invalid_argument);
+  EXPECT_THROW(ignored.observe(likelihood, 5, std::nan("")), std::invalid_argument);
+  EXPECT_THROW(ignored.observe(likelihood, 5, INFINITY), std::invalid_argument);
+}
+
 } // namespace
 } // namespace hazsim

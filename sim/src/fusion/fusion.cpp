@@ -25,12 +25,16 @@ DangerPosterior::DangerPosterior(const FusionSettings& settings) : floor_(settin
   }
 }
 
-void DangerPosterior::observe(const LikelihoodMatrix& likelihood, int estimate) {
+void DangerPosterior::observe(const LikelihoodMatrix& likelihood, int estimate, double exponent) {
   if (!is_danger_level(estimate)) {
     throw std::invalid_argument("fusion: estimate outside 1..5");
   }
+  if (!(exponent >= 0) || !std::isfinite(exponent)) {
+    throw std::invalid_argument("fusion: a likelihood exponent must be finite and non-negative");
+  }
   for (int d = 1; d <= kDangerLevels; ++d) {
-    log_weight_[static_cast<std::size_t>(d - 1)] += std::log(std::max(likelihood(estimate, d), floor_));
+    // 1.0 · x is x exactly, so the default exponent leaves the untempered posterior bit for bit.
+    log_weight_[static_cast<std::size_t>(d - 1)] += exponent * std::log(std::max(likelihood(estimate, d), floor_));
   }
   ++observations_;
 }

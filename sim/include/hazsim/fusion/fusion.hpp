@@ -5,6 +5,12 @@
 //!   p(D = d | y_V, y_L¹ … y_Lᵐ) ∝ l_V(y_V | d) · Πₖ l_L(y_Lᵏ | d) · p(d),
 //! accumulated in log space so that any number of words can be fused without underflow. The one
 //! implementation used by the fusion table and by the simulator's beliefs.
+//!
+//! An estimate may also be fused with an exponent w, multiplying in l(y | d)^w (adding w · log l):
+//! the *tempered* or *power* likelihood. When several estimates are not independent given d —
+//! words that annotators of one image chose together — their product counts shared evidence more
+//! than once, and a common exponent α < 1 on the words discounts it (fusion/tempering.hpp fits α).
+//! w = 1 adds exactly log l, so the untempered posterior is unchanged bit for bit.
 
 #include "hazsim/core/danger.hpp"
 #include "hazsim/perception/likelihood_matrix.hpp"
@@ -27,8 +33,10 @@ public:
   //! positive entries or a floor outside (0, 1).
   explicit DangerPosterior(const FusionSettings& settings = {});
 
-  //! Multiplies in l(estimate | d) for every d.
-  void observe(const LikelihoodMatrix& likelihood, int estimate);
+  //! Multiplies in l̄(estimate | d)^exponent for every d, where l̄ = max(l, floor): the floor
+  //! applies before the exponent. Throws std::invalid_argument for an estimate outside 1..5 or an
+  //! exponent that is negative or not finite (0 ignores the estimate).
+  void observe(const LikelihoodMatrix& likelihood, int estimate, double exponent = 1.0);
 
   //! The normalised posterior.
   DangerPmf pmf() const;
