@@ -31,5 +31,7 @@ void add_perceive_language_commands(CLI::App& perceive);
 void add_perceive_vision_command(CLI::App& perceive);
 //! `hazsim perceive fusion`: Bayesian fusion of vision and words; `--table` measures Table III.
 void add_perceive_fusion_command(CLI::App& perceive);
+//! `hazsim perceive tempering`: the exponents α_k of tempered fusion, fitted by K-fold on train+val.
+void add_perceive_tempering_command(CLI::App& perceive);
 
 } // namespace hazsim::cli

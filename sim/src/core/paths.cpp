@@ -87,6 +87,7 @@ fs::path results_directory() {
 fs::path perception_directory() { return results_directory() / "perception"; }
 fs::path default_language_cache() { return perception_directory() / "language_cache.h5"; }
 fs::path default_vision_cache() { return perception_directory() / "vision_cache.h5"; }
+fs::path default_fusion_tempering() { return perception_directory() / "fusion_tempering.h5"; }
 
 fs::path dataset_file(const std::string& explicit_path) {
   return explicit_path.empty() ? default_dataset_file() : fs::path(explicit_path);

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace hazsim {
@@ -43,6 +45,25 @@ std::optional<PriorSpec> prior_from_values(const DangerPmf& values) {
     p /= total;
   }
   return prior;
+}
+
+std::optional<PriorSpec> parse_prior(std::string_view text) {
+  if (auto named = parse_named_prior(text)) {
+    return named;
+  }
+  DangerPmf values{};
+  std::size_t level = 0, start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data() + start, text.data() + comma, value);
+    if (level == kDangerLevels || error != std::errc{} || end != text.data() + comma) {
+      return std::nullopt;
+    }
+    values[level++] = value;
+    start = comma + 1;
+  }
+  return level == kDangerLevels ? prior_from_values(values) : std::nullopt;
 }
 
 DangerPmf train_and_val_prior(const Dataset& dataset) {

@@ -45,6 +45,8 @@ std::filesystem::path results_directory();
 std::filesystem::path perception_directory();
 std::filesystem::path default_language_cache(); //!< `<results>/perception/language_cache.h5`
 std::filesystem::path default_vision_cache();   //!< `<results>/perception/vision_cache.h5`
+//! `<results>/perception/fusion_tempering.h5`: the fitted exponents of tempered fusion.
+std::filesystem::path default_fusion_tempering();
 
 //! The dataset file to use: `explicit_path` if given, else the default in the cache.
 std::filesystem::path dataset_file(const std::string& explicit_path);

@@ -25,6 +25,7 @@ enum class RandomPurpose : std::uint64_t {
   fusion_table = 8,       //!< (repeat, image): keywords drawn for Table III
   knn_tie_break = 9,      //!< (): the random order of a k-NN's equidistant training tuples
   fixed_image_choice = 10, //!< (vertex): the image of a vertex when images are fixed for all runs
+  tempering_fit = 11,     //!< (draw, image): keywords drawn when fitting the fusion exponents α_k
   user = 1000,            //!< first value free for extensions
 };
 

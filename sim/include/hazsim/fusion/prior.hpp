@@ -32,6 +32,9 @@ struct PriorSpec {
 std::optional<PriorSpec> parse_named_prior(std::string_view text);
 //! Five positive finite numbers, normalised; nullopt when they are not.
 std::optional<PriorSpec> prior_from_values(const DangerPmf& values);
+//! A prior as written on a command line: a name (parse_named_prior) or five positive numbers
+//! "p1,…,p5" (normalised); nullopt for anything else.
+std::optional<PriorSpec> parse_prior(std::string_view text);
 
 //! The PMF of a prior (the dataset is read for train+val and test-mean).
 DangerPmf prior_pmf(const PriorSpec& prior, const Dataset& dataset);

@@ -1,0 +1,116 @@
+// `hazsim perceive tempering`: the exponents α_k of tempered fusion, fitted by K-fold on the
+// train+val scenes from the vision and language caches, written to fusion_tempering.h5.
+
+#include "commands.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/data/dataset.hpp"
+#include "hazsim/fusion/fusion_caches.hpp"
+#include "hazsim/fusion/prior.hpp"
+#include "hazsim/fusion/tempering_build.hpp"
+
+#include <fmt/format.h>
+
+#include <memory>
+
+namespace hazsim::cli {
+namespace {
+
+struct TemperingOptions {
+  int max_words = TemperingSettings{}.max_words;
+  int draws = TemperingSettings{}.draws;
+  std::uint64_t seed = 1;
+  std::string prior = "uniform";
+  double floor = FusionSettings{}.likelihood_floor;
+  std::string vision;
+  std::string language;
+  std::string dataset;
+  std::string output;
+  bool force = false;
+};
+
+void print_tempering(const TemperingBuild& build, const std::filesystem::path& output) {
+  const FusionTempering& t = build.tempering;
+  const TemperingSources& s = t.sources;
+  fmt::print("fusion tempering: {} {} (inputs key {})\n", output.string(), build.rebuilt ? "written" : "up to date",
+             t.provenance.inputs_key.substr(0, 12));
+  fmt::print("from the vision cache   {}: {}{}\n", s.vision_cache, s.vision_source == "surrogate" ? "SURROGATE — " : "",
+             s.vision_label);
+  fmt::print("     the language cache {}: {} trained on {}, l_L conditioned on {}\n", s.language_cache, s.language_model,
+             s.language_trained_on, s.language_truth);
+  fmt::print("fit: {}-fold over the train+val scenes (the language likelihood's folds; each fold scored with the "
+             "likelihoods of the others and out-of-fold y_L), {} images with y_V and a usable word",
+             t.folds, t.fit_images);
+  if (build.rebuilt) {
+    fmt::print(" ({} without y_V and {} without a usable word left out)", build.images_without_vision,
+               build.images_without_words);
+  }
+  fmt::print(";\n     {} draws of words per image (seed {}), prior {}, likelihood floor {:g}, α in [{:g}, {:g}]\n",
+             t.settings.draws, t.settings.seed, t.settings.prior_name, t.settings.fusion.likelihood_floor,
+             t.settings.alpha_min, t.settings.alpha_max);
+  fmt::print("score: mean cross-entropy −Σ_d p(d) log p_α(d | y_V, k words) against each image's vote PMF p\n\n");
+  fmt::print("{:>4} {:>8} {:>8} {:>16} {:>14} {:>10}\n", "k", "α_k", "images", "log-loss at α_k", "at α = 1", "gain");
+  for (const TemperedWords& row : t.rows) {
+    const bool at_bound = row.alpha <= t.settings.alpha_min * 1.001 || row.alpha >= t.settings.alpha_max * 0.999;
+    fmt::print("{:>4} {:8.4f} {:8} {:16.5f} {:14.5f} {:10.5f}{}\n", row.words, row.alpha, row.images, row.log_loss,
+               row.log_loss_at_one, row.log_loss_at_one - row.log_loss, at_bound ? "   (at the interval's end)" : "");
+  }
+  if (t.max_words() < t.settings.max_words) {
+    fmt::print("no fit image has more than {} usable words: no α beyond k = {}\n", t.max_words(), t.max_words());
+  }
+}
+
+void run_tempering(const TemperingOptions& options) {
+  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
+  TemperingSettings settings;
+  settings.max_words = options.max_words;
+  settings.draws = options.draws;
+  settings.seed = options.seed;
+  const auto prior = parse_prior(options.prior);
+  // The fit reads train+val only; the test images' mean would leak the test set into α.
+  if (!prior || prior->kind == PriorKind::test_mean) {
+    throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5",
+                                 options.prior));
+  }
+  settings.prior_name = prior->name();
+  settings.fusion.prior = prior_pmf(*prior, dataset);
+  settings.fusion.likelihood_floor = options.floor;
+  const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
+  const std::filesystem::path output =
+      options.output.empty() ? paths::default_fusion_tempering() : std::filesystem::path(options.output);
+  const TemperingBuild build = build_or_reuse_tempering(dataset, caches.vision, caches.vision_file, caches.language,
+                                                        caches.language_file, settings, output, options.force);
+  print_tempering(build, output);
+}
+
+} // namespace
+
+void add_perceive_tempering_command(CLI::App& perceive) {
+  auto options = std::make_shared<TemperingOptions>();
+  auto* command = perceive.add_subcommand(
+      "tempering", "Fit the exponents α_k of tempered fusion, l_V · (Π l_L)^α_k · p(d), by K-fold on train+val");
+  command->add_option("--max-words", options->max_words,
+                      "K_max: fit α_1 … α_K, K = min(K_max, the most usable words of a train+val image)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  command->add_option("--draws", options->draws, "R: draws of the words per image")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  command->add_option("--seed", options->seed, "seed of the word draws")->capture_default_str();
+  command->add_option("--prior", options->prior,
+                      "p(d): 'uniform' (the missions'), 'train+val' or five positive numbers p1,…,p5 (normalised)")
+      ->capture_default_str();
+  command->add_option("--floor", options->floor, "likelihood floor: entries below it are raised to it")
+      ->check(CLI::Range(1e-300, 0.999999))
+      ->capture_default_str();
+  command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
+  command->add_option("--language", options->language,
+                      "language cache (default: <results>/perception/language_cache.h5)");
+  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
+  command->add_option("--out", options->output, "the tempering file (default: <results>/perception/fusion_tempering.h5)");
+  command->add_flag("--force", options->force, "refit even when the file is up to date");
+  command->callback([options] { run_tempering(*options); });
+}
+
+} // namespace hazsim::cli
