@@ -205,6 +205,65 @@ TEST(FusionTable, TakesTheTestImagesAndTheirUsableWordsFromTheCaches) {
   EXPECT_THROW(fusion_table_inputs(dataset, vision, language), UsageError);
 }
 
+TEST(FusionTable, TemperedRowsWithExponentOneAreTheVlRowsAndLeaveTheOthersAlone) {
+  FusionTableInputs inputs;
+  inputs.vision_likelihood = diagonal(0.45);
+  inputs.language_likelihood = diagonal(0.35);
+  for (std::size_t i = 0; i < 40; ++i) {
+    std::vector<int> words;
+    for (std::size_t w = 0; w < 3 + i % 9; ++w) { // some images short of words
+      words.push_back(1 + static_cast<int>((i * 5 + w * 3) % 5));
+    }
+    inputs.images.push_back({i, 1 + static_cast<int>(i % 5), 1 + static_cast<int>((i + 2) % 5), words});
+  }
+  const FusionTable plain = compute_fusion_table(inputs, settings(30, 10));
+  FusionTableSettings ones = settings(30, 10);
+  ones.tempered_alpha.assign(20, 1.0);
+  const FusionTable tempered = compute_fusion_table(inputs, ones);
+  ASSERT_EQ(tempered.rows.size(), plain.rows.size() + 10);
+  for (std::size_t r = 0; r < plain.rows.size(); ++r) {
+    EXPECT_EQ(tempered.rows[r].modality, plain.rows[r].modality);
+    for (std::size_t k = 0; k < 30; ++k) {
+      EXPECT_EQ(tempered.rows[r].per_repeat[k].rmse, plain.rows[r].per_repeat[k].rmse);
+      EXPECT_EQ(tempered.rows[r].per_repeat[k].top1, plain.rows[r].per_repeat[k].top1);
+    }
+  }
+  for (int m = 1; m <= 10; ++m) {
+    const FusionTableRow& vl = row(tempered, fmt::format("VL-{}", m));
+    const FusionTableRow& vlt = row(tempered, fmt::format("VLt-{}", m));
+    EXPECT_EQ(vlt.words, m);
+    EXPECT_EQ(vlt.alpha, 1.0);
+    EXPECT_EQ(vlt.images_short_of_words, vl.images_short_of_words);
+    for (std::size_t k = 0; k < 30; ++k) {
+      EXPECT_EQ(vlt.per_repeat[k].rmse, vl.per_repeat[k].rmse) << m;
+      EXPECT_EQ(vlt.per_repeat[k].top1, vl.per_repeat[k].top1) << m;
+      EXPECT_EQ(vlt.per_repeat[k].off_by_one, vl.per_repeat[k].off_by_one) << m;
+    }
+  }
+  EXPECT_EQ(fusion_table_csv(tempered, {"surrogate", "s", "d", "SVM-rbf", "train"})
+                .starts_with(fusion_table_csv(plain, {"surrogate", "s", "d", "SVM-rbf", "train"})),
+            true);
+}
+
+TEST(FusionTable, TemperedRowsUseTheExponentOfTheWordsSaid) {
+  // Vision says 2 (l_V diagonal 0.5); the words are 4, 4, 5 (l_L diagonal 0.4). Plain fusion of
+  // all three gives the MAP 4 (see MatchesAHandComputedPosterior…). With α = 0.2 the words weigh
+  // (Π l_L)^0.2: d=2: .5·(.15²·.15)^.2, d=4: .125·(.4²·.15)^.2 → 2 wins, the truth (2) is hit.
+  FusionTableInputs inputs;
+  inputs.vision_likelihood = diagonal(0.5);
+  inputs.language_likelihood = diagonal(0.4);
+  inputs.images.push_back({0, 2, 2, {4, 4, 5}});
+  FusionTableSettings s = settings(5, 4);
+  s.tempered_alpha = {1.0, 1.0, 0.2}; // only K = 3 exponents: rows VLt-1 … VLt-3
+  const FusionTable table = compute_fusion_table(inputs, s);
+  EXPECT_EQ(row(table, "VL-3").mean.top1, 0.0);
+  EXPECT_EQ(row(table, "VLt-3").mean.top1, 1.0);
+  EXPECT_EQ(row(table, "VLt-3").alpha, 0.2);
+  EXPECT_THROW(row(table, "VLt-4"), std::logic_error);
+  s.tempered_alpha = {1.0, 0.0};
+  EXPECT_THROW(compute_fusion_table(inputs, s), std::invalid_argument);
+}
+
 TEST(FusionTableReport, CsvHasTheIssuesHeaderAndEveryFormNamesASurrogate) {
   FusionTableInputs inputs;
   inputs.vision_likelihood = diagonal(0.5);

@@ -6,14 +6,13 @@
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/fusion/fusion_caches.hpp"
 #include "hazsim/fusion/fusion_table.hpp"
 #include "hazsim/fusion/fusion_table_report.hpp"
 #include "hazsim/fusion/prior.hpp"
-#include "hazsim/perception/cache_checks.hpp"
-#include "hazsim/core/hash.hpp"
+#include "hazsim/fusion/tempering.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/core/version.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
@@ -37,6 +36,7 @@ struct FusionOptions {
   double floor = FusionSettings{}.likelihood_floor;
   std::string vision;
   std::string language;
+  std::string tempering;
   std::string dataset;
   std::string output;
 };
@@ -71,15 +71,9 @@ PriorSpec parse_prior_option(const std::string& text) {
 
 void run_table(const FusionOptions& options) {
   const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
-  const fs::path vision_file = options.vision.empty() ? paths::default_vision_cache() : fs::path(options.vision);
-  const fs::path language_file =
-      options.language.empty() ? paths::default_language_cache() : fs::path(options.language);
-  require_cache_file(vision_file, "vision", "hazsim perceive vision");
-  require_cache_file(language_file, "language", "hazsim perceive language");
-  const VisionCache vision = VisionCache::load(vision_file, dataset.images().size());
-  const LanguageCache language = LanguageCache::load(language_file, dataset.keywords().size());
-  require_same_dataset(vision_file, vision.provenance, dataset);
-  require_same_dataset(language_file, language.provenance, dataset);
+  const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
+  const VisionCache& vision = caches.vision;
+  const LanguageCache& language = caches.language;
 
   FusionTableSettings settings;
   settings.repeats = options.repeats;
@@ -87,9 +81,19 @@ void run_table(const FusionOptions& options) {
   settings.max_words = options.max_words;
   settings.fusion.prior = prior_pmf(parse_prior_option(options.prior), dataset);
   settings.fusion.likelihood_floor = options.floor;
+  const TemperingChoice tempering = choose_tempering(options.tempering, vision, language, options.floor);
+  if (tempering.tempering) {
+    settings.tempered_alpha = tempering.tempering->alphas();
+  }
   const FusionTable table = compute_fusion_table(fusion_table_inputs(dataset, vision, language), settings);
-  const FusionTableSources sources{vision.source, vision_source_label(vision), vision.source_detail, language.model,
-                                   language.trained_on};
+  const FusionTableSources sources{vision.source,
+                                   vision_source_label(vision),
+                                   vision.source_detail,
+                                   language.model,
+                                   language.trained_on,
+                                   tempering.file,
+                                   tempering.tempering ? tempering.tempering->provenance.inputs_key : "",
+                                   tempering.note};
 
   const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
   write_file_atomically(directory / "fusion_table.csv", fusion_table_csv(table, sources));
@@ -123,6 +127,9 @@ void add_perceive_fusion_command(CLI::App& perceive) {
   command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
   command->add_option("--language", options->language,
                       "language cache (default: <results>/perception/language_cache.h5)");
+  command->add_option("--tempering", options->tempering,
+                      "exponents of tempered fusion for rows VLt-1 … (default: <results>/perception/"
+                      "fusion_tempering.h5 when it exists and fits the caches; without one, no VLt rows)");
   command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--out", options->output, "directory of the table files (default: <results>/perception)");
   command->callback([options] {

@@ -1,5 +1,7 @@
 #include "hazsim/fusion/fusion_table.hpp"
 
+#include "hazsim/fusion/tempering.hpp"
+
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/core/rng.hpp"
@@ -15,8 +17,12 @@
 namespace hazsim {
 namespace {
 
-// Row order: vision, language, VL-1 … VL-M.
+// Row order: vision, language, VL-1 … VL-M, then VLt-1 … VLt-T (T = tempered_rows).
 constexpr std::size_t kVisionRow = 0, kLanguageRow = 1, kFirstFusedRow = 2;
+
+std::size_t tempered_rows(const FusionTableSettings& settings) {
+  return std::min(static_cast<std::size_t>(settings.max_words), settings.tempered_alpha.size());
+}
 
 // The estimates of one repeat: estimates[row][image].
 struct RepeatEstimates {
@@ -27,7 +33,8 @@ struct RepeatEstimates {
 RepeatEstimates run_repeat(const FusionTableInputs& inputs, const FusionTableSettings& settings, std::uint64_t repeat) {
   const auto max_words = static_cast<std::size_t>(settings.max_words);
   RepeatEstimates result;
-  result.estimates.assign(kFirstFusedRow + max_words, std::vector<int>(inputs.images.size(), 0));
+  const std::size_t first_tempered_row = kFirstFusedRow + max_words;
+  result.estimates.assign(first_tempered_row + tempered_rows(settings), std::vector<int>(inputs.images.size(), 0));
   for (std::size_t i = 0; i < inputs.images.size(); ++i) {
     const FusionTableImage& image = inputs.images[i];
     const auto available = static_cast<std::uint32_t>(image.words.size());
@@ -53,6 +60,19 @@ RepeatEstimates run_repeat(const FusionTableInputs& inputs, const FusionTableSet
         fused.observe(inputs.language_likelihood, image.words[order[m - 1]]);
       }
       result.estimates[kFirstFusedRow + m - 1][i] = fused.map_estimate();
+    }
+
+    // VLt-m: the exponent belongs to the number of words fused, so each row starts afresh.
+    std::vector<int> said;
+    for (std::size_t m = 1; m <= tempered_rows(settings); ++m) {
+      said.clear();
+      for (std::size_t w = 0; w < std::min(m, order.size()); ++w) {
+        said.push_back(image.words[order[w]]);
+      }
+      DangerPosterior tempered(settings.fusion);
+      const double alpha = said.empty() ? 1.0 : settings.tempered_alpha[said.size() - 1];
+      observe_tempered(tempered, inputs.vision_likelihood, image.vision, inputs.language_likelihood, said, alpha);
+      result.estimates[first_tempered_row + m - 1][i] = tempered.map_estimate();
     }
   }
   return result;
@@ -91,12 +111,15 @@ DangerMetrics sd_of(const std::vector<DangerMetrics>& values, const DangerMetric
   return sd;
 }
 
-std::vector<FusionTableRow> empty_rows(const FusionTableInputs& inputs, int max_words) {
+std::vector<FusionTableRow> empty_rows(const FusionTableInputs& inputs, const FusionTableSettings& settings) {
   std::vector<FusionTableRow> rows;
-  rows.push_back({"vision", 0, {}, {}, {}, 0});
-  rows.push_back({"language", 1, {}, {}, {}, 0});
-  for (int m = 1; m <= max_words; ++m) {
-    rows.push_back({fmt::format("VL-{}", m), m, {}, {}, {}, 0});
+  rows.push_back({"vision", 0, 1.0, {}, {}, {}, 0});
+  rows.push_back({"language", 1, 1.0, {}, {}, {}, 0});
+  for (int m = 1; m <= settings.max_words; ++m) {
+    rows.push_back({fmt::format("VL-{}", m), m, 1.0, {}, {}, {}, 0});
+  }
+  for (std::size_t m = 1; m <= tempered_rows(settings); ++m) {
+    rows.push_back({fmt::format("VLt-{}", m), static_cast<int>(m), settings.tempered_alpha[m - 1], {}, {}, {}, 0});
   }
   for (FusionTableRow& row : rows) {
     for (const FusionTableImage& image : inputs.images) {
@@ -109,6 +132,10 @@ std::vector<FusionTableRow> empty_rows(const FusionTableInputs& inputs, int max_
 void check(const FusionTableInputs& inputs, const FusionTableSettings& settings) {
   if (settings.repeats < 1 || settings.max_words < 1) {
     throw std::invalid_argument("fusion table: need at least one repeat and one word");
+  }
+  if (std::any_of(settings.tempered_alpha.begin(), settings.tempered_alpha.end(),
+                  [](double a) { return !(a > 0) || !std::isfinite(a); })) {
+    throw std::invalid_argument("fusion table: a tempering exponent must be positive and finite");
   }
   if (inputs.images.empty()) {
     throw std::invalid_argument("fusion table: no images");
@@ -146,7 +173,7 @@ FusionTable compute_fusion_table(const FusionTableInputs& inputs, const FusionTa
   FusionTable table;
   table.settings = settings;
   table.images = inputs.images.size();
-  table.rows = empty_rows(inputs, settings.max_words);
+  table.rows = empty_rows(inputs, settings);
   std::vector<int> truth;
   for (const FusionTableImage& image : inputs.images) {
     truth.push_back(image.truth);

@@ -24,6 +24,15 @@ std::string prior_text(const DangerPmf& prior) {
   return uniform ? "uniform" : fmt::format("{:.4g}", fmt::join(prior, ", "));
 }
 
+std::string tempering_caption(const FusionTable& table, const FusionTableSources& sources) {
+  if (table.settings.tempered_alpha.empty()) {
+    return sources.tempering_note.empty() ? "" : fmt::format("tempered: no VLt rows — {}\n", sources.tempering_note);
+  }
+  return fmt::format("tempered: VLt-m = MAP of l_V · (Π l_L)^α_n · prior, n = words said, α from {} (K-fold on "
+                     "train+val)\n",
+                     sources.tempering_file);
+}
+
 std::string caption(const FusionTable& table, const FusionTableSources& sources) {
   return fmt::format(
       "Table III (measured): danger of the {} test images; mean ± sd over R = {} draws of words (seed {})\n"
@@ -32,7 +41,8 @@ std::string caption(const FusionTable& table, const FusionTableSources& sources)
       "fusion:   MAP of l_V · Π l_L · prior, prior {}, likelihood floor {:g}\n",
       table.images, table.settings.repeats, table.settings.seed, sources.vision_label,
       is_surrogate(sources) ? " — a SURROGATE, not a real CNN" : "", sources.vision_detail, sources.language_model,
-      sources.language_trained_on, prior_text(table.settings.fusion.prior), table.settings.fusion.likelihood_floor);
+      sources.language_trained_on, prior_text(table.settings.fusion.prior), table.settings.fusion.likelihood_floor) +
+      tempering_caption(table, sources);
 }
 
 std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
@@ -52,10 +62,11 @@ std::string fusion_table_text(const FusionTable& table, const FusionTableSources
   text += fmt::format("{:<10} {:>13} {:>13} {:>13}   {:>6} {:>6} {:>8}   {}\n", "modality", "top-1 %", "RMSE",
                       "off-by-1 %", "top-1", "RMSE", "off-by-1", "< m words");
   for (const FusionTableRow& row : table.rows) {
-    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}\n", row.modality,
+    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}{}\n", row.modality,
                         100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
                         100 * row.sd.off_by_one, paper_cells(row, "—"),
-                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
+                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words),
+                        row.modality.starts_with("VLt-") ? fmt::format("   α = {:.3f}", row.alpha) : "");
   }
   text += fmt::format(
       "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's D̃; the "
@@ -101,13 +112,14 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
   std::vector<std::string> modality;
   std::vector<std::int32_t> words;
   std::vector<std::int64_t> short_of_words;
-  std::vector<double> per_repeat, mean, sd, paper;
+  std::vector<double> per_repeat, mean, sd, paper, alpha;
   auto append = [](std::vector<double>& to, const DangerMetrics& m) {
     to.insert(to.end(), {m.top1, m.rmse, m.off_by_one});
   };
   for (const FusionTableRow& row : table.rows) {
     modality.push_back(row.modality);
     words.push_back(row.words);
+    alpha.push_back(row.alpha);
     short_of_words.push_back(static_cast<std::int64_t>(row.images_short_of_words));
     for (const DangerMetrics& m : row.per_repeat) {
       append(per_repeat, m);
@@ -134,12 +146,15 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
     file.set_attribute("vision_detail", sources.vision_detail);
     file.set_attribute("language_model", sources.language_model);
     file.set_attribute("language_trained_on", sources.language_trained_on);
+    file.set_attribute("tempering_file", sources.tempering_file);
+    file.set_attribute("tempering_inputs_key", sources.tempering_inputs_key);
     file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
     file.set_attribute("language_map_differs", table.language_map_differs);
     const auto& prior = table.settings.fusion.prior;
     file.write("prior", std::vector<double>(prior.begin(), prior.end()));
     file.write_strings("modality", modality);
     file.write("words", words);
+    file.write("alpha", alpha);
     file.write("images_short_of_words", short_of_words);
     file.write("per_repeat", per_repeat, {rows, repeats, 3});
     file.write("mean", mean, {rows, 3});
@@ -155,7 +170,10 @@ Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vi
       fmt::format("{} {}\nvision {}\nlanguage {}\nrepeats {}\nseed {}\nmax_words {}\nprior {:.17g}\nfloor {:.17g}\n",
                   kFusionTableFiletype, kFusionTableVersion, vision.provenance.inputs_key,
                   language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
-                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
+                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor) +
+      // Without VLt rows the key is what it always was.
+      (settings.tempered_alpha.empty() ? std::string()
+                                       : fmt::format("tempered_alpha {:.17g}\n", fmt::join(settings.tempered_alpha, ",")));
   return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
                     std::string(build_info().git_revision), sha256_bytes(inputs)};
 }

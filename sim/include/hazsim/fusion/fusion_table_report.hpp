@@ -22,6 +22,9 @@ struct FusionTableSources {
   std::string vision_detail;  //!< VisionCache::source_detail
   std::string language_model; //!< LanguageCache::model
   std::string language_trained_on;
+  std::string tempering_file;       //!< the exponents of the VLt rows ("" without them)
+  std::string tempering_inputs_key; //!< that file's inputs key ("" without it)
+  std::string tempering_note;       //!< why there are no VLt rows, when there are none
 };
 
 //! The aligned table with the paper's Table III beside it.
@@ -35,7 +38,8 @@ std::string fusion_table_csv(const FusionTable& table, const FusionTableSources&
 std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources);
 
 //! The provenance of a table measured from these caches with these settings: its inputs key
-//! changes exactly when the table would (caches' keys, repeats, seed, words, prior, floor).
+//! changes exactly when the table would (caches' keys, repeats, seed, words, prior, floor, and
+//! the tempering exponents when there are VLt rows).
 Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,
                                    const FusionTableSettings& settings);
 
