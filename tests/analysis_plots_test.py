@@ -1,4 +1,4 @@
-"""Tests of analysis/plot_likelihoods.py and analysis/plot_fusion.py on small files written here
+"""Tests of analysis/plot_likelihoods.py, plot_fusion.py and plot_reliability.py on small files written here
 in the documented layouts (docs/data-formats.md): PNGs appear, a foreign file is refused."""
 
 import json
@@ -63,6 +63,48 @@ def write_fusion_table(path):
         f["paper"] = paper
 
 
+def write_reliability(path, tempered=True, source="surrogate"):
+    """A reliability file with no-sensor, vision, L-1, VL-1, VL-3 (and VLt-1, VLt-3): 4 τ + pooled each."""
+    modalities = [("no-sensor", 0, 1.0), ("vision", 0, 1.0), ("L-1", 1, 1.0), ("VL-1", 1, 1.0), ("VL-3", 3, 1.0)]
+    if tempered:
+        modalities += [("VLt-1", 1, 0.9), ("VLt-3", 3, 0.6)]
+    names, words, alpha, tau = [], [], [], []
+    for name, k, a in modalities:
+        for t in [1, 2, 3, 4, 0]:
+            names.append(name)
+            words.append(k)
+            alpha.append(a)
+            tau.append(t)
+    rows, bins = len(names), 10
+    generator = np.random.default_rng(3)
+    counts = generator.integers(0, 50, size=(rows, bins))
+    estimate = (np.arange(bins) + 0.5) / bins + np.zeros((rows, bins))
+    outcome = np.clip(estimate + generator.normal(0, 0.1, size=(rows, bins)), 0, 1)
+    estimate[counts == 0] = np.nan
+    outcome[counts == 0] = np.nan
+    with h5py.File(path, "w") as f:
+        f.attrs["filetype"] = "hazsim-reliability"
+        f.attrs["version"] = np.int64(1)
+        for name, value in (("images", 101), ("draws", 20), ("bins", bins), ("seed", 1)):
+            f.attrs[name] = np.int64(value)
+        f.attrs["vision_source"] = source
+        f.attrs["vision_label"] = "surrogate CNN like VGG-13" if source == "surrogate" else "imported CNN outputs"
+        f.attrs["language_model"] = "SVM-rbf"
+        f.attrs["prior_name"] = "uniform"
+        f.attrs["tempering_file"] = "/x/fusion_tempering.h5" if tempered else ""
+        f.create_dataset("modality", data=names, dtype=h5py.string_dtype())
+        f["words"] = np.array(words, dtype=np.int32)
+        f["alpha"] = np.array(alpha)
+        f["tau"] = np.array(tau, dtype=np.int32)
+        f["n"] = counts.sum(axis=1).astype(np.int64)
+        f["brier"] = np.full(rows, 0.2)
+        f["ece"] = np.full(rows, 0.05)
+        f["bin_edges"] = np.linspace(0, 1, bins + 1)
+        f["bin_count"] = counts.astype(np.int64)
+        f["bin_mean_estimate"] = estimate
+        f["bin_mean_outcome"] = outcome
+
+
 def run_script(name, *arguments):
     return subprocess.run([sys.executable, os.path.join(ANALYSIS, name), *arguments], capture_output=True, text=True)
 
@@ -93,6 +135,21 @@ class PlotTest(unittest.TestCase):
         result = run_script("plot_fusion.py", "--table", self.path("t.h5"), "--out", self.path("fusion.png"))
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assert_png(self.path("fusion.png"))
+
+    def test_reliability_diagram(self):
+        for tempered in (True, False):
+            write_reliability(self.path("r.h5"), tempered=tempered)
+            result = run_script("plot_reliability.py", "--reliability", self.path("r.h5"), "--out",
+                                self.path(f"out/reliability-{tempered}.png"))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assert_png(self.path(f"out/reliability-{tempered}.png"))
+        foreign = run_script("plot_reliability.py", "--reliability", self.path("none.h5"), "--out", self.path("z.png"))
+        self.assertEqual(foreign.returncode, 2)
+        write_fusion_table(self.path("t.h5"))
+        wrong = run_script("plot_reliability.py", "--reliability", self.path("t.h5"), "--out", self.path("z.png"))
+        self.assertEqual(wrong.returncode, 2)
+        self.assertIn("expected 'hazsim-reliability' version 1", wrong.stderr)
+        self.assertFalse(os.path.exists(self.path("z.png")))
 
     def test_a_foreign_or_missing_file_is_one_line_and_status_2(self):
         write_language_cache(self.path("l.h5"))

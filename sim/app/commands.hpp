@@ -33,5 +33,7 @@ void add_perceive_vision_command(CLI::App& perceive);
 void add_perceive_fusion_command(CLI::App& perceive);
 //! `hazsim perceive tempering`: the exponents α_k of tempered fusion, fitted by K-fold on train+val.
 void add_perceive_tempering_command(CLI::App& perceive);
+//! `hazsim perceive reliability`: Brier score and calibration of each modality's ŝ on the test images.
+void add_perceive_reliability_command(CLI::App& perceive);
 
 } // namespace hazsim::cli

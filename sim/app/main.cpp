@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   hazsim::cli::add_perceive_vision_command(hazsim::cli::perceive_group(app));
   hazsim::cli::add_perceive_fusion_command(hazsim::cli::perceive_group(app));
   hazsim::cli::add_perceive_tempering_command(hazsim::cli::perceive_group(app));
+  hazsim::cli::add_perceive_reliability_command(hazsim::cli::perceive_group(app));
   hazsim::cli::add_map_command(app);
   hazsim::cli::add_sweep_command(app);
   hazsim::cli::add_run_command(app);

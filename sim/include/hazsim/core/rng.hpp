@@ -26,6 +26,8 @@ enum class RandomPurpose : std::uint64_t {
   knn_tie_break = 9,      //!< (): the random order of a k-NN's equidistant training tuples
   fixed_image_choice = 10, //!< (vertex): the image of a vertex when images are fixed for all runs
   tempering_fit = 11,     //!< (draw, image): keywords drawn when fitting the fusion exponents α_k
+  reliability_words = 12, //!< (draw, image): keywords drawn for the reliability of ŝ
+  reliability_outcome = 13, //!< (draw, image): the realised survival of the reliability of ŝ
   user = 1000,            //!< first value free for extensions
 };
 

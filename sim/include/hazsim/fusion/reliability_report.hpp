@@ -1,0 +1,52 @@
+#pragma once
+//! \file reliability_report.hpp
+//! The reliability of ŝ (reliability.hpp) as the terminal shows it, as CSV (`reliability.csv`, one
+//! row per modality and τ plus a pooled row per modality) and as a versioned HDF5 file
+//! (`hazsim-reliability`, with the per-bin values the reliability diagram of
+//! analysis/plot_reliability.py draws); both documented in docs/data-formats.md. Every form names
+//! the vision source, so that numbers made with the surrogate CNN say so.
+
+#include "hazsim/fusion/reliability.hpp"
+#include "hazsim/io/provenance.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace hazsim {
+
+//! What the measurement's estimates came from.
+struct ReliabilitySources {
+  std::string vision_source;  //!< "surrogate" or "import"
+  std::string vision_label;   //!< e.g. "surrogate CNN like VGG-13"
+  std::string vision_detail;
+  std::string language_model;
+  std::string prior_name;     //!< PriorSpec::name()
+  std::string tempering_file;       //!< "" without VLt rows
+  std::string tempering_inputs_key; //!< "" without VLt rows
+  std::string tempering_note;       //!< why there are no VLt rows, when there are none
+};
+
+//! The aligned table: per modality, Brier and ECE per τ and pooled, mean ŝ against mean o.
+std::string reliability_text(const ReliabilityTable& table, const ReliabilitySources& sources);
+
+//! Header `modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source`;
+//! `tau` is `all` on the pooled rows.
+std::string reliability_csv(const ReliabilityTable& table, const ReliabilitySources& sources);
+
+//! Its provenance: the inputs key changes exactly when the numbers would (caches' keys, settings,
+//! the exponents).
+Provenance reliability_provenance(const std::string& dataset_sha256, const std::string& embeddings_sha256,
+                                  const std::string& vision_inputs_key, const std::string& language_inputs_key,
+                                  const ReliabilitySettings& settings);
+
+//! Writes the `hazsim-reliability` file atomically.
+void save_reliability(const std::filesystem::path& path, const ReliabilityTable& table,
+                      const ReliabilitySources& sources, const Provenance& provenance);
+
+//! Filetype and version of that file.
+inline constexpr std::string_view kReliabilityFiletype = "hazsim-reliability";
+inline constexpr std::int64_t kReliabilityVersion = 1;
+
+} // namespace hazsim
