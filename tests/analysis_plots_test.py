@@ -1,6 +1,6 @@
 """Tests of the analysis scripts on small files written here in the documented layouts
 (docs/data-formats.md): the likelihood heatmaps, the fusion curves, the success-rate figure
-(synthetic results.h5 cells) and the mission map (a synthetic `hazsim run --json` trace). Each test
+(synthetic results.h5 cells) and the mission map (a synthetic `hazsim run --json` trace) and the reliability diagram. Each test
 checks the numbers the Figure draws against the numbers in the file, so that a script plotting
 zeros, the wrong column or a transposed matrix fails; PNGs appear; a foreign file is refused."""
 
@@ -48,7 +48,7 @@ def write_vision_cache(path, mean, source="surrogate"):
 def write_language_cache(path, mean):
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-language-cache"
-        f.attrs["version"] = np.int64(1)
+        f.attrs["version"] = np.int64(2)
         write_likelihood(f.create_group("likelihood"), mean)
         f.create_group("model").attrs["name"] = "SVM-rbf"
 
@@ -74,6 +74,48 @@ def write_fusion_table(path):
         paper = np.full((rows, 3), np.nan)
         paper[:7] = rng.uniform(0.4, 0.8, (7, 3))
         f["paper"] = paper
+
+
+def write_reliability(path, tempered=True, source="surrogate"):
+    """A reliability file with no-sensor, vision, L-1, VL-1, VL-3 (and VLt-1, VLt-3): 4 τ + pooled each."""
+    modalities = [("no-sensor", 0, 1.0), ("vision", 0, 1.0), ("L-1", 1, 1.0), ("VL-1", 1, 1.0), ("VL-3", 3, 1.0)]
+    if tempered:
+        modalities += [("VLt-1", 1, 0.9), ("VLt-3", 3, 0.6)]
+    names, words, alpha, tau = [], [], [], []
+    for name, k, a in modalities:
+        for t in [1, 2, 3, 4, 0]:
+            names.append(name)
+            words.append(k)
+            alpha.append(a)
+            tau.append(t)
+    rows, bins = len(names), 10
+    generator = np.random.default_rng(3)
+    counts = generator.integers(0, 50, size=(rows, bins))
+    estimate = (np.arange(bins) + 0.5) / bins + np.zeros((rows, bins))
+    outcome = np.clip(estimate + generator.normal(0, 0.1, size=(rows, bins)), 0, 1)
+    estimate[counts == 0] = np.nan
+    outcome[counts == 0] = np.nan
+    with h5py.File(path, "w") as f:
+        f.attrs["filetype"] = "hazsim-reliability"
+        f.attrs["version"] = np.int64(1)
+        for name, value in (("images", 101), ("draws", 20), ("bins", bins), ("seed", 1)):
+            f.attrs[name] = np.int64(value)
+        f.attrs["vision_source"] = source
+        f.attrs["vision_label"] = "surrogate CNN like VGG-13" if source == "surrogate" else "imported CNN outputs"
+        f.attrs["language_model"] = "SVM-rbf"
+        f.attrs["prior_name"] = "uniform"
+        f.attrs["tempering_file"] = "/x/fusion_tempering.h5" if tempered else ""
+        f.create_dataset("modality", data=names, dtype=h5py.string_dtype())
+        f["words"] = np.array(words, dtype=np.int32)
+        f["alpha"] = np.array(alpha)
+        f["tau"] = np.array(tau, dtype=np.int32)
+        f["n"] = counts.sum(axis=1).astype(np.int64)
+        f["brier"] = np.full(rows, 0.2)
+        f["ece"] = np.full(rows, 0.05)
+        f["bin_edges"] = np.linspace(0, 1, bins + 1)
+        f["bin_count"] = counts.astype(np.int64)
+        f["bin_mean_estimate"] = estimate
+        f["bin_mean_outcome"] = outcome
 
 
 def cells_of(planners, taus):
@@ -386,14 +428,59 @@ class MapPlot(PlotTest):
         self.assertIn("no 'decisions'", result.stderr)
 
 
+class ReliabilityPlot(PlotTest):
+    def test_the_points_are_the_bins_of_the_file(self):
+        write_reliability(self.path("r.h5"), tempered=True)
+        plot = analysis_module("plot_reliability")
+        data = plot.read_reliability(self.path("r.h5"))
+        figure = plot.draw_reliability(plot.reliability_figure_data(data))
+        axes = figure.axes
+        self.assertEqual(len(axes), 2 * 5)  # plain and tempered rows × τ = 1..4 and pooled
+        with h5py.File(self.path("r.h5"), "r") as f:
+            names = [m.decode() if isinstance(m, bytes) else m for m in f["modality"][...]]
+            taus, counts = f["tau"][...], f["bin_count"][...]
+            estimate, outcome = f["bin_mean_estimate"][...], f["bin_mean_outcome"][...]
+        # The VL-3 line of the τ = 2 panel of the top row passes through the file's bins of VL-3, τ = 2.
+        index = next(i for i, (m, t) in enumerate(zip(names, taus)) if m == "VL-3" and t == 2)
+        used = counts[index] > 0
+        lines = [line for line in axes[1].get_lines() if line.get_label() == "VL-3"]
+        self.assertEqual(len(lines), 1)
+        np.testing.assert_allclose(lines[0].get_xdata(), estimate[index][used])
+        np.testing.assert_allclose(lines[0].get_ydata(), outcome[index][used])
+        # The pooled legends carry each modality's Brier score and ECE.
+        legend = [text.get_text() for text in axes[4].get_legend().get_texts()]
+        self.assertIn("VL-3 (Brier 0.200, ECE 0.050)", legend)
+        tempered_lines = [line.get_label() for line in axes[9].get_lines()]
+        self.assertIn("VLt-3 (Brier 0.200, ECE 0.050)", tempered_lines)
+
+    def test_reliability_diagram(self):
+        for tempered in (True, False):
+            write_reliability(self.path("r.h5"), tempered=tempered)
+            result = run_script("plot_reliability.py", "--reliability", self.path("r.h5"), "--out",
+                                self.path(f"out/reliability-{tempered}.png"))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assert_png(self.path(f"out/reliability-{tempered}.png"))
+        foreign = run_script("plot_reliability.py", "--reliability", self.path("none.h5"), "--out", self.path("z.png"))
+        self.assertEqual(foreign.returncode, 2)
+        write_fusion_table(self.path("t.h5"))
+        wrong = run_script("plot_reliability.py", "--reliability", self.path("t.h5"), "--out", self.path("z.png"))
+        self.assertEqual(wrong.returncode, 2)
+        self.assertIn("expected 'hazsim-reliability' version 1", wrong.stderr)
+        self.assertFalse(os.path.exists(self.path("z.png")))
+
+
 class ForeignFiles(PlotTest):
+
+
+
+
     def test_a_foreign_or_missing_file_is_one_line_and_status_2(self):
         write_language_cache(self.path("l.h5"), column_stochastic(2))
         result = run_script("plot_likelihoods.py", "--vision", self.path("l.h5"), "--language", self.path("l.h5"),
                             "--out", self.path("x.png"))
         self.assertEqual(result.returncode, 2)
         self.assertEqual(result.stderr.count("\n"), 1)
-        self.assertIn("is 'hazsim-language-cache' version 1, expected 'hazsim-vision-cache' version 1", result.stderr)
+        self.assertIn("is 'hazsim-language-cache' version 2, expected 'hazsim-vision-cache' version 1", result.stderr)
         missing = run_script("plot_fusion.py", "--table", self.path("none.h5"), "--out", self.path("y.png"))
         self.assertEqual(missing.returncode, 2)
         self.assertIn("none.h5: no such file", missing.stderr)

@@ -27,7 +27,9 @@ struct FusionReuse : ::testing::Test {
   }();
 
   FusionTableBuild build(bool force = false) const {
-    return measure_or_reuse_fusion_table(dataset, vision, language, settings, dir.path(), force);
+    const FusionTableSources sources{vision.source, "synthetic vision", vision.source_detail, language.model,
+                                     language.trained_on, "", "", ""};
+    return measure_or_reuse_fusion_table(dataset, vision, language, settings, sources, dir.path(), force);
   }
 };
 

@@ -27,6 +27,7 @@ std::optional<StoredFusionTable> current_table(const std::filesystem::path& file
 
 FusionTableBuild measure_or_reuse_fusion_table(const Dataset& dataset, const VisionCache& vision,
                                                const LanguageCache& language, const FusionTableSettings& settings,
+                                               const FusionTableSources& sources,
                                                const std::filesystem::path& directory, bool force) {
   const Provenance provenance = fusion_table_provenance(dataset, vision, language, settings);
   FusionTableBuild build;
@@ -38,17 +39,16 @@ FusionTableBuild measure_or_reuse_fusion_table(const Dataset& dataset, const Vis
     build.stored = std::move(*found);
   } else {
     build.stored.table = compute_fusion_table(fusion_table_inputs(dataset, vision, language), settings);
-    build.stored.sources = FusionTableSources{vision.source, vision_source_label(vision), vision.source_detail,
-                                              language.model, language.trained_on};
+    build.stored.sources = sources;
     build.stored.provenance = provenance;
     build.rebuilt = true;
   }
   const FusionTable& table = build.stored.table;
-  const FusionTableSources& sources = build.stored.sources;
-  write_file_atomically(build.csv, fusion_table_csv(table, sources));
-  write_file_atomically(build.markdown, fusion_table_markdown(table, sources));
+  const FusionTableSources& stored = build.stored.sources;
+  write_file_atomically(build.csv, fusion_table_csv(table, stored));
+  write_file_atomically(build.markdown, fusion_table_markdown(table, stored));
   if (build.rebuilt) {
-    save_fusion_table(build.file, table, sources, provenance);
+    save_fusion_table(build.file, table, stored, provenance);
   }
   return build;
 }

@@ -49,13 +49,14 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
   std::vector<std::string> modality;
   std::vector<std::int32_t> words;
   std::vector<std::int64_t> short_of_words;
-  std::vector<double> per_repeat, mean, sd, paper;
+  std::vector<double> per_repeat, mean, sd, paper, alpha;
   auto append = [](std::vector<double>& to, const DangerMetrics& m) {
     to.insert(to.end(), {m.top1, m.rmse, m.off_by_one});
   };
   for (const FusionTableRow& row : table.rows) {
     modality.push_back(row.modality);
     words.push_back(row.words);
+    alpha.push_back(row.alpha);
     short_of_words.push_back(static_cast<std::int64_t>(row.images_short_of_words));
     for (const DangerMetrics& m : row.per_repeat) {
       append(per_repeat, m);
@@ -82,12 +83,16 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
     file.set_attribute("vision_detail", sources.vision_detail);
     file.set_attribute("language_model", sources.language_model);
     file.set_attribute("language_trained_on", sources.language_trained_on);
+    file.set_attribute("tempering_file", sources.tempering_file);
+    file.set_attribute("tempering_inputs_key", sources.tempering_inputs_key);
+    file.set_attribute("tempering_note", sources.tempering_note);
     file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
     file.set_attribute("language_map_differs", table.language_map_differs);
     const auto& prior = table.settings.fusion.prior;
     file.write("prior", std::vector<double>(prior.begin(), prior.end()));
     file.write_strings("modality", modality);
     file.write("words", words);
+    file.write("alpha", alpha);
     file.write("images_short_of_words", short_of_words);
     file.write("per_repeat", per_repeat, {rows, repeats, 3});
     file.write("mean", mean, {rows, 3});
@@ -110,6 +115,9 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
   sources.vision_detail = file.string_attribute("vision_detail");
   sources.language_model = file.string_attribute("language_model");
   sources.language_trained_on = file.string_attribute("language_trained_on");
+  sources.tempering_file = file.string_attribute("tempering_file");
+  sources.tempering_inputs_key = file.string_attribute("tempering_inputs_key");
+  sources.tempering_note = file.string_attribute("tempering_note");
   if (sources.vision_source != "surrogate" && sources.vision_source != "import") {
     file.fail("vision_source", fmt::format("is '{}', expected 'surrogate' or 'import'", sources.vision_source));
   }
@@ -152,6 +160,7 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
   }
   const auto rows = static_cast<hsize_t>(modality.size());
   const auto words = file.read_shaped<std::int32_t>("words", {rows});
+  const auto alpha = file.read_shaped<double>("alpha", {rows});
   const auto short_of_words = file.read_shaped<std::int64_t>("images_short_of_words", {rows});
   const auto per_repeat = metrics_of(
       file, "per_repeat", file.read_shaped<double>("per_repeat", {rows, static_cast<hsize_t>(repeats), kMetricCount}),
@@ -159,15 +168,32 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
   const auto mean = metrics_of(file, "mean", file.read_shaped<double>("mean", {rows, kMetricCount}), table.images);
   const auto sd = metrics_of(file, "sd", file.read_shaped<double>("sd", {rows, kMetricCount}), table.images);
   file.read_shaped<double>("paper", {rows, kMetricCount}); // the published numbers are looked up, not read
+  // Rows: vision, language, VL-1 … VL-M, then VLt-1 … VLt-T (T ≤ M, none without tempering).
+  std::size_t fused_rows = 0;
+  while (2 + fused_rows < rows && modality[2 + fused_rows].starts_with("VL-")) {
+    ++fused_rows;
+  }
   for (std::size_t r = 0; r < rows; ++r) {
     FusionTableRow row;
     row.modality = modality[r];
     row.words = words[r];
-    const int expected_words = r == 0 ? 0 : r == 1 ? 1 : static_cast<int>(r - 1);
-    const std::string expected_name = r == 0 ? "vision" : r == 1 ? "language" : fmt::format("VL-{}", r - 1);
-    if (row.modality != expected_name || row.words != expected_words) {
+    row.alpha = alpha[r];
+    const bool tempered = r >= 2 + fused_rows;
+    const std::size_t m = tempered ? r - 1 - fused_rows : r - 1;
+    const int expected_words = r == 0 ? 0 : r == 1 ? 1 : static_cast<int>(m);
+    const std::string expected_name = r == 0   ? "vision"
+                                      : r == 1 ? "language"
+                                               : fmt::format("{}-{}", tempered ? "VLt" : "VL", m);
+    if (row.modality != expected_name || row.words != expected_words || (tempered && m > fused_rows)) {
       file.fail("modality", fmt::format("row {} is '{}' with {} words, expected '{}' with {}", r, row.modality,
                                         row.words, expected_name, expected_words));
+    }
+    if (!std::isfinite(row.alpha) || row.alpha <= 0 || (!tempered && row.alpha != 1)) {
+      file.fail("alpha", fmt::format("row {}: {} is not the exponent of a {} row", r, row.alpha,
+                                     tempered ? "tempered" : "plain"));
+    }
+    if (tempered) {
+      table.settings.tempered_alpha.push_back(row.alpha);
     }
     if (short_of_words[r] < 0 || static_cast<std::uint64_t>(short_of_words[r]) > table.images) {
       file.fail("images_short_of_words", fmt::format("row {}: not a number of images", r));
@@ -179,7 +205,7 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
     row.sd = sd[r];
     table.rows.push_back(std::move(row));
   }
-  table.settings.max_words = table.rows.back().words;
+  table.settings.max_words = static_cast<int>(fused_rows);
   return stored;
 }
 

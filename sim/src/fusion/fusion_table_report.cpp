@@ -23,6 +23,15 @@ std::string prior_text(const DangerPmf& prior) {
   return uniform ? "uniform" : fmt::format("{:.4g}", fmt::join(prior, ", "));
 }
 
+std::string tempering_caption(const FusionTable& table, const FusionTableSources& sources) {
+  if (table.settings.tempered_alpha.empty()) {
+    return sources.tempering_note.empty() ? "" : fmt::format("tempered: no VLt rows — {}\n", sources.tempering_note);
+  }
+  return fmt::format("tempered: VLt-m = MAP of l_V · (Π l_L)^α_n · prior, n = words said, α from {} (K-fold on "
+                     "train+val)\n",
+                     sources.tempering_file);
+}
+
 std::string caption(const FusionTable& table, const FusionTableSources& sources) {
   return fmt::format(
       "Table III (measured): danger of the {} test images; mean ± sd over R = {} draws of words (seed {})\n"
@@ -31,7 +40,8 @@ std::string caption(const FusionTable& table, const FusionTableSources& sources)
       "fusion:   MAP of l_V · Π l_L · prior, prior {}, likelihood floor {:g}\n",
       table.images, table.settings.repeats, table.settings.seed, sources.vision_label,
       is_surrogate(sources) ? " — a SURROGATE, not a real CNN" : "", sources.vision_detail, sources.language_model,
-      sources.language_trained_on, prior_text(table.settings.fusion.prior), table.settings.fusion.likelihood_floor);
+      sources.language_trained_on, prior_text(table.settings.fusion.prior), table.settings.fusion.likelihood_floor) +
+      tempering_caption(table, sources);
 }
 
 std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
@@ -51,10 +61,11 @@ std::string fusion_table_text(const FusionTable& table, const FusionTableSources
   text += fmt::format("{:<10} {:>13} {:>13} {:>13}   {:>6} {:>6} {:>8}   {}\n", "modality", "top-1 %", "RMSE",
                       "off-by-1 %", "top-1", "RMSE", "off-by-1", "< m words");
   for (const FusionTableRow& row : table.rows) {
-    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}\n", row.modality,
+    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}{}\n", row.modality,
                         100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
                         100 * row.sd.off_by_one, paper_cells(row, "—"),
-                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
+                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words),
+                        row.modality.starts_with("VLt-") ? fmt::format("   α = {:.3f}", row.alpha) : "");
   }
   text += fmt::format(
       "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's D̃; the "
@@ -100,7 +111,10 @@ Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vi
                   "floor {:.17g}\n",
                   kFusionTableFiletype, kFusionTableVersion, library_fingerprint(), vision.provenance.inputs_key,
                   language.provenance.inputs_key, settings.repeats, settings.seed, settings.max_words,
-                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor);
+                  fmt::join(settings.fusion.prior, ","), settings.fusion.likelihood_floor) +
+      // Without VLt rows the key is what it always was.
+      (settings.tempered_alpha.empty() ? std::string()
+                                       : fmt::format("tempered_alpha {:.17g}\n", fmt::join(settings.tempered_alpha, ",")));
   return Provenance{dataset.source_sha256(), language.provenance.embeddings_sha256,
                     std::string(build_info().git_revision), sha256_bytes(inputs)};
 }

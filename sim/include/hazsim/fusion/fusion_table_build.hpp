@@ -24,6 +24,7 @@ struct FusionTableBuild {
 //! is. Throws what compute_fusion_table and fusion_table_inputs throw.
 FusionTableBuild measure_or_reuse_fusion_table(const Dataset& dataset, const VisionCache& vision,
                                                const LanguageCache& language, const FusionTableSettings& settings,
+                                               const FusionTableSources& sources,
                                                const std::filesystem::path& directory, bool force);
 
 } // namespace hazsim
