@@ -13,6 +13,8 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
                      "language cache (default: <results>/perception/language_cache.h5)");
   command.add_option("--vision-cache", options.files.vision_cache,
                      "vision cache (default: <results>/perception/vision_cache.h5)");
+  command.add_option("--tempering", options.files.tempering,
+                     "exponents of tempered fusion for VLt-k (default: results/perception/fusion_tempering.h5)");
   command.add_option("--plugin", options.plugins, "a planner plug-in library to load (repeatable)");
   command.add_option("--threads", options.threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 4096));

@@ -134,6 +134,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Scenario scenario = parse_scenario(std::string(fuzz::as_text(data, size)), inputs.directory / "fuzz.toml",
                                        inputs.registry, read_referenced_map);
     (void)resolved_scenario_json(scenario);
+    if (scenario_needs_tempering(scenario)) {
+      return; // the fuzzed inputs hold no tempering file; its checks are tested in tests/
+    }
     scenario.runs = std::min(scenario.runs, kMaxRuns);
     scenario.step_cap = std::min(scenario.step_cap, kMaxSteps);
     PerceptionInputs perception;

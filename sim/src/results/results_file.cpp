@@ -71,6 +71,8 @@ void ResultsWriter::write_metadata() const {
   root.set_attribute("vision_source", inputs.vision ? inputs.vision->source : "none");
   root.set_attribute("vision_source_detail", inputs.vision ? inputs.vision->source_detail : "");
   root.set_attribute("vision_inputs_key", inputs.vision ? inputs.vision->provenance.inputs_key : "");
+  root.set_attribute("tempering_file", inputs.tempering ? inputs.tempering_file : "none");
+  root.set_attribute("tempering_inputs_key", inputs.tempering ? inputs.tempering->provenance.inputs_key : "");
   root.set_attribute("vision_is_surrogate", static_cast<std::int64_t>(experiment_.vision_is_surrogate() ? 1 : 0));
 }
 

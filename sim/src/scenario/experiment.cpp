@@ -24,7 +24,11 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
   }
   scenario_.fusion.prior = prior_pmf(scenario_.prior, *inputs_.dataset);
   resolve_pools();
-  observations_.emplace(*inputs_.dataset, inputs_.language, inputs_.vision, pool_dataset_images_, scenario_.fusion);
+  if (scenario_needs_tempering(scenario_) && !inputs_.tempering) {
+    throw std::invalid_argument("Experiment: the scenario needs the tempering exponents");
+  }
+  observations_.emplace(*inputs_.dataset, inputs_.language, inputs_.vision, pool_dataset_images_, scenario_.fusion,
+                        inputs_.tempering);
   check_modalities();
   build_cells();
   if (scenario_.images == ImageDraw::fixed) {
@@ -124,6 +128,21 @@ void Experiment::check_modalities() const {
                          fmt::format("{} needs words a human can say about every pool image, but {} has no usable "
                                      "single word (none of its keywords is a single word with a prediction in {})",
                                      modality.name(), describe(fewest), inputs_.language_file));
+      }
+      if (modality.tempered()) {
+        const std::string mismatch =
+            inputs_.tempering->mismatch(*inputs_.vision, *inputs_.language, scenario_.fusion.likelihood_floor);
+        if (!mismatch.empty()) {
+          throw InputError(scenario_.file.string(), place,
+                           fmt::format("{} needs exponents fitted on the caches in use, but {} {} (run `hazsim "
+                                       "perceive tempering`)",
+                                       modality.name(), inputs_.tempering_file, mismatch));
+        }
+        if (modality.words > inputs_.tempering->max_words()) {
+          throw InputError(scenario_.file.string(), place,
+                           fmt::format("{}: {} holds exponents for 1..{} words only (refit with a larger --max-words)",
+                                       modality.name(), inputs_.tempering_file, inputs_.tempering->max_words()));
+        }
       }
       if (modality.uses_language() && static_cast<std::uint32_t>(modality.words) > model.word_count(fewest)) {
         throw InputError(scenario_.file.string(), place,

@@ -11,16 +11,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The cache a modality needs, named by the sense it serves ("vision", "language"), which is also
-// the first word of its command-line option and of the command that makes it.
-fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, std::string_view sense) {
+// The file of a cache a modality needs: `what` names it ("vision cache"), `sense` the
+// `hazsim perceive` command that makes it, `option` the command-line option that names it.
+fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, std::string_view what,
+                    std::string_view sense, std::string_view option) {
   const fs::path file = explicit_path.empty() ? fallback : fs::path(explicit_path);
   std::error_code error;
   if (!fs::exists(file, error)) {
     throw InputError(file.string(), "",
-                     fmt::format("no such file: the scenario's modalities need the {0} cache (make it with `hazsim "
-                                 "perceive {0}`, or name it with --{0}-cache)",
-                                 sense));
+                     fmt::format("no such file: the scenario's modalities need the {} (make it with `hazsim perceive "
+                                 "{}`, or name it with {})",
+                                 what, sense, option));
   }
   return file;
 }
@@ -45,17 +46,25 @@ std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file,
   inputs.dataset_file = dataset_file.string();
   if (scenario_needs_language(scenario)) {
     const fs::path file =
-        cache_file(files.language_cache, paths::default_language_cache(), "language");
+        cache_file(files.language_cache, paths::default_language_cache(), "language cache", "language",
+                   "--language-cache");
     loaded->language = LanguageCache::load(file, loaded->dataset.keywords().size());
     inputs.language = &*loaded->language;
     inputs.language_file = file.string();
   }
   if (scenario_needs_vision(scenario)) {
     const fs::path file =
-        cache_file(files.vision_cache, paths::default_vision_cache(), "vision");
+        cache_file(files.vision_cache, paths::default_vision_cache(), "vision cache", "vision", "--vision-cache");
     loaded->vision = VisionCache::load(file, loaded->dataset.images().size());
     inputs.vision = &*loaded->vision;
     inputs.vision_file = file.string();
+  }
+  if (scenario_needs_tempering(scenario)) {
+    const fs::path file = cache_file(files.tempering, paths::default_fusion_tempering(),
+                                     "exponents of tempered fusion", "tempering", "--tempering");
+    loaded->tempering = FusionTempering::load(file);
+    inputs.tempering = &*loaded->tempering;
+    inputs.tempering_file = file.string();
   }
   loaded->experiment.emplace(std::move(scenario), inputs);
   return loaded;

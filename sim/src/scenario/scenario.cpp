@@ -190,6 +190,13 @@ bool scenario_needs_vision(const Scenario& scenario) {
   });
 }
 
+bool scenario_needs_tempering(const Scenario& scenario) {
+  return std::any_of(scenario.planners.begin(), scenario.planners.end(), [](const PlannerSpec& planner) {
+    return std::any_of(planner.modalities.begin(), planner.modalities.end(),
+                       [](const Modality& modality) { return modality.tempered(); });
+  });
+}
+
 bool scenario_needs_language(const Scenario& scenario) {
   return std::any_of(scenario.planners.begin(), scenario.planners.end(), [](const PlannerSpec& planner) {
     return std::any_of(planner.modalities.begin(), planner.modalities.end(),

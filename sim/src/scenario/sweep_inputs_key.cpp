@@ -22,6 +22,9 @@ std::string sweep_inputs_key(const Experiment& experiment) {
   canonical += "dataset " + inputs.dataset->source_sha256() + "\n";
   canonical += "language " + (inputs.language ? inputs.language->provenance.inputs_key : std::string("none")) + "\n";
   canonical += "vision " + (inputs.vision ? inputs.vision->provenance.inputs_key : std::string("none")) + "\n";
+  if (inputs.tempering) { // only then: the key of a sweep without VLt-k is what it was
+    canonical += "tempering " + inputs.tempering->provenance.inputs_key + "\n";
+  }
   return sha256_bytes(canonical);
 }
 

@@ -10,6 +10,7 @@ std::string Modality::name() const {
   case ModalityKind::vision: return "vision";
   case ModalityKind::language: return "L-" + std::to_string(words);
   case ModalityKind::vision_language: return "VL-" + std::to_string(words);
+  case ModalityKind::vision_language_tempered: return "VLt-" + std::to_string(words);
   case ModalityKind::full_knowledge: return "full-knowledge";
   case ModalityKind::oracle: return "oracle";
   }
@@ -43,7 +44,8 @@ std::optional<Modality> parse_modality(std::string_view name) {
   if (name == "oracle") {
     return Modality{ModalityKind::oracle, 0};
   }
-  for (const auto& [prefix, kind] : {std::pair{std::string_view("VL-"), ModalityKind::vision_language},
+  for (const auto& [prefix, kind] : {std::pair{std::string_view("VLt-"), ModalityKind::vision_language_tempered},
+                                     std::pair{std::string_view("VL-"), ModalityKind::vision_language},
                                      std::pair{std::string_view("L-"), ModalityKind::language}}) {
     if (name.starts_with(prefix)) {
       if (const auto k = word_count(name.substr(prefix.size()))) {

@@ -3,8 +3,9 @@
 namespace hazsim {
 
 ObservationModel::ObservationModel(const Dataset& dataset, const LanguageCache* language, const VisionCache* vision,
-                                   std::span<const std::uint32_t> images, const FusionSettings& fusion)
-    : has_vision_(vision != nullptr), has_language_(language != nullptr), fusion_(fusion),
+                                   std::span<const std::uint32_t> images, const FusionSettings& fusion,
+                                   const FusionTempering* tempering)
+    : has_vision_(vision != nullptr), has_language_(language != nullptr), fusion_(fusion), tempering_(tempering),
       prior_(DangerPosterior(fusion).pmf()) {
   if (vision) {
     vision_likelihood_ = vision->likelihood.mean;
@@ -64,11 +65,16 @@ DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool
     }
   }
   if (modality.uses_language()) {
+    if (modality.tempered() && !tempering_) {
+      throw std::logic_error("ObservationModel: VLt-k needs the tempering exponents");
+    }
+    // VLt-k raises the k words' joint likelihood to α_k: each word's likelihood to α_k.
+    const double exponent = modality.tempered() ? tempering_->alpha_for(modality.words) : 1.0;
     const std::uint32_t available = image.words_end - image.words_begin;
     sample_without_replacement(words, available, static_cast<std::uint32_t>(modality.words), scratch);
     for (std::uint32_t pick : scratch) {
       const std::uint32_t at = image.words_begin + pick;
-      posterior.observe(language_likelihood_, word_prediction_[at]);
+      posterior.observe(language_likelihood_, word_prediction_[at], exponent);
       if (detail) {
         detail->words.emplace_back(word_keyword_[at], word_prediction_[at]);
       }

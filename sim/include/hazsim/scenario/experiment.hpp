@@ -31,7 +31,8 @@ struct PerceptionInputs {
   const Dataset* dataset = nullptr;
   const LanguageCache* language = nullptr; //!< null when no modality needs words
   const VisionCache* vision = nullptr;     //!< null when no modality needs vision
-  std::string dataset_file, language_file, vision_file;
+  const FusionTempering* tempering = nullptr; //!< null when no modality is VLt-k
+  std::string dataset_file, language_file, vision_file, tempering_file;
 };
 
 class Experiment {

@@ -22,6 +22,7 @@ struct ExperimentFiles {
   std::string dataset;
   std::string language_cache;
   std::string vision_cache;
+  std::string tempering; //!< the exponents of VLt-k (fusion_tempering.h5)
 };
 
 //! An experiment and the data it points into (kept together; not movable).
@@ -29,6 +30,7 @@ struct LoadedExperiment {
   Dataset dataset;
   std::optional<LanguageCache> language;
   std::optional<VisionCache> vision;
+  std::optional<FusionTempering> tempering;
   std::optional<Experiment> experiment;
 };
 

@@ -121,6 +121,8 @@ void check_override(const TomlTableReader& reader, std::string_view key, const t
 //! Whether any modality of the scenario needs the vision or the language cache.
 bool scenario_needs_vision(const Scenario& scenario);
 bool scenario_needs_language(const Scenario& scenario);
+//! Whether any modality is VLt-k, which needs the tempering exponents.
+bool scenario_needs_tempering(const Scenario& scenario);
 
 //! The resolved scenario (defaults filled in, ids instead of indices) as one JSON object.
 std::string resolved_scenario_json(const Scenario& scenario);

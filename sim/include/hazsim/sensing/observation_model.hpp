@@ -12,6 +12,7 @@
 #include "hazsim/core/danger.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/fusion/fusion.hpp"
+#include "hazsim/fusion/tempering.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/sensing/modality.hpp"
@@ -43,9 +44,11 @@ struct ObservationDetail {
 class ObservationModel {
 public:
   //! `images` are dataset image indices (the pools' union). Either cache may be null when no
-  //! modality needs it. Nothing is checked here beyond consistency; see Experiment.
+  //! modality needs it, and `tempering` when no modality is VLt-k. Nothing is checked here beyond
+  //! consistency; see Experiment.
   ObservationModel(const Dataset& dataset, const LanguageCache* language, const VisionCache* vision,
-                   std::span<const std::uint32_t> images, const FusionSettings& fusion);
+                   std::span<const std::uint32_t> images, const FusionSettings& fusion,
+                   const FusionTempering* tempering = nullptr);
 
   std::size_t image_count() const { return images_.size(); }
   const PoolImage& image(std::uint32_t pool_image) const { return images_[pool_image]; }
@@ -80,6 +83,7 @@ private:
   bool has_vision_ = false;
   bool has_language_ = false;
   FusionSettings fusion_;
+  const FusionTempering* tempering_ = nullptr;
   DangerPmf prior_{};
 };
 
