@@ -19,6 +19,8 @@ void add_map_command(CLI::App& app);
 void add_sweep_command(CLI::App& app);
 //! `hazsim run`: one mission of a sweep replayed, with its event trace.
 void add_run_command(CLI::App& app);
+//! `hazsim study`: every scenario of a scenario family swept, and the study's tables.
+void add_study_command(CLI::App& app);
 //! `hazsim planners`: the registered planners and their declared parameters.
 void add_planners_command(CLI::App& app);
 

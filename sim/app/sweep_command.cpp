@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
+#include "stop_on_signals.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
@@ -63,76 +64,6 @@ std::function<void(const SweepProgress&)> progress_printer(bool quiet) {
   };
 }
 
-// SIGINT and SIGTERM only set this flag (a handler may touch nothing else); the sweep polls it
-// between blocks. It has static storage because a signal handler can reach nothing else.
-std::atomic<bool> stop_requested{false};
-std::atomic<int> stop_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
-extern "C" void request_stop(int signal) {
-  stop_signal.store(signal);
-  stop_requested.store(true);
-}
-
-// Installs request_stop for SIGINT and SIGTERM while it lives. SA_RESETHAND: a second Ctrl-C
-// kills at once (the journal is consistent at every moment, so that is safe too).
-class StopOnSignals {
-public:
-  StopOnSignals() {
-    struct sigaction action {};
-    action.sa_handler = request_stop;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESETHAND;
-    sigaction(SIGINT, &action, &previous_interrupt_);
-    sigaction(SIGTERM, &action, &previous_terminate_);
-  }
-  ~StopOnSignals() {
-    sigaction(SIGINT, &previous_interrupt_, nullptr);
-    sigaction(SIGTERM, &previous_terminate_, nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-
-private:
-  struct sigaction previous_interrupt_ {};
-  struct sigaction previous_terminate_ {};
-};
-
-std::string shell_quoted(const std::string& word) {
-  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || std::string_view("_./=:@%+,-").find(c) != std::string_view::npos;
-  });
-  if (plain) {
-    return word;
-  }
-  std::string quoted = "'";
-  for (char c : word) {
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return quoted + "'";
-}
-
-// This very command line with --resume (and without --restart), to be run from the same directory.
-std::string resume_command() {
-  std::string command = "cd " + shell_quoted(std::filesystem::current_path().string()) + " &&";
-  std::string arguments;
-  try {
-    arguments = read_file("/proc/self/cmdline");
-  } catch (const InputError&) {
-    return "the same `hazsim sweep` command with --resume"; // no /proc: say it in words
-  }
-  std::size_t begin = 0;
-  while (begin < arguments.size()) {
-    const std::size_t end = arguments.find('\0', begin);
-    const std::string word = arguments.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-    if (word != "--resume" && word != "--restart") {
-      command += " " + shell_quoted(word);
-    }
-    begin = end == std::string::npos ? arguments.size() : end + 1;
-  }
-  return command + " --resume";
-}
-
 void report_interruption(const ResumableSweepOutcome& outcome, const Experiment& experiment) {
   const int signal = stop_signal.load();
   if (isatty(fileno(stderr)) == 1) {
@@ -141,7 +72,7 @@ void report_interruption(const ResumableSweepOutcome& outcome, const Experiment&
   fmt::print(stderr, "hazsim: stopped by {} after {} of {} runs; the finished blocks are kept in {}\n",
              signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.sweep.runs_done, experiment.scenario().runs,
              outcome.journal.string());
-  fmt::print(stderr, "hazsim: to continue: {}\n", resume_command());
+  fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--resume", "--restart"}, "--resume"));
   throw CommandExit{128 + (signal == 0 ? SIGINT : signal)};
 }
 

@@ -123,11 +123,11 @@ std::vector<VariantSpec> read_variants(TomlTableReader& root) {
         variant.overrides.insert_or_assign(key, *value);
       }
     }
+    reader.finish();
     if (variant.overrides.empty()) {
       reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}",
                                                    fmt::join(kOverridableKeys, ", ")));
     }
-    reader.finish();
     variants.push_back(std::move(variant));
   }
   return variants;

@@ -1,0 +1,109 @@
+// `hazsim study FAMILY.toml`: every scenario of a family, every variant, swept (study/study.hpp),
+// then study.csv, study_gains.csv, study_claims.csv and study.md. Ctrl-C stops it after the
+// current block; the same command continues it.
+
+#include "commands.hpp"
+#include "stop_on_signals.hpp"
+
+#include "hazsim/core/paths.hpp"
+#include "hazsim/planners/plugin.hpp"
+#include "hazsim/study/study.hpp"
+#include "hazsim/study/study_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+#include <unistd.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace hazsim::cli {
+namespace {
+
+struct StudyCommandOptions {
+  std::string family;
+  std::string output;
+  ExperimentFiles files;
+  std::vector<std::string> plugins;
+  int threads = 0;
+  bool restart = false;
+  bool quiet = false;
+};
+
+void print_gains(const StudyOutcome& outcome) {
+  fmt::print("mean gain over the baseline (points, mean over τ), across scenarios: mean [q1, median, q3] max; oracle "
+             "headroom\n");
+  for (const GainDistribution& g : gain_distributions(outcome)) {
+    fmt::print("  {:<10} {:<14} {:<16} {:+6.1f} [{:+6.1f} {:+6.1f} {:+6.1f}] {:+6.1f}   headroom {:+6.1f}\n", g.variant,
+               g.planner, g.modality, 100 * g.mean, 100 * g.q1, 100 * g.median, 100 * g.q3, 100 * g.max,
+               100 * g.oracle_headroom);
+  }
+}
+
+void run(const StudyCommandOptions& options) {
+#ifdef _OPENMP
+  if (options.threads > 0) {
+    omp_set_num_threads(options.threads);
+  }
+#endif
+  PlannerRegistry registry = PlannerRegistry::with_builtins();
+  std::vector<std::unique_ptr<PluginLibrary>> plugins;
+  for (const std::string& plugin : options.plugins) {
+    plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
+  }
+  const FamilySpec family = load_family(options.family);
+  StudyOptions study;
+  study.directory = options.output.empty() ? paths::results_directory() / family.name : std::filesystem::path(options.output);
+  study.files = options.files;
+  study.restart = options.restart;
+  study.stop_requested = &stop_requested;
+  if (!options.quiet) {
+    study.starting = [](const StudyMember& member, std::size_t position, std::size_t members) {
+      fmt::print(stderr, "study: {}/{} scenario {} ({}): {}\n", position + 1, members, member.number, member.variant,
+                 member.summary);
+    };
+  }
+  const StudyOutcome outcome = [&] {
+    const StopOnSignals stop_on_signals;
+    return run_study(family, registry, study);
+  }();
+  if (outcome.interrupted) {
+    fmt::print(stderr, "hazsim: study stopped by {}; finished sweeps are kept in {}\n",
+               stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", (study.directory / "sweeps").string());
+    fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--restart"}, ""));
+    throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
+  }
+  print_gains(outcome);
+  fmt::print("study of {} sweeps ({} simulated, {} reused){}\n", outcome.members.size(), outcome.simulated,
+             outcome.reused, outcome.vision_source == "surrogate" ? "; vision from the SURROGATE CNN" : "");
+  fmt::print("study: {}\n       {}\n       {}\n       {}\n", outcome.markdown.string(), outcome.study_csv.string(),
+             outcome.gains_csv.string(), outcome.claims_csv.string());
+}
+
+} // namespace
+
+void add_study_command(CLI::App& app) {
+  auto options = std::make_shared<StudyCommandOptions>();
+  auto* command = app.add_subcommand("study", "Sweep every scenario (and variant) of a scenario family; write "
+                                              "study.csv, study_gains.csv, study_claims.csv and study.md");
+  command->add_option("family", options->family, "family TOML file (scenarios/README.md, \"Families\")")->required();
+  command->add_option("--out", options->output, "output directory (default: results/<family name>)");
+  command->add_option("--dataset", options->files.dataset, "dataset file (default: dataset.h5 in the cache)");
+  command->add_option("--language-cache", options->files.language_cache,
+                      "language cache (default: results/perception/language_cache.h5)");
+  command->add_option("--vision-cache", options->files.vision_cache,
+                      "vision cache (default: results/perception/vision_cache.h5)");
+  command->add_option("--tempering", options->files.tempering,
+                      "exponents of tempered fusion for VLt-k (default: results/perception/fusion_tempering.h5)");
+  command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
+  command->add_option("--threads", options->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+      ->check(CLI::Range(1, 4096));
+  command->add_flag("--restart", options->restart, "discard the sweeps of an earlier run of this study first");
+  command->add_flag("--quiet", options->quiet, "no progress lines");
+  command->callback([options] { run(*options); });
+}
+
+} // namespace hazsim::cli

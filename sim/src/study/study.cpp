@@ -1,0 +1,92 @@
+#include "hazsim/study/study.hpp"
+
+#include "hazsim/core/paths.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/results/resumable_sweep.hpp"
+#include "hazsim/results/sweep_journal.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
+#include "hazsim/study/generated_scenario.hpp"
+#include "hazsim/study/scenario_generator.hpp"
+#include "hazsim/study/study_report.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Writes every member's scenario file (deterministic text, rewritten every run) and lists them.
+std::vector<StudyMember> write_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
+                                         const ExperimentFiles& files, const fs::path& directory) {
+  const std::string base_text = read_file(family.base);
+  const Scenario base = load_scenario(family.base, registry);
+  const ResolvedGenerator generator = resolve_generator(family, Dataset::load(paths::dataset_file(files.dataset)));
+  const fs::path scenarios = directory / "scenarios";
+  fs::remove_all(scenarios); // no file of an earlier, larger count survives
+  std::vector<StudyMember> members;
+  for (std::uint32_t index = 0; index < family.count; ++index) {
+    const GeneratedHazards hazards = generate_hazards(generator, base, index, family.file.string());
+    const std::string number = scenario_number(index, family.count);
+    for (std::size_t v = 0; v <= family.variants.size(); ++v) {
+      const VariantSpec* variant = v == 0 ? nullptr : &family.variants[v - 1];
+      StudyMember member{index, number, variant ? variant->name : "base", hazards.summary, {}, {}};
+      const std::string name = number + (variant ? "-" + variant->name : "");
+      member.scenario_file = scenarios / (name + ".toml");
+      member.directory = directory / "sweeps" / name;
+      write_file_atomically(member.scenario_file,
+                            generated_scenario_text(family, base_text, base, hazards, index, variant));
+      members.push_back(std::move(member));
+    }
+  }
+  return members;
+}
+
+// Whether the member's directory holds an interrupted sweep of exactly this experiment; a journal
+// of other inputs (the family file was edited) is discarded by a restart instead.
+bool resumable(const fs::path& directory, const Experiment& experiment) {
+  if (!SweepJournal::exists(directory)) {
+    return false;
+  }
+  const JournalHeader found = SweepJournal::read_header(directory);
+  return !resume_refusal(found, journal_header(experiment, found.block_runs));
+}
+
+} // namespace
+
+StudyOutcome run_study(const FamilySpec& family, const PlannerRegistry& registry, const StudyOptions& options) {
+  StudyOutcome outcome;
+  if (options.restart) {
+    fs::remove_all(options.directory / "sweeps");
+  }
+  outcome.members = write_scenarios(family, registry, options.files, options.directory);
+  write_file_atomically(options.directory / "family.toml", family.text); // what the study ran
+  for (std::size_t m = 0; m < outcome.members.size(); ++m) {
+    const StudyMember& member = outcome.members[m];
+    if (options.starting) {
+      options.starting(member, m, outcome.members.size());
+    }
+    const auto loaded = load_experiment(member.scenario_file, options.files, registry, 0, RecordsMode::all);
+    ResumableSweepOptions sweep;
+    sweep.directory = member.directory;
+    sweep.policy = resumable(member.directory, *loaded->experiment) ? JournalPolicy::resume : JournalPolicy::restart;
+    sweep.reuse = true;
+    sweep.stop_requested = options.stop_requested;
+    const ResumableSweepOutcome swept = run_resumable_sweep(*loaded->experiment, registry, sweep);
+    if (swept.interrupted()) {
+      outcome.interrupted = true;
+      return outcome;
+    }
+    (swept.reused ? outcome.reused : outcome.simulated) += 1;
+    if (options.finished) {
+      options.finished(member, swept.reused);
+    }
+    outcome.outcomes.push_back(read_sweep_outcomes(swept.results));
+    outcome.outcomes.back().description = member.summary;
+  }
+  outcome.vision_source = outcome.outcomes.empty() ? "none" : outcome.outcomes.front().vision_source;
+  write_study_report(family, outcome, options.directory);
+  return outcome;
+}
+
+} // namespace hazsim
