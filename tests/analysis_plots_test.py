@@ -469,6 +469,52 @@ class ReliabilityPlot(PlotTest):
         self.assertFalse(os.path.exists(self.path("z.png")))
 
 
+def write_study_csv(path):
+    """Two scenarios × two τ, variants base and r2: gains chosen so each mean is distinct."""
+    header = ("scenario,variant,planner,modality,tau,runs,successes,rate,ci_low,ci_high,baseline_rate,gain,"
+              "gain_ci_low,gain_ci_high,mcnemar_p")
+    lines = [header]
+    gains = {("000", "vision"): (0.01, 0.03), ("001", "vision"): (0.05, 0.07), ("000", "VL-10"): (0.10, 0.20),
+             ("001", "VL-10"): (0.0, -0.02), ("000", "oracle"): (0.3, 0.5), ("001", "oracle"): (0.2, 0.2)}
+    for variant, shift in (("base", 0.0), ("r2", 0.01)):
+        for scenario in ("000", "001"):
+            lines.append(f"{scenario},{variant},shortest-path,no-sensor,1,100,10,0.1,0.05,0.2,,,,,")
+            for modality in ("vision", "VL-10", "oracle"):
+                for tau, gain in zip((1, 2), gains[(scenario, modality)]):
+                    lines.append(f"{scenario},{variant},risk-aware,{modality},{tau},100,10,0.1,0.05,0.2,0.1,"
+                                 f"{gain + shift},0,0,1")
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("\n".join(lines) + "\n")
+
+
+class StudyPlot(PlotTest):
+    def test_boxes_and_points_are_each_scenarios_mean_gain_over_tau(self):
+        write_study_csv(self.path("study.csv"))
+        plot = analysis_module("plot_study")
+        data = plot.study_figure_data(plot.read_study(self.path("study.csv")))
+        self.assertEqual([v["name"] for v in data["variants"]], ["base", "r2"])
+        base = data["variants"][0]
+        np.testing.assert_allclose(base["gains"]["vision"], [2.0, 6.0])  # points, mean over τ
+        np.testing.assert_allclose(base["gains"]["VL-10"], [15.0, -1.0])
+        np.testing.assert_allclose(base["headroom"], [40.0, 20.0])
+        np.testing.assert_allclose(data["variants"][1]["gains"]["vision"], [3.0, 7.0])
+        figure = plot.draw_study(data, "t")
+        scatter = figure.axes[2]  # bottom row, first variant (axes are filled row by row)
+        points = {c.get_label(): c.get_offsets() for c in scatter.collections if c.get_label() in ("vision", "VL-10")}
+        np.testing.assert_allclose(points["VL-10"], [[40.0, 15.0], [20.0, -1.0]])
+        boxes = figure.axes[0]
+        dots = {c.get_label(): c.get_offsets()[:, 1] for c in boxes.collections}
+        np.testing.assert_allclose(dots["vision"], [2.0, 6.0])
+        self.assertEqual([t.get_text() for t in boxes.get_xticklabels()], ["vision", "VL-10", "oracle"])
+
+    def test_a_file_that_is_not_a_study_is_refused(self):
+        with open(self.path("study.csv"), "w", encoding="utf-8") as handle:
+            handle.write("a,b\n1,2\n")
+        result = run_script("plot_study.py", self.directory.name)
+        self.assertEqual(result.returncode, 2)
+        self.assertIn("not a hazsim study.csv", result.stderr)
+
+
 class ForeignFiles(PlotTest):
 
 

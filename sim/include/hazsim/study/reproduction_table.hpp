@@ -1,0 +1,31 @@
+#pragma once
+//! \file reproduction_table.hpp
+//! "Reproducing the paper": the paper's planning claims beside what hazsim measures, one column per
+//! experiment — a single sweep (its `results.h5`) or a study (its directory: the members of variant
+//! `base`). Each claim is judged with paired tests (paper_claims.hpp): a sweep column counts the τ
+//! values that support or contradict it, a study column the shares over scenario × τ; the
+//! headline row is VL-10's gain over the shortest-path baseline (the paper: +19 points).
+
+#include "hazsim/study/sweep_outcomes.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+//! One column: a name and the sweeps it stands for.
+struct ReproductionColumn {
+  std::string name;
+  bool study = false; //!< several scenarios (shares) rather than one (counts of τ)
+  std::vector<SweepOutcomes> sweeps;
+};
+
+//! A column from a path: a `results.h5`, a sweep's directory holding one, or a study's directory
+//! (its `family.toml` says which sweeps are the base variant's). InputError when it is none.
+ReproductionColumn reproduction_column(const std::string& name, const std::filesystem::path& path);
+
+//! The table as Markdown, with a line saying how every cell was obtained.
+std::string reproduction_table_markdown(const std::vector<ReproductionColumn>& columns);
+
+} // namespace hazsim
