@@ -1,64 +1,97 @@
 #!/usr/bin/env bash
-# The main job behind `make experiment`, run after the set-up: the dataset statistics, the
-# perception caches and tables with their plots, then the paper's planning experiment — the sweep
-# of scenarios/iros22.toml, Fig. 8 and the map of one mission — ending with the summary table and
-# the paths of the figures. Every cache, table and sweep whose inputs key is unchanged is reused
-# (the sweep with --reuse), so a second run with nothing changed only prints and redraws the plots.
+# The main job behind `make experiment`, run after the set-up. It tells the whole story:
+#   1. perception: the dataset, Table I (the surrogate CNN calibrated to it), Table II, the
+#      tempering exponents, Table III with the tempered rows, the reliability of ŝ, their plots;
+#   2. the paper's experiment (iros22), and the corridor fire that follows the paper's story, at
+#      1000 runs per cell, with Fig. 8 and one mission on the map;
+#   3. the scenario families at 1000 runs per cell (school-segments and school-blobs pre-registered,
+#      school-decision-points designed after measuring iros22), with their plots;
+#   4. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
+# Every cache, table and sweep whose inputs key is unchanged is reused (sweeps and studies with
+# --reuse / automatically), so a second run with nothing changed prints and redraws the plots only.
 # HAZSIM_VISION_IMPORT=preds.csv uses a real CNN's outputs instead of the surrogate CNN.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 HAZSIM="${HAZSIM_BUILD_DIR:-$ROOT/build}/hazsim"
 PYTHON=/usr/bin/python3 # Debian's, with h5py and matplotlib
 RESULTS="${HAZSIM_RESULTS:-$ROOT/results}" # hazsim's default: results/ in the source tree
+PERCEPTION="$RESULTS/perception"
+STARTED=$SECONDS
 cd "$ROOT"
 
-echo "== Dataset (hazsim data info)"
+section() { printf '\n== %s\n' "$*"; }
+
+section "Dataset (hazsim data info)"
 "$HAZSIM" data info
 
-echo
-echo "== Language perception: the cache, rebuilt only when an input changes (hazsim perceive language)"
+section "Language perception: the cache, rebuilt only when an input changes (hazsim perceive language)"
 "$HAZSIM" perceive language
 
-echo
-echo "== Table II: the word classifiers on the test tuples, measured only when an input changes (hazsim perceive language --table)"
+section "Table II: the word classifiers on the test tuples, measured only when an input changes (hazsim perceive language --table)"
 "$HAZSIM" perceive language --table
 
-echo
 if [ -n "${HAZSIM_VISION_IMPORT:-}" ]; then
-  echo "== Vision perception from $HAZSIM_VISION_IMPORT (hazsim perceive vision --import)"
+  section "Vision perception from $HAZSIM_VISION_IMPORT (hazsim perceive vision --import)"
   "$HAZSIM" perceive vision --import "$HAZSIM_VISION_IMPORT"
+  SURROGATE=()
 else
-  echo "== Vision perception: the SURROGATE CNN like VGG-13 (hazsim perceive vision)"
-  "$HAZSIM" perceive vision
+  section "Table I and the vision cache: the SURROGATE CNN calibrated to Table I on the test images (hazsim perceive vision --table)"
+  "$HAZSIM" perceive vision --table
+  SURROGATE=(--surrogate)
 fi
 
-echo
-echo "== Table III: fusion of vision and words, measured only when an input changes (hazsim perceive fusion --table)"
+section "Tempered fusion: the exponents α_k fitted by 9-fold cross-validation on train+val (hazsim perceive tempering)"
+"$HAZSIM" perceive tempering
+
+section "Table III: fusion of vision and words, with the tempered rows VLt-k (hazsim perceive fusion --table)"
 "$HAZSIM" perceive fusion --table
 
-echo
-echo "== Perception plots (analysis/)"
+section "Reliability of the estimated survival ŝ (hazsim perceive reliability)"
+"$HAZSIM" perceive reliability
+
+section "Perception plots (analysis/)"
 "$PYTHON" analysis/plot_likelihoods.py
 "$PYTHON" analysis/plot_fusion.py
+"$PYTHON" analysis/plot_reliability.py
 
-OUT="$RESULTS/iros22"
-echo
-echo "== The planning experiment: hazsim sweep scenarios/iros22.toml --out $OUT --reuse"
-SUMMARY=$("$HAZSIM" sweep scenarios/iros22.toml --out "$OUT" --reuse)
+# sweep NAME: scenarios/NAME.toml at its 1000 runs per cell, reused when its inputs are unchanged,
+# with Fig. 8 and run 17 of risk-aware VL-10 at τ = 3 on the map.
+FIGURES=()
+sweep() {
+  local name=$1 out="$RESULTS/$1"
+  section "The planning experiment $name: hazsim sweep scenarios/$name.toml --out $out --reuse"
+  "$HAZSIM" sweep "scenarios/$name.toml" --out "$out" --reuse
+  "$HAZSIM" run "scenarios/$name.toml" --planner risk-aware --modality VL-10 --tau 3 --run 17 \
+    --json "$out/mission_VL-10_tau3_run17.json" >/dev/null
+  FIGURES+=("$("$PYTHON" analysis/plot_success_rate.py "$out/results.h5" --out "$out/success_rate.png")   ($name: success rate and gain vs τ, the paper's Fig. 8)")
+  FIGURES+=("$("$PYTHON" analysis/plot_map.py "$out/mission_VL-10_tau3_run17.json" --out "$out/mission_VL-10_tau3_run17.png")   ($name: one mission, the beliefs at each choice)")
+}
+sweep iros22
+sweep iros22-corridor-fire
 
-# One mission drawn on the map: run 17 of risk-aware VL-10 at τ = 3.
-"$HAZSIM" run scenarios/iros22.toml --planner risk-aware --modality VL-10 --tau 3 --run 17 \
-  --json "$OUT/mission_VL-10_tau3_run17.json" >/dev/null
-echo
-echo "== Figures (analysis/)"
-FIGURE=$("$PYTHON" analysis/plot_success_rate.py "$OUT/results.h5" --out "$OUT/success_rate.png")
-MAP=$("$PYTHON" analysis/plot_map.py "$OUT/mission_VL-10_tau3_run17.json" --out "$OUT/mission_VL-10_tau3_run17.png")
+# study FAMILY: every scenario and variant of scenarios/families/FAMILY.toml, continued or reused.
+COLUMNS=(iros22="$RESULTS/iros22" "corridor fire"="$RESULTS/iros22-corridor-fire")
+study() {
+  local name=$1 out="$RESULTS/$1"
+  section "The family $name: hazsim study scenarios/families/$name.toml --out $out"
+  "$HAZSIM" study "scenarios/families/$name.toml" --out "$out" --quiet
+  FIGURES+=("$("$PYTHON" analysis/plot_study.py "$out" "${SURROGATE[@]}")   ($name: gains per modality, and against the oracle's headroom)")
+  COLUMNS+=("$name=$out")
+}
+study school-segments
+study school-blobs
+study school-decision-points
 
-echo
-echo "== Summary (success %, 95 % Wilson intervals; Δ: paired difference with shortest-path; $OUT/summary.md has the McNemar p-values)"
-echo "$SUMMARY"
+section "Reproducing the paper (hazsim claims; the README explains each row)"
+"$HAZSIM" claims "${COLUMNS[@]}" --out "$RESULTS/reproducing_the_paper.md"
+
 echo
 echo "figures:"
-echo "  $FIGURE   (success rate vs τ, the paper's Fig. 8)"
-echo "  $MAP   (the school coloured by danger, one mission's path)"
-echo "  $RESULTS/perception/likelihoods.png   $RESULTS/perception/fusion_vs_words.png"
+for figure in "${FIGURES[@]}"; do
+  echo "  $figure"
+done
+echo "  $PERCEPTION/likelihoods.png   $PERCEPTION/fusion_vs_words.png   $PERCEPTION/reliability.png"
+echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table.md,reliability.csv}"
+echo "        $RESULTS/{iros22,iros22-corridor-fire}/summary.md   $RESULTS/school-*/study.md"
+echo "        $RESULTS/reproducing_the_paper.md"
+echo "experiment done in $((SECONDS - STARTED)) s"

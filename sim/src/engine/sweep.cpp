@@ -78,114 +78,151 @@ int thread_count() {
 
 } // namespace
 
-SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const Scenario& scenario = experiment.scenario();
-  const std::size_t cells = experiment.cells().size();
-  const std::uint64_t runs = scenario.runs;
-  const std::uint64_t block_runs = sweep_block_runs(runs, options.block_runs);
-  if (options.first_run > runs || (options.first_run > 0 && options.initial_totals.size() != cells)) {
-    throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+namespace {
+
+// One call of run_sweep: the shared state of its OpenMP team. Every thread runs run_blocks; the
+// `omp for` and `omp single` inside the member functions bind to that team.
+class SweepRun {
+public:
+  SweepRun(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options)
+      : experiment_(experiment), registry_(registry), options_(options), cells_(experiment.cells().size()),
+        runs_(experiment.scenario().runs), block_runs_(sweep_block_runs(runs_, options.block_runs)),
+        records_(block_runs_ * cells_), starts_(block_runs_) {
+    if (options.first_run > runs_ || (options.first_run > 0 && options.initial_totals.size() != cells_)) {
+      throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+    }
+    outcome_.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells_) : options.initial_totals;
+    outcome_.runs_done = options.first_run;
+    outcome_.threads = thread_count();
   }
 
-  SweepOutcome outcome;
-  outcome.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells) : options.initial_totals;
-  outcome.runs_done = options.first_run;
-  outcome.threads = thread_count();
-  std::vector<MissionRecord> records(block_runs * cells);
-  std::vector<VertexIndex> starts(block_runs);
-
-  // The failure of the lowest run wins. Runs after a failed one are skipped, runs before it are
-  // not, so the same failure is reported whatever the threads. A planner that cannot be made
-  // counts as a failure of run 0.
-  std::exception_ptr failure;
-  std::atomic<std::uint64_t> failed_run{std::numeric_limits<std::uint64_t>::max()};
-  bool stop = false;
-
+  SweepOutcome run() {
 #pragma omp parallel default(shared)
-  {
-    ThreadState state;
-    try {
-      for (const PlannerSpec& spec : scenario.planners) {
-        state.planners.push_back(make_planner(registry, spec));
-      }
-    } catch (...) {
-#pragma omp critical(hazsim_sweep_failure)
-      if (!failure) {
-        failure = std::current_exception();
-        failed_run.store(0);
-      }
+    run_blocks();
+    if (failure_) {
+      std::rethrow_exception(failure_);
     }
+    for (const CellTotals& total : outcome_.totals) {
+      outcome_.missions += total.runs;
+      outcome_.replans += total.replans;
+    }
+    outcome_.seconds = elapsed();
+    return outcome_;
+  }
+
+private:
+  // Executed by every thread of the team.
+  void run_blocks() {
+    ThreadState state;
+    make_planners(state);
 #pragma omp barrier
-    for (std::uint64_t first = options.first_run; first < runs && !stop; first += block_runs) {
-      const std::uint64_t count = std::min(block_runs, runs - first);
+    for (std::uint64_t first = options_.first_run; first < runs_ && !stop_; first += block_runs_) {
+      const std::uint64_t count = std::min(block_runs_, runs_ - first);
 #pragma omp for schedule(dynamic, 1)
       for (std::int64_t offset = 0; offset < static_cast<std::int64_t>(count); ++offset) {
-        const std::uint64_t run = first + static_cast<std::uint64_t>(offset);
-        if (run >= failed_run.load(std::memory_order_relaxed)) {
-          continue; // a failure is being reported; finish the block quickly
-        }
-        try {
-          sample_world(experiment, run, state.world);
-          starts[static_cast<std::size_t>(offset)] = state.world.start;
-          for (std::size_t c = 0; c < cells; ++c) {
-            Planner& planner = *state.planners[experiment.cells()[c].planner];
-            records[static_cast<std::size_t>(offset) * cells + c] =
-                simulate_mission(experiment, c, state.world, planner, state.workspace);
-          }
-        } catch (...) {
-#pragma omp critical(hazsim_sweep_failure)
-          if (run < failed_run.load()) {
-            failure = std::current_exception();
-            failed_run.store(run);
-          }
-        }
+        simulate_run(state, first, static_cast<std::size_t>(offset));
       }
 #pragma omp single
-      {
-        if (failure) {
-          stop = true;
-        } else {
-          const RunBlock block{first,
-                               count,
-                               cells,
-                               std::span<const MissionRecord>(records.data(), count * cells),
-                               std::span<const VertexIndex>(starts.data(), count),
-                               std::span<const CellTotals>(outcome.totals)};
-          try {
-            add_block_totals(experiment, block, outcome.totals);
-            if (options.sink) {
-              options.sink->write_block(block);
-            }
-            outcome.runs_done = first + count;
-            outcome.missions_simulated += count * cells;
-            if (options.progress) {
-              const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
-              options.progress(SweepProgress{first + count, runs, elapsed.count()});
-            }
-            // Checked only here, between blocks: what the sink holds is then a whole prefix of runs.
-            if (options.stop_requested && options.stop_requested->load() && outcome.runs_done < runs) {
-              outcome.interrupted = true;
-              stop = true;
-            }
-          } catch (...) {
-            failure = std::current_exception();
-            stop = true;
-          }
-        }
-      } // implicit barrier: every thread sees `stop`
+      hand_off_block(first, count);
+      // implicit barrier of `single`: every thread sees `stop_`
     }
   }
-  if (failure) {
-    std::rethrow_exception(failure);
+
+  // Each thread's own planners; one that cannot be made counts as a failure of run 0.
+  void make_planners(ThreadState& state) {
+    try {
+      for (const PlannerSpec& spec : experiment_.scenario().planners) {
+        state.planners.push_back(make_planner(registry_, spec));
+      }
+    } catch (...) {
+      record_failure(0);
+    }
   }
-  for (const CellTotals& total : outcome.totals) {
-    outcome.missions += total.runs;
-    outcome.replans += total.replans;
+
+  // One run in every cell, all in the same world.
+  void simulate_run(ThreadState& state, std::uint64_t first, std::size_t offset) {
+    const std::uint64_t run = first + offset;
+    if (run >= failed_run_.load(std::memory_order_relaxed)) {
+      return; // a failure is being reported; finish the block quickly
+    }
+    try {
+      sample_world(experiment_, run, state.world);
+      starts_[offset] = state.world.start;
+      for (std::size_t c = 0; c < cells_; ++c) {
+        Planner& planner = *state.planners[experiment_.cells()[c].planner];
+        records_[offset * cells_ + c] = simulate_mission(experiment_, c, state.world, planner, state.workspace);
+      }
+    } catch (...) {
+      record_failure(run);
+    }
   }
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
-  outcome.seconds = elapsed.count();
-  return outcome;
+
+  // The failure of the lowest run wins. Runs after a failed one are skipped, runs before it are
+  // not, so the same failure is reported whatever the threads.
+  void record_failure(std::uint64_t run) {
+#pragma omp critical(hazsim_sweep_failure)
+    if (!failure_ || run < failed_run_.load()) {
+      failure_ = std::current_exception();
+      failed_run_.store(run);
+    }
+  }
+
+  // On one thread, in run order: the block's totals, the sink, progress, and the stop request.
+  void hand_off_block(std::uint64_t first, std::uint64_t count) {
+    if (failure_) {
+      stop_ = true;
+      return;
+    }
+    const RunBlock block{first,
+                         count,
+                         cells_,
+                         std::span<const MissionRecord>(records_.data(), count * cells_),
+                         std::span<const VertexIndex>(starts_.data(), count),
+                         std::span<const CellTotals>(outcome_.totals)};
+    try {
+      add_block_totals(experiment_, block, outcome_.totals);
+      if (options_.sink) {
+        options_.sink->write_block(block);
+      }
+      outcome_.runs_done = first + count;
+      outcome_.missions_simulated += count * cells_;
+      if (options_.progress) {
+        options_.progress(SweepProgress{first + count, runs_, elapsed()});
+      }
+      // Checked only here, between blocks: what the sink holds is then a whole prefix of runs.
+      if (options_.stop_requested && options_.stop_requested->load() && outcome_.runs_done < runs_) {
+        outcome_.interrupted = true;
+        stop_ = true;
+      }
+    } catch (...) {
+      failure_ = std::current_exception();
+      stop_ = true;
+    }
+  }
+
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
+
+  const Experiment& experiment_;
+  const PlannerRegistry& registry_;
+  const SweepOptions& options_;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  const std::size_t cells_;
+  const std::uint64_t runs_;
+  const std::uint64_t block_runs_;
+  SweepOutcome outcome_;
+  std::vector<MissionRecord> records_; // the current block, [offset · cells + cell]
+  std::vector<VertexIndex> starts_;
+  std::exception_ptr failure_;
+  std::atomic<std::uint64_t> failed_run_{std::numeric_limits<std::uint64_t>::max()};
+  bool stop_ = false;
+};
+
+} // namespace
+
+SweepOutcome run_sweep(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options) {
+  return SweepRun(experiment, registry, options).run();
 }
 
 } // namespace hazsim

@@ -103,13 +103,10 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
 }
 
 
-StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFusionTableFiletype, kFusionTableVersion);
-  StoredFusionTable stored;
-  stored.provenance = read_provenance(file);
-  FusionTable& table = stored.table;
-  FusionTableSources& sources = stored.sources;
+namespace {
+
+FusionTableSources read_sources(const h5::Node& file) {
+  FusionTableSources sources;
   sources.vision_source = file.string_attribute("vision_source");
   sources.vision_label = file.string_attribute("vision_label");
   sources.vision_detail = file.string_attribute("vision_detail");
@@ -122,6 +119,11 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
     file.fail("vision_source", fmt::format("is '{}', expected 'surrogate' or 'import'", sources.vision_source));
   }
 
+  return sources;
+}
+
+// The settings and the table-wide counts; returns the number of repeats the rows must hold.
+std::int64_t read_settings(const h5::Node& file, FusionTable& table) {
   const std::int64_t repeats = count_attribute(file, "repeats", 1);
   if (repeats > std::numeric_limits<int>::max()) {
     file.fail("repeats", "is too large");
@@ -154,6 +156,11 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
     file.fail("prior", "does not sum to 1");
   }
 
+  return repeats;
+}
+
+// Rows: vision, language, VL-1 … VL-M, then VLt-1 … VLt-T, each checked against its name.
+void read_rows(const h5::Node& file, std::int64_t repeats, FusionTable& table) {
   const std::vector<std::string> modality = file.read_strings("modality");
   if (modality.size() < 3) {
     file.fail("modality", fmt::format("holds {} rows, expected vision, language and at least VL-1", modality.size()));
@@ -206,6 +213,17 @@ StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
     table.rows.push_back(std::move(row));
   }
   table.settings.max_words = static_cast<int>(fused_rows);
+}
+
+} // namespace
+
+StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
+  const h5::Node file = h5::Node::open_file(path);
+  h5::require_layout(file, kFusionTableFiletype, kFusionTableVersion);
+  StoredFusionTable stored;
+  stored.provenance = read_provenance(file);
+  stored.sources = read_sources(file);
+  read_rows(file, read_settings(file, stored.table), stored.table);
   return stored;
 }
 
