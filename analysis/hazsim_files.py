@@ -53,6 +53,14 @@ def perception_directory():
     return os.path.join(results_directory(), "perception")
 
 
+def save_figure(figure, out, dpi=130):
+    """Writes the figure as a PNG that appears whole or not at all (written beside, then renamed)."""
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    temporary = out + ".tmp.png"
+    figure.savefig(temporary, dpi=dpi)
+    os.replace(temporary, out)
+
+
 def run(main):
     """Runs `main()`; a LayoutError becomes one line on stderr and exit status 2."""
     try:

@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, text_attribute  # noqa: E402
+from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 PANELS = [("top-1 accuracy (%)", 0, 100.0), ("RMSE (levels)", 1, 1.0), ("off-by-1 accuracy (%)", 2, 100.0)]
 
@@ -111,10 +111,7 @@ def main():
     parser.add_argument("--out", default=os.path.join(perception_directory(), "fusion_vs_words.png"))
     arguments = parser.parse_args()
     figure = draw_fusion(fusion_figure_data(read_table(arguments.table)))
-    os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
-    temporary = arguments.out + ".tmp.png"
-    figure.savefig(temporary, dpi=130)
-    os.replace(temporary, arguments.out)  # no half-written PNG
+    save_figure(figure, arguments.out, dpi=130)
     print(f"written: {arguments.out}")
 
 

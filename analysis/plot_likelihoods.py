@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, text_attribute  # noqa: E402
+from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 LEVELS = np.arange(1, 6)
 
@@ -88,10 +88,7 @@ def main():
     parser.add_argument("--out", default=os.path.join(directory, "likelihoods.png"))
     arguments = parser.parse_args()
     figure = draw_likelihoods(likelihood_figure_data(arguments.vision, arguments.language))
-    os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
-    temporary = arguments.out + ".tmp.png"
-    figure.savefig(temporary, dpi=130)
-    os.replace(temporary, arguments.out)  # no half-written PNG
+    save_figure(figure, arguments.out, dpi=130)
     print(f"written: {arguments.out}")
 
 

@@ -29,6 +29,7 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
+from hazsim_files import save_figure  # noqa: E402
 
 DECISION_PANELS = 6
 COLOURS = plt.cm.RdYlGn  # red: likely death, green: likely survival
@@ -271,9 +272,7 @@ def main():
         sys.exit(2)
     out = arguments.out or os.path.splitext(arguments.trace)[0] + ".png"
     figure = draw_map(data)
-    temporary = out + ".tmp.png"
-    figure.savefig(temporary, dpi=130)
-    os.replace(temporary, out)  # no half-written PNG
+    save_figure(figure, out, dpi=130)
     print(out)
 
 

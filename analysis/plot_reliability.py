@@ -21,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, text_attribute  # noqa: E402
+from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 
 def read_reliability(path):
@@ -123,10 +123,7 @@ def main():
     parser.add_argument("--out", default=os.path.join(perception_directory(), "reliability.png"))
     arguments = parser.parse_args()
     figure = draw_reliability(reliability_figure_data(read_reliability(arguments.reliability)))
-    os.makedirs(os.path.dirname(os.path.abspath(arguments.out)), exist_ok=True)
-    temporary = arguments.out + ".tmp.png"
-    figure.savefig(temporary, dpi=110)
-    os.replace(temporary, arguments.out)  # no half-written PNG
+    save_figure(figure, arguments.out, dpi=110)
     print(f"written: {arguments.out}")
 
 

@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import LayoutError, run  # noqa: E402
+from hazsim_files import LayoutError, run, save_figure  # noqa: E402
 
 COLUMNS = ["scenario", "variant", "planner", "modality", "tau", "gain"]
 HEADROOM_MODALITIES = ("vision", "VL-10", "VLt-10")
@@ -111,10 +111,7 @@ def main():
     surrogate = " — vision from a SURROGATE CNN" if arguments.surrogate else ""
     figure = draw_study(data, f"Study {name}: risk-aware's gain over the shortest-path baseline{surrogate}")
     out = arguments.out or os.path.join(arguments.study, "study_gains.png")
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    temporary = out + ".tmp.png"
-    figure.savefig(temporary, dpi=100)
-    os.replace(temporary, out)  # no half-written PNG
+    save_figure(figure, out, dpi=100)
     print(out)
 
 

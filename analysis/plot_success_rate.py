@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, run, text_attribute  # noqa: E402
+from hazsim_files import open_layout, run, save_figure, text_attribute  # noqa: E402
 
 MAX_CURVES_PER_PANEL = 8
 DODGE_SPAN = 0.36  # τ units between the leftmost and the rightmost curve around one τ
@@ -285,10 +285,7 @@ def main():
     table = read_cells(arguments.results)
     out = arguments.out or os.path.join(os.path.dirname(os.path.abspath(arguments.results)), "success_rate.png")
     figure = draw_success_rate(success_rate_figure_data(table))
-    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
-    temporary = out + ".tmp.png"
-    figure.savefig(temporary, dpi=130)
-    os.replace(temporary, out)  # no half-written PNG
+    save_figure(figure, out, dpi=130)
     print(out)
 
 

@@ -11,6 +11,7 @@
 #include "hazsim/vision/vision_perception.hpp"
 
 #include "synthetic_data.hpp"
+#include "sim_fixtures.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -27,15 +28,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-LikelihoodMatrix diagonal(double on_diagonal) {
-  std::array<std::array<double, 5>, 5> rows{};
-  for (int i = 0; i < 5; ++i) {
-    for (int d = 0; d < 5; ++d) {
-      rows[i][d] = i == d ? on_diagonal : (1 - on_diagonal) / 4;
-    }
-  }
-  return LikelihoodMatrix::from_rows(rows);
-}
+LikelihoodMatrix diagonal(double on_diagonal) { return testing::diagonal_likelihood(on_diagonal).mean; }
 
 // An estimate drawn from column `level` of a likelihood.
 int draw_from(const LikelihoodMatrix& likelihood, int level, RandomStream& stream) {
