@@ -27,7 +27,9 @@ echo "== ASan + UBSan: the whole suite"
 configure build-asan address -DHAZSIM_FUZZ=ON -DHAZSIM_BUILD_BENCHMARKS=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:check_initialization_order=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan -j "$JOBS" --output-on-failure
+  ctest --test-dir build-asan -j "$JOBS" --output-on-failure -E '^python\.regression_test$'
+# (The regression sweep compares exact counts made by GCC's build in `make test`; here it would
+# only rebuild the real language cache slowly under ASan with another compiler's rounding.)
 
 echo "== TSan: the multi-threaded tests ($THREADED_TESTS)"
 configure build-tsan thread -DHAZSIM_BUILD_BENCHMARKS=OFF
