@@ -6,6 +6,7 @@
 #include "hazsim/engine/world.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
+#include "hazsim/results/mission_trace_json.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 
 #include "sim_fixtures.hpp"
@@ -142,6 +143,11 @@ TEST_F(SensingRangeAndPrior, TheResultsRecordTheRangeAndThePrior) {
   const std::string resolved = resolved_scenario_json(loaded->experiment->scenario());
   EXPECT_THAT(resolved, HasSubstr("\"sensing_range\":3"));
   EXPECT_THAT(resolved, HasSubstr("\"prior\":\"test-mean\""));
+  std::vector<TraceEntry> trace;
+  const MissionRecord record = replay_mission(*loaded->experiment, registry, 0, 0, &trace);
+  const std::string json = mission_trace_json(*loaded->experiment, 0, 0, record, trace);
+  EXPECT_THAT(json, HasSubstr("\"sensing_range\": 3"));
+  EXPECT_THAT(json, HasSubstr("\"prior\": \"test-mean\""));
 }
 
 TEST_F(SensingRangeAndPrior, BadValuesAreRefusedAtTheirLine) {

@@ -21,6 +21,8 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["tau"] = c.tau;
   document["run"] = run;
   document["vision_source"] = experiment.inputs().vision ? experiment.inputs().vision->source : "none";
+  document["sensing_range"] = experiment.scenario().sensing_range;
+  document["prior"] = experiment.scenario().prior.name();
   document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
                         {"steps", record.steps}, {"replans", record.replans}, {"time", record.time},
                         {"path_length", record.path_length},
