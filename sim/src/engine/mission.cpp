@@ -98,11 +98,32 @@ private:
 
   // A planner call with the beliefs it was given. They are copied because the team's later
   // observations overwrite them in place.
-  void log_decision(const Event& event, std::string detail, VertexIndex chosen) {
-    if (trace_) {
-      trace_->push_back(
-          TraceEntry{event, std::move(detail), TraceDecision{record_.steps, chosen, work_.survival, work_.observed}});
+  void log_decision(const Event& event, std::string detail, VertexIndex chosen, const PlanningQuery& query) {
+    if (!trace_) {
+      return;
     }
+    std::optional<DecisionExplanation> explanation;
+    guarded("explain", [&] { explanation = planner_.explain(query); });
+    if (explanation) {
+      detail += describe_candidates(*explanation);
+    }
+    trace_->push_back(TraceEntry{event, std::move(detail),
+                                 TraceDecision{record_.steps, chosen, work_.survival, work_.observed, explanation}});
+  }
+
+  // "\n      candidates: a w=… to-exit=…/4 arcs via 1; … → a (tie settled by arcs)" for the text trace.
+  std::string describe_candidates(const DecisionExplanation& explanation) const {
+    std::string text = "\n      candidates:";
+    for (const DecisionCandidate& c : explanation.candidates) {
+      text += fmt::format(" {} w={:.6g} to-exit={:.6g}/{} arcs via {};", graph_.vertex(c.vertex).id, c.entry_weight,
+                          c.cost_to_exit, c.arcs, graph_.vertex(c.exit).id);
+    }
+    if (explanation.chosen == kNoVertex) {
+      return text + " none reaches an exit";
+    }
+    return text + fmt::format(" → {} ({})", graph_.vertex(explanation.chosen).id,
+                              explanation.tie ? "a tie, settled by " + explanation.settled_by
+                                              : "the cheapest");
   }
 
   void finish(const Event& event, MissionEnd end) {
@@ -217,7 +238,7 @@ private:
     guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
     ++record_.replans;
     if (next == kNoVertex) {
-      log_decision(event, "no way to an exit", next);
+      log_decision(event, "no way to an exit", next, query);
       work_.events.schedule(event.time, EventKind::stranded, event.vertex);
       return;
     }
@@ -232,7 +253,7 @@ private:
                                      cell_.modality.name()));
     }
     log_decision(event, trace_ ? fmt::format("next {} (ŝ={:.4f})", graph_.vertex(next).id, work_.survival[next]) : "",
-                 next);
+                 next, query);
     work_.events.schedule(event.time, EventKind::depart, event.vertex, *arc);
   }
 

@@ -29,10 +29,12 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
   const std::size_t n = graph.vertex_count();
   cost_.assign(n, kUnreachable);
   arcs_.assign(n, kNoArcs);
+  target_.assign(n, kNoVertex);
   heap_.clear();
   for (VertexIndex target : targets) {
     cost_[target] = 0;
     arcs_[target] = 0;
+    target_[target] = target;
     heap_.push_back(Entry{0, 0, target});
   }
   std::make_heap(heap_.begin(), heap_.end(), Later{});
@@ -51,6 +53,7 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
       if (better(candidate, candidate_arcs, cost_[u], arcs_[u])) {
         cost_[u] = candidate;
         arcs_[u] = candidate_arcs;
+        target_[u] = target_[top.vertex];
         heap_.push_back(Entry{candidate, candidate_arcs, u});
         std::push_heap(heap_.begin(), heap_.end(), Later{});
       }

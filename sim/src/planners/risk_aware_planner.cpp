@@ -36,6 +36,17 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
   return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
 }
 
+std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery& query) const {
+  std::vector<DecisionCandidate> candidates;
+  for (ArcIndex a : query.graph.out_arcs(query.current)) {
+    const VertexIndex w = query.graph.arc(a).target;
+    if (search_.cost(w) != kUnreachable) {
+      candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+    }
+  }
+  return explain_cheapest(std::move(candidates));
+}
+
 void register_risk_aware_planner(PlannerRegistry& registry) {
   registry.add("risk-aware",
                "the paper's receding-horizon planner: safest path on weights -log max(s, epsilon), first arc, replan",

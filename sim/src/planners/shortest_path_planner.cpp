@@ -25,6 +25,17 @@ VertexIndex ShortestPathPlanner::next_vertex(const PlanningQuery& query) {
   return search_.best_successor_arc_costs(query.graph, arc_cost_, query.current);
 }
 
+std::optional<DecisionExplanation> ShortestPathPlanner::explain(const PlanningQuery& query) const {
+  std::vector<DecisionCandidate> candidates;
+  for (ArcIndex a : query.graph.out_arcs(query.current)) {
+    const VertexIndex w = query.graph.arc(a).target;
+    if (search_.cost(w) != kUnreachable) {
+      candidates.push_back({w, arc_cost_[a], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+    }
+  }
+  return explain_cheapest(std::move(candidates));
+}
+
 void register_shortest_path_planner(PlannerRegistry& registry) {
   registry.add("shortest-path", "the paper's baseline: shortest path to the nearest exit, ignoring danger",
                {ParameterSpec::text("metric", "hops", {"hops", "length"},

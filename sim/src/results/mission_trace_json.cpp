@@ -21,6 +21,14 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["tau"] = c.tau;
   document["run"] = run;
   document["vision_source"] = experiment.inputs().vision ? experiment.inputs().vision->source : "none";
+  const PlannerSpec& spec = experiment.scenario().planners[c.planner];
+  document["planner_name"] = spec.name;
+  json parameters = json::object();
+  for (const auto& [key, value] : spec.parameters.values()) {
+    std::visit([&](const auto& v) { parameters[key] = v; }, value);
+  }
+  document["planner_parameters"] = parameters; // every declared one, defaults included
+  document["directed"] = graph.directed();
   document["sensing_range"] = experiment.scenario().sensing_range;
   document["prior"] = experiment.scenario().prior.name();
   document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
@@ -61,9 +69,21 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
     if (const auto& decision = entry.decision) {
       // nlohmann writes the shortest text that reads back as the same double: ŝ round-trips exactly.
       const json chosen = decision->chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision->chosen).id);
-      decisions.push_back({{"step", decision->step}, {"time", entry.event.time},
-                           {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
-                           {"survival", decision->survival}, {"observed", decision->observed}});
+      json record = {{"step", decision->step}, {"time", entry.event.time},
+                     {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
+                     {"survival", decision->survival}, {"observed", decision->observed}};
+      if (const auto& explanation = decision->explanation) {
+        json candidates = json::array();
+        for (const DecisionCandidate& c : explanation->candidates) {
+          candidates.push_back({{"vertex", graph.vertex(c.vertex).id}, {"entry_weight", c.entry_weight},
+                                {"cost_to_exit", c.cost_to_exit}, {"arcs", c.arcs},
+                                {"exit", graph.vertex(c.exit).id}});
+        }
+        record["candidates"] = candidates;
+        record["tie"] = explanation->tie;
+        record["settled_by"] = explanation->settled_by;
+      }
+      decisions.push_back(std::move(record));
     }
   }
   document["start"] = graph.vertex(world.start).id;

@@ -53,6 +53,8 @@ struct TraceDecision {
   VertexIndex chosen = kNoVertex;     //!< the planner's answer; kNoVertex when it saw no way to an exit
   std::vector<double> survival;       //!< ŝ_j of every vertex at that moment, in vertex order
   std::vector<std::uint8_t> observed; //!< 1 for every vertex observed by then, in vertex order
+  //! The planner's reasons (Planner::explain), when it gives them.
+  std::optional<DecisionExplanation> explanation;
 };
 
 //! One line of a mission's event trace.

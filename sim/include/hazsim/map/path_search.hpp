@@ -33,6 +33,9 @@ public:
   double cost(VertexIndex v) const { return cost_[v]; }
   //! Arcs on that least-cost path (ties: fewest arcs).
   std::uint32_t arcs(VertexIndex v) const { return arcs_[v]; }
+  //! The target that path ends at (kNoVertex when none is reachable; among equally good ones, the
+  //! first settled).
+  VertexIndex target(VertexIndex v) const { return target_[v]; }
 
   //! The successor of v on its best path: the out-neighbour w minimising (cost of entering w +
   //! cost(w), 1 + arcs(w)), ties to the lower index; kNoVertex when no target is reachable.
@@ -51,6 +54,7 @@ private:
   };
   std::vector<double> cost_;
   std::vector<std::uint32_t> arcs_;
+  std::vector<VertexIndex> target_;
   std::vector<Entry> heap_;
 };
 

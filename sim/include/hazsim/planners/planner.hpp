@@ -10,7 +10,10 @@
 #include "hazsim/core/rng.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
+#include <string>
+#include <vector>
 
 namespace hazsim {
 
@@ -35,6 +38,32 @@ struct PlanningQuery {
   RandomStream& random;                 //!< the planner's own stream, keyed by (run, step)
 };
 
+//! One successor a planner weighed: what entering it costs, and the cost of the best way from it to
+//! an exit (cost, arcs) and which exit that is.
+struct DecisionCandidate {
+  VertexIndex vertex = kNoVertex;
+  double entry_weight = 0;   //!< the cost of the step to it (risk-aware: −log clamp(ŝ, ε, 1))
+  double cost_to_exit = 0;   //!< the least cost from it to an exit
+  std::uint32_t arcs = 0;    //!< arcs of that path, the step to it included
+  VertexIndex exit = kNoVertex; //!< the exit that path ends at
+};
+
+//! Why a planner chose what it chose, for traces (planners that search the cheapest path to an
+//! exit explain themselves this way; others need not).
+struct DecisionExplanation {
+  std::vector<DecisionCandidate> candidates; //!< the out-neighbours that reach an exit, increasing index
+  VertexIndex chosen = kNoVertex;
+  //! More than one candidate had the least entry_weight + cost_to_exit (compared exactly).
+  bool tie = false;
+  //! What decided: "cost" (one candidate was cheapest), "arcs" (fewest arcs among the cheapest) or
+  //! "vertex index" (the lowest index among those); "none" when there was no candidate.
+  std::string settled_by = "none";
+};
+
+//! The explanation of choosing the candidate that minimises (entry_weight + cost_to_exit, arcs),
+//! ties to the first in `candidates` (the lower index): the rule of path_search.hpp.
+DecisionExplanation explain_cheapest(std::vector<DecisionCandidate> candidates);
+
 //! A planning policy. One instance serves one thread: it may keep work arrays and caches, but it
 //! must not share mutable state with other instances (they run concurrently).
 class Planner {
@@ -45,6 +74,12 @@ public:
   //! The next vertex: an out-neighbour of `query.current`, or kNoVertex when the planner sees no
   //! way to an exit (the mission then ends as "stranded"). Anything else is a PlannerError.
   virtual VertexIndex next_vertex(const PlanningQuery& query) = 0;
+  //! Why the last next_vertex answered as it did, called right after it with the same query and
+  //! only when a trace is being recorded (so it may recompute); nothing when the planner does not say.
+  virtual std::optional<DecisionExplanation> explain(const PlanningQuery& query) const {
+    (void)query;
+    return std::nullopt;
+  }
 };
 
 //! A planner broke its contract (e.g. returned a vertex that is not a neighbour). The message

@@ -28,6 +28,8 @@ public:
 
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
+  //! Every out-neighbour that reaches an exit, with its step cost and its best way out.
+  std::optional<DecisionExplanation> explain(const PlanningQuery& query) const override;
 
   //! The weight of entering a vertex whose estimated survival is ŝ: −log clamp(ŝ, ε, 1), never negative.
   double weight(double survival) const;

@@ -21,6 +21,8 @@ public:
 
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
+  //! Every out-neighbour that reaches an exit, with its step cost and its best way out.
+  std::optional<DecisionExplanation> explain(const PlanningQuery& query) const override;
 
 private:
   PathMetric metric_;
