@@ -59,8 +59,6 @@ def read_trace(path):
     for number, decision in enumerate(trace["decisions"]):
         if any(len(decision.get(key, ())) != len(trace["vertices"]) for key in ("survival", "observed")):
             raise TraceError(f"{path}: decisions[{number}] does not hold one survival and one observed flag per vertex")
-    if not all("x" in vertex for vertex in trace["vertices"]):
-        raise TraceError(f"{path}: the map has vertices without coordinates")
     return trace
 
 
@@ -122,6 +120,31 @@ def figure_title(trace):
     return title
 
 
+def spectral_layout(ids, links):
+    """Positions for a map without coordinates: the eigenvectors of the second and third smallest
+    eigenvalues of the links' graph Laplacian (numpy's symmetric eigensolver: deterministic), each
+    signed so that its largest-magnitude entry is positive. Neighbours land near each other."""
+    index = {vertex: i for i, vertex in enumerate(ids)}
+    n = len(ids)
+    laplacian = np.zeros((n, n))
+    for source, target in links:
+        a, b = index[source], index[target]
+        if a != b:
+            laplacian[a, b] = laplacian[b, a] = -1.0
+    np.fill_diagonal(laplacian, 0.0)
+    np.fill_diagonal(laplacian, -laplacian.sum(axis=1))
+    if n < 3:
+        return [float(i) for i in range(n)], [0.0] * n
+    _, vectors = np.linalg.eigh(laplacian)
+    coordinates = []
+    for column in (1, 2):
+        vector = vectors[:, column]
+        if vector[np.argmax(np.abs(vector))] < 0:
+            vector = -vector
+        coordinates.append([float(v) for v in vector])
+    return coordinates[0], coordinates[1]
+
+
 def map_figure_data(trace, step=None):
     """What the figure draws, from the trace only: the map, then one panel per decision shown
     (ŝ and observed flags per vertex, in vertex order) and the truth panel last."""
@@ -133,12 +156,23 @@ def map_figure_data(trace, step=None):
         if not shown:
             steps = f"0..{decisions[-1]['step']}" if decisions else "none"
             raise TraceError(f"no decision at step {step} (the mission's decisions are at steps {steps})")
+    ids = [vertex["id"] for vertex in trace["vertices"]]
+    title = figure_title(trace)
+    if all("x" in vertex for vertex in trace["vertices"]):
+        x = [float(vertex["x"]) for vertex in trace["vertices"]]
+        y = [float(vertex["y"]) for vertex in trace["vertices"]]
+        layout = "coordinates"
+    else:
+        x, y = spectral_layout(ids, trace["links"])
+        layout = "spectral"
+        title += "\nlayout: spectral, from the links (the map has no coordinates; lengths count arcs)"
     return {
-        "title": figure_title(trace),
+        "title": title,
+        "layout": layout,
         "tau": trace["tau"],
-        "ids": [vertex["id"] for vertex in trace["vertices"]],
-        "x": [float(vertex["x"]) for vertex in trace["vertices"]],
-        "y": [float(vertex["y"]) for vertex in trace["vertices"]],
+        "ids": ids,
+        "x": x,
+        "y": y,
         "exit": [bool(vertex["exit"]) for vertex in trace["vertices"]],
         "links": [tuple(link) for link in trace["links"]],
         "start": trace["start"],

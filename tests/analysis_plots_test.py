@@ -391,6 +391,26 @@ def synthetic_trace(decisions=9, stranded=True):
 
 
 class MapPlot(PlotTest):
+    def test_a_map_without_coordinates_is_laid_out_from_its_links_and_says_so(self):
+        trace = synthetic_trace()
+        for vertex in trace["vertices"]:
+            del vertex["x"], vertex["y"]
+        plot = analysis_module("plot_map")
+        data = plot.map_figure_data(trace)
+        again = plot.map_figure_data(json.loads(json.dumps(trace)))
+        self.assertEqual(data["layout"], "spectral")
+        self.assertIn("layout: spectral, from the links (the map has no coordinates", data["title"])
+        self.assertEqual((data["x"], data["y"]), (again["x"], again["y"]))  # deterministic
+        # On a path v0 – v1 – … the Fiedler vector orders the vertices along it.
+        order = np.argsort(data["x"])
+        self.assertTrue(list(order) in (list(range(12)), list(range(11, -1, -1))))
+        figure = plot.draw_map(data)
+        self.assertIn("layout: spectral", figure._suptitle.get_text())
+        laid_out = json.loads(json.dumps(trace))  # the checks read positions from the trace
+        for vertex, x, y in zip(laid_out["vertices"], data["x"], data["y"]):
+            vertex["x"], vertex["y"] = x, y
+        check_map_figure(self, figure, laid_out, [panel["step"] for panel in data["panels"][:-1]])
+
     def test_decision_panels_colour_vertices_by_the_trace_s_survival(self):
         trace = synthetic_trace()
         plot = analysis_module("plot_map")

@@ -148,7 +148,8 @@ TEST_F(ScenarioTest, VerticesStartsAndExits) {
   map.replace(map.find(", \"exit\": true"), std::string(", \"exit\": true").size(), "");
   testing::write_text(inputs.dir / "no_exit.json", map);
   EXPECT_THAT(error(with("file = \"diamond.json\"", "file = \"no_exit.json\"")),
-              HasSubstr("line 5 (start): the map has no exit"));
+              HasSubstr("small.toml: exits: the map marks no exit and the scenario names none: add `exits = [id, "
+                        "…]`"));
   text = with("file = \"diamond.json\"", "file = \"diamond.json\"\n\n[[map.vertices]]\nid = \"q\"\ncolour = 1\n");
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "colour") + " (map.vertices[0].colour): unknown key"));
 }

@@ -42,10 +42,11 @@ void run(const RunOptions& options) {
   if (options.trace) {
     fmt::print("{}", format_trace(experiment, trace));
   }
-  fmt::print("{} run {}: {} at vertex {} after {} steps, {:.3f} s, {:.2f} m ({} replans)\n",
+  const Scenario& scenario = experiment.scenario();
+  fmt::print("{} run {}: {} at vertex {} after {} steps, {:.3f} {}, {:.2f} {} ({} replans)\n",
              experiment.cell_name(cell), options.run, mission_end_name(record.end),
-             experiment.graph().vertex(record.final_vertex).id, record.steps, record.time, record.path_length,
-             record.replans);
+             experiment.graph().vertex(record.final_vertex).id, record.steps, record.time, time_unit(scenario),
+             record.path_length, length_unit(scenario), record.replans);
   if (const std::string note = vision_source_note(experiment); !note.empty() && experiment.cells()[cell].modality.uses_vision()) {
     fmt::print("{}\n", note);
   }

@@ -260,7 +260,9 @@ private:
   void depart(const Event& event) {
     const Arc& arc = graph_.arc(event.arc);
     ++record_.steps;
-    log(event, trace_ ? fmt::format("→ {} ({:.2f} m)", graph_.vertex(arc.target).id, arc.length) : "");
+    log(event, trace_ ? fmt::format("→ {} ({:.2f} {})", graph_.vertex(arc.target).id, arc.length,
+                                    length_unit(experiment_.scenario()))
+                      : "");
     work_.events.schedule(event.time + arc.length / experiment_.scenario().speed, EventKind::arrive, arc.target,
                           event.arc);
   }

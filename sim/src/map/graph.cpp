@@ -211,6 +211,12 @@ std::vector<bool> reachable_from(const Graph& graph, VertexIndex start) {
   return seen;
 }
 
+bool Graph::lengths_are_arcs() const {
+  return std::none_of(links_.begin(), links_.end(), [this](const Link& link) {
+    return link.length || (vertices_[link.source].has_position && vertices_[link.target].has_position);
+  });
+}
+
 void require_reachable_exit(const Graph& graph, std::span<const VertexIndex> starts, std::string_view origin,
                             std::string_view place) {
   if (graph.exits().empty()) {

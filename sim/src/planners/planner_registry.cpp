@@ -16,7 +16,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
 }
 
 void PlannerRegistry::add(std::string name, std::string description, std::vector<ParameterSpec> parameters,
-                          PlannerFactory factory) {
+                          PlannerFactory factory, PlannerMapCheck map_check) {
   if (name.empty() || !factory) {
     throw std::invalid_argument("a planner needs a name and a factory");
   }
@@ -32,7 +32,7 @@ void PlannerRegistry::add(std::string name, std::string description, std::vector
       throw std::invalid_argument("planner '" + name + "': the default of '" + spec.name + "' " + *problem);
     }
   }
-  PlannerInfo info{name, std::move(description), std::move(parameters), std::move(factory)};
+  PlannerInfo info{name, std::move(description), std::move(parameters), std::move(factory), std::move(map_check)};
   entries_.emplace(std::move(name), std::move(info));
 }
 
@@ -54,6 +54,12 @@ const PlannerInfo& PlannerRegistry::info(std::string_view name) const {
 
 PlannerParameters PlannerRegistry::resolve(std::string_view name, const PlannerParameters& given) const {
   return resolve_parameters(info(name).parameters, given, name);
+}
+
+void PlannerRegistry::check_map(std::string_view name, const Graph& graph, const PlannerParameters& resolved) const {
+  if (const PlannerInfo& planner = info(name); planner.map_check) {
+    planner.map_check(graph, resolved);
+  }
 }
 
 std::unique_ptr<Planner> PlannerRegistry::create(std::string_view name, const PlannerParameters& parameters) const {

@@ -43,6 +43,13 @@ void register_shortest_path_planner(PlannerRegistry& registry) {
                [](const PlannerParameters& parameters) {
                  return std::make_unique<ShortestPathPlanner>(parameters.text("metric") == "hops" ? PathMetric::hops
                                                                                                   : PathMetric::length);
+               },
+               [](const Graph& graph, const PlannerParameters& parameters) {
+                 if (parameters.text("metric") == "length" && graph.lengths_are_arcs()) {
+                   throw PlannerParameterError("metric", "\"length\" needs link lengths, but the map has none (no "
+                                                         "link gives a length and no linked vertices have "
+                                                         "coordinates): every arc counts 1, so use \"hops\"");
+                 }
                });
 }
 

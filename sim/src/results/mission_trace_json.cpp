@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 namespace hazsim {
 
 std::string mission_trace_json(const Experiment& experiment, std::size_t cell, std::uint64_t run,
@@ -29,6 +31,10 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   }
   document["planner_parameters"] = parameters; // every declared one, defaults included
   document["directed"] = graph.directed();
+  document["length_unit"] = length_unit(experiment.scenario());
+  document["time_unit"] = time_unit(experiment.scenario());
+  document["has_coordinates"] = std::any_of(graph.vertices().begin(), graph.vertices().end(),
+                                            [](const Vertex& v) { return v.has_position; });
   document["sensing_range"] = experiment.scenario().sensing_range;
   document["prior"] = experiment.scenario().prior.name();
   document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},

@@ -61,6 +61,8 @@ void ResultsWriter::write_metadata() const {
   root.set_attribute("seed", static_cast<std::int64_t>(scenario.seed));
   root.set_attribute("runs", static_cast<std::int64_t>(scenario.runs));
   root.set_attribute("records", records_mode_name(scenario.records));
+  root.set_attribute("length_unit", length_unit(scenario));
+  root.set_attribute("time_unit", time_unit(scenario));
   root.set_attribute("sensing_range", static_cast<std::int64_t>(scenario.sensing_range));
   root.set_attribute("prior", scenario.prior.name());
   root.set_attribute("dataset_file", inputs.dataset_file);

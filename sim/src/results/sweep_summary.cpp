@@ -79,6 +79,11 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
   text += fmt::format("- scenario: `{}`; map: {}\n", scenario.file.string(), scenario.map_source);
   text += fmt::format("- {} runs per cell, seed {}, world {}, images {}, step cap {}\n", scenario.runs, scenario.seed,
                       world_model_name(scenario.world), image_draw_name(scenario.images), scenario.step_cap);
+  text += scenario.graph.lengths_are_arcs()
+              ? std::string("- the map has no lengths (no coordinates, no link lengths): lengths count arcs, and "
+                            "times are arcs ÷ speed\n")
+              : fmt::format("- lengths in metres, times in seconds at {} m/s; sensing range {} arcs, prior {}\n",
+                            scenario.speed, scenario.sensing_range, scenario.prior.name());
   text += fmt::format("- dataset: `{}`\n", experiment.inputs().dataset_file);
   if (experiment.inputs().language) {
     text += fmt::format("- language cache: `{}` ({})\n", experiment.inputs().language_file,

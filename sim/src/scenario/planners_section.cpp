@@ -50,7 +50,7 @@ std::vector<Modality> read_modalities(TomlTableReader& reader, std::vector<int>&
   return modalities;
 }
 
-PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registry) {
+PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registry, const Graph& graph) {
   PlannerSpec spec;
   spec.line = reader.table_line();
   const toml::node& name = reader.require("name");
@@ -74,6 +74,7 @@ PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registr
   }
   try {
     spec.parameters = registry.resolve(spec.name, given);
+    registry.check_map(spec.name, graph, spec.parameters);
   } catch (const PlannerParameterError& error) {
     const auto line = parameter_line.find(error.key());
     reader.fail_at(line == parameter_line.end() ? spec.line : line->second, error.key(), error.what());
@@ -93,7 +94,7 @@ void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scena
       root.fail(planners[i], indexed_key("planners", i), "must be a table ([[planners]])");
     }
     TomlTableReader reader(*table, indexed_key("planners", i), root.file());
-    PlannerSpec spec = read_planner(reader, registry);
+    PlannerSpec spec = read_planner(reader, registry, scenario.graph);
     for (const PlannerSpec& other : scenario.planners) {
       if (other.label == spec.label) {
         reader.fail_at(spec.line, "label", "planner label '" + spec.label + "' is used twice (give one a different label)");

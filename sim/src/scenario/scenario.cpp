@@ -1,5 +1,6 @@
 #include "hazsim/scenario/scenario.hpp"
 
+#include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 
@@ -126,6 +127,12 @@ void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Sc
     graph = std::move(builder).build();
   }
   scenario.graph = std::move(graph);
+  if (scenario.graph.exits().empty()) {
+    // Said before the starts are checked, so that the message points at what is missing.
+    throw InputError(reader.file(), "exits",
+                     "the map marks no exit and the scenario names none: add `exits = [id, …]` (before the first "
+                     "table), or mark exits in the map (\"exit\": true in node-link JSON)");
+  }
   const toml::node& start = reader.require("start");
   scenario.starts = find_vertices(reader, scenario.graph, start, "start", read_vertex_ids(reader, start, "start"));
   require_reachable_exit(scenario.graph, scenario.starts, reader.file(), reader.place(toml_line(start), "start"));
@@ -167,6 +174,15 @@ Scenario parse_scenario(const std::string& text, const fs::path& file, const Pla
   read_fusion(reader, scenario);
   reader.finish();
   return scenario;
+}
+
+std::string_view length_unit(const Scenario& scenario) { return scenario.graph.lengths_are_arcs() ? "arcs" : "m"; }
+
+std::string_view time_unit(const Scenario& scenario) {
+  if (!scenario.graph.lengths_are_arcs()) {
+    return "s";
+  }
+  return scenario.speed == 1.0 ? "arcs" : "arcs/speed";
 }
 
 void check_override(const TomlTableReader& reader, std::string_view key, const toml::node& node) {

@@ -90,6 +90,10 @@ public:
   //! stairs an explicit length.
   double link_length(const Link& link) const;
 
+  //! True when no link has a length of its own: none is given and no link joins two vertices with
+  //! coordinates, so every arc counts 1 and "length" means arcs (a map of ids and links only).
+  bool lengths_are_arcs() const;
+
 private:
   void build_arcs();
 

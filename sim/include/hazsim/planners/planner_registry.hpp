@@ -20,12 +20,17 @@ namespace hazsim {
 //! throw PlannerParameterError for a combination of values the declarations cannot express.
 using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerParameters&)>;
 
+//! Checks resolved parameters against the map they will plan on (a metric the map cannot give);
+//! throws PlannerParameterError naming the key. Optional.
+using PlannerMapCheck = std::function<void(const Graph&, const PlannerParameters&)>;
+
 //! What the registry knows of one planner.
 struct PlannerInfo {
   std::string name;
   std::string description; //!< one line
   std::vector<ParameterSpec> parameters;
   PlannerFactory factory;
+  PlannerMapCheck map_check; //!< may be empty
 };
 
 class PlannerRegistry {
@@ -35,7 +40,8 @@ public:
 
   //! Registers a planner; std::invalid_argument if the name is taken or empty, there is no
   //! factory, a parameter is declared twice, or a default is outside its own declaration.
-  void add(std::string name, std::string description, std::vector<ParameterSpec> parameters, PlannerFactory factory);
+  void add(std::string name, std::string description, std::vector<ParameterSpec> parameters, PlannerFactory factory,
+           PlannerMapCheck map_check = {});
   bool contains(std::string_view name) const { return entries_.find(name) != entries_.end(); }
   //! Registered names, sorted.
   std::vector<std::string> names() const;
@@ -45,6 +51,8 @@ public:
   //! Checks `given` against the planner's declarations and fills in the defaults, without making
   //! a planner (resolve_parameters).
   PlannerParameters resolve(std::string_view name, const PlannerParameters& given) const;
+  //! Runs the planner's map check, if it has one (PlannerParameterError for a misfit).
+  void check_map(std::string_view name, const Graph& graph, const PlannerParameters& resolved) const;
   //! Makes the planner `name` from resolved (or given) parameters.
   std::unique_ptr<Planner> create(std::string_view name, const PlannerParameters& parameters) const;
 

@@ -118,6 +118,13 @@ inline constexpr std::array<std::string_view, 4> kOverridableKeys{"sensing_range
 //! through `reader` (at the node's line, under `key`); std::invalid_argument for another key.
 void check_override(const TomlTableReader& reader, std::string_view key, const toml::node& node);
 
+//! The unit of lengths on the scenario's map: "m", or "arcs" when the map has no lengths
+//! (Graph::lengths_are_arcs: a map of ids and links only).
+std::string_view length_unit(const Scenario& scenario);
+//! The unit of mission times: "s" (metres at `speed` m/s), or, on a map without lengths, "arcs"
+//! (speed 1) or "arcs/speed" — a speed in m/s means nothing there.
+std::string_view time_unit(const Scenario& scenario);
+
 //! Whether any modality of the scenario needs the vision or the language cache.
 bool scenario_needs_vision(const Scenario& scenario);
 bool scenario_needs_language(const Scenario& scenario);
