@@ -29,7 +29,7 @@ FusionTable small_table(int repeats = 6, int max_words = 3) {
       fusion_table_inputs(dataset, testing::small_vision_cache(), testing::small_language_cache(dataset)), settings);
 }
 
-const FusionTableSources kSources{"surrogate", "surrogate CNN like VGG-13", "detail", "synthetic", "train"};
+const FusionTableSources kSources{"surrogate", "surrogate CNN like VGG-13", "detail", "synthetic", "train", "", "", ""};
 
 void expect_same_metrics(const DangerMetrics& a, const DangerMetrics& b) {
   EXPECT_EQ(a.count, b.count);

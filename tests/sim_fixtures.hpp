@@ -122,7 +122,7 @@ struct SmallInputs {
     small_vision_cache().save(dir / "vision.h5");
     write_text(dir / "diamond.json", diamond_map_json());
     files = ExperimentFiles{(dir / "dataset.h5").string(), (dir / "language.h5").string(),
-                            (dir / "vision.h5").string()};
+                            (dir / "vision.h5").string(), ""};
   }
 
   //! A scenario on the diamond: a calm route via a, a burning route via b.

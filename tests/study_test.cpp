@@ -158,8 +158,10 @@ TEST_F(StudyTest, FamilyFileMistakesAreOneLineAtTheirKey) {
                            "hazard_scenes = [\"Train/Other_3\"]\n";
   (void)base();
   try {
-    run_study(parse_family(text, inputs.write_scenario(text, "train.toml")), registry,
-              StudyOptions{inputs.dir / "out", inputs.files});
+    StudyOptions options;
+    options.directory = inputs.dir / "out";
+    options.files = inputs.files;
+    run_study(parse_family(text, inputs.write_scenario(text, "train.toml")), registry, options);
     FAIL();
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("train.toml: line 3 (generator): 'Train/Other_3' is not a scene of the "
@@ -169,7 +171,9 @@ TEST_F(StudyTest, FamilyFileMistakesAreOneLineAtTheirKey) {
 
 TEST_F(StudyTest, AStudysScenarioSweptAloneGivesTheStudysNumbers) {
   const FamilySpec f = family("kind = \"random-segments\"\nseed = 3\nintact_probability = 0.4", 3);
-  StudyOptions options{inputs.dir / "study", inputs.files};
+  StudyOptions options;
+  options.directory = inputs.dir / "study";
+  options.files = inputs.files;
   const StudyOutcome outcome = run_study(f, registry, options);
   ASSERT_EQ(outcome.members.size(), 6u); // 3 scenarios × (base, range-2)
   EXPECT_EQ(outcome.simulated, 6u);

@@ -30,7 +30,11 @@ std::string shell_quoted(const std::string& word) {
   }
   std::string quoted = "'";
   for (char c : word) {
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    if (c == '\'') {
+      quoted += "'\\''"; // close the quote, an escaped quote, reopen
+    } else {
+      quoted.push_back(c);
+    }
   }
   return quoted + "'";
 }
@@ -64,7 +68,8 @@ std::string this_command_line(std::initializer_list<std::string_view> drop, std:
     const std::size_t end = arguments.find('\0', begin);
     const std::string word = arguments.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
     if (std::find(drop.begin(), drop.end(), word) == drop.end()) {
-      command += " " + shell_quoted(word);
+      command += ' ';
+      command += shell_quoted(word); // (not " " + …: GCC 12 warns falsely of an overlapping copy there)
     }
     begin = end == std::string::npos ? arguments.size() : end + 1;
   }

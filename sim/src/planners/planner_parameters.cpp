@@ -164,7 +164,8 @@ std::map<std::string, std::string, std::less<>> PlannerParameters::as_text() con
 
 PlannerParameters resolve_parameters(std::span<const ParameterSpec> declared, const PlannerParameters& given,
                                      std::string_view planner) {
-  for (const auto& [key, value] : given.values()) {
+  for (const auto& entry : given.values()) {
+    const std::string& key = entry.first; // a named reference: a lambda may not capture a structured binding (clang)
     const bool known = std::any_of(declared.begin(), declared.end(), [&](const ParameterSpec& s) { return s.name == key; });
     if (!known) {
       std::vector<std::string> names;

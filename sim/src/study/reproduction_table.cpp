@@ -70,8 +70,10 @@ std::string claim_cell(const ReproductionColumn& column, std::size_t claim) {
   if (!column.study) {
     return fmt::format("{} ✓ {} ✗ of {} τ", tally.supported, tally.contradicted, cases);
   }
-  return fmt::format("{:.0f} % ✓ {:.0f} % ✗ of {}", 100.0 * static_cast<double>(tally.supported) / cases,
-                     100.0 * static_cast<double>(tally.contradicted) / cases, cases);
+  const auto share = [cases](std::size_t count) {
+    return 100.0 * static_cast<double>(count) / static_cast<double>(cases);
+  };
+  return fmt::format("{:.0f} % ✓ {:.0f} % ✗ of {}", share(tally.supported), share(tally.contradicted), cases);
 }
 
 } // namespace
