@@ -69,10 +69,18 @@ def spread(count, wanted):
     return sorted(set(int(round(i)) for i in np.linspace(0, count - 1, wanted)))
 
 
-def decision_title(decision, number, count, survival_of):
+def walked(record, trace):
+    """The path length as the trace measures it: metres, or arcs on a map without lengths."""
+    unit = trace.get("length_unit", "m")
+    if unit == "arcs":
+        return ""  # the arcs are already counted beside it
+    return f", {record['path_length']:.1f} {unit}"
+
+
+def decision_title(decision, number, count, survival_of, time_unit="s"):
     choice = "no way to an exit" if decision["chosen"] is None else (
         f"→ {decision['chosen']} (ŝ = {survival_of(decision['chosen']):.2f})")
-    return (f"decision {number}/{count}: step {decision['step']}, t = {decision['time']:.1f} s\n"
+    return (f"decision {number}/{count}: step {decision['step']}, t = {decision['time']:.1f} {time_unit}\n"
             f"at {decision['vertex']} {choice}")
 
 
@@ -89,7 +97,8 @@ def decision_panel(trace, index):
         "path": trace["path"][:decision["step"] + 1],  # decision k is taken after k arcs
         "current": decision["vertex"],
         "chosen": decision["chosen"],
-        "title": decision_title(decision, index + 1, len(trace["decisions"]), lambda v: survival[ids.index(v)]),
+        "title": decision_title(decision, index + 1, len(trace["decisions"]), lambda v: survival[ids.index(v)],
+                                trace.get("time_unit", "s")),
     }
 
 
@@ -104,7 +113,7 @@ def truth_panel(trace):
         "chosen": None,
         "killed": record["final_vertex"] if record["end"] == "hazard" else None,
         "title": f"truth of this run: s_j = P(D ≤ τ) of each vertex's image\nwhole path: {record['end']} after "
-                 f"{record['steps']} arcs, {record['path_length']:.1f} m",
+                 f"{record['steps']} arcs{walked(record, trace)}",
     }
 
 
@@ -112,7 +121,7 @@ def figure_title(trace):
     record = trace["record"]
     title = (f"{trace['scenario']}, run {trace['run']}: {trace['planner']} with {trace['modality']},"
              f" τ = {trace['tau']}"
-             f" — {record['end']} after {record['steps']} arcs, {record['path_length']:.1f} m,"
+             f" — {record['end']} after {record['steps']} arcs{walked(record, trace)},"
              f" {len(trace['decisions'])} decisions")
     uses_vision = trace["modality"] == "vision" or trace["modality"].startswith("VL-")
     if uses_vision and trace.get("vision_source") == "surrogate":
