@@ -1,4 +1,5 @@
 # Every dependency is a Debian package installed by tools/setup.sh; none is vendored.
+find_package(Threads REQUIRED) # std::thread: the sweep journal's writer (results/write_behind_sink)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(CLI11 REQUIRED)

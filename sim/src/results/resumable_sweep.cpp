@@ -6,6 +6,7 @@
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/results/results_file.hpp"
 #include "hazsim/results/sweep_journal.hpp"
+#include "hazsim/results/write_behind_sink.hpp"
 
 #include <fmt/format.h>
 
@@ -152,13 +153,17 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
   }
   SweepOptions sweep;
   sweep.block_runs = journal.header().block_runs;
-  sweep.sink = &journal;
   sweep.progress = options.progress;
   sweep.first_run = journal.runs_done();
   sweep.initial_totals = journal.totals();
   sweep.stop_requested = options.stop_requested;
   try {
+    // The journal's fsyncs happen on a writer thread while the team simulates the next block;
+    // leaving this scope (normally or by an exception) waits until every block is in the journal.
+    WriteBehindSink behind(journal);
+    sweep.sink = &behind;
     outcome.sweep = run_sweep(experiment, registry, sweep);
+    behind.finish();
   } catch (...) {
     // A failure before any block was saved leaves nothing worth resuming; after, the saved
     // blocks are kept (a full disk, say, can be freed and the sweep resumed).
