@@ -123,11 +123,7 @@ TEST(TemperedFusion, ExponentOneIsThePlainPosteriorBitForBit) {
   // exponent of 1 must give identical log weights, so identical PMFs and MAPs.
   std::array<std::array<double, 5>, 5> rows{};
   for (int i = 0; i < 5; ++i) {
-    double total = 0;
-    for (int d = 0; d < 5; ++d) {
-      rows[i][d] = 0.05 + std::fmod(0.37 * (i + 1) * (d + 2), 1.0);
-      total += rows[i][d];
-    }
+    for (int d = 0; d < 5; ++d) rows[i][d] = 0.05 + std::fmod(0.37 * (i + 1) * (d + 2), 1.0);
   }
   // Columns must sum to 1: normalise each column.
   for (int d = 0; d < 5; ++d) {

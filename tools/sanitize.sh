@@ -18,7 +18,14 @@ configure() { # configure DIR SANITIZER [extra cmake args]
   shift 2
   [ -f "$dir/CMakeCache.txt" ] || CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHAZSIM_SANITIZE="$sanitizer" "$@" >/dev/null
-  cmake --build "$dir" -j "$JOBS" | grep -E 'error|warning:' || true
+  # The build log is kept whole; its errors and warnings are shown, and a failed build stops here
+  # (ctest would otherwise report every test "not built" and hide the compiler's message).
+  if ! cmake --build "$dir" -j "$JOBS" >"$dir/build.log" 2>&1; then
+    grep -E -A6 'error' "$dir/build.log" | head -80
+    echo "sanitize: the $sanitizer build in $dir failed (whole log: $dir/build.log)" >&2
+    exit 1
+  fi
+  grep -E 'warning:' "$dir/build.log" || true
 }
 
 echo "== ASan + UBSan: the whole suite"

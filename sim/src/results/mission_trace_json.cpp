@@ -26,8 +26,8 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   const PlannerSpec& spec = experiment.scenario().planners[c.planner];
   document["planner_name"] = spec.name;
   json parameters = json::object();
-  for (const auto& [key, value] : spec.parameters.values()) {
-    std::visit([&](const auto& v) { parameters[key] = v; }, value);
+  for (const auto& entry : spec.parameters.values()) {
+    std::visit([&](const auto& v) { parameters[entry.first] = v; }, entry.second);
   }
   document["planner_parameters"] = parameters; // every declared one, defaults included
   document["directed"] = graph.directed();
@@ -75,21 +75,21 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
     if (const auto& decision = entry.decision) {
       // nlohmann writes the shortest text that reads back as the same double: ŝ round-trips exactly.
       const json chosen = decision->chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision->chosen).id);
-      json record = {{"step", decision->step}, {"time", entry.event.time},
+      json item = {{"step", decision->step}, {"time", entry.event.time},
                      {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
                      {"survival", decision->survival}, {"observed", decision->observed}};
       if (const auto& explanation = decision->explanation) {
         json candidates = json::array();
-        for (const DecisionCandidate& c : explanation->candidates) {
-          candidates.push_back({{"vertex", graph.vertex(c.vertex).id}, {"entry_weight", c.entry_weight},
-                                {"cost_to_exit", c.cost_to_exit}, {"arcs", c.arcs},
-                                {"exit", graph.vertex(c.exit).id}});
+        for (const DecisionCandidate& candidate : explanation->candidates) {
+          candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id}, {"entry_weight", candidate.entry_weight},
+                                {"cost_to_exit", candidate.cost_to_exit}, {"arcs", candidate.arcs},
+                                {"exit", graph.vertex(candidate.exit).id}});
         }
-        record["candidates"] = candidates;
-        record["tie"] = explanation->tie;
-        record["settled_by"] = explanation->settled_by;
+        item["candidates"] = candidates;
+        item["tie"] = explanation->tie;
+        item["settled_by"] = explanation->settled_by;
       }
-      decisions.push_back(std::move(record));
+      decisions.push_back(std::move(item));
     }
   }
   document["start"] = graph.vertex(world.start).id;
