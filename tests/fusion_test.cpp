@@ -118,6 +118,30 @@ TEST(Fusion, RefusesBadSettings) {
   EXPECT_THROW(posterior.observe(LikelihoodMatrix::uniform(), 0), std::invalid_argument);
 }
 
+TEST(Fusion, PrecomputedFloorLogsGiveTheSamePosteriorBitForBit) {
+  // The observation model takes the floored logs once (FloorLogLikelihood) and adds rows; that must
+  // be exactly what observe() computes from the matrix, tempered or not, zeros floored.
+  std::array<std::array<double, 5>, 5> rows{};
+  rows[0] = {1, 0, 0, 0, 0};
+  for (int i = 1; i < 5; ++i) rows[i] = {0, 0.25, 0.25, 0.25, 0.25};
+  const LikelihoodMatrix floored = LikelihoodMatrix::from_rows(rows);
+  const LikelihoodMatrix heavy = diagonal_heavy(0.43);
+  FusionSettings settings;
+  settings.prior = {0.1, 0.3, 0.2, 0.25, 0.15};
+  const FloorLogLikelihood floored_logs(floored, settings.likelihood_floor);
+  const FloorLogLikelihood heavy_logs(heavy, settings.likelihood_floor);
+  DangerPosterior direct(settings), precomputed(settings);
+  for (int step = 0; step < 40; ++step) {
+    const int estimate = 1 + (step * 3 + 1) % 5;
+    const double exponent = step % 3 == 0 ? 1.0 : 0.234;
+    direct.observe(step % 2 ? heavy : floored, estimate, exponent);
+    precomputed.observe_logs((step % 2 ? heavy_logs : floored_logs).row(estimate), exponent);
+  }
+  EXPECT_EQ(direct.pmf(), precomputed.pmf());
+  EXPECT_EQ(direct.map_estimate(), precomputed.map_estimate());
+  EXPECT_THROW(precomputed.observe_logs(heavy_logs.row(1), -1.0), std::invalid_argument);
+}
+
 TEST(TemperedFusion, ExponentOneIsThePlainPosteriorBitForBit) {
   // Irregular likelihoods and a non-uniform prior, many words: the default and an explicit
   // exponent of 1 must give identical log weights, so identical PMFs and MAPs.

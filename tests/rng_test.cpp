@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <set>
+#include <vector>
 
 namespace hazsim {
 namespace {
@@ -88,6 +90,34 @@ TEST(SampleWithoutReplacement, DistinctAndInRange) {
     EXPECT_TRUE(std::all_of(sample.begin(), sample.end(), [](auto i) { return i < 10; }));
   }
   EXPECT_THROW(sample_without_replacement(stream, 3, 4), std::invalid_argument);
+}
+
+// The textbook partial Fisher–Yates over a full index list, kept here as the reference that the
+// library's sparse version (few picks) must reproduce draw for draw.
+std::vector<std::uint32_t> dense_reference(RandomStream& stream, std::uint32_t n, std::uint32_t k) {
+  std::vector<std::uint32_t> list(n);
+  std::iota(list.begin(), list.end(), 0u);
+  for (std::uint32_t i = 0; i < k; ++i) {
+    std::swap(list[i], list[i + static_cast<std::uint32_t>(stream.below(n - i))]);
+  }
+  list.resize(k);
+  return list;
+}
+
+TEST(SampleWithoutReplacement, EqualsTheFullListShuffleForEverySizeAndLeavesTheStreamInStep) {
+  // Sizes on both sides of the sparse limit, n = k included (every position gets swapped).
+  for (std::uint32_t n : {1u, 2u, 5u, 17u, 33u, 40u, 300u, 5000u}) {
+    for (std::uint32_t k = 0; k <= std::min(n, 40u); ++k) {
+      for (std::uint64_t counter = 0; counter < 20; ++counter) {
+        RandomStream library(counter, RandomPurpose::test);
+        RandomStream reference(counter, RandomPurpose::test);
+        std::vector<std::uint32_t> out{7, 7, 7}; // stale contents must not leak into the draw
+        sample_without_replacement(library, n, k, out);
+        ASSERT_EQ(out, dense_reference(reference, n, k)) << "n=" << n << " k=" << k;
+        ASSERT_EQ(library.uniform(), reference.uniform()) << "n=" << n << " k=" << k;
+      }
+    }
+  }
 }
 
 } // namespace

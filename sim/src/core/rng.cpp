@@ -2,6 +2,7 @@
 
 #include <Random123/philox.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <numeric>
@@ -77,13 +78,43 @@ void sample_without_replacement(RandomStream& stream, std::uint32_t n, std::uint
   if (k > n) {
     throw std::invalid_argument("sample_without_replacement: k > n");
   }
-  out.resize(n);
-  std::iota(out.begin(), out.end(), 0u);
+  constexpr std::uint32_t kSparseLimit = 32;
+  if (k > kSparseLimit) {
+    // Many picks: shuffle a full index list (O(n)).
+    out.resize(n);
+    std::iota(out.begin(), out.end(), 0u);
+    for (std::uint32_t i = 0; i < k; ++i) {
+      const auto j = i + static_cast<std::uint32_t>(stream.below(n - i));
+      std::swap(out[i], out[j]);
+    }
+    out.resize(k);
+    return;
+  }
+  // Few picks (a handful of words out of hundreds): the same Fisher–Yates swaps, but the list is
+  // virtual: position p holds p unless a swap moved another value there, and only those moved
+  // positions are stored (at most k). Same draws from the stream, same indices, O(k²) not O(n).
+  std::array<std::pair<std::uint32_t, std::uint32_t>, kSparseLimit> moved{}; // (position, value)
+  std::size_t moved_count = 0;
+  const auto value_at = [&](std::uint32_t position) {
+    for (std::size_t m = 0; m < moved_count; ++m) {
+      if (moved[m].first == position) return moved[m].second;
+    }
+    return position;
+  };
+  out.clear();
   for (std::uint32_t i = 0; i < k; ++i) {
     const auto j = i + static_cast<std::uint32_t>(stream.below(n - i));
-    std::swap(out[i], out[j]);
+    const std::uint32_t picked = value_at(j);
+    out.push_back(picked);
+    if (j != i) {
+      // Position i is never read again (later draws start above it): only j needs updating.
+      const std::uint32_t displaced = value_at(i);
+      std::size_t m = 0;
+      while (m < moved_count && moved[m].first != j) ++m;
+      if (m == moved_count) ++moved_count;
+      moved[m] = {j, displaced};
+    }
   }
-  out.resize(k);
 }
 
 } // namespace hazsim

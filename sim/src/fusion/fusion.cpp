@@ -39,6 +39,25 @@ void DangerPosterior::observe(const LikelihoodMatrix& likelihood, int estimate, 
   ++observations_;
 }
 
+void DangerPosterior::observe_logs(const std::array<double, kDangerLevels>& log_row, double exponent) {
+  if (!(exponent >= 0) || !std::isfinite(exponent)) {
+    throw std::invalid_argument("fusion: a likelihood exponent must be finite and non-negative");
+  }
+  for (std::size_t d = 0; d < log_row.size(); ++d) {
+    log_weight_[d] += exponent * log_row[d];
+  }
+  ++observations_;
+}
+
+FloorLogLikelihood::FloorLogLikelihood(const LikelihoodMatrix& likelihood, double floor) {
+  for (int i = 1; i <= kDangerLevels; ++i) {
+    for (int d = 1; d <= kDangerLevels; ++d) {
+      rows_[static_cast<std::size_t>(i - 1)][static_cast<std::size_t>(d - 1)] =
+          std::log(std::max(likelihood(i, d), floor));
+    }
+  }
+}
+
 DangerPmf DangerPosterior::pmf() const {
   // log-sum-exp: subtracting the largest log weight keeps every exponent ≤ 0.
   const double top = *std::max_element(log_weight_.begin(), log_weight_.end());

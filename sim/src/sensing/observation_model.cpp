@@ -6,12 +6,13 @@ ObservationModel::ObservationModel(const Dataset& dataset, const LanguageCache* 
                                    std::span<const std::uint32_t> images, const FusionSettings& fusion,
                                    const FusionTempering* tempering)
     : has_vision_(vision != nullptr), has_language_(language != nullptr), fusion_(fusion), tempering_(tempering),
-      prior_(DangerPosterior(fusion).pmf()) {
+      start_(fusion), prior_(start_.pmf()) {
+  // The floored logs of both likelihoods are taken here, once, not at every observation.
   if (vision) {
-    vision_likelihood_ = vision->likelihood.mean;
+    vision_logs_ = FloorLogLikelihood(vision->likelihood.mean, fusion.likelihood_floor);
   }
   if (language) {
-    language_likelihood_ = language->likelihood.mean;
+    language_logs_ = FloorLogLikelihood(language->likelihood.mean, fusion.likelihood_floor);
   }
   const KeywordTuple* first_keyword = dataset.keywords().data();
   for (std::uint32_t index : images) {
@@ -57,9 +58,9 @@ DangerPmf ObservationModel::initial_belief(const Modality& modality, std::uint32
 DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool_image, RandomStream& words,
                                     std::vector<std::uint32_t>& scratch, ObservationDetail* detail) const {
   const PoolImage& image = images_[pool_image];
-  DangerPosterior posterior(fusion_);
+  DangerPosterior posterior = start_; // the prior's logs, taken once
   if (modality.uses_vision() && image.vision != 0) {
-    posterior.observe(vision_likelihood_, image.vision);
+    posterior.observe_logs(vision_logs_.row(image.vision));
     if (detail) {
       detail->vision = image.vision;
     }
@@ -74,7 +75,7 @@ DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool
     sample_without_replacement(words, available, static_cast<std::uint32_t>(modality.words), scratch);
     for (std::uint32_t pick : scratch) {
       const std::uint32_t at = image.words_begin + pick;
-      posterior.observe(language_likelihood_, word_prediction_[at], exponent);
+      posterior.observe_logs(language_logs_.row(word_prediction_[at]), exponent);
       if (detail) {
         detail->words.emplace_back(word_keyword_[at], word_prediction_[at]);
       }

@@ -38,6 +38,11 @@ public:
   //! exponent that is negative or not finite (0 ignores the estimate).
   void observe(const LikelihoodMatrix& likelihood, int estimate, double exponent = 1.0);
 
+  //! The same with the row's logs already taken: `log_row[d − 1]` = log max(l(estimate | d), floor)
+  //! (FloorLogLikelihood holds them), so that fusing many estimates takes no logarithm; the sums
+  //! are the same as observe()'s, bit for bit.
+  void observe_logs(const std::array<double, kDangerLevels>& log_row, double exponent = 1.0);
+
   //! The normalised posterior.
   DangerPmf pmf() const;
   //! The maximum a posteriori level; ties go to the lower level.
@@ -49,6 +54,21 @@ private:
   std::array<double, kDangerLevels> log_weight_{};
   double floor_;
   int observations_ = 0;
+};
+
+//! The floored log-likelihoods log max(l(i | d), floor) of a matrix, taken once: what a posterior
+//! adds per estimate (DangerPosterior::observe_logs).
+class FloorLogLikelihood {
+public:
+  FloorLogLikelihood() = default;
+  FloorLogLikelihood(const LikelihoodMatrix& likelihood, double floor);
+  //! The row of estimate i (1..5).
+  const std::array<double, kDangerLevels>& row(int estimate) const {
+    return rows_[static_cast<std::size_t>(estimate - 1)];
+  }
+
+private:
+  std::array<std::array<double, kDangerLevels>, kDangerLevels> rows_{};
 };
 
 //! Σ_{d ≤ τ} pmf(d), at most 1: the estimated chance of surviving a location at tolerance τ.

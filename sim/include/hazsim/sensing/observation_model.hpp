@@ -78,12 +78,13 @@ private:
   std::vector<PoolImage> images_;
   std::vector<std::int8_t> word_prediction_;
   std::vector<std::uint32_t> word_keyword_;
-  LikelihoodMatrix vision_likelihood_ = LikelihoodMatrix::uniform();
-  LikelihoodMatrix language_likelihood_ = LikelihoodMatrix::uniform();
+  FloorLogLikelihood vision_logs_;   // log max(l_V, floor), taken once
+  FloorLogLikelihood language_logs_; // log max(l_L, floor)
   bool has_vision_ = false;
   bool has_language_ = false;
   FusionSettings fusion_;
   const FusionTempering* tempering_ = nullptr;
+  DangerPosterior start_; // the prior, its logs taken once; every observation starts from a copy
   DangerPmf prior_{};
 };
 
