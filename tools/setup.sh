@@ -82,8 +82,15 @@ step_build() {
   if [ ! -f "$BUILD/CMakeCache.txt" ]; then
     cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
   fi
-  cmake --build "$BUILD" -j "$(nproc)" | grep -vE '^\[ *[0-9]+%\] (Built target|Building)|Consolidate compiler|Recording the git' || true
-  test -x "$HAZSIM" || { say "build failed"; exit 1; }
+  # The progress lines are filtered out; a failed build (any target, the tests included) stops the
+  # set-up here, so that ctest never reports tests as "not built" instead of the compiler's error.
+  local status=0
+  cmake --build "$BUILD" -j "$(nproc)" >"$BUILD/build.log" 2>&1 || status=$?
+  grep -vE '^\[ *[0-9]+%\] (Built target|Building)|Consolidate compiler|Recording the git' "$BUILD/build.log" || true
+  if [ "$status" -ne 0 ] || [ ! -x "$HAZSIM" ]; then
+    say "build failed (whole log: $BUILD/build.log)"
+    exit 1
+  fi
 }
 
 clone_upstream() {
