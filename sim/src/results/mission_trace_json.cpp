@@ -8,22 +8,20 @@
 #include <algorithm>
 
 namespace hazsim {
+namespace {
+using json = nlohmann::ordered_json;
 
-std::string mission_trace_json(const Experiment& experiment, std::size_t cell, std::uint64_t run,
-                               const MissionRecord& record, const std::vector<TraceEntry>& trace) {
-  using json = nlohmann::ordered_json;
+// What the mission ran: scenario, cell, planner with every declared parameter, and the map's units.
+json mission_header_json(const Experiment& experiment, const Cell& c, std::uint64_t run) {
   const Graph& graph = experiment.graph();
-  const Cell& c = experiment.cells()[cell];
-  World world;
-  sample_world(experiment, run, world);
+  const PlannerSpec& spec = experiment.scenario().planners[c.planner];
   json document;
   document["scenario"] = experiment.scenario().name;
-  document["planner"] = experiment.scenario().planners[c.planner].label;
+  document["planner"] = spec.label;
   document["modality"] = c.modality.name();
   document["tau"] = c.tau;
   document["run"] = run;
   document["vision_source"] = experiment.inputs().vision ? experiment.inputs().vision->source : "none";
-  const PlannerSpec& spec = experiment.scenario().planners[c.planner];
   document["planner_name"] = spec.name;
   json parameters = json::object();
   for (const auto& entry : spec.parameters.values()) {
@@ -37,12 +35,14 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
                                             [](const Vertex& v) { return v.has_position; });
   document["sensing_range"] = experiment.scenario().sensing_range;
   document["prior"] = experiment.scenario().prior.name();
-  document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
-                        {"steps", record.steps}, {"replans", record.replans}, {"time", record.time},
-                        {"path_length", record.path_length},
-                        {"final_vertex", graph.vertex(record.final_vertex).id}};
-  json vertices = json::array();
+  return document;
+}
+
+// Every vertex with its sampled image, true danger and true survival at the cell's τ.
+json vertices_json(const Experiment& experiment, const Cell& c, const World& world) {
+  const Graph& graph = experiment.graph();
   const auto& dataset = *experiment.inputs().dataset;
+  json vertices = json::array();
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     const Vertex& vertex = graph.vertex(v);
     const PoolImage& image = experiment.observations().image(world.image[v]);
@@ -58,6 +58,42 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
     }
     vertices.push_back(std::move(entry));
   }
+  return vertices;
+}
+
+// One decision with what the planner weighed. nlohmann writes the shortest text that reads back as
+// the same double, so ŝ and the costs round-trip exactly.
+json decision_json(const Graph& graph, const TraceEntry& entry, const TraceDecision& decision) {
+  const json chosen = decision.chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision.chosen).id);
+  json item = {{"step", decision.step}, {"time", entry.event.time},
+               {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
+               {"survival", decision.survival}, {"observed", decision.observed}};
+  if (const auto& explanation = decision.explanation) {
+    json candidates = json::array();
+    for (const DecisionCandidate& candidate : explanation->candidates) {
+      candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id}, {"entry_weight", candidate.entry_weight},
+                            {"cost_to_exit", candidate.cost_to_exit}, {"arcs", candidate.arcs},
+                            {"exit", graph.vertex(candidate.exit).id}});
+    }
+    item["candidates"] = candidates;
+    item["tie"] = explanation->tie;
+    item["settled_by"] = explanation->settled_by;
+  }
+  return item;
+}
+} // namespace
+
+std::string mission_trace_json(const Experiment& experiment, std::size_t cell, std::uint64_t run,
+                               const MissionRecord& record, const std::vector<TraceEntry>& trace) {
+  const Graph& graph = experiment.graph();
+  const Cell& c = experiment.cells()[cell];
+  World world;
+  sample_world(experiment, run, world);
+  json document = mission_header_json(experiment, c, run);
+  document["record"] = {{"end", mission_end_name(record.end)}, {"success", record.success()},
+                        {"steps", record.steps}, {"replans", record.replans}, {"time", record.time},
+                        {"path_length", record.path_length},
+                        {"final_vertex", graph.vertex(record.final_vertex).id}};
   json links = json::array();
   for (const Link& link : graph.links()) {
     links.push_back({graph.vertex(link.source).id, graph.vertex(link.target).id});
@@ -72,33 +108,18 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
     events.push_back({{"time", entry.event.time}, {"sequence", entry.event.sequence},
                       {"event", event_name(entry.event.kind)}, {"vertex", graph.vertex(entry.event.vertex).id},
                       {"detail", entry.detail}});
-    if (const auto& decision = entry.decision) {
-      // nlohmann writes the shortest text that reads back as the same double: ŝ round-trips exactly.
-      const json chosen = decision->chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision->chosen).id);
-      json item = {{"step", decision->step}, {"time", entry.event.time},
-                     {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
-                     {"survival", decision->survival}, {"observed", decision->observed}};
-      if (const auto& explanation = decision->explanation) {
-        json candidates = json::array();
-        for (const DecisionCandidate& candidate : explanation->candidates) {
-          candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id}, {"entry_weight", candidate.entry_weight},
-                                {"cost_to_exit", candidate.cost_to_exit}, {"arcs", candidate.arcs},
-                                {"exit", graph.vertex(candidate.exit).id}});
-        }
-        item["candidates"] = candidates;
-        item["tie"] = explanation->tie;
-        item["settled_by"] = explanation->settled_by;
-      }
-      decisions.push_back(std::move(item));
+    if (entry.decision) {
+      decisions.push_back(decision_json(graph, entry, *entry.decision));
     }
   }
   document["start"] = graph.vertex(world.start).id;
-  document["vertices"] = vertices;
+  document["vertices"] = vertices_json(experiment, c, world);
   document["links"] = links;
   document["path"] = path;
   document["events"] = events;
   document["decisions"] = decisions;
-  return document.dump(1) + "\n";
+  return document.dump(1) + "
+";
 }
 
 } // namespace hazsim
