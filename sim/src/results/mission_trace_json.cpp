@@ -118,8 +118,7 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["path"] = path;
   document["events"] = events;
   document["decisions"] = decisions;
-  return document.dump(1) + "
-";
+  return document.dump(1) + "\n";
 }
 
 } // namespace hazsim
