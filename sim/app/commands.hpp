@@ -25,6 +25,8 @@ void add_study_command(CLI::App& app);
 void add_claims_command(CLI::App& app);
 //! `hazsim planners`: the registered planners and their declared parameters.
 void add_planners_command(CLI::App& app);
+//! `hazsim bench replan`: full against incremental search on replans recorded from missions.
+void add_bench_command(CLI::App& app);
 
 //! `hazsim perceive`: the group every perception subcommand attaches to (created on first use,
 //! so that each perception part registers itself independently).

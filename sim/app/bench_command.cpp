@@ -1,0 +1,168 @@
+// `hazsim bench replan`: the risk-aware planner's from-scratch and incremental searches on the same
+// replans, recorded from real missions on a map (engine/replan_benchmark.hpp).
+
+#include "commands.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/engine/replan_benchmark.hpp"
+#include "hazsim/map/map_generators.hpp"
+#include "hazsim/map/map_io.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/scenario/scenario_loader.hpp"
+#include "hazsim/io/file_io.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include <unistd.h>
+
+namespace hazsim::cli {
+namespace {
+
+struct ReplanBenchOptions {
+  bool school = false;
+  std::string map;
+  std::string grid; // "RxC"
+  std::uint64_t runs = 0;
+  std::size_t full_limit = 0;
+  bool json = false;
+};
+
+// A directory of the benchmark's own files (the map and the scenario), removed when done.
+class ScratchDirectory {
+public:
+  ScratchDirectory()
+      : path_(std::filesystem::temp_directory_path() / fmt::format("hazsim-bench-replan-{}", ::getpid())) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+private:
+  std::filesystem::path path_;
+};
+
+GridSpec parse_grid(const std::string& text) {
+  GridSpec spec;
+  char separator = 0;
+  unsigned rows = 0, columns = 0;
+  if (std::sscanf(text.c_str(), "%ux%u%c", &rows, &columns, &separator) != 2) {
+    throw UsageError(fmt::format("--grid {}: expected ROWSxCOLUMNS, e.g. 100x100", text));
+  }
+  spec.rows = rows;
+  spec.columns = columns;
+  return spec;
+}
+
+// The map to benchmark, its name, and where missions start ("" = farthest from the exits).
+struct BenchMap {
+  Graph graph;
+  std::string name;
+  std::string start_toml;
+};
+
+BenchMap bench_map(const ReplanBenchOptions& options) {
+  const int given = (options.school ? 1 : 0) + (options.map.empty() ? 0 : 1) + (options.grid.empty() ? 0 : 1);
+  if (given != 1) {
+    throw UsageError("bench replan: give exactly one map: --school, --map FILE or --grid RxC");
+  }
+  if (options.school) {
+    // The paper's 54-vertex school and its starts, as scenarios/iros22.toml makes them.
+    Scenario iros22 = load_scenario(paths::source_directory() / "scenarios" / "iros22.toml",
+                                    PlannerRegistry::with_builtins());
+    std::vector<std::string> starts;
+    for (VertexIndex v : iros22.starts) starts.push_back(iros22.graph.vertex(v).id);
+    return {std::move(iros22.graph), "school", fmt::format("start = [{}]", fmt::join(starts, ", "))};
+  }
+  if (!options.map.empty()) {
+    return {read_map(options.map), options.map, ""};
+  }
+  const GridSpec spec = parse_grid(options.grid);
+  Graph graph = grid_map(spec);
+  const std::string start = graph.vertex(grid_centre(spec)).id;
+  return {std::move(graph), fmt::format("grid {}x{}", spec.rows, spec.columns), "start = " + start};
+}
+
+void run_replan_bench(const ReplanBenchOptions& options) {
+  const BenchMap map = bench_map(options);
+  const std::size_t vertices = map.graph.vertex_count();
+  const ScratchDirectory scratch;
+  write_node_link(map.graph, scratch.path() / "map.json", map.name);
+  ReplanScenarioSpec spec;
+  spec.map_toml = "[map]\nfile = \"map.json\"";
+  spec.start_toml = map.start_toml;
+  // Missions large enough to replan often, small enough to record quickly on a 10^6-vertex map.
+  spec.runs = options.runs > 0 ? options.runs : (vertices > 100000 ? 2 : vertices > 1000 ? 20 : 100);
+  // Estimates from the real perception caches when `make experiment` has made them.
+  const bool have_caches = std::filesystem::exists(paths::default_language_cache()) &&
+                           std::filesystem::exists(paths::default_vision_cache());
+  if (have_caches) spec.modalities = {"oracle", "VL-3", "VL-10"};
+  write_file_atomically(scratch.path() / "scenario.toml", replan_scenario_toml(map.graph, spec));
+
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const auto loaded = load_experiment(scratch.path() / "scenario.toml", ExperimentFiles{}, registry);
+  const Experiment& experiment = *loaded->experiment;
+  const ReplanRecording recording = record_risk_aware_replans(experiment, registry, spec.runs);
+  // The full search costs a whole search per call: on a large map it replays the first calls only.
+  const std::size_t full_limit =
+      options.full_limit > 0 ? options.full_limit : std::max<std::size_t>(100, 200'000'000 / std::max<std::size_t>(vertices, 1));
+  const ReplanComparison result = compare_replan_searches(recording, experiment.graph(), registry,
+                                                          experiment.scenario().planners.front().parameters,
+                                                          experiment.scenario().seed, full_limit);
+  if (options.json) {
+    nlohmann::ordered_json document = {
+        {"map", map.name}, {"vertices", vertices}, {"replans", result.compared},
+        {"full_ns", result.full_ns}, {"incremental_ns", result.incremental_ns}, {"ratio", result.ratio},
+        {"agreement", result.agreement}, {"touched_mean", result.touched_mean},
+        {"recorded_replans", result.replans}, {"missions", result.missions},
+        {"recorded_agreement", result.recorded_agreement}, {"modalities", spec.modalities}};
+    fmt::print("{}\n", document.dump());
+    return;
+  }
+  fmt::print("replan benchmark on {} ({} vertices): {} replans recorded from {} missions "
+             "(risk-aware, {}, tau {}; {} runs per cell)\n",
+             map.name, vertices, result.replans, result.missions, fmt::join(spec.modalities, ", "),
+             fmt::join(spec.taus, ", "), spec.runs);
+  fmt::print("  full search          {:12.0f} ns per replan (first {} replans)\n", result.full_ns, result.compared);
+  fmt::print("  incremental search   {:12.0f} ns per replan (the same replans), {:.1f} vertices touched per replan\n",
+             result.incremental_ns, result.touched_mean);
+  fmt::print("  ratio {:.1f}x, agreement {:.6f} (same successor on {} of {}); incremental vs recorded {:.6f}\n",
+             result.ratio, result.agreement, static_cast<std::size_t>(result.agreement * static_cast<double>(result.compared) + 0.5),
+             result.compared, result.recorded_agreement);
+  fmt::print("  (wall time on this machine, one run: compare ratios, not absolute numbers)\n");
+  if (result.agreement != 1.0 || result.recorded_agreement != 1.0) {
+    throw std::runtime_error("bench replan: the incremental search disagreed with the full search");
+  }
+}
+
+} // namespace
+
+void add_bench_command(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Measurements of hazsim's own speed");
+  bench->require_subcommand(1);
+  auto options = std::make_shared<ReplanBenchOptions>();
+  auto* replan = bench->add_subcommand(
+      "replan", "Time the risk-aware planner's full and incremental searches on replans recorded from real missions");
+  replan->add_flag("--school", options->school, "the paper's school (scenarios/iros22.toml's map and starts)");
+  replan->add_option("--map", options->map, "a map file (missions start at the vertex farthest from every exit)");
+  replan->add_option("--grid", options->grid, "a generated ROWSxCOLUMNS grid (missions start at its centre)");
+  replan->add_option("--runs", options->runs, "runs per cell (default: 100, 20 above 10^3 vertices, 2 above 10^5)");
+  replan->add_option("--full-limit", options->full_limit,
+                     "replans posed to the full search (default: all up to 2e8 / vertices, at least 100)");
+  replan->add_flag("--json", options->json,
+                   "one JSON line: map, vertices, replans, full_ns, incremental_ns, ratio, agreement, touched_mean, …");
+  replan->callback([options] { run_replan_bench(*options); });
+}
+
+} // namespace hazsim::cli

@@ -1,0 +1,65 @@
+#pragma once
+//! \file replan_benchmark.hpp
+//! `hazsim bench replan`: the risk-aware planner's from-scratch search against its incremental one
+//! on the same replans. The replans are recorded from real missions (every risk-aware cell of an
+//! experiment, runs 0 … n − 1), then posed again, in order, to one planner of each kind; the two
+//! must answer alike on every call (the agreement, which must be 1), and their wall times per call
+//! are compared.
+
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/planners/replan_recording.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+class Experiment;
+
+//! Records the planner calls of runs 0 … runs − 1 of every cell whose planner is `risk-aware`,
+//! cell by cell, with each cell's own planner (its parameters as the scenario gives them).
+ReplanRecording record_risk_aware_replans(const Experiment& experiment, const PlannerRegistry& registry,
+                                          std::uint64_t runs);
+
+//! What the comparison measured.
+struct ReplanComparison {
+  std::size_t replans = 0;       //!< calls recorded
+  std::size_t missions = 0;
+  std::size_t compared = 0;      //!< calls posed to both searches (the first `full_limit`)
+  double full_ns = 0;            //!< per call, from-scratch search (over the compared calls)
+  double incremental_ns = 0;     //!< per call, incremental search (over the same calls)
+  double ratio = 0;              //!< full_ns / incremental_ns
+  double agreement = 0;          //!< share of compared calls where both answered the same vertex
+  double recorded_agreement = 0; //!< share of all calls where the incremental search answered as recorded
+  double touched_mean = 0;       //!< vertices the incremental search re-settled per call (compared calls)
+};
+
+//! Replays `recording` with `risk-aware` planners made from `parameters` (epsilon and the like)
+//! with `search` set to "full" and to "incremental". The full search replays only the first
+//! `full_limit` calls (on a large map it costs a whole search per call).
+ReplanComparison compare_replan_searches(const ReplanRecording& recording, const Graph& graph,
+                                         const PlannerRegistry& registry, PlannerParameters parameters,
+                                         std::uint64_t seed, std::size_t full_limit);
+
+} // namespace hazsim
+
+namespace hazsim {
+
+//! The missions a replan benchmark records on a map that has no scenario of its own.
+struct ReplanScenarioSpec {
+  std::string map_toml;         //!< the `[map]` section (with its sub-tables) naming the map
+  std::string start_toml;       //!< e.g. "start = [15, 21]"; empty: the vertex farthest from every exit
+  std::string exits_toml;       //!< e.g. "exits = [1, 54]"; empty: the map's own exits
+  std::vector<std::string> modalities = {"oracle"}; //!< of the risk-aware planner
+  std::uint64_t runs = 50;
+  std::vector<int> taus = {2, 3};
+};
+
+//! A scenario for `spec` on `graph` (the map the section names, as loaded): every third vertex
+//! (index ≡ 1 mod 3) shows a burning room, the others an intact interior, so that beliefs change as
+//! the team observes and the safest path bends; one risk-aware planner with spec's modalities.
+std::string replan_scenario_toml(const Graph& graph, const ReplanScenarioSpec& spec);
+
+} // namespace hazsim

@@ -1,0 +1,89 @@
+#include "hazsim/planners/replan_recording.hpp"
+
+#include "hazsim/core/rng.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <stdexcept>
+
+namespace hazsim {
+
+ReplanRecording::ReplanRecording(std::size_t vertex_count, std::span<const VertexIndex> exits)
+    : exits_(exits.begin(), exits.end()),
+      last_survival_(vertex_count, std::numeric_limits<double>::quiet_NaN()), last_belief_(vertex_count) {}
+
+void ReplanRecording::record(const PlanningQuery& query, VertexIndex answer, bool starts_mission,
+                             VertexIndex mission_start) {
+  if (query.survival.size() != last_survival_.size() || query.beliefs.size() != last_belief_.size()) {
+    throw std::invalid_argument("replan recording: a query on a map of another size");
+  }
+  // A survival that compares unequal (NaN before the first call) or a belief that differs is a
+  // change; both are kept, since a planner may read either.
+  for (std::size_t v = 0; v < last_survival_.size(); ++v) {
+    if (!(query.survival[v] == last_survival_[v]) || query.beliefs[v] != last_belief_[v]) {
+      last_survival_[v] = query.survival[v];
+      last_belief_[v] = query.beliefs[v];
+      changes_.push_back({static_cast<VertexIndex>(v), query.survival[v], query.beliefs[v]});
+    }
+  }
+  RecordedCall call;
+  call.starts_mission = starts_mission;
+  call.mission_start = mission_start;
+  call.tau = query.tau;
+  call.current = query.current;
+  call.step = query.step;
+  call.belief_revision = query.belief_revision;
+  call.random_key = calls_.size();
+  call.changes_end = changes_.size();
+  call.answer = answer;
+  calls_.push_back(call);
+  missions_ += starts_mission ? 1 : 0;
+}
+
+void RecordingPlanner::begin_mission(const MissionStart& start) {
+  inner_.begin_mission(start);
+  starts_mission_ = true;
+  mission_start_ = start.start;
+}
+
+VertexIndex RecordingPlanner::next_vertex(const PlanningQuery& query) {
+  const VertexIndex answer = inner_.next_vertex(query);
+  recording_.record(query, answer, starts_mission_, mission_start_);
+  starts_mission_ = false;
+  return answer;
+}
+
+ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph, Planner& planner, std::uint64_t seed,
+                           std::size_t limit) {
+  if (graph.vertex_count() != recording.vertex_count()) {
+    throw std::invalid_argument("replan replay: the graph is not the recorded map");
+  }
+  const auto& calls = recording.calls();
+  const auto& changes = recording.changes();
+  const std::size_t count = std::min(limit, calls.size());
+  std::vector<double> survival(recording.vertex_count(), 0.0);
+  std::vector<DangerPmf> belief(recording.vertex_count());
+  ReplayOutcome outcome;
+  outcome.answers.reserve(count);
+  std::size_t applied = 0;
+  const auto began = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < count; ++i) {
+    const RecordedCall& call = calls[i];
+    for (; applied < call.changes_end; ++applied) {
+      survival[changes[applied].vertex] = changes[applied].survival;
+      belief[changes[applied].vertex] = changes[applied].belief;
+    }
+    if (call.starts_mission) {
+      planner.begin_mission(MissionStart{graph, call.mission_start, call.tau, recording.exits()});
+    }
+    RandomStream random(seed, RandomPurpose::planner, call.random_key);
+    const PlanningQuery query{graph, call.current, belief, survival, call.belief_revision, call.tau,
+                              recording.exits(), call.step, random};
+    outcome.answers.push_back(planner.next_vertex(query));
+  }
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  return outcome;
+}
+
+} // namespace hazsim
