@@ -103,8 +103,11 @@ TEST_P(PlannerContract, AnswersANeighbourOrNoVertexOnlyWhenNoExitIsReachable) {
       }
       planner->begin_mission(MissionStart{graph, at, 2, graph.exits()});
       const VertexIndex next = ask(*planner, graph, beliefs, at, 0, 1, 2);
+      // Kept in a variable: a lambda returning `reached[exit]` of a temporary would return a
+      // vector<bool> reference into a destroyed vector (ASan found it).
+      const std::vector<bool> reached = reachable_from(graph, at);
       const bool reachable = std::any_of(graph.exits().begin(), graph.exits().end(),
-                                         [&](VertexIndex exit) { return reachable_from(graph, at)[exit]; });
+                                         [&](VertexIndex exit) -> bool { return reached[exit]; });
       if (next == kNoVertex) {
         EXPECT_FALSE(reachable) << GetParam() << " gave up at " << at << " (seed " << seed << ")";
       } else {
