@@ -37,6 +37,14 @@ echo "== Replanning: one risk-aware replan on the school and on grids (Google Be
 "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Replan' --benchmark_min_time=1
 
 echo
+echo "== Replanning on recorded missions: the full against the incremental search (hazsim bench replan)"
+echo "   targets, as ratios within this run: school ≥ 3×, a 10^5-vertex grid ≥ 100×, a 10^6-vertex grid ≥ 1000×"
+for map in --school "--grid 100x100" "--grid 316x317" "--grid 1000x1000"; do
+  # shellcheck disable=SC2086 # the map option and its value are two words
+  "$BUILD/hazsim" bench replan $map
+done
+
+echo
 tools/grid_bench.sh
 
 echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
