@@ -5,16 +5,45 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <deque>
 
 namespace hazsim {
 
+namespace {
+
+// True when `id` is the decimal text of `index` (no sign, no leading zero).
+bool id_is_index(std::string_view id, std::size_t index) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(id.data(), id.data() + id.size(), value);
+  return error == std::errc() && end == id.data() + id.size() && value == index && (id.size() == 1 || id[0] != '0');
+}
+
+// The index an id names when every id is its index, if it is in range.
+std::optional<VertexIndex> index_of_index_id(std::string_view id, std::size_t count) {
+  std::size_t value = 0;
+  const auto [end, error] = std::from_chars(id.data(), id.data() + id.size(), value);
+  if (error != std::errc() || end != id.data() + id.size() || value >= count || !id_is_index(id, value)) {
+    return std::nullopt;
+  }
+  return static_cast<VertexIndex>(value);
+}
+
+} // namespace
+
 Graph::Graph(std::vector<Vertex> vertices, std::vector<Link> links, bool directed)
     : vertices_(std::move(vertices)), links_(std::move(links)), directed_(directed) {
-  index_of_id_.reserve(vertices_.size());
+  for (VertexIndex v = 0; v < vertices_.size() && ids_are_indices_; ++v) {
+    ids_are_indices_ = id_is_index(vertices_[v].id, v);
+  }
+  if (!ids_are_indices_) {
+    index_of_id_.reserve(vertices_.size());
+    for (VertexIndex v = 0; v < vertices_.size(); ++v) {
+      index_of_id_.emplace(vertices_[v].id, v);
+    }
+  }
   for (VertexIndex v = 0; v < vertices_.size(); ++v) {
-    index_of_id_.emplace(vertices_[v].id, v);
     if (vertices_[v].exit) {
       exits_.push_back(v);
     }
@@ -69,6 +98,9 @@ void Graph::build_arcs() {
 }
 
 std::optional<VertexIndex> Graph::find(std::string_view id) const {
+  if (ids_are_indices_) {
+    return index_of_index_id(id, vertices_.size());
+  }
   const auto found = index_of_id_.find(std::string(id));
   if (found == index_of_id_.end()) {
     return std::nullopt;
@@ -101,15 +133,48 @@ std::uint64_t pair_key(VertexIndex a, VertexIndex b) { return (static_cast<std::
 GraphBuilder::GraphBuilder(std::string origin, bool directed) : origin_(std::move(origin)), directed_(directed) {}
 
 GraphBuilder::GraphBuilder(std::string origin, const Graph& base)
-    : origin_(std::move(origin)), directed_(base.directed()), vertices_(base.vertices()), links_(base.links()) {
-  for (VertexIndex v = 0; v < vertices_.size(); ++v) {
-    index_of_id_.emplace(vertices_[v].id, v);
+    : origin_(std::move(origin)), directed_(base.directed()), vertices_(base.vertices()) {
+  for (VertexIndex v = 0; v < vertices_.size() && ids_are_indices_; ++v) {
+    ids_are_indices_ = id_is_index(vertices_[v].id, v);
   }
-  for (std::size_t l = 0; l < links_.size(); ++l) {
-    const Link& link = links_[l];
-    const bool swap = !directed_ && link.target < link.source;
-    link_of_pair_.emplace(swap ? pair_key(link.target, link.source) : pair_key(link.source, link.target), l);
+  if (!ids_are_indices_) {
+    for (VertexIndex v = 0; v < vertices_.size(); ++v) {
+      index_of_id_.emplace(vertices_[v].id, v);
+    }
   }
+  links_.reserve(base.links().size());
+  for (const Link& link : base.links()) {
+    add_link_key(link_key(link)); // the base graph has no duplicate
+    links_.push_back(link);
+  }
+}
+
+std::uint64_t GraphBuilder::link_key(const Link& link) const {
+  const bool swap = !directed_ && link.target < link.source;
+  return swap ? pair_key(link.target, link.source) : pair_key(link.source, link.target);
+}
+
+// Records the key of the link about to be appended; false if an earlier link has it.
+bool GraphBuilder::add_link_key(std::uint64_t key) {
+  if (keys_increasing_ && (links_.empty() || key > last_key_)) {
+    last_key_ = key;
+    return true;
+  }
+  if (keys_increasing_) {
+    keys_increasing_ = false;
+    link_of_pair_.reserve(links_.size() + 1);
+    for (std::size_t l = 0; l < links_.size(); ++l) {
+      link_of_pair_.emplace(link_key(links_[l]), l);
+    }
+  }
+  return link_of_pair_.emplace(key, links_.size()).second;
+}
+
+void GraphBuilder::set_directed(bool directed) {
+  if (!links_.empty() && directed != directed_) {
+    throw std::logic_error("GraphBuilder::set_directed after links were added");
+  }
+  directed_ = directed;
 }
 
 VertexIndex GraphBuilder::add_vertex(Vertex vertex, std::string_view place) {
@@ -128,8 +193,14 @@ VertexIndex GraphBuilder::add_vertex(Vertex vertex, std::string_view place) {
     throw InputError(origin_, place, "too many vertices");
   }
   const auto index = static_cast<VertexIndex>(vertices_.size());
-  const auto [where, inserted] = index_of_id_.emplace(vertex.id, index);
-  if (!inserted) {
+  if (ids_are_indices_ && !id_is_index(vertex.id, index)) {
+    ids_are_indices_ = false;
+    index_of_id_.reserve(vertices_.size() + 1);
+    for (VertexIndex v = 0; v < vertices_.size(); ++v) {
+      index_of_id_.emplace(vertices_[v].id, v);
+    }
+  }
+  if (!ids_are_indices_ && !index_of_id_.emplace(vertex.id, index).second) {
     throw InputError(origin_, place, "duplicate vertex id '" + vertex.id + "'");
   }
   vertices_.push_back(std::move(vertex));
@@ -137,11 +208,14 @@ VertexIndex GraphBuilder::add_vertex(Vertex vertex, std::string_view place) {
 }
 
 VertexIndex GraphBuilder::require(std::string_view id, std::string_view place) const {
-  const auto found = index_of_id_.find(std::string(id));
-  if (found == index_of_id_.end()) {
-    throw InputError(origin_, place, "unknown vertex id '" + std::string(id) + "'");
+  if (ids_are_indices_) {
+    if (const auto index = index_of_index_id(id, vertices_.size())) {
+      return *index;
+    }
+  } else if (const auto found = index_of_id_.find(std::string(id)); found != index_of_id_.end()) {
+    return found->second;
   }
-  return found->second;
+  throw InputError(origin_, place, "unknown vertex id '" + std::string(id) + "'");
 }
 
 void GraphBuilder::add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
@@ -160,9 +234,7 @@ void GraphBuilder::add_link(std::string_view source_id, std::string_view target_
   if (length && *length > kMaxLinkLength) {
     throw InputError(origin_, place, fmt::format("length {:g} is above {:g} m", *length, kMaxLinkLength));
   }
-  const bool swap = !directed_ && target < source;
-  const std::uint64_t key = swap ? pair_key(target, source) : pair_key(source, target);
-  if (!link_of_pair_.emplace(key, links_.size()).second) {
+  if (!add_link_key(link_key(Link{source, target, length}))) {
     throw InputError(origin_, place,
                      "duplicate link '" + std::string(source_id) + "' – '" + std::string(target_id) + "'");
   }

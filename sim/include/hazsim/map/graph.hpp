@@ -7,7 +7,10 @@
 //!
 //! Arcs are stored in compressed rows sorted by (source, target), so every traversal visits
 //! neighbours in increasing index order: this is what makes planners' tie-breaking deterministic.
-//! Memory is O(|V| + |A|); nothing in this module is quadratic in |V|.
+//! Memory is O(|V| + |A|); nothing in this module is quadratic in |V|. Maps whose ids are their
+//! indices ("0", "1", …, as generated maps have) need no id → index table at all, and links given
+//! in increasing (source, target) order need no table of pairs to be checked for duplicates: the
+//! tables, some 150 bytes per vertex, are only built for maps that need them.
 
 #include <cstdint>
 #include <limits>
@@ -98,6 +101,7 @@ private:
   void build_arcs();
 
   std::vector<Vertex> vertices_;
+  bool ids_are_indices_ = true; // every vertex v has the id "v": find() needs no table
   std::vector<Link> links_;
   bool directed_ = false;
   std::vector<Arc> arcs_;               // sorted by (source, target)
@@ -106,7 +110,7 @@ private:
   std::vector<std::uint32_t> in_begin_;
   std::vector<ArcIndex> in_arc_ids_;
   std::vector<VertexIndex> exits_;
-  std::unordered_map<std::string, VertexIndex> index_of_id_;
+  std::unordered_map<std::string, VertexIndex> index_of_id_; // empty while ids_are_indices_
 };
 
 //! Assembles a graph from vertices and links read from a file, checking every element as it
@@ -123,6 +127,9 @@ public:
   //! or above kMaxLinkLength.
   void add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
                 std::string_view place);
+  //! Sets whether links are arcs one way only; only before the first link is added (a streaming
+  //! reader may learn it late).
+  void set_directed(bool directed);
   //! Marks the vertex with this id as an exit (or not).
   void set_exit(std::string_view id, bool exit, std::string_view place);
   //! Makes exactly these ids the exits.
@@ -140,8 +147,15 @@ private:
   bool directed_;
   std::vector<Vertex> vertices_;
   std::vector<Link> links_;
+  // The id table is built only once an id is not its index; the pair table only once a link's
+  // pair key is not above the previous one (until then, increasing keys cannot repeat).
+  bool ids_are_indices_ = true;
   std::unordered_map<std::string, VertexIndex> index_of_id_;
+  bool keys_increasing_ = true;
+  std::uint64_t last_key_ = 0;
   std::unordered_map<std::uint64_t, std::size_t> link_of_pair_; // (min, max) or (source, target) → link
+  std::uint64_t link_key(const Link& link) const;
+  bool add_link_key(std::uint64_t key);
 };
 
 //! Vertices reachable from `start` along arcs (breadth first), as a membership mask.
