@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <chrono>
 #include <memory>
 
 namespace hazsim::cli {
@@ -27,7 +28,8 @@ struct MapChoice {
 };
 
 void add_map_choice(CLI::App& command, MapChoice& choice) {
-  command.add_option("file", choice.file, "a node-link .json map, or the authors' *VGraph*.txt vertex file");
+  command.add_option("file", choice.file,
+                     "a node-link .json map, a hazsim-map .h5 file, or the authors' *VGraph*.txt vertex file");
   command.add_option("--edges", choice.edges, "the authors' edge file (default: the VGraph file's EGraph twin)");
   command.add_flag("--school", choice.school, "the authors' school graph from the data directory");
   command.add_option("--scenario", choice.scenario, "the map of a scenario, with its added vertices and exits");
@@ -75,8 +77,18 @@ void add_info(CLI::App& map) {
   auto* command = map.add_subcommand("info", "Print a map's vertices, arcs, components, degrees and diameter");
   add_map_choice(*command, *choice);
   command->add_flag("--json", *json, "print one JSON object");
-  command->callback([choice, json] {
+  auto load_only = std::make_shared<bool>(false);
+  command->add_flag("--load-only", *load_only,
+                    "only read and check the map; print its size and the time it took to load (no statistics)");
+  command->callback([choice, json, load_only] {
+    const auto start = std::chrono::steady_clock::now();
     const LoadedMap loaded = load_map(*choice);
+    if (*load_only) {
+      const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+      fmt::print("map {}: {} vertices, {} links, loaded in {:.3f} s\n", loaded.name, loaded.graph.vertex_count(),
+                 loaded.graph.links().size(), took.count());
+      return;
+    }
     const GraphStats stats = compute_graph_stats(loaded.graph);
     if (*json) {
       fmt::print("{}", graph_stats_json(stats, loaded.graph));
@@ -100,7 +112,7 @@ void add_export(CLI::App& map) {
 }
 
 void add_generate(CLI::App& map) {
-  auto* generate = map.add_subcommand("generate", "Write a map made by a rule, as node-link JSON");
+  auto* generate = map.add_subcommand("generate", "Write a map made by a rule, as node-link JSON or a hazsim-map file");
   generate->require_subcommand(1);
   auto spec = std::make_shared<GridSpec>();
   auto output = std::make_shared<std::string>();
@@ -110,12 +122,32 @@ void add_generate(CLI::App& map) {
   grid->add_option("--rows", spec->rows, "rows R (≥ 1)")->required();
   grid->add_option("--cols", spec->columns, "columns C (≥ 1; R·C ≤ 10⁷)")->required();
   grid->add_option("--spacing", spec->spacing, "metres between neighbours (default 1)");
-  grid->add_option("--out", *output, "output .json file")->required();
+  grid->add_option("--out", *output, "output file: .h5 or .hdf5 for a binary hazsim-map file, else node-link JSON")
+      ->required();
   grid->callback([spec, output] {
     const Graph graph = grid_map(*spec);
-    write_node_link(graph, *output, fmt::format("grid {}x{}", spec->rows, spec->columns));
+    write_map(graph, *output, fmt::format("grid {}x{}", spec->rows, spec->columns));
     fmt::print("map: {} ({} × {} grid: {} vertices, {} links, exits {}; centre vertex {})\n", *output, spec->rows,
                spec->columns, graph.vertex_count(), graph.links().size(), exit_ids(graph), grid_centre(*spec));
+  });
+}
+
+void add_convert(CLI::App& map) {
+  auto input = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto* command = map.add_subcommand(
+      "convert", "Convert a map between node-link JSON and the binary hazsim-map file (the form follows OUT's name)");
+  command->add_option("in", *input, "the map to read (.json, .h5, or the authors' *VGraph*.txt)")->required();
+  command->add_option("out", *output, "the map to write: .h5 or .hdf5 for hazsim-map, else node-link JSON")->required();
+  command->callback([input, output] {
+    if (std::filesystem::path(*input) == std::filesystem::path(*output)) {
+      throw UsageError("map convert: IN and OUT are the same file");
+    }
+    const std::filesystem::path file(*input);
+    const Graph graph = read_map(file);
+    write_map(graph, *output, file.stem().string());
+    fmt::print("map: {} ({} vertices, {} links, {})\n", *output, graph.vertex_count(), graph.links().size(),
+               is_map_file_name(*output) ? "hazsim-map" : "node-link JSON");
   });
 }
 
@@ -126,6 +158,7 @@ void add_map_command(CLI::App& app) {
   map->require_subcommand(1);
   add_info(*map);
   add_export(*map);
+  add_convert(*map);
   add_generate(*map);
 }
 

@@ -135,9 +135,60 @@ def caches(root):
         stream.write(bytes(range(256)) * 4)
 
 
+def map_file(root, name, filetype="hazsim-map", version=1, change=None):
+    """A valid 2 x 3 grid as a `hazsim-map` file (docs/data-formats.md), then one thing broken."""
+    arrays = {
+        "id": np.arange(6, dtype=np.int64),
+        "x": np.array([0, 1, 2, 0, 1, 2], dtype=np.float64), "y": np.array([0, 0, 0, 1, 1, 1], dtype=np.float64),
+        "has_position": np.ones(6, dtype=np.uint8), "exit": np.array([0, 1, 0, 0, 0, 0], dtype=np.uint8),
+        "link_offsets": np.array([0, 2, 4, 5, 6, 7, 7], dtype=np.uint64),
+        "link_targets": np.array([1, 3, 2, 4, 5, 4, 5], dtype=np.uint32),
+    }
+    if change:
+        change(arrays)
+    with h5py.File(os.path.join(root, "map", name), "w") as f:
+        f.attrs["filetype"] = filetype
+        f.attrs["version"] = np.int64(version)
+        f.attrs["directed"] = np.int64(0)
+        f.attrs["name"] = "grid"
+        for key, value in arrays.items():
+            if value is not None:
+                f.create_dataset(key, data=value)
+
+
+def maps(root):
+    os.makedirs(os.path.join(root, "map"), exist_ok=True)
+    map_file(root, "binary_version_2.h5", version=2)
+    map_file(root, "binary_wrong_filetype.h5", filetype="hazsim-dataset")
+    map_file(root, "binary_offsets_not_monotone.h5",
+             change=lambda a: a.update(link_offsets=np.array([0, 2, 1, 5, 6, 7, 7], dtype=np.uint64)))
+    map_file(root, "binary_offsets_past_the_end.h5",
+             change=lambda a: a.update(link_offsets=np.array([0, 2, 4, 5, 6, 7, 9], dtype=np.uint64)))
+    map_file(root, "binary_target_out_of_range.h5",
+             change=lambda a: a.update(link_targets=np.array([1, 3, 2, 4, 9, 4, 5], dtype=np.uint32)))
+    map_file(root, "binary_self_loop.h5",
+             change=lambda a: a.update(link_targets=np.array([1, 3, 2, 4, 2, 4, 5], dtype=np.uint32)))
+    map_file(root, "binary_duplicate_link.h5",
+             change=lambda a: a.update(link_targets=np.array([1, 1, 2, 4, 5, 4, 5], dtype=np.uint32)))
+    map_file(root, "binary_nan_coordinate.h5",
+             change=lambda a: a.update(y=np.array([0, 0, np.nan, 1, 1, 1])))
+    map_file(root, "binary_duplicate_id.h5", change=lambda a: a.update(id=np.array([0, 1, 2, 3, 1, 5], dtype=np.int64)))
+    map_file(root, "binary_missing_exit.h5", change=lambda a: a.update(exit=None))
+    map_file(root, "binary_short_x.h5", change=lambda a: a.update(x=np.zeros(5)))
+    map_file(root, "binary_exit_flag_2.h5", change=lambda a: a.update(exit=np.array([0, 2, 0, 0, 0, 0], dtype=np.uint8)))
+    map_file(root, "binary_negative_length.h5", change=lambda a: a.update(link_length=np.array([1, 1, -3, 1, 1, 1, 1.0])))
+    with open(os.path.join(root, "map", "binary_version_2.h5"), "rb") as stream:
+        whole = stream.read()
+    with open(os.path.join(root, "map", "binary_truncated.h5"), "wb") as stream:
+        stream.write(whole[: len(whole) // 3])
+    with open(os.path.join(root, "map", "binary_junk.h5"), "wb") as stream:
+        stream.write(bytes(range(256)) * 4)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit("usage: make_cases.py DIRECTORY")
     pickles(sys.argv[1])
     datasets(sys.argv[1])
     caches(sys.argv[1])
+    maps(sys.argv[1])

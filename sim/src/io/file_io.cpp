@@ -24,11 +24,16 @@ void write_file_atomically(const fs::path& destination, std::string_view content
   file.commit();
 }
 
-std::string read_file(const fs::path& path) {
+std::ifstream open_input(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path.string(), "", std::string("cannot open: ") + std::strerror(errno));
   }
+  return in;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in = open_input(path);
   std::ostringstream content;
   content << in.rdbuf();
   if (in.bad()) {

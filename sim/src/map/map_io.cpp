@@ -1,7 +1,10 @@
 #include "hazsim/map/map_io.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/map/map_file.hpp"
+#include "json_member_stream.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,6 +15,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <exception>
+#include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace hazsim {
@@ -143,15 +149,19 @@ std::string text_position(const std::string& text, std::size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-json parse_json(const std::string& text, const std::string& origin) {
+// Runs a SAX parse, turning nlohmann's syntax errors into InputErrors that name the line and
+// column; `text` gives the whole text, read only when there is an error to place.
+template <class Parse>
+void parse_json_events(Parse parse, const std::string& origin, const std::function<std::string()>& whole_text) {
   try {
-    return json::parse(text);
+    parse();
   } catch (const json::out_of_range& error) {
     // "number overflow parsing '1e999'": nlohmann gives no position, but names the literal.
     const std::string message = error.what();
     const auto open = message.find('\'');
     const auto close = message.rfind('\'');
     if (open != std::string::npos && close > open + 1) {
+      const std::string text = whole_text();
       const std::string literal = message.substr(open + 1, close - open - 1);
       const auto at = text.find(literal);
       throw InputError(origin, at == std::string::npos ? "" : text_position(text, at),
@@ -159,6 +169,7 @@ json parse_json(const std::string& text, const std::string& origin) {
     }
     throw InputError(origin, "", "a number is out of range");
   } catch (const json::parse_error& error) {
+    const std::string text = whole_text();
     const std::string message = error.what();
     // error.byte is one past the character that failed.
     const std::size_t at = std::min<std::size_t>(error.byte == 0 ? 0 : error.byte - 1, text.size());
@@ -288,78 +299,179 @@ Graph read_authors_graph(const fs::path& vertices_file, const fs::path& edges_fi
   return std::move(edges).build();
 }
 
-Graph parse_node_link(const std::string& text, const std::string& origin) {
-  const json document = parse_json(text, origin);
-  if (!document.is_object()) {
-    throw InputError(origin, "", "a node-link map is a JSON object, not " + json_type_name(document));
+namespace {
+
+void add_link_element(GraphBuilder& builder, const json& link, const std::string& origin, const std::string& place) {
+  if (!link.is_object()) {
+    throw InputError(origin, place, "a link must be an object, not " + json_type_name(link));
   }
-  require_known_keys(document, {"directed", "multigraph", "graph", "nodes", "links", "edges"}, origin, "", "key");
-  if (optional_flag(document, "multigraph", false, origin)) {
-    throw InputError(origin, "multigraph", "multigraphs are not supported (parallel links have no meaning here)");
+  require_known_keys(link, {"source", "target", "length"}, origin, place, "link attribute");
+  if (!link.contains("source") || !link.contains("target")) {
+    throw InputError(origin, place, "a link needs 'source' and 'target'");
   }
-  if (document.contains("graph") && !document["graph"].is_object()) {
-    throw InputError(origin, "graph", "must be an object");
-  }
-  if (document.contains("links") && document.contains("edges")) {
-    throw InputError(origin, "", "both 'links' and 'edges' are given");
-  }
-  const char* link_key = document.contains("edges") ? "edges" : "links";
-  if (!document.contains("nodes") || !document["nodes"].is_array()) {
-    throw InputError(origin, "nodes", "missing or not an array");
-  }
-  if (!document.contains(link_key) || !document[link_key].is_array()) {
-    throw InputError(origin, "links", "missing or not an array");
-  }
-  GraphBuilder builder(origin, optional_flag(document, "directed", false, origin));
-  const json& nodes = document["nodes"];
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const std::string place = "nodes[" + std::to_string(i) + "]";
-    builder.add_vertex(node_from_json(nodes[i], origin, place), place);
-  }
-  const json& links = document[link_key];
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    const std::string place = std::string(link_key) + "[" + std::to_string(i) + "]";
-    const json& link = links[i];
-    if (!link.is_object()) {
-      throw InputError(origin, place, "a link must be an object, not " + json_type_name(link));
+  std::optional<double> length;
+  if (link.contains("length")) {
+    if (!link["length"].is_number()) {
+      throw InputError(origin, place, "length must be a number, not " + json_type_name(link["length"]));
     }
-    require_known_keys(link, {"source", "target", "length"}, origin, place, "link attribute");
-    if (!link.contains("source") || !link.contains("target")) {
-      throw InputError(origin, place, "a link needs 'source' and 'target'");
-    }
-    std::optional<double> length;
-    if (link.contains("length")) {
-      if (!link["length"].is_number()) {
-        throw InputError(origin, place, "length must be a number, not " + json_type_name(link["length"]));
-      }
-      length = link["length"].get<double>();
-    }
-    builder.add_link(id_text(link["source"], origin, place, "source"), id_text(link["target"], origin, place, "target"),
-                     length, place);
+    length = link["length"].get<double>();
   }
-  return std::move(builder).build();
+  builder.add_link(id_text(link["source"], origin, place, "source"), id_text(link["target"], origin, place, "target"),
+                   length, place);
 }
 
-Graph read_node_link(const fs::path& file) { return parse_node_link(read_file(file), file.string()); }
+// Reads a node-link map from SAX events, one node or link at a time, into a GraphBuilder. Errors are
+// reported in the order json::parse and a whole-document check would find them (syntax, then the
+// top level, then the nodes, then the links), whatever order the members come in: the first
+// problem of each kind is kept until the document has ended.
+class NodeLinkReader {
+public:
+  explicit NodeLinkReader(std::string origin)
+      : origin_(std::move(origin)), builder_(origin_, false),
+        stream_({"nodes", "links", "edges"},
+                [this](const std::string& key, std::size_t index, json&& element) { take(key, index, std::move(element)); }) {}
 
-std::string node_link_json(const Graph& graph, const std::string& name) {
-  using ordered = nlohmann::ordered_json;
-  ordered document;
-  document["directed"] = graph.directed();
-  document["multigraph"] = false;
-  document["graph"] = ordered::object();
-  if (!name.empty()) {
-    document["graph"]["name"] = name;
+  detail::JsonMemberStream& events() { return stream_; }
+
+  Graph finish() && {
+    const json& document = stream_.document();
+    if (!document.is_object()) {
+      throw InputError(origin_, "", "a node-link map is a JSON object, not " + json_type_name(document));
+    }
+    if (!stream_.repeated_key().empty()) {
+      throw InputError(origin_, stream_.repeated_key(), "given twice");
+    }
+    require_known_keys(document, {"directed", "multigraph", "graph", "nodes", "links", "edges"}, origin_, "", "key");
+    if (optional_flag(document, "multigraph", false, origin_)) {
+      throw InputError(origin_, "multigraph", "multigraphs are not supported (parallel links have no meaning here)");
+    }
+    if (document.contains("graph") && !document["graph"].is_object()) {
+      throw InputError(origin_, "graph", "must be an object");
+    }
+    if (document.contains("links") && document.contains("edges")) {
+      throw InputError(origin_, "", "both 'links' and 'edges' are given");
+    }
+    const char* link_key = document.contains("edges") ? "edges" : "links";
+    if (!document.contains("nodes") || !document["nodes"].is_array()) {
+      throw InputError(origin_, "nodes", "missing or not an array");
+    }
+    if (!document.contains(link_key) || !document[link_key].is_array()) {
+      throw InputError(origin_, "links", "missing or not an array");
+    }
+    const bool directed = optional_flag(document, "directed", false, origin_);
+    if (node_error_) {
+      std::rethrow_exception(node_error_);
+    }
+    if (link_error_) {
+      std::rethrow_exception(link_error_);
+    }
+    builder_.set_directed(directed);
+    for (const auto& [place, link] : waiting_links_) {
+      add_link_element(builder_, link, origin_, place);
+    }
+    waiting_links_.clear();
+    return std::move(builder_).build();
   }
+
+private:
+  void take(const std::string& key, std::size_t index, json&& element) {
+    const std::string place = key + "[" + std::to_string(index) + "]";
+    if (key == "nodes") {
+      if (node_error_) {
+        return;
+      }
+      try {
+        builder_.add_vertex(node_from_json(element, origin_, place), place);
+      } catch (const InputError&) {
+        node_error_ = std::current_exception();
+      }
+      return;
+    }
+    // A link is added at once when the nodes and "directed" have been read (as NetworkX writes
+    // them: first), else it waits for the end of the document.
+    const json& document = stream_.document();
+    if (!document.contains("nodes") || !document.contains("directed")) {
+      waiting_links_.emplace_back(place, std::move(element));
+      return;
+    }
+    if (node_error_ || link_error_) {
+      return;
+    }
+    try {
+      builder_.set_directed(document["directed"].is_boolean() && document["directed"].get<bool>());
+      add_link_element(builder_, element, origin_, place);
+    } catch (const InputError&) {
+      link_error_ = std::current_exception();
+    }
+  }
+
+  std::string origin_;
+  GraphBuilder builder_;
+  detail::JsonMemberStream stream_;
+  std::exception_ptr node_error_, link_error_;
+  std::vector<std::pair<std::string, json>> waiting_links_;
+};
+
+} // namespace
+
+Graph parse_node_link(const std::string& text, const std::string& origin) {
+  NodeLinkReader reader(origin);
+  parse_json_events([&] { json::sax_parse(text, &reader.events()); }, origin, [&] { return text; });
+  return std::move(reader).finish();
+}
+
+Graph read_node_link(const fs::path& file) {
+  std::ifstream input = open_input(file);
+  NodeLinkReader reader(file.string());
+  parse_json_events([&] { json::sax_parse(input, &reader.events()); }, file.string(), [&] { return read_file(file); });
+  return std::move(reader).finish();
+}
+
+namespace {
+
+// `text` (nlohmann's dump(1) of one value) with `depth` more spaces after each line break, so that
+// a value dumped alone reads as if dumped inside the whole document.
+void put_indented(std::ostream& out, const std::string& text, int depth) {
+  const std::string indent(static_cast<std::size_t>(depth), ' ');
+  std::size_t from = 0;
+  for (std::size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', from)) {
+    out.write(text.data() + from, static_cast<std::streamsize>(at + 1 - from));
+    out << indent;
+    from = at + 1;
+  }
+  out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
+}
+
+// One node or link at a time: the same bytes as dump(1) of the whole document, without building it.
+void put_node_link(std::ostream& out, const Graph& graph, const std::string& name) {
+  using ordered = nlohmann::ordered_json;
   const auto id_value = [&](VertexIndex v) {
     const Vertex& vertex = graph.vertex(v);
     return vertex.integer_id ? ordered(std::stoll(vertex.id)) : ordered(vertex.id);
   };
-  ordered nodes = ordered::array();
-  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
-    const Vertex& vertex = graph.vertex(v);
+  ordered header = ordered::object();
+  if (!name.empty()) {
+    header["name"] = name;
+  }
+  out << "{\n \"directed\": " << (graph.directed() ? "true" : "false") << ",\n \"multigraph\": false,\n \"graph\": ";
+  put_indented(out, header.dump(1), 1);
+  const auto put_array = [&](const char* key, std::size_t count, const auto& element) {
+    out << ",\n \"" << key << "\": ";
+    if (count == 0) {
+      out << "[]";
+      return;
+    }
+    out << "[";
+    for (std::size_t i = 0; i < count; ++i) {
+      out << (i ? ",\n  " : "\n  ");
+      put_indented(out, element(i).dump(1), 2);
+    }
+    out << "\n ]";
+  };
+  put_array("nodes", graph.vertex_count(), [&](std::size_t v) {
+    const Vertex& vertex = graph.vertex(static_cast<VertexIndex>(v));
     ordered node;
-    node["id"] = id_value(v);
+    node["id"] = id_value(static_cast<VertexIndex>(v));
     if (vertex.has_position) {
       node["x"] = vertex.x;
       node["y"] = vertex.y;
@@ -373,25 +485,50 @@ std::string node_link_json(const Graph& graph, const std::string& name) {
     if (vertex.exit) {
       node["exit"] = true;
     }
-    nodes.push_back(std::move(node));
-  }
-  ordered links = ordered::array();
-  for (const Link& link : graph.links()) {
+    return node;
+  });
+  const auto& links = graph.links();
+  put_array("links", links.size(), [&](std::size_t l) {
     ordered entry;
-    entry["source"] = id_value(link.source);
-    entry["target"] = id_value(link.target);
-    if (link.length) {
-      entry["length"] = *link.length;
+    entry["source"] = id_value(links[l].source);
+    entry["target"] = id_value(links[l].target);
+    if (links[l].length) {
+      entry["length"] = *links[l].length;
     }
-    links.push_back(std::move(entry));
-  }
-  document["nodes"] = std::move(nodes);
-  document["links"] = std::move(links);
-  return document.dump(1) + "\n";
+    return entry;
+  });
+  out << "\n}\n";
+}
+
+} // namespace
+
+std::string node_link_json(const Graph& graph, const std::string& name) {
+  std::ostringstream out;
+  put_node_link(out, graph, name);
+  return std::move(out).str();
 }
 
 void write_node_link(const Graph& graph, const fs::path& file, const std::string& name) {
-  write_file_atomically(file, node_link_json(graph, name));
+  AtomicFile output(file);
+  {
+    std::ofstream out(output.temporary_path(), std::ios::binary);
+    put_node_link(out, graph, name);
+    out.close();
+    if (!out) {
+      throw InputError(file.string(), "", "write failed");
+    }
+  }
+  output.commit();
+}
+
+bool is_map_file_name(const fs::path& file) { return file.extension() == ".h5" || file.extension() == ".hdf5"; }
+
+void write_map(const Graph& graph, const fs::path& file, const std::string& name) {
+  if (is_map_file_name(file)) {
+    write_map_file(graph, file, name);
+  } else {
+    write_node_link(graph, file, name);
+  }
 }
 
 fs::path authors_edges_file(const fs::path& vertices_file) {
@@ -406,9 +543,24 @@ fs::path authors_edges_file(const fs::path& vertices_file) {
   return vertices_file.parent_path() / name;
 }
 
-Graph read_map(const fs::path& file, const fs::path& edges_file) {
+MapForm map_form(const fs::path& file) {
   if (file.extension() == ".json") {
+    return MapForm::node_link;
+  }
+  if (is_map_file_name(file) || looks_like_hdf5(file)) {
+    return MapForm::map_file;
+  }
+  return MapForm::authors;
+}
+
+Graph read_map(const fs::path& file, const fs::path& edges_file) {
+  switch (map_form(file)) {
+  case MapForm::node_link:
     return read_node_link(file);
+  case MapForm::map_file:
+    return read_map_file(file);
+  case MapForm::authors:
+    break;
   }
   return read_authors_graph(file, edges_file.empty() ? authors_edges_file(file) : edges_file);
 }

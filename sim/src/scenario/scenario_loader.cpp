@@ -36,7 +36,7 @@ ResolvedMap read_referenced_map(const MapReference& reference) {
       reference.edges.empty() ? fs::path() : resolve_path(reference.edges, reference, reference.edges_place);
   ResolvedMap resolved{read_map(map_file, edges_file), ""};
   resolved.source = fmt::format("{} (sha256 {})", map_file.string(), sha256_file(map_file));
-  if (map_file.extension() != ".json") {
+  if (map_form(map_file) == MapForm::authors) {
     const fs::path edges = edges_file.empty() ? authors_edges_file(map_file) : edges_file;
     resolved.source += fmt::format(", {} (sha256 {})", edges.string(), sha256_file(edges));
   }

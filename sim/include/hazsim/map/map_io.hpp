@@ -38,11 +38,22 @@ std::string node_link_json(const Graph& graph, const std::string& name = "");
 //! Writes node-link JSON atomically.
 void write_node_link(const Graph& graph, const std::filesystem::path& file, const std::string& name = "");
 
+//! True for the names of binary map files: `.h5` and `.hdf5`.
+bool is_map_file_name(const std::filesystem::path& file);
+//! Writes a map in the form its name asks for: a `hazsim-map` file for `.h5`/`.hdf5`, else node-link JSON.
+void write_map(const Graph& graph, const std::filesystem::path& file, const std::string& name = "");
+
 //! The edge file that belongs to an authors' vertex file: "…VGraph…" with "VGraph" → "EGraph".
 std::filesystem::path authors_edges_file(const std::filesystem::path& vertices_file);
 
-//! Reads a map by its file name: `.json` is node-link; anything else is the authors' vertex file,
-//! with its edge file beside it (authors_edges_file) unless `edges_file` is given.
+//! The three forms a map file can have.
+enum class MapForm { node_link, map_file, authors };
+//! The form of a map file by its name or content, as read_map decides it.
+MapForm map_form(const std::filesystem::path& file);
+
+//! Reads a map by its file name or content: `.json` is node-link; `.h5`, `.hdf5` or a file that
+//! starts with the HDF5 signature is a `hazsim-map` file (map_file.hpp); anything else is the
+//! authors' vertex file, with its edge file beside it (authors_edges_file) unless `edges_file` is given.
 Graph read_map(const std::filesystem::path& file, const std::filesystem::path& edges_file = {});
 
 } // namespace hazsim
