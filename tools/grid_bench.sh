@@ -2,9 +2,14 @@
 # Resource limits on a large generated map (part of `make bench`; runs alone too): a 316 × 317 grid
 # (100,172 vertices, exits in the middle of each outer wall) is generated, loaded, and swept for 10
 # runs per cell from its centre. Reports wall time and peak resident memory of each step (GNU time)
-# beside the sweep's own peak-memory line; the limit to compare against is 2 GiB.
+# (and CPU time, user + system: the wall time of a shared machine) beside the sweep's own
+# peak-memory line; the limit to compare against is 2 GiB.
 #   GRID_ROWS, GRID_COLS   grid size (default 316 × 317)
 #   GRID_RUNS              runs per cell (default 10)
+# Then map loading at scale: a LOAD_ROWS × LOAD_COLS grid (default 1000 × 1000, 10⁶ vertices) as a
+# binary hazsim-map file and as node-link JSON, each loaded alone (`map info --load-only`);
+# targets: under 3 s and 300 MB.
+#   LOAD_ROWS, LOAD_COLS   grid size for the loading measurement (LOAD_ROWS=0 skips it)
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
@@ -23,8 +28,9 @@ measured() {
   /usr/bin/time -v -o "$WORK/time" "$@" >"$WORK/out"
   awk -v label="$label" -F': ' '
     /Elapsed \(wall clock\)/ { n = split($2, t, ":"); wall = (n == 3 ? t[1] * 3600 + t[2] * 60 + t[3] : t[1] * 60 + t[2]) }
+    /User time|System time/ { cpu += $2 }
     /Maximum resident set size/ { rss = $2 / 1024 }
-    END { printf "   %-28s wall %7.2f s, peak RSS %7.1f MiB\n", label, wall, rss }' "$WORK/time"
+    END { printf "   %-34s wall %7.2f s, CPU %7.2f s, peak RSS %7.1f MiB\n", label, wall, cpu, rss }' "$WORK/time"
 }
 
 echo "== A ${ROWS} × ${COLS} grid map: generate, load, and a ${RUNS}-run sweep (limit: 2 GiB)"
@@ -51,3 +57,17 @@ fi
 } >"$WORK/grid.toml"
 measured "sweep (${RUNS} runs per cell)" "$BUILD/hazsim" sweep "$WORK/grid.toml" --out "$WORK/results" --quiet "${caches[@]}"
 grep '^simulated' "$WORK/out" | sed 's/^/   /'
+
+LOAD_ROWS=${LOAD_ROWS:-1000}
+LOAD_COLS=${LOAD_COLS:-1000}
+if [ "$LOAD_ROWS" != 0 ]; then
+  echo "== Loading a ${LOAD_ROWS} × ${LOAD_COLS} grid map (targets: under 3 s, within 300 MB)"
+  measured "map generate grid (binary)" "$BUILD/hazsim" map generate grid --rows "$LOAD_ROWS" --cols "$LOAD_COLS" --out "$WORK/load.h5"
+  measured "map convert binary to JSON" "$BUILD/hazsim" map convert "$WORK/load.h5" "$WORK/load.json"
+  measured "map convert JSON to binary" "$BUILD/hazsim" map convert "$WORK/load.json" "$WORK/again.h5"
+  for form in h5 json; do
+    measured "load ${form} (map info --load-only)" "$BUILD/hazsim" map info --load-only "$WORK/load.$form"
+    sed 's/^/      /' "$WORK/out"
+  done
+  printf '   file sizes: binary %s MB, JSON %s MB\n' "$(( $(stat -c %s "$WORK/load.h5") / 1000000 ))" "$(( $(stat -c %s "$WORK/load.json") / 1000000 ))"
+fi
