@@ -16,6 +16,10 @@
 //! Ids are integers or strings; every node attribute but `id` is optional. NetworkX 3.4 may write
 //! the link list under "edges": both names are read. Unknown keys are errors (a misspelt `lenght`
 //! would otherwise silently become a Euclidean length).
+//!
+//! The JSON is read as a stream of SAX events, one node or link at a time (json_member_stream.hpp),
+//! and written one element at a time, so a map of 10⁶ vertices needs little more memory than its
+//! Graph. For maps that large, the binary `hazsim-map` file (map_file.hpp) loads several times faster.
 
 #include "hazsim/map/graph.hpp"
 
