@@ -1,7 +1,11 @@
 // The cost of one replan of the risk-aware planner (weights −log ŝ, one search from the exits,
-// the best successor), on the school map of scenarios/iros22.toml and on generated grids.
+// the best successor), on the school map of scenarios/iros22.toml and on generated grids: every
+// weight new each time (BM_ReplanSchool, BM_ReplanGrid), and replaying the replans of missions,
+// where each replan follows the observation of the new vertex's out-neighbours
+// (BM_ReplanMission*/full and /incremental: the two values of the planner's `search`).
 
 #include "hazsim/scenario/scenario_loader.hpp"
+#include "hazsim/map/map_generators.hpp"
 #include "hazsim/map/map_io.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/planners/planner_registry.hpp"
@@ -10,7 +14,11 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
+#include <span>
 
 namespace {
 
@@ -87,5 +95,140 @@ void BM_ReplanGrid(benchmark::State& state) {
   replan(state, graph);
 }
 BENCHMARK(BM_ReplanGrid)->Arg(32)->Arg(100)->Arg(317)->Unit(benchmark::kMicrosecond);
+
+// Replans recorded from missions: where the team stood and which estimates ŝ had changed since
+// the previous replan (the out-neighbours it had just observed for the first time).
+struct ReplanSequence {
+  struct Replan {
+    VertexIndex current;
+    std::size_t first_change;
+    std::size_t change_count;
+    bool mission_start;
+  };
+  std::vector<Replan> replans;
+  std::vector<VertexIndex> changed; // all replans' changes, in order
+  std::vector<double> survival;     // the new ŝ of each change
+  double prior = 0.6;               // ŝ of an unobserved vertex (τ = 3 of 5 under a uniform belief)
+};
+
+// Missions from `start` with the incremental planner (the search the tests check against the full
+// one): the team observes the out-neighbours it has not seen (ŝ uniform on [0, 1)), replans and
+// walks; at an exit, a dead end or a step cap the next mission starts with fresh beliefs.
+ReplanSequence record_missions(const Graph& graph, VertexIndex start, std::size_t count) {
+  ReplanSequence sequence;
+  const std::size_t n = graph.vertex_count();
+  const std::uint64_t step_cap = 10 * static_cast<std::uint64_t>(std::sqrt(static_cast<double>(n))) + 100;
+  std::vector<double> survival(n, sequence.prior);
+  std::vector<std::uint8_t> observed(n, 0);
+  const std::vector<DangerPmf> beliefs(n);
+  RandomStream random(2, RandomPurpose::test);
+  RiskAwarePlanner planner(RiskAwarePlanner::kDefaultEpsilon, SearchMode::incremental);
+  VertexIndex current = start;
+  bool mission_start = true;
+  std::uint64_t steps = 0;
+  std::uint64_t revision = 0;
+  std::size_t mission_first_change = 0;
+  while (sequence.replans.size() < count) {
+    if (mission_start) {
+      for (std::size_t i = mission_first_change; i < sequence.changed.size(); ++i) {
+        survival[sequence.changed[i]] = sequence.prior;
+        observed[sequence.changed[i]] = 0;
+      }
+      mission_first_change = sequence.changed.size();
+      planner.begin_mission(MissionStart{graph, start, 3, graph.exits()});
+      current = start;
+      steps = 0;
+    }
+    const std::size_t first = sequence.changed.size();
+    for (ArcIndex a : graph.out_arcs(current)) {
+      const VertexIndex w = graph.arc(a).target;
+      if (!observed[w]) {
+        observed[w] = 1;
+        survival[w] = random.uniform();
+        sequence.changed.push_back(w);
+        sequence.survival.push_back(survival[w]);
+      }
+    }
+    const std::size_t changes = sequence.changed.size() - first;
+    revision += changes > 0 || mission_start ? 1 : 0;
+    const PlanningQuery query{graph,  current, beliefs, survival, revision, 3, graph.exits(), steps,
+                              random, std::span<const VertexIndex>(sequence.changed).subspan(first, changes),
+                              mission_start};
+    sequence.replans.push_back({current, first, changes, mission_start});
+    const VertexIndex next = planner.next_vertex(query);
+    mission_start = next == kNoVertex || graph.is_exit(next) || ++steps >= step_cap;
+    current = next;
+  }
+  return sequence;
+}
+
+// Replays the sequence through a planner with `mode`, one replan per iteration.
+void replay_missions(benchmark::State& state, const Graph& graph, const ReplanSequence& sequence, SearchMode mode) {
+  RiskAwarePlanner planner(RiskAwarePlanner::kDefaultEpsilon, mode);
+  const std::size_t n = graph.vertex_count();
+  std::vector<double> survival(n, sequence.prior);
+  const std::vector<DangerPmf> beliefs(n);
+  RandomStream random(1, RandomPurpose::planner);
+  std::uint64_t revision = 0;
+  std::size_t next = 0;
+  std::size_t mission_first_change = 0;
+  for (auto _ : state) {
+    const ReplanSequence::Replan& replan = sequence.replans[next];
+    if (replan.mission_start) {
+      for (std::size_t i = mission_first_change; i < replan.first_change; ++i) { // undo the last mission
+        survival[sequence.changed[i]] = sequence.prior;
+      }
+      mission_first_change = replan.first_change;
+      planner.begin_mission(MissionStart{graph, replan.current, 3, graph.exits()});
+    }
+    for (std::size_t i = replan.first_change; i < replan.first_change + replan.change_count; ++i) {
+      survival[sequence.changed[i]] = sequence.survival[i];
+    }
+    revision += replan.change_count > 0 || replan.mission_start ? 1 : 0;
+    const PlanningQuery query{
+        graph,  replan.current, beliefs, survival, revision, 3, graph.exits(), 0,
+        random, std::span<const VertexIndex>(sequence.changed).subspan(replan.first_change, replan.change_count),
+        replan.mission_start};
+    benchmark::DoNotOptimize(planner.next_vertex(query));
+    if (++next == sequence.replans.size()) { // around again: the first replan starts a mission
+      next = 0;
+      for (std::size_t i = mission_first_change; i < sequence.changed.size(); ++i) {
+        survival[sequence.changed[i]] = sequence.prior;
+      }
+      mission_first_change = 0;
+    }
+  }
+  state.counters["vertices"] = static_cast<double>(n);
+  state.counters["missions"] = static_cast<double>(
+      std::count_if(sequence.replans.begin(), sequence.replans.end(), [](const auto& r) { return r.mission_start; }));
+}
+
+void BM_ReplanMissionSchool(benchmark::State& state, SearchMode mode) {
+  static const Graph graph = school();
+  static const ReplanSequence sequence = record_missions(graph, 0, 20000);
+  replay_missions(state, graph, sequence, mode);
+}
+BENCHMARK_CAPTURE(BM_ReplanMissionSchool, full, SearchMode::full)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanMissionSchool, incremental, SearchMode::incremental)->Unit(benchmark::kMicrosecond);
+
+// A side × side grid_map (four doors), missions from the centre. The sequence is recorded once per
+// size and shared by both modes.
+void BM_ReplanMissionGrid(benchmark::State& state, SearchMode mode) {
+  static std::map<std::int64_t, std::pair<Graph, ReplanSequence>> made;
+  const std::int64_t side = state.range(0);
+  auto found = made.find(side);
+  if (found == made.end()) {
+    made.clear(); // one size at a time: a 10⁶-vertex grid is large
+    const GridSpec spec{static_cast<std::uint32_t>(side), static_cast<std::uint32_t>(side), 1.0};
+    Graph graph = grid_map(spec);
+    ReplanSequence sequence = record_missions(graph, grid_centre(spec), side <= 100 ? 20000 : 4000);
+    found = made.emplace(side, std::make_pair(std::move(graph), std::move(sequence))).first;
+  }
+  replay_missions(state, found->second.first, found->second.second, mode);
+}
+BENCHMARK_CAPTURE(BM_ReplanMissionGrid, full, SearchMode::full)
+    ->Arg(32)->Arg(100)->Arg(317)->Arg(1000)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanMissionGrid, incremental, SearchMode::incremental)
+    ->Arg(32)->Arg(100)->Arg(317)->Arg(1000)->Unit(benchmark::kMicrosecond);
 
 } // namespace

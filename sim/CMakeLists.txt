@@ -15,7 +15,8 @@ add_dependencies(libhazsim hazsim_git_revision)
 set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The plug-in API: the headers a planner includes, i.e. planners/planner_registry.hpp with everything it
-# includes, and map/path_search.hpp (TargetSearch, used by examples/greedy_planner). Only these
+# includes, map/path_search.hpp (TargetSearch, used by examples/greedy_planner) and its incremental
+# form map/incremental_target_search.hpp. Only these
 # are installed; none may reach Eigen, HDF5 or OpenMP (tests/example_planner_test.py checks).
 set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner.hpp
@@ -25,7 +26,8 @@ set(HAZSIM_PLANNER_API_HEADERS
   hazsim/core/error.hpp
   hazsim/core/rng.hpp
   hazsim/map/graph.hpp
-  hazsim/map/path_search.hpp)
+  hazsim/map/path_search.hpp
+  hazsim/map/incremental_target_search.hpp)
 # The build tree sees every header of include/; an install only the plug-in API.
 target_include_directories(libhazsim PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

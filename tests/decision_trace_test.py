@@ -36,7 +36,8 @@ def checked(command, environment):
 
 def costs_to_exits(trace, weight_of_entering):
     """Least (cost, arcs) from every vertex to an exit, and that exit, where entering w costs
-    weight_of_entering(w); Dijkstra from the exits over the reversed links."""
+    weight_of_entering(w); Dijkstra from the exits over the reversed links. A vertex's exit is the
+    exit of its best successor (the lowest index among equally good ones), as in path_search.hpp."""
     ids = [v["id"] for v in trace["vertices"]]
     index = {vertex_id: i for i, vertex_id in enumerate(ids)}
     into = {i: [] for i in range(len(ids))}  # into[w]: the u with an arc u → w
@@ -44,8 +45,8 @@ def costs_to_exits(trace, weight_of_entering):
         into[index[target]].append(index[source])
         if not trace["directed"]:
             into[index[source]].append(index[target])
-    # Labels improve only strictly, so among equally good ways the one found first keeps its exit.
     label = {i: (0.0, 0, i) for i, v in enumerate(trace["vertices"]) if v["exit"]}
+    successor = {}
     heap = [(0.0, 0, i) for i in label]
     heapq.heapify(heap)
     settled = set()
@@ -54,11 +55,16 @@ def costs_to_exits(trace, weight_of_entering):
         if vertex in settled or label[vertex][:2] != (cost, arcs):
             continue
         settled.add(vertex)
+        if vertex in successor:  # settled after every successor as good as its label
+            label[vertex] = (cost, arcs, label[successor[vertex]][2])
         for u in sorted(set(into[vertex])):
             candidate = (cost + weight_of_entering(vertex), arcs + 1)
             if u not in label or candidate < label[u][:2]:
-                label[u] = (*candidate, label[vertex][2])
+                label[u] = (*candidate, None)
+                successor[u] = vertex
                 heapq.heappush(heap, (*candidate, u))
+            elif candidate == label[u][:2] and vertex < successor.get(u, vertex):
+                successor[u] = vertex
     return label, ids, index
 
 

@@ -16,7 +16,8 @@ BUILD = os.path.dirname(os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build",
 EXAMPLE = os.path.join(ROOT, "examples", "greedy_planner")
 
 # What a planner includes; the installed headers are these and what they include.
-PLANNER_API_ENTRY_HEADERS = ["hazsim/planners/planner_registry.hpp", "hazsim/map/path_search.hpp"]
+PLANNER_API_ENTRY_HEADERS = ["hazsim/planners/planner_registry.hpp", "hazsim/map/path_search.hpp",
+                             "hazsim/map/incremental_target_search.hpp"]
 # Headers of the dependencies a planner must not need, as paths in `g++ -H` output.
 FORBIDDEN_HEADER = re.compile(r"/(eigen3|Eigen|hdf5)/|/(omp|hdf5|H5[^/]*)\.h$")
 # The same dependencies as named in CMake files (targets, variables, library paths).

@@ -34,7 +34,19 @@ fi
 
 echo
 echo "== Replanning: one risk-aware replan on the school and on grids (Google Benchmark)"
-"$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Replan' --benchmark_min_time=1
+echo "   BM_ReplanMission*: replans recorded from missions, replayed with search = full and incremental"
+replans=$(mktemp)
+"$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Replan' --benchmark_min_time=1 | tee "$replans"
+echo "   ns per replan (CPU), full / incremental:"
+awk '$1 ~ /^BM_ReplanMission/ {
+       scale = $5 == "ms" ? 1e6 : $5 == "us" ? 1e3 : $5 == "s" ? 1e9 : 1
+       key = $1; mode = key ~ /\/full/ ? "full" : "incremental"; sub(/\/(full|incremental)/, "", key)
+       ns[key, mode] = $4 * scale; if (!(key in seen)) { seen[key] = 1; order[++n] = key } }
+     END { for (i = 1; i <= n; ++i) { k = order[i]
+             if (ns[k, "incremental"] > 0)
+               printf "   %-28s full %12.0f  incremental %10.0f  ratio %8.1f\n", k, ns[k, "full"], ns[k, "incremental"],
+                      ns[k, "full"] / ns[k, "incremental"] } }' "$replans"
+rm -f "$replans"
 
 echo
 tools/grid_bench.sh

@@ -58,6 +58,7 @@ private:
     work_.survival.resize(n);
     work_.observed.assign(n, cell_.modality.knows_map() ? 1 : 0);
     work_.visits.assign(n, 0);
+    work_.changed.clear();
     if (cell_.modality.knows_map()) {
       for (VertexIndex v = 0; v < n; ++v) {
         set_belief(v, model_.initial_belief(cell_.modality, world_.image[v]));
@@ -201,9 +202,13 @@ private:
     // The words said about w are the same in every cell of this run.
     RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
     ObservationDetail observation;
+    const double survival_before = work_.survival[w];
     set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
                                  trace_ ? &observation : nullptr));
     ++belief_revision_;
+    if (work_.survival[w] != survival_before) { // each vertex is observed once, so listed once
+      work_.changed.push_back(w);
+    }
     if (trace_) {
       detail += describe_observation(w, observation);
     }
@@ -232,8 +237,13 @@ private:
       return;
     }
     RandomStream random(experiment_.scenario().seed, RandomPurpose::planner, world_.run, record_.steps);
-    const PlanningQuery query{graph_,       event.vertex, work_.belief, work_.survival, belief_revision_,
-                              cell_.tau,    graph_.exits(), record_.steps, random};
+    // The changes since the last query are handed over; new ones collect from here on.
+    std::swap(work_.changed, work_.queried_changed);
+    work_.changed.clear();
+    const PlanningQuery query{graph_,        event.vertex,  work_.belief,  work_.survival,
+                              belief_revision_, cell_.tau,  graph_.exits(), record_.steps,
+                              random,        work_.queried_changed, !queried_};
+    queried_ = true;
     VertexIndex next = kNoVertex;
     guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
     ++record_.replans;
@@ -302,6 +312,7 @@ private:
   MissionRecord record_;
   VertexIndex current_ = 0;
   std::uint64_t belief_revision_ = 0;
+  bool queried_ = false; // the planner has been asked once in this mission
   bool finished_ = false;
 };
 

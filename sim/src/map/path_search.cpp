@@ -30,6 +30,7 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
   cost_.assign(n, kUnreachable);
   arcs_.assign(n, kNoArcs);
   target_.assign(n, kNoVertex);
+  successor_.assign(n, kNoVertex);
   heap_.clear();
   for (VertexIndex target : targets) {
     cost_[target] = 0;
@@ -45,6 +46,11 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
     if (top.cost != cost_[top.vertex] || top.arcs != arcs_[top.vertex]) {
       continue; // a stale entry: the vertex was settled with a better label
     }
+    // Every way out of top.vertex as good as its label came from a vertex settled before it, so
+    // its best successor, and that one's target, are final now.
+    if (successor_[top.vertex] != kNoVertex) {
+      target_[top.vertex] = target_[successor_[top.vertex]];
+    }
     // Every arc u → top.vertex of the original graph extends a path from u.
     for (ArcIndex a : graph.in_arcs(top.vertex)) {
       const VertexIndex u = graph.arc(a).source;
@@ -53,9 +59,11 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
       if (better(candidate, candidate_arcs, cost_[u], arcs_[u])) {
         cost_[u] = candidate;
         arcs_[u] = candidate_arcs;
-        target_[u] = target_[top.vertex];
+        successor_[u] = top.vertex;
         heap_.push_back(Entry{candidate, candidate_arcs, u});
         std::push_heap(heap_.begin(), heap_.end(), Later{});
+      } else if (candidate == cost_[u] && candidate_arcs == arcs_[u] && top.vertex < successor_[u]) {
+        successor_[u] = top.vertex; // an equally good way: ties go to the lower index
       }
     }
   }

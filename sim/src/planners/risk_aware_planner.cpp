@@ -8,7 +8,7 @@
 
 namespace hazsim {
 
-RiskAwarePlanner::RiskAwarePlanner(double epsilon) : epsilon_(epsilon) {
+RiskAwarePlanner::RiskAwarePlanner(double epsilon, SearchMode mode) : epsilon_(epsilon), mode_(mode) {
   if (!(epsilon > 0 && epsilon < 1)) {
     throw std::invalid_argument("risk-aware: epsilon must lie in (0, 1)");
   }
@@ -23,7 +23,7 @@ void RiskAwarePlanner::begin_mission(const MissionStart& start) {
   searched_ = false;
 }
 
-VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
+void RiskAwarePlanner::search_fully(const PlanningQuery& query) {
   // Beliefs change only when the team observes something new; until then the last search holds.
   if (!searched_ || query.belief_revision != searched_revision_) {
     entry_cost_.resize(query.survival.size());
@@ -33,15 +33,43 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
     searched_revision_ = query.belief_revision;
     searched_ = true;
   }
-  return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
+}
+
+void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
+  if (!searched_ || (query.all_changed && query.belief_revision != searched_revision_)) {
+    entry_cost_.resize(query.survival.size());
+    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
+                   [this](double s) { return weight(s); });
+    incremental_.reset(query.graph, entry_cost_, query.exits);
+  } else if (!query.all_changed) {
+    for (VertexIndex v : query.changed) { // only these logarithms are new
+      incremental_.set_entry_cost(v, weight(query.survival[v]));
+    }
+  }
+  searched_revision_ = query.belief_revision;
+  searched_ = true;
+}
+
+VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
+  if (mode_ == SearchMode::full) {
+    search_fully(query);
+    return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
+  }
+  search_incrementally(query);
+  return incremental_.best_successor(query.current);
 }
 
 std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery& query) const {
   std::vector<DecisionCandidate> candidates;
   for (ArcIndex a : query.graph.out_arcs(query.current)) {
     const VertexIndex w = query.graph.arc(a).target;
-    if (search_.cost(w) != kUnreachable) {
-      candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+    if (mode_ == SearchMode::full) {
+      if (search_.cost(w) != kUnreachable) {
+        candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+      }
+    } else if (incremental_.cost(w) != kUnreachable) {
+      candidates.push_back({w, incremental_.entry_cost(w), incremental_.cost(w), incremental_.arcs(w) + 1,
+                            incremental_.target(w)});
     }
   }
   return explain_cheapest(std::move(candidates));
@@ -53,9 +81,14 @@ void register_risk_aware_planner(PlannerRegistry& registry) {
                {ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
                                       "estimated survival is clamped below at epsilon before the logarithm")
                     .greater_than(0)
-                    .less_than(1)},
+                    .less_than(1),
+                ParameterSpec::text("search", "incremental", {"incremental", "full"},
+                                    "the lazy incremental search kept across a mission's replans, or a full "
+                                    "search per replan (the same decisions; for checking)")},
                [](const PlannerParameters& parameters) {
-                 return std::make_unique<RiskAwarePlanner>(parameters.number("epsilon"));
+                 return std::make_unique<RiskAwarePlanner>(parameters.number("epsilon"),
+                                                           parameters.text("search") == "full" ? SearchMode::full
+                                                                                               : SearchMode::incremental);
                });
 }
 

@@ -74,6 +74,8 @@ struct MissionWorkspace {
   std::vector<std::uint32_t> word_scratch;
   std::vector<std::uint32_t> hops;        //!< breadth-first distances of a sensing range > 1
   std::vector<VertexIndex> in_range;      //!< the vertices it reaches
+  std::vector<VertexIndex> changed;       //!< ŝ changed since the last planner query
+  std::vector<VertexIndex> queried_changed; //!< what the current query reports as changed
   EventQueue events;
 };
 

@@ -33,8 +33,9 @@ public:
   double cost(VertexIndex v) const { return cost_[v]; }
   //! Arcs on that least-cost path (ties: fewest arcs).
   std::uint32_t arcs(VertexIndex v) const { return arcs_[v]; }
-  //! The target that path ends at (kNoVertex when none is reachable; among equally good ones, the
-  //! first settled).
+  //! The target that path ends at: v itself at a target, else the target of v's best successor
+  //! (the tie rule below), so following best successors from v ends there; kNoVertex when none is
+  //! reachable. (This rule, unlike "the first found", is reproduced by incremental_target_search.hpp.)
   VertexIndex target(VertexIndex v) const { return target_[v]; }
 
   //! The successor of v on its best path: the out-neighbour w minimising (cost of entering w +
@@ -55,6 +56,7 @@ private:
   std::vector<double> cost_;
   std::vector<std::uint32_t> arcs_;
   std::vector<VertexIndex> target_;
+  std::vector<VertexIndex> successor_; // the best successor, the lowest index among equals
   std::vector<Entry> heap_;
 };
 

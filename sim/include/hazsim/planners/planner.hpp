@@ -36,6 +36,12 @@ struct PlanningQuery {
   std::span<const VertexIndex> exits;
   std::uint64_t step;                   //!< arcs walked so far in this mission
   RandomStream& random;                 //!< the planner's own stream, keyed by (run, step)
+  //! The vertices whose ŝ changed since the previous query of this mission, each once, in the
+  //! order they were observed; empty when nothing changed. Meaningful only when !all_changed.
+  std::span<const VertexIndex> changed = {};
+  //! Every vertex counts as changed: the first query of a mission, or a caller that does not track
+  //! changes (the default, so a planner that relies on `changed` stays correct for such callers).
+  bool all_changed = true;
 };
 
 //! One successor a planner weighed: what entering it costs, and the cost of the best way from it to

@@ -10,7 +10,14 @@
 //! would otherwise give an infinite weight, and every path through such vertices would tie at
 //! infinity; with the clamp each such vertex costs −log ε ≈ 13.8, so the planner still prefers
 //! crossing one deadly vertex to crossing two when nothing else is left. Ties: see path_search.hpp.
+//!
+//! Parameter `search`: "incremental" (the default) keeps one IncrementalTargetSearch per mission
+//! and, at each replan, recomputes the weights of the vertices the query lists as changed and
+//! settles only what the current vertex needs; "full" reruns TargetSearch over all weights when
+//! the belief revision changes (the reference). Both give the same decisions and explanations
+//! (tests/incremental_target_search_test.cpp).
 
+#include "hazsim/map/incremental_target_search.hpp"
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
 
@@ -20,11 +27,14 @@ namespace hazsim {
 
 class PlannerRegistry;
 
+//! How the risk-aware planner searches: both give the same answers.
+enum class SearchMode { incremental, full };
+
 class RiskAwarePlanner final : public Planner {
 public:
   static constexpr double kDefaultEpsilon = 1e-6;
   //! ε must lie in (0, 1).
-  explicit RiskAwarePlanner(double epsilon = kDefaultEpsilon);
+  explicit RiskAwarePlanner(double epsilon = kDefaultEpsilon, SearchMode mode = SearchMode::incremental);
 
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
@@ -35,14 +45,21 @@ public:
   double weight(double survival) const;
 
 private:
+  void search_fully(const PlanningQuery& query);
+  void search_incrementally(const PlanningQuery& query);
+
   double epsilon_;
-  std::vector<double> entry_cost_;
+  SearchMode mode_;
+  std::vector<double> entry_cost_; // full mode; the incremental search keeps its own
   TargetSearch search_;
+  // Settling more vertices to explain a decision changes no answer (the labels' fixed point is
+  // unique), so explain() may do it although it is const.
+  mutable IncrementalTargetSearch incremental_;
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
 
-//! Registers `risk-aware` (parameter: epsilon).
+//! Registers `risk-aware` (parameters: epsilon, search).
 void register_risk_aware_planner(PlannerRegistry& registry);
 
 } // namespace hazsim

@@ -1,0 +1,88 @@
+#pragma once
+//! \file incremental_target_search.hpp
+//! The multi-target search of path_search.hpp made incremental and lazy: Lifelong Planning A*
+//! (Koenig, Likhachev, Furcy 2004; D* Lite's core) with heuristic 0, searching from all exits over
+//! the reversed graph with vertex entry costs. Each vertex keeps g (its settled label) and rhs (the
+//! best label its out-neighbours offer); a vertex whose two differ waits in a priority queue keyed
+//! by min(g, rhs). Changing the entry cost of a vertex touches only its in-neighbours' rhs, and a
+//! vertex is settled only when its label is asked for, so a replan after 1–3 belief changes
+//! re-settles the few vertices whose labels could matter to the current vertex, not the map.
+//!
+//! Labels are the pairs (cost, arcs) of TargetSearch, compared lexicographically, and each is
+//! computed as entry_cost(w) + cost(w) — the same floating-point sum as the full search. The labels
+//! are the unique fixed point of label(u) = min over arcs u → w of (entry_cost(w) + cost(w),
+//! arcs(w) + 1) (unique because every arc adds one to `arcs`, so a best successor's label is always
+//! strictly smaller), and the full search computes that fixed point too: cost(v), arcs(v),
+//! best_successor(v) and target(v) equal TargetSearch's exactly, after any sequence of changes.
+//!
+//! Accessors settle what they need, so they are not const; settling more vertices never changes an
+//! answer.
+
+#include "hazsim/map/graph.hpp"
+#include "hazsim/map/path_search.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hazsim {
+
+class IncrementalTargetSearch {
+public:
+  //! Starts over on `graph` (kept by reference until the next reset) with entering w costing
+  //! `entry_cost[w]` (≥ 0, copied); nothing is settled yet, so this is O(|V|) and no search.
+  void reset(const Graph& graph, std::span<const double> entry_cost, std::span<const VertexIndex> targets);
+  //! Entering w now costs `cost` (≥ 0). O(in-degree of w); the search itself waits for a query.
+  void set_entry_cost(VertexIndex w, double cost);
+  //! The entry cost of w as last set.
+  double entry_cost(VertexIndex w) const { return entry_cost_[w]; }
+
+  //! Settles v: expands queued vertices in label order until v's label is final.
+  void settle(VertexIndex v);
+  //! Least cost from v to a target (0 at a target; kUnreachable when none can be reached).
+  double cost(VertexIndex v) {
+    settle(v);
+    return g_[v].cost;
+  }
+  //! Arcs on that least-cost path (ties: fewest arcs).
+  std::uint32_t arcs(VertexIndex v) {
+    settle(v);
+    return g_[v].arcs;
+  }
+  //! TargetSearch's best successor: the out-neighbour w minimising (entry_cost(w) + cost(w),
+  //! 1 + arcs(w)), ties to the lower index; kNoVertex when no target is reachable.
+  VertexIndex best_successor(VertexIndex v);
+  //! The target v's best path ends at: v itself at a target, else the target of its best successor.
+  VertexIndex target(VertexIndex v);
+
+  //! Vertices expanded (taken off the queue) since the last reset: the work done.
+  std::uint64_t expansions() const { return expansions_; }
+
+private:
+  struct Label {
+    double cost;
+    std::uint32_t arcs;
+  };
+  struct Entry {
+    Label key;
+    VertexIndex vertex;
+  };
+
+  Label key(VertexIndex v) const;
+  bool consistent(VertexIndex v) const;
+  Label best_offer(VertexIndex u) const;
+  void set_rhs(VertexIndex u, Label rhs);
+  void push(VertexIndex u);
+  bool drop_stale_top();
+
+  const Graph* graph_ = nullptr;
+  std::vector<double> entry_cost_;
+  std::vector<Label> g_;
+  std::vector<Label> rhs_;
+  std::vector<std::uint8_t> is_target_;
+  std::vector<Entry> heap_; // lazy deletion: an entry is live while its vertex is inconsistent at that key
+  std::uint64_t expansions_ = 0;
+};
+
+} // namespace hazsim
