@@ -24,10 +24,12 @@ namespace {
 
 using namespace hazsim;
 
-Graph school() {
+Scenario school_scenario() {
   const auto file = paths::source_directory() / "scenarios" / "iros22.toml";
-  return load_scenario(file, PlannerRegistry::with_builtins()).graph;
+  return load_scenario(file, PlannerRegistry::with_builtins());
 }
+
+Graph school() { return school_scenario().graph; }
 
 // An R × C grid with exits at the two ends of the first row.
 Graph grid(std::uint32_t rows, std::uint32_t columns) {
@@ -111,10 +113,10 @@ struct ReplanSequence {
   double prior = 0.6;               // ŝ of an unobserved vertex (τ = 3 of 5 under a uniform belief)
 };
 
-// Missions from `start` with the incremental planner (the search the tests check against the full
+// Missions from the starts in turn with the incremental planner (the search the tests check against the full
 // one): the team observes the out-neighbours it has not seen (ŝ uniform on [0, 1)), replans and
 // walks; at an exit, a dead end or a step cap the next mission starts with fresh beliefs.
-ReplanSequence record_missions(const Graph& graph, VertexIndex start, std::size_t count) {
+ReplanSequence record_missions(const Graph& graph, const std::vector<VertexIndex>& starts, std::size_t count) {
   ReplanSequence sequence;
   const std::size_t n = graph.vertex_count();
   const std::uint64_t step_cap = 10 * static_cast<std::uint64_t>(std::sqrt(static_cast<double>(n))) + 100;
@@ -123,7 +125,8 @@ ReplanSequence record_missions(const Graph& graph, VertexIndex start, std::size_
   const std::vector<DangerPmf> beliefs(n);
   RandomStream random(2, RandomPurpose::test);
   RiskAwarePlanner planner(RiskAwarePlanner::kDefaultEpsilon, SearchMode::incremental);
-  VertexIndex current = start;
+  VertexIndex current = starts.front();
+  std::size_t missions = 0;
   bool mission_start = true;
   std::uint64_t steps = 0;
   std::uint64_t revision = 0;
@@ -135,8 +138,8 @@ ReplanSequence record_missions(const Graph& graph, VertexIndex start, std::size_
         observed[sequence.changed[i]] = 0;
       }
       mission_first_change = sequence.changed.size();
-      planner.begin_mission(MissionStart{graph, start, 3, graph.exits()});
-      current = start;
+      current = starts[missions++ % starts.size()];
+      planner.begin_mission(MissionStart{graph, current, 3, graph.exits()});
       steps = 0;
     }
     const std::size_t first = sequence.changed.size();
@@ -204,8 +207,9 @@ void replay_missions(benchmark::State& state, const Graph& graph, const ReplanSe
 }
 
 void BM_ReplanMissionSchool(benchmark::State& state, SearchMode mode) {
-  static const Graph graph = school();
-  static const ReplanSequence sequence = record_missions(graph, 0, 20000);
+  static const Scenario scenario = school_scenario();
+  static const ReplanSequence sequence = record_missions(scenario.graph, scenario.starts, 20000);
+  const Graph& graph = scenario.graph;
   replay_missions(state, graph, sequence, mode);
 }
 BENCHMARK_CAPTURE(BM_ReplanMissionSchool, full, SearchMode::full)->Unit(benchmark::kMicrosecond);
@@ -221,7 +225,7 @@ void BM_ReplanMissionGrid(benchmark::State& state, SearchMode mode) {
     made.clear(); // one size at a time: a 10⁶-vertex grid is large
     const GridSpec spec{static_cast<std::uint32_t>(side), static_cast<std::uint32_t>(side), 1.0};
     Graph graph = grid_map(spec);
-    ReplanSequence sequence = record_missions(graph, grid_centre(spec), side <= 100 ? 20000 : 4000);
+    ReplanSequence sequence = record_missions(graph, {grid_centre(spec)}, side <= 100 ? 20000 : 4000);
     found = made.emplace(side, std::make_pair(std::move(graph), std::move(sequence))).first;
   }
   replay_missions(state, found->second.first, found->second.second, mode);
