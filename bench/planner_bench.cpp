@@ -215,6 +215,10 @@ void BM_ReplanMissionSchool(benchmark::State& state, SearchMode mode) {
 BENCHMARK_CAPTURE(BM_ReplanMissionSchool, full, SearchMode::full)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ReplanMissionSchool, incremental, SearchMode::incremental)->Unit(benchmark::kMicrosecond);
 
+// Replans recorded per grid: fewer on the large grids, whose missions start with a long first search.
+constexpr std::size_t kShortSequence = 20000;
+constexpr std::size_t kLongSequence = 4000;
+
 // A side × side grid_map (four doors), missions from the centre. The sequence is recorded once per
 // size and shared by both modes.
 void BM_ReplanMissionGrid(benchmark::State& state, SearchMode mode) {
@@ -225,14 +229,20 @@ void BM_ReplanMissionGrid(benchmark::State& state, SearchMode mode) {
     made.clear(); // one size at a time: a 10⁶-vertex grid is large
     const GridSpec spec{static_cast<std::uint32_t>(side), static_cast<std::uint32_t>(side), 1.0};
     Graph graph = grid_map(spec);
-    ReplanSequence sequence = record_missions(graph, {grid_centre(spec)}, side <= 100 ? 20000 : 4000);
+    ReplanSequence sequence =
+        record_missions(graph, {grid_centre(spec)}, side <= 100 ? kShortSequence : kLongSequence);
     found = made.emplace(side, std::make_pair(std::move(graph), std::move(sequence))).first;
   }
   replay_missions(state, found->second.first, found->second.second, mode);
 }
 BENCHMARK_CAPTURE(BM_ReplanMissionGrid, full, SearchMode::full)
     ->Arg(32)->Arg(100)->Arg(317)->Arg(1000)->Unit(benchmark::kMicrosecond);
+// The incremental search replays each whole sequence once (its first replan of a mission costs
+// about a full search, so fewer iterations than the sequence would weigh that one too much); the
+// full search costs the same on every replan and runs as long as Google Benchmark decides.
 BENCHMARK_CAPTURE(BM_ReplanMissionGrid, incremental, SearchMode::incremental)
-    ->Arg(32)->Arg(100)->Arg(317)->Arg(1000)->Unit(benchmark::kMicrosecond);
+    ->Arg(32)->Arg(100)->Iterations(kShortSequence)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ReplanMissionGrid, incremental, SearchMode::incremental)
+    ->Arg(317)->Arg(1000)->Iterations(kLongSequence)->Unit(benchmark::kMicrosecond);
 
 } // namespace

@@ -40,7 +40,7 @@ replans=$(mktemp)
 echo "   ns per replan (CPU), full / incremental:"
 awk '$1 ~ /^BM_ReplanMission/ {
        scale = $5 == "ms" ? 1e6 : $5 == "us" ? 1e3 : $5 == "s" ? 1e9 : 1
-       key = $1; mode = key ~ /\/full/ ? "full" : "incremental"; sub(/\/(full|incremental)/, "", key)
+       key = $1; mode = key ~ /\/full/ ? "full" : "incremental"; sub(/\/(full|incremental)/, "", key); sub(/\/iterations:[0-9]+/, "", key)
        ns[key, mode] = $4 * scale; if (!(key in seen)) { seen[key] = 1; order[++n] = key } }
      END { for (i = 1; i <= n; ++i) { k = order[i]
              if (ns[k, "incremental"] > 0)
