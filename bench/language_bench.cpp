@@ -1,5 +1,5 @@
 // Language perception on the real data: the whole Table II (8 models fitted on train, scored on
-// test), the 9-fold SVM-rbf likelihood, the cache build (likelihood and final model with
+// test; SVM-linear by liblinear, the table's default, then by libsvm, as before), the 9-fold SVM-rbf likelihood, the cache build (likelihood and final model with
 // probabilities, concurrently) and, for one SVM-rbf fit, the effect of libsvm's kernel cache.
 // One iteration each: these take tens of seconds to minutes. Counters give each model's seconds.
 
@@ -49,22 +49,31 @@ ClassifierSettings bench_settings(double cache_mb = kDefaultSvmCacheMb) {
   return settings;
 }
 
+// Argument: 0 = SVM-linear by liblinear (the table's default), 1 = by libsvm.
 void BM_LanguageTable(benchmark::State& state) {
   const RealData* data = real_data();
   if (data == nullptr) {
     state.SkipWithError("real data missing: run `make setup`");
     return;
   }
+  ClassifierSettings settings = bench_settings();
+  settings.linear_svm_solver = state.range(0) == 0 ? LinearSvmSolver::liblinear : LinearSvmSolver::libsvm;
+  state.SetLabel(std::string(linear_svm_solver_name(settings.linear_svm_solver)));
   std::vector<LanguageTableRow> rows;
   for (auto _ : state) {
-    rows = measure_language_table(data->dataset, data->features, data->tuples, table_model_names(), bench_settings());
+    rows = measure_language_table(data->dataset, data->features, data->tuples, table_model_names(), settings);
   }
   for (const LanguageTableRow& row : rows) {
     state.counters[row.model + "_s"] = row.seconds;
+    if (row.model == "SVM-linear") {
+      state.counters["SVM-linear_top1"] = 100 * row.metrics.top1;
+      state.counters["SVM-linear_rmse"] = row.metrics.rmse;
+      state.counters["SVM-linear_off1"] = 100 * row.metrics.off_by_one;
+    }
   }
   state.counters["SVM-rbf_top1"] = 100 * rows.back().metrics.top1;
 }
-BENCHMARK(BM_LanguageTable)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_LanguageTable)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 void BM_LanguageLikelihood9Fold(benchmark::State& state) {
   const RealData* data = real_data();

@@ -75,6 +75,7 @@ TEST(CliPerceiveLanguage, TableWritesCsvAndMarkdown) {
   EXPECT_EQ(line_count(csv), 9);
   EXPECT_THAT(read_file(directory / "language_table.md"), HasSubstr("| SVM-linear |"));
   EXPECT_TRUE(std::filesystem::exists(directory / "language_table.h5"));
+  EXPECT_THAT(table.standard_output, ::testing::ContainsRegex("\nSVM-linear .* liblinear -s 3, one-vs-one\n"));
 
   // Nothing changed: the stored table is printed again and the CSV rewritten from it.
   std::filesystem::remove(directory / "language_table.csv");
@@ -93,6 +94,12 @@ TEST(CliPerceiveLanguage, TableWritesCsvAndMarkdown) {
   const ProcessResult forced = world.run({"perceive", "language", "--table", "--seed", "2", "--force"});
   EXPECT_THAT(forced.standard_output, Not(HasSubstr("up to date")));
   EXPECT_THAT(world.run({"perceive", "language", "--table", "--seed", "2"}).standard_output, HasSubstr("up to date"));
+
+  // libsvm's SVM-linear is another table: measured, not taken for the liblinear one.
+  const ProcessResult libsvm = world.run({"perceive", "language", "--table", "--seed", "2", "--linear-solver", "libsvm"});
+  ASSERT_EQ(libsvm.exit_status, 0) << libsvm.standard_error;
+  EXPECT_THAT(libsvm.standard_output, Not(HasSubstr("up to date")));
+  EXPECT_THAT(libsvm.standard_output, ::testing::ContainsRegex("\nSVM-linear .* libsvm C-SVC, one-vs-one\n"));
 }
 
 TEST(CliPerceiveLanguage, BadRequestsAreOneLineErrors) {
@@ -102,6 +109,8 @@ TEST(CliPerceiveLanguage, BadRequestsAreOneLineErrors) {
   expect_one_line_error(world.run({"perceive", "language", "--train-on", "test"}), "--train-on");
   expect_one_line_error(world.run({"perceive", "language", "--folds", "40"}), "scene folds");
   EXPECT_EQ(world.run({"perceive", "language", "--folds", "1"}).exit_status, 2); // CLI11's range check
+  EXPECT_EQ(world.run({"perceive", "language", "--table", "--linear-solver", "svmlight"}).exit_status, 2);
+  expect_one_line_error(world.run({"perceive", "language", "--linear-solver", "libsvm"}), "--table"); // table only
   expect_one_line_error(world.run({"perceive", "word", "d1w0"}), "no language cache");
   expect_one_line_error(run_hazsim({"perceive", "language", "--dataset", world.files.dataset_file.string(), "--store",
                                     (world.files.directory / "none.h5").string()},

@@ -19,7 +19,9 @@ namespace hazsim {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::SyntheticLanguageFiles;
 using testing::TempDir;
 
@@ -28,7 +30,8 @@ const std::vector<std::string> kModels{"1-NN", "LR"};
 
 LanguageTable two_row_table() {
   LanguageTable table;
-  table.rows = {{"1-NN", DangerMetrics{60, 0.25, 1.5, 0.75}, 0.125}, {"LR", DangerMetrics{60, 0.5, 1.0 / 3, 0.9}, 2.5}};
+  table.rows = {{"1-NN", DangerMetrics{60, 0.25, 1.5, 0.75}, 0.125, "hazsim k-NN"},
+                {"LR", DangerMetrics{60, 0.5, 1.0 / 3, 0.9}, 2.5, "liblinear -s 0, one-vs-rest"}};
   table.counts = {LanguageSplitCounts{224, 192, 32, 160}, LanguageSplitCounts{112, 96, 16, 80},
                   LanguageSplitCounts{84, 72, 12, 60}};
   table.provenance = Provenance{"data", "vectors", "revision", "key"};
@@ -45,6 +48,7 @@ void expect_same_rows(const std::vector<LanguageTableRow>& a, const std::vector<
     EXPECT_EQ(a[r].metrics.rmse, b[r].metrics.rmse);
     EXPECT_EQ(a[r].metrics.off_by_one, b[r].metrics.off_by_one);
     EXPECT_EQ(a[r].seconds, b[r].seconds);
+    EXPECT_EQ(a[r].solver, b[r].solver);
   }
 }
 
@@ -122,7 +126,46 @@ TEST(LanguageTableKey, ChangesWithEveryInputButNotWithSpeedSettings) {
   faster.svm_cache_mb = 5;        // speed only
   faster.probabilities = true;    // the table fits without them whatever is asked
   EXPECT_EQ(language_table_inputs_key("data", "vectors", kModels, faster), key);
-  EXPECT_THAT(language_table_inputs("data", "vectors", kModels, base), HasSubstr("\"hazsim-language-table 1\""));
+  EXPECT_THAT(language_table_inputs("data", "vectors", kModels, base), HasSubstr("\"hazsim-language-table 2\""));
+}
+
+TEST(LanguageTableKey, NamesTheLinearSvmSolverSoThatTablesOfTheOtherAreNotReused) {
+  const std::vector<std::string> models{"LR", "SVM-linear"};
+  ClassifierSettings libsvm, liblinear;
+  libsvm.linear_svm_solver = LinearSvmSolver::libsvm;
+  liblinear.linear_svm_solver = LinearSvmSolver::liblinear;
+  EXPECT_NE(language_table_inputs_key("data", "vectors", models, libsvm),
+            language_table_inputs_key("data", "vectors", models, liblinear));
+  EXPECT_THAT(language_table_inputs("data", "vectors", models, liblinear),
+              AllOf(HasSubstr("\"linear_svm_solver\":\"liblinear\""), HasSubstr("L2R_L1LOSS_SVC_DUAL")));
+  EXPECT_THAT(language_table_inputs("data", "vectors", models, libsvm),
+              AllOf(HasSubstr("\"linear_svm_solver\":\"libsvm\""), HasSubstr("libsvm "), Not(HasSubstr("L2R_L1LOSS"))));
+}
+
+TEST(LanguageTableReuse, RowsRecordTheirSolverAndEachSolverHasItsOwnTable) {
+  SyntheticLanguageFiles files;
+  const fs::path directory = files.directory / "perception";
+  const std::vector<std::string> models{"LR", "SVM-linear"};
+  ClassifierSettings libsvm, liblinear;
+  libsvm.linear_svm_solver = LinearSvmSolver::libsvm;
+  liblinear.linear_svm_solver = LinearSvmSolver::liblinear;
+  const LanguageTableBuild by_libsvm =
+      measure_or_reuse_language_table(files.dataset, files.store_file, models, libsvm, directory, false);
+  ASSERT_EQ(by_libsvm.table.rows.size(), 2u);
+  EXPECT_EQ(by_libsvm.table.rows[1].solver, "libsvm C-SVC, one-vs-one");
+  EXPECT_EQ(by_libsvm.table.rows[0].solver, "liblinear -s 0, one-vs-rest");
+  const LanguageTableBuild by_liblinear =
+      measure_or_reuse_language_table(files.dataset, files.store_file, models, liblinear, directory, false);
+  EXPECT_TRUE(by_liblinear.rebuilt) << "a libsvm table must not stand for a liblinear one";
+  EXPECT_EQ(by_liblinear.table.rows[1].solver, "liblinear -s 3, one-vs-one");
+  // The solver is stored in the file and shown in the printed and Markdown tables.
+  const LanguageTable loaded = load_language_table(by_liblinear.file);
+  EXPECT_EQ(loaded.rows[1].solver, "liblinear -s 3, one-vs-one");
+  EXPECT_THAT(loaded.inputs, HasSubstr("\"linear_svm_solver\":\"liblinear\""));
+  EXPECT_THAT(read_file(by_liblinear.markdown), HasSubstr("| liblinear -s 3, one-vs-one |"));
+  EXPECT_THAT(language_table_text(loaded.rows), HasSubstr("liblinear -s 3, one-vs-one"));
+  EXPECT_FALSE(measure_or_reuse_language_table(files.dataset, files.store_file, models, liblinear, directory, false).rebuilt);
+  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, models, libsvm, directory, false).rebuilt);
 }
 
 TEST(LanguageTableReuse, MeasuredOnceThenReusedUntilAnInputChanges) {

@@ -47,7 +47,10 @@ shown=$(mktemp)
 trap 'rm -f "$shown"' EXIT
 "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Language|BM_SvmRbf' | tee "$shown"
 hazsim_output=$(cat "$shown")
-hazsim_table=$(awk '/^BM_LanguageTable/ { print $2 }' <<<"$hazsim_output")
+hazsim_table=$(awk '/^BM_LanguageTable\/0/ { print $2 }' <<<"$hazsim_output")
+libsvm_table=$(awk '/^BM_LanguageTable\/1/ { print $2 }' <<<"$hazsim_output")
+awk -v a="$hazsim_table" -v b="$libsvm_table" 'BEGIN { if (a > 0 && b > 0)
+  printf "Table II on %d cores: %.1f s with SVM-linear by liblinear (the default; target: <= 40 s), %.1f s by libsvm (%.1f times as long)\n", '"$(nproc)"', a, b, b / a }'
 hazsim_folds=$(awk '/^BM_LanguageLikelihood9Fold/ { print $2 }' <<<"$hazsim_output")
 
 [ "${HAZSIM_BENCH_SKLEARN:-1}" = 0 ] && exit 0

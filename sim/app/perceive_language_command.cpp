@@ -31,6 +31,7 @@ struct LanguageOptions {
   std::string train_on = "train";
   std::uint64_t seed = 1;
   double svm_cache_mb = kDefaultSvmCacheMb;
+  std::string linear_solver{linear_svm_solver_name(kTableLinearSvmSolver)};
   std::string dataset;
   std::string store;
   std::string output;
@@ -52,6 +53,7 @@ void run_table(const LanguageOptions& options, const std::filesystem::path& data
   ClassifierSettings settings;
   settings.svm_cache_mb = options.svm_cache_mb;
   settings.seed = options.seed;
+  settings.linear_svm_solver = parse_linear_svm_solver(options.linear_solver);
   const LanguageTableBuild build =
       measure_or_reuse_language_table(Dataset::load(dataset_file), store_file, table_model_names(), settings,
                                       paths::perception_directory(), options.force);
@@ -134,7 +136,7 @@ void add_language(CLI::App& perceive) {
   auto* command = perceive.add_subcommand(
       "language", "Build the language perception cache (rebuilt only when an input or a parameter changes); "
                   "--table measures Table II instead");
-  command->add_flag("--table", options->table,
+  auto* table = command->add_flag("--table", options->table,
                     "fit the 8 Table II models on train, evaluate on test, print the table and write "
                     "language_table.h5/.csv/.md to the perception directory (reused while its inputs are unchanged)");
   command->add_option("--model", options->model, "the cache's classifier (1-NN, 3-NN, 5-NN, 11-NN, LR, SVM-linear, "
@@ -151,6 +153,12 @@ void add_language(CLI::App& perceive) {
   command->add_option("--seed", options->seed, "seed of the models' randomness: the order of k-NN's equidistant tuples, libsvm's probability calibration")->capture_default_str();
   command->add_option("--svm-cache-mb", options->svm_cache_mb, "libsvm kernel cache per binary problem (speed only)")
       ->check(CLI::Range(1.0, 100000.0))
+      ->capture_default_str();
+  command->add_option("--linear-solver", options->linear_solver,
+                      "with --table: who solves the SVM-linear row, 'liblinear' (-s 3, one-vs-one) or 'libsvm' "
+                      "(C-SVC, linear kernel; the language cache's SVM-linear is always libsvm's)")
+      ->check(CLI::IsMember({"liblinear", "libsvm"}))
+      ->needs(table)
       ->capture_default_str();
   command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--store", options->store, "embedding store (default: glove.6B.100d.h5 in the cache)");

@@ -2,6 +2,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/language/knn_classifier.hpp"
+#include "hazsim/language/linear_svm_classifier.hpp"
 #include "hazsim/language/logistic_regression.hpp"
 #include "hazsim/language/svm_classifier.hpp"
 
@@ -19,6 +20,20 @@ std::vector<DangerPmf> Classifier::predict_probabilities(const FeatureMatrix&) c
 const std::vector<std::string>& table_model_names() {
   static const std::vector<std::string> names{"1-NN", "3-NN", "5-NN", "11-NN", "LR", "SVM-linear", "SVM-poly", "SVM-rbf"};
   return names;
+}
+
+std::string_view linear_svm_solver_name(LinearSvmSolver solver) {
+  return solver == LinearSvmSolver::liblinear ? "liblinear" : "libsvm";
+}
+
+LinearSvmSolver parse_linear_svm_solver(std::string_view name) {
+  if (name == "libsvm") {
+    return LinearSvmSolver::libsvm;
+  }
+  if (name == "liblinear") {
+    return LinearSvmSolver::liblinear;
+  }
+  throw UsageError("unknown linear SVM solver '" + std::string(name) + "' (known: libsvm, liblinear)");
 }
 
 namespace {
@@ -39,6 +54,12 @@ std::unique_ptr<Classifier> make_classifier(std::string_view name, const Classif
     return std::make_unique<LogisticRegressionClassifier>();
   }
   if (name == "SVM-linear") {
+    if (settings.linear_svm_solver == LinearSvmSolver::liblinear) {
+      if (settings.probabilities) {
+        throw UsageError("SVM-linear by liblinear has no class probabilities (use the libsvm solver)");
+      }
+      return std::make_unique<LinearSvmClassifier>(std::string(name), LinearSvmParameters{}, settings.seed);
+    }
     return make_svm(name, SvmKernel::linear, settings);
   }
   if (name == "SVM-poly") {
@@ -57,6 +78,9 @@ std::unique_ptr<Classifier> load_classifier(const h5::Node& group) {
   }
   if (name == "LR") {
     return LogisticRegressionClassifier::load(group);
+  }
+  if (name == "SVM-linear" && group.has_attribute("solver") && group.string_attribute("solver") == "liblinear") {
+    return LinearSvmClassifier::load(group);
   }
   if (name.starts_with("SVM-")) {
     return SvmClassifier::load(group);

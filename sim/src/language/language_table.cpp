@@ -84,6 +84,7 @@ std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, con
     classifiers[m]->fit(train_features, train_ratings);
     const std::vector<int> predicted = predict_tuples(*classifiers[m], features, test);
     rows[m].model = models[m];
+    rows[m].solver = classifiers[m]->solver();
     rows[m].metrics = danger_metrics(predicted, test_ratings);
     rows[m].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
@@ -110,7 +111,9 @@ std::string language_table_inputs(const std::string& dataset_sha256, const std::
   }
   json["models"] = list;
   // svm_cache_mb is left out: it changes the time a fit takes, never its result.
-  json["classifier"] = {{"seed", table_settings.seed}, {"probabilities", table_settings.probabilities}};
+  json["classifier"] = {{"seed", table_settings.seed},
+                        {"probabilities", table_settings.probabilities},
+                        {"linear_svm_solver", std::string(linear_svm_solver_name(table_settings.linear_svm_solver))}};
   json["libsvm"] = LIBSVM_VERSION;
   json["liblinear"] = LIBLINEAR_VERSION;
   return json.dump();
@@ -195,12 +198,12 @@ std::array<std::string, 3> paper_cells(const std::string& model) {
 } // namespace
 
 std::string language_table_markdown(std::span<const LanguageTableRow> rows) {
-  std::string text = "| model | top-1 % | RMSE | off-by-1 % | paper top-1 % | paper RMSE | paper off-by-1 % |\n"
-                     "| --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+  std::string text = "| model | top-1 % | RMSE | off-by-1 % | paper top-1 % | paper RMSE | paper off-by-1 % | solver |\n"
+                     "| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (const LanguageTableRow& row : rows) {
     const auto paper = paper_cells(row.model);
-    text += fmt::format("| {} | {:.1f} | {:.2f} | {:.1f} | {} | {} | {} |\n", row.model, 100 * row.metrics.top1,
-                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2]);
+    text += fmt::format("| {} | {:.1f} | {:.2f} | {:.1f} | {} | {} | {} | {} |\n", row.model, 100 * row.metrics.top1,
+                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2], row.solver);
   }
   return text;
 }
@@ -211,8 +214,8 @@ std::string language_table_text(std::span<const LanguageTableRow> rows) {
                                  "off-by-1", "top-1", "RMSE", "off-by-1");
   for (const LanguageTableRow& row : rows) {
     const auto paper = paper_cells(row.model);
-    text += fmt::format("{:<12}{:>8.1f}{:>7.2f}{:>9.1f}   {:>8}{:>7}{:>9}\n", row.model, 100 * row.metrics.top1,
-                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2]);
+    text += fmt::format("{:<12}{:>8.1f}{:>7.2f}{:>9.1f}   {:>8}{:>7}{:>9}   {}\n", row.model, 100 * row.metrics.top1,
+                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2], row.solver);
   }
   return text;
 }

@@ -24,11 +24,12 @@ bool plausible(double value, double largest) { return std::isfinite(value) && va
 } // namespace
 
 void save_language_table(const std::filesystem::path& path, const LanguageTable& table) {
-  std::vector<std::string> models;
+  std::vector<std::string> models, solvers;
   std::vector<double> metrics, seconds;
   std::vector<std::uint64_t> tuples;
   for (const LanguageTableRow& row : table.rows) {
     models.push_back(row.model);
+    solvers.push_back(row.solver);
     metrics.insert(metrics.end(), {row.metrics.top1, row.metrics.rmse, row.metrics.off_by_one});
     tuples.push_back(row.metrics.count);
     seconds.push_back(row.seconds);
@@ -46,6 +47,7 @@ void save_language_table(const std::filesystem::path& path, const LanguageTable&
     file.set_attribute("inputs", table.inputs);
     file.set_attribute("metrics", "top1,rmse,off_by_1");
     file.write_strings("model", models);
+    file.write_strings("solver", solvers);
     file.write("metrics", metrics, {models.size(), kMetricCount});
     file.write("test_tuples", tuples);
     file.write("seconds", seconds);
@@ -81,11 +83,16 @@ LanguageTable load_language_table(const std::filesystem::path& path) {
   const auto metrics = file.read_shaped<double>("metrics", {rows, kMetricCount});
   const auto tuples = file.read_shaped<std::uint64_t>("test_tuples", {rows});
   const auto seconds = file.read_shaped<double>("seconds", {rows});
+  const std::vector<std::string> solvers = file.read_strings("solver");
+  if (solvers.size() != rows) {
+    file.fail("solver", fmt::format("holds {} entries for {} models", solvers.size(), rows));
+  }
   for (std::size_t r = 0; r < rows; ++r) {
     LanguageTableRow row;
     row.model = models[r];
     row.metrics = DangerMetrics{tuples[r], metrics[3 * r], metrics[3 * r + 1], metrics[3 * r + 2]};
     row.seconds = seconds[r];
+    row.solver = solvers[r];
     if (!plausible(row.metrics.top1, 1) || !plausible(row.metrics.rmse, kDangerLevels - 1) ||
         !plausible(row.metrics.off_by_one, 1)) {
       file.fail("metrics", fmt::format("row {} ({}): a metric is not finite or out of range", r, row.model));

@@ -1,5 +1,6 @@
 #include "hazsim/language/svm_classifier.hpp"
 
+#include "c_rand_lock.hpp"
 #include "svm_model.hpp"
 
 #include "hazsim/core/error.hpp"
@@ -383,8 +384,7 @@ void SvmClassifier::fit(const FeatureMatrix& features, std::span<const int> labe
 
   if (settings_.probabilities) {
     // libsvm's -b 1 draws its calibration folds with rand(): one such fit at a time, seeded.
-    static std::mutex libsvm_rand; // guards the C library's process-wide rand() state
-    const std::lock_guard lock(libsvm_rand);
+    const std::lock_guard lock(c_rand_mutex()); // shared with liblinear's dual solver
     param.probability = 1;
     std::vector<double> y;
     for (std::size_t row : data.groups.order) {

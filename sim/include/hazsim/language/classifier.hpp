@@ -27,6 +27,8 @@ public:
 
   //! The model's key, e.g. "SVM-rbf".
   virtual std::string name() const = 0;
+  //! The library and method that fit it, for the tables, e.g. "libsvm C-SVC, one-vs-one".
+  virtual std::string solver() const = 0;
   //! The parameters that determine the fitted model, as one JSON object (also set after fit, e.g.
   //! the resolved gamma).
   virtual std::string parameters_json() const = 0;
@@ -45,6 +47,17 @@ public:
   virtual void save(const h5::Node& group) const = 0;
 };
 
+//! The library that solves SVM-linear (the other models have one each).
+enum class LinearSvmSolver {
+  libsvm,   //!< libsvm's C-SVC with the linear kernel (has probabilities: the language cache's)
+  liblinear //!< liblinear's -s 3 one-vs-one (no probabilities; Table II's default, ~10× faster)
+};
+
+//! "libsvm" or "liblinear".
+std::string_view linear_svm_solver_name(LinearSvmSolver solver);
+//! The solver of that name; UsageError naming the known ones otherwise.
+LinearSvmSolver parse_linear_svm_solver(std::string_view name);
+
 //! What a classifier is asked for beyond its Table II definition.
 struct ClassifierSettings {
   //! Fit what predict_probabilities needs (libsvm: Platt scaling by an internal 5-fold CV, ~5× the
@@ -55,6 +68,9 @@ struct ClassifierSettings {
   std::uint64_t seed = 1;
   //! libsvm's kernel cache per binary problem, in MB (a time/memory trade-off; no effect on results).
   double svm_cache_mb = 1000;
+  //! Who solves SVM-linear. libsvm by default, since the language cache needs probabilities;
+  //! Table II asks for liblinear (language_table.hpp). liblinear with probabilities is a UsageError.
+  LinearSvmSolver linear_svm_solver = LinearSvmSolver::libsvm;
 };
 
 //! The Table II models in table order: 1-NN, 3-NN, 5-NN, 11-NN, LR, SVM-linear, SVM-poly, SVM-rbf.

@@ -24,6 +24,7 @@ public:
   NearestNeighbourClassifier(int k, std::uint64_t tie_seed);
 
   std::string name() const override;
+  std::string solver() const override { return "hazsim k-NN"; }
   std::string parameters_json() const override;
   void fit(const FeatureMatrix& features, std::span<const int> labels) override;
   std::vector<int> predict(const FeatureMatrix& features) const override;

@@ -28,10 +28,16 @@ struct LanguageTableRow {
   std::string model;
   DangerMetrics metrics;
   double seconds = 0; //!< wall time of this model's fit and prediction (models run concurrently)
+  std::string solver; //!< the library and method that fit it (Classifier::solver)
 };
 
+//! Who solves Table II's SVM-linear row unless asked otherwise: liblinear's -s 3 one-vs-one
+//! reproduces libsvm's row within 0.3 points in a fraction of the time (docs/data-formats.md).
+inline constexpr LinearSvmSolver kTableLinearSvmSolver = LinearSvmSolver::liblinear;
+
 //! Fits each of `models` (keys of table_model_names()) on the train tuples and evaluates it on the
-//! test tuples; models run as parallel tasks. Rows come back in the order of `models`.
+//! test tuples; models run as parallel tasks. Rows come back in the order of `models`. SVM-linear is
+//! solved by `settings.linear_svm_solver`.
 std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, const KeywordFeatures& features,
                                                      const LanguageTuples& tuples,
                                                      std::span<const std::string> models,
@@ -50,7 +56,7 @@ struct LanguageTable {
 //! The canonical JSON of everything that determines Table II: the layout, hazsim's version and the
 //! language code's revision, the dataset's and the word vectors' hashes, every model with its
 //! parameters, and the classifier settings that change results (the seed; not the speed-only SVM
-//! kernel cache), with libsvm's and liblinear's versions.
+//! kernel cache; the SVM-linear solver), with libsvm's and liblinear's versions.
 std::string language_table_inputs(const std::string& dataset_sha256, const std::string& embeddings_sha256,
                                   std::span<const std::string> models, const ClassifierSettings& settings);
 //! Its SHA-256: equal keys mean equal tables.
@@ -76,9 +82,9 @@ LanguageTableBuild measure_or_reuse_language_table(const Dataset& dataset, const
 
 //! `model,top1,rmse,off_by_1` with top-1 and off-by-1 in percent.
 std::string language_table_csv(std::span<const LanguageTableRow> rows);
-//! A Markdown table with the paper's numbers beside ours.
+//! A Markdown table with the paper's numbers beside ours and each row's solver.
 std::string language_table_markdown(std::span<const LanguageTableRow> rows);
-//! Aligned text for the terminal, the paper's numbers beside ours.
+//! Aligned text for the terminal, the paper's numbers beside ours, then each row's solver.
 std::string language_table_text(std::span<const LanguageTableRow> rows);
 
 } // namespace hazsim

@@ -1,6 +1,6 @@
 #pragma once
 //! \file language_table_file.hpp
-//! The measured Table II as a versioned HDF5 file (`hazsim-language-table`, version 1, layout in
+//! The measured Table II as a versioned HDF5 file (`hazsim-language-table`, version 2, layout in
 //! docs/data-formats.md): its rows, the tuple counts they were measured on and the provenance of
 //! the inputs, so that a later `hazsim perceive language --table` with the same inputs key prints
 //! it again instead of refitting eight classifiers. The one writer and reader of that file.
@@ -14,7 +14,7 @@
 namespace hazsim {
 
 inline constexpr std::string_view kLanguageTableFiletype = "hazsim-language-table";
-inline constexpr std::int64_t kLanguageTableVersion = 1;
+inline constexpr std::int64_t kLanguageTableVersion = 2; // 2: each row's solver
 
 //! Writes `table` to `path` atomically (nothing is left at `path` if writing fails).
 void save_language_table(const std::filesystem::path& path, const LanguageTable& table);

@@ -26,6 +26,7 @@ public:
   ~LogisticRegressionClassifier() override;
 
   std::string name() const override { return "LR"; }
+  std::string solver() const override { return "liblinear -s 0, one-vs-rest"; }
   std::string parameters_json() const override;
   void fit(const FeatureMatrix& features, std::span<const int> labels) override;
   std::vector<int> predict(const FeatureMatrix& features) const override;

@@ -52,6 +52,7 @@ public:
   ~SvmClassifier() override;
 
   std::string name() const override { return name_; }
+  std::string solver() const override { return "libsvm C-SVC, one-vs-one"; }
   std::string parameters_json() const override;
   void fit(const FeatureMatrix& features, std::span<const int> labels) override;
   std::vector<int> predict(const FeatureMatrix& features) const override;
