@@ -144,9 +144,15 @@ TEST(LinearSvm, SaveAndLoadGiveTheSameModel) {
   const FeatureMatrix queries = (features.array() + 0.3).matrix();
   EXPECT_EQ(loaded->predict(queries), model->predict(queries));
 
-  const h5::Node bad = file.create_group("bad");
-  model->save(bad);
-  bad.write<std::int32_t>("labels", std::vector<std::int32_t>{3, 1}); // overwrite: not ascending
+  const h5::Node bad = file.create_group("bad"); // levels not ascending
+  bad.set_attribute("name", "SVM-linear");
+  bad.set_attribute("solver", "liblinear");
+  bad.set_attribute("C", 1.0);
+  bad.set_attribute("tolerance", 0.1);
+  bad.set_attribute("bias", 1.0);
+  bad.set_attribute("seed", std::int64_t{1});
+  bad.write<std::int32_t>("labels", std::vector<std::int32_t>{3, 1});
+  bad.write("weights", std::vector<double>{1, 2}, {1, 2});
   EXPECT_THROW(load_classifier(bad), InputError);
 }
 
