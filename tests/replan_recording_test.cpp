@@ -58,14 +58,25 @@ struct SyntheticMissions {
       std::fill(beliefs.begin(), beliefs.end(), DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2});
       const int tau = 2 + mission % 2;
       planner.begin_mission(MissionStart{graph, static_cast<VertexIndex>(mission), tau, exits});
+      ++revision; // the mission's prior is news to whatever ran before
       for (std::uint64_t step = 0; step < 30; ++step) {
-        const auto changed = static_cast<VertexIndex>((mission * 17 + step * 5) % graph.vertex_count());
-        survival[changed] = 0.05 + 0.9 * std::fmod(0.37 * static_cast<double>(step + 1), 1.0);
-        beliefs[changed] = DangerPmf{survival[changed], 1 - survival[changed], 0, 0, 0};
-        revision += step % 3 == 0 ? 0 : 1; // some calls see nothing new
+        // As a mission: a belief changes (and with it the revision) on most calls, and the first
+        // call of a mission counts every vertex as changed.
+        std::vector<VertexIndex> changed;
+        if (step % 3 != 1) {
+          const auto v = static_cast<VertexIndex>((mission * 17 + step * 5) % graph.vertex_count());
+          survival[v] = 0.05 + 0.9 * std::fmod(0.37 * static_cast<double>(step + 1), 1.0);
+          beliefs[v] = DangerPmf{survival[v], 1 - survival[v], 0, 0, 0};
+          changed.push_back(v);
+          ++revision;
+        }
         RandomStream random(1, RandomPurpose::planner, static_cast<std::uint64_t>(mission), step);
-        const PlanningQuery query{graph, static_cast<VertexIndex>((mission + step) % graph.vertex_count()), beliefs,
-                                  survival, revision, tau, exits, step, random};
+        const PlanningQuery query{graph,    static_cast<VertexIndex>((mission + step) % graph.vertex_count()),
+                                  beliefs,  survival,
+                                  revision, tau,
+                                  exits,    step,
+                                  random,   changed,
+                                  step == 0};
         ask(planner.next_vertex(query), query);
       }
     }
@@ -110,6 +121,10 @@ TEST(ReplanRecording, ARiskAwarePlannerAnswersAReplayAsItAnsweredTheMissions) {
   RiskAwarePlanner fresh;
   const ReplayOutcome outcome = replay_calls(recording, missions.graph, fresh, 1);
   EXPECT_EQ(outcome.answers, answers);
+  // The incremental planner starts each mission from the last one's search (a warm start); a full
+  // search per replan must answer the same.
+  RiskAwarePlanner full(RiskAwarePlanner::kDefaultEpsilon, SearchMode::full);
+  EXPECT_EQ(replay_calls(recording, missions.graph, full, 1).answers, answers);
   // A prefix replays the first calls only.
   EXPECT_EQ(replay_calls(recording, missions.graph, fresh, 1, 10).answers.size(), 10u);
 }

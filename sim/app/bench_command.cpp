@@ -103,11 +103,16 @@ void run_replan_bench(const ReplanBenchOptions& options) {
   spec.map_toml = "[map]\nfile = \"map.json\"";
   spec.start_toml = map.start_toml;
   // Missions large enough to replan often, small enough to record quickly on a 10^6-vertex map.
-  spec.runs = options.runs > 0 ? options.runs : (vertices > 100000 ? 2 : vertices > 1000 ? 20 : 100);
-  // Estimates from the real perception caches when `make experiment` has made them.
-  const bool have_caches = std::filesystem::exists(paths::default_language_cache()) &&
-                           std::filesystem::exists(paths::default_vision_cache());
-  if (have_caches) spec.modalities = {"oracle", "VL-3", "VL-10"};
+  spec.runs = options.runs > 0 ? options.runs : (vertices > 100000 ? 5 : vertices > 1000 ? 20 : 100);
+  // Sensing modalities, so that beliefs change as the team walks (oracle and full-knowledge know
+  // everything from the start and never replan on news): vision needs only its cache, which
+  // `hazsim perceive vision` makes in seconds; VL-3 and VL-10 when the language cache exists too.
+  if (!std::filesystem::exists(paths::default_vision_cache())) {
+    throw UsageError(fmt::format("bench replan: no vision cache at {}: run `hazsim perceive vision` first "
+                                 "(or make experiment)", paths::default_vision_cache().string()));
+  }
+  spec.modalities = {"vision"};
+  if (std::filesystem::exists(paths::default_language_cache())) spec.modalities = {"vision", "VL-3", "VL-10"};
   write_file_atomically(scratch.path() / "scenario.toml", replan_scenario_toml(map.graph, spec));
 
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
@@ -116,7 +121,7 @@ void run_replan_bench(const ReplanBenchOptions& options) {
   const ReplanRecording recording = record_risk_aware_replans(experiment, registry, spec.runs);
   // The full search costs a whole search per call: on a large map it replays the first calls only.
   const std::size_t full_limit =
-      options.full_limit > 0 ? options.full_limit : std::max<std::size_t>(100, 200'000'000 / std::max<std::size_t>(vertices, 1));
+      options.full_limit > 0 ? options.full_limit : std::max<std::size_t>(100, 100'000'000 / std::max<std::size_t>(vertices, 1));
   const ReplanComparison result = compare_replan_searches(recording, experiment.graph(), registry,
                                                           experiment.scenario().planners.front().parameters,
                                                           experiment.scenario().seed, full_limit);
@@ -125,7 +130,7 @@ void run_replan_bench(const ReplanBenchOptions& options) {
         {"map", map.name}, {"vertices", vertices}, {"replans", result.compared},
         {"full_ns", result.full_ns}, {"incremental_ns", result.incremental_ns}, {"ratio", result.ratio},
         {"agreement", result.agreement}, {"touched_mean", result.touched_mean},
-        {"recorded_replans", result.replans}, {"missions", result.missions},
+        {"new_beliefs", result.new_beliefs}, {"recorded_replans", result.replans}, {"missions", result.missions},
         {"recorded_agreement", result.recorded_agreement}, {"modalities", spec.modalities}};
     fmt::print("{}\n", document.dump());
     return;
@@ -134,7 +139,8 @@ void run_replan_bench(const ReplanBenchOptions& options) {
              "(risk-aware, {}, tau {}; {} runs per cell)\n",
              map.name, vertices, result.replans, result.missions, fmt::join(spec.modalities, ", "),
              fmt::join(spec.taus, ", "), spec.runs);
-  fmt::print("  full search          {:12.0f} ns per replan (first {} replans)\n", result.full_ns, result.compared);
+  fmt::print("  full search          {:12.0f} ns per replan (first {} replans, {} with new beliefs)\n", result.full_ns,
+             result.compared, result.new_beliefs);
   fmt::print("  incremental search   {:12.0f} ns per replan (the same replans), {:.1f} vertices touched per replan\n",
              result.incremental_ns, result.touched_mean);
   fmt::print("  ratio {:.1f}x, agreement {:.6f} (same successor on {} of {}); incremental vs recorded {:.6f}\n",
@@ -157,9 +163,9 @@ void add_bench_command(CLI::App& app) {
   replan->add_flag("--school", options->school, "the paper's school (scenarios/iros22.toml's map and starts)");
   replan->add_option("--map", options->map, "a map file (missions start at the vertex farthest from every exit)");
   replan->add_option("--grid", options->grid, "a generated ROWSxCOLUMNS grid (missions start at its centre)");
-  replan->add_option("--runs", options->runs, "runs per cell (default: 100, 20 above 10^3 vertices, 2 above 10^5)");
+  replan->add_option("--runs", options->runs, "runs per cell (default: 100, 20 above 10^3 vertices, 5 above 10^5)");
   replan->add_option("--full-limit", options->full_limit,
-                     "replans posed to the full search (default: all up to 2e8 / vertices, at least 100)");
+                     "replans posed to the full search (default: all up to 1e8 / vertices, at least 100)");
   replan->add_flag("--json", options->json,
                    "one JSON line: map, vertices, replans, full_ns, incremental_ns, ratio, agreement, touched_mean, …");
   replan->callback([options] { run_replan_bench(*options); });

@@ -3,6 +3,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/engine/world.hpp"
+#include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
 #include <fmt/format.h>
@@ -50,7 +51,10 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   // Both searches are timed on the same calls (the first ones hold more mission starts, which are
   // whole searches for both); the incremental one then answers every call, for the agreement with
   // what was recorded.
+  const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(incremental.get());
+  const std::uint64_t expansions_before = risk_aware ? risk_aware->search_expansions() : 0;
   const ReplayOutcome by_incremental = replay_calls(recording, graph, *incremental, seed, full_limit);
+  const std::uint64_t expansions = risk_aware ? risk_aware->search_expansions() - expansions_before : 0;
   const ReplayOutcome every_call = by_incremental.answers.size() == comparison.replans
                                        ? by_incremental
                                        : replay_calls(recording, graph, *incremental, seed);
@@ -61,6 +65,9 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   std::size_t same = 0;
   for (std::size_t i = 0; i < comparison.compared; ++i) {
     same += by_full.answers[i] == by_incremental.answers[i] ? 1 : 0;
+    const RecordedCall& call = recording.calls()[i];
+    comparison.new_beliefs +=
+        call.starts_mission || i == 0 || call.belief_revision != recording.calls()[i - 1].belief_revision ? 1 : 0;
   }
   std::size_t as_recorded = 0;
   for (std::size_t i = 0; i < comparison.replans; ++i) {
@@ -71,6 +78,7 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   comparison.incremental_ns = by_incremental.seconds * 1e9 / count(comparison.compared);
   comparison.ratio = comparison.incremental_ns > 0 ? comparison.full_ns / comparison.incremental_ns : 0;
   comparison.agreement = count(same) / count(comparison.compared);
+  comparison.touched_mean = static_cast<double>(expansions) / count(comparison.compared);
   comparison.recorded_agreement = count(as_recorded) / count(comparison.replans);
   return comparison;
 }
@@ -116,7 +124,7 @@ std::string replan_scenario_toml(const Graph& graph, const ReplanScenarioSpec& s
   std::string burning, intact;
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     if (graph.vertex(v).exit) continue; // the exits stay intact
-    std::string& list = v % 3 == 1 ? burning : intact;
+    std::string& list = v % 10 == 1 ? burning : intact;
     list += fmt::format("{}{}", list.empty() ? "" : ", ", graph.vertex(v).id);
   }
   std::string text = fmt::format("name = \"replan-bench\"\nseed = 1\nruns = {}\ntaus = [{}]\n", spec.runs,

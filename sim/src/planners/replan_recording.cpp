@@ -66,20 +66,25 @@ ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph,
   std::vector<DangerPmf> belief(recording.vertex_count());
   ReplayOutcome outcome;
   outcome.answers.reserve(count);
+  std::vector<VertexIndex> changed;
   std::size_t applied = 0;
   const auto began = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < count; ++i) {
     const RecordedCall& call = calls[i];
+    changed.clear();
     for (; applied < call.changes_end; ++applied) {
       survival[changes[applied].vertex] = changes[applied].survival;
       belief[changes[applied].vertex] = changes[applied].belief;
+      changed.push_back(changes[applied].vertex);
     }
     if (call.starts_mission) {
       planner.begin_mission(MissionStart{graph, call.mission_start, call.tau, recording.exits()});
     }
     RandomStream random(seed, RandomPurpose::planner, call.random_key);
+    // What changed since the previous call is what changed since the mission's previous query,
+    // except at a mission's first, where everything counts as changed (as in a mission).
     const PlanningQuery query{graph, call.current, belief, survival, call.belief_revision, call.tau,
-                              recording.exits(), call.step, random};
+                              recording.exits(), call.step, random, changed, call.starts_mission};
     outcome.answers.push_back(planner.next_vertex(query));
   }
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();

@@ -35,14 +35,51 @@ void RiskAwarePlanner::search_fully(const PlanningQuery& query) {
   }
 }
 
+bool RiskAwarePlanner::same_map_as_searched(const PlanningQuery& query) const {
+  // The search keeps the graph by address: another object, even with the same content, starts over.
+  if (incremental_.graph() != &query.graph || weighed_arcs_.size() != query.graph.arc_count() ||
+      !std::equal(query.exits.begin(), query.exits.end(), weighed_exits_.begin(), weighed_exits_.end())) {
+    return false;
+  }
+  for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
+    if (weighed_arcs_[a].first != query.graph.arc(a).source || weighed_arcs_[a].second != query.graph.arc(a).target) {
+      return false;
+    }
+  }
+  return true;
+}
+
 void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
-  if (!searched_ || (query.all_changed && query.belief_revision != searched_revision_)) {
+  // Within a mission the map cannot change; at its first query it is compared with the last one's.
+  const bool same_map = (searched_ || same_map_as_searched(query)) && weighed_survival_.size() == query.survival.size();
+  if (!same_map) {
+    // The first mission on this map: every weight, and a search that settles lazily from the exits.
+    weighed_survival_.assign(query.survival.begin(), query.survival.end());
     entry_cost_.resize(query.survival.size());
     std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
                    [this](double s) { return weight(s); });
     incremental_.reset(query.graph, entry_cost_, query.exits);
-  } else if (!query.all_changed) {
+    weighed_arcs_.resize(query.graph.arc_count());
+    for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
+      weighed_arcs_[a] = {query.graph.arc(a).source, query.graph.arc(a).target};
+    }
+    weighed_exits_.assign(query.exits.begin(), query.exits.end());
+  } else if (query.all_changed) {
+    // A new mission (or a caller that does not say what changed): the labels the last search
+    // settled stay valid except where a survival differs — a comparison per vertex, a logarithm
+    // and a repair only for those. The labels are the unique fixed point of the weights, so the
+    // answers are the same as after a reset, whichever missions this planner ran before.
+    if (!searched_ || query.belief_revision != searched_revision_) {
+      for (std::size_t v = 0; v < weighed_survival_.size(); ++v) {
+        if (query.survival[v] != weighed_survival_[v]) {
+          weighed_survival_[v] = query.survival[v];
+          incremental_.set_entry_cost(static_cast<VertexIndex>(v), weight(query.survival[v]));
+        }
+      }
+    }
+  } else {
     for (VertexIndex v : query.changed) { // only these logarithms are new
+      weighed_survival_[v] = query.survival[v];
       incremental_.set_entry_cost(v, weight(query.survival[v]));
     }
   }

@@ -28,6 +28,7 @@ struct ReplanComparison {
   std::size_t replans = 0;       //!< calls recorded
   std::size_t missions = 0;
   std::size_t compared = 0;      //!< calls posed to both searches (the first `full_limit`)
+  std::size_t new_beliefs = 0;   //!< compared calls that start a mission or see a new belief revision
   double full_ns = 0;            //!< per call, from-scratch search (over the compared calls)
   double incremental_ns = 0;     //!< per call, incremental search (over the same calls)
   double ratio = 0;              //!< full_ns / incremental_ns
@@ -52,13 +53,13 @@ struct ReplanScenarioSpec {
   std::string map_toml;         //!< the `[map]` section (with its sub-tables) naming the map
   std::string start_toml;       //!< e.g. "start = [15, 21]"; empty: the vertex farthest from every exit
   std::string exits_toml;       //!< e.g. "exits = [1, 54]"; empty: the map's own exits
-  std::vector<std::string> modalities = {"oracle"}; //!< of the risk-aware planner
+  std::vector<std::string> modalities = {"vision"}; //!< of the risk-aware planner
   std::uint64_t runs = 50;
   std::vector<int> taus = {2, 3};
 };
 
-//! A scenario for `spec` on `graph` (the map the section names, as loaded): every third vertex
-//! (index ≡ 1 mod 3) shows a burning room, the others an intact interior, so that beliefs change as
+//! A scenario for `spec` on `graph` (the map the section names, as loaded): every tenth vertex
+//! (index ≡ 1 mod 10) shows a burning room, the others an intact interior, so that beliefs change as
 //! the team observes and the safest path bends; one risk-aware planner with spec's modalities.
 std::string replan_scenario_toml(const Graph& graph, const ReplanScenarioSpec& spec);
 

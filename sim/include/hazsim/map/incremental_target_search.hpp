@@ -56,6 +56,9 @@ public:
   //! The target v's best path ends at: v itself at a target, else the target of its best successor.
   VertexIndex target(VertexIndex v);
 
+  //! The graph of the last reset (nullptr before the first).
+  const Graph* graph() const { return graph_; }
+
   //! Vertices expanded (taken off the queue) since the last reset: the work done.
   std::uint64_t expansions() const { return expansions_; }
 

@@ -21,6 +21,7 @@
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace hazsim {
@@ -44,6 +45,10 @@ public:
   //! The weight of entering a vertex whose estimated survival is ŝ: −log clamp(ŝ, ε, 1), never negative.
   double weight(double survival) const;
 
+  //! Vertices the incremental search has expanded since it last started over (its work; 0 in full
+  //! mode). It starts over only when the map changes, so across a sweep's missions this grows.
+  std::uint64_t search_expansions() const { return incremental_.expansions(); }
+
 private:
   void search_fully(const PlanningQuery& query);
   void search_incrementally(const PlanningQuery& query);
@@ -55,6 +60,15 @@ private:
   // Settling more vertices to explain a decision changes no answer (the labels' fixed point is
   // unique), so explain() may do it although it is const.
   mutable IncrementalTargetSearch incremental_;
+  // The survival every weight of the incremental search was computed from. A mission starts from
+  // the previous mission's search, repaired where these differ (a warm start: the first search of
+  // a mission is shared with the runs before it on this planner, not redone).
+  std::vector<double> weighed_survival_;
+  // The map that search is on, by content (a new Graph may reuse an old one's address): its arcs
+  // as (source, target) and its exits, compared once per mission.
+  std::vector<std::pair<VertexIndex, VertexIndex>> weighed_arcs_;
+  std::vector<VertexIndex> weighed_exits_;
+  bool same_map_as_searched(const PlanningQuery& query) const;
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
