@@ -4,6 +4,8 @@
 
 #include "hazsim/language/one_vs_one_vote.hpp"
 
+#include "liblinear_input.hpp"
+
 #include <linear.h>
 #include <nlohmann/json.hpp>
 
@@ -15,28 +17,6 @@
 #include <stdexcept>
 
 namespace hazsim {
-namespace {
-
-void print_nothing(const char*) {}
-
-void silence_liblinear() {
-  static std::once_flag once; // liblinear's print hook is process-wide; set it once
-  std::call_once(once, [] { set_print_string_function(&print_nothing); });
-}
-
-// liblinear's sparse format with the bias feature (index dimensions + 1) before the terminator.
-void append_nodes(std::vector<feature_node>& nodes, const double* row, Eigen::Index dimensions, double bias) {
-  for (Eigen::Index j = 0; j < dimensions; ++j) {
-    if (row[j] != 0.0) {
-      nodes.push_back(feature_node{static_cast<int>(j + 1), row[j]});
-    }
-  }
-  nodes.push_back(feature_node{static_cast<int>(dimensions + 1), bias});
-  nodes.push_back(feature_node{-1, 0.0});
-}
-
-} // namespace
-
 // One weight vector (dimensions + 1, the bias last) per pair, signed so that a positive decision
 // value means the pair's lower level; `views` are the binary liblinear models predict_values reads.
 struct LinearSvmClassifier::Model {
@@ -126,7 +106,7 @@ void LinearSvmClassifier::fit(const FeatureMatrix& features, std::span<const int
       class_start.push_back(position);
     }
     begin.push_back(nodes.size());
-    append_nodes(nodes, features.data() + static_cast<Eigen::Index>(order[position]) * features.cols(),
+    append_liblinear_nodes(nodes, features.data() + static_cast<Eigen::Index>(order[position]) * features.cols(),
                  features.cols(), parameters_.bias);
   }
   if (m->classes.size() < 2) {
@@ -190,7 +170,7 @@ std::vector<int> LinearSvmClassifier::predict(const FeatureMatrix& features) con
   std::vector<feature_node> nodes;
   for (Eigen::Index r = 0; r < features.rows(); ++r) { // 10 dot products per row: not worth threads
     nodes.clear();
-    append_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
+    append_liblinear_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
     levels[static_cast<std::size_t>(r)] = one_vs_one_vote(m.classes, m.decisions(nodes.data()));
   }
   return levels;
@@ -202,7 +182,7 @@ std::vector<double> LinearSvmClassifier::decision_values(std::span<const double>
     throw std::invalid_argument(name_ + ": feature vector of the wrong length");
   }
   std::vector<feature_node> nodes;
-  append_nodes(nodes, features.data(), m.dimensions, parameters_.bias);
+  append_liblinear_nodes(nodes, features.data(), m.dimensions, parameters_.bias);
   return m.decisions(nodes.data());
 }
 

@@ -2,6 +2,8 @@
 
 #include "hazsim/core/parallel_tasks.hpp"
 
+#include "liblinear_input.hpp"
+
 #include <linear.h>
 #include <nlohmann/json.hpp>
 
@@ -12,28 +14,6 @@
 #include <stdexcept>
 
 namespace hazsim {
-namespace {
-
-void print_nothing(const char*) {}
-
-void silence_liblinear() {
-  static std::once_flag once; // liblinear's print hook is process-wide; set it once
-  std::call_once(once, [] { set_print_string_function(&print_nothing); });
-}
-
-// liblinear's sparse format with the bias feature (index dimensions + 1) before the terminator.
-void append_nodes(std::vector<feature_node>& nodes, const double* row, Eigen::Index dimensions, double bias) {
-  for (Eigen::Index j = 0; j < dimensions; ++j) {
-    if (row[j] != 0.0) {
-      nodes.push_back(feature_node{static_cast<int>(j + 1), row[j]});
-    }
-  }
-  nodes.push_back(feature_node{static_cast<int>(dimensions + 1), bias});
-  nodes.push_back(feature_node{-1, 0.0});
-}
-
-} // namespace
-
 // A liblinear model whose memory hazsim owns; `view` is what liblinear's predict functions read.
 struct LogisticRegressionClassifier::Model {
   int dimensions = 0;
@@ -97,7 +77,7 @@ void LogisticRegressionClassifier::fit(const FeatureMatrix& features, std::span<
       throw std::invalid_argument("LR fit: label outside 1..5");
     }
     begin.push_back(nodes.size());
-    append_nodes(nodes, features.data() + static_cast<Eigen::Index>(r) * features.cols(), features.cols(),
+    append_liblinear_nodes(nodes, features.data() + static_cast<Eigen::Index>(r) * features.cols(), features.cols(),
                  parameters_.bias);
     y.push_back(labels[r]);
   }
@@ -136,7 +116,7 @@ std::vector<int> LogisticRegressionClassifier::predict(const FeatureMatrix& feat
   std::vector<feature_node> nodes;
   for (Eigen::Index r = 0; r < features.rows(); ++r) { // a dot product per class: not worth threads
     nodes.clear();
-    append_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
+    append_liblinear_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
     levels[static_cast<std::size_t>(r)] = static_cast<int>(::predict(&m.view, nodes.data()));
   }
   return levels;
@@ -152,7 +132,7 @@ std::vector<DangerPmf> LogisticRegressionClassifier::predict_probabilities(const
   std::vector<double> by_class(m.label.size());
   for (Eigen::Index r = 0; r < features.rows(); ++r) {
     nodes.clear();
-    append_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
+    append_liblinear_nodes(nodes, features.data() + r * features.cols(), features.cols(), parameters_.bias);
     predict_probability(&m.view, nodes.data(), by_class.data());
     DangerPmf pmf{};
     for (std::size_t c = 0; c < m.label.size(); ++c) {
