@@ -130,6 +130,7 @@ void run_replan_bench(const ReplanBenchOptions& options) {
         {"map", map.name}, {"vertices", vertices}, {"replans", result.compared},
         {"full_ns", result.full_ns}, {"incremental_ns", result.incremental_ns}, {"ratio", result.ratio},
         {"agreement", result.agreement}, {"touched_mean", result.touched_mean},
+        {"incremental_all_ns", result.incremental_all_ns}, {"ratio_all", result.ratio_all},
         {"new_beliefs", result.new_beliefs}, {"recorded_replans", result.replans}, {"missions", result.missions},
         {"recorded_agreement", result.recorded_agreement}, {"modalities", spec.modalities}};
     fmt::print("{}\n", document.dump());
@@ -143,6 +144,11 @@ void run_replan_bench(const ReplanBenchOptions& options) {
              result.compared, result.new_beliefs);
   fmt::print("  incremental search   {:12.0f} ns per replan (the same replans), {:.1f} vertices touched per replan\n",
              result.incremental_ns, result.touched_mean);
+  if (result.compared < result.replans) {
+    fmt::print("  incremental search   {:12.0f} ns per replan over all {} replans (ratio {:.1f}x: its first searches\n"
+               "                       spread over every replan, as in a sweep)\n",
+               result.incremental_all_ns, result.replans, result.ratio_all);
+  }
   fmt::print("  ratio {:.1f}x, agreement {:.6f} (same successor on {} of {}); incremental vs recorded {:.6f}\n",
              result.ratio, result.agreement, static_cast<std::size_t>(result.agreement * static_cast<double>(result.compared) + 0.5),
              result.compared, result.recorded_agreement);

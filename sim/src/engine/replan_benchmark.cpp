@@ -77,6 +77,8 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   comparison.full_ns = by_full.seconds * 1e9 / count(comparison.compared);
   comparison.incremental_ns = by_incremental.seconds * 1e9 / count(comparison.compared);
   comparison.ratio = comparison.incremental_ns > 0 ? comparison.full_ns / comparison.incremental_ns : 0;
+  comparison.incremental_all_ns = every_call.seconds * 1e9 / count(comparison.replans);
+  comparison.ratio_all = comparison.incremental_all_ns > 0 ? comparison.full_ns / comparison.incremental_all_ns : 0;
   comparison.agreement = count(same) / count(comparison.compared);
   comparison.touched_mean = static_cast<double>(expansions) / count(comparison.compared);
   comparison.recorded_agreement = count(as_recorded) / count(comparison.replans);

@@ -32,6 +32,10 @@ struct ReplanComparison {
   double full_ns = 0;            //!< per call, from-scratch search (over the compared calls)
   double incremental_ns = 0;     //!< per call, incremental search (over the same calls)
   double ratio = 0;              //!< full_ns / incremental_ns
+  //! The incremental search over every recorded call (its first searches spread over all of them,
+  //! as in a sweep); the full search costs a whole search per call, so full_ns stands for it there.
+  double incremental_all_ns = 0;
+  double ratio_all = 0;          //!< full_ns / incremental_all_ns
   double agreement = 0;          //!< share of compared calls where both answered the same vertex
   double recorded_agreement = 0; //!< share of all calls where the incremental search answered as recorded
   double touched_mean = 0;       //!< vertices the incremental search re-settled per call (compared calls)
