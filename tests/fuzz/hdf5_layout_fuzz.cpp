@@ -63,6 +63,8 @@ void write_language_cache(const fs::path& path) {
   cache.kind = {KeywordKind::single_word, KeywordKind::out_of_vocabulary, KeywordKind::multi_word};
   cache.prediction = {5, 0, 2};
   cache.probabilities = {DangerPmf{0, 0, 0, 0.25, 0.75}, DangerPmf{}, DangerPmf{0.1, 0.6, 0.1, 0.1, 0.1}};
+  cache.cv_prediction = {4, 0, 2}; // out-of-fold estimates (cache version 2), 0 where none
+  cache.cv_fold = {1, -1, 0};
   cache.likelihood = tiny_likelihood();
   cache.model = "SVM-rbf";
   cache.model_parameters = "{}";
