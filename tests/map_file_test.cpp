@@ -28,16 +28,8 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::TempDir;
 using testing::write_text;
+using testing::input_error_message;
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
 
 // Everything a map carries, links as a sorted set (a map's meaning does not depend on link order).
 using LinkTuple = std::tuple<std::string, std::string, bool, double>;
@@ -143,22 +135,22 @@ fs::path broken_copy(const TempDir& dir, const std::string& dataset, const std::
 TEST(MapFile, RefusesBadFilesNamingTheDataset) {
   TempDir dir;
   const double nan = std::nan("");
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<double>(dir, "x", {0, 1, nan, 0, 1, 2})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<double>(dir, "x", {0, 1, nan, 0, 1, 2})); }),
               HasSubstr("/x: vertex '2' (entry 2) has a non-finite coordinate"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint64_t>(dir, "link_offsets", {0, 2, 1, 3, 4, 5, 7})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint64_t>(dir, "link_offsets", {0, 2, 1, 3, 4, 5, 7})); }),
               HasSubstr("/link_offsets: not monotone: entry 2 (1) is below entry 1 (2)"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {1, 3, 2, 4, 9, 4, 5})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {1, 3, 2, 4, 9, 4, 5})); }),
               HasSubstr("/link_targets: entry 4 is vertex 9, out of range (the map has 6)"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {1, 3, 2, 4, 2, 4, 5})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {1, 3, 2, 4, 2, 4, 5})); }),
               HasSubstr("/link_targets: entry 4 is a self-loop at vertex '2'"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {3, 1, 2, 4, 5, 4, 5})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint32_t>(dir, "link_targets", {3, 1, 2, 4, 5, 4, 5})); }),
               HasSubstr("not strictly increasing"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::int64_t>(dir, "id", {0, 1, 2, 3, 1, 5})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::int64_t>(dir, "id", {0, 1, 2, 3, 1, 5})); }),
               HasSubstr("/id: duplicate vertex id '1'"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint8_t>(dir, "exit", {0, 2, 0, 0, 0, 0})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint8_t>(dir, "exit", {0, 2, 0, 0, 0, 0})); }),
               HasSubstr("/exit: entry 1 is 2, not 0 or 1"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<std::uint8_t>(dir, "exit", {0, 1})); }), HasSubstr("/exit: shape"));
-  EXPECT_THAT(error_of([&] { read_map_file(broken_copy<double>(dir, "link_length", {1, 1, -1, 1, 1, 1, 1})); }),
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint8_t>(dir, "exit", {0, 1})); }), HasSubstr("/exit: shape"));
+  EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<double>(dir, "link_length", {1, 1, -1, 1, 1, 1, 1})); }),
               HasSubstr("/link_length: entry 2 is a negative length -1"));
   // An undirected link given both ways is a duplicate.
   const Graph pair = parse_node_link(R"({"directed": true, "nodes": [{"id": 0}, {"id": 1}],
@@ -169,9 +161,9 @@ TEST(MapFile, RefusesBadFilesNamingTheDataset) {
     H5Adelete(root.id(), "directed");
     root.set_attribute("directed", std::int64_t{0});
   }
-  EXPECT_THAT(error_of([&] { read_map_file(dir / "pair.h5"); }), HasSubstr("duplicate link '1' – '0'"));
+  EXPECT_THAT(input_error_message([&] { read_map_file(dir / "pair.h5"); }), HasSubstr("duplicate link '1' – '0'"));
   write_text(dir / "text.h5", "not a map\n");
-  EXPECT_THAT(error_of([&] { read_map(dir / "text.h5"); }), HasSubstr("text.h5: not an HDF5 file"));
+  EXPECT_THAT(input_error_message([&] { read_map(dir / "text.h5"); }), HasSubstr("text.h5: not an HDF5 file"));
 }
 
 TEST(MapFile, ConvertCommandRoundTrips) {
@@ -193,7 +185,7 @@ TEST(MapFile, ConvertCommandRoundTrips) {
 // The builder's fast paths (ids that are indices, links in increasing order) give what its tables
 // give: the same errors at the same places, the same graphs.
 TEST(MapFile, FastPathsAgreeWithTables) {
-  const auto error = [](const std::string& text) { return error_of([&] { parse_node_link(text, "m.json"); }); };
+  const auto error = [](const std::string& text) { return input_error_message([&] { parse_node_link(text, "m.json"); }); };
   EXPECT_THAT(error(R"({"nodes": [{"id": 0}, {"id": 1}, {"id": 0}], "links": []})"),
               HasSubstr("nodes[2]: duplicate vertex id '0'"));
   EXPECT_THAT(error(R"({"nodes": [{"id": 0}, {"id": 1}, {"id": "01"}], "links": [{"source": "01", "target": 2}]})"),
@@ -214,7 +206,7 @@ TEST(MapFile, FastPathsAgreeWithTables) {
 // The streaming reader finds problems in the order a whole-document check does, whatever order
 // the members come in.
 TEST(MapFile, StreamingReaderKeepsTheOrderOfErrors) {
-  const auto error = [](const std::string& text) { return error_of([&] { parse_node_link(text, "m.json"); }); };
+  const auto error = [](const std::string& text) { return input_error_message([&] { parse_node_link(text, "m.json"); }); };
   // Links before nodes and "directed" last: still read.
   const Graph late = parse_node_link(R"({"links": [{"source": 1, "target": 2}], "nodes": [{"id": 1}, {"id": 2}],
       "directed": true})", "m.json");
@@ -234,9 +226,9 @@ TEST(MapFile, StreamingReaderKeepsTheOrderOfErrors) {
 TEST(MapFile, StreamsAFileLikeItsText) {
   TempDir dir;
   write_text(dir / "bad.json", "{\"nodes\": [{\"id\": 1}],\n \"links\": [NaN]}");
-  EXPECT_THAT(error_of([&] { read_map(dir / "bad.json"); }),
+  EXPECT_THAT(input_error_message([&] { read_map(dir / "bad.json"); }),
               HasSubstr("bad.json: line 2, column 12: non-finite number"));
-  EXPECT_THAT(error_of([&] { read_map(dir / "missing.json"); }), HasSubstr("missing.json: cannot open"));
+  EXPECT_THAT(input_error_message([&] { read_map(dir / "missing.json"); }), HasSubstr("missing.json: cannot open"));
 }
 
 // The JSON writer streams one element at a time, yet writes what nlohmann's dump(1) of the whole

@@ -21,19 +21,11 @@ namespace {
 using ::testing::HasSubstr;
 using testing::TempDir;
 using testing::write_text;
+using testing::input_error_message;
 
-std::string error_of(const std::function<void()>& action) {
-  try {
-    action();
-  } catch (const InputError& error) {
-    return error.what();
-  }
-  ADD_FAILURE() << "no InputError";
-  return "";
-}
 
 std::string node_link_error(const std::string& text) {
-  return error_of([&] { parse_node_link(text, "m.json"); });
+  return input_error_message([&] { parse_node_link(text, "m.json"); });
 }
 
 Graph diamond() { return parse_node_link(testing::diamond_map_json(), "diamond.json"); }
@@ -80,7 +72,7 @@ TEST(Graph, DirectedMapsKeepOneArcPerLink) {
                                           "links": [{"source": 1, "target": 2}]})",
                                         "m.json");
   const VertexIndex start = *one_way.find("2");
-  EXPECT_THAT(error_of([&] { require_reachable_exit(one_way, std::span(&start, 1), "m.json", "start"); }),
+  EXPECT_THAT(input_error_message([&] { require_reachable_exit(one_way, std::span(&start, 1), "m.json", "start"); }),
               HasSubstr("m.json: start: no exit is reachable from the start '2'"));
 }
 
@@ -187,7 +179,7 @@ struct AuthorsFiles {
   std::string read(const std::string& vertex_text, const std::string& edge_text) {
     write_text(vertices, vertex_text);
     write_text(edges, edge_text);
-    return error_of([&] { read_map(vertices); });
+    return input_error_message([&] { read_map(vertices); });
   }
 };
 
@@ -208,8 +200,8 @@ TEST(AuthorsFormat, ErrorsNameFileAndLine) {
               HasSubstr("line 4: duplicate edge id 1 (first on line 3)"));
   EXPECT_THAT(files.read(good_vertices, "title\nID v1 v2\n1 1 2\n2 2 1\n"), HasSubstr("line 4: duplicate link"));
   std::filesystem::remove(files.edges);
-  EXPECT_THAT(error_of([&] { read_map(files.vertices); }), HasSubstr("X_EGraph.txt: cannot open"));
-  EXPECT_THAT(error_of([&] { read_map(files.dir / "plain.txt"); }), HasSubstr("no 'VGraph'"));
+  EXPECT_THAT(input_error_message([&] { read_map(files.vertices); }), HasSubstr("X_EGraph.txt: cannot open"));
+  EXPECT_THAT(input_error_message([&] { read_map(files.dir / "plain.txt"); }), HasSubstr("no 'VGraph'"));
 }
 
 TEST(GraphStats, CountsComponentsAndDiameter) {

@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 
 #include <gmock/gmock.h>
@@ -10,6 +11,16 @@
 
 namespace hazsim::testing {
 namespace fs = std::filesystem;
+
+std::string input_error_message(const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
 
 TempDir::TempDir() {
   std::random_device entropy;

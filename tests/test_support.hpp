@@ -7,6 +7,7 @@
 #include "hazsim/core/subprocess.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,9 @@ const Dataset& real_dataset();
 const EmbeddingStore& real_embeddings();
 std::filesystem::path real_dataset_file();
 std::filesystem::path real_embedding_file();
+
+//! The message of the InputError that `action` throws; a test failure (and "") when it throws none.
+std::string input_error_message(const std::function<void()>& action);
 
 //! A copy of the first `bytes` bytes of a file: a truncated input.
 void truncate_copy(const std::filesystem::path& from, const std::filesystem::path& to, std::size_t bytes);

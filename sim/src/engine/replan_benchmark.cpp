@@ -17,11 +17,7 @@ namespace hazsim {
 ReplanRecording record_risk_aware_replans(const Experiment& experiment, const PlannerRegistry& registry,
                                           std::uint64_t runs) {
   const Graph& graph = experiment.graph();
-  std::vector<VertexIndex> exits;
-  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
-    if (graph.vertex(v).exit) exits.push_back(v);
-  }
-  ReplanRecording recording(graph.vertex_count(), exits);
+  ReplanRecording recording(graph.vertex_count(), graph.exits());
   MissionWorkspace workspace;
   World world;
   for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {
@@ -93,13 +89,8 @@ namespace {
 // exits over the reversed arcs); the lowest index among equals.
 VertexIndex farthest_from_exits(const Graph& graph) {
   std::vector<std::uint32_t> hops(graph.vertex_count(), std::numeric_limits<std::uint32_t>::max());
-  std::vector<VertexIndex> queue;
-  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
-    if (graph.vertex(v).exit) {
-      hops[v] = 0;
-      queue.push_back(v);
-    }
-  }
+  std::vector<VertexIndex> queue(graph.exits().begin(), graph.exits().end());
+  for (VertexIndex exit : queue) hops[exit] = 0;
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const VertexIndex w = queue[head];
     for (ArcIndex a : graph.in_arcs(w)) {
@@ -113,7 +104,7 @@ VertexIndex farthest_from_exits(const Graph& graph) {
   VertexIndex best = kNoVertex;
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     const bool reaches = hops[v] != std::numeric_limits<std::uint32_t>::max();
-    if (!graph.vertex(v).exit && reaches && (best == kNoVertex || hops[v] > hops[best])) best = v;
+    if (!graph.is_exit(v) && reaches && (best == kNoVertex || hops[v] > hops[best])) best = v;
   }
   if (best == kNoVertex) {
     throw UsageError("bench replan: no vertex of the map other than an exit can reach an exit");
@@ -125,7 +116,7 @@ VertexIndex farthest_from_exits(const Graph& graph) {
 std::string replan_scenario_toml(const Graph& graph, const ReplanScenarioSpec& spec) {
   std::string burning, intact;
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
-    if (graph.vertex(v).exit) continue; // the exits stay intact
+    if (graph.is_exit(v)) continue; // the exits stay intact
     std::string& list = v % 10 == 1 ? burning : intact;
     list += fmt::format("{}{}", list.empty() ? "" : ", ", graph.vertex(v).id);
   }
@@ -133,7 +124,6 @@ std::string replan_scenario_toml(const Graph& graph, const ReplanScenarioSpec& s
                                  fmt::join(spec.taus, ", "));
   text += spec.start_toml.empty() ? fmt::format("start = {}\n", graph.vertex(farthest_from_exits(graph)).id)
                                   : spec.start_toml + "\n";
-  if (!spec.exits_toml.empty()) text += spec.exits_toml + "\n";
   text += "\n" + spec.map_toml + "\n";
   if (!burning.empty()) {
     text += fmt::format("[[segments]]\nname = \"burning\"\nscenes = [\"TheFinalDestination/BurningRoom_111\"]\n"

@@ -56,7 +56,6 @@ namespace hazsim {
 struct ReplanScenarioSpec {
   std::string map_toml;         //!< the `[map]` section (with its sub-tables) naming the map
   std::string start_toml;       //!< e.g. "start = [15, 21]"; empty: the vertex farthest from every exit
-  std::string exits_toml;       //!< e.g. "exits = [1, 54]"; empty: the map's own exits
   std::vector<std::string> modalities = {"vision"}; //!< of the risk-aware planner
   std::uint64_t runs = 50;
   std::vector<int> taus = {2, 3};
