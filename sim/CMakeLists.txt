@@ -12,6 +12,10 @@ add_custom_target(hazsim_git_revision
 add_library(libhazsim SHARED ${HAZSIM_SOURCES} ${GIT_REVISION_FILE})
 add_library(hazsim::hazsim ALIAS libhazsim)
 add_dependencies(libhazsim hazsim_git_revision)
+# A shared library's exported functions may be replaced at load time (semantic interposition), so
+# GCC will not inline one into another within the library: small members such as the incremental
+# search's key() stayed calls. hazsim never interposes its own functions.
+target_compile_options(libhazsim PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
 set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR} LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The plug-in API: the headers a planner includes, i.e. planners/planner_registry.hpp with everything it
