@@ -9,6 +9,7 @@
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/engine/mission.hpp"
+#include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
@@ -52,12 +53,14 @@ std::string compare_vertex(const Graph& graph, const TargetSearch& full, Increme
 struct ReplayCounts {
   std::uint64_t replans = 0;
   std::uint64_t successor_changes = 0; // replans whose answer differed from the previous one at that vertex
+  std::uint64_t restores = 0;           // missions begun by rolling back to the checkpoint
 };
 
 // `replans` replans on `graph`: each changes the weights of 1–3 vertices (one in 40 changes a
 // tenth of the map), updates the incremental search, reruns the full one, and compares the
 // current vertex, its out-neighbours and its best successor (every vertex when `check_all`). The
-// team walks along best successors; at an exit or a dead end a new mission starts somewhere else.
+// team walks along best successors; at an exit or a dead end a new mission starts somewhere else,
+// from a fresh search, from the last checkpoint (restored) or from where the last one left off.
 ReplayCounts replay(const Graph& graph, std::uint64_t seed, std::uint64_t replans, bool check_all) {
   ReplayCounts counts;
   const std::size_t n = graph.vertex_count();
@@ -71,6 +74,7 @@ ReplayCounts replay(const Graph& graph, std::uint64_t seed, std::uint64_t replan
   incremental.reset(graph, weight, graph.exits());
   auto current = static_cast<VertexIndex>(random.below(n));
   std::vector<VertexIndex> changed;
+  std::vector<double> checkpoint_weight; // the weights at the checkpoint; empty when there is none
   for (std::uint64_t replan = 0; replan < replans; ++replan) {
     changed.clear();
     const std::uint64_t count = random.below(40) == 0 ? std::max<std::uint64_t>(1, n / 10) : 1 + random.below(3);
@@ -103,9 +107,21 @@ ReplayCounts replay(const Graph& graph, std::uint64_t seed, std::uint64_t replan
     }
     ++counts.replans;
     if (expected == kNoVertex || graph.is_exit(expected) || random.below(50) == 0) {
-      current = static_cast<VertexIndex>(random.below(n)); // a new mission: begin again lazily
-      if (random.below(2) == 0) {
+      // A new mission: begin again lazily, go back to the checkpoint, or go on; sometimes the
+      // state reached becomes the checkpoint.
+      current = static_cast<VertexIndex>(random.below(n));
+      const std::uint64_t how = random.below(3);
+      if (how == 0) {
         incremental.reset(graph, weight, graph.exits());
+        checkpoint_weight.clear();
+      } else if (how == 1 && !checkpoint_weight.empty()) {
+        incremental.restore();
+        weight = checkpoint_weight;
+        ++counts.restores;
+      }
+      if (random.below(3) == 0) {
+        incremental.checkpoint();
+        checkpoint_weight = weight;
       }
     } else {
       current = expected;
@@ -168,7 +184,9 @@ TEST(IncrementalTargetSearch, AgreesWithTheFullSearchOnTheSchool) {
       load_scenario(std::filesystem::path(HAZSIM_TEST_SOURCE_DIR) / ".." / "scenarios" / "iros22.toml",
                     PlannerRegistry::with_builtins())
           .graph;
-  EXPECT_EQ(replay(school, 5, 30000, true).replans, 30000u);
+  const ReplayCounts counts = replay(school, 5, 30000, true);
+  EXPECT_EQ(counts.replans, 30000u);
+  EXPECT_GT(counts.restores, 100u);
 }
 
 TEST(IncrementalTargetSearch, SettlesLazilyAndStartsOverOnReset) {
@@ -310,6 +328,35 @@ TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearch) {
     }
   }
   EXPECT_GT(decisions, 10000u);
+}
+
+// As in a sweep: one planner of each kind goes through every cell of a run before the next run,
+// so τ and the modality change at every mission; the incremental planner keeps one search per τ
+// and starts each mission by rolling it back to its checkpoint.
+TEST(IncrementalTargetSearch, OnePlannerThroughEveryCellAgreesWithTheFullSearch) {
+  const testing::SmallInputs inputs;
+  const PlannerRegistry registry = PlannerRegistry::with_builtins();
+  const auto loaded = load_experiment(inputs.write_scenario(fire_grid(inputs)), inputs.files, registry);
+  const Experiment& experiment = *loaded->experiment;
+  const std::size_t half = experiment.cells().size() / 2;
+  const auto planner_of = [&](std::size_t cell) {
+    return make_planner(registry, experiment.scenario().planners[experiment.cells()[cell].planner]);
+  };
+  const std::unique_ptr<Planner> full = planner_of(0);
+  const std::unique_ptr<Planner> incremental = planner_of(half);
+  World world;
+  MissionWorkspace workspace;
+  std::uint64_t missions = 0;
+  for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
+    sample_world(experiment, run, world);
+    for (std::size_t cell = 0; cell < half; ++cell) {
+      const MissionRecord expected = simulate_mission(experiment, cell, world, *full, workspace);
+      ASSERT_EQ(simulate_mission(experiment, half + cell, world, *incremental, workspace), expected)
+          << "cell " << cell << ", run " << run;
+      ++missions;
+    }
+  }
+  EXPECT_GT(missions, 1000u);
 }
 
 } // namespace

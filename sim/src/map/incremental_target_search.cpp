@@ -12,15 +12,12 @@ template <class Label> bool less(const Label& a, const Label& b) {
 }
 template <class Label> bool same(const Label& a, const Label& b) { return a.cost == b.cost && a.arcs == b.arcs; }
 
-// A min-heap on (key, vertex); the vertex only orders equal keys.
-struct Later {
-  template <class Entry> bool operator()(const Entry& a, const Entry& b) const {
-    if (!same(a.key, b.key)) {
-      return less(b.key, a.key);
-    }
-    return a.vertex > b.vertex;
-  }
-};
+constexpr std::uint32_t kNotQueued = std::numeric_limits<std::uint32_t>::max();
+
+// The queue's order: by key, then by vertex (which only orders equal keys).
+template <class Entry> bool before(const Entry& a, const Entry& b) {
+  return a.cost < b.cost || (a.cost == b.cost && (a.arcs < b.arcs || (a.arcs == b.arcs && a.vertex < b.vertex)));
+}
 } // namespace
 
 void IncrementalTargetSearch::reset(const Graph& graph, std::span<const double> entry_cost,
@@ -32,11 +29,15 @@ void IncrementalTargetSearch::reset(const Graph& graph, std::span<const double> 
   rhs_.assign(n, Label{kUnreachable, kNoArcs});
   is_target_.assign(n, 0);
   heap_.clear();
+  slot_.assign(n, kNotQueued);
+  noting_ = false;
+  saved_.clear();
+  checkpoint_heap_.clear();
+  is_saved_.assign(n, 0);
   expansions_ = 0;
   for (VertexIndex target : targets) {
     is_target_[target] = 1;
-    rhs_[target] = Label{0, 0};
-    push(target);
+    set_rhs(target, Label{0, 0});
   }
 }
 
@@ -65,32 +66,119 @@ IncrementalTargetSearch::Label IncrementalTargetSearch::best_offer(VertexIndex u
   return best;
 }
 
-void IncrementalTargetSearch::push(VertexIndex u) {
-  heap_.push_back(Entry{key(u), u});
-  std::push_heap(heap_.begin(), heap_.end(), Later{});
+void IncrementalTargetSearch::place(std::size_t slot, Entry entry) {
+  heap_[slot] = entry;
+  slot_[entry.vertex] = static_cast<std::uint32_t>(slot);
 }
 
-// Every inconsistent vertex keeps a live entry at its current key, so a new one is needed only
-// when it turns inconsistent or its key moves.
-void IncrementalTargetSearch::set_rhs(VertexIndex u, Label rhs) {
-  const bool was_consistent = consistent(u);
-  const Label before = key(u);
-  rhs_[u] = rhs;
-  if (!consistent(u) && (was_consistent || !same(key(u), before))) {
-    push(u);
-  }
-}
-
-bool IncrementalTargetSearch::drop_stale_top() {
-  while (!heap_.empty()) {
-    const Entry& top = heap_.front();
-    if (!consistent(top.vertex) && same(top.key, key(top.vertex))) {
-      return true;
+void IncrementalTargetSearch::sift_up(std::size_t slot, Entry entry) {
+  while (slot > 0) {
+    const std::size_t parent = (slot - 1) / 2;
+    if (!before(entry, heap_[parent])) {
+      break;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    heap_.pop_back();
+    place(slot, heap_[parent]);
+    slot = parent;
   }
-  return false;
+  place(slot, entry);
+}
+
+void IncrementalTargetSearch::sift_down(std::size_t slot, Entry entry) {
+  const std::size_t size = heap_.size();
+  while (true) {
+    std::size_t child = 2 * slot + 1;
+    if (child >= size) {
+      break;
+    }
+    if (child + 1 < size && before(heap_[child + 1], heap_[child])) {
+      ++child;
+    }
+    if (!before(heap_[child], entry)) {
+      break;
+    }
+    place(slot, heap_[child]);
+    slot = child;
+  }
+  place(slot, entry);
+}
+
+void IncrementalTargetSearch::remove_slot(std::size_t slot) {
+  slot_[heap_[slot].vertex] = kNotQueued;
+  const Entry last = heap_.back();
+  heap_.pop_back();
+  if (slot < heap_.size()) {
+    // The last entry fills the hole and moves whichever way its key says.
+    if (slot > 0 && before(last, heap_[(slot - 1) / 2])) {
+      sift_up(slot, last);
+    } else {
+      sift_down(slot, last);
+    }
+  }
+}
+
+// After u's g or rhs changed: queued at its new key while inconsistent, out of the queue otherwise.
+void IncrementalTargetSearch::requeue(VertexIndex u) {
+  const std::uint32_t slot = slot_[u];
+  if (consistent(u)) {
+    if (slot != kNotQueued) {
+      remove_slot(slot);
+    }
+    return;
+  }
+  const Label label = key(u);
+  const Entry entry{label.cost, label.arcs, u};
+  if (slot == kNotQueued) {
+    heap_.push_back(entry);
+    sift_up(heap_.size() - 1, entry);
+  } else if (slot > 0 && before(entry, heap_[(slot - 1) / 2])) {
+    sift_up(slot, entry);
+  } else {
+    sift_down(slot, entry);
+  }
+}
+
+void IncrementalTargetSearch::note(VertexIndex v) {
+  if (noting_ && !is_saved_[v]) {
+    is_saved_[v] = 1;
+    saved_.push_back(Saved{v, entry_cost_[v], g_[v], rhs_[v]});
+  }
+}
+
+void IncrementalTargetSearch::checkpoint() {
+  for (const Saved& saved : saved_) {
+    is_saved_[saved.vertex] = 0;
+  }
+  saved_.clear();
+  checkpoint_heap_ = heap_;
+  noting_ = true;
+}
+
+void IncrementalTargetSearch::restore() {
+  if (!noting_) {
+    return;
+  }
+  for (const Saved& saved : saved_) {
+    entry_cost_[saved.vertex] = saved.entry_cost;
+    g_[saved.vertex] = saved.g;
+    rhs_[saved.vertex] = saved.rhs;
+    is_saved_[saved.vertex] = 0;
+  }
+  saved_.clear();
+  // Every label is the checkpoint's again, so the checkpoint's queue is right again, as it was laid
+  // out; only the slots of the vertices queued now or then need rewriting.
+  for (const Entry& entry : heap_) {
+    slot_[entry.vertex] = kNotQueued;
+  }
+  heap_ = checkpoint_heap_;
+  for (std::size_t slot = 0; slot < heap_.size(); ++slot) {
+    slot_[heap_[slot].vertex] = static_cast<std::uint32_t>(slot);
+  }
+}
+
+void IncrementalTargetSearch::set_rhs(VertexIndex u, Label rhs) {
+  note(u);
+  rhs_[u] = rhs;
+  requeue(u);
 }
 
 void IncrementalTargetSearch::set_entry_cost(VertexIndex w, double cost) {
@@ -98,6 +186,7 @@ void IncrementalTargetSearch::set_entry_cost(VertexIndex w, double cost) {
   if (old == cost) {
     return;
   }
+  note(w);
   entry_cost_[w] = cost;
   const Label settled = g_[w];
   if (settled.cost == kUnreachable) {
@@ -119,14 +208,14 @@ void IncrementalTargetSearch::set_entry_cost(VertexIndex w, double cost) {
 }
 
 void IncrementalTargetSearch::settle(VertexIndex v) {
-  while (drop_stale_top()) {
-    if (consistent(v) && !less(heap_.front().key, key(v))) {
+  while (!heap_.empty()) {
+    if (consistent(v) && !less(heap_.front().key(), key(v))) {
       return;
     }
-    std::pop_heap(heap_.begin(), heap_.end(), Later{});
-    const VertexIndex u = heap_.back().vertex;
-    heap_.pop_back();
+    const VertexIndex u = heap_.front().vertex;
+    remove_slot(0);
     ++expansions_;
+    note(u);
     if (less(rhs_[u], g_[u])) {
       // Over-consistent: its label is final; tell the vertices with an arc into it.
       g_[u] = rhs_[u];
@@ -148,9 +237,7 @@ void IncrementalTargetSearch::settle(VertexIndex v) {
           set_rhs(p, best_offer(p));
         }
       }
-      if (!consistent(u)) {
-        push(u);
-      }
+      requeue(u);
     }
   }
 }

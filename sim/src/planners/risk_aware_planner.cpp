@@ -36,8 +36,8 @@ void RiskAwarePlanner::search_fully(const PlanningQuery& query) {
 }
 
 bool RiskAwarePlanner::same_map_as_searched(const PlanningQuery& query) const {
-  // The search keeps the graph by address: another object, even with the same content, starts over.
-  if (incremental_.graph() != &query.graph || weighed_arcs_.size() != query.graph.arc_count() ||
+  // The searches keep the graph by address: another object, even with the same content, starts over.
+  if (weighed_graph_ != &query.graph || weighed_arcs_.size() != query.graph.arc_count() ||
       !std::equal(query.exits.begin(), query.exits.end(), weighed_exits_.begin(), weighed_exits_.end())) {
     return false;
   }
@@ -49,42 +49,82 @@ bool RiskAwarePlanner::same_map_as_searched(const PlanningQuery& query) const {
   return true;
 }
 
-void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
-  // Within a mission the map cannot change; at its first query it is compared with the last one's.
-  const bool same_map = (searched_ || same_map_as_searched(query)) && weighed_survival_.size() == query.survival.size();
-  if (!same_map) {
-    // The first mission on this map: every weight, and a search that settles lazily from the exits.
-    weighed_survival_.assign(query.survival.begin(), query.survival.end());
-    entry_cost_.resize(query.survival.size());
-    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
-                   [this](double s) { return weight(s); });
-    incremental_.reset(query.graph, entry_cost_, query.exits);
+RiskAwarePlanner::SearchSlot& RiskAwarePlanner::slot_for(const PlanningQuery& query) {
+  if (!same_map_as_searched(query)) {
+    slots_.clear(); // another map: every slot's search is for the old one
+    weighed_graph_ = &query.graph;
     weighed_arcs_.resize(query.graph.arc_count());
     for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
       weighed_arcs_[a] = {query.graph.arc(a).source, query.graph.arc(a).target};
     }
     weighed_exits_.assign(query.exits.begin(), query.exits.end());
+  }
+  for (SearchSlot& slot : slots_) {
+    if (slot.tau == query.tau) {
+      return slot;
+    }
+  }
+  slots_.emplace_back();
+  slots_.back().tau = query.tau;
+  return slots_.back();
+}
+
+// A slot's first query: every weight, and a search that settles lazily from the exits.
+void RiskAwarePlanner::start_slot(SearchSlot& slot, const PlanningQuery& query) {
+  slot.weighed_survival.assign(query.survival.begin(), query.survival.end());
+  entry_cost_.resize(query.survival.size());
+  std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
+                 [this](double s) { return weight(s); });
+  slot.search.reset(query.graph, entry_cost_, query.exits);
+  slot.checkpoint_survival.clear();
+}
+
+void RiskAwarePlanner::reweigh(SearchSlot& slot, VertexIndex v, double survival) {
+  slot.weighed_survival[v] = survival;
+  slot.search.set_entry_cost(v, weight(survival)); // only these logarithms are new
+}
+
+void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
+  if (!searched_) {
+    // A mission's first query. The labels are the unique fixed point of the weights, so a search
+    // rolled back and repaired answers as a fresh one would, whichever missions came before.
+    slot_ = &slot_for(query);
+    SearchSlot& slot = *slot_;
+    if (slot.checkpoint_survival.empty()) {
+      start_slot(slot, query); // new, or its first answer never came
+    } else {
+      slot.search.restore();
+      slot.weighed_survival = slot.checkpoint_survival;
+      for (std::size_t v = 0; v < slot.weighed_survival.size(); ++v) {
+        if (query.survival[v] != slot.weighed_survival[v]) {
+          reweigh(slot, static_cast<VertexIndex>(v), query.survival[v]);
+        }
+      }
+    }
   } else if (query.all_changed) {
-    // A new mission (or a caller that does not say what changed): the labels the last search
-    // settled stay valid except where a survival differs — a comparison per vertex, a logarithm
-    // and a repair only for those. The labels are the unique fixed point of the weights, so the
-    // answers are the same as after a reset, whichever missions this planner ran before.
-    if (!searched_ || query.belief_revision != searched_revision_) {
-      for (std::size_t v = 0; v < weighed_survival_.size(); ++v) {
-        if (query.survival[v] != weighed_survival_[v]) {
-          weighed_survival_[v] = query.survival[v];
-          incremental_.set_entry_cost(static_cast<VertexIndex>(v), weight(query.survival[v]));
+    // A caller that does not say what changed: compare every survival, as at a mission's start.
+    if (query.belief_revision != searched_revision_) {
+      for (std::size_t v = 0; v < slot_->weighed_survival.size(); ++v) {
+        if (query.survival[v] != slot_->weighed_survival[v]) {
+          reweigh(*slot_, static_cast<VertexIndex>(v), query.survival[v]);
         }
       }
     }
   } else {
-    for (VertexIndex v : query.changed) { // only these logarithms are new
-      weighed_survival_[v] = query.survival[v];
-      incremental_.set_entry_cost(v, weight(query.survival[v]));
+    for (VertexIndex v : query.changed) {
+      reweigh(*slot_, v, query.survival[v]);
     }
   }
   searched_revision_ = query.belief_revision;
   searched_ = true;
+}
+
+std::uint64_t RiskAwarePlanner::search_expansions() const {
+  std::uint64_t expansions = 0;
+  for (const SearchSlot& slot : slots_) {
+    expansions += slot.search.expansions();
+  }
+  return expansions;
 }
 
 VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
@@ -93,7 +133,13 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
     return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
   }
   search_incrementally(query);
-  return incremental_.best_successor(query.current);
+  const VertexIndex next = slot_->search.best_successor(query.current);
+  if (slot_->checkpoint_survival.empty()) {
+    // The slot's first answer, with all it settled, is what later missions at this τ start from.
+    slot_->search.checkpoint();
+    slot_->checkpoint_survival = slot_->weighed_survival;
+  }
+  return next;
 }
 
 std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery& query) const {
@@ -104,9 +150,8 @@ std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery
       if (search_.cost(w) != kUnreachable) {
         candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
       }
-    } else if (incremental_.cost(w) != kUnreachable) {
-      candidates.push_back({w, incremental_.entry_cost(w), incremental_.cost(w), incremental_.arcs(w) + 1,
-                            incremental_.target(w)});
+    } else if (IncrementalTargetSearch& search = slot_->search; search.cost(w) != kUnreachable) {
+      candidates.push_back({w, search.entry_cost(w), search.cost(w), search.arcs(w) + 1, search.target(w)});
     }
   }
   return explain_cheapest(std::move(candidates));

@@ -59,6 +59,15 @@ public:
   //! The graph of the last reset (nullptr before the first).
   const Graph* graph() const { return graph_; }
 
+  //! Makes the present state the one restore() returns to, and starts noting what changes.
+  void checkpoint();
+  //! Returns to the state of the last checkpoint() exactly — entry costs, labels and queue — in
+  //! time proportional to the vertices changed since (each is noted once, with its old values)
+  //! and to the queue's length, not to the map. Every mission of a sweep cell starts from the same beliefs, so rolling back
+  //! to the state after the cell's first search replaces a repair of the last mission's changes.
+  //! Nothing happens before the first checkpoint().
+  void restore();
+
   //! Vertices expanded (taken off the queue) since the last reset: the work done.
   std::uint64_t expansions() const { return expansions_; }
 
@@ -67,24 +76,47 @@ private:
     double cost;
     std::uint32_t arcs;
   };
+  // A queued vertex at its key (cost, arcs), in 16 bytes: the vertex fills the label's padding.
   struct Entry {
-    Label key;
+    double cost;
+    std::uint32_t arcs;
     VertexIndex vertex;
+    Label key() const { return Label{cost, arcs}; }
   };
 
   Label key(VertexIndex v) const;
   bool consistent(VertexIndex v) const;
   Label best_offer(VertexIndex u) const;
   void set_rhs(VertexIndex u, Label rhs);
-  void push(VertexIndex u);
-  bool drop_stale_top();
+  void requeue(VertexIndex u);
+  void place(std::size_t slot, Entry entry);
+  void sift_up(std::size_t slot, Entry entry);
+  void sift_down(std::size_t slot, Entry entry);
+  void remove_slot(std::size_t slot);
+  void note(VertexIndex v);
 
   const Graph* graph_ = nullptr;
   std::vector<double> entry_cost_;
   std::vector<Label> g_;
   std::vector<Label> rhs_;
   std::vector<std::uint8_t> is_target_;
-  std::vector<Entry> heap_; // lazy deletion: an entry is live while its vertex is inconsistent at that key
+  // An indexed binary min-heap on (key, vertex) holding exactly the inconsistent vertices, each
+  // once at its current key; slot_[v] is v's position in it (kNotQueued when v is consistent).
+  // Removing and re-keying in place keeps the queue as small as the repair, across any number of
+  // missions (a lazy-deletion heap kept every stale entry whose key was never reached).
+  std::vector<Entry> heap_;
+  std::vector<std::uint32_t> slot_;
+  std::vector<Entry> checkpoint_heap_; // the queue at the checkpoint, which restore() puts back
+  // What restore() needs: each vertex changed since the checkpoint, once, with its values then.
+  struct Saved {
+    VertexIndex vertex;
+    double entry_cost;
+    Label g;
+    Label rhs;
+  };
+  bool noting_ = false;
+  std::vector<Saved> saved_;
+  std::vector<std::uint8_t> is_saved_;
   std::uint64_t expansions_ = 0;
 };
 

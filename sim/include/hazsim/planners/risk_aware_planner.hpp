@@ -11,9 +11,9 @@
 //! infinity; with the clamp each such vertex costs −log ε ≈ 13.8, so the planner still prefers
 //! crossing one deadly vertex to crossing two when nothing else is left. Ties: see path_search.hpp.
 //!
-//! Parameter `search`: "incremental" (the default) keeps one IncrementalTargetSearch per mission
-//! and, at each replan, recomputes the weights of the vertices the query lists as changed and
-//! settles only what the current vertex needs; "full" reruns TargetSearch over all weights when
+//! Parameter `search`: "incremental" (the default) keeps one IncrementalTargetSearch per τ across
+//! missions and, at each replan, recomputes the weights of the vertices the query lists as changed
+//! and settles only what the current vertex needs; "full" reruns TargetSearch over all weights when
 //! the belief revision changes (the reference). Both give the same decisions and explanations
 //! (tests/incremental_target_search_test.cpp).
 
@@ -45,9 +45,9 @@ public:
   //! The weight of entering a vertex whose estimated survival is ŝ: −log clamp(ŝ, ε, 1), never negative.
   double weight(double survival) const;
 
-  //! Vertices the incremental search has expanded since it last started over (its work; 0 in full
-  //! mode). It starts over only when the map changes, so across a sweep's missions this grows.
-  std::uint64_t search_expansions() const { return incremental_.expansions(); }
+  //! Vertices the incremental searches have expanded since they last started over (their work; 0
+  //! in full mode). They start over only when the map changes, so across a sweep this grows.
+  std::uint64_t search_expansions() const;
 
 private:
   void search_fully(const PlanningQuery& query);
@@ -57,18 +57,31 @@ private:
   SearchMode mode_;
   std::vector<double> entry_cost_; // full mode; the incremental search keeps its own
   TargetSearch search_;
+  // One incremental search per τ met on this map, each with the survival its weights were
+  // computed from. A slot's first query is searched and checkpointed; every later mission at that
+  // τ rolls the search back to the checkpoint and repairs only where its first beliefs differ from
+  // the checkpoint's — the first search shared by the runs of a cell (and by the cells of one τ),
+  // not redone per mission. The sweep runs every cell for one run before the next run, so one
+  // planner sees τ change at every mission: one slot per τ keeps each warm.
+  struct SearchSlot {
+    int tau = 0;
+    IncrementalTargetSearch search;
+    std::vector<double> weighed_survival;    // what every weight of `search` was computed from
+    std::vector<double> checkpoint_survival; // the same at the checkpoint (empty before it)
+  };
   // Settling more vertices to explain a decision changes no answer (the labels' fixed point is
   // unique), so explain() may do it although it is const.
-  mutable IncrementalTargetSearch incremental_;
-  // The survival every weight of the incremental search was computed from. A mission starts from
-  // the previous mission's search, repaired where these differ (a warm start: the first search of
-  // a mission is shared with the runs before it on this planner, not redone).
-  std::vector<double> weighed_survival_;
-  // The map that search is on, by content (a new Graph may reuse an old one's address): its arcs
+  mutable std::vector<SearchSlot> slots_;
+  SearchSlot* slot_ = nullptr; // the mission's slot, chosen at its first query
+  // The map the slots are on, by content (a new Graph may reuse an old one's address): its arcs
   // as (source, target) and its exits, compared once per mission.
   std::vector<std::pair<VertexIndex, VertexIndex>> weighed_arcs_;
   std::vector<VertexIndex> weighed_exits_;
+  const Graph* weighed_graph_ = nullptr;
   bool same_map_as_searched(const PlanningQuery& query) const;
+  SearchSlot& slot_for(const PlanningQuery& query);
+  void start_slot(SearchSlot& slot, const PlanningQuery& query);
+  void reweigh(SearchSlot& slot, VertexIndex v, double survival);
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
