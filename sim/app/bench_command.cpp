@@ -130,9 +130,12 @@ void run_replan_bench(const ReplanBenchOptions& options) {
         {"map", map.name}, {"vertices", vertices}, {"replans", result.compared},
         {"full_ns", result.full_ns}, {"incremental_ns", result.incremental_ns}, {"ratio", result.ratio},
         {"agreement", result.agreement}, {"touched_mean", result.touched_mean},
+        {"incremental_cold_ns", result.incremental_cold_ns}, {"ratio_cold", result.ratio_cold},
         {"incremental_all_ns", result.incremental_all_ns}, {"ratio_all", result.ratio_all},
+        {"first_search_ns", result.first_search_ns}, {"overhead_ns", result.overhead_ns},
         {"new_beliefs", result.new_beliefs}, {"recorded_replans", result.replans}, {"missions", result.missions},
-        {"recorded_agreement", result.recorded_agreement}, {"modalities", spec.modalities}};
+        {"recorded_agreement", result.recorded_agreement},
+        {"modalities", spec.modalities}};
     fmt::print("{}\n", document.dump());
     return;
   }
@@ -142,13 +145,16 @@ void run_replan_bench(const ReplanBenchOptions& options) {
              fmt::join(spec.taus, ", "), spec.runs);
   fmt::print("  full search          {:12.0f} ns per replan (first {} replans, {} with new beliefs)\n", result.full_ns,
              result.compared, result.new_beliefs);
-  fmt::print("  incremental search   {:12.0f} ns per replan (the same replans), {:.1f} vertices touched per replan\n",
-             result.incremental_ns, result.touched_mean);
+  fmt::print("  incremental search   {:12.0f} ns per replan (the same replans, each τ's first search shared as in a\n"
+             "                       sweep: {:.3f} ms, made once; each mission rolls back to it), {:.1f} vertices touched\n",
+             result.incremental_ns, result.first_search_ns / 1e6, result.touched_mean);
+  fmt::print("  incremental, cold    {:12.0f} ns per replan (the same replans, a fresh planner: ratio {:.1f}x)\n",
+             result.incremental_cold_ns, result.ratio_cold);
   if (result.compared < result.replans) {
-    fmt::print("  incremental search   {:12.0f} ns per replan over all {} replans (ratio {:.1f}x: its first searches\n"
-               "                       spread over every replan, as in a sweep)\n",
+    fmt::print("  incremental, cold    {:12.0f} ns per replan over all {} replans (ratio {:.1f}x)\n",
                result.incremental_all_ns, result.replans, result.ratio_all);
   }
+  fmt::print("  posing a replan alone {:11.0f} ns (no search; part of every figure above)\n", result.overhead_ns);
   fmt::print("  ratio {:.1f}x, agreement {:.6f} (same successor on {} of {}); incremental vs recorded {:.6f}\n",
              result.ratio, result.agreement, static_cast<std::size_t>(result.agreement * static_cast<double>(result.compared) + 0.5),
              result.compared, result.recorded_agreement);

@@ -33,34 +33,61 @@ ReplanRecording record_risk_aware_replans(const Experiment& experiment, const Pl
   return recording;
 }
 
+namespace {
+// Answers each call as recorded, searching nothing: what posing the calls costs by itself.
+class RecordedAnswers final : public Planner {
+public:
+  explicit RecordedAnswers(const ReplanRecording& recording) : recording_(recording) {}
+  VertexIndex next_vertex(const PlanningQuery& query) override {
+    (void)query;
+    return recording_.calls()[next_++].answer;
+  }
+
+private:
+  const ReplanRecording& recording_;
+  std::size_t next_ = 0;
+};
+} // namespace
+
 ReplanComparison compare_replan_searches(const ReplanRecording& recording, const Graph& graph,
                                          const PlannerRegistry& registry, PlannerParameters parameters,
                                          std::uint64_t seed, std::size_t full_limit) {
   ReplanComparison comparison;
   comparison.replans = recording.calls().size();
   comparison.missions = recording.missions();
-  parameters.set("search", std::string("incremental"));
-  const auto incremental = registry.create("risk-aware", registry.resolve("risk-aware", parameters));
-  parameters.set("search", std::string("full"));
-  const auto full = registry.create("risk-aware", registry.resolve("risk-aware", parameters));
+  const auto make = [&](const char* search) {
+    parameters.set("search", std::string(search));
+    return registry.create("risk-aware", registry.resolve("risk-aware", parameters));
+  };
+  const auto full = make("full");
+  const auto cold = make("incremental");
+  const auto warm = make("incremental");
+  const auto expansions = [](const Planner& planner) {
+    const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(&planner);
+    return risk_aware ? risk_aware->search_expansions() : 0;
+  };
   const ReplayOutcome by_full = replay_calls(recording, graph, *full, seed, full_limit);
-  // Both searches are timed on the same calls (the first ones hold more mission starts, which are
-  // whole searches for both); the incremental one then answers every call, for the agreement with
-  // what was recorded.
-  const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(incremental.get());
-  const std::uint64_t expansions_before = risk_aware ? risk_aware->search_expansions() : 0;
-  const ReplayOutcome by_incremental = replay_calls(recording, graph, *incremental, seed, full_limit);
-  const std::uint64_t expansions = risk_aware ? risk_aware->search_expansions() - expansions_before : 0;
-  const ReplayOutcome every_call = by_incremental.answers.size() == comparison.replans
-                                       ? by_incremental
-                                       : replay_calls(recording, graph, *incremental, seed);
+  // The incremental search cold: a fresh planner on the same calls, so its first search of each τ
+  // is among them.
+  const ReplayOutcome by_cold = replay_calls(recording, graph, *cold, seed, full_limit);
+  // Then as in a sweep after its first runs: a planner that has answered every recorded call
+  // (timed, as the incremental search over all of them), so each τ's first search is done and
+  // checkpointed, answers the same calls again, each mission rolling back to its checkpoint.
+  const ReplayOutcome every_call = replay_calls(recording, graph, *warm, seed);
+  const std::uint64_t expansions_before = expansions(*warm);
+  const ReplayOutcome by_warm = replay_calls(recording, graph, *warm, seed, full_limit);
+  const std::uint64_t expanded = expansions(*warm) - expansions_before;
+  const auto first_search = make("incremental");
+  comparison.first_search_ns = replay_calls(recording, graph, *first_search, seed, 1).seconds * 1e9;
+  RecordedAnswers recorded(recording);
+  const ReplayOutcome posed = replay_calls(recording, graph, recorded, seed, full_limit);
   comparison.compared = by_full.answers.size();
   if (comparison.compared == 0 || comparison.replans == 0) {
     return comparison;
   }
   std::size_t same = 0;
   for (std::size_t i = 0; i < comparison.compared; ++i) {
-    same += by_full.answers[i] == by_incremental.answers[i] ? 1 : 0;
+    same += by_full.answers[i] == by_cold.answers[i] && by_full.answers[i] == by_warm.answers[i] ? 1 : 0;
     const RecordedCall& call = recording.calls()[i];
     comparison.new_beliefs +=
         call.starts_mission || i == 0 || call.belief_revision != recording.calls()[i - 1].belief_revision ? 1 : 0;
@@ -69,15 +96,19 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   for (std::size_t i = 0; i < comparison.replans; ++i) {
     as_recorded += every_call.answers[i] == recording.calls()[i].answer ? 1 : 0;
   }
-  const auto count = [](std::size_t n) { return static_cast<double>(n); };
-  comparison.full_ns = by_full.seconds * 1e9 / count(comparison.compared);
-  comparison.incremental_ns = by_incremental.seconds * 1e9 / count(comparison.compared);
-  comparison.ratio = comparison.incremental_ns > 0 ? comparison.full_ns / comparison.incremental_ns : 0;
-  comparison.incremental_all_ns = every_call.seconds * 1e9 / count(comparison.replans);
-  comparison.ratio_all = comparison.incremental_all_ns > 0 ? comparison.full_ns / comparison.incremental_all_ns : 0;
-  comparison.agreement = count(same) / count(comparison.compared);
-  comparison.touched_mean = static_cast<double>(expansions) / count(comparison.compared);
-  comparison.recorded_agreement = count(as_recorded) / count(comparison.replans);
+  const auto per_call = [](double seconds, std::size_t calls) { return seconds * 1e9 / static_cast<double>(calls); };
+  const auto ratio = [&](double ns) { return ns > 0 ? comparison.full_ns / ns : 0; };
+  comparison.full_ns = per_call(by_full.seconds, comparison.compared);
+  comparison.incremental_ns = per_call(by_warm.seconds, comparison.compared);
+  comparison.ratio = ratio(comparison.incremental_ns);
+  comparison.incremental_cold_ns = per_call(by_cold.seconds, comparison.compared);
+  comparison.ratio_cold = ratio(comparison.incremental_cold_ns);
+  comparison.incremental_all_ns = per_call(every_call.seconds, comparison.replans);
+  comparison.ratio_all = ratio(comparison.incremental_all_ns);
+  comparison.overhead_ns = per_call(posed.seconds, comparison.compared);
+  comparison.agreement = static_cast<double>(same) / static_cast<double>(comparison.compared);
+  comparison.touched_mean = static_cast<double>(expanded) / static_cast<double>(comparison.compared);
+  comparison.recorded_agreement = static_cast<double>(as_recorded) / static_cast<double>(comparison.replans);
   return comparison;
 }
 

@@ -30,13 +30,24 @@ struct ReplanComparison {
   std::size_t compared = 0;      //!< calls posed to both searches (the first `full_limit`)
   std::size_t new_beliefs = 0;   //!< compared calls that start a mission or see a new belief revision
   double full_ns = 0;            //!< per call, from-scratch search (over the compared calls)
-  double incremental_ns = 0;     //!< per call, incremental search (over the same calls)
+  //! Per call, the incremental search as a sweep runs it once its first runs are done: every τ's
+  //! first search made and checkpointed (shared by the runs of a cell), each mission rolling back
+  //! to it (over the compared calls, posed to a planner that has answered every recorded call).
+  double incremental_ns = 0;
   double ratio = 0;              //!< full_ns / incremental_ns
-  //! The incremental search over every recorded call (its first searches spread over all of them,
-  //! as in a sweep); the full search costs a whole search per call, so full_ns stands for it there.
+  //! The same calls posed to a fresh incremental planner: its first search of each τ among them.
+  double incremental_cold_ns = 0;
+  double ratio_cold = 0;         //!< full_ns / incremental_cold_ns
+  //! A fresh incremental planner over every recorded call (its first searches spread over all of
+  //! them); the full search costs a whole search per call, so full_ns stands for it there.
   double incremental_all_ns = 0;
   double ratio_all = 0;          //!< full_ns / incremental_all_ns
-  double agreement = 0;          //!< share of compared calls where both answered the same vertex
+  double first_search_ns = 0;    //!< a fresh incremental planner's first call: its first search
+  //! Per call, posing it without any search (a planner that answers as recorded): the part of
+  //! full_ns and incremental_ns that is the replay itself (building the query, its random stream).
+  double overhead_ns = 0;
+  //! Share of compared calls where the full, the cold and the warm incremental search all answered alike.
+  double agreement = 0;
   double recorded_agreement = 0; //!< share of all calls where the incremental search answered as recorded
   double touched_mean = 0;       //!< vertices the incremental search re-settled per call (compared calls)
 };
