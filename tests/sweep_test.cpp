@@ -212,6 +212,56 @@ TEST_F(SweepTest, AFailedSweepLeavesNoResultsFile) {
   EXPECT_TRUE(std::filesystem::is_empty(inputs.dir / "failed"));
 }
 
+// Fails the missions of some runs, chosen by its random stream (keyed by run and step), so which
+// runs fail is fixed but unknown to the sweep.
+class SometimesFailingPlanner final : public Planner {
+public:
+  VertexIndex next_vertex(const PlanningQuery& query) override {
+    if (query.step == 0 && query.random.uniform() < 0.02) {
+      throw PlannerError("sometimes-failing: this run fails");
+    }
+    return query.graph.arc(query.graph.out_arcs(query.current).front()).target;
+  }
+};
+
+TEST_F(SweepTest, AFailureStopsAtTheSameBlockWithTheSameErrorOnAnyThreads) {
+  registry.add("sometimes-failing", "fails some runs", {},
+               [](const PlannerParameters&) { return std::make_unique<SometimesFailingPlanner>(); });
+  const auto loaded = load_experiment(
+      inputs.write_scenario(inputs.scenario_text("[[planners]]\nname = \"sometimes-failing\"\nmodalities = [\"no-sensor\"]\n")),
+      inputs.files, registry, 300);
+  const Experiment& experiment = *loaded->experiment;
+  std::uint64_t failing = 0; // the lowest run that fails
+  for (bool failed = false; !failed; failing += failed ? 0 : 1) {
+    ASSERT_LT(failing, 300u) << "no run fails: the test needs one";
+    for (std::size_t cell = 0; cell < experiment.cells().size() && !failed; ++cell) {
+      try {
+        replay_mission(experiment, registry, cell, failing);
+      } catch (const PlannerError&) {
+        failed = true;
+      }
+    }
+  }
+  ASSERT_GT(failing, 7u); // so that some blocks come before it
+  for (const auto& [threads, block_runs] : std::vector<std::pair<int, std::uint64_t>>{{1, 7}, {2, 7}, {2, 3}, {4, 5}}) {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
+    RecordingSink sink;
+    SweepOptions options;
+    options.sink = &sink;
+    options.block_runs = block_runs;
+    try {
+      run_sweep(experiment, registry, options);
+      ADD_FAILURE() << "the sweep did not fail";
+    } catch (const PlannerError& error) {
+      EXPECT_THAT(error.what(), HasSubstr("sometimes-failing: this run fails"));
+    }
+    // Every block that ends before the failing run is handed on, and none after.
+    EXPECT_EQ(sink.runs, failing / block_runs * block_runs) << threads << " threads, blocks of " << block_runs;
+  }
+}
+
 TEST(SweepBlocks, AboutTwentyBlocksBoundedInSize) {
   EXPECT_EQ(sweep_block_runs(1000, 0), 50u);
   EXPECT_EQ(sweep_block_runs(7, 0), 1u);

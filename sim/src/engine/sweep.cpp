@@ -8,10 +8,14 @@
 #include "hazsim/engine/world.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <exception>
+#include <limits>
 #include <memory>
+#include <mutex>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -80,16 +84,28 @@ int thread_count() {
 
 namespace {
 
-// One call of run_sweep: the shared state of its OpenMP team. Every thread runs run_blocks; the
-// `omp for` and `omp single` inside the member functions bind to that team.
+// One call of run_sweep: the shared state of its OpenMP team. Every thread runs run_all.
+//
+// Runs are taken one at a time, in increasing order, from one counter shared by the team; there is
+// no barrier at the end of a block. A run's records go to its block's buffer (two buffers: the
+// block being handed off and the next), the thread that finishes a block's last run hands that
+// block off once the blocks before it are handed off, and a thread that would start a block two
+// ahead of the last handed-off one waits for its buffer. So the threads stay busy across block
+// ends (a barrier per block left all but one idle while the slowest run of each block finished,
+// and while one thread handed the block off), and the sink still sees every block once, whole,
+// in run order: the outcome is the same bytes whatever the threads.
 class SweepRun {
 public:
   SweepRun(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options)
       : experiment_(experiment), registry_(registry), options_(options), cells_(experiment.cells().size()),
         runs_(experiment.scenario().runs), block_runs_(sweep_block_runs(runs_, options.block_runs)),
-        records_(block_runs_ * cells_), starts_(block_runs_) {
+        next_run_(options.first_run) {
     if (options.first_run > runs_ || (options.first_run > 0 && options.initial_totals.size() != cells_)) {
       throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+    }
+    for (BlockBuffer& buffer : buffers_) {
+      buffer.records.resize(block_runs_ * cells_);
+      buffer.starts.resize(block_runs_);
     }
     outcome_.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells_) : options.initial_totals;
     outcome_.runs_done = options.first_run;
@@ -98,7 +114,7 @@ public:
 
   SweepOutcome run() {
 #pragma omp parallel default(shared)
-    run_blocks();
+    run_all();
     if (failure_) {
       std::rethrow_exception(failure_);
     }
@@ -111,21 +127,64 @@ public:
   }
 
 private:
+  // A block's records while its runs are simulated, [offset · cells + cell], and how many are done.
+  struct BlockBuffer {
+    std::vector<MissionRecord> records;
+    std::vector<VertexIndex> starts;
+    std::atomic<std::uint64_t> finished{0};
+  };
+  static constexpr std::uint64_t kBuffers = 2;
+
+  std::uint64_t block_of(std::uint64_t run) const { return (run - options_.first_run) / block_runs_; }
+  std::uint64_t block_first(std::uint64_t block) const { return options_.first_run + block * block_runs_; }
+  std::uint64_t block_count(std::uint64_t block) const {
+    return std::min(block_runs_, runs_ - block_first(block));
+  }
+
   // Executed by every thread of the team.
-  void run_blocks() {
+  void run_all() {
     ThreadState state;
     make_planners(state);
 #pragma omp barrier
-    for (std::uint64_t first = options_.first_run; first < runs_ && !stop_; first += block_runs_) {
-      const std::uint64_t count = std::min(block_runs_, runs_ - first);
-#pragma omp for schedule(dynamic, 1)
-      for (std::int64_t offset = 0; offset < static_cast<std::int64_t>(count); ++offset) {
-        simulate_run(state, first, static_cast<std::size_t>(offset));
+    while (!stop_.load(std::memory_order_acquire)) {
+      const std::uint64_t run = next_run_.fetch_add(1, std::memory_order_relaxed);
+      if (run >= runs_) {
+        break;
       }
-#pragma omp single
-      hand_off_block(first, count);
-      // implicit barrier of `single`: every thread sees `stop_`
+      const std::uint64_t block = block_of(run);
+      // Its buffer is free once the block two before it is handed off.
+      if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) + kBuffers > block; })) {
+        break;
+      }
+      BlockBuffer& buffer = buffers_[block % kBuffers];
+      simulate_run(state, run, buffer, static_cast<std::size_t>(run - block_first(block)));
+      if (buffer.finished.fetch_add(1, std::memory_order_acq_rel) + 1 == block_count(block)) {
+        // The block's last run: hand it off after the blocks before it.
+        if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) == block; })) {
+          break;
+        }
+        hand_off_block(block, buffer);
+      }
     }
+  }
+
+  // Waits until `ready` or the sweep stops; false when it stopped. Almost always `ready` holds at
+  // once, so it is read first without the lock (handed_off_ and stop_ are atomic for that).
+  template <class Ready> bool wait_for(Ready ready) {
+    if (ready() && !stop_.load(std::memory_order_acquire)) {
+      return true;
+    }
+    std::unique_lock<std::mutex> lock(mutex_);
+    handed_off_changed_.wait(lock, [&] { return ready() || stop_.load(std::memory_order_relaxed); });
+    return !stop_.load(std::memory_order_relaxed);
+  }
+
+  void stop() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      stop_.store(true, std::memory_order_release);
+    }
+    handed_off_changed_.notify_all();
   }
 
   // Each thread's own planners; one that cannot be made counts as a failure of run 0.
@@ -140,25 +199,25 @@ private:
   }
 
   // One run in every cell, all in the same world.
-  void simulate_run(ThreadState& state, std::uint64_t first, std::size_t offset) {
-    const std::uint64_t run = first + offset;
+  void simulate_run(ThreadState& state, std::uint64_t run, BlockBuffer& buffer, std::size_t offset) {
     if (run >= failed_run_.load(std::memory_order_relaxed)) {
       return; // a failure is being reported; finish the block quickly
     }
     try {
       sample_world(experiment_, run, state.world);
-      starts_[offset] = state.world.start;
+      buffer.starts[offset] = state.world.start;
       for (std::size_t c = 0; c < cells_; ++c) {
         Planner& planner = *state.planners[experiment_.cells()[c].planner];
-        records_[offset * cells_ + c] = simulate_mission(experiment_, c, state.world, planner, state.workspace);
+        buffer.records[offset * cells_ + c] = simulate_mission(experiment_, c, state.world, planner, state.workspace);
       }
     } catch (...) {
       record_failure(run);
     }
   }
 
-  // The failure of the lowest run wins. Runs after a failed one are skipped, runs before it are
-  // not, so the same failure is reported whatever the threads.
+  // The failure of the lowest run wins. Runs are taken in increasing order and every run taken is
+  // finished, so when a block is complete every run before its end has been simulated: whether it
+  // saw a failure is known, and the same failure is reported whatever the threads.
   void record_failure(std::uint64_t run) {
 #pragma omp critical(hazsim_sweep_failure)
     if (!failure_ || run < failed_run_.load()) {
@@ -167,17 +226,20 @@ private:
     }
   }
 
-  // On one thread, in run order: the block's totals, the sink, progress, and the stop request.
-  void hand_off_block(std::uint64_t first, std::uint64_t count) {
-    if (failure_) {
-      stop_ = true;
+  // On one thread at a time, in block order: the block's totals, the sink, progress, and the stop
+  // request. A block at or after a failed run is not handed on, and the sweep stops there.
+  void hand_off_block(std::uint64_t index, BlockBuffer& buffer) {
+    const std::uint64_t first = block_first(index);
+    const std::uint64_t count = block_count(index);
+    if (failed_run_.load() < first + count) {
+      stop();
       return;
     }
     const RunBlock block{first,
                          count,
                          cells_,
-                         std::span<const MissionRecord>(records_.data(), count * cells_),
-                         std::span<const VertexIndex>(starts_.data(), count),
+                         std::span<const MissionRecord>(buffer.records.data(), count * cells_),
+                         std::span<const VertexIndex>(buffer.starts.data(), count),
                          std::span<const CellTotals>(outcome_.totals)};
     try {
       add_block_totals(experiment_, block, outcome_.totals);
@@ -189,15 +251,23 @@ private:
       if (options_.progress) {
         options_.progress(SweepProgress{first + count, runs_, elapsed()});
       }
-      // Checked only here, between blocks: what the sink holds is then a whole prefix of runs.
-      if (options_.stop_requested && options_.stop_requested->load() && outcome_.runs_done < runs_) {
-        outcome_.interrupted = true;
-        stop_ = true;
-      }
     } catch (...) {
-      failure_ = std::current_exception();
-      stop_ = true;
+      record_failure(first); // the sink's failure: nothing after this block's first run is kept
+      stop();
+      return;
     }
+    buffer.finished.store(0, std::memory_order_relaxed);
+    // Checked only here, between blocks: what the sink holds is then a whole prefix of runs.
+    if (options_.stop_requested && options_.stop_requested->load() && outcome_.runs_done < runs_) {
+      outcome_.interrupted = true;
+      stop();
+      return;
+    }
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      handed_off_.fetch_add(1, std::memory_order_release);
+    }
+    handed_off_changed_.notify_all();
   }
 
   double elapsed() const {
@@ -211,12 +281,16 @@ private:
   const std::size_t cells_;
   const std::uint64_t runs_;
   const std::uint64_t block_runs_;
-  SweepOutcome outcome_;
-  std::vector<MissionRecord> records_; // the current block, [offset · cells + cell]
-  std::vector<VertexIndex> starts_;
+  SweepOutcome outcome_; // written by the thread handing a block off, one at a time
+  std::array<BlockBuffer, kBuffers> buffers_;
+  std::atomic<std::uint64_t> next_run_;
+  // Changes of handed_off_ and stop_ are made under mutex_, so a waiting thread cannot miss one.
+  std::mutex mutex_;
+  std::condition_variable handed_off_changed_;
+  std::atomic<std::uint64_t> handed_off_{0}; // blocks handed off by this call
   std::exception_ptr failure_;
   std::atomic<std::uint64_t> failed_run_{std::numeric_limits<std::uint64_t>::max()};
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};
 };
 
 } // namespace
