@@ -27,7 +27,17 @@ if [ -f "$RESULTS/perception/language_cache.h5" ] && [ -f "$RESULTS/perception/v
     end=$EPOCHREALTIME
     awk -v a="$start" -v b="$end" 'BEGIN { printf "   wall time of the whole command: %.3f s\n", b - a }'
   done
-  rm -rf "$OUT"
+  echo "   the same sweep on 1 and on 2 threads, 7 times each (target: 2 threads ≥ 1.8× the speed of 1 on a quiet"
+  echo "   machine); the sweep's own time from its 'simulated' line, medians"
+  for threads in 1 2; do
+    for run in 1 2 3 4 5 6 7; do
+      rm -rf "$OUT"
+      "$BUILD/hazsim" sweep scenarios/iros22.toml --out "$OUT" --quiet --threads "$threads" | grep -oP '^simulated .* in \K[0-9.]+'
+    done | sort -g | sed -n 4p >"$OUT.median-$threads"
+  done
+  awk -v one="$(cat "$OUT.median-1")" -v two="$(cat "$OUT.median-2")" \
+    'BEGIN { printf "   1 thread %.3f s, 2 threads %.3f s: speed-up %.2f×\n", one, two, one / two }'
+  rm -rf "$OUT" "$OUT.median-1" "$OUT.median-2"
 else
   echo "   skipped: no perception caches in $RESULTS/perception (run make experiment first)"
 fi

@@ -10,6 +10,10 @@
 # binary hazsim-map file and as node-link JSON, each loaded alone (`map info --load-only`);
 # targets: under 3 s and 300 MB.
 #   LOAD_ROWS, LOAD_COLS   grid size for the loading measurement (LOAD_ROWS=0 skips it)
+# Then a sweep at that size: the binary grid, its western half burning, 100 runs × 2 cells
+# (risk-aware with no-sensor and VL-3, τ = 4, from the centre); target: 5 minutes on 2 cores
+# within 1 GiB. Needs the perception caches (make experiment); skipped without them.
+#   SWEEP6_RUNS            runs per cell (default 100)
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
@@ -70,4 +74,21 @@ if [ "$LOAD_ROWS" != 0 ]; then
     sed 's/^/      /' "$WORK/out"
   done
   printf '   file sizes: binary %s MB, JSON %s MB\n' "$(( $(stat -c %s "$WORK/load.h5") / 1000000 ))" "$(( $(stat -c %s "$WORK/load.json") / 1000000 ))"
+
+  SWEEP6_RUNS=${SWEEP6_RUNS:-100}
+  echo "== A sweep on the ${LOAD_ROWS} × ${LOAD_COLS} grid: ${SWEEP6_RUNS} runs × 2 cells (targets: 5 minutes, 1 GiB)"
+  if [ ${#caches[@]} -gt 0 ]; then
+    centre6=$(( (LOAD_ROWS / 2) * LOAD_COLS + LOAD_COLS / 2 ))
+    {
+      printf 'name = "grid-sweep"\nseed = 1\nruns = %s\ntaus = [4]\nstart = %s\n\n[map]\nfile = "load.h5"\n\n' "$SWEEP6_RUNS" "$centre6"
+      printf '[[segments]]\nname = "west, burning"\nscenes = ["TheFinalDestination/BurningRoom_111"]\nvertices = ['
+      awk -v rows="$LOAD_ROWS" -v cols="$LOAD_COLS" 'BEGIN { sep = ""; for (r = 0; r < rows; ++r) for (c = 0; c < cols / 2 - 1; ++c) { printf "%s%d", sep, r * cols + c; sep = ", " } }'
+      printf ']\n\n[[segments]]\nname = "the rest"\nvertices = "remaining"\nscenes = ["Titanic/FancyInterior_59"]\n\n'
+      printf '[[planners]]\nname = "risk-aware"\nmodalities = ["no-sensor", "VL-3"]\n'
+    } >"$WORK/sweep6.toml"
+    measured "sweep (${SWEEP6_RUNS} runs per cell)" "$BUILD/hazsim" sweep "$WORK/sweep6.toml" --out "$WORK/results6" --quiet "${caches[@]}"
+    grep '^simulated' "$WORK/out" | sed 's/^/   /'
+  else
+    echo "   skipped: no perception caches in $RESULTS/perception (run make experiment first)"
+  fi
 fi
