@@ -232,49 +232,10 @@ TEST(TargetSearch, TheTargetFollowsTheBestSuccessor) {
   EXPECT_EQ(incremental.target(s), *graph.find("x"));
 }
 
-// A 12 × 12 grid of the small synthetic dataset's scenes, fire on about a fifth of the vertices.
+// The fire grid with the risk-aware planner twice, searching in full and incrementally.
 std::string fire_grid(const testing::SmallInputs& inputs) {
-  const GridSpec spec{12, 12, 1.0};
-  const Graph grid = grid_map(spec);
-  std::string nodes;
-  std::string links;
-  std::string calm;
-  std::string fire;
-  RandomStream random(3, RandomPurpose::test);
-  for (VertexIndex v = 0; v < grid.vertex_count(); ++v) {
-    nodes += fmt::format("{}{{\"id\": \"v{}\", \"x\": {}, \"y\": {}, \"exit\": {}}}", v ? ", " : "", v,
-                         grid.vertex(v).x, grid.vertex(v).y, grid.is_exit(v) ? "true" : "false");
-    const bool burning = v != grid_centre(spec) && random.below(5) == 0;
-    std::string& segment = burning ? fire : calm;
-    segment += fmt::format("{}\"v{}\"", segment.empty() ? "" : ", ", v);
-  }
-  for (const Link& link : grid.links()) {
-    links += fmt::format("{}{{\"source\": \"v{}\", \"target\": \"v{}\"}}", links.empty() ? "" : ", ", link.source,
-                         link.target);
-  }
-  testing::write_text(inputs.dir / "grid.json",
-             fmt::format(R"({{"directed": false, "multigraph": false, "graph": {{}}, "nodes": [{}], "links": [{}]}})",
-                         nodes, links));
   const std::string modalities = R"(["no-sensor", "vision", "L-2", "VL-2", "full-knowledge", "oracle"])";
-  return fmt::format(R"(name = "fire-grid"
-seed = 11
-runs = 150
-taus = [2, 3, 4]
-start = "v{}"
-
-[map]
-file = "grid.json"
-
-[[segments]]
-name = "calm"
-vertices = [{}]
-scenes = ["Calm/Room_1"]
-
-[[segments]]
-name = "fire"
-vertices = [{}]
-scenes = ["Fire/Hall_2"]
-
+  return testing::fire_grid_scenario(inputs, fmt::format(R"(
 [[planners]]
 name = "risk-aware"
 label = "full"
@@ -286,7 +247,7 @@ name = "risk-aware"
 label = "incremental"
 modalities = {}
 )",
-                     grid_centre(spec), calm, fire, modalities, modalities);
+                                                         modalities, modalities));
 }
 
 TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearch) {

@@ -4,6 +4,8 @@
 // over them, all written into a TempDir. Header-only (the test CMakeLists globs *_test.cpp).
 
 #include "hazsim/data/dataset.hpp"
+#include "hazsim/core/rng.hpp"
+#include "hazsim/map/map_generators.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
@@ -164,5 +166,52 @@ name = "shortest-path"
 modalities = ["no-sensor"]
 )";
 };
+
+// A 12 × 12 grid (map/map_generators.hpp: exits in the middle of each outer wall) of the small
+// dataset's scenes, fire on about a fifth of the vertices, missions from the centre, with the
+// given [[planners]] tables. Writes grid.json into the inputs' directory.
+inline std::string fire_grid_scenario(const SmallInputs& inputs, const std::string& planners) {
+  const GridSpec spec{12, 12, 1.0};
+  const Graph grid = grid_map(spec);
+  std::string nodes;
+  std::string links;
+  std::string calm;
+  std::string fire;
+  RandomStream random(3, RandomPurpose::test);
+  for (VertexIndex v = 0; v < grid.vertex_count(); ++v) {
+    nodes += fmt::format("{}{{\"id\": \"v{}\", \"x\": {}, \"y\": {}, \"exit\": {}}}", v ? ", " : "", v,
+                         grid.vertex(v).x, grid.vertex(v).y, grid.is_exit(v) ? "true" : "false");
+    const bool burning = v != grid_centre(spec) && random.below(5) == 0;
+    std::string& segment = burning ? fire : calm;
+    segment += fmt::format("{}\"v{}\"", segment.empty() ? "" : ", ", v);
+  }
+  for (const Link& link : grid.links()) {
+    links += fmt::format("{}{{\"source\": \"v{}\", \"target\": \"v{}\"}}", links.empty() ? "" : ", ", link.source,
+                         link.target);
+  }
+  write_text(inputs.dir / "grid.json",
+             fmt::format(R"({{"directed": false, "multigraph": false, "graph": {{}}, "nodes": [{}], "links": [{}]}})",
+                         nodes, links));
+  return fmt::format(R"(name = "fire-grid"
+seed = 11
+runs = 150
+taus = [2, 3, 4]
+start = "v{}"
+
+[map]
+file = "grid.json"
+
+[[segments]]
+name = "calm"
+vertices = [{}]
+scenes = ["Calm/Room_1"]
+
+[[segments]]
+name = "fire"
+vertices = [{}]
+scenes = ["Fire/Hall_2"]
+{})",
+                     grid_centre(spec), calm, fire, planners);
+}
 
 } // namespace hazsim::testing

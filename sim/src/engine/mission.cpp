@@ -36,14 +36,18 @@ public:
              MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
       : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
         cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
-        planner_(planner), work_(workspace), trace_(trace) {}
+        planner_(planner), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()) {}
 
   MissionRecord run() {
     initialise_beliefs();
     work_.events.clear();
     record_.final_vertex = world_.start;
     current_ = world_.start;
-    guarded("begin_mission", [&] { planner_.begin_mission(MissionStart{graph_, world_.start, cell_.tau, graph_.exits()}); });
+    const Scenario& scenario = experiment_.scenario();
+    const MissionStart start{graph_,         world_.start,          cell_.tau,
+                             graph_.exits(), modality_name_,        world_.run,
+                             scenario.sensing_range, model_.fusion().prior, scenario.step_cap};
+    guarded("begin_mission", [&] { planner_.begin_mission(start); });
     work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
     while (!finished_) {
       handle(work_.events.next());
@@ -133,6 +137,7 @@ private:
     record_.final_vertex = event.vertex;
     finished_ = true;
     log(event, std::string(mission_end_name(end)));
+    guarded("end_mission", [&] { planner_.end_mission(MissionOutcome{end, record_.steps, record_.final_vertex}); });
   }
 
   void handle(const Event& event) {
@@ -240,9 +245,24 @@ private:
     // The changes since the last query are handed over; new ones collect from here on.
     std::swap(work_.changed, work_.queried_changed);
     work_.changed.clear();
-    const PlanningQuery query{graph_,        event.vertex,  work_.belief,  work_.survival,
-                              belief_revision_, cell_.tau,  graph_.exits(), record_.steps,
-                              random,        work_.queried_changed, !queried_};
+    const Scenario& scenario = experiment_.scenario();
+    const PlanningQuery query{graph_,
+                              event.vertex,
+                              work_.belief,
+                              work_.survival,
+                              belief_revision_,
+                              cell_.tau,
+                              graph_.exits(),
+                              record_.steps,
+                              random,
+                              work_.queried_changed,
+                              !queried_,
+                              work_.observed,
+                              modality_name_,
+                              world_.run,
+                              scenario.sensing_range,
+                              model_.fusion().prior,
+                              scenario.step_cap - record_.steps};
     queried_ = true;
     VertexIndex next = kNoVertex;
     guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
@@ -309,6 +329,7 @@ private:
   Planner& planner_;
   MissionWorkspace& work_;
   std::vector<TraceEntry>* trace_;
+  const std::string modality_name_; // what the planner's queries point to
   MissionRecord record_;
   VertexIndex current_ = 0;
   std::uint64_t belief_revision_ = 0;

@@ -25,12 +25,7 @@ class PlannerRegistry;
 struct PlannerSpec;
 struct World;
 
-enum class MissionEnd : std::uint8_t {
-  exit = 0,     //!< reached an exit alive: success
-  hazard = 1,   //!< killed by the danger at the final vertex
-  step_cap = 2, //!< walked the step cap without getting out (a looping planner)
-  stranded = 3, //!< the planner saw no way to an exit
-};
+// MissionEnd, how a mission ended, is in planners/planner.hpp (planners are told it).
 
 std::string_view mission_end_name(MissionEnd end);
 

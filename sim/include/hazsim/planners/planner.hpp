@@ -13,16 +13,23 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hazsim {
 
-//! What a planner is told when a mission starts.
+//! What a planner is told when a mission starts. The fields after `exits` describe the cell and
+//! run; a caller that does not know them (a replay, a test) leaves the defaults.
 struct MissionStart {
   const Graph& graph;
   VertexIndex start;
   int tau;                              //!< the tolerated danger level τ
   std::span<const VertexIndex> exits;   //!< increasing index order
+  std::string_view modality = {};       //!< the cell's modality, e.g. "VL-10" (docs/semantics.md §3.3)
+  std::uint64_t run = 0;                //!< the run index: the same world in every cell
+  std::uint32_t sensing_range = 1;      //!< the team observes every vertex within this many arcs
+  DangerPmf prior{0.2, 0.2, 0.2, 0.2, 0.2}; //!< p(d): the belief about a vertex not yet observed
+  std::uint64_t step_cap = 0;           //!< arcs the mission may walk (0: not said)
 };
 
 //! Everything a planner may look at when it chooses the next vertex.
@@ -42,6 +49,31 @@ struct PlanningQuery {
   //! Every vertex counts as changed: the first query of a mission, or a caller that does not track
   //! changes (the default, so a planner that relies on `changed` stays correct for such callers).
   bool all_changed = true;
+  //! 1 where the team has observed the vertex (every vertex under full-knowledge and oracle),
+  //! else 0; empty when the caller does not say.
+  std::span<const std::uint8_t> observed = {};
+  std::string_view modality = {};       //!< as in MissionStart
+  std::uint64_t run = 0;                //!< as in MissionStart
+  std::uint32_t sensing_range = 1;      //!< as in MissionStart
+  DangerPmf prior{0.2, 0.2, 0.2, 0.2, 0.2}; //!< as in MissionStart
+  //! Arcs the team may still walk before the mission ends at the step cap (the step cap minus
+  //! `step`); 0 with step_cap 0 in MissionStart means "not said".
+  std::uint64_t arcs_left = 0;
+};
+
+//! How a mission ended (the values are those of results.h5).
+enum class MissionEnd : std::uint8_t {
+  exit = 0,     //!< reached an exit alive: success
+  hazard = 1,   //!< killed by the danger at the final vertex
+  step_cap = 2, //!< walked the step cap without getting out (a looping planner)
+  stranded = 3, //!< the planner saw no way to an exit
+};
+
+//! What the planner is told when its mission has ended.
+struct MissionOutcome {
+  MissionEnd end = MissionEnd::exit;
+  std::uint64_t steps = 0;              //!< arcs walked
+  VertexIndex final_vertex = kNoVertex; //!< the exit, the deadly vertex, or where it stopped
 };
 
 //! One successor a planner weighed: what entering it costs, and the cost of the best way from it to
@@ -77,6 +109,8 @@ public:
   virtual ~Planner() = default;
   //! Called before each mission; a planner that remembers things between steps resets them here.
   virtual void begin_mission(const MissionStart& start) { (void)start; }
+  //! Called once when the mission has ended (not after a failure in the planner itself).
+  virtual void end_mission(const MissionOutcome& outcome) { (void)outcome; }
   //! The next vertex: an out-neighbour of `query.current`, or kNoVertex when the planner sees no
   //! way to an exit (the mission then ends as "stranded"). Anything else is a PlannerError.
   virtual VertexIndex next_vertex(const PlanningQuery& query) = 0;
