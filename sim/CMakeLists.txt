@@ -24,6 +24,7 @@ set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim
 # are installed; none may reach Eigen, HDF5 or OpenMP (tests/example_planner_test.py checks).
 set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner.hpp
+  hazsim/planners/observation_simulator.hpp
   hazsim/planners/planner_parameters.hpp
   hazsim/planners/planner_registry.hpp
   hazsim/core/danger.hpp

@@ -4,6 +4,8 @@
 // team has not observed.
 
 #include "hazsim/engine/mission.hpp"
+#include "hazsim/engine/mission_observation_simulator.hpp"
+#include "hazsim/sensing/observation_model.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
@@ -13,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -37,6 +40,22 @@ std::string query_digest(const PlanningQuery& query) {
   append_bytes(digest, std::span<const double>(query.prior));
   RandomStream random = query.random;
   digest += fmt::format("|{}", random.uniform());
+  // What the observation simulator answers about the neighbours and a few fixed vertices.
+  if (const ObservationSimulator* simulator = query.observations) {
+    std::vector<VertexIndex> asked{0, 7, 50, 100, 143};
+    for (ArcIndex a : query.graph.out_arcs(query.current)) asked.push_back(query.graph.arc(a).target);
+    for (VertexIndex v : asked) {
+      append_bytes(digest, simulator->pool(v));
+      const std::uint32_t image = simulator->sample_image(v, random);
+      const DangerPmf belief = simulator->observe(image, random);
+      digest += fmt::format("|{} {} {}", image, simulator->sample_danger(image, random),
+                            simulator->sample_image_from_prior(random));
+      append_bytes(digest, std::span<const double>(belief));
+      append_bytes(digest, std::span<const double>(simulator->truth(image)));
+    }
+  } else {
+    digest += "|no simulator";
+  }
   return digest;
 }
 
@@ -202,6 +221,33 @@ TEST_F(PlannerQuery, TheDigestSeesAnObservedImage) {
     differing += second.digests.front() != first.digests.front() ? 1 : 0;
   }
   EXPECT_GT(differing, 0u);
+}
+
+// The simulator draws as a run does: an image from the vertex's pool, and a vision observation of
+// an image is what the mission's own observation of it gives.
+TEST_F(PlannerQuery, TheSimulatorDrawsFromThePoolsAndObservesAsTheTeamDoes) {
+  std::size_t vision = 0;
+  while (experiment.cells()[vision].modality.name() != "vision") ++vision;
+  const Modality& modality = experiment.cells()[vision].modality;
+  const MissionObservationSimulator simulator(experiment, modality);
+  RandomStream random(5, RandomPurpose::test);
+  std::vector<std::uint32_t> scratch;
+  for (VertexIndex v = 0; v < experiment.graph().vertex_count(); ++v) {
+    const std::span<const std::uint32_t> pool = simulator.pool(v);
+    const std::uint32_t image = simulator.sample_image(v, random);
+    EXPECT_NE(std::find(pool.begin(), pool.end(), image), pool.end());
+    RandomStream words_a(9, RandomPurpose::test, v);
+    RandomStream words_b(9, RandomPurpose::test, v);
+    EXPECT_EQ(simulator.observe(image, words_a), experiment.observations().observe(modality, image, words_b, scratch));
+    const int danger = simulator.sample_danger(image, random);
+    EXPECT_GE(danger, 1);
+    EXPECT_LE(danger, 5);
+  }
+  // From the prior [1, 2, 3, 2, 1]/9: the small dataset's pool images have levels of their own;
+  // every draw is a pool image.
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_LT(simulator.sample_image_from_prior(random), simulator.image_count());
+  }
 }
 
 } // namespace

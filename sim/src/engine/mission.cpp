@@ -1,5 +1,6 @@
 #include "hazsim/engine/mission.hpp"
 
+#include "hazsim/engine/mission_observation_simulator.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment.hpp"
@@ -36,7 +37,8 @@ public:
              MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
       : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
         cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
-        planner_(planner), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()) {}
+        planner_(planner), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()),
+        simulator_(experiment, cell_.modality) {}
 
   MissionRecord run() {
     initialise_beliefs();
@@ -46,7 +48,8 @@ public:
     const Scenario& scenario = experiment_.scenario();
     const MissionStart start{graph_,         world_.start,          cell_.tau,
                              graph_.exits(), modality_name_,        world_.run,
-                             scenario.sensing_range, model_.fusion().prior, scenario.step_cap};
+                             scenario.sensing_range, model_.fusion().prior, scenario.step_cap,
+                             &simulator_};
     guarded("begin_mission", [&] { planner_.begin_mission(start); });
     work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
     while (!finished_) {
@@ -262,7 +265,8 @@ private:
                               world_.run,
                               scenario.sensing_range,
                               model_.fusion().prior,
-                              scenario.step_cap - record_.steps};
+                              scenario.step_cap - record_.steps,
+                              &simulator_};
     queried_ = true;
     VertexIndex next = kNoVertex;
     guarded("next_vertex", [&] { next = planner_.next_vertex(query); });
@@ -330,6 +334,7 @@ private:
   MissionWorkspace& work_;
   std::vector<TraceEntry>* trace_;
   const std::string modality_name_; // what the planner's queries point to
+  const MissionObservationSimulator simulator_;
   MissionRecord record_;
   VertexIndex current_ = 0;
   std::uint64_t belief_revision_ = 0;

@@ -8,6 +8,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/core/rng.hpp"
+#include "hazsim/planners/observation_simulator.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -30,6 +31,9 @@ struct MissionStart {
   std::uint32_t sensing_range = 1;      //!< the team observes every vertex within this many arcs
   DangerPmf prior{0.2, 0.2, 0.2, 0.2, 0.2}; //!< p(d): the belief about a vertex not yet observed
   std::uint64_t step_cap = 0;           //!< arcs the mission may walk (0: not said)
+  //! What the planner may simulate of the team's sensing (observation_simulator.hpp); valid for
+  //! the mission; null when the caller has none.
+  const ObservationSimulator* observations = nullptr;
 };
 
 //! Everything a planner may look at when it chooses the next vertex.
@@ -59,6 +63,7 @@ struct PlanningQuery {
   //! Arcs the team may still walk before the mission ends at the step cap (the step cap minus
   //! `step`); 0 with step_cap 0 in MissionStart means "not said".
   std::uint64_t arcs_left = 0;
+  const ObservationSimulator* observations = nullptr; //!< as in MissionStart
 };
 
 //! How a mission ended (the values are those of results.h5).
