@@ -14,6 +14,7 @@ import unittest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BUILD = os.path.dirname(os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim")))
 EXAMPLE = os.path.join(ROOT, "examples", "greedy_planner")
+LOOKAHEAD = os.path.join(ROOT, "examples", "lookahead_planner")
 
 # What a planner includes; the installed headers are these and what they include.
 PLANNER_API_ENTRY_HEADERS = ["hazsim/planners/planner_registry.hpp", "hazsim/map/path_search.hpp",
@@ -62,6 +63,13 @@ class ExamplePlanner(unittest.TestCase):
              f"-DCMAKE_PREFIX_PATH={cls.prefix}", "-DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON",
              "-DCMAKE_DISABLE_FIND_PACKAGE_HDF5=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON"],
             ["cmake", "--build", cls.plugin_build],
+        ]
+        cls.lookahead_build = os.path.join(cls.directory.name, "build-lookahead")
+        steps += [
+            ["cmake", "-S", LOOKAHEAD, "-B", cls.lookahead_build, "-DCMAKE_BUILD_TYPE=Release",
+             f"-DCMAKE_PREFIX_PATH={cls.prefix}", "-DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON",
+             "-DCMAKE_DISABLE_FIND_PACKAGE_HDF5=ON", "-DCMAKE_DISABLE_FIND_PACKAGE_OpenMP=ON"],
+            ["cmake", "--build", cls.lookahead_build],
         ]
         for step in steps:
             cls.check(step)
@@ -117,6 +125,28 @@ class ExamplePlanner(unittest.TestCase):
         greedy = [row for row in rows if row.startswith("greedy,")]
         self.assertEqual(len(greedy), 8)  # two modalities × four τ
         self.assertTrue(all(row.split(",")[3] == "60" for row in greedy))
+
+    def test_the_lookahead_example_plans_on_simulated_observations(self):
+        # The example scenario with the lookahead planner beside (and instead of) the greedy one.
+        with open(self.scenario(), encoding="utf-8") as handle:
+            text = handle.read().replace('name = "greedy"', 'name = "lookahead"').replace("slack = 0 ", "samples = 4 ")
+        path = os.path.join(self.directory.name, "school-lookahead.toml")
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        out = os.path.join(self.directory.name, "out-lookahead")
+        plugin = os.path.join(self.lookahead_build, "liblookahead_planner.so")
+        result = run([self.hazsim, "sweep", path, "--plugin", plugin, "--out", out, "--quiet"])
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(out, "summary.csv"), encoding="utf-8") as handle:
+            rows = handle.read().splitlines()
+        lookahead = [row.split(",") for row in rows if row.startswith("lookahead,")]
+        self.assertEqual(len(lookahead), 8)  # two modalities × four τ
+        self.assertTrue(all(row[3] == "60" for row in lookahead))
+        # Told every image, the oracle has nothing to simulate: the lookahead then ranks ways out
+        # as the risk-aware planner does, (survival, arcs), and has its successes.
+        oracle = {row[2]: row[4] for row in lookahead if row[1] == "oracle"}
+        risk_aware = {row.split(",")[2]: row.split(",")[4] for row in rows if row.startswith("risk-aware,oracle,")}
+        self.assertEqual(oracle, risk_aware)
 
     def test_the_plugin_built_with_pkg_config_runs_the_same_sweep(self):
         self.assertEqual(self.summary(self.pkg_config_plugin), self.summary(self.plugin))
