@@ -1,5 +1,6 @@
 #include "hazsim/planners/planner_registry.hpp"
 
+#include "hazsim/planners/hindsight_planner.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/planners/shortest_path_planner.hpp"
 
@@ -12,6 +13,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
   PlannerRegistry registry;
   register_risk_aware_planner(registry);
   register_shortest_path_planner(registry);
+  register_hindsight_planner(registry);
   return registry;
 }
 
