@@ -16,7 +16,7 @@ HindsightPlanner::HindsightPlanner(std::int64_t samples, UnknownImages unknown, 
   }
 }
 
-double HindsightPlanner::weight(double survival) const { return -std::log(std::clamp(survival, epsilon_, 1.0)); }
+double HindsightPlanner::weight(double survival) const { return survival_weight(survival, epsilon_); }
 
 void HindsightPlanner::sample_world(const PlanningQuery& query) {
   const ObservationSimulator& simulator = *query.observations;
@@ -84,10 +84,7 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                 ParameterSpec::text("unknown", "prior", {"prior", "pools"},
                                     "an unobserved vertex's image: a level from the prior and an image of that level, "
                                     "or from its segment's pool (knowledge the risk-aware planner does not use)"),
-                ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
-                                      "survival is clamped below at epsilon before the logarithm")
-                    .greater_than(0)
-                    .less_than(1)},
+                epsilon_parameter()},
                [](const PlannerParameters& parameters) {
                  return std::make_unique<HindsightPlanner>(
                      parameters.integer("samples"),

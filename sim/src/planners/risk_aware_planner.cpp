@@ -16,7 +16,16 @@ RiskAwarePlanner::RiskAwarePlanner(double epsilon, SearchMode mode) : epsilon_(e
 
 // Clamped to [epsilon, 1] so that every weight is finite and ≥ 0, as the search requires (a
 // survival of 1 + 1e-16 gave -2e-16, and a cycle of such arcs never settled).
-double RiskAwarePlanner::weight(double survival) const { return -std::log(std::clamp(survival, epsilon_, 1.0)); }
+double survival_weight(double survival, double epsilon) { return -std::log(std::clamp(survival, epsilon, 1.0)); }
+
+ParameterSpec epsilon_parameter() {
+  return ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
+                               "estimated survival is clamped below at epsilon before the logarithm")
+      .greater_than(0)
+      .less_than(1);
+}
+
+double RiskAwarePlanner::weight(double survival) const { return survival_weight(survival, epsilon_); }
 
 void RiskAwarePlanner::begin_mission(const MissionStart& start) {
   (void)start;
@@ -160,10 +169,7 @@ std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery
 void register_risk_aware_planner(PlannerRegistry& registry) {
   registry.add("risk-aware",
                "the paper's receding-horizon planner: safest path on weights -log max(s, epsilon), first arc, replan",
-               {ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
-                                      "estimated survival is clamped below at epsilon before the logarithm")
-                    .greater_than(0)
-                    .less_than(1),
+               {epsilon_parameter(),
                 ParameterSpec::text("search", "incremental", {"incremental", "full"},
                                     "the lazy incremental search kept across a mission's replans, or a full "
                                     "search per replan (the same decisions; for checking)")},

@@ -20,6 +20,7 @@
 #include "hazsim/map/incremental_target_search.hpp"
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_parameters.hpp"
 
 #include <utility>
 #include <vector>
@@ -85,6 +86,12 @@ private:
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
+
+//! −log clamp(ŝ, ε, 1): the weight of entering a vertex of estimated survival ŝ, finite and ≥ 0
+//! (every planner that runs the risk-aware search weighs vertices so).
+double survival_weight(double survival, double epsilon);
+//! The parameter `epsilon` (default kDefaultEpsilon, in (0, 1)) of the planners that use survival_weight.
+ParameterSpec epsilon_parameter();
 
 //! Registers `risk-aware` (parameters: epsilon, search).
 void register_risk_aware_planner(PlannerRegistry& registry);
