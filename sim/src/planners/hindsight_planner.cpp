@@ -1,5 +1,7 @@
 #include "hazsim/planners/hindsight_planner.hpp"
 
+#include "hazsim/fusion/fusion.hpp"
+
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 
@@ -26,12 +28,7 @@ void HindsightPlanner::sample_world(const PlanningQuery& query) {
     }
     const std::uint32_t image = unknown_ == UnknownImages::pools ? simulator.sample_image(v, query.random)
                                                                  : simulator.sample_image_from_prior(query.random);
-    const DangerPmf& truth = simulator.truth(image);
-    double survival = 0;
-    for (int d = 1; d <= query.tau; ++d) {
-      survival += truth[static_cast<std::size_t>(d - 1)];
-    }
-    weights_[v] = weight(survival);
+    weights_[v] = weight(survival_probability(simulator.truth(image), query.tau));
   }
 }
 

@@ -93,6 +93,17 @@ void RiskAwarePlanner::reweigh(SearchSlot& slot, VertexIndex v, double survival)
   slot.search.set_entry_cost(v, weight(survival)); // only these logarithms are new
 }
 
+// The search's weights were computed from `before`; makes them those of `survival`, taking a
+// logarithm and repairing only where the two differ. `before` may be slot.weighed_survival.
+void RiskAwarePlanner::reweigh_all(SearchSlot& slot, std::span<const double> before, std::span<const double> survival) {
+  for (std::size_t v = 0; v < survival.size(); ++v) {
+    if (survival[v] != before[v]) {
+      slot.search.set_entry_cost(static_cast<VertexIndex>(v), weight(survival[v]));
+    }
+  }
+  slot.weighed_survival.assign(survival.begin(), survival.end());
+}
+
 void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
   if (!searched_) {
     // A mission's first query. The labels are the unique fixed point of the weights, so a search
@@ -103,21 +114,12 @@ void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
       start_slot(slot, query); // new, or its first answer never came
     } else {
       slot.search.restore();
-      slot.weighed_survival = slot.checkpoint_survival;
-      for (std::size_t v = 0; v < slot.weighed_survival.size(); ++v) {
-        if (query.survival[v] != slot.weighed_survival[v]) {
-          reweigh(slot, static_cast<VertexIndex>(v), query.survival[v]);
-        }
-      }
+      reweigh_all(slot, slot.checkpoint_survival, query.survival);
     }
   } else if (query.all_changed) {
     // A caller that does not say what changed: compare every survival, as at a mission's start.
     if (query.belief_revision != searched_revision_) {
-      for (std::size_t v = 0; v < slot_->weighed_survival.size(); ++v) {
-        if (query.survival[v] != slot_->weighed_survival[v]) {
-          reweigh(*slot_, static_cast<VertexIndex>(v), query.survival[v]);
-        }
-      }
+      reweigh_all(*slot_, slot_->weighed_survival, query.survival);
     }
   } else {
     for (VertexIndex v : query.changed) {

@@ -22,6 +22,7 @@
 #include "hazsim/planners/planner.hpp"
 #include "hazsim/planners/planner_parameters.hpp"
 
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -83,6 +84,7 @@ private:
   SearchSlot& slot_for(const PlanningQuery& query);
   void start_slot(SearchSlot& slot, const PlanningQuery& query);
   void reweigh(SearchSlot& slot, VertexIndex v, double survival);
+  void reweigh_all(SearchSlot& slot, std::span<const double> before, std::span<const double> survival);
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
