@@ -33,6 +33,7 @@ public:
   std::uint32_t sample_image_from_prior(RandomStream& random) const override {
     return static_cast<std::uint32_t>(random.below(3));
   }
+  std::uint32_t sample_image_of_level(int level, RandomStream&) const override { return level <= 2 ? 1 : 2; }
   const DangerPmf& truth(std::uint32_t image) const override { return truths_[image]; }
   int sample_danger(std::uint32_t, RandomStream&) const override { return 1; }
   DangerPmf observe(std::uint32_t image, RandomStream&) const override { return truths_[image]; }

@@ -21,6 +21,8 @@ void add_sweep_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 //! `hazsim study`: every scenario of a scenario family swept, and the study's tables.
 void add_study_command(CLI::App& app);
+//! `hazsim fit spatial`: the spatial planners' coupling fitted on generated families.
+void add_fit_command(CLI::App& app);
 //! `hazsim claims`: the paper's planning claims on sweeps and studies ("Reproducing the paper").
 void add_claims_command(CLI::App& app);
 //! `hazsim planners`: the registered planners and their declared parameters.

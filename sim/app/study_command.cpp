@@ -6,7 +6,10 @@
 #include "stop_on_signals.hpp"
 
 #include "hazsim/core/paths.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/planners/plugin.hpp"
+#include "hazsim/study/leaderboard.hpp"
 #include "hazsim/study/study.hpp"
 #include "hazsim/study/study_report.hpp"
 
@@ -29,6 +32,8 @@ struct StudyCommandOptions {
   ExperimentFiles files;
   std::vector<std::string> plugins;
   int threads = 0;
+  std::uint64_t runs = 0;  // leaderboards: replaces the file's runs
+  std::uint32_t count = 0; // leaderboards: at most this many scenarios per family
   bool restart = false;
   bool quiet = false;
 };
@@ -43,6 +48,52 @@ void print_gains(const StudyOutcome& outcome) {
   }
 }
 
+[[noreturn]] void stopped(const std::filesystem::path& directory) {
+  fmt::print(stderr, "hazsim: study stopped by {}; finished sweeps are kept in {}\n",
+             stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", directory.string());
+  fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--restart"}, ""));
+  throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
+}
+
+void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry) {
+  const LeaderboardSpec spec = load_leaderboard(options.family);
+  LeaderboardOptions run;
+  run.directory = options.output.empty() ? paths::results_directory() / spec.name : std::filesystem::path(options.output);
+  run.files = options.files;
+  run.restart = options.restart;
+  if (options.runs > 0) {
+    run.runs = options.runs;
+  }
+  if (options.count > 0) {
+    run.count = options.count;
+  }
+  run.stop_requested = &stop_requested;
+  if (!options.quiet) {
+    run.starting = [](const std::string& set, const StudyMember& member, std::size_t position, std::size_t members) {
+      fmt::print(stderr, "leaderboard: {} {}/{}: {}\n", set, position + 1, members, member.summary);
+    };
+  }
+  const LeaderboardOutcome outcome = [&] {
+    const StopOnSignals stop_on_signals;
+    return run_leaderboard(spec, registry, run);
+  }();
+  if (outcome.interrupted) {
+    stopped(run.directory / "sets");
+  }
+  fmt::print("gap closed between {} and its oracle, mean over τ (planner × modality per set):\n", spec.reference);
+  for (const LeaderboardRow& row : outcome.rows) {
+    if (row.tau == 0 && row.gap_closed && row.modality != "oracle") {
+      fmt::print("  {:<18} {:<20} {:<10} rate {:5.1f} %  gain {:+5.1f}  gap closed {:+5.0f} %  {:8.1f} µs/decision\n",
+                 row.scenario_set, row.planner, row.modality, 100 * row.rate, 100 * row.gain, 100 * *row.gap_closed,
+                 row.us_per_decision);
+    }
+  }
+  fmt::print("leaderboard of {} sweeps ({} simulated, {} reused){}\n", outcome.simulated + outcome.reused,
+             outcome.simulated, outcome.reused,
+             outcome.vision_source == "surrogate" ? "; vision from the SURROGATE CNN" : "");
+  fmt::print("leaderboard: {}\n             {}\n", outcome.markdown.string(), outcome.csv.string());
+}
+
 void run(const StudyCommandOptions& options) {
 #ifdef _OPENMP
   if (options.threads > 0) {
@@ -53,6 +104,13 @@ void run(const StudyCommandOptions& options) {
   std::vector<std::unique_ptr<PluginLibrary>> plugins;
   for (const std::string& plugin : options.plugins) {
     plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
+  }
+  if (is_leaderboard(parse_toml(read_file(options.family), options.family))) {
+    run_leaderboard_file(options, registry);
+    return;
+  }
+  if (options.runs > 0 || options.count > 0) {
+    throw UsageError("--runs and --count apply to leaderboards; a family file sets its own");
   }
   const FamilySpec family = load_family(options.family);
   StudyOptions study;
@@ -71,10 +129,7 @@ void run(const StudyCommandOptions& options) {
     return run_study(family, registry, study);
   }();
   if (outcome.interrupted) {
-    fmt::print(stderr, "hazsim: study stopped by {}; finished sweeps are kept in {}\n",
-               stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", (study.directory / "sweeps").string());
-    fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--restart"}, ""));
-    throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
+    stopped(study.directory / "sweeps");
   }
   print_gains(outcome);
   fmt::print("study of {} sweeps ({} simulated, {} reused){}\n", outcome.members.size(), outcome.simulated,
@@ -87,9 +142,10 @@ void run(const StudyCommandOptions& options) {
 
 void add_study_command(CLI::App& app) {
   auto options = std::make_shared<StudyCommandOptions>();
-  auto* command = app.add_subcommand("study", "Sweep every scenario (and variant) of a scenario family; write "
-                                              "study.csv, study_gains.csv, study_claims.csv and study.md");
-  command->add_option("family", options->family, "family TOML file (scenarios/README.md, \"Families\")")->required();
+  auto* command = app.add_subcommand("study", "Sweep every scenario (and variant) of a scenario family and write "
+                                              "study.csv, study_gains.csv, study_claims.csv and study.md; or run a "
+                                              "leaderboard file (one with [[sets]]): leaderboard.csv and .md");
+  command->add_option("family", options->family, "family or leaderboard TOML file (scenarios/README.md)")->required();
   command->add_option("--out", options->output, "output directory (default: results/<family name>)");
   command->add_option("--dataset", options->files.dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--language-cache", options->files.language_cache,
@@ -101,6 +157,10 @@ void add_study_command(CLI::App& app) {
   command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
   command->add_option("--threads", options->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
       ->check(CLI::Range(1, 4096));
+  command->add_option("--runs", options->runs, "leaderboards: runs per scenario, replacing the file's (a short version)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
+  command->add_option("--count", options->count, "leaderboards: at most this many scenarios of each family")
+      ->check(CLI::Range(std::uint32_t{1}, kMaxFamilyScenarios));
   command->add_flag("--restart", options->restart, "discard the sweeps of an earlier run of this study first");
   command->add_flag("--quiet", options->quiet, "no progress lines");
   command->callback([options] { run(*options); });

@@ -49,4 +49,24 @@ PairedComparison compare_paired(const PairedCounts& counts, double z) {
   return comparison;
 }
 
+MeanEstimate mean_with_interval(std::span<const double> values, double z) {
+  MeanEstimate estimate;
+  if (values.empty()) {
+    return estimate;
+  }
+  double sum = 0;
+  for (double v : values) {
+    sum += v;
+  }
+  const double n = static_cast<double>(values.size());
+  estimate.mean = sum / n;
+  double squares = 0;
+  for (double v : values) {
+    squares += (v - estimate.mean) * (v - estimate.mean);
+  }
+  const double half = values.size() < 2 ? 0.0 : z * std::sqrt(squares / (n - 1) / n);
+  estimate.interval = {estimate.mean - half, estimate.mean + half};
+  return estimate;
+}
+
 } // namespace hazsim

@@ -1,5 +1,6 @@
 #include "hazsim/engine/mission_observation_simulator.hpp"
 
+#include "hazsim/core/danger_draw.hpp"
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/sensing/observation_model.hpp"
 
@@ -22,21 +23,18 @@ std::uint32_t MissionObservationSimulator::sample_image(VertexIndex v, RandomStr
 }
 
 std::uint32_t MissionObservationSimulator::sample_image_from_prior(RandomStream& random) const {
-  const DangerPmf& prior = model_.fusion().prior;
-  const double u = random.uniform();
-  double below = 0;
-  std::size_t level = 0;
-  while (level + 1 < prior.size() && u >= below + prior[level]) {
-    below += prior[level];
-    ++level;
-  }
+  const int level = level_at(model_.fusion().prior, random.uniform());
+  return sample_image_of_level(level, random);
+}
+
+std::uint32_t MissionObservationSimulator::sample_image_of_level(int level, RandomStream& random) const {
   if (!images_by_level_ready_) { // on first use only: most missions never ask
     for (std::uint32_t image = 0; image < model_.image_count(); ++image) {
       images_of_level_[static_cast<std::size_t>(model_.image(image).mode - 1)].push_back(image);
     }
     images_by_level_ready_ = true;
   }
-  const std::vector<std::uint32_t>& images = images_of_level_[level];
+  const std::vector<std::uint32_t>& images = images_of_level_[static_cast<std::size_t>(level - 1)];
   if (images.empty()) {
     return static_cast<std::uint32_t>(random.below(model_.image_count()));
   }

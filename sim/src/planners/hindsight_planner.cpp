@@ -1,9 +1,11 @@
 #include "hazsim/planners/hindsight_planner.hpp"
 
+#include "hazsim/core/danger_draw.hpp"
 #include "hazsim/fusion/fusion.hpp"
 
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
+#include "hazsim/planners/spatial_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,23 +13,33 @@
 
 namespace hazsim {
 
-HindsightPlanner::HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon)
+HindsightPlanner::HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon,
+                                   std::optional<SpatialBeliefSettings> spread)
     : samples_(samples), unknown_(unknown), epsilon_(epsilon) {
   if (samples < 1 || !(epsilon > 0 && epsilon < 1)) {
     throw std::invalid_argument("hindsight: samples must be ≥ 1 and epsilon in (0, 1)");
+  }
+  if (spread) {
+    if (unknown != UnknownImages::prior) {
+      throw std::invalid_argument("hindsight: spatial beliefs replace the prior, so unknown must be \"prior\"");
+    }
+    spatial_.emplace(*spread);
   }
 }
 
 double HindsightPlanner::weight(double survival) const { return survival_weight(survival, epsilon_); }
 
-void HindsightPlanner::sample_world(const PlanningQuery& query) {
+void HindsightPlanner::sample_world(const PlanningQuery& query, std::span<const DangerPmf> marginals) {
   const ObservationSimulator& simulator = *query.observations;
   for (VertexIndex v = 0; v < weights_.size(); ++v) {
     if (query.observed[v]) {
       continue; // weights_ holds the team's estimate
     }
-    const std::uint32_t image = unknown_ == UnknownImages::pools ? simulator.sample_image(v, query.random)
-                                                                 : simulator.sample_image_from_prior(query.random);
+    const std::uint32_t image =
+        unknown_ == UnknownImages::pools ? simulator.sample_image(v, query.random)
+        : marginals.empty()              ? simulator.sample_image_from_prior(query.random)
+                                         : simulator.sample_image_of_level(level_at(marginals[v], query.random.uniform()),
+                                                                           query.random);
     weights_[v] = weight(survival_probability(simulator.truth(image), query.tau));
   }
 }
@@ -40,11 +52,14 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
   const bool sampling = query.observations != nullptr && query.observed.size() == query.survival.size();
   const std::int64_t worlds = sampling ? samples_ : 1;
   weights_.resize(query.survival.size());
+  const std::span<const DangerPmf> marginals =
+      sampling && spatial_ ? spatial_->spread(graph, query.beliefs, query.observed, query.prior)
+                           : std::span<const DangerPmf>();
   for (std::int64_t world = 0; world < worlds; ++world) {
     std::transform(query.survival.begin(), query.survival.end(), weights_.begin(),
                    [this](double s) { return weight(s); });
     if (sampling) {
-      sample_world(query);
+      sample_world(query, marginals);
     }
     search_.run_vertex_costs(graph, weights_, query.exits);
     for (std::size_t i = 0; i < neighbours.size(); ++i) {
@@ -81,12 +96,26 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                 ParameterSpec::text("unknown", "prior", {"prior", "pools"},
                                     "an unobserved vertex's image: a level from the prior and an image of that level, "
                                     "or from its segment's pool (knowledge the risk-aware planner does not use)"),
-                epsilon_parameter()},
+                ParameterSpec::text("beliefs", "independent", {"independent", "spatial"},
+                                    "an unobserved vertex's level: from the prior, or from its marginal under the "
+                                    "spreading field of the spatial planner (needs unknown = \"prior\")"),
+                coupling_parameter(kFittedCoupling), epsilon_parameter()},
                [](const PlannerParameters& parameters) {
-                 return std::make_unique<HindsightPlanner>(
-                     parameters.integer("samples"),
-                     parameters.text("unknown") == "prior" ? UnknownImages::prior : UnknownImages::pools,
-                     parameters.number("epsilon"));
+                 const bool spatial = parameters.text("beliefs") == "spatial";
+                 const UnknownImages unknown =
+                     parameters.text("unknown") == "prior" ? UnknownImages::prior : UnknownImages::pools;
+                 if (spatial && unknown != UnknownImages::prior) {
+                   throw PlannerParameterError("beliefs",
+                                               "beliefs = \"spatial\" draws unobserved levels instead of the prior, "
+                                               "so it needs unknown = \"prior\"");
+                 }
+                 std::optional<SpatialBeliefSettings> spread;
+                 if (spatial) {
+                   spread = SpatialBeliefSettings{};
+                   spread->coupling = parameters.number("coupling");
+                 }
+                 return std::make_unique<HindsightPlanner>(parameters.integer("samples"), unknown,
+                                                           parameters.number("epsilon"), spread);
                });
 }
 

@@ -3,6 +3,7 @@
 #include "hazsim/planners/hindsight_planner.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/planners/shortest_path_planner.hpp"
+#include "hazsim/planners/spatial_planner.hpp"
 
 #include <set>
 #include <stdexcept>
@@ -14,6 +15,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
   register_risk_aware_planner(registry);
   register_shortest_path_planner(registry);
   register_hindsight_planner(registry);
+  register_spatial_planner(registry);
   return registry;
 }
 

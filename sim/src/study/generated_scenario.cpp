@@ -89,6 +89,9 @@ std::string generated_scenario_text(const FamilySpec& family, const std::string&
   if (!family.planners.empty()) {
     root.insert_or_assign("planners", family.planners);
   }
+  for (auto&& [key, value] : family.overrides) {
+    root.insert_or_assign(key.str(), value);
+  }
   if (variant) {
     for (auto&& [key, value] : variant->overrides) {
       root.insert_or_assign(key.str(), value);
@@ -100,6 +103,18 @@ std::string generated_scenario_text(const FamilySpec& family, const std::string&
        << number << ", variant " << variant_name << ".\n# Rewritten by every run of the study: edit the family "
        << "file, not this one. `hazsim sweep` on it gives the study's numbers for it.\n\n"
        << toml::toml_formatter(root) << "\n";
+  return text.str();
+}
+
+std::string scenario_text_with_overrides(const std::string& base_text, const fs::path& base_file,
+                                         const toml::table& overrides, const std::string& header) {
+  toml::table root = parse_toml(base_text, base_file);
+  anchor_map_paths(root, base_file);
+  for (auto&& [key, value] : overrides) {
+    root.insert_or_assign(key.str(), value);
+  }
+  std::ostringstream text;
+  text << header << "\n" << toml::toml_formatter(root) << "\n";
   return text.str();
 }
 

@@ -16,9 +16,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Writes every member's scenario file (deterministic text, rewritten every run) and lists them.
-std::vector<StudyMember> write_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
-                                         const ExperimentFiles& files, const fs::path& directory) {
+// Whether the member's directory holds an interrupted sweep of exactly this experiment; a journal
+// of other inputs (the family file was edited) is discarded by a restart instead.
+bool resumable(const fs::path& directory, const Experiment& experiment) {
+  if (!SweepJournal::exists(directory)) {
+    return false;
+  }
+  const JournalHeader found = SweepJournal::read_header(directory);
+  return !resume_refusal(found, journal_header(experiment, found.block_runs));
+}
+
+} // namespace
+
+std::vector<StudyMember> write_study_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
+                                               const ExperimentFiles& files, const fs::path& directory) {
   const std::string base_text = read_file(family.base);
   const Scenario base = load_scenario(family.base, registry);
   const ResolvedGenerator generator = resolve_generator(family, Dataset::load(paths::dataset_file(files.dataset)));
@@ -42,47 +53,47 @@ std::vector<StudyMember> write_scenarios(const FamilySpec& family, const Planner
   return members;
 }
 
-// Whether the member's directory holds an interrupted sweep of exactly this experiment; a journal
-// of other inputs (the family file was edited) is discarded by a restart instead.
-bool resumable(const fs::path& directory, const Experiment& experiment) {
-  if (!SweepJournal::exists(directory)) {
-    return false;
+std::optional<SweepOutcomes> sweep_study_member(const StudyMember& member, const PlannerRegistry& registry,
+                                                const StudyOptions& options, bool& reused) {
+  const auto loaded = load_experiment(member.scenario_file, options.files, registry, 0, RecordsMode::all);
+  ResumableSweepOptions sweep;
+  sweep.directory = member.directory;
+  sweep.policy = resumable(member.directory, *loaded->experiment) ? JournalPolicy::resume : JournalPolicy::restart;
+  sweep.reuse = true;
+  sweep.stop_requested = options.stop_requested;
+  const ResumableSweepOutcome swept = run_resumable_sweep(*loaded->experiment, registry, sweep);
+  reused = swept.reused;
+  if (swept.interrupted()) {
+    return std::nullopt;
   }
-  const JournalHeader found = SweepJournal::read_header(directory);
-  return !resume_refusal(found, journal_header(experiment, found.block_runs));
+  SweepOutcomes outcomes = read_sweep_outcomes(swept.results);
+  outcomes.description = member.summary;
+  return outcomes;
 }
-
-} // namespace
 
 StudyOutcome run_study(const FamilySpec& family, const PlannerRegistry& registry, const StudyOptions& options) {
   StudyOutcome outcome;
   if (options.restart) {
     fs::remove_all(options.directory / "sweeps");
   }
-  outcome.members = write_scenarios(family, registry, options.files, options.directory);
+  outcome.members = write_study_scenarios(family, registry, options.files, options.directory);
   write_file_atomically(options.directory / "family.toml", family.text); // what the study ran
   for (std::size_t m = 0; m < outcome.members.size(); ++m) {
     const StudyMember& member = outcome.members[m];
     if (options.starting) {
       options.starting(member, m, outcome.members.size());
     }
-    const auto loaded = load_experiment(member.scenario_file, options.files, registry, 0, RecordsMode::all);
-    ResumableSweepOptions sweep;
-    sweep.directory = member.directory;
-    sweep.policy = resumable(member.directory, *loaded->experiment) ? JournalPolicy::resume : JournalPolicy::restart;
-    sweep.reuse = true;
-    sweep.stop_requested = options.stop_requested;
-    const ResumableSweepOutcome swept = run_resumable_sweep(*loaded->experiment, registry, sweep);
-    if (swept.interrupted()) {
+    bool reused = false;
+    std::optional<SweepOutcomes> swept = sweep_study_member(member, registry, options, reused);
+    if (!swept) {
       outcome.interrupted = true;
       return outcome;
     }
-    (swept.reused ? outcome.reused : outcome.simulated) += 1;
+    (reused ? outcome.reused : outcome.simulated) += 1;
     if (options.finished) {
-      options.finished(member, swept.reused);
+      options.finished(member, reused);
     }
-    outcome.outcomes.push_back(read_sweep_outcomes(swept.results));
-    outcome.outcomes.back().description = member.summary;
+    outcome.outcomes.push_back(std::move(*swept));
   }
   outcome.vision_source = outcome.outcomes.empty() ? "none" : outcome.outcomes.front().vision_source;
   write_study_report(family, outcome, options.directory);

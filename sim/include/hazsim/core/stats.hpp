@@ -4,6 +4,7 @@
 //! two cells over the same runs with the exact McNemar test.
 
 #include <cstdint>
+#include <span>
 
 namespace hazsim {
 
@@ -41,5 +42,14 @@ struct PairedComparison {
 double mcnemar_exact_p(std::uint64_t only_cell, std::uint64_t only_baseline);
 
 PairedComparison compare_paired(const PairedCounts& counts, double z = kZ95);
+
+//! A mean with its 95 % normal-approximation interval (mean ± z · s / √n, s the sample standard
+//! deviation): for paired differences that are not 0/1, such as a run's gain averaged over τ.
+struct MeanEstimate {
+  double mean = 0;
+  Interval interval;
+};
+//! The estimate over `values`; a zero-width interval at the mean for fewer than two values.
+MeanEstimate mean_with_interval(std::span<const double> values, double z = kZ95);
 
 } // namespace hazsim

@@ -24,6 +24,7 @@ public:
   std::span<const std::uint32_t> pool(VertexIndex v) const override;
   std::uint32_t sample_image(VertexIndex v, RandomStream& random) const override;
   std::uint32_t sample_image_from_prior(RandomStream& random) const override;
+  std::uint32_t sample_image_of_level(int level, RandomStream& random) const override;
   const DangerPmf& truth(std::uint32_t image) const override;
   int sample_danger(std::uint32_t image, RandomStream& random) const override;
   DangerPmf observe(std::uint32_t image, RandomStream& words) const override;
@@ -32,7 +33,7 @@ private:
   const Experiment& experiment_;
   const ObservationModel& model_;
   Modality modality_;
-  // Pool images by ground-truth level, gathered at the first sample_image_from_prior. Mutable
+  // Pool images by ground-truth level, gathered at the first sample_image_of_level. Mutable
   // state is safe: one simulator serves one mission on one thread.
   mutable std::array<std::vector<std::uint32_t>, kDangerLevels> images_of_level_;
   mutable bool images_by_level_ready_ = false;

@@ -14,14 +14,22 @@
 //! whose mean survival over the worlds is highest; ties: fewer arcs on average, then the lower
 //! index (the reason for the arcs: see docs/semantics.md, the tie rules).
 //!
+//! With `beliefs = "spatial"` the level of an unobserved vertex is drawn from its marginal under
+//! the spreading field of spatial_beliefs.hpp given what the team has observed (then an image of
+//! that level), not from the prior: the worlds put more hazards next to observed ones. The vertices
+//! are drawn independently from their marginals (the field's correlations between two unobserved
+//! vertices are not sampled).
+//!
 //! The sampled worlds come from the query's ObservationSimulator, which knows the pools but not the
 //! images a run drew; without one (a replay) every vertex keeps ŝ_j and the planner is the
 //! risk-aware one. Cost per replan: `samples` full searches (O(samples · |E| log |V|)).
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/spatial_beliefs.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace hazsim {
@@ -34,14 +42,16 @@ enum class UnknownImages { pools, prior };
 class HindsightPlanner final : public Planner {
 public:
   static constexpr std::int64_t kDefaultSamples = 16;
-  HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon);
+  //! `spread`: draw unobserved levels from the field's marginals (unknown must be prior).
+  HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon,
+                   std::optional<SpatialBeliefSettings> spread = std::nullopt);
 
   VertexIndex next_vertex(const PlanningQuery& query) override;
 
 private:
   double weight(double survival) const;
-  // Fills weights_ with one sampled world.
-  void sample_world(const PlanningQuery& query);
+  // Fills weights_ with one sampled world; `marginals` are the spread beliefs (empty: the prior).
+  void sample_world(const PlanningQuery& query, std::span<const DangerPmf> marginals);
 
   std::int64_t samples_;
   UnknownImages unknown_;
@@ -50,9 +60,11 @@ private:
   std::vector<double> mean_survival_; // per out-neighbour of the current vertex
   std::vector<double> mean_arcs_;
   TargetSearch search_;
+  std::optional<SpatialBeliefs> spatial_;
 };
 
-//! Registers `hindsight` (parameters: samples, unknown = "pools" | "prior", epsilon).
+//! Registers `hindsight` (parameters: samples, unknown = "pools" | "prior", beliefs =
+//! "independent" | "spatial", coupling, epsilon).
 void register_hindsight_planner(PlannerRegistry& registry);
 
 } // namespace hazsim

@@ -29,6 +29,9 @@ public:
   //! An image knowing only the prior: a danger level d drawn from p(d), then uniformly one of the
   //! pool images whose ground-truth level is d (any pool image when none is).
   virtual std::uint32_t sample_image_from_prior(RandomStream& random) const = 0;
+  //! An image of ground-truth level `level` (1 … 5): uniformly among the pool images of that
+  //! level, any pool image when none is (what sample_image_from_prior does after drawing a level).
+  virtual std::uint32_t sample_image_of_level(int level, RandomStream& random) const = 0;
   //! p_j: the image's true danger PMF (its annotators' votes, normalised).
   virtual const DangerPmf& truth(std::uint32_t image) const = 0;
   //! A danger level drawn from p_j, as entering a vertex showing the image draws it.

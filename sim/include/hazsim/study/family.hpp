@@ -77,6 +77,9 @@ struct FamilySpec {
   std::vector<VariantSpec> variants; //!< without `base`, which every family has
   //! `[[planners]]` that replace the base's (empty: the base's planners).
   toml::array planners;
+  //! Top-level scenario keys set in every generated scenario, before a variant's (not read from a
+  //! family file: a leaderboard sets its `taus` so).
+  toml::table overrides;
 };
 
 //! The largest count of scenarios a family may generate.

@@ -8,6 +8,7 @@
 #include "hazsim/study/family.hpp"
 #include "hazsim/study/scenario_generator.hpp"
 
+#include <filesystem>
 #include <string>
 
 namespace hazsim {
@@ -19,5 +20,11 @@ std::string scenario_number(std::uint32_t index, std::uint32_t count);
 //! the base scenario's file content; `base` the scenario it parses to (for vertex ids).
 std::string generated_scenario_text(const FamilySpec& family, const std::string& base_text, const Scenario& base,
                                     const GeneratedHazards& hazards, std::uint32_t index, const VariantSpec* variant);
+
+//! The text of the scenario file `base_file` (content `base_text`) with the top-level keys of
+//! `overrides` set and its relative map paths made absolute, so that it may be written anywhere;
+//! `header` (comment lines) goes first.
+std::string scenario_text_with_overrides(const std::string& base_text, const std::filesystem::path& base_file,
+                                         const toml::table& overrides, const std::string& header);
 
 } // namespace hazsim

@@ -17,6 +17,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,17 @@ struct StudyOutcome {
   std::string vision_source;             //!< of the first member ("surrogate", "import", "none")
   std::filesystem::path study_csv, gains_csv, claims_csv, markdown;
 };
+
+//! Writes every member's scenario file under `directory`/scenarios (rewritten every run: a file of
+//! an earlier, larger count does not survive) and lists the members, base variant first per scenario.
+std::vector<StudyMember> write_study_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
+                                               const ExperimentFiles& files, const std::filesystem::path& directory);
+
+//! Sweeps one member crash-safely into its directory — reusing a finished sweep of the same
+//! inputs, resuming an interrupted one — and reads its outcomes back; nothing when the sweep was
+//! interrupted (options.stop_requested). `reused` says whether the results were reused.
+std::optional<SweepOutcomes> sweep_study_member(const StudyMember& member, const PlannerRegistry& registry,
+                                                const StudyOptions& options, bool& reused);
 
 //! Runs (or continues) the study of `family`; InputError for a family or a generated scenario
 //! that does not fit the data.

@@ -1,0 +1,112 @@
+#pragma once
+//! \file leaderboard.hpp
+//! A leaderboard (`hazsim study scenarios/leaderboard.toml`): every planner of the file × every
+//! modality × τ, on several scenario sets — single scenarios and the base variant of families —
+//! with the same runs (common random numbers: run r is the same world for every planner), so each
+//! planner is compared with the baseline and with the reference (risk-aware) and the oracle run by
+//! run. Each scenario is swept as a study member (study.hpp): crash-safe, resumed, reused.
+//!
+//! ```toml
+//! name = "leaderboard"
+//! runs = 200                           # per scenario, replacing each scenario's
+//! taus = [1, 2, 3, 4]
+//! modalities = ["no-sensor", "vision", "VL-10", "oracle"]   # of every planner without its own
+//! baseline = "shortest-path"           # a planner label: gains are against it (its one modality)
+//! reference = "risk-aware"             # gap_closed = (planner − reference) / (reference's oracle − reference)
+//! timing_runs = 20                     # missions per cell timed for us_per_decision
+//! [[sets]]
+//! name = "iros22"
+//! scenario = "iros22.toml"             # relative to the leaderboard file
+//! [[sets]]
+//! name = "school-blobs"
+//! family = "families/school-blobs.toml"
+//! count = 10                           # optional: its first scenarios only
+//! [[planners]]                         # as a scenario's [[planners]]; modalities optional
+//! name = "risk-aware"
+//! ```
+//! Written to the output directory: sets/<set>/… (the sweeps), leaderboard.csv, leaderboard.md
+//! (leaderboard_report.hpp), leaderboard.toml (what was run).
+
+#include "hazsim/planners/planner_registry.hpp"
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/study/study.hpp"
+
+#include <toml++/toml.h>
+
+#include <atomic>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+//! One scenario set: a scenario file, or the base variant of a family (optionally its first `count`).
+struct LeaderboardSet {
+  std::string name;
+  std::filesystem::path scenario; //!< resolved; empty for a family
+  std::filesystem::path family;   //!< resolved; empty for a scenario
+  std::optional<std::uint32_t> count;
+  int line = 0;
+};
+
+struct LeaderboardSpec {
+  std::filesystem::path file;
+  std::string text;
+  std::string name;
+  std::string description;
+  std::uint64_t runs = 200;
+  std::vector<int> taus{1, 2, 3, 4};
+  std::vector<std::string> modalities;
+  std::string baseline = "shortest-path";
+  std::string reference = "risk-aware";
+  std::uint64_t timing_runs = 20;
+  std::vector<LeaderboardSet> sets;
+  toml::array planners; //!< every table with its `modalities` (the leaderboard's where it had none)
+};
+
+//! Whether a TOML text is a leaderboard rather than a family: it has `[[sets]]`.
+bool is_leaderboard(const toml::table& root);
+
+//! Reads and checks a leaderboard (planners are checked against the registry in each scenario).
+LeaderboardSpec parse_leaderboard(const std::string& text, const std::filesystem::path& file);
+LeaderboardSpec load_leaderboard(const std::filesystem::path& file);
+
+//! One row of leaderboard.csv: a planner label × modality × τ on one set (tau 0: the mean over τ).
+struct LeaderboardRow {
+  std::string planner, modality, scenario_set;
+  int tau = 0;
+  std::uint64_t runs = 0; //!< missions per τ: scenarios × runs
+  double rate = 0;
+  double gain = 0, gain_low = 0, gain_high = 0;                  //!< vs the baseline, paired 95 %
+  double gain_over_reference = 0, reference_low = 0, reference_high = 0; //!< vs the reference, same modality
+  std::optional<double> gap_closed; //!< none where the oracle gains nothing over the reference
+  double us_per_decision = 0;       //!< measured (timing_runs missions per cell on the set's first scenario)
+  std::uint64_t timed_decisions = 0;
+};
+
+struct LeaderboardOptions {
+  std::filesystem::path directory;
+  ExperimentFiles files;
+  bool restart = false;
+  std::optional<std::uint64_t> runs;  //!< replaces the file's (a short leaderboard)
+  std::optional<std::uint32_t> count; //!< at most this many scenarios of each family
+  std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
+  const std::atomic<bool>* stop_requested = nullptr;
+};
+
+struct LeaderboardOutcome {
+  std::vector<LeaderboardRow> rows;
+  bool interrupted = false;
+  std::size_t simulated = 0, reused = 0;
+  std::string vision_source;
+  std::filesystem::path csv, markdown;
+};
+
+//! Runs (or continues) the leaderboard; InputError for a set or planner that does not fit.
+LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerRegistry& registry,
+                                   const LeaderboardOptions& options);
+
+} // namespace hazsim

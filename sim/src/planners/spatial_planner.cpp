@@ -1,0 +1,94 @@
+#include "hazsim/planners/spatial_planner.hpp"
+
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/planners/planner_registry.hpp"
+
+#include <fmt/format.h>
+
+namespace hazsim {
+
+SpatialPlanner::SpatialPlanner(SpatialBeliefSettings settings, double epsilon)
+    : spatial_(settings), search_(epsilon, SearchMode::incremental) {}
+
+void SpatialPlanner::begin_mission(const MissionStart& start) {
+  search_.begin_mission(start);
+  first_query_ = true;
+}
+
+PlanningQuery SpatialPlanner::stored_query(const PlanningQuery& query) const {
+  return PlanningQuery{query.graph,    query.current,  beliefs_,       survival_,           revision_,
+                       query.tau,      query.exits,    query.step,     query.random,        changed_,
+                       first_query_,   query.observed, query.modality, query.run,           query.sensing_range,
+                       query.prior,    query.arcs_left, query.observations};
+}
+
+PlanningQuery SpatialPlanner::spread_query(const PlanningQuery& query) {
+  const std::span<const DangerPmf> spread = spatial_.spread(query.graph, query.beliefs, query.observed, query.prior);
+  const std::size_t n = spread.size();
+  if (survival_.size() != n) {
+    first_query_ = true;
+  }
+  changed_.clear();
+  if (first_query_) {
+    beliefs_.assign(spread.begin(), spread.end());
+    survival_.resize(n);
+  }
+  for (VertexIndex v = 0; v < n; ++v) {
+    // The team's own ŝ where it has observed; the spread marginal's elsewhere.
+    const double s = query.observed[v] ? query.survival[v] : survival_probability(spread[v], query.tau);
+    if (!first_query_ && s != survival_[v]) {
+      changed_.push_back(v);
+    }
+    survival_[v] = s;
+    beliefs_[v] = spread[v];
+  }
+  if (first_query_ || !changed_.empty()) {
+    ++revision_;
+  }
+  return stored_query(query);
+}
+
+VertexIndex SpatialPlanner::next_vertex(const PlanningQuery& query) {
+  if (query.observed.size() != query.beliefs.size()) {
+    return search_.next_vertex(query); // the caller does not say what was observed: nothing to spread from
+  }
+  const PlanningQuery spread = spread_query(query);
+  first_query_ = false;
+  return search_.next_vertex(spread);
+}
+
+std::optional<DecisionExplanation> SpatialPlanner::explain(const PlanningQuery& query) const {
+  if (query.observed.size() != query.beliefs.size()) {
+    return search_.explain(query);
+  }
+  return search_.explain(stored_query(query));
+}
+
+ParameterSpec coupling_parameter(double fallback) {
+  return ParameterSpec::number("coupling", fallback,
+                               fmt::format("λ: the chance that a neighbour shares a vertex's danger level (default: "
+                                           "fitted on scenarios/families/training/, {})",
+                                           kFittedCoupling))
+      .at_least(0)
+      .less_than(1);
+}
+
+void register_spatial_planner(PlannerRegistry& registry) {
+  registry.add("spatial",
+               "the risk-aware search on beliefs spread by a Markov random field over the map (an observed hazard "
+               "raises the danger expected next to it)",
+               {coupling_parameter(kFittedCoupling),
+                ParameterSpec::integer("iterations", SpatialBeliefSettings{}.iterations,
+                                       "sweeps of loopy belief propagation at most per replan")
+                    .at_least(1)
+                    .at_most(10000),
+                epsilon_parameter()},
+               [](const PlannerParameters& parameters) {
+                 SpatialBeliefSettings settings;
+                 settings.coupling = parameters.number("coupling");
+                 settings.iterations = static_cast<std::uint32_t>(parameters.integer("iterations"));
+                 return std::make_unique<SpatialPlanner>(settings, parameters.number("epsilon"));
+               });
+}
+
+} // namespace hazsim

@@ -1,0 +1,295 @@
+// Running a leaderboard (study/leaderboard.hpp): its sets' scenarios written and swept as study
+// members, the decisions timed, and the rows computed from the runs, paired.
+
+#include "hazsim/study/leaderboard.hpp"
+
+#include "hazsim/core/stats.hpp"
+#include "hazsim/engine/decision_timing.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/study/generated_scenario.hpp"
+#include "hazsim/study/leaderboard_report.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The keys every scenario of the leaderboard gets, whatever its file says.
+toml::table scenario_overrides(const LeaderboardSpec& spec, std::uint64_t runs) {
+  toml::table overrides;
+  overrides.insert("runs", static_cast<std::int64_t>(runs));
+  toml::array taus;
+  for (int tau : spec.taus) {
+    taus.push_back(tau);
+  }
+  overrides.insert("taus", std::move(taus));
+  overrides.insert("planners", spec.planners);
+  overrides.insert("baseline", spec.baseline);
+  return overrides;
+}
+
+std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const LeaderboardSet& set,
+                                             const PlannerRegistry& registry, const LeaderboardOptions& options,
+                                             const fs::path& directory) {
+  const std::uint64_t runs = options.runs.value_or(spec.runs);
+  if (!set.family.empty()) {
+    FamilySpec family = load_family(set.family);
+    family.variants.clear(); // the leaderboard compares planners on each family's base variant
+    family.runs = runs;
+    family.overrides = scenario_overrides(spec, runs);
+    family.overrides.erase("runs");
+    family.planners = spec.planners;
+    family.count = std::min({family.count, set.count.value_or(family.count), options.count.value_or(family.count)});
+    return write_study_scenarios(family, registry, options.files, directory);
+  }
+  StudyMember member{0, "000", "base", set.scenario.filename().string(), {}, {}};
+  member.scenario_file = directory / "scenarios" / "000.toml";
+  member.directory = directory / "sweeps" / "000";
+  const std::string header =
+      fmt::format("# Written by `hazsim study {}` from {}: its runs, taus, planners and baseline replaced by the\n"
+                  "# leaderboard's. Rewritten by every run of the leaderboard: edit those files, not this one.\n",
+                  spec.file.filename().string(), set.scenario.string());
+  write_file_atomically(member.scenario_file,
+                        scenario_text_with_overrides(read_file(set.scenario), set.scenario,
+                                                     scenario_overrides(spec, runs), header));
+  return {member};
+}
+
+// A cell's pooled runs across a set's scenarios: success[member][run].
+struct PooledCell {
+  std::vector<const std::vector<std::uint8_t>*> success;
+  std::uint64_t runs() const {
+    std::uint64_t n = 0;
+    for (const auto* runs : success) {
+      n += runs->size();
+    }
+    return n;
+  }
+  double rate() const {
+    std::uint64_t ok = 0;
+    for (const auto* runs : success) {
+      for (std::uint8_t s : *runs) {
+        ok += s;
+      }
+    }
+    const std::uint64_t n = runs();
+    return n == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(n);
+  }
+};
+
+std::optional<PooledCell> pooled(const std::vector<SweepOutcomes>& members, std::string_view planner,
+                                 std::string_view modality, int tau) {
+  PooledCell cell;
+  for (const SweepOutcomes& member : members) {
+    const auto found = member.find(planner, modality, tau);
+    if (!found) {
+      return std::nullopt;
+    }
+    cell.success.push_back(&member.success[*found]);
+  }
+  return cell;
+}
+
+PairedComparison paired(const PooledCell& a, const PooledCell& b) {
+  PairedCounts counts;
+  for (std::size_t m = 0; m < a.success.size(); ++m) {
+    for (std::size_t run = 0; run < a.success[m]->size(); ++run) {
+      const bool x = (*a.success[m])[run] != 0, y = (*b.success[m])[run] != 0;
+      (x ? (y ? counts.both : counts.only_cell) : (y ? counts.only_baseline : counts.neither)) += 1;
+    }
+  }
+  return compare_paired(counts);
+}
+
+// Run by run, the difference of two lists of cells (one per τ) averaged over τ, with its interval.
+MeanEstimate mean_over_tau(const std::vector<PooledCell>& a, const std::vector<PooledCell>& b) {
+  std::vector<double> differences;
+  const std::size_t members = a.front().success.size();
+  for (std::size_t m = 0; m < members; ++m) {
+    for (std::size_t run = 0; run < a.front().success[m]->size(); ++run) {
+      double sum = 0;
+      for (std::size_t t = 0; t < a.size(); ++t) {
+        sum += static_cast<double>((*a[t].success[m])[run]) - static_cast<double>((*b[t].success[m])[run]);
+      }
+      differences.push_back(sum / static_cast<double>(a.size()));
+    }
+  }
+  return mean_with_interval(differences);
+}
+
+std::optional<double> gap(double rate, double reference, double oracle) {
+  if (!(oracle - reference > 1e-12)) {
+    return std::nullopt;
+  }
+  return (rate - reference) / (oracle - reference);
+}
+
+// The rows of one set: every (planner, modality) of its first scenario's cells, per τ and mean.
+std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::string& set,
+                                     const std::vector<SweepOutcomes>& members,
+                                     const std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>& timing) {
+  std::vector<LeaderboardRow> rows;
+  std::vector<std::pair<std::string, std::string>> pairs;
+  for (const SweepCellOutcome& cell : members.front().cells) {
+    const std::pair<std::string, std::string> key{cell.planner, cell.modality};
+    if (std::find(pairs.begin(), pairs.end(), key) == pairs.end()) {
+      pairs.push_back(key);
+    }
+  }
+  for (const auto& [planner, modality] : pairs) {
+    std::vector<PooledCell> cells, baselines, references, oracles;
+    bool comparable = true;
+    for (int tau : spec.taus) {
+      const auto cell = pooled(members, planner, modality, tau);
+      const auto baseline_modality = [&]() -> std::string {
+        for (const SweepCellOutcome& c : members.front().cells) {
+          if (c.planner == spec.baseline) {
+            return c.modality;
+          }
+        }
+        return "";
+      }();
+      const auto baseline = pooled(members, spec.baseline, baseline_modality, tau);
+      const auto reference = pooled(members, spec.reference, modality, tau);
+      const auto oracle = pooled(members, spec.reference, "oracle", tau);
+      if (!cell || !baseline) {
+        throw UsageError(fmt::format("leaderboard set '{}': no cell {}/{}/τ={} or baseline {}", set, planner, modality,
+                                     tau, spec.baseline));
+      }
+      cells.push_back(*cell);
+      baselines.push_back(*baseline);
+      comparable = comparable && reference && oracle;
+      if (reference && oracle) {
+        references.push_back(*reference);
+        oracles.push_back(*oracle);
+      }
+    }
+    const auto& timed = timing.at({planner, modality});
+    DecisionTiming total;
+    double rate_sum = 0, reference_sum = 0, oracle_sum = 0;
+    for (std::size_t t = 0; t < spec.taus.size(); ++t) {
+      LeaderboardRow row;
+      row.planner = planner;
+      row.modality = modality;
+      row.scenario_set = set;
+      row.tau = spec.taus[t];
+      row.runs = cells[t].runs();
+      row.rate = cells[t].rate();
+      const PairedComparison gain = paired(cells[t], baselines[t]);
+      row.gain = gain.difference;
+      row.gain_low = gain.difference_interval.low;
+      row.gain_high = gain.difference_interval.high;
+      if (comparable) {
+        const PairedComparison over = paired(cells[t], references[t]);
+        row.gain_over_reference = over.difference;
+        row.reference_low = over.difference_interval.low;
+        row.reference_high = over.difference_interval.high;
+        row.gap_closed = gap(row.rate, references[t].rate(), oracles[t].rate());
+        reference_sum += references[t].rate();
+        oracle_sum += oracles[t].rate();
+      }
+      row.us_per_decision = timed[t].microseconds_per_decision();
+      row.timed_decisions = timed[t].decisions;
+      total.decisions += timed[t].decisions;
+      total.seconds += timed[t].seconds;
+      rate_sum += row.rate;
+      rows.push_back(row);
+    }
+    const double taus = static_cast<double>(spec.taus.size());
+    LeaderboardRow mean;
+    mean.planner = planner;
+    mean.modality = modality;
+    mean.scenario_set = set;
+    mean.runs = cells.front().runs();
+    mean.rate = rate_sum / taus;
+    const MeanEstimate gain = mean_over_tau(cells, baselines);
+    mean.gain = gain.mean;
+    mean.gain_low = gain.interval.low;
+    mean.gain_high = gain.interval.high;
+    if (comparable) {
+      const MeanEstimate over = mean_over_tau(cells, references);
+      mean.gain_over_reference = over.mean;
+      mean.reference_low = over.interval.low;
+      mean.reference_high = over.interval.high;
+      mean.gap_closed = gap(mean.rate, reference_sum / taus, oracle_sum / taus);
+    }
+    mean.us_per_decision = total.microseconds_per_decision();
+    mean.timed_decisions = total.decisions;
+    rows.push_back(mean);
+  }
+  return rows;
+}
+
+// us_per_decision of every (planner, modality), per τ, on the set's first scenario.
+std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>
+time_set(const LeaderboardSpec& spec, const StudyMember& first, const PlannerRegistry& registry,
+         const LeaderboardOptions& options) {
+  const auto loaded = load_experiment(first.scenario_file, options.files, registry, 0, RecordsMode::none);
+  const Experiment& experiment = *loaded->experiment;
+  std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>> timing;
+  for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {
+    const Cell& c = experiment.cells()[cell];
+    const std::pair<std::string, std::string> key{experiment.scenario().planners[c.planner].label,
+                                                  std::string(c.modality.name())};
+    auto& list = timing[key];
+    list.resize(spec.taus.size());
+    const auto t = std::find(spec.taus.begin(), spec.taus.end(), c.tau) - spec.taus.begin();
+    list[static_cast<std::size_t>(t)] = time_decisions(experiment, registry, cell, spec.timing_runs);
+  }
+  return timing;
+}
+
+} // namespace
+
+LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerRegistry& registry,
+                                   const LeaderboardOptions& options) {
+  LeaderboardOutcome outcome;
+  if (options.restart) {
+    fs::remove_all(options.directory / "sets");
+  }
+  write_file_atomically(options.directory / "leaderboard.toml", spec.text); // what was run
+  std::vector<std::pair<std::vector<StudyMember>, std::vector<SweepOutcomes>>> sets;
+  for (const LeaderboardSet& set : spec.sets) {
+    const fs::path directory = options.directory / "sets" / set.name;
+    std::vector<StudyMember> members = write_set_scenarios(spec, set, registry, options, directory);
+    StudyOptions study;
+    study.files = options.files;
+    study.stop_requested = options.stop_requested;
+    std::vector<SweepOutcomes> outcomes;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      if (options.starting) {
+        options.starting(set.name, members[m], m, members.size());
+      }
+      bool reused = false;
+      std::optional<SweepOutcomes> swept = sweep_study_member(members[m], registry, study, reused);
+      if (!swept) {
+        outcome.interrupted = true;
+        return outcome;
+      }
+      (reused ? outcome.reused : outcome.simulated) += 1;
+      outcomes.push_back(std::move(*swept));
+    }
+    if (outcome.vision_source.empty()) {
+      outcome.vision_source = outcomes.front().vision_source;
+    }
+    sets.emplace_back(std::move(members), std::move(outcomes));
+  }
+  // Timed after every sweep, one cell at a time on this thread, so the sweeps' threads do not compete.
+  for (std::size_t s = 0; s < spec.sets.size(); ++s) {
+    const auto timing = time_set(spec, sets[s].first.front(), registry, options);
+    const std::vector<LeaderboardRow> rows = set_rows(spec, spec.sets[s].name, sets[s].second, timing);
+    outcome.rows.insert(outcome.rows.end(), rows.begin(), rows.end());
+  }
+  outcome.csv = options.directory / "leaderboard.csv";
+  outcome.markdown = options.directory / "leaderboard.md";
+  write_leaderboard_csv(outcome.rows, outcome.csv);
+  write_leaderboard_markdown(spec, outcome, outcome.markdown);
+  return outcome;
+}
+
+} // namespace hazsim

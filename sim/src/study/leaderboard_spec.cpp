@@ -1,0 +1,145 @@
+// Reading a leaderboard file (study/leaderboard.hpp).
+
+#include "hazsim/study/leaderboard.hpp"
+
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
+#include "hazsim/sensing/modality.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+namespace hazsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path relative_to(const fs::path& file, const std::string& text) {
+  const fs::path path(text);
+  return path.is_absolute() ? path : file.parent_path() / path;
+}
+
+bool plain_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+}
+
+std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
+  const toml::array& list = root.array(root.require("sets"), "sets");
+  std::vector<LeaderboardSet> sets;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const toml::table* table = list[i].as_table();
+    if (!table) {
+      root.fail(list[i], indexed_key("sets", i), "must be a table ([[sets]])");
+    }
+    TomlTableReader reader(*table, indexed_key("sets", i), root.file());
+    LeaderboardSet set;
+    set.line = reader.table_line();
+    const toml::node& name = reader.require("name");
+    set.name = reader.text(name, "name");
+    if (!plain_name(set.name)) {
+      reader.fail(name, "name", "a set name is letters, digits, '-', '_' and '.' (it names a directory)");
+    }
+    if (!names.insert(set.name).second) {
+      reader.fail(name, "name", "set name '" + set.name + "' is used twice");
+    }
+    const toml::node* scenario = reader.get("scenario");
+    const toml::node* family = reader.get("family");
+    if ((scenario == nullptr) == (family == nullptr)) {
+      reader.fail_at(set.line, "", "a set names either a `scenario` or a `family`, not both nor neither");
+    }
+    if (scenario) {
+      set.scenario = relative_to(root.file(), reader.text(*scenario, "scenario"));
+    } else {
+      set.family = relative_to(root.file(), reader.text(*family, "family"));
+      if (const toml::node* count = reader.get("count")) {
+        set.count = static_cast<std::uint32_t>(reader.integer(*count, "count", 1, kMaxFamilyScenarios));
+      }
+    }
+    reader.finish();
+    sets.push_back(std::move(set));
+  }
+  return sets;
+}
+
+std::vector<std::string> read_modalities(TomlTableReader& root) {
+  const toml::node& node = root.require("modalities");
+  const toml::array& list = root.array(node, "modalities");
+  std::vector<std::string> modalities;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = indexed_key("modalities", i);
+    std::string text = root.text(list[i], key);
+    if (!parse_modality(text)) {
+      root.fail(list[i], key, "unknown modality '" + text + "' (known: " + std::string(kModalityNames) + ")");
+    }
+    modalities.push_back(std::move(text));
+  }
+  return modalities;
+}
+
+} // namespace
+
+bool is_leaderboard(const toml::table& root) { return root.contains("sets"); }
+
+LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file) {
+  const toml::table root = parse_toml(text, file);
+  TomlTableReader reader(root, "", file);
+  LeaderboardSpec spec;
+  spec.file = file;
+  spec.text = text;
+  spec.name = reader.text_or("name", file.stem().string());
+  spec.description = reader.text_or("description", "");
+  spec.runs = static_cast<std::uint64_t>(reader.integer_or("runs", 200, 1, 1'000'000'000));
+  if (const toml::node* taus = reader.get("taus")) {
+    spec.taus.clear();
+    const toml::array& list = reader.array(*taus, "taus");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      spec.taus.push_back(static_cast<int>(reader.integer(list[i], indexed_key("taus", i), 1, kDangerLevels)));
+    }
+  }
+  spec.modalities = read_modalities(reader);
+  spec.baseline = reader.text_or("baseline", spec.baseline);
+  spec.reference = reader.text_or("reference", spec.reference);
+  spec.timing_runs = static_cast<std::uint64_t>(reader.integer_or("timing_runs", 20, 0, 1'000'000));
+  spec.sets = read_sets(reader);
+  const toml::node& planners = reader.require("planners");
+  const toml::array& list = reader.array(planners, "planners");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const toml::table* table = list[i].as_table();
+    if (!table) {
+      reader.fail(list[i], indexed_key("planners", i), "must be a table ([[planners]])");
+    }
+    toml::table planner = *table;
+    const toml::node* label = planner.get("label");
+    const toml::node* name = planner.get("name");
+    if (!name || !name->is_string() || (label && !label->is_string())) {
+      reader.fail(list[i], indexed_key("planners", i), "a planner needs a string `name` (and a string `label`, if any)");
+    }
+    labels.insert(std::string(label ? label->as_string()->get() : name->as_string()->get()));
+    if (!planner.contains("modalities")) {
+      toml::array modalities;
+      for (const std::string& modality : spec.modalities) {
+        modalities.push_back(modality);
+      }
+      planner.insert("modalities", std::move(modalities));
+    }
+    spec.planners.push_back(std::move(planner)); // checked against the registry in every scenario
+  }
+  for (const auto& [key, label] : {std::pair{"baseline", spec.baseline}, std::pair{"reference", spec.reference}}) {
+    if (!labels.count(label)) {
+      reader.fail(*reader.get("planners"), key,
+                  fmt::format("the {} '{}' is not the label of one of the [[planners]]", key, label));
+    }
+  }
+  reader.finish();
+  return spec;
+}
+
+LeaderboardSpec load_leaderboard(const fs::path& file) { return parse_leaderboard(read_file(file), file); }
+
+} // namespace hazsim
