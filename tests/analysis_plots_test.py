@@ -535,6 +535,50 @@ class StudyPlot(PlotTest):
         self.assertIn("not a hazsim study.csv", result.stderr)
 
 
+def write_leaderboard_csv(path):
+    """Two sets; per set the baseline, two planners × two modalities, rows per τ and their mean."""
+    header = ("planner,modality,scenario_set,tau,runs,rate,gain_vs_baseline,gain_ci_low,gain_ci_high,gap_closed,"
+              "us_per_decision,gain_vs_reference,reference_ci_low,reference_ci_high,timed_decisions")
+    lines = [header]
+    for set_name, shift in (("iros22", 0.0), ("blobs", 0.02)):
+        lines.append(f"shortest-path,no-sensor,{set_name},mean,100,0.1,0,0,0,,0.000,0,0,0,0")
+        for planner, micros in (("risk-aware", 0.5), ("hindsight", 90.0)):
+            for modality, gain in (("vision", 0.05), ("VL-10", 0.10)):
+                lines.append(f"{planner},{modality},{set_name},1,100,0.2,0.9,0,1,,{micros},0,0,0,10")
+                lines.append(f"{planner},{modality},{set_name},mean,100,0.2,{gain + shift},{gain + shift - 0.03},"
+                             f"{gain + shift + 0.04},0.5,{micros},0,0,0,10")
+    with open(path, "w", encoding="utf-8") as handle:
+        handle.write("\n".join(lines) + "\n")
+
+
+class LeaderboardPlot(PlotTest):
+    def test_points_are_the_mean_rows_gains_against_their_decision_times(self):
+        write_leaderboard_csv(self.path("leaderboard.csv"))
+        plot = analysis_module("plot_leaderboard")
+        sets = plot.leaderboard_figure_data(plot.read_leaderboard(self.path("leaderboard.csv")))
+        self.assertEqual(list(sets), ["iros22", "blobs"])
+        hindsight = [e for e in sets["blobs"] if e[0] == "hindsight" and e[1] == "VL-10"]
+        np.testing.assert_allclose(hindsight[0][2:], [12.0, 9.0, 16.0, 90.0])  # points and µs; the τ = 1 row is not drawn
+        figure = plot.draw_leaderboard(sets, "t")
+        self.assertEqual(len(figure.axes), 2)
+        drawn = sorted(tuple(np.round(line.get_xydata()[0], 6)) for line in figure.axes[1].lines
+                       if len(line.get_xydata()) == 1)
+        self.assertIn((90.0, 12.0), drawn)
+        self.assertIn((0.5, 7.0), drawn)
+        self.assertIn((0.5, 0.0), drawn)  # the baseline (0 µs, gain 0) at the smallest time measured
+
+    def test_the_png_is_written_and_a_foreign_file_is_refused(self):
+        write_leaderboard_csv(self.path("leaderboard.csv"))
+        result = run_script("plot_leaderboard.py", self.directory.name, "--surrogate")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(self.path("leaderboard.png"))
+        with open(self.path("leaderboard.csv"), "w", encoding="utf-8") as handle:
+            handle.write("a,b\n1,2\n")
+        refused = run_script("plot_leaderboard.py", self.directory.name)
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn("not a hazsim leaderboard.csv", refused.stderr)
+
+
 class ForeignFiles(PlotTest):
 
 

@@ -4,6 +4,7 @@
 #include "hazsim/study/leaderboard.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/io/file_io.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
 
 #include "sim_fixtures.hpp"
@@ -12,21 +13,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
 
 namespace hazsim {
 namespace {
 
 using ::testing::HasSubstr;
-namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 constexpr const char* kLeaderboard = R"(name = "tiny-board"
 runs = 30
@@ -101,6 +93,11 @@ TEST_F(LeaderboardTest, RowsComparePlannersPairedWithTheBaselineAndTheOracle) {
     if (r.planner == "risk-aware" && r.gap_closed) {
       EXPECT_EQ(*r.gap_closed, 0.0); // the reference closes none of its own gap
     }
+    if (r.gap_interval) {
+      EXPECT_EQ(r.tau, 0);
+      EXPECT_LE(r.gap_interval->low, *r.gap_closed + 1e-12);
+      EXPECT_GE(r.gap_interval->high, *r.gap_closed - 1e-12);
+    }
     if (r.modality == "oracle") {
       EXPECT_FALSE(r.gap_closed); // nothing between the oracle and itself
     }
@@ -114,11 +111,11 @@ TEST_F(LeaderboardTest, RowsComparePlannersPairedWithTheBaselineAndTheOracle) {
   const LeaderboardRow& mean = row(outcome, "diamond", "risk-aware", "vision", 0);
   EXPECT_NEAR(mean.rate, (t2.rate + t4.rate) / 2, 1e-12);
   EXPECT_NEAR(mean.gain, (t2.gain + t4.gain) / 2, 1e-12);
-  const std::string csv = read_text(outcome.csv);
+  const std::string csv = read_file(outcome.csv);
   EXPECT_THAT(csv, HasSubstr("planner,modality,scenario_set,tau,runs,rate,gain_vs_baseline,gain_ci_low,gain_ci_high,"
                              "gap_closed,us_per_decision"));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 42);
-  EXPECT_THAT(read_text(outcome.markdown), HasSubstr("## blobs (60 missions per cell)"));
+  EXPECT_THAT(read_file(outcome.markdown), HasSubstr("## blobs (60 missions per cell)"));
 }
 
 TEST_F(LeaderboardTest, ASecondRunReusesEverySweepAndGivesTheSameRows) {

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -48,8 +49,8 @@ std::string query_digest(const PlanningQuery& query) {
       append_bytes(digest, simulator->pool(v));
       const std::uint32_t image = simulator->sample_image(v, random);
       const DangerPmf belief = simulator->observe(image, random);
-      digest += fmt::format("|{} {} {}", image, simulator->sample_danger(image, random),
-                            simulator->sample_image_from_prior(random));
+      digest += fmt::format("|{} {} {} {}", image, simulator->sample_danger(image, random),
+                            simulator->sample_image_from_prior(random), simulator->sample_image_of_level(3, random));
       append_bytes(digest, std::span<const double>(belief));
       append_bytes(digest, std::span<const double>(simulator->truth(image)));
     }
@@ -59,9 +60,12 @@ std::string query_digest(const PlanningQuery& query) {
   return digest;
 }
 
-// The risk-aware planner, with every query, start and end written down.
+// A planner (the risk-aware one unless told), with every query, start and end written down.
 class WatchingPlanner final : public Planner {
 public:
+  WatchingPlanner() : owned_(std::make_unique<RiskAwarePlanner>()), inner_(*owned_) {}
+  explicit WatchingPlanner(Planner& inner) : inner_(inner) {}
+
   void begin_mission(const MissionStart& start) override {
     starts.push_back(start);
     modality = std::string(start.modality);
@@ -74,7 +78,10 @@ public:
                            {query.survival.begin(), query.survival.end()}});
     return inner_.next_vertex(query);
   }
-  void end_mission(const MissionOutcome& outcome) override { ends.push_back(outcome); }
+  void end_mission(const MissionOutcome& outcome) override {
+    ends.push_back(outcome);
+    inner_.end_mission(outcome);
+  }
 
   struct Seen {
     std::uint64_t step, arcs_left, run;
@@ -91,7 +98,8 @@ public:
   std::vector<MissionOutcome> ends;
 
 private:
-  RiskAwarePlanner inner_;
+  std::unique_ptr<Planner> owned_;
+  Planner& inner_;
 };
 
 class PlannerQuery : public ::testing::Test {
@@ -195,6 +203,34 @@ TEST_F(PlannerQuery, NothingDependsOnTheImagesOfVerticesNotObserved) {
     }
   }
   EXPECT_GT(compared, 100u); // missions that left vertices unseen, whose images were changed
+}
+
+// What the previous test shows of the query, shown of every registered planner by its choices: run
+// again in the world whose unseen vertices show other images, each makes the same mission.
+TEST_F(PlannerQuery, EveryPlannerDecidesTheSameWhateverTheImagesOfVerticesNotObserved) {
+  World world;
+  MissionWorkspace workspace;
+  std::size_t compared = 0;
+  for (const std::string& name : registry.names()) {
+    const std::unique_ptr<Planner> planner = registry.create(name, registry.resolve(name, {}));
+    for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {
+      if (experiment.cells()[cell].modality.knows_map()) {
+        continue;
+      }
+      for (std::uint64_t run = 0; run < 6; ++run) {
+        sample_world(experiment, run, world);
+        WatchingPlanner first(*planner);
+        const MissionRecord record = simulate_mission(experiment, cell, world, first, workspace);
+        std::size_t changed = 0;
+        const World other = with_other_unseen_images(experiment, world, first, record, changed);
+        WatchingPlanner second(*planner);
+        EXPECT_EQ(simulate_mission(experiment, cell, other, second, workspace), record)
+            << name << ", cell " << cell << ", run " << run;
+        compared += changed > 0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(compared, 20u * registry.names().size());
 }
 
 // The digests are not blind: changing the image of a vertex the team observed, under vision,

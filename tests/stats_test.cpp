@@ -2,9 +2,12 @@
 
 #include "hazsim/core/stats.hpp"
 
+#include "hazsim/core/rng.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace hazsim {
 namespace {
@@ -54,6 +57,54 @@ TEST(Paired, DifferenceAndItsInterval) {
   EXPECT_NEAR(comparison.mcnemar_p, mcnemar_exact_p(30, 10), 0);
   const double variance = (40 - 400.0 / 100) / (100.0 * 100.0);
   EXPECT_NEAR(comparison.difference_interval.high - 0.2, kZ95 * std::sqrt(variance), 1e-12);
+}
+
+} // namespace
+} // namespace hazsim
+
+namespace hazsim {
+namespace {
+
+TEST(MeanWithInterval, IsTheMeanPlusMinusZTimesTheStandardError) {
+  const std::vector<double> values{1, 2, 3, 4};
+  const MeanEstimate estimate = mean_with_interval(values);
+  // By hand: mean 2.5, sample variance 5/3, standard error sqrt(5/3 / 4) = 0.6455.
+  EXPECT_DOUBLE_EQ(estimate.mean, 2.5);
+  EXPECT_NEAR(estimate.interval.high - 2.5, kZ95 * std::sqrt(5.0 / 12.0), 1e-12);
+  EXPECT_NEAR(2.5 - estimate.interval.low, kZ95 * std::sqrt(5.0 / 12.0), 1e-12);
+  EXPECT_EQ(mean_with_interval(std::vector<double>{7}).interval.low, 7.0);
+}
+
+TEST(RatioOfMeans, GivesTheRatioAndAnIntervalHoldingTheTrueOneNineteenTimesInTwenty) {
+  // b = 2a exactly: the ratio is ½ with no spread at all.
+  const std::vector<double> a{0.1, 0.3, 0.2, 0.4}, b{0.2, 0.6, 0.4, 0.8};
+  const auto exact = ratio_of_means(a, b);
+  ASSERT_TRUE(exact);
+  EXPECT_DOUBLE_EQ(exact->mean, 0.5);
+  EXPECT_NEAR(exact->interval.low, 0.5, 1e-12);
+  EXPECT_NEAR(exact->interval.high, 0.5, 1e-12);
+  // Paired 0/1 differences as a leaderboard has them (a = planner − reference, b = oracle −
+  // reference, correlated through the shared reference): over 400 samples of 500 runs the
+  // interval holds the true ratio about 95 % of the time. True means: E a = 0.3 − 0.2 = 0.1,
+  // E b = 0.5 − 0.2 = 0.3, ratio 1/3.
+  RandomStream random(5, RandomPurpose::test);
+  int covered = 0;
+  for (int sample = 0; sample < 400; ++sample) {
+    std::vector<double> xs, ys;
+    for (int run = 0; run < 500; ++run) {
+      const double u = random.uniform();
+      const double reference = u < 0.2 ? 1 : 0, planner = u < 0.3 ? 1 : 0, oracle = u < 0.5 ? 1 : 0;
+      xs.push_back(planner - reference);
+      ys.push_back(oracle - reference);
+    }
+    const auto ratio = ratio_of_means(xs, ys);
+    ASSERT_TRUE(ratio);
+    covered += ratio->interval.low <= 1.0 / 3 && 1.0 / 3 <= ratio->interval.high ? 1 : 0;
+  }
+  EXPECT_GE(covered, 368); // 92 %
+  EXPECT_LE(covered, 392); // 98 %
+  EXPECT_FALSE(ratio_of_means(std::vector<double>{1, 2}, std::vector<double>{1, -1})); // b̄ = 0
+  EXPECT_FALSE(ratio_of_means(std::vector<double>{1}, std::vector<double>{1}));
 }
 
 } // namespace

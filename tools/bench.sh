@@ -69,6 +69,13 @@ done
 echo
 tools/grid_bench.sh
 
+echo
+echo "== The planners' leaderboard, whole: every planner × modality × τ on iros22, the corridor fire and both"
+echo "   families' base variants, 200 runs per scenario (hazsim study scenarios/leaderboard.toml; about an"
+echo "   hour on 2 cores; finished sweeps are reused by a second run)"
+"$BUILD/hazsim" study scenarios/leaderboard.toml --out "$RESULTS/leaderboard" --quiet
+/usr/bin/python3 analysis/plot_leaderboard.py "$RESULTS/leaderboard"
+
 echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
 echo "   SVM-rbf fit per libsvm kernel cache size (MB); one run each, wall seconds, $(nproc) cores"
 # Each part's output is shown as it comes and kept for the comparison (a `tee /dev/stderr` would

@@ -6,7 +6,8 @@
 #      1000 runs per cell, with Fig. 8 and one mission on the map;
 #   3. the scenario families at 1000 runs per cell (school-segments and school-blobs pre-registered,
 #      school-decision-points designed after measuring iros22), with their plots;
-#   4. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
+#   4. the planners' leaderboard, short (5 scenarios per family, 50 runs; make bench runs it whole);
+#   5. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
 # Every cache, table and sweep whose inputs key is unchanged is reused (sweeps and studies with
 # --reuse / automatically), so a second run with nothing changed prints and redraws the plots only.
 # HAZSIM_VISION_IMPORT=preds.csv uses a real CNN's outputs instead of the surrogate CNN.
@@ -82,6 +83,10 @@ study school-segments
 study school-blobs
 study school-decision-points
 
+section "The planners' leaderboard, short: 5 scenarios per family, 50 runs each (make bench runs it whole)"
+"$HAZSIM" study scenarios/leaderboard.toml --runs 50 --count 5 --out "$RESULTS/leaderboard-short" --quiet
+FIGURES+=("$("$PYTHON" analysis/plot_leaderboard.py "$RESULTS/leaderboard-short" "${SURROGATE[@]}")   (planners: gain against decision time, short leaderboard)")
+
 section "Reproducing the paper (hazsim claims; the README explains each row)"
 "$HAZSIM" claims "${COLUMNS[@]}" --out "$RESULTS/reproducing_the_paper.md"
 
@@ -93,5 +98,5 @@ done
 echo "  $PERCEPTION/likelihoods.png   $PERCEPTION/fusion_vs_words.png   $PERCEPTION/reliability.png"
 echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table.md,reliability.csv}"
 echo "        $RESULTS/{iros22,iros22-corridor-fire}/summary.md   $RESULTS/school-*/study.md"
-echo "        $RESULTS/reproducing_the_paper.md"
+echo "        $RESULTS/reproducing_the_paper.md   $RESULTS/leaderboard-short/leaderboard.md"
 echo "experiment done in $((SECONDS - STARTED)) s"

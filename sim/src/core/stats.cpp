@@ -69,4 +69,36 @@ MeanEstimate mean_with_interval(std::span<const double> values, double z) {
   return estimate;
 }
 
+std::optional<MeanEstimate> ratio_of_means(std::span<const double> a, std::span<const double> b, double z) {
+  if (a.size() != b.size() || a.size() < 2) {
+    return std::nullopt;
+  }
+  const double n = static_cast<double>(a.size());
+  double sum_a = 0, sum_b = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sum_a += a[i];
+    sum_b += b[i];
+  }
+  const double mean_a = sum_a / n, mean_b = sum_b / n;
+  if (mean_b == 0) {
+    return std::nullopt;
+  }
+  double var_a = 0, var_b = 0, cov = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    var_a += (a[i] - mean_a) * (a[i] - mean_a);
+    var_b += (b[i] - mean_b) * (b[i] - mean_b);
+    cov += (a[i] - mean_a) * (b[i] - mean_b);
+  }
+  // Variances of the means: sample (co)variances over n.
+  var_a /= (n - 1) * n;
+  var_b /= (n - 1) * n;
+  cov /= (n - 1) * n;
+  MeanEstimate ratio;
+  ratio.mean = mean_a / mean_b;
+  const double variance = (var_a - 2 * ratio.mean * cov + ratio.mean * ratio.mean * var_b) / (mean_b * mean_b);
+  const double half = z * std::sqrt(std::max(variance, 0.0));
+  ratio.interval = {ratio.mean - half, ratio.mean + half};
+  return ratio;
+}
+
 } // namespace hazsim

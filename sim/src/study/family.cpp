@@ -108,10 +108,7 @@ std::vector<VariantSpec> read_variants(TomlTableReader& root) {
     variant.line = reader.table_line();
     const toml::node& name = reader.require("name");
     variant.name = reader.text(name, "name");
-    const bool plain = !variant.name.empty() && std::all_of(variant.name.begin(), variant.name.end(), [](char c) {
-      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-    });
-    if (!plain) {
+    if (!is_plain_name(variant.name)) {
       reader.fail(name, "name", "a variant name is letters, digits, '-', '_' and '.' (it names files)");
     }
     if (!names.insert(variant.name).second) {
@@ -160,6 +157,12 @@ FamilySpec parse_family(const std::string& text, const fs::path& file) {
 }
 
 FamilySpec load_family(const fs::path& file) { return parse_family(read_file(file), file); }
+
+bool is_plain_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  });
+}
 
 std::vector<std::string> variant_names(const FamilySpec& family) {
   std::vector<std::string> names{"base"};

@@ -106,8 +106,8 @@ PairedComparison paired(const PooledCell& a, const PooledCell& b) {
   return compare_paired(counts);
 }
 
-// Run by run, the difference of two lists of cells (one per τ) averaged over τ, with its interval.
-MeanEstimate mean_over_tau(const std::vector<PooledCell>& a, const std::vector<PooledCell>& b) {
+// Run by run (over every scenario's runs), a's success minus b's averaged over τ; one list per τ.
+std::vector<double> differences_over_tau(const std::vector<PooledCell>& a, const std::vector<PooledCell>& b) {
   std::vector<double> differences;
   const std::size_t members = a.front().success.size();
   for (std::size_t m = 0; m < members; ++m) {
@@ -119,7 +119,7 @@ MeanEstimate mean_over_tau(const std::vector<PooledCell>& a, const std::vector<P
       differences.push_back(sum / static_cast<double>(a.size()));
     }
   }
-  return mean_with_interval(differences);
+  return differences;
 }
 
 std::optional<double> gap(double rate, double reference, double oracle) {
@@ -207,16 +207,24 @@ std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::str
     mean.scenario_set = set;
     mean.runs = cells.front().runs();
     mean.rate = rate_sum / taus;
-    const MeanEstimate gain = mean_over_tau(cells, baselines);
+    const MeanEstimate gain = mean_with_interval(differences_over_tau(cells, baselines));
     mean.gain = gain.mean;
     mean.gain_low = gain.interval.low;
     mean.gain_high = gain.interval.high;
     if (comparable) {
-      const MeanEstimate over = mean_over_tau(cells, references);
+      const std::vector<double> over_reference = differences_over_tau(cells, references);
+      const MeanEstimate over = mean_with_interval(over_reference);
       mean.gain_over_reference = over.mean;
       mean.reference_low = over.interval.low;
       mean.reference_high = over.interval.high;
       mean.gap_closed = gap(mean.rate, reference_sum / taus, oracle_sum / taus);
+      if (mean.gap_closed) {
+        // Run by run, the planner's and the oracle's differences from the reference: the gap
+        // closed is the ratio of their means, with its paired delta-method interval.
+        if (const auto ratio = ratio_of_means(over_reference, differences_over_tau(oracles, references))) {
+          mean.gap_interval = ratio->interval;
+        }
+      }
     }
     mean.us_per_decision = total.microseconds_per_decision();
     mean.timed_decisions = total.decisions;

@@ -19,13 +19,14 @@ std::string points(double difference, double low, double high) {
 void write_leaderboard_csv(const std::vector<LeaderboardRow>& rows, const std::filesystem::path& file) {
   std::string text = "planner,modality,scenario_set,tau,runs,rate,gain_vs_baseline,gain_ci_low,gain_ci_high,"
                      "gap_closed,us_per_decision,gain_vs_reference,reference_ci_low,reference_ci_high,"
-                     "timed_decisions\n";
+                     "timed_decisions,gap_ci_low,gap_ci_high\n";
   for (const LeaderboardRow& row : rows) {
-    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.3f},{:.6f},{:.6f},{:.6f},{}\n", row.planner,
-                        row.modality, row.scenario_set, tau_text(row.tau), row.runs, row.rate, row.gain, row.gain_low,
-                        row.gain_high, row.gap_closed ? fmt::format("{:.6f}", *row.gap_closed) : "",
+    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.3f},{:.6f},{:.6f},{:.6f},{},{},{}\n",
+                        row.planner, row.modality, row.scenario_set, tau_text(row.tau), row.runs, row.rate, row.gain,
+                        row.gain_low, row.gain_high, row.gap_closed ? fmt::format("{:.6f}", *row.gap_closed) : "",
                         row.us_per_decision, row.gain_over_reference, row.reference_low, row.reference_high,
-                        row.timed_decisions);
+                        row.timed_decisions, row.gap_interval ? fmt::format("{:.6f}", row.gap_interval->low) : "",
+                        row.gap_interval ? fmt::format("{:.6f}", row.gap_interval->high) : "");
   }
   write_file_atomically(file, text);
 }
@@ -38,7 +39,8 @@ void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOu
       "counts its base variant), so every comparison is paired run by run. **gain** is the success rate minus "
       "the baseline's (`{}`), **vs {}** minus the reference's with the same modality, both in points with 95 % "
       "intervals, means over τ (each run's difference averaged over τ). **gap closed** = (planner − {}) / "
-      "({} with oracle − {}), same modality, from the mean rates. **µs/decision** is measured: wall-clock time "
+      "({} with oracle − {}), same modality, from the mean rates, with the paired delta-method interval of that "
+      "ratio over the runs. **µs/decision** is measured: wall-clock time "
       "of the planner's calls over the first {} runs of each cell of the set's first scenario, on one thread "
       "after the sweeps (it varies with the machine; the other columns are reproducible bit for bit).{}\n\n",
       fmt::join(spec.taus, ", "), outcome.rows.empty() ? 0 : outcome.rows.front().runs, spec.baseline,
@@ -69,7 +71,10 @@ void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOu
       text += fmt::format("| {} | {} | {:.1f} % | {} | {} | {} | {:.1f} |\n", row.planner, row.modality,
                           100 * row.rate, points(row.gain, row.gain_low, row.gain_high),
                           points(row.gain_over_reference, row.reference_low, row.reference_high),
-                          row.gap_closed ? fmt::format("{:.0f} %", 100 * *row.gap_closed) : "–",
+                          !row.gap_closed    ? std::string("–")
+                          : row.gap_interval ? fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100 * *row.gap_closed,
+                                                           100 * row.gap_interval->low, 100 * row.gap_interval->high)
+                                             : fmt::format("{:.0f} %", 100 * *row.gap_closed),
                           row.us_per_decision);
     }
     text += "\n";

@@ -21,12 +21,6 @@ fs::path relative_to(const fs::path& file, const std::string& text) {
   return path.is_absolute() ? path : file.parent_path() / path;
 }
 
-bool plain_name(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
-  });
-}
-
 std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
   const toml::array& list = root.array(root.require("sets"), "sets");
   std::vector<LeaderboardSet> sets;
@@ -41,7 +35,7 @@ std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
     set.line = reader.table_line();
     const toml::node& name = reader.require("name");
     set.name = reader.text(name, "name");
-    if (!plain_name(set.name)) {
+    if (!is_plain_name(set.name)) {
       reader.fail(name, "name", "a set name is letters, digits, '-', '_' and '.' (it names a directory)");
     }
     if (!names.insert(set.name).second) {

@@ -4,6 +4,7 @@
 //! two cells over the same runs with the exact McNemar test.
 
 #include <cstdint>
+#include <optional>
 #include <span>
 
 namespace hazsim {
@@ -51,5 +52,10 @@ struct MeanEstimate {
 };
 //! The estimate over `values`; a zero-width interval at the mean for fewer than two values.
 MeanEstimate mean_with_interval(std::span<const double> values, double z = kZ95);
+
+//! R = mean(a) / mean(b) over paired values a_i, b_i, with its 95 % delta-method interval:
+//! Var R ≈ (Var ā − 2R Cov(ā, b̄) + R² Var b̄) / b̄². Sound when b̄ is many standard errors from 0;
+//! nothing when b̄ is 0 or the spans differ in size or hold fewer than two values.
+std::optional<MeanEstimate> ratio_of_means(std::span<const double> a, std::span<const double> b, double z = kZ95);
 
 } // namespace hazsim

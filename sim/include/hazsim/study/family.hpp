@@ -82,6 +82,9 @@ struct FamilySpec {
   toml::table overrides;
 };
 
+//! Whether a name may name a file or directory of a study's output: letters, digits, '-', '_', '.'.
+bool is_plain_name(const std::string& name);
+
 //! The largest count of scenarios a family may generate.
 inline constexpr std::uint32_t kMaxFamilyScenarios = 100'000;
 

@@ -27,6 +27,7 @@
 //! Written to the output directory: sets/<set>/… (the sweeps), leaderboard.csv, leaderboard.md
 //! (leaderboard_report.hpp), leaderboard.toml (what was run).
 
+#include "hazsim/core/stats.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/study/study.hpp"
@@ -83,6 +84,8 @@ struct LeaderboardRow {
   double gain = 0, gain_low = 0, gain_high = 0;                  //!< vs the baseline, paired 95 %
   double gain_over_reference = 0, reference_low = 0, reference_high = 0; //!< vs the reference, same modality
   std::optional<double> gap_closed; //!< none where the oracle gains nothing over the reference
+  //! tau = mean only: gap_closed's paired 95 % interval (the delta method on the runs' differences)
+  std::optional<Interval> gap_interval;
   double us_per_decision = 0;       //!< measured (timing_runs missions per cell on the set's first scenario)
   std::uint64_t timed_decisions = 0;
 };

@@ -3,11 +3,13 @@
 //! The leaderboard's tables. leaderboard.csv, one row per set × planner label × modality × τ and
 //! one with tau = "mean" (the mean over τ):
 //!   planner,modality,scenario_set,tau,runs,rate,gain_vs_baseline,gain_ci_low,gain_ci_high,
-//!   gap_closed,us_per_decision,gain_vs_reference,reference_ci_low,reference_ci_high,timed_decisions
+//!   gap_closed,us_per_decision,gain_vs_reference,reference_ci_low,reference_ci_high,timed_decisions,
+//!   gap_ci_low,gap_ci_high
 //! rates and gains as fractions; gains paired run by run (per τ: the Wald interval of the paired
 //! difference; mean: each run's difference averaged over τ, normal interval); gap_closed =
 //! (planner − reference) / (reference's oracle − reference), same modality and runs, empty where the
-//! oracle gains nothing; us_per_decision measured (decision_timing.hpp) — the one column that is
+//! oracle gains nothing (its interval, mean rows only: the delta method on the runs' differences
+//! from the reference, planner's and oracle's, averaged over τ); us_per_decision measured (decision_timing.hpp) — the one column that is
 //! not reproducible. leaderboard.md: the same, mean over τ, per set, with how it was obtained.
 
 #include "hazsim/study/leaderboard.hpp"
