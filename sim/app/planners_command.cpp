@@ -64,8 +64,10 @@ void add_planners_command(CLI::App& app) {
   command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
   command->add_flag("--json", options->json, "print one JSON array instead");
   command->callback([options] {
+    // The libraries are declared first so that they outlive the registry: its factories' code
+    // is theirs (a plug-in that dlclose unloads crashed when the registry was destroyed after it).
+    std::vector<std::unique_ptr<PluginLibrary>> plugins;
     PlannerRegistry registry = PlannerRegistry::with_builtins();
-    std::vector<std::unique_ptr<PluginLibrary>> plugins; // outlive the registry's use below
     for (const std::string& plugin : options->plugins) {
       plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
     }
