@@ -26,6 +26,7 @@ set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner.hpp
   hazsim/planners/observation_simulator.hpp
   hazsim/planners/planner_parameters.hpp
+  hazsim/planners/planner_metrics.hpp
   hazsim/planners/planner_registry.hpp
   hazsim/core/danger.hpp
   hazsim/core/error.hpp

@@ -10,7 +10,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace hazsim {
 
@@ -34,11 +37,16 @@ std::string pmf_text(const DangerPmf& pmf) {
 class MissionRun {
 public:
   MissionRun(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
-             MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
+             MissionWorkspace& workspace, std::vector<TraceEntry>* trace, std::span<double> metrics)
       : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
         cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
-        planner_(planner), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()),
-        simulator_(experiment, cell_.modality) {}
+        planner_(planner), work_(workspace), trace_(trace), metrics_(metrics), modality_name_(cell_.modality.name()),
+        simulator_(experiment, cell_.modality) {
+    if (!metrics_.empty() && metrics_.size() != spec_.metrics.size()) {
+      throw std::logic_error(fmt::format("simulate_mission: {} metric values for the {} metrics of planner '{}'",
+                                         metrics_.size(), spec_.metrics.size(), spec_.label));
+    }
+  }
 
   MissionRecord run() {
     initialise_beliefs();
@@ -141,6 +149,22 @@ private:
     finished_ = true;
     log(event, std::string(mission_end_name(end)));
     guarded("end_mission", [&] { planner_.end_mission(MissionOutcome{end, record_.steps, record_.final_vertex}); });
+    if (!metrics_.empty()) {
+      report_metrics();
+    }
+  }
+
+  void report_metrics() {
+    std::fill(metrics_.begin(), metrics_.end(), 0.0);
+    guarded("report_metrics", [&] { planner_.report_metrics(metrics_); });
+    for (std::size_t k = 0; k < metrics_.size(); ++k) {
+      if (!std::isfinite(metrics_[k])) {
+        throw PlannerError(fmt::format("planner '{}' ({}) reported metric '{}' = {} at run {} ({}, τ={}): metrics "
+                                       "must be finite",
+                                       spec_.label, spec_.name, spec_.metrics[k].name, metrics_[k], world_.run,
+                                       cell_.modality.name(), cell_.tau));
+      }
+    }
   }
 
   void handle(const Event& event) {
@@ -333,6 +357,7 @@ private:
   Planner& planner_;
   MissionWorkspace& work_;
   std::vector<TraceEntry>* trace_;
+  std::span<double> metrics_; // empty: not asked for
   const std::string modality_name_; // what the planner's queries point to
   const MissionObservationSimulator simulator_;
   MissionRecord record_;
@@ -345,8 +370,8 @@ private:
 } // namespace
 
 MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
-                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace) {
-  return MissionRun(experiment, cell, world, planner, workspace, trace).run();
+                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace, std::span<double> metrics) {
+  return MissionRun(experiment, cell, world, planner, workspace, trace, metrics).run();
 }
 
 std::unique_ptr<Planner> make_planner(const PlannerRegistry& registry, const PlannerSpec& spec) {
@@ -358,13 +383,17 @@ std::unique_ptr<Planner> make_planner(const PlannerRegistry& registry, const Pla
 }
 
 MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
-                             std::uint64_t run, std::vector<TraceEntry>* trace) {
+                             std::uint64_t run, std::vector<TraceEntry>* trace, std::vector<double>* metrics) {
   const PlannerSpec& spec = experiment.scenario().planners[experiment.cells()[cell].planner];
   const std::unique_ptr<Planner> planner = make_planner(registry, spec);
   World world;
   sample_world(experiment, run, world);
   MissionWorkspace workspace;
-  return simulate_mission(experiment, cell, world, *planner, workspace, trace);
+  if (metrics) {
+    metrics->assign(spec.metrics.size(), 0.0);
+  }
+  return simulate_mission(experiment, cell, world, *planner, workspace, trace,
+                          metrics ? std::span<double>(*metrics) : std::span<double>());
 }
 
 std::string format_trace(const Experiment& experiment, const std::vector<TraceEntry>& trace) {

@@ -1,5 +1,6 @@
 #include "hazsim/engine/sweep.hpp"
 
+#include "hazsim/engine/metric_row.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment.hpp"
@@ -99,13 +100,14 @@ public:
   SweepRun(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options)
       : experiment_(experiment), registry_(registry), options_(options), cells_(experiment.cells().size()),
         runs_(experiment.scenario().runs), block_runs_(sweep_block_runs(runs_, options.block_runs)),
-        next_run_(options.first_run) {
+        metric_row_(MetricRow::of(experiment)), next_run_(options.first_run) {
     if (options.first_run > runs_ || (options.first_run > 0 && options.initial_totals.size() != cells_)) {
       throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
     }
     for (BlockBuffer& buffer : buffers_) {
       buffer.records.resize(block_runs_ * cells_);
       buffer.starts.resize(block_runs_);
+      buffer.metrics.resize(block_runs_ * metric_row_.width());
     }
     outcome_.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells_) : options.initial_totals;
     outcome_.runs_done = options.first_run;
@@ -131,6 +133,7 @@ private:
   struct BlockBuffer {
     std::vector<MissionRecord> records;
     std::vector<VertexIndex> starts;
+    std::vector<double> metrics; // [offset · metric row width + MetricRow offset]
     std::atomic<std::uint64_t> finished{0};
   };
   static constexpr std::uint64_t kBuffers = 2;
@@ -206,9 +209,12 @@ private:
     try {
       sample_world(experiment_, run, state.world);
       buffer.starts[offset] = state.world.start;
+      double* metrics = buffer.metrics.data() + offset * metric_row_.width();
       for (std::size_t c = 0; c < cells_; ++c) {
         Planner& planner = *state.planners[experiment_.cells()[c].planner];
-        buffer.records[offset * cells_ + c] = simulate_mission(experiment_, c, state.world, planner, state.workspace);
+        const std::span<double> cell_metrics(metrics + metric_row_.offset[c], metric_row_.count(c));
+        buffer.records[offset * cells_ + c] =
+            simulate_mission(experiment_, c, state.world, planner, state.workspace, nullptr, cell_metrics);
       }
     } catch (...) {
       record_failure(run);
@@ -240,7 +246,8 @@ private:
                          cells_,
                          std::span<const MissionRecord>(buffer.records.data(), count * cells_),
                          std::span<const VertexIndex>(buffer.starts.data(), count),
-                         std::span<const CellTotals>(outcome_.totals)};
+                         std::span<const CellTotals>(outcome_.totals),
+                         std::span<const double>(buffer.metrics.data(), count * metric_row_.width())};
     try {
       add_block_totals(experiment_, block, outcome_.totals);
       if (options_.sink) {
@@ -281,6 +288,7 @@ private:
   const std::size_t cells_;
   const std::uint64_t runs_;
   const std::uint64_t block_runs_;
+  const MetricRow metric_row_;
   SweepOutcome outcome_; // written by the thread handing a block off, one at a time
   std::array<BlockBuffer, kBuffers> buffers_;
   std::atomic<std::uint64_t> next_run_;

@@ -18,7 +18,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
 }
 
 void PlannerRegistry::add(std::string name, std::string description, std::vector<ParameterSpec> parameters,
-                          PlannerFactory factory, PlannerMapCheck map_check) {
+                          PlannerFactory factory, PlannerMapCheck map_check, std::vector<MetricSpec> metrics) {
   if (name.empty() || !factory) {
     throw std::invalid_argument("a planner needs a name and a factory");
   }
@@ -34,7 +34,17 @@ void PlannerRegistry::add(std::string name, std::string description, std::vector
       throw std::invalid_argument("planner '" + name + "': the default of '" + spec.name + "' " + *problem);
     }
   }
-  PlannerInfo info{name, std::move(description), std::move(parameters), std::move(factory), std::move(map_check)};
+  std::set<std::string> metric_names;
+  for (const MetricSpec& metric : metrics) {
+    if (const auto problem = metric_name_refusal(metric.name)) {
+      throw std::invalid_argument("planner '" + name + "': metric name '" + metric.name + "' " + *problem);
+    }
+    if (!metric_names.insert(metric.name).second) {
+      throw std::invalid_argument("planner '" + name + "' declares metric '" + metric.name + "' twice");
+    }
+  }
+  PlannerInfo info{name,          std::move(description), std::move(parameters), std::move(factory),
+                   std::move(map_check), std::move(metrics)};
   entries_.emplace(std::move(name), std::move(info));
 }
 

@@ -59,6 +59,7 @@ PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registr
     reader.fail(name, "name", fmt::format("unknown planner '{}' (known: {})", spec.name, fmt::join(registry.names(), ", ")));
   }
   spec.label = reader.text_or("label", spec.name);
+  spec.metrics = registry.info(spec.name).metrics;
   spec.modalities = read_modalities(reader, spec.modality_lines);
   // Every other key is one of the planner's parameters.
   PlannerParameters given;

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -77,16 +78,21 @@ struct MissionWorkspace {
 //! Simulates `cell` of the experiment in `world` with `planner` (an instance made for that
 //! cell's planner spec). With `trace`, every event is appended with a readable detail, and every
 //! planner call with a copy of the estimates ŝ and observed flags it saw (O(|V|) per call, paid
-//! only when tracing: the sweep passes no trace).
+//! only when tracing: the sweep passes no trace). `metrics`, when not empty, receives the
+//! planner's per-run metrics (Planner::report_metrics): one value per metric of the cell's
+//! PlannerSpec, which must be its size; a non-finite value is a PlannerError naming the metric.
 MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,
-                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace = nullptr);
+                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace = nullptr,
+                               std::span<double> metrics = {});
 
 //! A planner of `spec` from the registry; a failure of its factory is a PlannerError naming it.
 std::unique_ptr<Planner> make_planner(const PlannerRegistry& registry, const PlannerSpec& spec);
 
-//! Replays run `run` of `cell` from scratch — the same computation the sweep makes.
+//! Replays run `run` of `cell` from scratch — the same computation the sweep makes. With
+//! `metrics`, it is set to the planner's per-run metrics (empty when its planner declares none).
 MissionRecord replay_mission(const Experiment& experiment, const PlannerRegistry& registry, std::size_t cell,
-                             std::uint64_t run, std::vector<TraceEntry>* trace = nullptr);
+                             std::uint64_t run, std::vector<TraceEntry>* trace = nullptr,
+                             std::vector<double>* metrics = nullptr);
 
 //! "t=12.300 arrive 16 …" lines for a trace, naming vertices by their ids.
 std::string format_trace(const Experiment& experiment, const std::vector<TraceEntry>& trace);

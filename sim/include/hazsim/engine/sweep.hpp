@@ -2,11 +2,12 @@
 //! \file sweep.hpp
 //! The parallel Monte Carlo engine: every run of every cell of an experiment. OpenMP threads take
 //! runs one at a time in increasing order, with no barrier at block ends; each samples a run's
-//! world once and simulates it in every cell, so all cells of run r share one world. Records are
-//! handed to a sink block by block, in run order, by one thread at a time (HDF5 is not
-//! thread-safe); per-cell totals are integer counts and sums taken in run order. Results are
-//! therefore bit-identical for any number of threads, and memory is O(2 blocks · cells +
-//! threads · |V|) however many runs there are (the block being handed off and the next).
+//! world once and simulates it in every cell, so all cells of run r share one world. Records and
+//! the planners' per-run metrics are handed to a sink block by block, in run order, by one thread
+//! at a time (HDF5 is not thread-safe); per-cell totals are integer counts and sums taken in run
+//! order. Results are therefore bit-identical for any number of threads, and memory is
+//! O(2 blocks · (cells + metrics) + threads · |V|) however many runs there are (the block being
+//! handed off and the next).
 
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/core/stats.hpp"
@@ -44,6 +45,9 @@ struct RunBlock {
   std::span<const MissionRecord> records;
   std::span<const VertexIndex> starts; //!< per run of the block
   std::span<const CellTotals> totals;  //!< per cell, over runs 0 .. first_run + runs − 1 (cumulative)
+  //! The planners' per-run metrics, one MetricRow (metric_row.hpp) per run:
+  //! metrics[(run − first_run) · width + offset[cell] + k]; empty when no planner declares any.
+  std::span<const double> metrics = {};
 };
 
 //! Receives the records, block after block in run order (from one thread at a time).

@@ -116,6 +116,11 @@ public:
   virtual void begin_mission(const MissionStart& start) { (void)start; }
   //! Called once when the mission has ended (not after a failure in the planner itself).
   virtual void end_mission(const MissionOutcome& outcome) { (void)outcome; }
+  //! The mission's per-run metrics, called right after end_mission, only for a planner that
+  //! declares metrics (PlannerInfo::metrics, planner_metrics.hpp): one value per declared metric,
+  //! in declaration order. The values arrive as 0, and the default leaves them so; each must be
+  //! finite (a PlannerError otherwise) and a function of the mission, never of timing.
+  virtual void report_metrics(std::span<double> values) const { (void)values; }
   //! The next vertex: an out-neighbour of `query.current`, or kNoVertex when the planner sees no
   //! way to an exit (the mission then ends as "stranded"). Anything else is a PlannerError.
   virtual VertexIndex next_vertex(const PlanningQuery& query) = 0;

@@ -5,6 +5,7 @@
 //! add their own through the C entry point `hazsim_register_planners` (plugin.hpp).
 
 #include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_metrics.hpp"
 #include "hazsim/planners/planner_parameters.hpp"
 
 #include <functional>
@@ -31,6 +32,7 @@ struct PlannerInfo {
   std::vector<ParameterSpec> parameters;
   PlannerFactory factory;
   PlannerMapCheck map_check; //!< may be empty
+  std::vector<MetricSpec> metrics; //!< what report_metrics reports after each mission; may be empty
 };
 
 class PlannerRegistry {
@@ -39,9 +41,10 @@ public:
   static PlannerRegistry with_builtins();
 
   //! Registers a planner; std::invalid_argument if the name is taken or empty, there is no
-  //! factory, a parameter is declared twice, or a default is outside its own declaration.
+  //! factory, a parameter is declared twice, a default is outside its own declaration, or a
+  //! metric's name is not a lowercase identifier or is declared twice.
   void add(std::string name, std::string description, std::vector<ParameterSpec> parameters, PlannerFactory factory,
-           PlannerMapCheck map_check = {});
+           PlannerMapCheck map_check = {}, std::vector<MetricSpec> metrics = {});
   bool contains(std::string_view name) const { return entries_.find(name) != entries_.end(); }
   //! Registered names, sorted.
   std::vector<std::string> names() const;

@@ -14,6 +14,7 @@
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/sensing/modality.hpp"
+#include "hazsim/planners/planner_metrics.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/map_source.hpp"
 
@@ -64,6 +65,9 @@ struct PlannerSpec {
   std::string label; //!< unique within the scenario; names the cells (default: the planner name)
   std::string name;  //!< the registered planner
   PlannerParameters parameters; //!< resolved: every declared parameter, defaults filled in
+  //! The per-run metrics its planner declares (PlannerInfo::metrics), copied from the registry
+  //! when the scenario is read: the columns its cells add to results.h5.
+  std::vector<MetricSpec> metrics;
   std::vector<Modality> modalities;
   std::vector<int> modality_lines;
   int line = 0;
