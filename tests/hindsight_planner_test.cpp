@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 namespace hazsim {
@@ -63,18 +64,57 @@ TEST(HindsightPlanner, PrefersTheNeighbourWhosePoolIsSaferWhereBeliefsTie) {
   };
   HindsightPlanner hindsight(64, UnknownImages::pools, 1e-6);
   RiskAwarePlanner risk_aware;
+  const auto metrics = [&] {
+    std::vector<double> values(2, -1.0);
+    hindsight.report_metrics(values);
+    return values;
+  };
   // By hand: through "good" every world survives with 0.9; through "mixed" with 1.0 or 0.2, a mean
   // near 0.6. The risk-aware planner sees 0.4 both ways and takes the lower index.
   EXPECT_EQ(ask(hindsight, &simulator), 2u);
   EXPECT_EQ(ask(risk_aware, &simulator), 1u);
-  // Without a simulator there is nothing to sample: the risk-aware choice.
+  // One decision (two neighbours reach the exit), not contested: 0.6 is far below 0.9.
+  EXPECT_EQ(metrics(), (std::vector<double>{1, 0}));
+  // Without a simulator there is nothing to sample: the risk-aware choice, between equals.
   EXPECT_EQ(ask(hindsight, nullptr), 1u);
+  EXPECT_EQ(metrics(), (std::vector<double>{2, 1})) << "the tie is a contested decision";
+  hindsight.begin_mission(MissionStart{graph, 0, 2, graph.exits()});
+  EXPECT_EQ(metrics(), (std::vector<double>{0, 0})) << "each mission counts afresh";
 }
 
-TEST(HindsightPlanner, ToldEveryImageItChoosesAsTheRiskAwarePlanner) {
+// Missions on the fire grid (sim_fixtures.hpp).
+class HindsightOnTheFireGrid : public ::testing::Test {
+protected:
   const testing::SmallInputs inputs;
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
-  const auto loaded = load_experiment(inputs.write_scenario(testing::fire_grid_scenario(inputs, R"(
+
+  std::unique_ptr<LoadedExperiment> load(const std::string& planners, std::uint64_t runs) const {
+    return load_experiment(inputs.write_scenario(testing::fire_grid_scenario(inputs, planners)), inputs.files,
+                           registry, runs);
+  }
+};
+
+// The metrics of a sweep's mission: decisions are replans with a choice, contested ones among them.
+TEST_F(HindsightOnTheFireGrid, ItsMetricsCountTheMissionsDecisions) {
+  const auto loaded = load("[[planners]]\nname = \"hindsight\"\nunknown = \"pools\"\nmodalities = [\"vision\"]\n", 30);
+  const Experiment& experiment = *loaded->experiment;
+  double decisions = 0, contested = 0;
+  for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
+    std::vector<double> metrics;
+    const MissionRecord record = replay_mission(experiment, registry, 0, run, nullptr, &metrics);
+    ASSERT_EQ(metrics.size(), 2u);
+    EXPECT_LE(metrics[0], record.replans);
+    EXPECT_LE(metrics[1], metrics[0]);
+    EXPECT_EQ(metrics[0], std::floor(metrics[0]));
+    decisions += metrics[0];
+    contested += metrics[1];
+  }
+  EXPECT_GT(decisions, 0.0); // the grid has choices
+  EXPECT_LT(contested, decisions);
+}
+
+TEST_F(HindsightOnTheFireGrid, ToldEveryImageItChoosesAsTheRiskAwarePlanner) {
+  const auto loaded = load(R"(
 [[planners]]
 name = "risk-aware"
 modalities = ["vision", "oracle"]
@@ -83,8 +123,7 @@ modalities = ["vision", "oracle"]
 name = "hindsight"
 samples = 4
 modalities = ["vision", "oracle"]
-)")),
-                                      inputs.files, registry, 60);
+)", 60);
   const Experiment& experiment = *loaded->experiment;
   const std::size_t half = experiment.cells().size() / 2;
   std::size_t oracle_cells = 0;

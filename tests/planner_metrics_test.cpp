@@ -67,6 +67,9 @@ TEST(PlannerMetrics, APlannerRegisteredWithoutThemHasNone) {
   EXPECT_TRUE(registry.info("plain").metrics.empty());
   EXPECT_TRUE(registry.info("risk-aware").metrics.empty());
   EXPECT_TRUE(registry.info("shortest-path").metrics.empty());
+  ASSERT_EQ(registry.info("hindsight").metrics.size(), 2u);
+  EXPECT_EQ(registry.info("hindsight").metrics[0].name, "decisions");
+  EXPECT_EQ(registry.info("hindsight").metrics[1].name, "contested");
 }
 
 class MissionMetrics : public ::testing::Test {

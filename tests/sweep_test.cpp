@@ -2,12 +2,14 @@
 // worlds, replays equal to the sweep, results.h5 and the summaries.
 
 #include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/engine/metric_row.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/results/results_file.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 
+#include "metered_planner.hpp"
 #include "sim_fixtures.hpp"
 
 #include <gmock/gmock.h>
@@ -33,10 +35,12 @@ public:
     EXPECT_EQ(block.first_run, runs);
     records.insert(records.end(), block.records.begin(), block.records.end());
     starts.insert(starts.end(), block.starts.begin(), block.starts.end());
+    metrics.insert(metrics.end(), block.metrics.begin(), block.metrics.end());
     runs += block.runs;
   }
   std::vector<MissionRecord> records;
   std::vector<VertexIndex> starts;
+  std::vector<double> metrics; //!< the blocks' metric rows, one after the other
   std::uint64_t runs = 0;
 };
 
@@ -92,6 +96,41 @@ TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecord) {
       ASSERT_TRUE(bitwise_equal(one.records[i], other->records[i])) << "record " << i;
     }
     EXPECT_EQ(other->starts, one.starts);
+  }
+}
+
+// The same with planners that report per-run metrics (the test's random walk and hindsight, whose
+// worlds are sampled from its own streams): every metric, bit for bit, and the records beside them.
+TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyMetric) {
+  testing::register_metered_planner(registry);
+  const auto loaded = load_experiment(
+      inputs.write_scenario(inputs.scenario_text(std::string(SmallInputs::kPlanners) + testing::kMeteredPlanner +
+                                                 "\n[[planners]]\nname = \"hindsight\"\nsamples = 3\nunknown = "
+                                                 "\"pools\"\nmodalities = [\"VL-2\"]\n")),
+      inputs.files, registry, 300);
+  const Experiment& experiment = *loaded->experiment;
+  const MetricRow row = MetricRow::of(experiment);
+  ASSERT_EQ(row.width(), 4 * 3 + 2 * 2u); // metered: 2 modalities × 2 τ × 3; hindsight: 2 τ × 2
+  const RecordingSink one = sweep(experiment, 1);
+  ASSERT_EQ(one.metrics.size(), 300 * row.width());
+  for (const RecordingSink& other : {sweep(experiment, 2, 7), sweep(experiment, 4, 300)}) {
+    ASSERT_EQ(other.metrics.size(), one.metrics.size());
+    EXPECT_EQ(std::memcmp(other.metrics.data(), one.metrics.data(), one.metrics.size() * sizeof(double)), 0);
+    ASSERT_EQ(other.records.size(), one.records.size());
+    for (std::size_t i = 0; i < one.records.size(); ++i) {
+      ASSERT_TRUE(bitwise_equal(one.records[i], other.records[i])) << "record " << i;
+    }
+  }
+  // Each cell's row holds what its mission reported, as a replay reports it.
+  const std::size_t cells = experiment.cells().size();
+  for (std::size_t c = 0; c < cells; ++c) {
+    for (std::uint64_t run : {0u, 150u, 299u}) {
+      std::vector<double> replayed;
+      replay_mission(experiment, registry, c, run, nullptr, &replayed);
+      const std::vector<double> swept(one.metrics.begin() + static_cast<std::ptrdiff_t>(run * row.width() + row.offset[c]),
+                                      one.metrics.begin() + static_cast<std::ptrdiff_t>(run * row.width() + row.offset[c + 1]));
+      EXPECT_EQ(swept, replayed) << experiment.cell_name(c) << " run " << run;
+    }
   }
 }
 
@@ -199,6 +238,7 @@ TEST_F(SweepTest, ResultsFileHoldsRunsCellsMapAndProvenance) {
   EXPECT_EQ(root.group("cells").read_strings("modality")[1], "no-sensor");
   EXPECT_EQ(root.group("map").read_strings("id").size(), 5u);
   EXPECT_EQ(root.group("runs").shape("start"), (std::vector<hsize_t>{300}));
+  EXPECT_FALSE(root.group("runs").has("metrics")) << "no planner here declares metrics";
 }
 
 TEST_F(SweepTest, AFailedSweepLeavesNoResultsFile) {

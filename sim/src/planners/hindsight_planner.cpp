@@ -68,7 +68,36 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
       chosen = i;
     }
   }
+  count_decision(chosen);
   return best;
+}
+
+// For the metrics: was this a choice, and a close one? `chosen` has the best sum of survivals (the
+// sums compare as the means do).
+void HindsightPlanner::count_decision(std::size_t chosen) {
+  std::size_t candidates = 0;
+  double runner_up = 0;
+  for (std::size_t i = 0; i < mean_arcs_.size(); ++i) {
+    if (mean_arcs_[i] != 0) {
+      ++candidates;
+      runner_up = i != chosen ? std::max(runner_up, mean_survival_[i]) : runner_up;
+    }
+  }
+  if (candidates >= 2) {
+    ++decisions_;
+    contested_ += runner_up >= kContestedRatio * mean_survival_[chosen] ? 1 : 0;
+  }
+}
+
+void HindsightPlanner::begin_mission(const MissionStart& start) {
+  (void)start;
+  decisions_ = 0;
+  contested_ = 0;
+}
+
+void HindsightPlanner::report_metrics(std::span<double> values) const {
+  values[0] = static_cast<double>(decisions_);
+  values[1] = static_cast<double>(contested_);
 }
 
 void register_hindsight_planner(PlannerRegistry& registry) {
@@ -87,7 +116,10 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                      parameters.integer("samples"),
                      parameters.text("unknown") == "prior" ? UnknownImages::prior : UnknownImages::pools,
                      parameters.number("epsilon"));
-               });
+               },
+               {},
+               {{"decisions", "replans at which two or more neighbours reach an exit: the choices made"},
+                {"contested", "decisions whose runner-up's mean survival over the sampled worlds is within 1 % of the best's"}});
 }
 
 } // namespace hazsim

@@ -17,11 +17,21 @@
 //! The sampled worlds come from the query's ObservationSimulator, which knows the pools but not the
 //! images a run drew; without one (a replay) every vertex keeps ŝ_j and the planner is the
 //! risk-aware one. Cost per replan: `samples` full searches (O(samples · |E| log |V|)).
+//!
+//! Per-run metrics (planner_metrics.hpp): `decisions`, the replans at which two or more
+//! neighbours reach an exit (a real choice), and `contested`, those of them at which the
+//! runner-up's mean survival over the sampled worlds is within 1 % of the best's (ratio ≥
+//! kContestedRatio): where the choice rests on the sampling. Relative, not absolute: a way out's
+//! survival spans orders of magnitude across τ (on iros22 at τ = 1 an absolute margin of 0.01
+//! called nearly every decision contested), and the search compares −log survival. Both are
+//! counts over the mission, fixed by the queries and the planner's random streams, so the same on
+//! any thread count.
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hazsim {
@@ -34,14 +44,20 @@ enum class UnknownImages { pools, prior };
 class HindsightPlanner final : public Planner {
 public:
   static constexpr std::int64_t kDefaultSamples = 16;
+  //! A decision is contested when the runner-up's mean survival is at least this times the best's.
+  static constexpr double kContestedRatio = 0.99;
   HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon);
 
+  void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
+  //! decisions, contested (in that order).
+  void report_metrics(std::span<double> values) const override;
 
 private:
   double weight(double survival) const;
   // Fills weights_ with one sampled world.
   void sample_world(const PlanningQuery& query);
+  void count_decision(std::size_t chosen);
 
   std::int64_t samples_;
   UnknownImages unknown_;
@@ -50,6 +66,8 @@ private:
   std::vector<double> mean_survival_; // per out-neighbour of the current vertex
   std::vector<double> mean_arcs_;
   TargetSearch search_;
+  std::uint64_t decisions_ = 0; // this mission's, for report_metrics
+  std::uint64_t contested_ = 0;
 };
 
 //! Registers `hindsight` (parameters: samples, unknown = "pools" | "prior", epsilon).
