@@ -1,11 +1,13 @@
 #include "hazsim/results/result_guard.hpp"
 
+#include "hazsim/engine/metric_row.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace hazsim {
@@ -28,6 +30,21 @@ void require_finite_block(const Experiment& experiment, const RunBlock& block, s
         require_finite(record.time, destination, "time of " + where);
         require_finite(record.path_length, destination, "path length of " + where);
       }
+    }
+  }
+  const MetricRow row = MetricRow::of(experiment);
+  if (block.metrics.size() != block.runs * row.width()) {
+    throw std::logic_error("require_finite_block: the block's metric rows do not fit the experiment's cells");
+  }
+  for (std::size_t i = 0; i < block.metrics.size(); ++i) {
+    if (!std::isfinite(block.metrics[i])) {
+      const std::uint64_t r = i / row.width();
+      const auto c = static_cast<std::size_t>(
+          std::upper_bound(row.offset.begin(), row.offset.end(), i % row.width()) - row.offset.begin() - 1);
+      const auto& specs = experiment.scenario().planners[experiment.cells()[c].planner].metrics;
+      require_finite(block.metrics[i], destination,
+                     fmt::format("metric '{}' of run {}, cell {}", specs[i % row.width() - row.offset[c]].name,
+                                 block.first_run + r, experiment.cell_name(c)));
     }
   }
   for (std::size_t c = 0; c < block.totals.size(); ++c) {

@@ -3,6 +3,7 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/results/cell_totals_io.hpp"
 #include "hazsim/io/provenance.hpp"
+#include "hazsim/results/metric_columns_io.hpp"
 #include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/core/fault_injection.hpp"
@@ -42,6 +43,8 @@ ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& expe
   runs.create_growable<double>("time", {cells}, chunk);
   runs.create_growable<double>("path_length", {cells}, chunk);
   runs.create_growable<std::uint32_t>("final_vertex", {cells}, chunk);
+  // A metric column is one value per run: chunks of 64 KiB.
+  create_metric_columns(runs, experiment, std::min<hsize_t>(8192, std::max<std::uint64_t>(experiment.scenario().runs, 1)));
 }
 
 void ResultsWriter::write_metadata() const {
@@ -138,6 +141,7 @@ void ResultsWriter::write_block(const RunBlock& block) {
   runs.append_rows<double>("time", columns.time);
   runs.append_rows<double>("path_length", columns.path_length);
   runs.append_rows<std::uint32_t>("final_vertex", columns.final_vertex);
+  append_metric_columns(runs, experiment_, block);
 }
 
 void ResultsWriter::finish(const std::vector<CellSummary>& cells) {

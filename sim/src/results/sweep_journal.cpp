@@ -5,6 +5,7 @@
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/core/hash.hpp"
+#include "hazsim/results/metric_columns_io.hpp"
 #include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/core/fault_injection.hpp"
@@ -94,7 +95,7 @@ std::optional<std::uint64_t> block_first_run(const std::string& name) {
   return value;
 }
 
-void write_records(const h5::Node& group, const RunBlock& block) {
+void write_records(const h5::Node& group, const Experiment& experiment, const RunBlock& block) {
   const std::vector<hsize_t> shape{block.runs, block.cells};
   const RecordColumns columns = RecordColumns::of(block.records);
   group.write<std::uint32_t>("start", block.starts);
@@ -104,6 +105,7 @@ void write_records(const h5::Node& group, const RunBlock& block) {
   group.write("final_vertex", columns.final_vertex, shape);
   group.write("time", columns.time, shape);
   group.write("path_length", columns.path_length, shape);
+  write_metric_columns(group, experiment, block);
 }
 
 std::vector<MissionRecord> read_records(const h5::Node& group, std::uint64_t runs, std::size_t cells) {
@@ -278,7 +280,10 @@ SweepJournal SweepJournal::open(const fs::path& out, const Experiment& experimen
   }
   found.resize(usable);
   for (std::uint64_t first : found) {
-    open_block(journal.block_path(first), header, first); // each is whole and this journal's
+    const h5::Node root = open_block(journal.block_path(first), header, first); // each is whole and this journal's
+    if (header.records == RecordsMode::all) {
+      read_metric_rows(root.group("runs"), experiment, runs_of_block(header, first)); // with its metric columns
+    }
   }
   if (!found.empty()) {
     const std::uint64_t last = found.back();
@@ -313,7 +318,7 @@ void SweepJournal::write_block(const RunBlock& block) {
       root.set_attribute("inputs_key", header_.inputs_key);
       write_cell_totals(root.create_group("totals"), block.totals);
       if (header_.records == RecordsMode::all) {
-        write_records(root.create_group("runs"), block);
+        write_records(root.create_group("runs"), *experiment_, block);
       }
     } // closed before the fsync and rename
     crash_at_kill_point("block-temporary", index);
@@ -339,7 +344,8 @@ void SweepJournal::replay_records(const std::function<void(const RunBlock&)>& vi
     const std::vector<MissionRecord> records = read_records(root.group("runs"), runs, header_.cells);
     const std::vector<VertexIndex> starts = root.group("runs").read_shaped<VertexIndex>("start", {runs});
     const std::vector<CellTotals> totals = read_cell_totals(root.group("totals"), header_.cells);
-    visit(RunBlock{first, runs, header_.cells, records, starts, totals});
+    const std::vector<double> metrics = read_metric_rows(root.group("runs"), *experiment_, runs);
+    visit(RunBlock{first, runs, header_.cells, records, starts, totals, metrics});
   }
 }
 

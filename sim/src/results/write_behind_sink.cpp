@@ -23,7 +23,8 @@ void WriteBehindSink::write_block(const RunBlock& block) {
                   block.cells,
                   {block.records.begin(), block.records.end()},
                   {block.starts.begin(), block.starts.end()},
-                  {block.totals.begin(), block.totals.end()}};
+                  {block.totals.begin(), block.totals.end()},
+                  {block.metrics.begin(), block.metrics.end()}};
   std::unique_lock<std::mutex> lock(mutex_);
   wait_until_idle(lock); // one block at a time: bounded memory, and blocks stay in order
   if (failure_) {

@@ -23,7 +23,7 @@ public:
   using std::runtime_error::runtime_error;
 };
 
-//! Checks every record's time and path length and the block's cumulative totals.
+//! Checks every record's time and path length, every planner metric and the block's cumulative totals.
 void require_finite_block(const Experiment& experiment, const RunBlock& block, std::string_view destination);
 //! Checks every statistic of every cell (rates, intervals, means, paired comparisons).
 void require_finite_cells(const Experiment& experiment, const std::vector<CellSummary>& cells,

@@ -3,7 +3,9 @@
 //! `results.h5` (`hazsim-results`, version 1; layout in docs/data-formats.md): the resolved
 //! scenario and the inputs' provenance as root attributes, the map, every run's record per cell
 //! in datasets that grow block by block along the run axis (unless the scenario's records mode is
-//! "none"), and per-cell counts and statistics. No NaN or infinity is written (result_guard.hpp).
+//! "none") with the planners' per-run metrics beside them (metric_columns_io.hpp, which also reads
+//! one cell's metric column back), and per-cell counts and statistics. No NaN or infinity is
+//! written (result_guard.hpp).
 //! The file is written under a temporary name and renamed into place when the sweep is complete;
 //! read_finished_results reads back what a later sweep needs to reuse it.
 

@@ -3,8 +3,8 @@
 //! The journal that makes a sweep crash-safe and resumable: `<out>/sweep.journal/` holds
 //! `journal.json` (what the sweep is: hazsim's version and revision, the inputs key, the
 //! scenario's SHA-256, runs, block size, cells, records mode) and one HDF5 file per finished block
-//! (`block-<first run>.h5`, layout `hazsim-sweep-block` v1 in docs/data-formats.md) with the
-//! block's records and the CUMULATIVE per-cell totals after it. Every file is written under a
+//! (`block-<first run>.h5`, layout `hazsim-sweep-block` v2 in docs/data-formats.md) with the
+//! block's records, the planners' per-run metrics and the CUMULATIVE per-cell totals after it. Every file is written under a
 //! temporary name, fsynced, renamed and the directory fsynced (AtomicFile), so after a crash the
 //! journal holds whole blocks only. Resuming restores the totals of the last block exactly; as the
 //! totals are running sums in run order, the resumed sweep's results are bit-identical to an
@@ -66,7 +66,8 @@ public:
   static JournalHeader read_header(const std::filesystem::path& out);
   //! Opens the journal in `out` to continue it: removes temporaries left by a crash, finds the
   //! last whole block (with records: the longest chain of consecutive blocks from run 0) and
-  //! removes block files that cannot be used. The caller has checked the header.
+  //! removes block files that cannot be used. The caller has checked the header. InputError when
+  //! a kept block lacks a metric column that the experiment's planners declare.
   static SweepJournal open(const std::filesystem::path& out, const Experiment& experiment);
 
   SweepJournal(SweepJournal&&) noexcept;

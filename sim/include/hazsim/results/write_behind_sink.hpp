@@ -41,7 +41,8 @@ private:
     std::vector<MissionRecord> records;
     std::vector<VertexIndex> starts;
     std::vector<CellTotals> totals;
-    RunBlock view() const { return RunBlock{first_run, runs, cells, records, starts, totals}; }
+    std::vector<double> metrics;
+    RunBlock view() const { return RunBlock{first_run, runs, cells, records, starts, totals, metrics}; }
   };
 
   void write_loop();
