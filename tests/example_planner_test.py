@@ -4,6 +4,7 @@ CMakeLists.txt and with a plain g++ command from hazsim.pc, loaded by the instal
 API only: a planner must build with a C++ compiler alone, without Eigen, HDF5 or OpenMP."""
 
 import glob
+import json
 import os
 import re
 import shlex
@@ -23,6 +24,38 @@ PLANNER_API_ENTRY_HEADERS = ["hazsim/planners/planner_registry.hpp", "hazsim/map
 FORBIDDEN_HEADER = re.compile(r"/(eigen3|Eigen|hdf5)/|/(omp|hdf5|H5[^/]*)\.h$")
 # The same dependencies as named in CMake files (targets, variables, library paths).
 FORBIDDEN_WORD = re.compile(r"eigen|hdf5|openmp|gomp", re.IGNORECASE)
+
+
+# A plug-in with a per-run metric, as docs/writing-a-planner.md ("Per-run metrics") describes.
+METERED_PLANNER = r"""
+#include <hazsim/planners/planner_registry.hpp>
+
+#include <memory>
+
+namespace {
+class MeteredPlanner final : public hazsim::Planner {
+public:
+  void begin_mission(const hazsim::MissionStart&) override { calls_ = 0; }
+  hazsim::VertexIndex next_vertex(const hazsim::PlanningQuery& query) override {
+    ++calls_;
+    const auto arcs = query.graph.out_arcs(query.current);
+    return query.graph.arc(arcs[query.random.below(arcs.size())]).target;
+  }
+  void report_metrics(std::span<double> values) const override { values[0] = static_cast<double>(calls_); }
+
+private:
+  unsigned calls_ = 0;
+};
+} // namespace
+
+extern "C" void hazsim_register_planners(hazsim::PlannerRegistry& registry) {
+  registry.add("metered", "a random walk that counts its calls", {},
+               [](const hazsim::PlannerParameters&) -> std::unique_ptr<hazsim::Planner> {
+                 return std::make_unique<MeteredPlanner>();
+               },
+               {}, {{"calls", "next_vertex calls"}});
+}
+"""
 
 
 def run(command, **kwargs):
@@ -194,6 +227,46 @@ class ExamplePlanner(unittest.TestCase):
         self.assertEqual(result.returncode, 2)
         self.assertTrue(re.search(r"unknown planner 'greedy' \(known: hindsight, risk-aware, shortest-path\)", result.stderr),
                         result.stderr)
+
+    def test_a_plugin_declares_and_reports_per_run_metrics(self):
+        # A random walk that counts its calls: the registration with metrics, from the installed API.
+        source = os.path.join(self.directory.name, "metered_planner.cpp")
+        with open(source, "w", encoding="utf-8") as handle:
+            handle.write(METERED_PLANNER)
+        plugin = os.path.join(self.directory.name, "libmetered_planner.so")
+        self.check(f"g++ -std=c++20 -shared -fPIC {shlex.quote(source)} $(pkg-config --cflags --libs hazsim) "
+                   f"-o {shlex.quote(plugin)}", shell=True,
+                   env=dict(os.environ, PKG_CONFIG_PATH=os.path.dirname(self.pc_files[0])))
+        listed = run([self.hazsim, "planners", "--plugin", plugin, "--json"])
+        self.assertEqual(listed.returncode, 0, listed.stderr)
+        metered = next(p for p in json.loads(listed.stdout) if p["name"] == "metered")
+        self.assertEqual(metered["metrics"], [{"name": "calls", "doc": "next_vertex calls"}])
+        text = run([self.hazsim, "planners", "--plugin", plugin]).stdout
+        self.assertIn("  per-run metrics (results.h5 runs/metrics/<cell>/<name>):\n    calls: next_vertex calls\n", text)
+        with open(self.scenario(), encoding="utf-8") as handle:
+            scenario = handle.read().replace('name = "greedy"', 'name = "metered"').replace("slack = 0 ", "")
+        path = os.path.join(self.directory.name, "school-metered.toml")
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(scenario)
+        replayed = run([self.hazsim, "run", path, "--plugin", plugin, "--planner", "metered",
+                        "--modality", "no-sensor", "--tau", "2", "--run", "3"])
+        self.assertEqual(replayed.returncode, 0, replayed.stderr)
+        replans = re.search(r"\((\d+) replans\)\nmetrics: calls = (\d+)\n", replayed.stdout)
+        self.assertIsNotNone(replans, replayed.stdout)
+        self.assertEqual(replans.group(1), replans.group(2))
+        out = os.path.join(self.directory.name, "out-metered")
+        swept = run([self.hazsim, "sweep", path, "--plugin", plugin, "--out", out, "--quiet"])
+        self.assertEqual(swept.returncode, 0, swept.stderr)
+        self.assertTrue(os.path.exists(os.path.join(out, "results.h5")))
+        bad = METERED_PLANNER.replace('{{"calls"', '{{"Calls"')
+        with open(source, "w", encoding="utf-8") as handle:
+            handle.write(bad)
+        self.check(f"g++ -std=c++20 -shared -fPIC {shlex.quote(source)} $(pkg-config --cflags --libs hazsim) "
+                   f"-o {shlex.quote(plugin)}", shell=True,
+                   env=dict(os.environ, PKG_CONFIG_PATH=os.path.dirname(self.pc_files[0])))
+        refused = run([self.hazsim, "planners", "--plugin", plugin])
+        self.assertEqual(refused.returncode, 2)
+        self.assertIn("metric name 'Calls' does not start with a lowercase letter", refused.stderr)
 
     def test_a_library_without_the_entry_point_is_refused(self):
         result = run([self.hazsim, "sweep", self.scenario(), "--plugin", "/lib/x86_64-linux-gnu/libm.so.6"])

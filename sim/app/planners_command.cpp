@@ -1,5 +1,5 @@
 // `hazsim planners`: every registered planner (built-ins and `--plugin` libraries) with its
-// declared parameters, as a scenario's `[[planners]]` table may set them.
+// declared parameters, as a scenario's `[[planners]]` table may set them, and its per-run metrics.
 
 #include "commands.hpp"
 
@@ -36,7 +36,12 @@ nlohmann::ordered_json planners_json(const PlannerRegistry& registry) {
                             {"range", spec.range_text()},
                             {"doc", spec.doc}});
     }
-    planners.push_back({{"name", name}, {"description", info.description}, {"parameters", parameters}});
+    nlohmann::ordered_json metrics = nlohmann::ordered_json::array();
+    for (const MetricSpec& metric : info.metrics) {
+      metrics.push_back({{"name", metric.name}, {"doc", metric.doc}});
+    }
+    planners.push_back(
+        {{"name", name}, {"description", info.description}, {"parameters", parameters}, {"metrics", metrics}});
   }
   return planners;
 }
@@ -52,6 +57,12 @@ void print_planners(const PlannerRegistry& registry) {
       fmt::print("  {} = {}  ({}, {}): {}\n", spec.name, parameter_value_text(spec.default_value),
                  parameter_type_name(spec.type), spec.range_text(), spec.doc);
     }
+    if (!info.metrics.empty()) {
+      fmt::print("  per-run metrics (results.h5 runs/metrics/<cell>/<name>):\n");
+    }
+    for (const MetricSpec& metric : info.metrics) {
+      fmt::print("    {}: {}\n", metric.name, metric.doc);
+    }
   }
 }
 
@@ -59,8 +70,8 @@ void print_planners(const PlannerRegistry& registry) {
 
 void add_planners_command(CLI::App& app) {
   auto options = std::make_shared<PlannersOptions>();
-  auto* command = app.add_subcommand("planners", "List the registered planners and their parameters (name = default, "
-                                                 "type, allowed values: what it does)");
+  auto* command = app.add_subcommand("planners", "List the registered planners, their parameters (name = default, "
+                                                 "type, allowed values: what it does) and per-run metrics");
   command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
   command->add_flag("--json", options->json, "print one JSON array instead");
   command->callback([options] {

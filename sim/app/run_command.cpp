@@ -37,8 +37,9 @@ void run(const RunOptions& options) {
   const std::size_t cell = experiment.require_cell(options.planner, options.modality, options.tau);
   std::vector<TraceEntry> trace;
   const bool want_trace = options.trace || !options.json.empty();
+  std::vector<double> metrics;
   const MissionRecord record =
-      replay_mission(experiment, session->registry, cell, options.run, want_trace ? &trace : nullptr);
+      replay_mission(experiment, session->registry, cell, options.run, want_trace ? &trace : nullptr, &metrics);
   if (options.trace) {
     fmt::print("{}", format_trace(experiment, trace));
   }
@@ -47,6 +48,10 @@ void run(const RunOptions& options) {
              experiment.cell_name(cell), options.run, mission_end_name(record.end),
              experiment.graph().vertex(record.final_vertex).id, record.steps, record.time, time_unit(scenario),
              record.path_length, length_unit(scenario), record.replans);
+  const std::vector<MetricSpec>& declared = scenario.planners[experiment.cells()[cell].planner].metrics;
+  for (std::size_t k = 0; k < metrics.size(); ++k) { // the planner's own per-run metrics, if it has any
+    fmt::print("{}{} = {}{}", k == 0 ? "metrics: " : ", ", declared[k].name, metrics[k], k + 1 == metrics.size() ? "\n" : "");
+  }
   if (const std::string note = vision_source_note(experiment); !note.empty() && experiment.cells()[cell].modality.uses_vision()) {
     fmt::print("{}\n", note);
   }

@@ -2,7 +2,8 @@
 //! \file sweep_outcomes.hpp
 //! A finished sweep as the study and the claims read it back from its `results.h5`: every cell's
 //! success rate and paired comparison with the baseline, and every run's success in every cell,
-//! so that any two cells of the same τ can be compared run by run (the worlds are paired).
+//! so that any two cells of the same τ can be compared run by run (the worlds are paired). A cell's
+//! per-run planner metrics, run by run: read_metric_column (results/metric_columns_io.hpp).
 
 #include "hazsim/core/stats.hpp"
 
