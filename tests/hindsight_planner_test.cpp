@@ -56,11 +56,15 @@ TEST(HindsightPlanner, PrefersTheNeighbourWhosePoolIsSaferWhereBeliefsTie) {
   const std::vector<double> survival{0.4, 0.4, 0.4, 1.0};
   const std::vector<std::uint8_t> observed{1, 0, 0, 1};
   const TwoPoolsSimulator simulator;
-  const auto ask = [&](Planner& planner, const ObservationSimulator* observations) {
+  const auto ask_seeing = [&](Planner& planner, const ObservationSimulator* observations,
+                              std::span<const std::uint8_t> seen) {
     RandomStream random(1, RandomPurpose::test);
     const PlanningQuery query{graph, 0, beliefs, survival, 1, 2, graph.exits(), 0, random, {}, true,
-                              observed, "vision", 0, 1, prior, 10, observations};
+                              seen, "vision", 0, 1, prior, 10, observations};
     return planner.next_vertex(query);
+  };
+  const auto ask = [&](Planner& planner, const ObservationSimulator* observations) {
+    return ask_seeing(planner, observations, observed);
   };
   HindsightPlanner hindsight(64, UnknownImages::pools, 1e-6);
   RiskAwarePlanner risk_aware;
@@ -73,13 +77,18 @@ TEST(HindsightPlanner, PrefersTheNeighbourWhosePoolIsSaferWhereBeliefsTie) {
   // near 0.6. The risk-aware planner sees 0.4 both ways and takes the lower index.
   EXPECT_EQ(ask(hindsight, &simulator), 2u);
   EXPECT_EQ(ask(risk_aware, &simulator), 1u);
-  // One decision (two neighbours reach the exit), not contested: 0.6 is far below 0.9.
-  EXPECT_EQ(metrics(), (std::vector<double>{1, 0}));
-  // Without a simulator there is nothing to sample: the risk-aware choice, between equals.
+  // One decision (two neighbours reach the exit), contested: in the worlds where "mixed" shows
+  // image 1 its way out survives with 1.0, better than 0.9.
+  EXPECT_EQ(metrics(), (std::vector<double>{1, 1}));
+  // Without a simulator there is one world: the risk-aware choice between equals, which no world
+  // contests (the other way out is not strictly better).
   EXPECT_EQ(ask(hindsight, nullptr), 1u);
-  EXPECT_EQ(metrics(), (std::vector<double>{2, 1})) << "the tie is a contested decision";
+  EXPECT_EQ(metrics(), (std::vector<double>{2, 1}));
   hindsight.begin_mission(MissionStart{graph, 0, 2, graph.exits()});
   EXPECT_EQ(metrics(), (std::vector<double>{0, 0})) << "each mission counts afresh";
+  // Every vertex observed: all 64 worlds are the team's, so they agree; a decision, not contested.
+  EXPECT_EQ(ask_seeing(hindsight, &simulator, std::vector<std::uint8_t>{1, 1, 1, 1}), 1u);
+  EXPECT_EQ(metrics(), (std::vector<double>{1, 0}));
 }
 
 // Missions on the fire grid (sim_fixtures.hpp).

@@ -37,6 +37,7 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
   const auto neighbours = graph.out_arcs(query.current);
   mean_survival_.assign(neighbours.size(), 0.0);
   mean_arcs_.assign(neighbours.size(), 0.0);
+  world_survival_.assign(neighbours.size() * static_cast<std::size_t>(samples_), -1.0);
   const bool sampling = query.observations != nullptr && query.observed.size() == query.survival.size();
   const std::int64_t worlds = sampling ? samples_ : 1;
   weights_.resize(query.survival.size());
@@ -50,8 +51,10 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
     for (std::size_t i = 0; i < neighbours.size(); ++i) {
       const VertexIndex w = graph.arc(neighbours[i]).target;
       if (search_.cost(w) != kUnreachable) {
-        mean_survival_[i] += std::exp(-(weights_[w] + search_.cost(w)));
+        const double survival = std::exp(-(weights_[w] + search_.cost(w)));
+        mean_survival_[i] += survival;
         mean_arcs_[i] += 1.0 + search_.arcs(w);
+        world_survival_[static_cast<std::size_t>(world) * neighbours.size() + i] = survival;
       }
     }
   }
@@ -68,25 +71,24 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
       chosen = i;
     }
   }
-  count_decision(chosen);
+  count_decision(chosen, static_cast<std::size_t>(worlds));
   return best;
 }
 
-// For the metrics: was this a choice, and a close one? `chosen` has the best sum of survivals (the
-// sums compare as the means do).
-void HindsightPlanner::count_decision(std::size_t chosen) {
-  std::size_t candidates = 0;
-  double runner_up = 0;
-  for (std::size_t i = 0; i < mean_arcs_.size(); ++i) {
-    if (mean_arcs_[i] != 0) {
-      ++candidates;
-      runner_up = i != chosen ? std::max(runner_up, mean_survival_[i]) : runner_up;
-    }
+// For the metrics: was this a choice, and did the sampled worlds disagree about it? A world
+// disagrees when some other neighbour's way out survives strictly better in it than the chosen one's.
+void HindsightPlanner::count_decision(std::size_t chosen, std::size_t worlds) {
+  const std::size_t n = mean_arcs_.size();
+  if (std::count_if(mean_arcs_.begin(), mean_arcs_.end(), [](double arcs) { return arcs != 0; }) < 2) {
+    return;
   }
-  if (candidates >= 2) {
-    ++decisions_;
-    contested_ += runner_up >= kContestedRatio * mean_survival_[chosen] ? 1 : 0;
+  ++decisions_;
+  std::size_t disagreeing = 0;
+  for (std::size_t world = 0; world < worlds; ++world) {
+    const double* survival = world_survival_.data() + world * n;
+    disagreeing += std::any_of(survival, survival + n, [&](double s) { return s > survival[chosen]; }) ? 1 : 0;
   }
+  contested_ += disagreeing > 0 ? 1 : 0;
 }
 
 void HindsightPlanner::begin_mission(const MissionStart& start) {
@@ -119,7 +121,8 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                },
                {},
                {{"decisions", "replans at which two or more neighbours reach an exit: the choices made"},
-                {"contested", "decisions whose runner-up's mean survival over the sampled worlds is within 1 % of the best's"}});
+                {"contested", "decisions the sampled worlds did not agree on: in one or more, another neighbour's way out "
+                              "survives better"}});
 }
 
 } // namespace hazsim

@@ -19,13 +19,14 @@
 //! risk-aware one. Cost per replan: `samples` full searches (O(samples · |E| log |V|)).
 //!
 //! Per-run metrics (planner_metrics.hpp): `decisions`, the replans at which two or more
-//! neighbours reach an exit (a real choice), and `contested`, those of them at which the
-//! runner-up's mean survival over the sampled worlds is within 1 % of the best's (ratio ≥
-//! kContestedRatio): where the choice rests on the sampling. Relative, not absolute: a way out's
-//! survival spans orders of magnitude across τ (on iros22 at τ = 1 an absolute margin of 0.01
-//! called nearly every decision contested), and the search compares −log survival. Both are
-//! counts over the mission, fixed by the queries and the planner's random streams, so the same on
-//! any thread count.
+//! neighbours reach an exit (a real choice), and `contested`, those of them that the sampled
+//! worlds did not agree on: in at least one world another neighbour's way out survives strictly
+//! better than the chosen one's, so the choice is the worlds' vote, not what every world says.
+//! Without a simulator (one world) no decision is contested. A margin on the mean survivals
+//! (within 0.01, or 1 %) was tried first and counted nearly everything: at τ = 1 every mean is
+//! below 0.01, and at high τ the neighbour that steps back and takes the chosen way out is within
+//! 1 % of it. Both are counts over the mission, fixed by the queries and the planner's random
+//! streams, so the same on any thread count; the cost is O(samples · degree) per replan.
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
@@ -44,8 +45,6 @@ enum class UnknownImages { pools, prior };
 class HindsightPlanner final : public Planner {
 public:
   static constexpr std::int64_t kDefaultSamples = 16;
-  //! A decision is contested when the runner-up's mean survival is at least this times the best's.
-  static constexpr double kContestedRatio = 0.99;
   HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon);
 
   void begin_mission(const MissionStart& start) override;
@@ -57,7 +56,7 @@ private:
   double weight(double survival) const;
   // Fills weights_ with one sampled world.
   void sample_world(const PlanningQuery& query);
-  void count_decision(std::size_t chosen);
+  void count_decision(std::size_t chosen, std::size_t worlds);
 
   std::int64_t samples_;
   UnknownImages unknown_;
@@ -68,6 +67,7 @@ private:
   TargetSearch search_;
   std::uint64_t decisions_ = 0; // this mission's, for report_metrics
   std::uint64_t contested_ = 0;
+  std::vector<double> world_survival_; // [world · neighbours + i]: each neighbour's way out per world (−1: none)
 };
 
 //! Registers `hindsight` (parameters: samples, unknown = "pools" | "prior", epsilon).
