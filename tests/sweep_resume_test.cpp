@@ -6,15 +6,13 @@
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/h5.hpp"
-#include "hazsim/results/metric_columns_io.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/results/results_file.hpp"
-#include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/results/sweep_journal.hpp"
 
-#include "metered_planner.hpp"
 #include "sim_fixtures.hpp"
+#include "sweep_resume_support.hpp"
 #include "test_support.hpp"
 
 #include <gmock/gmock.h>
@@ -26,13 +24,8 @@
 #include <fcntl.h>
 #include <regex>
 #include <spawn.h>
-#include <sstream>
 #include <sys/wait.h>
 #include <thread>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 extern char** environ;
 
@@ -44,109 +37,12 @@ using ::testing::HasSubstr;
 using testing::run_hazsim;
 using testing::SmallInputs;
 using testing::write_text;
-
-constexpr int kKilled = 128 + SIGKILL;
-
-// The thread count the tests' main sets up: every processor.
-int omp_procs() {
-#ifdef _OPENMP
-  return omp_get_num_procs();
-#else
-  return 1;
-#endif
-}
-
-// 600 runs from four starts in blocks of 50: twelve blocks, well under a second.
-std::string resume_scenario(const SmallInputs& inputs, std::uint64_t runs = 600, const std::string& extra = "") {
-  std::string text = inputs.scenario_text("", extra);
-  text = std::regex_replace(text, std::regex("runs = 40"), "runs = " + std::to_string(runs));
-  text = std::regex_replace(text, std::regex("start = \"s\""), "start = [\"s\", \"a\", \"b\", \"d\"]");
-  return text + SmallInputs::kPlanners;
-}
-
-std::vector<std::string> sweep_arguments(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
-                                         const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> arguments{"sweep",     scenario.string(),     "--out",          out.string(),
-                                     "--dataset", inputs.files.dataset,  "--language-cache", inputs.files.language_cache,
-                                     "--vision-cache", inputs.files.vision_cache, "--quiet"};
-  if (std::find(extra.begin(), extra.end(), "--block-runs") == extra.end()) {
-    arguments.insert(arguments.end(), {"--block-runs", "50"});
-  }
-  arguments.insert(arguments.end(), extra.begin(), extra.end());
-  return arguments;
-}
-
-ProcessResult sweep(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
-                    const std::vector<std::string>& extra = {}, const std::vector<std::string>& environment = {}) {
-  return run_hazsim(sweep_arguments(inputs, scenario, out, extra), environment);
-}
-
-std::vector<fs::path> block_files(const fs::path& out) {
-  std::vector<fs::path> files;
-  const fs::path journal = SweepJournal::directory_of(out);
-  if (fs::exists(journal)) {
-    for (const auto& entry : fs::directory_iterator(journal)) {
-      const std::string name = entry.path().filename().string();
-      if (name.starts_with("block-") && name.ends_with(".h5")) { // not a temporary
-        files.push_back(entry.path());
-      }
-    }
-  }
-  return files;
-}
-
-// The planners' metric columns of two results.h5 `runs` groups are the same, cell by cell.
-void expect_same_metrics(const h5::Node& a, const h5::Node& b) {
-  ASSERT_EQ(a.has("metrics"), b.has("metrics"));
-  if (!a.has("metrics")) {
-    return;
-  }
-  const std::size_t cells = a.shape("success").at(1);
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::string cell = std::to_string(c);
-    ASSERT_EQ(a.group("metrics").has(cell), b.group("metrics").has(cell)) << "cell " << c;
-    if (!a.group("metrics").has(cell)) {
-      continue;
-    }
-    const std::string names = a.group("metrics").group(cell).string_attribute("names");
-    ASSERT_EQ(names, b.group("metrics").group(cell).string_attribute("names"));
-    std::stringstream list(names);
-    for (std::string name; std::getline(list, name, ',');) {
-      EXPECT_EQ(a.group("metrics").group(cell).read<double>(name), b.group("metrics").group(cell).read<double>(name))
-          << "cell " << c << ", metric " << name; // exact
-    }
-  }
-}
-
-// The final results of two sweeps are the same: every cell, every run, every byte.
-void expect_same_results(const fs::path& expected, const fs::path& actual) {
-  ASSERT_TRUE(fs::exists(actual / "results.h5"));
-  const h5::Node a = h5::Node::open_file(expected / "results.h5");
-  const h5::Node b = h5::Node::open_file(actual / "results.h5");
-  for (const char* name : {"runs", "successes", "hazard", "step_cap", "stranded", "both", "only_cell", "only_baseline"}) {
-    EXPECT_EQ(a.group("cells").read<std::uint64_t>(name), b.group("cells").read<std::uint64_t>(name)) << name;
-  }
-  for (const char* name : {"rate", "ci_low", "ci_high", "mean_steps", "mean_time", "mean_path_length", "mcnemar_p"}) {
-    EXPECT_EQ(a.group("cells").read<double>(name), b.group("cells").read<double>(name)) << name; // exact
-  }
-  EXPECT_EQ(a.has("runs"), b.has("runs"));
-  if (a.has("runs") && b.has("runs")) {
-    for (const char* name : {"start", "steps", "replans", "final_vertex"}) {
-      EXPECT_EQ(a.group("runs").read<std::uint32_t>(name), b.group("runs").read<std::uint32_t>(name)) << name;
-    }
-    for (const char* name : {"success", "end"}) {
-      EXPECT_EQ(a.group("runs").read<std::uint8_t>(name), b.group("runs").read<std::uint8_t>(name)) << name;
-    }
-    for (const char* name : {"time", "path_length"}) {
-      EXPECT_EQ(a.group("runs").read<double>(name), b.group("runs").read<double>(name)) << name;
-    }
-    expect_same_metrics(a.group("runs"), b.group("runs"));
-  }
-  EXPECT_EQ(read_file(expected / "summary.csv"), read_file(actual / "summary.csv"));
-  EXPECT_EQ(read_file(expected / "summary.md"), read_file(actual / "summary.md"));
-  EXPECT_EQ(read_file(expected / "results.h5"), read_file(actual / "results.h5")); // byte for byte
-  EXPECT_FALSE(fs::exists(SweepJournal::directory_of(actual))) << "the journal is removed at the end";
-}
+using testing::block_files;
+using testing::expect_same_results;
+using testing::kKilled;
+using testing::resume_scenario;
+using testing::sweep;
+using testing::sweep_arguments;
 
 // A sweep started in the background: the tests kill it from outside at a moment of their choice.
 class BackgroundSweep {
@@ -314,28 +210,6 @@ TEST_F(SweepResume, InterruptedOnTwoThreadsStopsConsistentlyAndResumes) {
   expect_same_results(unbroken, out);
 }
 
-// A planner with per-run metrics (hindsight: `decisions`, `contested`): its columns are in the
-// journal's blocks, and a sweep killed at a block, resumed on another thread count, ends identical.
-TEST(SweepResumeMetrics, KilledAndResumedWithMetricsIsIdentical) {
-  SmallInputs inputs;
-  const fs::path scenario = inputs.write_scenario(
-      resume_scenario(inputs) + "\n[[planners]]\nname = \"hindsight\"\nsamples = 3\nunknown = \"pools\"\n"
-                                "modalities = [\"VL-2\", \"no-sensor\"]\n");
-  const fs::path reference = inputs.dir / "reference";
-  ASSERT_EQ(sweep(inputs, scenario, reference, {"--threads", "1"}).exit_status, 0);
-  const h5::Node metrics = h5::Node::open_file(reference / "results.h5").group("runs").group("metrics");
-  EXPECT_EQ(metrics.group("14").string_attribute("names"), "decisions,contested"); // the first hindsight cell
-  EXPECT_EQ(metrics.group("14").shape("contested"), (std::vector<hsize_t>{600}));
-  for (const std::string point : {"block-committed:3", "block-temporary:7", "results-temporary:0"}) {
-    SCOPED_TRACE(point);
-    const fs::path out = inputs.dir / ("killed-" + std::regex_replace(point, std::regex(":"), "-"));
-    EXPECT_EQ(sweep(inputs, scenario, out, {"--threads", "1"}, {"HAZSIM_TEST_KILL_AT=" + point}).exit_status, kKilled);
-    const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume", "--threads", "2"});
-    ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
-    expect_same_results(reference, out);
-  }
-}
-
 TEST_F(SweepResume, RefusedForAnotherScenarioVersionOrRecordsMode) {
   const fs::path out = inputs.dir / "refused";
   EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status, kKilled);
@@ -459,49 +333,6 @@ TEST(SweepResumeEngine, ResumedFromTotalsEqualsUnbrokenOnTwoThreads) {
   }
   EXPECT_EQ(resumed.missions_simulated, 150 * unbroken.totals.size());
   EXPECT_EQ(resumed.runs_done, 300u);
-}
-
-// In the library, with the test planner's metrics: a sweep stopped after its first block and
-// resumed on two threads writes the same results.h5, byte for byte, as an unbroken one on one.
-TEST(SweepResumeEngine, StoppedAndResumedWithMetricsWritesTheSameBytes) {
-  SmallInputs inputs;
-  PlannerRegistry registry = PlannerRegistry::with_builtins();
-  testing::register_metered_planner(registry);
-  const auto loaded = load_experiment(inputs.write_scenario(resume_scenario(inputs, 300) + testing::kMeteredPlanner),
-                                      inputs.files, registry);
-  const Experiment& experiment = *loaded->experiment;
-  const auto threads = [](int count) {
-#ifdef _OPENMP
-    omp_set_num_threads(count);
-#else
-    (void)count;
-#endif
-  };
-  ResumableSweepOptions options;
-  options.block_runs = 30;
-  options.directory = inputs.dir / "unbroken";
-  threads(1);
-  ASSERT_FALSE(run_resumable_sweep(experiment, registry, options).interrupted());
-  std::atomic<bool> stop{true};
-  options.directory = inputs.dir / "stopped";
-  options.stop_requested = &stop;
-  threads(2);
-  const ResumableSweepOutcome stopped = run_resumable_sweep(experiment, registry, options);
-  ASSERT_TRUE(stopped.interrupted());
-  EXPECT_EQ(stopped.sweep.runs_done, 30u);
-  options.stop_requested = nullptr;
-  options.policy = JournalPolicy::resume;
-  const ResumableSweepOutcome resumed = run_resumable_sweep(experiment, registry, options);
-  threads(omp_procs());
-  EXPECT_EQ(resumed.resumed_at, 30u);
-  expect_same_results(inputs.dir / "unbroken", inputs.dir / "stopped");
-  // What the journal carried is what the missions reported.
-  const std::vector<double> draws = read_metric_column(resumed.results, 17, "draws");
-  for (std::uint64_t run : {0u, 29u, 30u, 299u}) {
-    std::vector<double> replayed;
-    replay_mission(experiment, registry, 17, run, nullptr, &replayed);
-    EXPECT_EQ(draws.at(run), replayed.at(1)) << "run " << run;
-  }
 }
 
 // A stop request is honoured between blocks.

@@ -1,0 +1,122 @@
+#pragma once
+// What the resumable-sweep tests share: the small scenario over many runs, `hazsim sweep` on it,
+// the journal's block files, and the check that two sweeps' final results are the same, cell by
+// cell, run by run (the planners' metric columns included) and byte for byte.
+
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/results/sweep_journal.hpp"
+
+#include "sim_fixtures.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hazsim::testing {
+
+namespace fs = std::filesystem;
+
+inline constexpr int kKilled = 128 + SIGKILL;
+
+// 600 runs from four starts in blocks of 50: twelve blocks, well under a second.
+inline std::string resume_scenario(const SmallInputs& inputs, std::uint64_t runs = 600, const std::string& extra = "") {
+  std::string text = inputs.scenario_text("", extra);
+  text = std::regex_replace(text, std::regex("runs = 40"), "runs = " + std::to_string(runs));
+  text = std::regex_replace(text, std::regex("start = \"s\""), "start = [\"s\", \"a\", \"b\", \"d\"]");
+  return text + SmallInputs::kPlanners;
+}
+
+inline std::vector<std::string> sweep_arguments(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
+                                                const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> arguments{"sweep",     scenario.string(),     "--out",          out.string(),
+                                     "--dataset", inputs.files.dataset,  "--language-cache", inputs.files.language_cache,
+                                     "--vision-cache", inputs.files.vision_cache, "--quiet"};
+  if (std::find(extra.begin(), extra.end(), "--block-runs") == extra.end()) {
+    arguments.insert(arguments.end(), {"--block-runs", "50"});
+  }
+  arguments.insert(arguments.end(), extra.begin(), extra.end());
+  return arguments;
+}
+
+inline ProcessResult sweep(const SmallInputs& inputs, const fs::path& scenario, const fs::path& out,
+                           const std::vector<std::string>& extra = {},
+                           const std::vector<std::string>& environment = {}) {
+  return run_hazsim(sweep_arguments(inputs, scenario, out, extra), environment);
+}
+
+inline std::vector<fs::path> block_files(const fs::path& out) {
+  std::vector<fs::path> files;
+  const fs::path journal = SweepJournal::directory_of(out);
+  if (fs::exists(journal)) {
+    for (const auto& entry : fs::directory_iterator(journal)) {
+      const std::string name = entry.path().filename().string();
+      if (name.starts_with("block-") && name.ends_with(".h5")) { // not a temporary
+        files.push_back(entry.path());
+      }
+    }
+  }
+  return files;
+}
+
+// The planners' metric columns of two results.h5 `runs` groups are the same, cell by cell.
+inline void expect_same_metrics(const h5::Node& a, const h5::Node& b) {
+  ASSERT_EQ(a.has("metrics"), b.has("metrics"));
+  if (!a.has("metrics")) {
+    return;
+  }
+  const std::size_t cells = a.shape("success").at(1);
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::string cell = std::to_string(c);
+    ASSERT_EQ(a.group("metrics").has(cell), b.group("metrics").has(cell)) << "cell " << c;
+    if (!a.group("metrics").has(cell)) {
+      continue;
+    }
+    const std::string names = a.group("metrics").group(cell).string_attribute("names");
+    ASSERT_EQ(names, b.group("metrics").group(cell).string_attribute("names"));
+    std::stringstream list(names);
+    for (std::string name; std::getline(list, name, ',');) {
+      EXPECT_EQ(a.group("metrics").group(cell).read<double>(name), b.group("metrics").group(cell).read<double>(name))
+          << "cell " << c << ", metric " << name; // exact
+    }
+  }
+}
+
+// The final results of two sweeps are the same: every cell, every run, every byte.
+inline void expect_same_results(const fs::path& expected, const fs::path& actual) {
+  ASSERT_TRUE(fs::exists(actual / "results.h5"));
+  const h5::Node a = h5::Node::open_file(expected / "results.h5");
+  const h5::Node b = h5::Node::open_file(actual / "results.h5");
+  for (const char* name : {"runs", "successes", "hazard", "step_cap", "stranded", "both", "only_cell", "only_baseline"}) {
+    EXPECT_EQ(a.group("cells").read<std::uint64_t>(name), b.group("cells").read<std::uint64_t>(name)) << name;
+  }
+  for (const char* name : {"rate", "ci_low", "ci_high", "mean_steps", "mean_time", "mean_path_length", "mcnemar_p"}) {
+    EXPECT_EQ(a.group("cells").read<double>(name), b.group("cells").read<double>(name)) << name; // exact
+  }
+  EXPECT_EQ(a.has("runs"), b.has("runs"));
+  if (a.has("runs") && b.has("runs")) {
+    for (const char* name : {"start", "steps", "replans", "final_vertex"}) {
+      EXPECT_EQ(a.group("runs").read<std::uint32_t>(name), b.group("runs").read<std::uint32_t>(name)) << name;
+    }
+    for (const char* name : {"success", "end"}) {
+      EXPECT_EQ(a.group("runs").read<std::uint8_t>(name), b.group("runs").read<std::uint8_t>(name)) << name;
+    }
+    for (const char* name : {"time", "path_length"}) {
+      EXPECT_EQ(a.group("runs").read<double>(name), b.group("runs").read<double>(name)) << name;
+    }
+    expect_same_metrics(a.group("runs"), b.group("runs"));
+  }
+  EXPECT_EQ(read_file(expected / "summary.csv"), read_file(actual / "summary.csv"));
+  EXPECT_EQ(read_file(expected / "summary.md"), read_file(actual / "summary.md"));
+  EXPECT_EQ(read_file(expected / "results.h5"), read_file(actual / "results.h5")); // byte for byte
+  EXPECT_FALSE(fs::exists(SweepJournal::directory_of(actual))) << "the journal is removed at the end";
+}
+
+} // namespace hazsim::testing
