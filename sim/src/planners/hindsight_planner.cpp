@@ -49,6 +49,7 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
   const auto neighbours = graph.out_arcs(query.current);
   mean_survival_.assign(neighbours.size(), 0.0);
   mean_arcs_.assign(neighbours.size(), 0.0);
+  world_survival_.assign(neighbours.size() * static_cast<std::size_t>(samples_), -1.0);
   const bool sampling = query.observations != nullptr && query.observed.size() == query.survival.size();
   const std::int64_t worlds = sampling ? samples_ : 1;
   weights_.resize(query.survival.size());
@@ -65,8 +66,10 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
     for (std::size_t i = 0; i < neighbours.size(); ++i) {
       const VertexIndex w = graph.arc(neighbours[i]).target;
       if (search_.cost(w) != kUnreachable) {
-        mean_survival_[i] += std::exp(-(weights_[w] + search_.cost(w)));
+        const double survival = std::exp(-(weights_[w] + search_.cost(w)));
+        mean_survival_[i] += survival;
         mean_arcs_[i] += 1.0 + search_.arcs(w);
+        world_survival_[static_cast<std::size_t>(world) * neighbours.size() + i] = survival;
       }
     }
   }
@@ -83,7 +86,35 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
       chosen = i;
     }
   }
+  count_decision(chosen, static_cast<std::size_t>(worlds));
   return best;
+}
+
+// For the metrics: was this a choice, and did the sampled worlds disagree about it? A world
+// disagrees when some other neighbour's way out survives strictly better in it than the chosen one's.
+void HindsightPlanner::count_decision(std::size_t chosen, std::size_t worlds) {
+  const std::size_t n = mean_arcs_.size();
+  if (std::count_if(mean_arcs_.begin(), mean_arcs_.end(), [](double arcs) { return arcs != 0; }) < 2) {
+    return;
+  }
+  ++decisions_;
+  std::size_t disagreeing = 0;
+  for (std::size_t world = 0; world < worlds; ++world) {
+    const double* survival = world_survival_.data() + world * n;
+    disagreeing += std::any_of(survival, survival + n, [&](double s) { return s > survival[chosen]; }) ? 1 : 0;
+  }
+  contested_ += disagreeing > 0 ? 1 : 0;
+}
+
+void HindsightPlanner::begin_mission(const MissionStart& start) {
+  (void)start;
+  decisions_ = 0;
+  contested_ = 0;
+}
+
+void HindsightPlanner::report_metrics(std::span<double> values) const {
+  values[0] = static_cast<double>(decisions_);
+  values[1] = static_cast<double>(contested_);
 }
 
 void register_hindsight_planner(PlannerRegistry& registry) {
@@ -116,7 +147,11 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                  }
                  return std::make_unique<HindsightPlanner>(parameters.integer("samples"), unknown,
                                                            parameters.number("epsilon"), spread);
-               });
+               },
+               {},
+               {{"decisions", "replans at which two or more neighbours reach an exit: the choices made"},
+                {"contested", "decisions the sampled worlds did not agree on: in one or more, another neighbour's way out "
+                              "survives better"}});
 }
 
 } // namespace hazsim

@@ -23,6 +23,16 @@
 //! The sampled worlds come from the query's ObservationSimulator, which knows the pools but not the
 //! images a run drew; without one (a replay) every vertex keeps ŝ_j and the planner is the
 //! risk-aware one. Cost per replan: `samples` full searches (O(samples · |E| log |V|)).
+//!
+//! Per-run metrics (planner_metrics.hpp): `decisions`, the replans at which two or more
+//! neighbours reach an exit (a real choice), and `contested`, those of them that the sampled
+//! worlds did not agree on: in at least one world another neighbour's way out survives strictly
+//! better than the chosen one's, so the choice is the worlds' vote, not what every world says.
+//! Without a simulator (one world) no decision is contested. A margin on the mean survivals
+//! (within 0.01, or 1 %) was tried first and counted nearly everything: at τ = 1 every mean is
+//! below 0.01, and at high τ the neighbour that steps back and takes the chosen way out is within
+//! 1 % of it. Both are counts over the mission, fixed by the queries and the planner's random
+//! streams, so the same on any thread count; the cost is O(samples · degree) per replan.
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
@@ -30,6 +40,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace hazsim {
@@ -46,12 +57,16 @@ public:
   HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon,
                    std::optional<SpatialBeliefSettings> spread = std::nullopt);
 
+  void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
+  //! decisions, contested (in that order).
+  void report_metrics(std::span<double> values) const override;
 
 private:
   double weight(double survival) const;
   // Fills weights_ with one sampled world; `marginals` are the spread beliefs (empty: the prior).
   void sample_world(const PlanningQuery& query, std::span<const DangerPmf> marginals);
+  void count_decision(std::size_t chosen, std::size_t worlds);
 
   std::int64_t samples_;
   UnknownImages unknown_;
@@ -61,6 +76,9 @@ private:
   std::vector<double> mean_arcs_;
   TargetSearch search_;
   std::optional<SpatialBeliefs> spatial_;
+  std::uint64_t decisions_ = 0; // this mission's, for report_metrics
+  std::uint64_t contested_ = 0;
+  std::vector<double> world_survival_; // [world · neighbours + i]: each neighbour's way out per world (−1: none)
 };
 
 //! Registers `hindsight` (parameters: samples, unknown = "pools" | "prior", beliefs =
