@@ -26,8 +26,7 @@ void HindsightPlanner::sample_world(const PlanningQuery& query) {
     if (query.observed[v]) {
       continue; // weights_ holds the team's estimate
     }
-    const std::uint32_t image = unknown_ == UnknownImages::pools ? simulator.sample_image(v, query.random)
-                                                                 : simulator.sample_image_from_prior(query.random);
+    const std::uint32_t image = sample_unknown_image(simulator, unknown_, v, query.random);
     weights_[v] = weight(survival_probability(simulator.truth(image), query.tau));
   }
 }
@@ -78,14 +77,12 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                                        "worlds sampled per replan")
                     .at_least(1)
                     .at_most(100000),
-                ParameterSpec::text("unknown", "prior", {"prior", "pools"},
-                                    "an unobserved vertex's image: a level from the prior and an image of that level, "
-                                    "or from its segment's pool (knowledge the risk-aware planner does not use)"),
+                unknown_images_parameter(),
                 epsilon_parameter()},
                [](const PlannerParameters& parameters) {
                  return std::make_unique<HindsightPlanner>(
                      parameters.integer("samples"),
-                     parameters.text("unknown") == "prior" ? UnknownImages::prior : UnknownImages::pools,
+                     unknown_images(parameters),
                      parameters.number("epsilon"));
                });
 }

@@ -20,6 +20,7 @@
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/unknown_images.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -27,9 +28,6 @@
 namespace hazsim {
 
 class PlannerRegistry;
-
-//! Where the hindsight planner's sampled worlds take the image of a vertex not yet observed.
-enum class UnknownImages { pools, prior };
 
 class HindsightPlanner final : public Planner {
 public:
