@@ -85,20 +85,7 @@ samples = 4
 modalities = ["vision", "oracle"]
 )")),
                                       inputs.files, registry, 60);
-  const Experiment& experiment = *loaded->experiment;
-  const std::size_t half = experiment.cells().size() / 2;
-  std::size_t oracle_cells = 0;
-  for (std::size_t cell = 0; cell < half; ++cell) {
-    if (experiment.cells()[cell].modality.name() != "oracle") {
-      continue;
-    }
-    ++oracle_cells;
-    for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
-      EXPECT_EQ(replay_mission(experiment, registry, half + cell, run), replay_mission(experiment, registry, cell, run))
-          << "cell " << cell << ", run " << run;
-    }
-  }
-  EXPECT_EQ(oracle_cells, 3u); // one per τ
+  EXPECT_EQ(testing::expect_second_planner_as_first(*loaded->experiment, registry, "oracle"), 3u); // one per τ
 }
 
 } // namespace

@@ -236,7 +236,7 @@ TEST_F(ScenarioTest, LanguageNeedsAUsableWordOfEveryPoolImage) {
 
 TEST_F(ScenarioTest, PlannersByNameWithCheckedParameters) {
   std::string text = inputs.scenario_text("\n[[planners]]\nname = \"a-star\"\nmodalities = [\"vision\"]\n");
-  EXPECT_THAT(error(text), HasSubstr("(planners[0].name): unknown planner 'a-star' (known: hindsight, risk-aware, shortest-path)"));
+  EXPECT_THAT(error(text), HasSubstr("(planners[0].name): unknown planner 'a-star' (known: hindsight, pomcp, risk-aware, shortest-path)"));
   text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilon = 2.0\nmodalities = [\"vision\"]\n");
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "epsilon") + " (planners[0].epsilon): must lie in (0, 1)"));
   text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilon = [1]\nmodalities = [\"vision\"]\n");

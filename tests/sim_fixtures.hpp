@@ -5,6 +5,7 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/rng.hpp"
+#include "hazsim/engine/mission.hpp"
 #include "hazsim/map/map_generators.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/language/language_cache.hpp"
@@ -13,6 +14,7 @@
 #include "test_support.hpp"
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
@@ -212,6 +214,26 @@ vertices = [{}]
 scenes = ["Fire/Hall_2"]
 {})",
                      grid_centre(spec), calm, fire, planners);
+}
+
+// An experiment of two [[planners]] tables with the same modalities: that every run of each cell of
+// the first with `modality` ends as the same run of the matching cell of the second (the cells of
+// the second follow those of the first, in the same order). Returns how many cells were compared.
+inline std::size_t expect_second_planner_as_first(const Experiment& experiment, const PlannerRegistry& registry,
+                                                   std::string_view modality) {
+  const std::size_t half = experiment.cells().size() / 2;
+  std::size_t compared = 0;
+  for (std::size_t cell = 0; cell < half; ++cell) {
+    if (experiment.cells()[cell].modality.name() != modality) {
+      continue;
+    }
+    ++compared;
+    for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
+      EXPECT_EQ(replay_mission(experiment, registry, half + cell, run), replay_mission(experiment, registry, cell, run))
+          << "cell " << cell << ", run " << run;
+    }
+  }
+  return compared;
 }
 
 } // namespace hazsim::testing

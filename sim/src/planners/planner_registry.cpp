@@ -1,6 +1,7 @@
 #include "hazsim/planners/planner_registry.hpp"
 
 #include "hazsim/planners/hindsight_planner.hpp"
+#include "hazsim/planners/pomcp_planner.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/planners/shortest_path_planner.hpp"
 
@@ -14,6 +15,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
   register_risk_aware_planner(registry);
   register_shortest_path_planner(registry);
   register_hindsight_planner(registry);
+  register_pomcp_planner(registry);
   return registry;
 }
 
