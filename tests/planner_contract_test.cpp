@@ -4,6 +4,8 @@
 //     reachable along arcs, for the built-ins, which never give up while a way exists);
 //   - its answer is a function of the query and its random stream (two instances agree, and an
 //     instance agrees with itself after begin_mission, whatever it saw before);
+//   - both hold too when the query gives an observed mask and an ObservationSimulator, which the
+//     planners that sample worlds (hindsight, pomcp) plan on;
 //   - a mission can follow its answers to an exit when all vertices are safe;
 //   - its declared parameters resolve to their defaults, and an unknown parameter is refused.
 // A plug-in author can run the same checks on a plug-in by registering it in `contract_registry`.
@@ -15,6 +17,8 @@
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
+
+#include <array>
 
 namespace hazsim {
 namespace {
@@ -86,6 +90,61 @@ VertexIndex ask(Planner& planner, const Graph& graph, const RandomBeliefs& belie
   return planner.next_vertex(query);
 }
 
+// Sensing to simulate: five images, image i all at level i + 1; every vertex may show any of them,
+// and observing one tells its truth.
+class FiveLevelsSimulator final : public ObservationSimulator {
+public:
+  FiveLevelsSimulator() {
+    for (std::uint32_t i = 0; i < kDangerLevels; ++i) {
+      truths_[i][i] = 1;
+    }
+  }
+  std::uint32_t image_count() const override { return kDangerLevels; }
+  std::span<const std::uint32_t> pool(VertexIndex) const override { return images_; }
+  std::uint32_t sample_image(VertexIndex, RandomStream& random) const override {
+    return static_cast<std::uint32_t>(random.below(kDangerLevels));
+  }
+  std::uint32_t sample_image_from_prior(RandomStream& random) const override { return sample_image(0, random); }
+  const DangerPmf& truth(std::uint32_t image) const override { return truths_[image]; }
+  int sample_danger(std::uint32_t image, RandomStream&) const override { return static_cast<int>(image) + 1; }
+  DangerPmf observe(std::uint32_t image, RandomStream&) const override { return truths_[image]; }
+
+private:
+  std::vector<std::uint32_t> images_{0, 1, 2, 3, 4};
+  std::array<DangerPmf, kDangerLevels> truths_{};
+};
+
+// A query as a mission poses it: an observed mask (every other vertex, from `seed`), a simulator,
+// the prior, a sensing range and the arcs left.
+VertexIndex ask_with_sensing(Planner& planner, const Graph& graph, const RandomBeliefs& beliefs, VertexIndex at,
+                             std::uint64_t seed, int tau) {
+  static const FiveLevelsSimulator simulator;
+  std::vector<std::uint8_t> observed(graph.vertex_count());
+  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+    observed[v] = (v + seed) % 2 == 0 || v == at ? 1 : 0;
+  }
+  RandomStream random(99, RandomPurpose::planner, seed, at);
+  const PlanningQuery query{graph, at, beliefs.belief, beliefs.survival, 1, tau, graph.exits(), 0, random, {}, true,
+                            observed, "vision", seed, 1 + static_cast<std::uint32_t>(seed % 2),
+                            DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2}, 4 * graph.vertex_count(), &simulator};
+  return planner.next_vertex(query);
+}
+
+// `next`, a planner's answer at `at`, is an out-neighbour, or kNoVertex where no exit is reachable.
+void expect_neighbour_or_no_way_out(const std::string& planner, const Graph& graph, VertexIndex at, VertexIndex next,
+                                    std::uint64_t seed) {
+  // Kept in a variable: a lambda returning `reached[exit]` of a temporary would return a
+  // vector<bool> reference into a destroyed vector (ASan found it).
+  const std::vector<bool> reached = reachable_from(graph, at);
+  const bool reachable = std::any_of(graph.exits().begin(), graph.exits().end(),
+                                     [&](VertexIndex exit) -> bool { return reached[exit]; });
+  if (next == kNoVertex) {
+    EXPECT_FALSE(reachable) << planner << " gave up at " << at << " (seed " << seed << ")";
+  } else {
+    EXPECT_TRUE(graph.find_arc(at, next).has_value()) << planner << " jumped " << at << " → " << next;
+  }
+}
+
 class PlannerContract : public ::testing::TestWithParam<std::string> {
 protected:
   PlannerRegistry registry = contract_registry();
@@ -103,16 +162,7 @@ TEST_P(PlannerContract, AnswersANeighbourOrNoVertexOnlyWhenNoExitIsReachable) {
       }
       planner->begin_mission(MissionStart{graph, at, 2, graph.exits()});
       const VertexIndex next = ask(*planner, graph, beliefs, at, 0, 1, 2);
-      // Kept in a variable: a lambda returning `reached[exit]` of a temporary would return a
-      // vector<bool> reference into a destroyed vector (ASan found it).
-      const std::vector<bool> reached = reachable_from(graph, at);
-      const bool reachable = std::any_of(graph.exits().begin(), graph.exits().end(),
-                                         [&](VertexIndex exit) -> bool { return reached[exit]; });
-      if (next == kNoVertex) {
-        EXPECT_FALSE(reachable) << GetParam() << " gave up at " << at << " (seed " << seed << ")";
-      } else {
-        EXPECT_TRUE(graph.find_arc(at, next).has_value()) << GetParam() << " jumped " << at << " → " << next;
-      }
+      expect_neighbour_or_no_way_out(GetParam(), graph, at, next, seed);
     }
   }
 }
@@ -134,6 +184,29 @@ TEST_P(PlannerContract, IsDeterministicAndForgetsOldMissionsAtBeginMission) {
       const VertexIndex a = ask(*fresh, graph, beliefs, at, 0, 1, 3);
       EXPECT_EQ(a, ask(*used, graph, beliefs, at, 0, 1, 3)) << GetParam() << " at " << at << " (seed " << seed << ")";
       EXPECT_EQ(a, ask(*fresh, graph, beliefs, at, 0, 1, 3)) << GetParam() << " asked twice";
+    }
+  }
+}
+
+// The same two clauses when the query lets a planner simulate sensing (the planners that sample
+// worlds and observations then plan on them rather than answer as the risk-aware search).
+TEST_P(PlannerContract, KeepsTheContractWhenItCanSimulateSensing) {
+  for (std::uint64_t seed = 0; seed < 60; ++seed) {
+    const Graph graph = random_graph(seed);
+    const RandomBeliefs beliefs(graph, seed, 3);
+    const auto fresh = make();
+    const auto used = make();
+    for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+      if (graph.is_exit(at)) {
+        continue;
+      }
+      fresh->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+      const VertexIndex next = ask_with_sensing(*fresh, graph, beliefs, at, seed, 3);
+      expect_neighbour_or_no_way_out(GetParam(), graph, at, next, seed);
+      // Another instance, which planned elsewhere before this mission, answers alike.
+      used->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+      EXPECT_EQ(ask_with_sensing(*used, graph, beliefs, at, seed, 3), next) << GetParam() << " at " << at;
+      EXPECT_EQ(ask_with_sensing(*used, graph, beliefs, at, seed, 3), next) << GetParam() << " asked twice";
     }
   }
 }

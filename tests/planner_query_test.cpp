@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -59,20 +60,22 @@ std::string query_digest(const PlanningQuery& query) {
   return digest;
 }
 
-// The risk-aware planner, with every query, start and end written down.
+// A planner (the risk-aware one unless told), with every query, start and end written down.
 class WatchingPlanner final : public Planner {
 public:
+  explicit WatchingPlanner(std::unique_ptr<Planner> inner = std::make_unique<RiskAwarePlanner>())
+      : inner_(std::move(inner)) {}
   void begin_mission(const MissionStart& start) override {
     starts.push_back(start);
     modality = std::string(start.modality);
-    inner_.begin_mission(start);
+    inner_->begin_mission(start);
   }
   VertexIndex next_vertex(const PlanningQuery& query) override {
     digests.push_back(query_digest(query));
     queries.push_back(Seen{query.step, query.arcs_left, query.run, std::string(query.modality), query.sensing_range,
                            query.prior, {query.observed.begin(), query.observed.end()},
                            {query.survival.begin(), query.survival.end()}});
-    return inner_.next_vertex(query);
+    return inner_->next_vertex(query);
   }
   void end_mission(const MissionOutcome& outcome) override { ends.push_back(outcome); }
 
@@ -91,7 +94,7 @@ public:
   std::vector<MissionOutcome> ends;
 
 private:
-  RiskAwarePlanner inner_;
+  std::unique_ptr<Planner> inner_;
 };
 
 class PlannerQuery : public ::testing::Test {
@@ -195,6 +198,34 @@ TEST_F(PlannerQuery, NothingDependsOnTheImagesOfVerticesNotObserved) {
     }
   }
   EXPECT_GT(compared, 100u); // missions that left vertices unseen, whose images were changed
+}
+
+// The same for every built-in planner, with the default parameters: those that sample worlds and
+// simulate observations (hindsight, pomcp) draw them from the simulator, never from the run's
+// images, so their choices, hence what they are told next, do not change either.
+TEST_F(PlannerQuery, NoBuiltInPlannerDependsOnTheImagesOfVerticesNotObserved) {
+  World world;
+  MissionWorkspace workspace;
+  for (const std::string& name : registry.names()) {
+    std::size_t compared = 0;
+    for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {
+      if (experiment.cells()[cell].modality.knows_map()) {
+        continue;
+      }
+      for (std::uint64_t run = 0; run < 8; ++run) {
+        sample_world(experiment, run, world);
+        WatchingPlanner first(registry.create(name, PlannerParameters{}));
+        const MissionRecord record = simulate_mission(experiment, cell, world, first, workspace);
+        std::size_t changed = 0;
+        const World other = with_other_unseen_images(experiment, world, first, record, changed);
+        WatchingPlanner second(registry.create(name, PlannerParameters{}));
+        EXPECT_EQ(simulate_mission(experiment, cell, other, second, workspace), record) << name;
+        ASSERT_EQ(second.digests, first.digests) << name << ", cell " << cell << ", run " << run;
+        compared += changed > 0 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(compared, 20u) << name;
+  }
 }
 
 // The digests are not blind: changing the image of a vertex the team observed, under vision,
