@@ -48,7 +48,8 @@
 //! `max_nodes` nodes; at the cap it stops growing, and a history new to the tree is scored by a
 //! rollout without a node. Cost per decision: one TargetSearch (O(|E| log |V|)) and `simulations`
 //! descents, each O(depth of the tree · (out-degree + vertices in range · observe)) plus a rollout
-//! of O(arcs to the exit); on the school (54 vertices, VL-10) about 0.55 ms with the default 256.
+//! of O(arcs to the exit). On the school (54 vertices, VL-10, one thread) a call took 0.36 ms with
+//! the default 256 simulations, 0.97 ms with 512 (docs/semantics.md, the planners).
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
