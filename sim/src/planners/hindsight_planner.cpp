@@ -36,10 +36,8 @@ void HindsightPlanner::sample_world(const PlanningQuery& query, std::span<const 
       continue; // weights_ holds the team's estimate
     }
     const std::uint32_t image =
-        unknown_ == UnknownImages::pools ? simulator.sample_image(v, query.random)
-        : marginals.empty()              ? simulator.sample_image_from_prior(query.random)
-                                         : simulator.sample_image_of_level(level_at(marginals[v], query.random.uniform()),
-                                                                           query.random);
+        marginals.empty() ? sample_unknown_image(simulator, unknown_, v, query.random)
+                          : simulator.sample_image_of_level(level_at(marginals[v], query.random.uniform()), query.random);
     weights_[v] = weight(survival_probability(simulator.truth(image), query.tau));
   }
 }
@@ -124,17 +122,14 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                                        "worlds sampled per replan")
                     .at_least(1)
                     .at_most(100000),
-                ParameterSpec::text("unknown", "prior", {"prior", "pools"},
-                                    "an unobserved vertex's image: a level from the prior and an image of that level, "
-                                    "or from its segment's pool (knowledge the risk-aware planner does not use)"),
+                unknown_images_parameter(),
                 ParameterSpec::text("beliefs", "independent", {"independent", "spatial"},
                                     "an unobserved vertex's level: from the prior, or from its marginal under the "
                                     "spreading field of the spatial planner (needs unknown = \"prior\")"),
                 coupling_parameter(kFittedCoupling), epsilon_parameter()},
                [](const PlannerParameters& parameters) {
                  const bool spatial = parameters.text("beliefs") == "spatial";
-                 const UnknownImages unknown =
-                     parameters.text("unknown") == "prior" ? UnknownImages::prior : UnknownImages::pools;
+                 const UnknownImages unknown = unknown_images(parameters);
                  if (spatial && unknown != UnknownImages::prior) {
                    throw PlannerParameterError("beliefs",
                                                "beliefs = \"spatial\" draws unobserved levels instead of the prior, "

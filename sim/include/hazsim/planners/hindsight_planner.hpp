@@ -37,6 +37,7 @@
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
 #include "hazsim/planners/spatial_beliefs.hpp"
+#include "hazsim/planners/unknown_images.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -46,9 +47,6 @@
 namespace hazsim {
 
 class PlannerRegistry;
-
-//! Where the hindsight planner's sampled worlds take the image of a vertex not yet observed.
-enum class UnknownImages { pools, prior };
 
 class HindsightPlanner final : public Planner {
 public:
