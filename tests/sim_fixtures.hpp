@@ -218,13 +218,14 @@ scenes = ["Fire/Hall_2"]
 
 // An experiment of two [[planners]] tables with the same modalities: that every run of each cell of
 // the first with `modality` ends as the same run of the matching cell of the second (the cells of
-// the second follow those of the first, in the same order). Returns how many cells were compared.
+// the second follow those of the first, in the same order); an empty `modality` compares every cell.
+// Returns how many cells were compared.
 inline std::size_t expect_second_planner_as_first(const Experiment& experiment, const PlannerRegistry& registry,
-                                                   std::string_view modality) {
+                                                   std::string_view modality = {}) {
   const std::size_t half = experiment.cells().size() / 2;
   std::size_t compared = 0;
   for (std::size_t cell = 0; cell < half; ++cell) {
-    if (experiment.cells()[cell].modality.name() != modality) {
+    if (!modality.empty() && experiment.cells()[cell].modality.name() != modality) {
       continue;
     }
     ++compared;

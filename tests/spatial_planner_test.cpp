@@ -60,15 +60,7 @@ void expect_same_missions(const std::string& planners, std::size_t expected_cell
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
   const auto loaded = load_experiment(inputs.write_scenario(testing::fire_grid_scenario(inputs, planners)),
                                       inputs.files, registry, 40);
-  const Experiment& experiment = *loaded->experiment;
-  const std::size_t half = experiment.cells().size() / 2;
-  ASSERT_EQ(half, expected_cells);
-  for (std::size_t cell = 0; cell < half; ++cell) {
-    for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
-      EXPECT_EQ(replay_mission(experiment, registry, half + cell, run), replay_mission(experiment, registry, cell, run))
-          << "cell " << cell << ", run " << run;
-    }
-  }
+  EXPECT_EQ(testing::expect_second_planner_as_first(*loaded->experiment, registry), expected_cells);
 }
 
 TEST(SpatialPlanner, WithoutCouplingItIsTheRiskAwarePlanner) {
