@@ -45,27 +45,14 @@ void RiskAwarePlanner::search_fully(const PlanningQuery& query) {
 }
 
 bool RiskAwarePlanner::same_map_as_searched(const PlanningQuery& query) const {
-  // The searches keep the graph by address: another object, even with the same content, starts over.
-  if (weighed_graph_ != &query.graph || weighed_arcs_.size() != query.graph.arc_count() ||
-      !std::equal(query.exits.begin(), query.exits.end(), weighed_exits_.begin(), weighed_exits_.end())) {
-    return false;
-  }
-  for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
-    if (weighed_arcs_[a].first != query.graph.arc(a).source || weighed_arcs_[a].second != query.graph.arc(a).target) {
-      return false;
-    }
-  }
-  return true;
+  return weighed_map_.matches(query.graph) &&
+         std::equal(query.exits.begin(), query.exits.end(), weighed_exits_.begin(), weighed_exits_.end());
 }
 
 RiskAwarePlanner::SearchSlot& RiskAwarePlanner::slot_for(const PlanningQuery& query) {
   if (!same_map_as_searched(query)) {
     slots_.clear(); // another map: every slot's search is for the old one
-    weighed_graph_ = &query.graph;
-    weighed_arcs_.resize(query.graph.arc_count());
-    for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
-      weighed_arcs_[a] = {query.graph.arc(a).source, query.graph.arc(a).target};
-    }
+    weighed_map_.remember(query.graph);
     weighed_exits_.assign(query.exits.begin(), query.exits.end());
   }
   for (SearchSlot& slot : slots_) {

@@ -44,10 +44,9 @@ void SpatialBeliefs::propagate(const DangerPmf& f, const DangerPmf& prior, Dange
 std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<const DangerPmf> beliefs,
                                                   std::span<const std::uint8_t> observed, const DangerPmf& prior) {
   const std::size_t n = graph.vertex_count();
-  if (adjacency_graph_ != &graph || adjacency_.vertex_count() != n || adjacency_arcs_ != graph.arc_count()) {
+  if (!adjacency_map_.matches(graph)) {
     adjacency_ = UndirectedAdjacency(graph);
-    adjacency_graph_ = &graph;
-    adjacency_arcs_ = graph.arc_count();
+    adjacency_map_.remember(graph);
   }
   const UndirectedAdjacency& near = adjacency_;
   result_.assign(beliefs.begin(), beliefs.end());

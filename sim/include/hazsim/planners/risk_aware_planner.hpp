@@ -17,6 +17,7 @@
 //! the belief revision changes (the reference). Both give the same decisions and explanations
 //! (tests/incremental_target_search_test.cpp).
 
+#include "hazsim/map/graph_identity.hpp"
 #include "hazsim/map/incremental_target_search.hpp"
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
@@ -75,11 +76,9 @@ private:
   // unique), so explain() may do it although it is const.
   mutable std::vector<SearchSlot> slots_;
   SearchSlot* slot_ = nullptr; // the mission's slot, chosen at its first query
-  // The map the slots are on, by content (a new Graph may reuse an old one's address): its arcs
-  // as (source, target) and its exits, compared once per mission.
-  std::vector<std::pair<VertexIndex, VertexIndex>> weighed_arcs_;
+  // The map the slots are on (graph_identity.hpp) and its exits, compared once per mission.
+  GraphIdentity weighed_map_;
   std::vector<VertexIndex> weighed_exits_;
-  const Graph* weighed_graph_ = nullptr;
   bool same_map_as_searched(const PlanningQuery& query) const;
   SearchSlot& slot_for(const PlanningQuery& query);
   void start_slot(SearchSlot& slot, const PlanningQuery& query);

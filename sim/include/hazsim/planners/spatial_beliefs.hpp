@@ -23,6 +23,7 @@
 
 #include "hazsim/core/danger.hpp"
 #include "hazsim/map/graph.hpp"
+#include "hazsim/map/graph_identity.hpp"
 #include "hazsim/map/undirected_adjacency.hpp"
 
 #include <cstdint>
@@ -62,9 +63,8 @@ private:
   void propagate(const DangerPmf& f, const DangerPmf& prior, DangerPmf& out) const;
 
   SpatialBeliefSettings settings_;
-  // The map's adjacency, rebuilt when another Graph (or one of another size) is passed.
-  const Graph* adjacency_graph_ = nullptr;
-  std::size_t adjacency_arcs_ = 0;
+  // The map's adjacency, rebuilt when another map is passed.
+  GraphIdentity adjacency_map_;
   UndirectedAdjacency adjacency_;
   // Per unobserved vertex: the evidence of its observed neighbours; per adjacency slot (u's list
   // position of v): the message v → u.
