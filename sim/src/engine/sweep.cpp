@@ -64,10 +64,7 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
       total.time += record.time;
       total.path_length += record.path_length;
       if (baseline[c]) {
-        const bool a = record.success();
-        const bool b = row[*baseline[c]].success();
-        PairedCounts& paired = total.versus_baseline;
-        (a && b ? paired.both : a ? paired.only_cell : b ? paired.only_baseline : paired.neither) += 1;
+        total.versus_baseline.add(record.success(), row[*baseline[c]].success());
       }
     }
   }

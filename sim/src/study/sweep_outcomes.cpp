@@ -19,8 +19,7 @@ std::optional<std::size_t> SweepOutcomes::find(std::string_view planner, std::st
 PairedComparison SweepOutcomes::compare(std::size_t a, std::size_t b) const {
   PairedCounts counts;
   for (std::size_t r = 0; r < success[a].size(); ++r) {
-    const bool first = success[a][r] != 0, second = success[b][r] != 0;
-    (first && second ? counts.both : first ? counts.only_cell : second ? counts.only_baseline : counts.neither) += 1;
+    counts.add(success[a][r] != 0, success[b][r] != 0);
   }
   return compare_paired(counts);
 }

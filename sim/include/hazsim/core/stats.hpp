@@ -29,6 +29,10 @@ struct PairedCounts {
   std::uint64_t only_baseline = 0; //!< B succeeds, A fails (discordant)
   std::uint64_t neither = 0;
   std::uint64_t total() const { return both + only_cell + only_baseline + neither; }
+  //! Counts one run in which A did (`cell`) or did not succeed, and B did (`baseline`) or did not.
+  void add(bool cell, bool baseline) {
+    (cell ? (baseline ? both : only_cell) : (baseline ? only_baseline : neither)) += 1;
+  }
 };
 
 struct PairedComparison {
