@@ -55,8 +55,8 @@ void print_gains(const StudyOutcome& outcome) {
   throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
 }
 
-void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry) {
-  const LeaderboardSpec spec = load_leaderboard(options.family);
+void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry,
+                          const LeaderboardSpec& spec) {
   LeaderboardOptions run;
   run.directory = options.output.empty() ? paths::results_directory() / spec.name : std::filesystem::path(options.output);
   run.files = options.files;
@@ -105,14 +105,15 @@ void run(const StudyCommandOptions& options) {
   for (const std::string& plugin : options.plugins) {
     plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
   }
-  if (is_leaderboard(parse_toml(read_file(options.family), options.family))) {
-    run_leaderboard_file(options, registry);
+  const std::string text = read_file(options.family);
+  if (is_leaderboard(parse_toml(text, options.family))) {
+    run_leaderboard_file(options, registry, parse_leaderboard(text, options.family));
     return;
   }
   if (options.runs > 0 || options.count > 0) {
     throw UsageError("--runs and --count apply to leaderboards; a family file sets its own");
   }
-  const FamilySpec family = load_family(options.family);
+  const FamilySpec family = parse_family(text, options.family);
   StudyOptions study;
   study.directory = options.output.empty() ? paths::results_directory() / family.name : std::filesystem::path(options.output);
   study.files = options.files;

@@ -16,23 +16,21 @@ void SpatialPlanner::begin_mission(const MissionStart& start) {
 }
 
 PlanningQuery SpatialPlanner::stored_query(const PlanningQuery& query) const {
-  return PlanningQuery{query.graph,    query.current,  beliefs_,       survival_,           revision_,
+  return PlanningQuery{query.graph,    query.current,  spread_,        survival_,           revision_,
                        query.tau,      query.exits,    query.step,     query.random,        changed_,
                        first_query_,   query.observed, query.modality, query.run,           query.sensing_range,
                        query.prior,    query.arcs_left, query.observations};
 }
 
 PlanningQuery SpatialPlanner::spread_query(const PlanningQuery& query) {
-  const std::span<const DangerPmf> spread = spatial_.spread(query.graph, query.beliefs, query.observed, query.prior);
+  spread_ = spatial_.spread(query.graph, query.beliefs, query.observed, query.prior);
+  const std::span<const DangerPmf> spread = spread_;
   const std::size_t n = spread.size();
   if (survival_.size() != n) {
     first_query_ = true;
   }
   changed_.clear();
-  if (first_query_) {
-    beliefs_.assign(spread.begin(), spread.end());
-    survival_.resize(n);
-  }
+  survival_.resize(n);
   for (VertexIndex v = 0; v < n; ++v) {
     // The team's own ŝ where it has observed; the spread marginal's elsewhere.
     const double s = query.observed[v] ? query.survival[v] : survival_probability(spread[v], query.tau);
@@ -40,7 +38,6 @@ PlanningQuery SpatialPlanner::spread_query(const PlanningQuery& query) {
       changed_.push_back(v);
     }
     survival_[v] = s;
-    beliefs_[v] = spread[v];
   }
   if (first_query_ || !changed_.empty()) {
     ++revision_;

@@ -40,10 +40,7 @@ std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const 
   if (!set.family.empty()) {
     FamilySpec family = load_family(set.family);
     family.variants.clear(); // the leaderboard compares planners on each family's base variant
-    family.runs = runs;
-    family.overrides = scenario_overrides(spec, runs);
-    family.overrides.erase("runs");
-    family.planners = spec.planners;
+    family.overrides = scenario_overrides(spec, runs); // runs and planners too, after the family's own
     family.count = std::min({family.count, set.count.value_or(family.count), options.count.value_or(family.count)});
     return write_study_scenarios(family, registry, options.files, directory);
   }
@@ -99,8 +96,7 @@ PairedComparison paired(const PooledCell& a, const PooledCell& b) {
   PairedCounts counts;
   for (std::size_t m = 0; m < a.success.size(); ++m) {
     for (std::size_t run = 0; run < a.success[m]->size(); ++run) {
-      const bool x = (*a.success[m])[run] != 0, y = (*b.success[m])[run] != 0;
-      (x ? (y ? counts.both : counts.only_cell) : (y ? counts.only_baseline : counts.neither)) += 1;
+      counts.add((*a.success[m])[run] != 0, (*b.success[m])[run] != 0);
     }
   }
   return compare_paired(counts);
@@ -141,19 +137,19 @@ std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::str
       pairs.push_back(key);
     }
   }
+  // The baseline's one modality (the spec checked it is a planner; a scenario refuses one without modalities).
+  std::string baseline_modality;
+  for (const SweepCellOutcome& cell : members.front().cells) {
+    if (cell.planner == spec.baseline) {
+      baseline_modality = cell.modality;
+      break;
+    }
+  }
   for (const auto& [planner, modality] : pairs) {
     std::vector<PooledCell> cells, baselines, references, oracles;
     bool comparable = true;
     for (int tau : spec.taus) {
       const auto cell = pooled(members, planner, modality, tau);
-      const auto baseline_modality = [&]() -> std::string {
-        for (const SweepCellOutcome& c : members.front().cells) {
-          if (c.planner == spec.baseline) {
-            return c.modality;
-          }
-        }
-        return "";
-      }();
       const auto baseline = pooled(members, spec.baseline, baseline_modality, tau);
       const auto reference = pooled(members, spec.reference, modality, tau);
       const auto oracle = pooled(members, spec.reference, "oracle", tau);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 
 namespace hazsim {
 namespace {
@@ -23,38 +24,43 @@ std::map<std::string, DangerVotes, std::less<>> levels_of_scenes(const Dataset& 
   return levels;
 }
 
-// Per vertex, the distribution of the ground-truth level of the image its pool gives.
+// The share of each ground-truth level among the images of a segment's pool.
+DangerPmf pool_levels(const GeneratedSegment& segment, const std::map<std::string, DangerVotes, std::less<>>& scenes) {
+  DangerVotes votes{};
+  for (const std::string& scene : segment.scenes) {
+    const DangerVotes& counted = scenes.at(scene); // resolve_generator checked every scene
+    for (int a = 0; a < kDangerLevels; ++a) {
+      votes[a] += counted[a];
+    }
+  }
+  return pmf_from_votes(votes);
+}
+
+// Per vertex, the distribution of the ground-truth level of the image its pool gives: a listed
+// segment's for its vertices, the remaining vertices' segment's (if any) for the others.
 std::vector<DangerPmf> vertex_levels(const GeneratedHazards& hazards, std::size_t vertices,
                                      const std::map<std::string, DangerVotes, std::less<>>& scenes) {
-  std::vector<DangerPmf> pool_levels;
-  std::vector<std::size_t> segment_of(vertices, hazards.segments.size());
-  for (std::size_t s = 0; s < hazards.segments.size(); ++s) {
-    const GeneratedSegment& segment = hazards.segments[s];
-    DangerVotes votes{};
-    for (const std::string& scene : segment.scenes) {
-      const DangerVotes& counted = scenes.at(scene); // resolve_generator checked every scene
-      for (int a = 0; a < kDangerLevels; ++a) {
-        votes[a] += counted[a];
-      }
+  std::vector<std::optional<DangerPmf>> levels(vertices);
+  const GeneratedSegment* remaining = nullptr;
+  for (const GeneratedSegment& segment : hazards.segments) {
+    if (segment.remaining) {
+      remaining = &segment;
+      continue;
     }
-    pool_levels.push_back(pmf_from_votes(votes));
+    const DangerPmf pool = pool_levels(segment, scenes);
     for (VertexIndex v : segment.vertices) {
-      segment_of[v] = s;
+      levels[v] = pool;
     }
   }
-  std::vector<DangerPmf> levels(vertices);
+  const std::optional<DangerPmf> rest = remaining ? std::optional(pool_levels(*remaining, scenes)) : std::nullopt;
+  std::vector<DangerPmf> result(vertices);
   for (std::size_t v = 0; v < vertices; ++v) {
-    std::size_t s = segment_of[v];
-    if (s == hazards.segments.size()) { // the segment of the remaining vertices
-      for (s = 0; s < hazards.segments.size() && !hazards.segments[s].remaining; ++s) {
-      }
-      if (s == hazards.segments.size()) {
-        throw std::logic_error("a generated scenario left a vertex without a segment");
-      }
+    if (!levels[v] && !rest) {
+      throw std::logic_error("a generated scenario left a vertex without a segment");
     }
-    levels[v] = pool_levels[s];
+    result[v] = levels[v] ? *levels[v] : *rest;
   }
-  return levels;
+  return result;
 }
 
 double log_likelihood(const PairCounts& counts, const DangerPmf& prior, double lambda) {

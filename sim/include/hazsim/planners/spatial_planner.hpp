@@ -20,6 +20,7 @@
 #include "hazsim/planners/spatial_beliefs.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hazsim {
@@ -42,7 +43,7 @@ private:
 
   SpatialBeliefs spatial_;
   RiskAwarePlanner search_;
-  std::vector<DangerPmf> beliefs_;
+  std::span<const DangerPmf> spread_; // the last spread (held by spatial_ until its next call)
   std::vector<double> survival_;
   std::vector<VertexIndex> changed_;
   std::uint64_t revision_ = 0;

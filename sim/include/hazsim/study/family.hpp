@@ -77,8 +77,9 @@ struct FamilySpec {
   std::vector<VariantSpec> variants; //!< without `base`, which every family has
   //! `[[planners]]` that replace the base's (empty: the base's planners).
   toml::array planners;
-  //! Top-level scenario keys set in every generated scenario, before a variant's (not read from a
-  //! family file: a leaderboard sets its `taus` so).
+  //! Top-level scenario keys set in every generated scenario, after `runs` and `planners` and before
+  //! a variant's (not read from a family file: a leaderboard sets its runs, taus, planners and
+  //! baseline so).
   toml::table overrides;
 };
 
