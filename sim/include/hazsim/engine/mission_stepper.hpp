@@ -1,0 +1,97 @@
+#pragma once
+//! \file mission_stepper.hpp
+//! One mission, stepped from decision to decision. next_decision() processes the mission's events
+//! (observe, depart, arrive, the danger drawn on entry, …) until the team must choose where to go,
+//! and returns the question; choose() answers it. simulate_mission (mission.hpp) is exactly this
+//! loop with a planner answering, so a mission stepped by hand — by hazsim's Python environment —
+//! and the sweep's mission are the same computation, event for event and draw for draw.
+
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/engine/mission_observation_simulator.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+struct Cell;
+class ObservationModel;
+struct ObservationDetail;
+
+class MissionStepper {
+public:
+  //! Prepares run `world.run` of `cell` (the team's beliefs, the start event). Nothing is observed
+  //! until the first next_decision(). With `trace`, every event is appended to it.
+  MissionStepper(const Experiment& experiment, std::size_t cell, const World& world, MissionWorkspace& workspace,
+                 std::vector<TraceEntry>* trace = nullptr);
+  // The pending query points into the stepper (its random stream, its observation simulator).
+  MissionStepper(const MissionStepper&) = delete;
+  MissionStepper& operator=(const MissionStepper&) = delete;
+
+  //! What a planner is told when the mission starts (Planner::begin_mission).
+  const MissionStart& start() const { return start_; }
+
+  //! Runs the mission's events until the team must choose its next vertex, and returns that
+  //! question (valid until choose()); nullptr once the mission has ended. Calling it again before
+  //! choose() returns the same question.
+  const PlanningQuery* next_decision();
+  //! Answers the pending question: an out-neighbour of its `current`, or kNoVertex when there is no
+  //! way to an exit (the mission ends "stranded"). Another vertex is a PlannerError naming the
+  //! cell's planner. `explanation` (Planner::explain) is kept in the trace.
+  void choose(VertexIndex next, std::optional<DecisionExplanation> explanation = std::nullopt);
+
+  bool finished() const { return finished_; }
+  const MissionRecord& record() const { return record_; }
+  MissionOutcome outcome() const { return {record_.end, record_.steps, record_.final_vertex}; }
+  //! Where the team is (its last vertex entered, or the start).
+  VertexIndex current() const { return current_; }
+  //! The danger drawn on the last entry into a vertex (−1 before the first).
+  int last_danger() const { return last_danger_; }
+  //! The vertices the last observation observed for the first time, in the order observed.
+  const std::vector<VertexIndex>& last_observed() const { return last_observed_; }
+
+  //! "planner 'label' (name)", for messages about the cell's planner.
+  std::string planner_description() const;
+
+private:
+  void initialise_beliefs();
+  void set_belief(VertexIndex v, const DangerPmf& belief);
+  void log(const Event& event, std::string detail);
+  std::string describe_candidates(const DecisionExplanation& explanation) const;
+  void handle(const Event& event);
+  void finish(const Event& event, MissionEnd end);
+  void observe(const Event& event);
+  const std::vector<VertexIndex>& within_range(VertexIndex from);
+  void observe_vertex(VertexIndex w, std::string& detail);
+  std::string describe_observation(VertexIndex w, const ObservationDetail& observation) const;
+  void replan(const Event& event);
+  void depart(const Event& event);
+  void arrive(const Event& event);
+  void check_survival(const Event& event);
+
+  const Experiment& experiment_;
+  const Graph& graph_;
+  const ObservationModel& model_;
+  const Cell& cell_;
+  const PlannerSpec& spec_;
+  const World& world_;
+  MissionWorkspace& work_;
+  std::vector<TraceEntry>* trace_;
+  const std::string modality_name_; // what the planner's queries point to
+  const MissionObservationSimulator simulator_;
+  const MissionStart start_;
+  MissionRecord record_;
+  VertexIndex current_ = 0;
+  std::uint64_t belief_revision_ = 0;
+  bool queried_ = false; // the planner has been asked once in this mission
+  bool finished_ = false;
+  int last_danger_ = -1;
+  std::vector<VertexIndex> last_observed_;
+  // The question being asked, between next_decision() and choose().
+  std::optional<Event> pending_event_;
+  std::optional<RandomStream> pending_random_;
+  std::optional<PlanningQuery> pending_query_;
+};
+
+} // namespace hazsim

@@ -1,0 +1,310 @@
+#include "hazsim/engine/mission_stepper.hpp"
+
+#include "hazsim/engine/world.hpp"
+#include "hazsim/fusion/fusion.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace hazsim {
+namespace {
+
+std::string pmf_text(const DangerPmf& pmf) {
+  return fmt::format("[{:.3f} {:.3f} {:.3f} {:.3f} {:.3f}]", pmf[0], pmf[1], pmf[2], pmf[3], pmf[4]);
+}
+
+MissionStart mission_start(const Experiment& experiment, const Cell& cell, const World& world,
+                           std::string_view modality_name, const ObservationSimulator& simulator) {
+  const Scenario& scenario = experiment.scenario();
+  const Graph& graph = experiment.graph();
+  return MissionStart{graph,         world.start,          cell.tau,
+                      graph.exits(), modality_name,        world.run,
+                      scenario.sensing_range, experiment.observations().fusion().prior, scenario.step_cap,
+                      &simulator};
+}
+
+} // namespace
+
+MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, const World& world,
+                               MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
+    : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
+      cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
+      work_(workspace), trace_(trace), modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
+      start_(mission_start(experiment, cell_, world, modality_name_, simulator_)) {
+  initialise_beliefs();
+  work_.events.clear();
+  record_.final_vertex = world_.start;
+  current_ = world_.start;
+  work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
+}
+
+std::string MissionStepper::planner_description() const {
+  return fmt::format("planner '{}' ({})", spec_.label, spec_.name);
+}
+
+const PlanningQuery* MissionStepper::next_decision() {
+  while (!finished_ && !pending_query_) {
+    handle(work_.events.next());
+  }
+  return pending_query_ ? &*pending_query_ : nullptr;
+}
+
+void MissionStepper::initialise_beliefs() {
+  const std::size_t n = graph_.vertex_count();
+  work_.belief.resize(n);
+  work_.survival.resize(n);
+  work_.observed.assign(n, cell_.modality.knows_map() ? 1 : 0);
+  work_.visits.assign(n, 0);
+  work_.changed.clear();
+  if (cell_.modality.knows_map()) {
+    for (VertexIndex v = 0; v < n; ++v) {
+      set_belief(v, model_.initial_belief(cell_.modality, world_.image[v]));
+    }
+  } else {
+    const DangerPmf prior = model_.initial_belief(cell_.modality, 0);
+    const double prior_survival = survival_probability(prior, cell_.tau);
+    std::fill(work_.belief.begin(), work_.belief.end(), prior);
+    std::fill(work_.survival.begin(), work_.survival.end(), prior_survival);
+  }
+}
+
+void MissionStepper::set_belief(VertexIndex v, const DangerPmf& belief) {
+  work_.belief[v] = belief;
+  work_.survival[v] = survival_probability(belief, cell_.tau);
+}
+
+void MissionStepper::log(const Event& event, std::string detail) {
+  if (trace_) {
+    trace_->push_back(TraceEntry{event, std::move(detail), std::nullopt});
+  }
+}
+
+// "\n      candidates: a w=… to-exit=…/4 arcs via 1; … → a (tie settled by arcs)" for the text trace.
+std::string MissionStepper::describe_candidates(const DecisionExplanation& explanation) const {
+  std::string text = "\n      candidates:";
+  for (const DecisionCandidate& c : explanation.candidates) {
+    text += fmt::format(" {} w={:.6g} to-exit={:.6g}/{} arcs via {};", graph_.vertex(c.vertex).id, c.entry_weight,
+                        c.cost_to_exit, c.arcs, graph_.vertex(c.exit).id);
+  }
+  if (explanation.chosen == kNoVertex) {
+    return text + " none reaches an exit";
+  }
+  return text + fmt::format(" → {} ({})", graph_.vertex(explanation.chosen).id,
+                            explanation.tie ? "a tie, settled by " + explanation.settled_by : "the cheapest");
+}
+
+void MissionStepper::finish(const Event& event, MissionEnd end) {
+  record_.end = end;
+  record_.time = event.time;
+  record_.final_vertex = event.vertex;
+  finished_ = true;
+  log(event, std::string(mission_end_name(end)));
+}
+
+void MissionStepper::handle(const Event& event) {
+  switch (event.kind) {
+  case EventKind::observe: observe(event); break;
+  case EventKind::replan: replan(event); break;
+  case EventKind::depart: depart(event); break;
+  case EventKind::arrive: arrive(event); break;
+  case EventKind::survival_check: check_survival(event); break;
+  case EventKind::exit: finish(event, MissionEnd::exit); break;
+  case EventKind::death: finish(event, MissionEnd::hazard); break;
+  case EventKind::step_cap: finish(event, MissionEnd::step_cap); break;
+  case EventKind::stranded: finish(event, MissionEnd::stranded); break;
+  }
+}
+
+void MissionStepper::observe(const Event& event) {
+  std::string detail;
+  last_observed_.clear();
+  if (experiment_.scenario().sensing_range == 1) { // the paper's range: the out-neighbours, no search
+    for (ArcIndex a : graph_.out_arcs(event.vertex)) {
+      observe_vertex(graph_.arc(a).target, detail);
+    }
+  } else {
+    for (VertexIndex w : within_range(event.vertex)) {
+      observe_vertex(w, detail);
+    }
+  }
+  log(event, detail.empty() ? "nothing new" : detail);
+  work_.events.schedule(event.time, EventKind::replan, event.vertex);
+}
+
+// The vertices within the sensing range of `from` along arcs, nearest first (ties: as the
+// breadth-first search meets them, out-arcs in increasing target order), `from` excluded.
+const std::vector<VertexIndex>& MissionStepper::within_range(VertexIndex from) {
+  const std::uint32_t range = experiment_.scenario().sensing_range;
+  work_.hops.assign(graph_.vertex_count(), std::numeric_limits<std::uint32_t>::max());
+  work_.in_range.clear();
+  work_.hops[from] = 0;
+  std::size_t head = 0;
+  VertexIndex v = from;
+  while (true) {
+    if (work_.hops[v] < range) {
+      for (ArcIndex a : graph_.out_arcs(v)) {
+        const VertexIndex w = graph_.arc(a).target;
+        if (work_.hops[w] == std::numeric_limits<std::uint32_t>::max()) {
+          work_.hops[w] = work_.hops[v] + 1;
+          work_.in_range.push_back(w);
+        }
+      }
+    }
+    if (head == work_.in_range.size()) {
+      return work_.in_range;
+    }
+    v = work_.in_range[head++];
+  }
+}
+
+void MissionStepper::observe_vertex(VertexIndex w, std::string& detail) {
+  if (work_.observed[w]) {
+    return;
+  }
+  work_.observed[w] = 1;
+  last_observed_.push_back(w);
+  const bool senses = cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
+  if (!senses) {
+    return;
+  }
+  // The words said about w are the same in every cell of this run.
+  RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
+  ObservationDetail observation;
+  const double survival_before = work_.survival[w];
+  set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
+                               trace_ ? &observation : nullptr));
+  ++belief_revision_;
+  if (work_.survival[w] != survival_before) { // each vertex is observed once, so listed once
+    work_.changed.push_back(w);
+  }
+  if (trace_) {
+    detail += describe_observation(w, observation);
+  }
+}
+
+std::string MissionStepper::describe_observation(VertexIndex w, const ObservationDetail& observation) const {
+  std::string words;
+  const auto& keywords = experiment_.inputs().dataset->keywords();
+  for (const auto& [keyword, estimate] : observation.words) {
+    words += fmt::format("{}{}→{}", words.empty() ? "" : " ", keywords[keyword].text, estimate);
+  }
+  std::string text = fmt::format("\n      {}:", graph_.vertex(w).id);
+  if (observation.vision) {
+    text += fmt::format(" y_V={}", observation.vision);
+  }
+  if (!words.empty()) {
+    text += " words=[" + words + "]";
+  }
+  return text + fmt::format(" belief={} ŝ={:.4f}", pmf_text(work_.belief[w]), work_.survival[w]);
+}
+
+void MissionStepper::replan(const Event& event) {
+  const Scenario& scenario = experiment_.scenario();
+  if (record_.steps >= scenario.step_cap) {
+    work_.events.schedule(event.time, EventKind::step_cap, event.vertex);
+    log(event, "step cap reached");
+    return;
+  }
+  pending_random_.emplace(scenario.seed, RandomPurpose::planner, world_.run, record_.steps);
+  // The changes since the last query are handed over; new ones collect from here on.
+  std::swap(work_.changed, work_.queried_changed);
+  work_.changed.clear();
+  pending_event_ = event;
+  pending_query_.emplace(PlanningQuery{graph_,
+                                       event.vertex,
+                                       work_.belief,
+                                       work_.survival,
+                                       belief_revision_,
+                                       cell_.tau,
+                                       graph_.exits(),
+                                       record_.steps,
+                                       *pending_random_,
+                                       work_.queried_changed,
+                                       !queried_,
+                                       work_.observed,
+                                       modality_name_,
+                                       world_.run,
+                                       scenario.sensing_range,
+                                       model_.fusion().prior,
+                                       scenario.step_cap - record_.steps,
+                                       &simulator_});
+  queried_ = true;
+}
+
+void MissionStepper::choose(VertexIndex next, std::optional<DecisionExplanation> explanation) {
+  if (!pending_query_) {
+    throw std::logic_error("MissionStepper::choose without a pending decision");
+  }
+  const Event event = *pending_event_;
+  ++record_.replans;
+  std::optional<ArcIndex> arc;
+  if (next != kNoVertex) {
+    arc = next < graph_.vertex_count() ? graph_.find_arc(event.vertex, next) : std::nullopt;
+    if (!arc) {
+      throw PlannerError(fmt::format("{} returned {}, which is not a neighbour of vertex '{}' (run {}, step {}, {})",
+                                     planner_description(),
+                                     next < graph_.vertex_count() ? "vertex '" + graph_.vertex(next).id + "'"
+                                                                  : fmt::format("index {}", next),
+                                     graph_.vertex(event.vertex).id, world_.run, record_.steps,
+                                     cell_.modality.name()));
+    }
+  }
+  if (trace_) {
+    // The beliefs are copied because the team's later observations overwrite them in place.
+    std::string detail = next == kNoVertex ? "no way to an exit"
+                                           : fmt::format("next {} (ŝ={:.4f})", graph_.vertex(next).id,
+                                                         work_.survival[next]);
+    if (explanation) {
+      detail += describe_candidates(*explanation);
+    }
+    trace_->push_back(TraceEntry{event, std::move(detail),
+                                 TraceDecision{record_.steps, next, work_.survival, work_.observed, explanation}});
+  }
+  pending_query_.reset();
+  pending_random_.reset();
+  pending_event_.reset();
+  if (!arc) {
+    work_.events.schedule(event.time, EventKind::stranded, event.vertex);
+    return;
+  }
+  work_.events.schedule(event.time, EventKind::depart, event.vertex, *arc);
+}
+
+void MissionStepper::depart(const Event& event) {
+  const Arc& arc = graph_.arc(event.arc);
+  ++record_.steps;
+  log(event, trace_ ? fmt::format("→ {} ({:.2f} {})", graph_.vertex(arc.target).id, arc.length,
+                                  length_unit(experiment_.scenario()))
+                    : "");
+  work_.events.schedule(event.time + arc.length / experiment_.scenario().speed, EventKind::arrive, arc.target,
+                        event.arc);
+}
+
+void MissionStepper::arrive(const Event& event) {
+  record_.path_length += graph_.arc(event.arc).length;
+  current_ = event.vertex;
+  log(event, "");
+  work_.events.schedule(event.time, EventKind::survival_check, event.vertex);
+}
+
+void MissionStepper::check_survival(const Event& event) {
+  const std::uint32_t visit = work_.visits[event.vertex]++;
+  const int danger = danger_on_entry(experiment_, world_, event.vertex, visit);
+  last_danger_ = danger;
+  const bool survives = danger <= cell_.tau;
+  if (trace_) {
+    const PoolImage& image = model_.image(world_.image[event.vertex]);
+    log(event, fmt::format("D={} {} τ={} (visit {}, image {}, p={})", danger, survives ? "≤" : ">", cell_.tau, visit,
+                           experiment_.inputs().dataset->images()[image.dataset_index].img_path,
+                           pmf_text(image.truth)));
+  }
+  const EventKind next = !survives ? EventKind::death
+                         : graph_.is_exit(event.vertex) ? EventKind::exit
+                                                        : EventKind::observe;
+  work_.events.schedule(event.time, next, event.vertex);
+}
+
+} // namespace hazsim
