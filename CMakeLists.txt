@@ -12,6 +12,9 @@ endif()
 option(HAZSIM_OPENMP "Run Monte Carlo runs and model fits on OpenMP threads" ON)
 option(HAZSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAZSIM_BUILD_BENCHMARKS "Build the benchmarks (make bench)" ON)
+option(HAZSIM_PYTHON_MODULE "Build the Python module `hazsim` (pybind11) into build/python" ON)
+set(HAZSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
+    "Python with Debian's h5py/matplotlib/numpy/pandas (a pyenv python3 on PATH lacks them): the tests' and the module's")
 
 include(GNUInstallDirs)
 include(cmake/dependencies.cmake)
@@ -19,6 +22,7 @@ include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 
 add_subdirectory(sim)
+add_subdirectory(python)
 if(HAZSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

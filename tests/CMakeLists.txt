@@ -3,9 +3,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(HAZSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
-    "Python with Debian's h5py/matplotlib/numpy (a pyenv python3 on PATH lacks them)")
-
 file(GLOB HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} test_support.cpp)
 # libsvm: the SVM tests compare hazsim's models with libsvm evaluating its kernels itself.

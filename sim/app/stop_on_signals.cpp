@@ -9,17 +9,7 @@
 
 namespace hazsim::cli {
 
-// A signal handler may touch nothing but lock-free atomics of static storage.
-std::atomic<bool> stop_requested{false};
-std::atomic<int> stop_signal{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
-
 namespace {
-
-extern "C" void request_stop(int signal) {
-  stop_signal.store(signal);
-  stop_requested.store(true);
-}
 
 std::string shell_quoted(const std::string& word) {
   const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
@@ -40,20 +30,6 @@ std::string shell_quoted(const std::string& word) {
 }
 
 } // namespace
-
-StopOnSignals::StopOnSignals() {
-  struct sigaction action {};
-  action.sa_handler = request_stop;
-  sigemptyset(&action.sa_mask);
-  action.sa_flags = SA_RESETHAND;
-  sigaction(SIGINT, &action, &previous_interrupt_);
-  sigaction(SIGTERM, &action, &previous_terminate_);
-}
-
-StopOnSignals::~StopOnSignals() {
-  sigaction(SIGINT, &previous_interrupt_, nullptr);
-  sigaction(SIGTERM, &previous_terminate_, nullptr);
-}
 
 std::string this_command_line(std::initializer_list<std::string_view> drop, std::string_view append) {
   std::string command = "cd " + shell_quoted(std::filesystem::current_path().string()) + " &&";

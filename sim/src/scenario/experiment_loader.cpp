@@ -38,6 +38,10 @@ std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file,
   if (records_override) {
     scenario.records = *records_override;
   }
+  return load_experiment(std::move(scenario), files);
+}
+
+std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files) {
   auto loaded = std::make_unique<LoadedExperiment>();
   PerceptionInputs inputs;
   const fs::path dataset_file = paths::dataset_file(files.dataset);

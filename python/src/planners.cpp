@@ -1,0 +1,307 @@
+// Python planners in hazsim's engine, and hazsim's planners in Python.
+//
+// A Python planner is any object with next_vertex(query) (hazsim.Planner gives the other methods
+// defaults). PythonPlanner adapts it to the C++ interface: every call takes the GIL, so a sweep
+// with Python planners may run on many threads — the C++ planners in parallel, the Python calls one
+// at a time — and gives the same results on any thread count, as every sweep does. A Python
+// exception becomes a PlannerError with the exception's type, message and innermost line.
+
+#include "planners.hpp"
+#include "views.hpp"
+
+#include "hazsim/engine/mission.hpp"
+#include "hazsim/planners/planner_parameters.hpp"
+#include "hazsim/planners/plugin.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace hazsim::python {
+namespace {
+
+// Leaked on purpose: its factories hold Python objects, which must not be released after the
+// interpreter has finalised (as a static's destructor would).
+PlannerRegistry& mutable_registry() {
+  static PlannerRegistry* registry = new PlannerRegistry(PlannerRegistry::with_builtins());
+  return *registry;
+}
+
+int sweeps_in_progress = 0; // guarded by the GIL
+
+// "ValueError: message (planner.py:12, in next_vertex)".
+std::string python_error_text(const py::error_already_set& error) {
+  std::string text = py::str(error.type().attr("__name__")).cast<std::string>() + ": " +
+                     py::str(error.value()).cast<std::string>();
+  if (error.trace()) {
+    const py::list frames = py::module_::import("traceback").attr("extract_tb")(error.trace());
+    if (!frames.empty()) {
+      const py::object frame = frames[frames.size() - 1];
+      text += " (" + py::str(frame.attr("filename")).cast<std::string>() + ":" +
+              py::str(frame.attr("lineno")).cast<std::string>() + ", in " +
+              py::str(frame.attr("name")).cast<std::string>() + ")";
+    }
+  }
+  return text;
+}
+
+// Runs `call` holding the GIL; a Python exception leaves as std::runtime_error (the mission names
+// the planner, run and step around it).
+template <class Call> auto with_python(Call&& call) {
+  py::gil_scoped_acquire gil;
+  try {
+    return call();
+  } catch (py::error_already_set& error) {
+    throw std::runtime_error(python_error_text(error));
+  }
+}
+
+VertexIndex vertex_answer(const py::object& answer) {
+  if (answer.is_none()) {
+    return kNoVertex;
+  }
+  if (!py::isinstance<py::int_>(answer) || py::isinstance<py::bool_>(answer)) {
+    throw std::runtime_error("next_vertex returned " + py::repr(answer).cast<std::string>() +
+                             ", not a vertex index (an int) or hazsim.NO_VERTEX");
+  }
+  const auto value = answer.cast<long long>();
+  if (value < 0 || value > static_cast<long long>(kNoVertex)) {
+    throw std::runtime_error("next_vertex returned " + std::to_string(value) + ", not a vertex index");
+  }
+  return static_cast<VertexIndex>(value);
+}
+
+class PythonPlanner final : public Planner {
+public:
+  PythonPlanner(py::object instance, std::size_t metric_count)
+      : instance_(std::move(instance)), next_vertex_(instance_.attr("next_vertex")), metric_count_(metric_count) {
+    for (const char* name : {"begin_mission", "end_mission", "report_metrics"}) {
+      if (py::hasattr(instance_, name)) {
+        (name == std::string_view("begin_mission") ? begin_
+         : name == std::string_view("end_mission") ? end_
+                                                   : report_) = instance_.attr(name);
+      }
+    }
+  }
+  ~PythonPlanner() override {
+    py::gil_scoped_acquire gil; // the last references to Python objects go with the GIL held
+    instance_ = py::object();
+    next_vertex_ = begin_ = end_ = report_ = py::object();
+  }
+
+  void begin_mission(const MissionStart& start) override {
+    with_python([&] {
+      if (begin_) {
+        const LeaseScope lease(std::make_shared<Lease>("this MissionStart"));
+        begin_(start_view(start, lease.lease()));
+      }
+    });
+  }
+
+  VertexIndex next_vertex(const PlanningQuery& query) override {
+    return with_python([&] {
+      const LeaseScope lease(std::make_shared<Lease>("this query"));
+      return vertex_answer(next_vertex_(query_view(query, lease.lease())));
+    });
+  }
+
+  void end_mission(const MissionOutcome& outcome) override {
+    with_python([&] {
+      if (end_) {
+        end_(py::dict(py::arg("end") = std::string(mission_end_name(outcome.end)), py::arg("steps") = outcome.steps,
+                      py::arg("final_vertex") = outcome.final_vertex));
+      }
+    });
+  }
+
+  void report_metrics(std::span<double> values) const override {
+    with_python([&] {
+      if (!report_) {
+        throw std::runtime_error("the planner declares metrics but has no report_metrics()");
+      }
+      const auto reported = report_().cast<std::vector<double>>();
+      if (reported.size() != metric_count_) {
+        throw std::runtime_error("report_metrics returned " + std::to_string(reported.size()) +
+                                 " values for the " + std::to_string(metric_count_) + " declared metrics");
+      }
+      std::copy(reported.begin(), reported.end(), values.begin());
+    });
+  }
+
+private:
+  py::object instance_, next_vertex_, begin_, end_, report_;
+  std::size_t metric_count_;
+};
+
+ParameterValue parameter_value(const py::handle value, const std::string& name) {
+  if (py::isinstance<py::bool_>(value)) {
+    return value.cast<bool>();
+  }
+  if (py::isinstance<py::int_>(value)) {
+    return value.cast<std::int64_t>();
+  }
+  if (py::isinstance<py::float_>(value)) {
+    return value.cast<double>();
+  }
+  if (py::isinstance<py::str>(value)) {
+    return value.cast<std::string>();
+  }
+  throw py::type_error("parameter '" + name + "': " + py::repr(value).cast<std::string>() +
+                       " is not a bool, int, float or str");
+}
+
+py::object python_value(const ParameterValue& value) {
+  return std::visit([](const auto& v) { return py::object(py::cast(v)); }, value);
+}
+
+// One declaration from hazsim.Parameter's fields (name, default, doc, minimum, maximum, choices).
+ParameterSpec parameter_spec(const py::handle declaration) {
+  const auto name = declaration.attr("name").cast<std::string>();
+  const ParameterValue fallback = parameter_value(declaration.attr("default"), name);
+  const auto doc = declaration.attr("doc").cast<std::string>();
+  ParameterSpec spec = std::visit(
+      [&](const auto& v) {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) {
+          return ParameterSpec::flag(name, v, doc);
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+          return ParameterSpec::integer(name, v, doc);
+        } else if constexpr (std::is_same_v<T, double>) {
+          return ParameterSpec::number(name, v, doc);
+        } else {
+          return ParameterSpec::text(name, v, declaration.attr("choices").cast<std::vector<std::string>>(), doc);
+        }
+      },
+      fallback);
+  if (!declaration.attr("minimum").is_none()) {
+    spec.at_least(declaration.attr("minimum").cast<double>());
+  }
+  if (!declaration.attr("maximum").is_none()) {
+    spec.at_most(declaration.attr("maximum").cast<double>());
+  }
+  return spec;
+}
+
+void register_planner(const std::string& name, py::object factory, const py::list& declarations,
+                      const std::string& description, const std::vector<std::pair<std::string, std::string>>& metrics) {
+  if (sweeps_in_progress > 0) {
+    throw std::runtime_error("register_planner: a sweep is running; register planners before sweeping");
+  }
+  std::vector<ParameterSpec> parameters;
+  for (const py::handle declaration : declarations) {
+    parameters.push_back(parameter_spec(declaration));
+  }
+  std::vector<MetricSpec> metric_specs;
+  for (const auto& [metric, doc] : metrics) {
+    metric_specs.push_back({metric, doc});
+  }
+  const std::size_t metric_count = metric_specs.size();
+  // The factory is shared by every thread's planner; it is called, and released, with the GIL.
+  auto shared_factory = std::shared_ptr<py::object>(new py::object(std::move(factory)), [](py::object* f) {
+    py::gil_scoped_acquire gil;
+    delete f;
+  });
+  PlannerFactory make = [shared_factory, metric_count](const PlannerParameters& resolved) -> std::unique_ptr<Planner> {
+    return with_python([&] {
+      py::dict keywords;
+      for (const auto& [key, value] : resolved.values()) {
+        keywords[py::str(key)] = python_value(value);
+      }
+      py::object instance = (*shared_factory)(**keywords);
+      if (!py::hasattr(instance, "next_vertex")) {
+        throw std::runtime_error("the factory returned " + py::repr(instance).cast<std::string>() +
+                                 ", which has no next_vertex(query)");
+      }
+      return std::unique_ptr<Planner>(std::make_unique<PythonPlanner>(std::move(instance), metric_count));
+    });
+  };
+  try {
+    mutable_registry().add(name, description, std::move(parameters), std::move(make), {}, std::move(metric_specs));
+  } catch (const std::invalid_argument& error) {
+    throw py::value_error(std::string("register_planner: ") + error.what());
+  }
+}
+
+// A planner of the registry called from Python (hazsim.make_planner): to drive an Env with a
+// built-in planner, or to call one from a Python planner.
+class PlannerHandle {
+public:
+  PlannerHandle(std::string name, std::unique_ptr<Planner> planner) : name_(std::move(name)), planner_(std::move(planner)) {}
+  void begin_mission(const py::handle start) { planner_->begin_mission(start_of(start)); }
+  VertexIndex next_vertex(const py::handle query) { return planner_->next_vertex(query_of(query)); }
+  const std::string& name() const { return name_; }
+
+private:
+  std::string name_;
+  std::unique_ptr<Planner> planner_;
+};
+
+py::dict planner_description(const PlannerInfo& info) {
+  py::list parameters;
+  for (const ParameterSpec& spec : info.parameters) {
+    parameters.append(py::dict(py::arg("name") = spec.name, py::arg("type") = std::string(parameter_type_name(spec.type)),
+                               py::arg("default") = python_value(spec.default_value),
+                               py::arg("allowed") = spec.range_text(), py::arg("doc") = spec.doc));
+  }
+  py::list metrics;
+  for (const MetricSpec& metric : info.metrics) {
+    metrics.append(py::dict(py::arg("name") = metric.name, py::arg("doc") = metric.doc));
+  }
+  return py::dict(py::arg("name") = info.name, py::arg("description") = info.description,
+                  py::arg("parameters") = parameters, py::arg("metrics") = metrics);
+}
+
+} // namespace
+
+const PlannerRegistry& planner_registry() { return mutable_registry(); }
+
+RegistryInUse::RegistryInUse() { ++sweeps_in_progress; }
+RegistryInUse::~RegistryInUse() { --sweeps_in_progress; }
+
+void bind_planners(py::module_& module) {
+  module.def("_register_planner", &register_planner, py::arg("name"), py::arg("factory"), py::arg("parameters"),
+             py::arg("description"), py::arg("metrics"));
+  module.def("planner_names", [] { return planner_registry().names(); }, "the registered planners, sorted");
+  module.def("planner_info",
+             [](const std::string& name) {
+               if (!planner_registry().contains(name)) {
+                 throw py::key_error("no planner '" + name + "' is registered");
+               }
+               return planner_description(planner_registry().info(name));
+             },
+             py::arg("name"), "a planner's description, parameters (name, type, default, allowed, doc) and metrics");
+  module.def("load_plugin",
+             [](const std::string& file) {
+               if (sweeps_in_progress > 0) {
+                 throw std::runtime_error("load_plugin: a sweep is running; load plug-ins before sweeping");
+               }
+               // Kept loaded for the process: planners made from it may live as long.
+               static auto* libraries = new std::vector<std::unique_ptr<PluginLibrary>>();
+               libraries->push_back(std::make_unique<PluginLibrary>(file, mutable_registry()));
+             },
+             py::arg("file"), "loads a C++ planner plug-in library (as hazsim --plugin does)");
+
+  py::class_<PlannerHandle>(module, "PlannerHandle", "A registered planner, callable from Python")
+      .def_property_readonly("name", &PlannerHandle::name)
+      .def("begin_mission", &PlannerHandle::begin_mission, py::arg("start"))
+      .def("next_vertex", &PlannerHandle::next_vertex, py::arg("query"));
+  module.def(
+      "make_planner",
+      [](const std::string& name, const py::kwargs& parameters) {
+        if (!planner_registry().contains(name)) {
+          throw py::key_error("no planner '" + name + "' is registered");
+        }
+        PlannerParameters given;
+        for (const auto& [key, value] : parameters) {
+          const auto text = key.cast<std::string>();
+          given.set(text, parameter_value(value, text));
+        }
+        return PlannerHandle(name, planner_registry().create(name, planner_registry().resolve(name, given)));
+      },
+      py::arg("name"), "a planner of the registry with these parameters (the rest at their defaults)");
+}
+
+} // namespace hazsim::python

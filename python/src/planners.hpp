@@ -1,0 +1,25 @@
+#pragma once
+// The planners the Python module knows: the built-ins, plug-in libraries loaded with
+// hazsim.load_plugin, and Python classes registered with hazsim.register_planner. Scenarios read
+// from Python resolve their [[planners]] against this registry, and sweeps make planners from it.
+
+#include "bindings.hpp"
+
+#include "hazsim/planners/planner_registry.hpp"
+
+namespace hazsim::python {
+
+//! The module's registry (built-ins first).
+const PlannerRegistry& planner_registry();
+
+//! While alive, planners may be made from the registry on other threads, so it must not change:
+//! hazsim.register_planner refuses meanwhile. Made and destroyed with the GIL held.
+class RegistryInUse {
+public:
+  RegistryInUse();
+  ~RegistryInUse();
+  RegistryInUse(const RegistryInUse&) = delete;
+  RegistryInUse& operator=(const RegistryInUse&) = delete;
+};
+
+} // namespace hazsim::python

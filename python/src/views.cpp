@@ -1,0 +1,340 @@
+#include "views.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace hazsim::python {
+
+void Lease::check() const {
+  if (!valid_) {
+    throw std::runtime_error(what_ + " was valid only during the call that received it (copy what you need, "
+                                     "e.g. numpy.array(query.beliefs))");
+  }
+}
+
+namespace {
+
+template <class T> py::array_t<T> frozen(py::array_t<T> array) {
+  array.attr("setflags")(py::arg("write") = false);
+  return array;
+}
+
+// The lease and owner every view carries.
+struct ViewBase {
+  std::shared_ptr<const Lease> lease;
+  py::object owner; // keeps what the view points into alive (a Scenario, an Env), or None
+  void check() const {
+    if (lease) {
+      lease->check();
+    }
+  }
+};
+
+struct GraphView : ViewBase {
+  const Graph* graph = nullptr;
+
+  const Graph& get() const {
+    check();
+    return *graph;
+  }
+  VertexIndex vertex(std::int64_t v) const {
+    if (v < 0 || static_cast<std::uint64_t>(v) >= get().vertex_count()) {
+      throw py::index_error("vertex index " + std::to_string(v) + " is outside 0.." +
+                            std::to_string(get().vertex_count() - 1));
+    }
+    return static_cast<VertexIndex>(v);
+  }
+  // Neighbours along out- or in-arcs, in increasing vertex index (the arcs' own order, sorted to say so).
+  std::vector<VertexIndex> neighbours(std::int64_t v, bool out) const {
+    const Graph& g = get();
+    const VertexIndex u = vertex(v);
+    std::vector<VertexIndex> result;
+    for (ArcIndex a : out ? g.out_arcs(u) : g.in_arcs(u)) {
+      result.push_back(out ? g.arc(a).target : g.arc(a).source);
+    }
+    std::sort(result.begin(), result.end());
+    return result;
+  }
+};
+
+struct StartView : ViewBase {
+  const MissionStart* start = nullptr;
+  const MissionStart& get() const {
+    check();
+    return *start;
+  }
+};
+
+struct RandomView : ViewBase {
+  RandomStream* random = nullptr;
+  RandomStream& get() const {
+    check();
+    return *random;
+  }
+};
+
+struct QueryView : ViewBase {
+  const PlanningQuery* query = nullptr;
+  // Copies made on first access.
+  mutable py::object beliefs, survival, observed, changed;
+
+  const PlanningQuery& get() const {
+    check();
+    return *query;
+  }
+};
+
+py::tuple vertex_tuple(std::span<const VertexIndex> vertices) {
+  py::tuple result(vertices.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    result[i] = vertices[i];
+  }
+  return result;
+}
+
+py::array_t<double> pmf_array(const DangerPmf& pmf) {
+  py::array_t<double> array(static_cast<py::ssize_t>(pmf.size()));
+  std::copy(pmf.begin(), pmf.end(), array.mutable_data());
+  return frozen(array);
+}
+
+template <class View> py::object cached(py::object& slot, const View& view, py::object (*make)(const View&)) {
+  view.check();
+  if (!slot) {
+    slot = make(view);
+  }
+  return slot;
+}
+
+void bind_graph(py::module_& module) {
+  py::class_<GraphView>(module, "Graph", "A building map: vertices 0..V−1 (ids as written in the map file) and arcs")
+      .def_property_readonly("vertex_count", [](const GraphView& g) { return g.get().vertex_count(); })
+      .def("__len__", [](const GraphView& g) { return g.get().vertex_count(); })
+      .def_property_readonly("arc_count", [](const GraphView& g) { return g.get().arc_count(); })
+      .def_property_readonly("directed", [](const GraphView& g) { return g.get().directed(); })
+      .def_property_readonly("exits", [](const GraphView& g) { return vertex_tuple(g.get().exits()); },
+                             "the exits, in increasing index")
+      .def_property_readonly("ids",
+                             [](const GraphView& g) {
+                               std::vector<std::string> ids;
+                               for (const Vertex& v : g.get().vertices()) {
+                                 ids.push_back(v.id);
+                               }
+                               return ids;
+                             })
+      .def("id", [](const GraphView& g, std::int64_t v) { return g.get().vertex(g.vertex(v)).id; },
+           "the id of vertex v as written in the map")
+      .def("index",
+           [](const GraphView& g, const std::string& id) {
+             const std::optional<VertexIndex> v = g.get().find(id);
+             if (!v) {
+               throw py::key_error("no vertex with id '" + id + "'");
+             }
+             return *v;
+           },
+           "the index of the vertex with this id (KeyError if there is none)")
+      .def("is_exit", [](const GraphView& g, std::int64_t v) { return g.get().is_exit(g.vertex(v)); })
+      .def("out_neighbours", [](const GraphView& g, std::int64_t v) { return g.neighbours(v, true); },
+           "the vertices one arc from v, in increasing index")
+      .def("in_neighbours", [](const GraphView& g, std::int64_t v) { return g.neighbours(v, false); },
+           "the vertices with an arc to v, in increasing index")
+      .def("arc_length",
+           [](const GraphView& g, std::int64_t v, std::int64_t w) {
+             const std::optional<ArcIndex> a = g.get().find_arc(g.vertex(v), g.vertex(w));
+             if (!a) {
+               throw py::key_error("no arc " + std::to_string(v) + " → " + std::to_string(w));
+             }
+             return g.get().arc(*a).length;
+           },
+           "the length of the arc v → w (metres, or 1 on a map without lengths)")
+      .def("position",
+           [](const GraphView& g, std::int64_t v) -> py::object {
+             const Vertex& vertex = g.get().vertex(g.vertex(v));
+             return vertex.has_position ? py::make_tuple(vertex.x, vertex.y) : py::object(py::none());
+           },
+           "(x, y) in metres, or None when the map gives no position")
+      .def("arcs",
+           [](const GraphView& g) {
+             const Graph& graph = g.get();
+             py::array_t<std::uint32_t> source(static_cast<py::ssize_t>(graph.arc_count()));
+             py::array_t<std::uint32_t> target(static_cast<py::ssize_t>(graph.arc_count()));
+             py::array_t<double> length(static_cast<py::ssize_t>(graph.arc_count()));
+             for (ArcIndex a = 0; a < graph.arc_count(); ++a) {
+               source.mutable_data()[a] = graph.arc(a).source;
+               target.mutable_data()[a] = graph.arc(a).target;
+               length.mutable_data()[a] = graph.arc(a).length;
+             }
+             return py::make_tuple(frozen(source), frozen(target), frozen(length));
+           },
+           "(source, target, length): numpy arrays over the arcs, sorted by (source, target)")
+      .def("__repr__", [](const GraphView& g) {
+        return "<hazsim.Graph: " + std::to_string(g.get().vertex_count()) + " vertices, " +
+               std::to_string(g.get().arc_count()) + " arcs>";
+      });
+}
+
+void bind_random(py::module_& module) {
+  py::class_<RandomView>(module, "RandomStream",
+                         "The planner's own random stream, keyed by (run, step): the same in every cell and on "
+                         "any thread count")
+      .def("uniform", [](const RandomView& r) { return r.get().uniform(); }, "uniform on [0, 1), 53 random bits")
+      .def("below",
+           [](const RandomView& r, std::uint64_t n) {
+             if (n == 0) {
+               throw py::value_error("below(n) needs n > 0");
+             }
+             return r.get().below(n);
+           },
+           "uniform on {0, …, n − 1}")
+      .def("normal", [](const RandomView& r) { return r.get().normal(); }, "standard normal")
+      .def("next_u64", [](const RandomView& r) { return r.get().next_u64(); }, "64 random bits");
+}
+
+void bind_start(py::module_& module) {
+  py::class_<StartView>(module, "MissionStart", "What a planner is told when a mission starts (begin_mission)")
+      .def_property_readonly("graph",
+                             [](const StartView& s) { return graph_view(s.get().graph, s.lease, s.owner); })
+      .def_property_readonly("start", [](const StartView& s) { return s.get().start; })
+      .def_property_readonly("tau", [](const StartView& s) { return s.get().tau; })
+      .def_property_readonly("exits", [](const StartView& s) { return vertex_tuple(s.get().exits); })
+      .def_property_readonly("modality", [](const StartView& s) { return std::string(s.get().modality); })
+      .def_property_readonly("run", [](const StartView& s) { return s.get().run; })
+      .def_property_readonly("sensing_range", [](const StartView& s) { return s.get().sensing_range; })
+      .def_property_readonly("prior", [](const StartView& s) { return pmf_array(s.get().prior); })
+      .def_property_readonly("step_cap", [](const StartView& s) { return s.get().step_cap; });
+}
+
+void bind_query(py::module_& module) {
+  py::class_<QueryView>(module, "Query", "What a planner may look at when it chooses the next vertex (next_vertex)")
+      .def_property_readonly("graph",
+                             [](const QueryView& q) { return graph_view(q.get().graph, q.lease, q.owner); })
+      .def_property_readonly("current", [](const QueryView& q) { return q.get().current; }, "where the team is")
+      .def_property_readonly("exits", [](const QueryView& q) { return vertex_tuple(q.get().exits); })
+      .def_property_readonly("tau", [](const QueryView& q) { return q.get().tau; })
+      .def_property_readonly("step", [](const QueryView& q) { return q.get().step; }, "arcs walked so far")
+      .def_property_readonly("run", [](const QueryView& q) { return q.get().run; })
+      .def_property_readonly("modality", [](const QueryView& q) { return std::string(q.get().modality); })
+      .def_property_readonly("sensing_range", [](const QueryView& q) { return q.get().sensing_range; })
+      .def_property_readonly("prior", [](const QueryView& q) { return pmf_array(q.get().prior); })
+      .def_property_readonly("arcs_left", [](const QueryView& q) { return q.get().arcs_left; })
+      .def_property_readonly("belief_revision", [](const QueryView& q) { return q.get().belief_revision; })
+      .def_property_readonly("all_changed", [](const QueryView& q) { return q.get().all_changed; })
+      .def_property_readonly(
+          "beliefs",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.beliefs, q, [](const QueryView& v) { return beliefs_array(v.get().beliefs); });
+          },
+          "b_j for every vertex: a read-only V × 5 float64 array (row j: P(d_j = 1..5))")
+      .def_property_readonly(
+          "survival",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.survival, q,
+                                     [](const QueryView& v) { return survival_array(v.get().survival); });
+          },
+          "ŝ_j = P(d_j ≤ τ) for every vertex: a read-only float64 array")
+      .def_property_readonly(
+          "observed",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.observed, q,
+                                     [](const QueryView& v) { return observed_array(v.get().observed); });
+          },
+          "whether the team has observed each vertex: a read-only bool array")
+      .def_property_readonly(
+          "changed",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.changed, q, [](const QueryView& v) {
+              py::array_t<std::uint32_t> array(static_cast<py::ssize_t>(v.get().changed.size()));
+              std::copy(v.get().changed.begin(), v.get().changed.end(), array.mutable_data());
+              return py::object(frozen(array));
+            });
+          },
+          "the vertices whose ŝ changed since the previous query (meaningful when not all_changed)")
+      .def_property_readonly("random",
+                             [](const QueryView& q) {
+                               RandomView view;
+                               view.lease = q.lease;
+                               view.owner = q.owner;
+                               view.random = &q.get().random;
+                               return view;
+                             })
+      .def("__repr__", [](const QueryView& q) {
+        const PlanningQuery& query = q.get();
+        return "<hazsim.Query: vertex " + std::to_string(query.current) + ", step " + std::to_string(query.step) +
+               ", τ=" + std::to_string(query.tau) + ">";
+      });
+}
+
+} // namespace
+
+py::object beliefs_array(std::span<const DangerPmf> beliefs) {
+  py::array_t<double> array({static_cast<py::ssize_t>(beliefs.size()), static_cast<py::ssize_t>(kDangerLevels)});
+  if (!beliefs.empty()) {
+    std::memcpy(array.mutable_data(), beliefs.data(), beliefs.size() * sizeof(DangerPmf));
+  }
+  return frozen(array);
+}
+
+py::object survival_array(std::span<const double> survival) {
+  py::array_t<double> array(static_cast<py::ssize_t>(survival.size()));
+  std::copy(survival.begin(), survival.end(), array.mutable_data());
+  return frozen(array);
+}
+
+py::object observed_array(std::span<const std::uint8_t> observed) {
+  py::array_t<bool> array(static_cast<py::ssize_t>(observed.size()));
+  std::transform(observed.begin(), observed.end(), array.mutable_data(), [](std::uint8_t o) { return o != 0; });
+  return frozen(array);
+}
+
+py::object graph_view(const Graph& graph, std::shared_ptr<const Lease> lease, py::object owner) {
+  GraphView view;
+  view.graph = &graph;
+  view.lease = std::move(lease);
+  view.owner = std::move(owner);
+  return py::cast(std::move(view));
+}
+
+py::object start_view(const MissionStart& start, std::shared_ptr<const Lease> lease, py::object owner) {
+  StartView view;
+  view.start = &start;
+  view.lease = std::move(lease);
+  view.owner = std::move(owner);
+  return py::cast(std::move(view));
+}
+
+py::object query_view(const PlanningQuery& query, std::shared_ptr<const Lease> lease, py::object owner) {
+  QueryView view;
+  view.query = &query;
+  view.lease = std::move(lease);
+  view.owner = std::move(owner);
+  return py::cast(std::move(view));
+}
+
+const MissionStart& start_of(py::handle view) {
+  if (!py::isinstance<StartView>(view)) {
+    throw py::type_error("expected a hazsim.MissionStart, got " + std::string(py::str(view.get_type())));
+  }
+  return view.cast<const StartView&>().get();
+}
+
+const PlanningQuery& query_of(py::handle view) {
+  if (!py::isinstance<QueryView>(view)) {
+    throw py::type_error("expected a hazsim.Query, got " + std::string(py::str(view.get_type())));
+  }
+  return view.cast<const QueryView&>().get();
+}
+
+void bind_views(py::module_& module) {
+  bind_graph(module);
+  bind_random(module);
+  bind_start(module);
+  bind_query(module);
+}
+
+} // namespace hazsim::python
