@@ -16,12 +16,17 @@ add_dependencies(hazsim_tests hazsim_cli)
 gtest_discover_tests(hazsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 file(GLOB HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
+# python_*_test.py test the Python module, which a sanitizer build does not have (python/CMakeLists.txt).
+if(NOT TARGET hazsim_python)
+  list(FILTER HAZSIM_PYTHON_TESTS EXCLUDE REGEX "/python_[^/]*_test\\.py$")
+endif()
 foreach(test_file ${HAZSIM_PYTHON_TESTS})
   get_filename_component(test_name ${test_file} NAME_WE)
   add_test(NAME python.${test_name} COMMAND ${HAZSIM_PYTHON} -m unittest -v ${test_file}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.${test_name} PROPERTIES
-    ENVIRONMENT "HAZSIM_CLI=$<TARGET_FILE:hazsim_cli>;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+    ENVIRONMENT "HAZSIM_CLI=$<TARGET_FILE:hazsim_cli>;PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+    TIMEOUT 300)
 endforeach()
 # The regression sweep builds the real language cache the first time (about a minute, longer while
 # other tests share the cores). Tests inherit ctest's environment, so HAZSIM_UPDATE_REFERENCE=1

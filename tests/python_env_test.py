@@ -1,0 +1,117 @@
+"""hazsim.Env: a mission stepped by hand with Gymnasium's signatures. Stepped with the built-in
+risk-aware planner's choices, run r reproduces the sweep's record of run r exactly, in every cell
+tried; the observations are what the planner's queries say; a wrong action changes nothing."""
+
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import hazsim
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
+RUNS = 25
+MODALITIES = ["no-sensor", "vision", "oracle"]
+
+
+def play(env, planner, seed=None):
+    """Steps the mission to its end with `planner`'s choices: the last step's outputs, and steps."""
+    observation, info = env.reset(seed=seed)
+    planner.begin_mission(env.start)
+    outputs, steps = (observation, 0.0, info.get("record") is not None, False, info), 0
+    while not (outputs[2] or outputs[3]):
+        outputs = env.step(planner.next_vertex(outputs[4]["query"]))
+        steps += 1
+    return outputs, steps
+
+
+class SteppedMissions(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        vision = os.path.join(cls.directory.name, "vision_cache.h5")
+        made = subprocess.run([HAZSIM, "perceive", "vision", "--out", vision], capture_output=True, text=True)
+        assert made.returncode == 0, made.stderr
+        cls.scenario = hazsim.load_scenario(os.path.join(ROOT, "scenarios", "iros22.toml"),
+                                            files={"vision_cache": vision}, runs=RUNS,
+                                            planners=[{"name": "risk-aware", "modalities": MODALITIES}])
+        cls.records = hazsim.sweep(cls.scenario, threads=2).records()
+
+    def test_stepping_with_risk_aware_choices_reproduces_the_sweeps_records(self):
+        fields = ["end", "success", "steps", "replans", "time", "path_length", "final_vertex"]
+        compared = 0
+        for modality in MODALITIES:
+            for tau in self.scenario.taus:
+                env = hazsim.Env(self.scenario, modality=modality, tau=tau)
+                planner = hazsim.make_planner("risk-aware")
+                for run in range(RUNS):
+                    (observation, reward, terminated, truncated, info), _ = play(env, planner, seed=run)
+                    swept = self.records[(self.records.modality == modality) & (self.records.tau == tau) &
+                                         (self.records.run == run)].iloc[0]
+                    record = info["record"]
+                    stepped = {"end": record["end"], "success": record["success"], "steps": record["steps"],
+                               "replans": record["replans"], "time": record["time"],
+                               "path_length": record["path_length"], "final_vertex": record["final_vertex_id"]}
+                    self.assertEqual(stepped, {field: swept[field].item() if hasattr(swept[field], "item")
+                                               else swept[field] for field in fields}, (modality, tau, run))
+                    self.assertEqual(reward, 1.0 if record["end"] == "exit" else 0.0)
+                    self.assertEqual(truncated, record["end"] == "step-cap")
+                    self.assertEqual(terminated, record["end"] != "step-cap")
+                    compared += 1
+        self.assertEqual(compared, len(MODALITIES) * len(self.scenario.taus) * RUNS)
+        self.assertGreater(self.records.success.sum(), 0)
+
+    def test_observations_are_what_the_query_says(self):
+        env = hazsim.Env(self.scenario, modality="vision", tau=3, run=4)
+        observation, info = env.reset()
+        seen = np.zeros(len(observation["observed"]), dtype=bool)
+        while True:
+            query = info["query"]
+            self.assertEqual(observation["current"], query.current)
+            self.assertTrue(np.array_equal(observation["beliefs"], query.beliefs))
+            self.assertTrue(np.array_equal(observation["survival"], query.survival))
+            self.assertTrue(np.array_equal(observation["observed"], query.observed))
+            newly = np.flatnonzero(observation["observed"] & ~seen)
+            self.assertEqual(sorted(observation["just_observed"]), list(newly))
+            seen = observation["observed"].copy()
+            self.assertEqual(info["actions"], query.graph.out_neighbours(query.current))
+            observation, reward, terminated, truncated, info = env.step(info["actions"][0])
+            if terminated or truncated:
+                break
+            self.assertLessEqual(info["danger"], 3)  # survived the entry
+        self.assertEqual(env.record, info["record"])
+        if info["end"] == "hazard":
+            self.assertGreater(info["danger"], 3)
+
+    def test_a_wrong_action_is_refused_and_changes_nothing(self):
+        env = hazsim.Env(self.scenario, modality="no-sensor", tau=2, run=1)
+        observation, info = env.reset()
+        with self.assertRaisesRegex(ValueError, "not an out-neighbour"):
+            env.step(observation["current"])
+        kept = info["query"]
+        self.assertEqual(kept.current, observation["current"])  # still the pending decision
+        env.step(info["actions"][0])
+        with self.assertRaisesRegex(RuntimeError, "valid only during"):
+            kept.beliefs  # noqa: B018 (the access is the test)
+
+    def test_giving_up_strands_the_mission_and_reset_plays_it_again(self):
+        env = hazsim.Env(self.scenario, modality="oracle", tau=4, run=2)
+        first, _ = env.reset()
+        _, reward, terminated, truncated, info = env.step(hazsim.NO_VERTEX)
+        self.assertEqual((reward, terminated, truncated, info["end"]), (0.0, True, False, "stranded"))
+        with self.assertRaisesRegex(RuntimeError, "ended"):
+            env.step(0)
+        again, _ = env.reset()
+        self.assertEqual(first["current"], again["current"])  # the same run, the same world
+        self.assertTrue(np.array_equal(first["beliefs"], again["beliefs"]))
+        with self.assertRaises(IndexError):
+            env.reset(seed=RUNS)
+        with self.assertRaisesRegex(ValueError, "no cell with modality 'VL-10'"):
+            hazsim.Env(self.scenario, modality="VL-10", tau=2)
+
+
+if __name__ == "__main__":
+    unittest.main()
