@@ -163,6 +163,8 @@ TEST_F(SweepTest, AReplayIsTheSweepsMission) {
       const MissionRecord replay = replay_mission(experiment, registry, c, run, &trace);
       EXPECT_TRUE(bitwise_equal(replay, sink.records[run * cells + c])) << experiment.cell_name(c) << " run " << run;
       EXPECT_FALSE(trace.empty());
+      // Without a trace (as the sweep runs it) the replay is the same too: tracing changes nothing.
+      EXPECT_TRUE(bitwise_equal(replay_mission(experiment, registry, c, run), sink.records[run * cells + c]));
     }
   }
 }

@@ -76,10 +76,14 @@ void MissionStepper::set_belief(VertexIndex v, const DangerPmf& belief) {
   work_.survival[v] = survival_probability(belief, cell_.tau);
 }
 
-void MissionStepper::log(const Event& event, std::string detail) {
-  if (trace_) {
-    trace_->push_back(TraceEntry{event, std::move(detail), std::nullopt});
+TraceEntry* MissionStepper::log(const Event& event, std::string detail) {
+  if (!trace_) {
+    return nullptr;
   }
+  TraceEntry& entry = trace_->emplace_back();
+  entry.event = event;
+  entry.detail = std::move(detail);
+  return &entry;
 }
 
 // "\n      candidates: a w=… to-exit=…/4 arcs via 1; … → a (tie settled by arcs)" for the text trace.
@@ -119,18 +123,26 @@ void MissionStepper::handle(const Event& event) {
 }
 
 void MissionStepper::observe(const Event& event) {
-  std::string detail;
   last_observed_.clear();
   if (experiment_.scenario().sensing_range == 1) { // the paper's range: the out-neighbours, no search
     for (ArcIndex a : graph_.out_arcs(event.vertex)) {
-      observe_vertex(graph_.arc(a).target, detail);
+      observe_vertex(graph_.arc(a).target);
     }
   } else {
     for (VertexIndex w : within_range(event.vertex)) {
-      observe_vertex(w, detail);
+      observe_vertex(w);
     }
   }
-  log(event, detail.empty() ? "nothing new" : detail);
+  if (trace_) {
+    std::string detail;
+    if (senses()) { // without a sensor the text names no vertex: nothing was sensed
+      for (const TraceObservation& observation : observations_) {
+        detail += describe_observation(observation);
+      }
+    }
+    log(event, detail.empty() ? "nothing new" : detail)->observations = std::move(observations_);
+    observations_.clear(); // moved from: valid but unspecified, and reused at the next arrival
+  }
   work_.events.schedule(event.time, EventKind::replan, event.vertex);
 }
 
@@ -160,45 +172,47 @@ const std::vector<VertexIndex>& MissionStepper::within_range(VertexIndex from) {
   }
 }
 
-void MissionStepper::observe_vertex(VertexIndex w, std::string& detail) {
+bool MissionStepper::senses() const {
+  return cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
+}
+
+void MissionStepper::observe_vertex(VertexIndex w) {
   if (work_.observed[w]) {
     return;
   }
   work_.observed[w] = 1;
   last_observed_.push_back(w);
-  const bool senses = cell_.modality.kind != ModalityKind::no_sensor && !cell_.modality.knows_map();
-  if (!senses) {
-    return;
-  }
-  // The words said about w are the same in every cell of this run.
-  RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
   ObservationDetail observation;
-  const double survival_before = work_.survival[w];
-  set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
-                               trace_ ? &observation : nullptr));
-  ++belief_revision_;
-  if (work_.survival[w] != survival_before) { // each vertex is observed once, so listed once
-    work_.changed.push_back(w);
+  if (senses()) {
+    // The words said about w are the same in every cell of this run.
+    RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
+    const double survival_before = work_.survival[w];
+    set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
+                                 trace_ ? &observation : nullptr));
+    ++belief_revision_;
+    if (work_.survival[w] != survival_before) { // each vertex is observed once, so listed once
+      work_.changed.push_back(w);
+    }
   }
-  if (trace_) {
-    detail += describe_observation(w, observation);
+  if (trace_) { // a vertex observed without a sensor is listed too: its flag turns 1, its belief stays
+    observations_.push_back(TraceObservation{w, std::move(observation), work_.belief[w], work_.survival[w]});
   }
 }
 
-std::string MissionStepper::describe_observation(VertexIndex w, const ObservationDetail& observation) const {
+std::string MissionStepper::describe_observation(const TraceObservation& observation) const {
   std::string words;
   const auto& keywords = experiment_.inputs().dataset->keywords();
-  for (const auto& [keyword, estimate] : observation.words) {
+  for (const auto& [keyword, estimate] : observation.sensed.words) {
     words += fmt::format("{}{}→{}", words.empty() ? "" : " ", keywords[keyword].text, estimate);
   }
-  std::string text = fmt::format("\n      {}:", graph_.vertex(w).id);
-  if (observation.vision) {
-    text += fmt::format(" y_V={}", observation.vision);
+  std::string text = fmt::format("\n      {}:", graph_.vertex(observation.vertex).id);
+  if (observation.sensed.vision) {
+    text += fmt::format(" y_V={}", observation.sensed.vision);
   }
   if (!words.empty()) {
     text += " words=[" + words + "]";
   }
-  return text + fmt::format(" belief={} ŝ={:.4f}", pmf_text(work_.belief[w]), work_.survival[w]);
+  return text + fmt::format(" belief={} ŝ={:.4f}", pmf_text(observation.belief), observation.survival);
 }
 
 void MissionStepper::replan(const Event& event) {
@@ -260,8 +274,8 @@ void MissionStepper::choose(VertexIndex next, std::optional<DecisionExplanation>
     if (explanation) {
       detail += describe_candidates(*explanation);
     }
-    trace_->push_back(TraceEntry{event, std::move(detail),
-                                 TraceDecision{record_.steps, next, work_.survival, work_.observed, explanation}});
+    log(event, std::move(detail))->decision =
+        TraceDecision{record_.steps, next, work_.survival, work_.observed, std::move(explanation), work_.belief, arc};
   }
   pending_query_.reset();
   pending_random_.reset();
@@ -299,7 +313,8 @@ void MissionStepper::check_survival(const Event& event) {
     const PoolImage& image = model_.image(world_.image[event.vertex]);
     log(event, fmt::format("D={} {} τ={} (visit {}, image {}, p={})", danger, survives ? "≤" : ">", cell_.tau, visit,
                            experiment_.inputs().dataset->images()[image.dataset_index].img_path,
-                           pmf_text(image.truth)));
+                           pmf_text(image.truth)))
+        ->danger = TraceDangerDraw{danger, visit, survives, world_.image[event.vertex]};
   }
   const EventKind next = !survives ? EventKind::death
                          : graph_.is_exit(event.vertex) ? EventKind::exit

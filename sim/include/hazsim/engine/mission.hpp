@@ -8,6 +8,7 @@
 //! step cap, or when the planner sees no way out.
 
 #include "hazsim/engine/event_queue.hpp"
+#include "hazsim/engine/mission_trace.hpp"
 #include "hazsim/core/danger.hpp"
 #include "hazsim/planners/planner.hpp"
 
@@ -42,25 +43,6 @@ struct MissionRecord {
   bool operator==(const MissionRecord&) const = default;
 };
 
-//! What the team believed when the planner chose, and what it chose: a trace keeps one per planner
-//! call so that a plot can show the beliefs behind each choice (they change as the team observes).
-struct TraceDecision {
-  std::uint32_t step = 0;             //!< arcs walked before this choice
-  VertexIndex chosen = kNoVertex;     //!< the planner's answer; kNoVertex when it saw no way to an exit
-  std::vector<double> survival;       //!< ŝ_j of every vertex at that moment, in vertex order
-  std::vector<std::uint8_t> observed; //!< 1 for every vertex observed by then, in vertex order
-  //! The planner's reasons (Planner::explain), when it gives them.
-  std::optional<DecisionExplanation> explanation;
-};
-
-//! One line of a mission's event trace.
-struct TraceEntry {
-  Event event;
-  std::string detail;
-  //! On a replan that called the planner: the beliefs it saw and its answer; empty on other events.
-  std::optional<TraceDecision> decision;
-};
-
 //! Per-thread work arrays for missions, sized O(|V|) and reused from mission to mission.
 struct MissionWorkspace {
   std::vector<DangerPmf> belief;
@@ -76,9 +58,10 @@ struct MissionWorkspace {
 };
 
 //! Simulates `cell` of the experiment in `world` with `planner` (an instance made for that
-//! cell's planner spec). With `trace`, every event is appended with a readable detail, and every
-//! planner call with a copy of the estimates ŝ and observed flags it saw (O(|V|) per call, paid
-//! only when tracing: the sweep passes no trace). `metrics`, when not empty, receives the
+//! cell's planner spec). With `trace`, every event is appended with a readable detail and its
+//! structured data (mission_trace.hpp), and every planner call with a copy of the beliefs, the
+//! estimates ŝ and the observed flags it saw (O(|V|) per call, paid only when tracing: the sweep
+//! passes no trace). `metrics`, when not empty, receives the
 //! planner's per-run metrics (Planner::report_metrics): one value per metric of the cell's
 //! PlannerSpec, which must be its size; a non-finite value is a PlannerError naming the metric.
 MissionRecord simulate_mission(const Experiment& experiment, std::size_t cell, const World& world, Planner& planner,

@@ -17,7 +17,6 @@ namespace hazsim {
 
 struct Cell;
 class ObservationModel;
-struct ObservationDetail;
 
 class MissionStepper {
 public:
@@ -57,14 +56,18 @@ public:
 private:
   void initialise_beliefs();
   void set_belief(VertexIndex v, const DangerPmf& belief);
-  void log(const Event& event, std::string detail);
+  //! Appends an entry to the trace and returns it for its structured data; nullptr when not tracing.
+  TraceEntry* log(const Event& event, std::string detail);
   std::string describe_candidates(const DecisionExplanation& explanation) const;
   void handle(const Event& event);
   void finish(const Event& event, MissionEnd end);
   void observe(const Event& event);
   const std::vector<VertexIndex>& within_range(VertexIndex from);
-  void observe_vertex(VertexIndex w, std::string& detail);
-  std::string describe_observation(VertexIndex w, const ObservationDetail& observation) const;
+  //! Whether the cell's modality senses a vertex it observes (not no-sensor, and not a modality that
+  //! knows the whole map from the start).
+  bool senses() const;
+  void observe_vertex(VertexIndex w);
+  std::string describe_observation(const TraceObservation& observation) const;
   void replan(const Event& event);
   void depart(const Event& event);
   void arrive(const Event& event);
@@ -88,6 +91,7 @@ private:
   bool finished_ = false;
   int last_danger_ = -1;
   std::vector<VertexIndex> last_observed_;
+  std::vector<TraceObservation> observations_; // of the current observe event, only when tracing
   // The question being asked, between next_decision() and choose().
   std::optional<Event> pending_event_;
   std::optional<RandomStream> pending_random_;

@@ -14,6 +14,7 @@
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/fusion/tempering.hpp"
 #include "hazsim/map/graph.hpp"
+#include "hazsim/sensing/observation_detail.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/sensing/modality.hpp"
 #include "hazsim/core/rng.hpp"
@@ -33,12 +34,6 @@ struct PoolImage {
   int mode = 0;                             //!< ground-truth level D̃ (the dataset's mode)
   int vision = 0;                           //!< y_V, 0 without a vision cache or prediction
   std::uint32_t words_begin = 0, words_end = 0; //!< its usable keywords in the word tables
-};
-
-//! The estimates one observation fused (for traces).
-struct ObservationDetail {
-  int vision = 0;                                        //!< y_V fused, 0 if none
-  std::vector<std::pair<std::uint32_t, int>> words;      //!< (dataset keyword index, y_L)
 };
 
 class ObservationModel {
