@@ -3,7 +3,9 @@ independent implementation in Python: the entry weights from the recorded ŝ (ri
 −log clamp(ŝ, ε, 1); shortest-path: 1 per arc), the cost of the best way from every candidate to
 an exit by Dijkstra over the trace's links with (cost, arcs) labels, the choice as the minimum of
 (weight + cost, arcs) with ties to the lower vertex index, and whether it was a tie and what
-settled it. The traces are missions of the paper's school (iros22) with the surrogate CNN."""
+settled it. The structured keys of the same traces (every decision's beliefs, arc, observations
+and danger, and `last_entry`) are checked against the rest of each trace. The traces are missions
+of the paper's school (iros22) with the surrogate CNN."""
 
 import heapq
 import json
@@ -108,40 +110,90 @@ class DecisionTraces(unittest.TestCase):
     def tearDownClass(cls):
         cls.directory.cleanup()
 
-    def trace(self, planner, modality, tau, run):
-        out = os.path.join(self.directory.name, f"{planner}-{modality}-{tau}-{run}.json")
-        checked([HAZSIM, "run", self.scenario, "--planner", planner, "--modality", modality, "--tau", str(tau),
-                 "--run", str(run), "--json", out], self.environment)
-        with open(out, encoding="utf-8") as handle:
-            return json.load(handle)
+    traces = {}  # (planner, modality, τ, run) → trace, made once for every test
 
-    def test_every_decision_follows_from_the_trace_alone(self):
-        decisions = ties = settled_by_index = 0
+    def trace(self, planner, modality, tau, run):
+        key = (planner, modality, tau, run)
+        if key not in self.traces:
+            out = os.path.join(self.directory.name, f"{planner}-{modality}-{tau}-{run}.json")
+            checked([HAZSIM, "run", self.scenario, "--planner", planner, "--modality", modality, "--tau", str(tau),
+                     "--run", str(run), "--json", out], self.environment)
+            with open(out, encoding="utf-8") as handle:
+                self.traces[key] = json.load(handle)
+        return self.traces[key]
+
+    def every_trace(self):
+        """(what it is, trace) of every mission the tests read."""
         for planner, modality in (("risk-aware", "vision"), ("risk-aware", "no-sensor"), ("risk-aware", "oracle"),
                                   ("shortest-path", "no-sensor")):
             for tau in (2, 3):
                 for run in range(6):
-                    trace = self.trace(planner, modality, tau, run)
-                    for decision in trace["decisions"]:
-                        candidates, chosen, tie, settled = rederive(trace, decision)
-                        where = f"{planner}/{modality}/τ={tau} run {run} step {decision['step']}"
-                        self.assertEqual(decision["chosen"], chosen, where)
-                        self.assertEqual(decision["tie"], tie, where)
-                        self.assertEqual(decision["settled_by"], settled, where)
-                        recorded = decision["candidates"]
-                        self.assertEqual([c["vertex"] for c in recorded],
-                                         [trace["vertices"][w]["id"] for w, *_ in candidates], where)
-                        for mine, theirs in zip(candidates, recorded):
-                            self.assertAlmostEqual(theirs["entry_weight"], mine[1], delta=1e-12 * max(1, mine[1]))
-                            self.assertAlmostEqual(theirs["cost_to_exit"], mine[2], delta=1e-9 * max(1, mine[2]))
-                            self.assertEqual(theirs["arcs"], mine[3], where)
-                            self.assertEqual(theirs["exit"], mine[4], where)
-                        decisions += 1
-                        ties += tie
-                        settled_by_index += settled == "vertex index"
+                    yield f"{planner}/{modality}/τ={tau} run {run}", self.trace(planner, modality, tau, run)
+
+    def test_every_decision_follows_from_the_trace_alone(self):
+        decisions = ties = settled_by_index = 0
+        for mission, trace in self.every_trace():
+            for decision in trace["decisions"]:
+                candidates, chosen, tie, settled = rederive(trace, decision)
+                where = f"{mission} step {decision['step']}"
+                self.assertEqual(decision["chosen"], chosen, where)
+                self.assertEqual(decision["tie"], tie, where)
+                self.assertEqual(decision["settled_by"], settled, where)
+                recorded = decision["candidates"]
+                self.assertEqual([c["vertex"] for c in recorded],
+                                 [trace["vertices"][w]["id"] for w, *_ in candidates], where)
+                for mine, theirs in zip(candidates, recorded):
+                    self.assertAlmostEqual(theirs["entry_weight"], mine[1], delta=1e-12 * max(1, mine[1]))
+                    self.assertAlmostEqual(theirs["cost_to_exit"], mine[2], delta=1e-9 * max(1, mine[2]))
+                    self.assertEqual(theirs["arcs"], mine[3], where)
+                    self.assertEqual(theirs["exit"], mine[4], where)
+                decisions += 1
+                ties += tie
+                settled_by_index += settled == "vertex index"
         self.assertGreater(decisions, 300)
         self.assertGreater(ties, 0)            # no-sensor and shortest-path tie often
         self.assertGreater(settled_by_index, 0)
+
+    def test_the_structured_keys_agree_with_the_rest_of_the_trace(self):
+        ends = set()
+        for mission, trace in self.every_trace():
+            tau, ids = trace["tau"], [v["id"] for v in trace["vertices"]]
+            knows_map = trace["modality"] in ("full-knowledge", "oracle")
+            before = [int(knows_map)] * len(ids)
+            for k, decision in enumerate(trace["decisions"]):
+                where = f"{mission} step {decision['step']}"
+                beliefs = decision["beliefs"]
+                self.assertEqual([len(b) for b in beliefs], [5] * len(ids), where)  # V × 5
+                for b, survival in zip(beliefs, decision["survival"]):
+                    self.assertAlmostEqual(math.fsum(b), 1.0, delta=1e-12)
+                    self.assertAlmostEqual(min(1.0, math.fsum(b[:tau])), survival, delta=1e-12)
+                if decision["chosen"] is None:
+                    self.assertIsNone(decision["arc"], where)
+                else:
+                    self.assertEqual((decision["arc"]["source"], decision["arc"]["target"]),
+                                     (decision["vertex"], decision["chosen"]), where)
+                turned = [ids[v] for v, (now, then) in enumerate(zip(decision["observed"], before)) if now and not then]
+                observations = decision["observations"]
+                self.assertEqual(sorted(o["vertex"] for o in observations), sorted(turned), where)
+                for observation in observations:
+                    v = ids.index(observation["vertex"])
+                    self.assertEqual(observation["belief"], beliefs[v], where)
+                    self.assertEqual(observation["survival"], decision["survival"][v], where)
+                    self.assertEqual(observation["vision"] is None, trace["modality"] != "vision", where)
+                before = decision["observed"]
+                if k == 0:
+                    self.assertIsNone(decision["danger"], where)
+                else:
+                    self.assertLessEqual(decision["danger"]["level"], tau, where)
+            end, last = trace["record"]["end"], trace["last_entry"]
+            ends.add(end)
+            if end == "stranded":
+                self.assertIsNone(last, mission)
+            else:
+                self.assertEqual(last["vertex"], trace["record"]["final_vertex"], mission)
+                self.assertEqual(last["danger"]["level"] > tau, end == "hazard", mission)
+        self.assertIn("hazard", ends)
+        self.assertIn("exit", ends)
 
     def test_the_text_trace_names_the_candidates_and_the_tie(self):
         result = checked([HAZSIM, "run", self.scenario, "--planner", "shortest-path", "--modality", "no-sensor",

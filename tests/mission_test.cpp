@@ -370,6 +370,9 @@ TEST_F(MissionTest, AStrandedDecisionHasNoChosenVertexInTheTraceOrItsJson) {
   EXPECT_EQ(json_decision["step"], 1);
   EXPECT_EQ(json_decision["vertex"], "a");
   EXPECT_TRUE(json_decision["chosen"].is_null());
+  EXPECT_TRUE(json_decision["arc"].is_null());
+  EXPECT_TRUE(document["last_entry"].is_null()); // the mission ended where it stood
+  EXPECT_EQ(document["decisions"][0]["arc"]["target"], "a");
   EXPECT_EQ(document["decisions"][0]["chosen"], "a");
   EXPECT_GT(decisions[1].survival[*experiment.graph().find("b")], 0.0); // vision saw fire at b:
   EXPECT_LT(decisions[1].survival[*experiment.graph().find("b")], 1.0); // ŝ_b is not a round number

@@ -61,13 +61,53 @@ json vertices_json(const Experiment& experiment, const Cell& c, const World& wor
   return vertices;
 }
 
+// The vertices observed for the first time on one arrival, with what was sensed and the belief it
+// left: [{"vertex", "vision" (y_V or null), "words": [{"keyword", "level"}], "belief", "survival"}].
+json observations_json(const Experiment& experiment, const std::vector<TraceObservation>* observations) {
+  json list = json::array();
+  if (!observations) {
+    return list;
+  }
+  const auto& keywords = experiment.inputs().dataset->keywords();
+  for (const TraceObservation& observation : *observations) {
+    json words = json::array();
+    for (const auto& [keyword, level] : observation.sensed.words) {
+      words.push_back({{"keyword", keywords[keyword].text}, {"level", level}});
+    }
+    const json vision = observation.sensed.vision ? json(observation.sensed.vision) : json(nullptr);
+    list.push_back({{"vertex", experiment.graph().vertex(observation.vertex).id}, {"vision", vision},
+                    {"words", words}, {"belief", observation.belief}, {"survival", observation.survival}});
+  }
+  return list;
+}
+
+// The danger drawn on entering a vertex, or null where nothing was entered (the start).
+json danger_json(const Experiment& experiment, const TraceDangerDraw* danger) {
+  if (!danger) {
+    return nullptr;
+  }
+  const PoolImage& image = experiment.observations().image(danger->image);
+  return {{"level", danger->level}, {"visit", danger->visit}, {"survived", danger->survived},
+          {"image", experiment.inputs().dataset->images()[image.dataset_index].img_path}};
+}
+
+json arc_json(const Graph& graph, const std::optional<ArcIndex>& arc) {
+  if (!arc) {
+    return nullptr;
+  }
+  const Arc& walked = graph.arc(*arc);
+  return {{"source", graph.vertex(walked.source).id}, {"target", graph.vertex(walked.target).id},
+          {"length", walked.length}};
+}
+
 // One decision with what the planner weighed. nlohmann writes the shortest text that reads back as
 // the same double, so ŝ and the costs round-trip exactly.
 json decision_json(const Graph& graph, const TraceEntry& entry, const TraceDecision& decision) {
   const json chosen = decision.chosen == kNoVertex ? json(nullptr) : json(graph.vertex(decision.chosen).id);
   json item = {{"step", decision.step}, {"time", entry.event.time},
                {"vertex", graph.vertex(entry.event.vertex).id}, {"chosen", chosen},
-               {"survival", decision.survival}, {"observed", decision.observed}};
+               {"survival", decision.survival}, {"observed", decision.observed},
+               {"beliefs", decision.beliefs}, {"arc", arc_json(graph, decision.arc)}};
   if (const auto& explanation = decision.explanation) {
     json candidates = json::array();
     for (const DecisionCandidate& candidate : explanation->candidates) {
@@ -101,16 +141,39 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   json path = json::array({graph.vertex(world.start).id});
   json events = json::array();
   json decisions = json::array();
+  // What the team met since the last decision (the entry into its vertex, then its observation):
+  // each decision carries them, and what follows the last one is `last_entry`.
+  const TraceEntry* since = nullptr; // the first event after the last decision that met something
+  const TraceDangerDraw* drawn = nullptr;
+  const std::vector<TraceObservation>* observed = nullptr;
+  std::uint32_t steps = 0;
   for (const TraceEntry& entry : trace) {
     if (entry.event.kind == EventKind::arrive) {
       path.push_back(graph.vertex(entry.event.vertex).id);
     }
+    steps += entry.event.kind == EventKind::depart ? 1u : 0u;
     events.push_back({{"time", entry.event.time}, {"sequence", entry.event.sequence},
                       {"event", event_name(entry.event.kind)}, {"vertex", graph.vertex(entry.event.vertex).id},
                       {"detail", entry.detail}});
-    if (entry.decision) {
-      decisions.push_back(decision_json(graph, entry, *entry.decision));
+    if (entry.danger || entry.event.kind == EventKind::observe) {
+      since = since ? since : &entry;
+      drawn = entry.danger ? &*entry.danger : drawn;
+      observed = entry.event.kind == EventKind::observe ? &entry.observations : observed;
     }
+    if (entry.decision) {
+      json item = decision_json(graph, entry, *entry.decision);
+      item["observations"] = observations_json(experiment, observed);
+      item["danger"] = danger_json(experiment, drawn);
+      decisions.push_back(std::move(item));
+      since = nullptr;
+      drawn = nullptr;
+      observed = nullptr;
+    }
+  }
+  json last_entry = nullptr; // the mission ended where the last decision was taken (or never moved)
+  if (since) {
+    last_entry = {{"step", steps}, {"time", since->event.time}, {"vertex", graph.vertex(since->event.vertex).id},
+                  {"danger", danger_json(experiment, drawn)}, {"observations", observations_json(experiment, observed)}};
   }
   document["start"] = graph.vertex(world.start).id;
   document["vertices"] = vertices_json(experiment, c, world);
@@ -118,6 +181,7 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["path"] = path;
   document["events"] = events;
   document["decisions"] = decisions;
+  document["last_entry"] = last_entry;
   return document.dump(1) + "\n";
 }
 
