@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::StartsWith;
 using testing::expect_one_line_error;
 using testing::run_hazsim;
@@ -194,6 +195,38 @@ TEST(CliRun, ReplaysTheSweptMissionWithItsTrace) {
       }
     }
   }
+}
+
+// `--json` alone or `--json -`: stdout is the JSON document and nothing else (the very document
+// `--json FILE` writes), also with --trace, whose text it replaces; the summary goes to stderr.
+TEST(CliRun, JsonWithoutAFilePrintsOnlyTheDocument) {
+  SmallInputs inputs;
+  const fs::path scenario = inputs.write_scenario(inputs.scenario_text());
+  std::vector<std::string> arguments{"run", scenario.string(), "--planner", "risk-aware", "--modality", "VL-2",
+                                     "--tau", "2", "--run", "17"};
+  const auto options = input_options(inputs);
+  arguments.insert(arguments.end(), options.begin(), options.end());
+  const auto with = [&](std::vector<std::string> more) {
+    std::vector<std::string> all = arguments;
+    all.insert(all.end(), more.begin(), more.end());
+    const ProcessResult result = run_hazsim(all);
+    EXPECT_EQ(result.exit_status, 0) << result.standard_error;
+    return result;
+  };
+  const ProcessResult to_file = with({"--json", (inputs.dir / "trace.json").string()});
+  EXPECT_THAT(to_file.standard_output, HasSubstr("trace: "));
+  const std::string written = read_file(inputs.dir / "trace.json");
+  for (const std::vector<std::string>& more : std::vector<std::vector<std::string>>{
+           {"--json"}, {"--json", "-"}, {"--trace", "--json"}, {"--json", "--trace"}}) {
+    const ProcessResult piped = with(more);
+    EXPECT_EQ(piped.standard_output, written) << more.back();
+    EXPECT_TRUE(nlohmann::json::accept(piped.standard_output));
+    EXPECT_THAT(piped.standard_error, HasSubstr("run 17: ")) << "the summary, on stderr";
+    EXPECT_THAT(piped.standard_error, Not(HasSubstr("observe"))) << "no text trace anywhere";
+  }
+  EXPECT_FALSE(fs::exists(fs::path("-")));
+  arguments.insert(arguments.end(), {"--json", ""});
+  expect_one_line_error(run_hazsim(arguments), "--json: the file name is empty");
 }
 
 TEST(CliSweep, ScenarioErrorsAreOneLineAndLeaveNoOutput) {
