@@ -154,17 +154,10 @@ def spectral_layout(ids, links):
     return coordinates[0], coordinates[1]
 
 
-def map_figure_data(trace, step=None):
-    """What the figure draws, from the trace only: the map, then one panel per decision shown
-    (ŝ and observed flags per vertex, in vertex order) and the truth panel last."""
-    decisions = trace["decisions"]
-    if step is None:
-        shown = spread(len(decisions), DECISION_PANELS)
-    else:
-        shown = [i for i, decision in enumerate(decisions) if decision["step"] == step]
-        if not shown:
-            steps = f"0..{decisions[-1]['step']}" if decisions else "none"
-            raise TraceError(f"no decision at step {step} (the mission's decisions are at steps {steps})")
+def map_layout(trace):
+    """The map as every figure of a trace draws it (here and in animate_mission.py): the figure's
+    title, the vertices' positions (their coordinates, else a spectral layout of the links, which
+    the title then says), the exits, the links and the start."""
     ids = [vertex["id"] for vertex in trace["vertices"]]
     title = figure_title(trace)
     if all("x" in vertex for vertex in trace["vertices"]):
@@ -185,8 +178,21 @@ def map_figure_data(trace, step=None):
         "exit": [bool(vertex["exit"]) for vertex in trace["vertices"]],
         "links": [tuple(link) for link in trace["links"]],
         "start": trace["start"],
-        "panels": [decision_panel(trace, i) for i in shown] + [truth_panel(trace)],
     }
+
+
+def map_figure_data(trace, step=None):
+    """What the figure draws, from the trace only: the map, then one panel per decision shown
+    (ŝ and observed flags per vertex, in vertex order) and the truth panel last."""
+    decisions = trace["decisions"]
+    if step is None:
+        shown = spread(len(decisions), DECISION_PANELS)
+    else:
+        shown = [i for i, decision in enumerate(decisions) if decision["step"] == step]
+        if not shown:
+            steps = f"0..{decisions[-1]['step']}" if decisions else "none"
+            raise TraceError(f"no decision at step {step} (the mission's decisions are at steps {steps})")
+    return map_layout(trace) | {"panels": [decision_panel(trace, i) for i in shown] + [truth_panel(trace)]}
 
 
 def draw_path(axis, path, where):
@@ -219,6 +225,12 @@ def draw_vertices(axis, data, panel, size):
     return mappable
 
 
+def draw_killed(axis, point, size):
+    # Behind the vertex, large enough to show around it: the vertex keeps its colour.
+    axis.scatter([point[0]], [point[1]], marker="x", s=size * 4.5, color="black", linewidths=2.6, zorder=3.5,
+                 gid="killed")
+
+
 def draw_panel(axis, data, panel, size):
     where = dict(zip(data["ids"], zip(data["x"], data["y"])))
     for source, target in data["links"]:
@@ -244,9 +256,7 @@ def draw_panel(axis, data, panel, size):
         axis.scatter([sx], [sy], marker="o", s=size * 3.2, facecolors="none", edgecolors=PATH_COLOUR, linewidths=2.2,
                      zorder=6, gid="start")
         if panel["killed"] is not None:
-            kx, ky = where[panel["killed"]]
-            # Behind the vertex, large enough to show around it: the vertex keeps its colour.
-            axis.scatter([kx], [ky], marker="x", s=size * 4.5, color="black", linewidths=2.6, zorder=3.5, gid="killed")
+            draw_killed(axis, where[panel["killed"]], size)
         for vertex, x, y in zip(data["ids"], data["x"], data["y"]):
             axis.annotate(vertex, (x, y), textcoords="offset points", xytext=(0, 5), ha="center", fontsize=5.5,
                           zorder=7)
@@ -257,11 +267,11 @@ def draw_panel(axis, data, panel, size):
     return mappable
 
 
-def legend_handles():
+def legend_handles(stands="where the team stands (truth: start)"):
     ring = dict(marker="o", linestyle="none", markerfacecolor="none", markersize=9, markeredgewidth=2)
     return [
         Line2D([], [], color=PATH_COLOUR, linewidth=2.6, alpha=0.5, label="path so far"),
-        Line2D([], [], markeredgecolor=PATH_COLOUR, label="where the team stands (truth: start)", **ring),
+        Line2D([], [], markeredgecolor=PATH_COLOUR, label=stands, **ring),
         Line2D([], [], markeredgecolor=CHOICE_COLOUR, label="vertex chosen next", **ring),
         Line2D([], [], marker="s", linestyle="none", markerfacecolor="none", markeredgecolor="tab:green",
                markersize=9, markeredgewidth=2, label="exit"),
