@@ -181,6 +181,20 @@ class ExamplePlanner(unittest.TestCase):
         risk_aware = {row.split(",")[2]: row.split(",")[4] for row in rows if row.startswith("risk-aware,oracle,")}
         self.assertEqual(oracle, risk_aware)
 
+    def test_the_installed_python_module_sweeps_with_the_plugin_as_the_cli_does(self):
+        packages = os.path.join(self.prefix, "lib", "python3", "dist-packages")
+        if not os.path.isdir(os.path.join(packages, "hazsim")):
+            self.skipTest("this build has no Python module (a sanitizer build)")
+        out = os.path.join(self.directory.name, "out-python")
+        script = ("import sys, hazsim; hazsim.load_plugin(sys.argv[1]); "
+                  "hazsim.sweep(hazsim.load_scenario(sys.argv[2]), out=sys.argv[3])")
+        # Only the installed package on the path: not the build tree's.
+        result = run(["/usr/bin/python3", "-c", script, self.plugin, self.scenario(), out],
+                     env=dict(os.environ, PYTHONPATH=packages))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(out, "summary.csv"), encoding="utf-8") as handle:
+            self.assertEqual(handle.read().splitlines(), self.summary(self.plugin))
+
     def test_the_plugin_built_with_pkg_config_runs_the_same_sweep(self):
         self.assertEqual(self.summary(self.pkg_config_plugin), self.summary(self.plugin))
 
