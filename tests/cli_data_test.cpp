@@ -44,6 +44,15 @@ TEST(CliData, InfoJsonHasThePublishedCounts) {
   EXPECT_EQ(stats["tied_images"], 138);
 }
 
+TEST(CliData, ATypoOfASubcommandOrAnOptionNamesTheNearestOne) {
+  expect_one_line_error(run_hazsim({"swep", "x.toml"}), "; did you mean 'sweep' (not 'swep')?");
+  expect_one_line_error(run_hazsim({"data", "scens"}), "did you mean 'scenes' (not 'scens')?");
+  expect_one_line_error(run_hazsim({"data", "info", "--jsno"}), "did you mean '--json' (not '--jsno')?");
+  const ProcessResult unrelated = run_hazsim({"data", "info", "--colour"});
+  EXPECT_EQ(unrelated.exit_status, 2);
+  EXPECT_THAT(unrelated.standard_error, ::testing::Not(HasSubstr("did you mean")));
+}
+
 TEST(CliData, MissingDatasetFile) {
   TempDir dir;
   expect_one_line_error(run_hazsim({"data", "info", "--dataset", (dir / "none.h5").string()}),

@@ -18,6 +18,7 @@ namespace hazsim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::SmallInputs;
 
 class ScenarioTest : public ::testing::Test {
@@ -110,6 +111,41 @@ TEST_F(ScenarioTest, UnknownKeysAreErrors) {
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "floor =") + " (fusion.floor): unknown key"));
   text = with("name = \"risk-aware\"", "name = \"risk-aware\"\nepsilonn = 1e-3");
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "epsilonn") + " (planners[0].epsilonn): unknown parameter of planner 'risk-aware'"));
+}
+
+TEST_F(ScenarioTest, ATypoNamesTheNearestKnownName) {
+  // Top-level keys, a table's keys and the keys of array tables: the keys the reader looked up.
+  std::string text = with("seed = 7", "seed = 7\nsensing_rnage = 2");
+  EXPECT_THAT(error(text), HasSubstr("small.toml: line 3 (sensing_rnage): unknown key 'sensing_rnage'; did you mean "
+                                     "'sensing_range'?"));
+  EXPECT_THAT(error(with("seed = 7", "seed = 7\nstep-cap = 20")), HasSubstr("did you mean 'step_cap'?"));
+  text = with("file = \"diamond.json\"", "file = \"diamond.json\"\nedgse = \"e.txt\"");
+  EXPECT_THAT(error(text), HasSubstr("(map.edgse): unknown key 'edgse'; did you mean 'edges'?"));
+  text = with("[map]", "[fusion]\nlikelyhood_floor = 0.1\n[map]");
+  EXPECT_THAT(error(text), HasSubstr("(fusion.likelyhood_floor): unknown key 'likelyhood_floor'; did you mean "
+                                     "'likelihood_floor'?"));
+  text = with("scenes = [\"Fire/Hall_2\"]", "scene = [\"Fire/Hall_2\"]");
+  EXPECT_THAT(error(text), HasSubstr("(segments[1].scenes): missing key 'scenes'; is 'scene' (line "));
+  // A missing key with a typo of it in the table says so.
+  EXPECT_THAT(error(with("seed = 7", "seeed = 7")), HasSubstr("(seed): missing key 'seed'; is 'seeed' (line 2) a typo of it?"));
+  // Planner names, planner parameters, the keys every planner table has, and modalities.
+  text = inputs.scenario_text("\n[[planners]]\nname = \"riskaware\"\nmodalities = [\"vision\"]\n");
+  EXPECT_THAT(error(text), HasSubstr("unknown planner 'riskaware' (known: hindsight, pomcp, risk-aware, shortest-path, "
+                                     "spatial); did you mean 'risk-aware'?"));
+  text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilom = 1e-3\nmodalities = [\"vision\"]\n");
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "epsilom") + " (planners[0].epsilom): unknown parameter of planner "
+                                     "'risk-aware' (its parameters: epsilon, search); did you mean 'epsilon'?"));
+  text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nlable = \"x\"\nmodalities = [\"vision\"]\n");
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "lable") + " (planners[0].lable): unknown key 'lable'; did you mean "
+                                     "'label'?"));
+  text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nmodalities = [\"VL10\", \"Vision\"]\n");
+  EXPECT_THAT(error(text), HasSubstr("unknown modality 'VL10' (known: no-sensor, vision, L-k, VL-k, VLt-k with k ≥ 1, "
+                                     "full-knowledge, oracle); did you mean 'VL-10'?"));
+  text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nmodalities = [\"Vision\"]\n");
+  EXPECT_THAT(error(text), HasSubstr("unknown modality 'Vision' (known: "));
+  EXPECT_THAT(error(text), HasSubstr("); did you mean 'vision'?"));
+  // Not every unknown word is a typo.
+  EXPECT_THAT(error(with("seed = 7", "seed = 7\ncolour = \"red\"")), Not(HasSubstr("did you mean")));
 }
 
 TEST_F(ScenarioTest, WrongTypesAndRangesNameTheKey) {

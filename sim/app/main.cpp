@@ -1,6 +1,7 @@
 // hazsim: the command line. A thin layer over libhazsim; see `hazsim --help`.
 
 #include "commands.hpp"
+#include "typo_hint.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/version.hpp"
@@ -16,8 +17,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", hazsim::version_text());
   app.require_subcommand(1);
   // A command-line mistake is bad input like any other: one line, exit status 2.
-  app.failure_message([](const CLI::App*, const CLI::Error& error) {
-    return fmt::format("hazsim: error: {} (see --help)\n", error.what());
+  app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
+    return fmt::format("hazsim: error: {}{} (see --help)\n", error.what(), hazsim::cli::typo_hint(*failed));
   });
   hazsim::cli::add_data_command(app);
   hazsim::cli::add_perceive_language_commands(hazsim::cli::perceive_group(app));

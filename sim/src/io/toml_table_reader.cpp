@@ -1,13 +1,23 @@
 #include "hazsim/io/toml_table_reader.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/nearest_name.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace hazsim {
+namespace {
+
+// The file toml++ recorded for a node or key, if any.
+std::string source_file(const toml::source_region& source, const std::string& fallback) {
+  return source.path ? *source.path : fallback;
+}
+
+} // namespace
 
 std::string toml_type_name(const toml::node& node) {
   switch (node.type()) {
@@ -37,7 +47,9 @@ toml::table parse_toml(const std::string& text, const std::filesystem::path& fil
 }
 
 TomlTableReader::TomlTableReader(const toml::table& table, std::string path, const std::filesystem::path& file)
-    : table_(table), path_(std::move(path)), file_(file.string()) {}
+    : table_(table), path_(std::move(path)), file_(source_file(table.source(), file.string())) {}
+
+std::string TomlTableReader::file_of(const toml::node& node) const { return source_file(node.source(), file_); }
 
 std::string TomlTableReader::key_path(std::string_view key) const {
   if (key.empty() || path_.empty()) {
@@ -51,7 +63,7 @@ std::string TomlTableReader::place(int line, std::string_view key) const {
 }
 
 void TomlTableReader::fail(const toml::node& node, std::string_view key, const std::string& problem) const {
-  throw InputError(file_, place(toml_line(node), key), problem);
+  throw InputError(file_of(node), place(toml_line(node), key), problem);
 }
 
 void TomlTableReader::fail_at(int line, std::string_view key, const std::string& problem) const {
@@ -66,7 +78,16 @@ const toml::node* TomlTableReader::get(std::string_view key) {
 const toml::node& TomlTableReader::require(std::string_view key) {
   const toml::node* node = get(key);
   if (!node) {
-    fail_at(table_line(), key, "missing key '" + std::string(key) + "'");
+    std::string problem = "missing key '" + std::string(key) + "'";
+    // A key of the table that nobody asked for and that is one typo away is most likely it.
+    const std::vector<std::string> wanted{std::string(key)};
+    for (auto&& [name, value] : table_) {
+      if (read_.count(std::string(name.str())) == 0 && nearest_name(name.str(), wanted)) {
+        problem += fmt::format("; is '{}' (line {}) a typo of it?", name.str(), name.source().begin.line);
+        break;
+      }
+    }
+    fail_at(table_line(), key, problem);
   }
   return *node;
 }
@@ -172,10 +193,12 @@ std::string TomlTableReader::vertex_id(const toml::node& node, std::string_view 
 }
 
 void TomlTableReader::finish() const {
+  const std::vector<std::string> known(read_.begin(), read_.end());
   for (auto&& [key, node] : table_) {
     const std::string name(key.str());
     if (read_.count(name) == 0) {
-      throw InputError(file_, fmt::format("line {} ({})", key.source().begin.line, key_path(name)), "unknown key");
+      throw InputError(source_file(key.source(), file_), place(static_cast<int>(key.source().begin.line), name),
+                       "unknown key '" + name + "'" + did_you_mean(name, known));
     }
   }
 }

@@ -1,5 +1,7 @@
 #include "hazsim/planners/planner_parameters.hpp"
 
+#include "hazsim/core/nearest_name.hpp"
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -172,9 +174,10 @@ PlannerParameters resolve_parameters(std::span<const ParameterSpec> declared, co
       for (const ParameterSpec& spec : declared) {
         names.push_back(spec.name);
       }
-      throw PlannerParameterError(key, fmt::format("unknown parameter of planner '{}' ({})", planner,
+      throw PlannerParameterError(key, fmt::format("unknown parameter of planner '{}' ({}){}", planner,
                                                    names.empty() ? std::string("it has none")
-                                                                 : fmt::format("its parameters: {}", fmt::join(names, ", "))));
+                                                                 : fmt::format("its parameters: {}", fmt::join(names, ", ")),
+                                                   did_you_mean(key, names)));
     }
   }
   PlannerParameters resolved;

@@ -1,6 +1,7 @@
 #include "hazsim/scenario/experiment.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/nearest_name.hpp"
 #include "hazsim/core/rng.hpp"
 
 #include <fmt/format.h>
@@ -188,8 +189,20 @@ std::size_t Experiment::require_cell(std::string_view planner, std::string_view 
   for (std::size_t c = 0; c < cells_.size() && c < kExamples; ++c) {
     examples.push_back(cell_name(c));
   }
-  throw UsageError(fmt::format("the scenario has no cell {}/{}/τ={} (cells are planner label/modality/τ, e.g. {}{})",
-                               planner, modality, tau, fmt::join(examples, ", "), cells_.size() > kExamples ? ", …" : ""));
+  // A mistyped label or modality is named with the nearest the scenario has.
+  std::vector<std::string> labels, modalities;
+  for (const PlannerSpec& spec : scenario_.planners) {
+    labels.push_back(spec.label);
+    if (spec.label == planner) {
+      for (const Modality& m : spec.modalities) {
+        modalities.push_back(m.name());
+      }
+    }
+  }
+  const std::string hint = modalities.empty() ? did_you_mean(planner, labels) : did_you_mean(modality, modalities);
+  throw UsageError(fmt::format("the scenario has no cell {}/{}/τ={} (cells are planner label/modality/τ, e.g. {}{}){}",
+                               planner, modality, tau, fmt::join(examples, ", "), cells_.size() > kExamples ? ", …" : "",
+                               hint));
 }
 
 std::optional<std::size_t> Experiment::baseline_cell(std::size_t cell) const {

@@ -4,6 +4,7 @@
 #include "scenario_sections.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/nearest_name.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -39,7 +40,7 @@ std::vector<Modality> read_modalities(TomlTableReader& reader, std::vector<int>&
     const std::string text = reader.text(list[i], key);
     const auto modality = parse_modality(text);
     if (!modality) {
-      reader.fail(list[i], key, "unknown modality '" + text + "' (known: " + std::string(kModalityNames) + ")");
+      reader.fail(list[i], key, unknown_modality_message(text));
     }
     if (std::find(modalities.begin(), modalities.end(), *modality) != modalities.end()) {
       reader.fail(list[i], key, "modality '" + text + "' is listed twice");
@@ -56,18 +57,27 @@ PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registr
   const toml::node& name = reader.require("name");
   spec.name = reader.text(name, "name");
   if (!registry.contains(spec.name)) {
-    reader.fail(name, "name", fmt::format("unknown planner '{}' (known: {})", spec.name, fmt::join(registry.names(), ", ")));
+    const std::vector<std::string> known = registry.names();
+    reader.fail(name, "name", fmt::format("unknown planner '{}' (known: {}){}", spec.name, fmt::join(known, ", "),
+                                          did_you_mean(spec.name, known)));
   }
   spec.label = reader.text_or("label", spec.name);
   spec.metrics = registry.info(spec.name).metrics;
   spec.modalities = read_modalities(reader, spec.modality_lines);
-  // Every other key is one of the planner's parameters.
+  // Every other key is one of the planner's parameters, unless it is no parameter of the planner
+  // but a typo of a key every planner table has.
+  static const std::vector<std::string> kTableKeys{"label", "modalities", "name"};
+  const std::vector<ParameterSpec>& declared = registry.info(spec.name).parameters;
   PlannerParameters given;
   std::map<std::string, int> parameter_line;
   for (auto&& [key, node] : reader.table()) {
     const std::string k(key.str());
     if (k == "name" || k == "label" || k == "modalities") {
       continue;
+    }
+    const bool parameter = std::any_of(declared.begin(), declared.end(), [&](const ParameterSpec& p) { return p.name == k; });
+    if (!parameter && nearest_name(k, kTableKeys)) {
+      reader.fail_at(static_cast<int>(key.source().begin.line), k, "unknown key '" + k + "'" + did_you_mean(k, kTableKeys));
     }
     given.set(k, parameter_value(reader, node, k));
     parameter_line[k] = static_cast<int>(key.source().begin.line);

@@ -1,6 +1,11 @@
 #include "hazsim/sensing/modality.hpp"
 
+#include "hazsim/core/nearest_name.hpp"
+
+#include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <vector>
 
 namespace hazsim {
 
@@ -55,6 +60,21 @@ std::optional<Modality> parse_modality(std::string_view name) {
     }
   }
   return std::nullopt;
+}
+
+std::string unknown_modality_message(std::string_view name) {
+  std::vector<std::string> candidates{"no-sensor", "vision", "full-knowledge", "oracle"};
+  // "VL10" means VL-10: the counted names are offered with the first run of digits written.
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  const auto first = std::find_if(name.begin(), name.end(), digit);
+  const std::string_view digits(first, std::find_if_not(first, name.end(), digit));
+  if (word_count(digits)) {
+    for (const char* prefix : {"L-", "VL-", "VLt-"}) {
+      candidates.push_back(prefix + std::string(digits));
+    }
+  }
+  return "unknown modality '" + std::string(name) + "' (known: " + std::string(kModalityNames) + ")" +
+         did_you_mean(name, candidates);
 }
 
 } // namespace hazsim

@@ -68,7 +68,7 @@ std::vector<std::string> read_modalities(TomlTableReader& root) {
     const std::string key = indexed_key("modalities", i);
     std::string text = root.text(list[i], key);
     if (!parse_modality(text)) {
-      root.fail(list[i], key, "unknown modality '" + text + "' (known: " + std::string(kModalityNames) + ")");
+      root.fail(list[i], key, unknown_modality_message(text));
     }
     modalities.push_back(std::move(text));
   }

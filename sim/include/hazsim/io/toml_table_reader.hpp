@@ -2,8 +2,10 @@
 //! \file toml_table_reader.hpp
 //! Reading one TOML table (toml++) the way every hazsim configuration file is read: each key is
 //! looked up by name and remembered, so that `finish()` can refuse every key that nobody read
-//! (unknown keys are errors, never silently ignored), and every problem becomes an InputError
-//! "FILE: line N (path.to.key): problem".
+//! (unknown keys are errors, never silently ignored; the message suggests the nearest key that was
+//! read, core/nearest_name.hpp), and every problem becomes an InputError
+//! "FILE: line N (path.to.key): problem". FILE is the file a node was parsed from (toml++ keeps it
+//! in the node's source): a scenario merged from several files (`extends`) names each one's own.
 
 #include <toml++/toml.h>
 
@@ -27,7 +29,8 @@ toml::table parse_toml(const std::string& text, const std::filesystem::path& fil
 
 class TomlTableReader {
 public:
-  //! `path` is the table's dotted key path in messages ("" for the root, "map", "planners[1]").
+  //! `path` is the table's dotted key path in messages ("" for the root, "map", "planners[1]");
+  //! `file` names the table in messages unless the table itself records the file it was parsed from.
   TomlTableReader(const toml::table& table, std::string path, const std::filesystem::path& file);
 
   std::string key_path(std::string_view key) const;
@@ -37,11 +40,14 @@ public:
   [[noreturn]] void fail_at(int line, std::string_view key, const std::string& problem) const;
   int table_line() const { return toml_line(table_); }
   const std::string& file() const { return file_; }
+  //! The file `node` was parsed from, or file() for a node made in memory.
+  std::string file_of(const toml::node& node) const;
   const toml::table& table() const { return table_; }
 
   //! The node of `key`, or null; either way the key counts as read.
   const toml::node* get(std::string_view key);
-  //! The node of `key`; a missing key is an error at the table's line.
+  //! The node of `key`; a missing key is an error at the table's line (naming an unread key of the
+  //! table that looks like a typo of it).
   const toml::node& require(std::string_view key);
   //! Marks a key read without looking at it (a key handled elsewhere).
   void accept(std::string_view key) { read_.insert(std::string(key)); }
@@ -62,7 +68,7 @@ public:
   //! A vertex id: an integer (as its decimal text) or a string.
   std::string vertex_id(const toml::node& node, std::string_view key) const;
 
-  //! Refuses every key that was not read.
+  //! Refuses every key that was not read, suggesting the nearest key that was.
   void finish() const;
 
 private:

@@ -45,4 +45,8 @@ inline constexpr std::string_view kModalityNames =
 //! or leading zeros: "L-0", "VL-01" and "L-x" are refused).
 std::optional<Modality> parse_modality(std::string_view name);
 
+//! "unknown modality 'NAME' (known: …)", ending "; did you mean 'VL-10'?" when NAME looks like a
+//! typo of a modality name (the names that take k are tried with the digits NAME holds).
+std::string unknown_modality_message(std::string_view name);
+
 } // namespace hazsim
