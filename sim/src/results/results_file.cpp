@@ -206,16 +206,38 @@ FinishedResults read_finished_results(const fs::path& path) {
   }
   results.runs = static_cast<std::uint64_t>(runs);
   results.records = file.string_attribute("records");
+  results.vision_source = file.string_attribute("vision_source");
   const h5::Node cells = file.group("cells");
   results.planner = cells.read_strings("planner");
   const auto count = static_cast<hsize_t>(results.planner.size());
-  results.modality = cells.read_strings("modality");
-  if (results.modality.size() != count) {
-    cells.fail("modality", fmt::format("holds {} rows, expected {}", results.modality.size(), count));
-  }
+  const auto per_cell = [&](const char* name) {
+    std::vector<std::string> column = cells.read_strings(name);
+    if (column.size() != count) {
+      cells.fail(name, fmt::format("holds {} rows, expected {}", column.size(), count));
+    }
+    return column;
+  };
+  results.planner_name = per_cell("planner_name");
+  results.modality = per_cell("modality");
   results.tau = cells.read_shaped<std::int32_t>("tau", {count});
+  results.baseline = cells.read_shaped<std::int64_t>("baseline", {count});
+  for (hsize_t c = 0; c < count; ++c) {
+    if (results.baseline[c] < -1 || results.baseline[c] >= static_cast<std::int64_t>(count)) {
+      cells.fail("baseline", fmt::format("cell {}: {} is neither −1 nor a cell", c, results.baseline[c]));
+    }
+  }
   results.totals = read_cell_totals(cells, count);
   return results;
+}
+
+std::vector<CellSummary> cell_summaries(const FinishedResults& results) {
+  std::vector<CellSummary> cells;
+  for (std::size_t c = 0; c < results.planner.size(); ++c) {
+    const std::int64_t baseline = results.baseline[c];
+    cells.push_back(summarise_cell(results.planner[c], results.modality[c], results.tau[c], results.totals[c],
+                                   baseline < 0 ? std::nullopt : std::optional<std::size_t>(baseline)));
+  }
+  return cells;
 }
 
 } // namespace hazsim

@@ -1,28 +1,36 @@
 #include "hazsim/results/sweep_summary.hpp"
 
+#include "hazsim/io/csv_field.hpp"
+
 #include <fmt/format.h>
 
 #include <map>
 
 namespace hazsim {
 
+CellSummary summarise_cell(std::string planner, std::string modality, int tau, const CellTotals& totals,
+                           std::optional<std::size_t> baseline) {
+  CellSummary summary;
+  summary.planner = std::move(planner);
+  summary.modality = std::move(modality);
+  summary.tau = tau;
+  summary.totals = totals;
+  const std::uint64_t runs = totals.runs;
+  summary.rate = runs ? static_cast<double>(totals.successes) / static_cast<double>(runs) : 0.0;
+  summary.interval = wilson_interval(totals.successes, runs);
+  summary.baseline = baseline;
+  if (baseline) {
+    summary.versus_baseline = compare_paired(totals.versus_baseline);
+  }
+  return summary;
+}
+
 std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome) {
   std::vector<CellSummary> cells;
   for (std::size_t c = 0; c < experiment.cells().size(); ++c) {
     const Cell& cell = experiment.cells()[c];
-    CellSummary summary;
-    summary.planner = experiment.scenario().planners[cell.planner].label;
-    summary.modality = cell.modality.name();
-    summary.tau = cell.tau;
-    summary.totals = outcome.totals[c];
-    const std::uint64_t runs = summary.totals.runs;
-    summary.rate = runs ? static_cast<double>(summary.totals.successes) / static_cast<double>(runs) : 0.0;
-    summary.interval = wilson_interval(summary.totals.successes, runs);
-    summary.baseline = experiment.baseline_cell(c);
-    if (summary.baseline) {
-      summary.versus_baseline = compare_paired(summary.totals.versus_baseline);
-    }
-    cells.push_back(std::move(summary));
+    cells.push_back(summarise_cell(experiment.scenario().planners[cell.planner].label, cell.modality.name(), cell.tau,
+                                   outcome.totals[c], experiment.baseline_cell(c)));
   }
   return cells;
 }
@@ -39,14 +47,18 @@ std::string vision_source_note(const Experiment& experiment) {
   return "Vision estimates are a real CNN's outputs (" + vision->source_detail + ").";
 }
 
-std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells) {
+std::string summary_csv(std::string_view vision_source, const std::vector<CellSummary>& cells) {
   std::string text = std::string(kSummaryCsvHeader) + "\n";
   for (const CellSummary& cell : cells) {
-    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{}\n", cell.planner, cell.modality, cell.tau,
-                        cell.totals.runs, cell.totals.successes, cell.rate, cell.interval.low, cell.interval.high,
-                        experiment.vision_source());
+    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{}\n", csv_field(cell.planner), csv_field(cell.modality),
+                        cell.tau, cell.totals.runs, cell.totals.successes, cell.rate, cell.interval.low,
+                        cell.interval.high, vision_source);
   }
   return text;
+}
+
+std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells) {
+  return summary_csv(experiment.vision_source(), cells);
 }
 
 namespace {

@@ -7,7 +7,8 @@
 //! one cell's metric column back), and per-cell counts and statistics. No NaN or infinity is
 //! written (result_guard.hpp).
 //! The file is written under a temporary name and renamed into place when the sweep is complete;
-//! read_finished_results reads back what a later sweep needs to reuse it.
+//! read_finished_results reads back what a later sweep needs to reuse it, and what its summary
+//! tables are made from (cell_summaries).
 
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/scenario/experiment.hpp"
@@ -52,13 +53,19 @@ struct FinishedResults {
   std::string inputs_key;   //!< `@provenance_inputs_key`: sweep_inputs_key of its experiment
   std::uint64_t runs = 0;   //!< `@runs`: runs per cell
   std::string records;      //!< `@records`: "all" or "none"
-  std::vector<std::string> planner, modality; //!< `cells/planner`, `cells/modality`, one per cell
+  std::string vision_source; //!< `@vision_source`: "surrogate", "import" or "none"
+  std::vector<std::string> planner, planner_name, modality; //!< `cells/planner`, `planner_name`, `modality`
   std::vector<std::int32_t> tau;              //!< `cells/tau`
+  std::vector<std::int64_t> baseline;         //!< `cells/baseline`: the baseline cell with the same τ, −1 for none
   std::vector<CellTotals> totals;             //!< `cells/*` through read_cell_totals
 };
 
 //! Reads those fields of the results.h5 at `path`; InputError (naming the file and the object)
 //! when it is not a readable `hazsim-results` file of this version.
 FinishedResults read_finished_results(const std::filesystem::path& path);
+
+//! The cells' summaries as the sweep that wrote the file made them (summarise_cell on the recorded
+//! totals and baselines): the rows of its summary.csv.
+std::vector<CellSummary> cell_summaries(const FinishedResults& results);
 
 } // namespace hazsim

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hazsim {
@@ -25,13 +26,20 @@ struct CellSummary {
   PairedComparison versus_baseline;    //!< meaningful when baseline is set
 };
 
+//! One cell's statistics from its totals: its rate, the rate's Wilson interval and, with a baseline
+//! cell, the paired comparison with it. What both a sweep (summarise_cells) and a finished
+//! results.h5 (results_file.hpp, cell_summaries) derive a cell's summary with.
+CellSummary summarise_cell(std::string planner, std::string modality, int tau, const CellTotals& totals,
+                           std::optional<std::size_t> baseline);
 std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome);
 
 //! The CSV header line, without newline.
 inline constexpr const char* kSummaryCsvHeader = "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source";
 
 //! summary.csv; the last column names the vision source on every row ("surrogate", "import" or
-//! "none"), so that no copy of a cell hides that its estimates came from the surrogate.
+//! "none"), so that no copy of a cell hides that its estimates came from the surrogate. Labels are
+//! quoted as RFC 4180 says when they need it (io/csv_field.hpp).
+std::string summary_csv(std::string_view vision_source, const std::vector<CellSummary>& cells);
 std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells);
 //! summary.md: the scenario, the inputs and one table per τ with the paired comparisons.
 std::string summary_markdown(const Experiment& experiment, const std::vector<CellSummary>& cells);
