@@ -6,6 +6,7 @@
 
 #include "hazsim/planners/planner_registry.hpp"
 
+#include <initializer_list>
 #include <memory>
 
 namespace hazsim::testing {
@@ -37,6 +38,15 @@ inline void register_metered_planner(PlannerRegistry& registry, const std::strin
                {{"calls", "next_vertex calls"},
                 {"draws", "the sum of its uniform draws"},
                 {"steps_told", "arcs walked, as end_mission was told"}});
+}
+
+//! The built-in planners and the metered one under each of `names`.
+inline PlannerRegistry builtins_and_metered(std::initializer_list<const char*> names = {"metered"}) {
+  PlannerRegistry registry = PlannerRegistry::with_builtins();
+  for (const char* name : names) {
+    register_metered_planner(registry, name);
+  }
+  return registry;
 }
 
 //! A [[planners]] table of the metered planner.

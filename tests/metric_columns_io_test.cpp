@@ -31,11 +31,7 @@ namespace fs = std::filesystem;
 class MetricColumns : public ::testing::Test {
 protected:
   SmallInputs inputs;
-  PlannerRegistry registry = [] {
-    PlannerRegistry made = PlannerRegistry::with_builtins();
-    testing::register_metered_planner(made);
-    return made;
-  }();
+  PlannerRegistry registry = testing::builtins_and_metered();
 
   std::unique_ptr<LoadedExperiment> load(const std::string& planners, std::uint64_t runs = 100) {
     return load_experiment(inputs.write_scenario(inputs.scenario_text(planners)), inputs.files, registry, runs);
