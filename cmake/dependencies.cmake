@@ -7,6 +7,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# SQLite's C API: `hazsim export --format sqlite` (results/export_sqlite.hpp).
+find_package(SQLite3 REQUIRED)
 # Boost (header-only): Boost.Math's Brent minimiser for the surrogate CNN's temperature and the
 # exact binomial tail of McNemar's test.
 find_package(Boost 1.74 REQUIRED)

@@ -45,7 +45,7 @@ target_include_directories(libhazsim SYSTEM PUBLIC "$<BUILD_INTERFACE:${HDF5_C_I
 target_link_libraries(libhazsim
   PUBLIC $<BUILD_INTERFACE:Eigen3::Eigen> "$<BUILD_INTERFACE:${HDF5_C_LIBRARIES}>"
   PRIVATE hazsim_warnings fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus
-          OpenSSL::Crypto Boost::headers Random123::Random123 libsvm::libsvm liblinear::liblinear Threads::Threads
+          OpenSSL::Crypto SQLite::SQLite3 Boost::headers Random123::Random123 libsvm::libsvm liblinear::liblinear Threads::Threads
           ${CMAKE_DL_LIBS})
 if(HAZSIM_OPENMP)
   target_link_libraries(libhazsim PUBLIC $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)

@@ -8,9 +8,10 @@ set(HAZSIM_PYTHON "/usr/bin/python3" CACHE FILEPATH
 
 file(GLOB HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} test_support.cpp)
-# libsvm: the SVM tests compare hazsim's models with libsvm evaluating its kernels itself.
+# libsvm: the SVM tests compare hazsim's models with libsvm evaluating its kernels itself. SQLite:
+# the export tests read the databases back.
 target_link_libraries(hazsim_tests PRIVATE libhazsim hazsim_warnings GTest::gtest_main GTest::gmock
-                      fmt::fmt nlohmann_json::nlohmann_json libsvm::libsvm)
+                      fmt::fmt nlohmann_json::nlohmann_json libsvm::libsvm SQLite::SQLite3)
 target_compile_definitions(hazsim_tests PRIVATE
   HAZSIM_CLI="$<TARGET_FILE:hazsim_cli>"
   HAZSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

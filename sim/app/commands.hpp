@@ -25,6 +25,8 @@ void add_study_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 //! `hazsim claims`: the paper's planning claims on sweeps and studies ("Reproducing the paper").
 void add_claims_command(CLI::App& app);
+//! `hazsim export`: a finished sweep's records and summary as CSV files or an SQLite database.
+void add_export_command(CLI::App& app);
 //! `hazsim planners`: the registered planners and their declared parameters.
 void add_planners_command(CLI::App& app);
 //! `hazsim bench replan`: full against incremental search on replans recorded from missions.
