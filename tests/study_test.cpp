@@ -117,6 +117,27 @@ TEST_F(StudyTest, ADecisionPointIsOnTheBaselinesRouteWithAWayRoundIt) {
   }
 }
 
+TEST_F(StudyTest, AFamilysBaseMayExtendAnotherScenario) {
+  (void)base();
+  // The base of the family lives elsewhere and extends base.toml, adding a planner.
+  testing::write_text(inputs.dir / "more" / "extended.toml",
+                      "extends = \"../base.toml\"\n\n[[add_planners]]\nname = \"hindsight\"\nmodalities = [\"oracle\"]\n");
+  const std::string text = "name = \"tiny\"\nbase = \"more/extended.toml\"\ncount = 2\nruns = 30\n\n[generator]\n"
+                           "kind = \"random-segments\"\nseed = 3\n";
+  const FamilySpec f = parse_family(text, inputs.write_scenario(text, "family.toml"));
+  const std::vector<StudyMember> members = write_study_scenarios(f, registry, inputs.files, inputs.dir / "study");
+  ASSERT_EQ(members.size(), 2u);
+  for (const StudyMember& member : members) {
+    const std::string written = read_text(member.scenario_file);
+    EXPECT_THAT(written, ::testing::Not(HasSubstr("extends"))); // the merged keys, anchored: it stands alone
+    const Scenario scenario = load_scenario(member.scenario_file, registry);
+    ASSERT_EQ(scenario.planners.size(), 3u);
+    EXPECT_EQ(scenario.planners[2].label, "hindsight");
+    EXPECT_EQ(scenario.runs, 30u);
+    EXPECT_EQ(scenario.graph.vertex_count(), 5u);
+  }
+}
+
 TEST_F(StudyTest, GeneratedScenariosAreValidScenarioFiles) {
   const FamilySpec f = family("kind = \"random-blobs\"\nseed = 2\nblobs = 2\nradius = 1\nhazard_probability = 1");
   const Scenario base_scenario = load_scenario(f.base, registry);

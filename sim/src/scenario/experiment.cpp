@@ -60,11 +60,11 @@ void Experiment::resolve_pools() {
       const std::string place = fmt::format("line {} (segments[{}].scenes[{}])", segment.scene_lines[k], s, k);
       const auto found = scene_index.find(segment.scenes[k]);
       if (found == scene_index.end()) {
-        throw InputError(scenario_.file.string(), place, "the dataset has no scene '" + segment.scenes[k] + "'");
+        throw InputError(segment.file, place, "the dataset has no scene '" + segment.scenes[k] + "'");
       }
       const Scene& scene = dataset.scenes()[found->second];
       if (scene.split != Split::test) {
-        throw InputError(scenario_.file.string(), place,
+        throw InputError(segment.file, place,
                          fmt::format("scene '{}' is in the {} split; hazard pools draw test-set images only (the "
                                      "perception models were fitted on train and val)",
                                      segment.scenes[k], split_name(scene.split)));
@@ -73,7 +73,7 @@ void Experiment::resolve_pools() {
       pool.insert(pool.end(), images.begin(), images.end());
     }
     if (pool.empty()) { // a scene without images cannot come from a dataset file, but be sure
-      throw InputError(scenario_.file.string(), fmt::format("line {} (segments[{}])", segment.line, s),
+      throw InputError(segment.file, fmt::format("line {} (segments[{}])", segment.line, s),
                        "segment '" + segment.name + "' has no image to draw: its scenes hold no test image");
     }
     std::sort(pool.begin(), pool.end());
@@ -120,12 +120,12 @@ void Experiment::check_modalities() const {
       const Modality& modality = planner.modalities[m];
       const std::string place = fmt::format("line {} (planners[{}].modalities[{}])", planner.modality_lines[m], p, m);
       if (modality.uses_vision() && without_vision) {
-        throw InputError(scenario_.file.string(), place,
+        throw InputError(planner.file, place,
                          fmt::format("{} needs a vision estimate of every pool image, but {} has none in {}",
                                      modality.name(), describe(*without_vision), inputs_.vision_file));
       }
       if (modality.uses_language() && model.word_count(fewest) == 0) {
-        throw InputError(scenario_.file.string(), place,
+        throw InputError(planner.file, place,
                          fmt::format("{} needs words a human can say about every pool image, but {} has no usable "
                                      "single word (none of its keywords is a single word with a prediction in {})",
                                      modality.name(), describe(fewest), inputs_.language_file));
@@ -134,19 +134,19 @@ void Experiment::check_modalities() const {
         const std::string mismatch =
             inputs_.tempering->mismatch(*inputs_.vision, *inputs_.language, scenario_.fusion.likelihood_floor);
         if (!mismatch.empty()) {
-          throw InputError(scenario_.file.string(), place,
+          throw InputError(planner.file, place,
                            fmt::format("{} needs exponents fitted on the caches in use, but {} {} (run `hazsim "
                                        "perceive tempering`)",
                                        modality.name(), inputs_.tempering_file, mismatch));
         }
         if (modality.words > inputs_.tempering->max_words()) {
-          throw InputError(scenario_.file.string(), place,
+          throw InputError(planner.file, place,
                            fmt::format("{}: {} holds exponents for 1..{} words only (refit with a larger --max-words)",
                                        modality.name(), inputs_.tempering_file, inputs_.tempering->max_words()));
         }
       }
       if (modality.uses_language() && static_cast<std::uint32_t>(modality.words) > model.word_count(fewest)) {
-        throw InputError(scenario_.file.string(), place,
+        throw InputError(planner.file, place,
                          fmt::format("k = {} is outside 1..{}: a human can say only {} single words about {}",
                                      modality.words, model.word_count(fewest), model.word_count(fewest),
                                      describe(fewest)));

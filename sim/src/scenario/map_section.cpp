@@ -55,17 +55,22 @@ template <class Read> std::size_t for_each_entry(TomlTableReader& map, std::stri
 
 Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source) {
   MapReference reference;
-  reference.scenario_file = map.file();
   const toml::node& file = map.require("file");
+  reference.scenario_file = map.file_of(file);
+  reference.edges_scenario_file = reference.scenario_file;
   reference.file = map.text(file, "file");
   reference.file_place = map.place(toml_line(file), "file");
   if (const toml::node* edges = map.get("edges")) {
     reference.edges = map.text(*edges, "edges");
+    reference.edges_scenario_file = map.file_of(*edges);
     reference.edges_place = map.place(toml_line(*edges), "edges");
   }
   ResolvedMap base = resolve(reference);
   source = std::move(base.source);
-  GraphBuilder builder(map.file(), base.graph);
+  // The additions' messages name the file of [[map.vertices]] (else [[map.links]]): with `extends`
+  // the two lists may come from different files, and the builder names one.
+  const toml::node* additions = map.table().get("vertices") ? map.table().get("vertices") : map.table().get("links");
+  GraphBuilder builder(additions ? map.file_of(*additions) : map.file(), base.graph);
   const std::size_t added_vertices = for_each_entry(map, "vertices", [&](TomlTableReader& entry) {
     builder.add_vertex(vertex_from_table(entry), entry.place(entry.table_line(), ""));
   });

@@ -61,6 +61,7 @@ PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registr
     reader.fail(name, "name", fmt::format("unknown planner '{}' (known: {}){}", spec.name, fmt::join(known, ", "),
                                           did_you_mean(spec.name, known)));
   }
+  spec.file = reader.file();
   spec.label = reader.text_or("label", spec.name);
   spec.metrics = registry.info(spec.name).metrics;
   spec.modalities = read_modalities(reader, spec.modality_lines);

@@ -122,7 +122,7 @@ void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Sc
   TomlTableReader map(reader.subtable(reader.require("map"), "map"), "map", reader.file());
   Graph graph = scenario_sections::read_map(map, resolve, scenario.map_source);
   if (const toml::node* exits = reader.get("exits")) {
-    GraphBuilder builder(reader.file(), graph);
+    GraphBuilder builder(reader.file_of(*exits), graph);
     builder.replace_exits(read_vertex_ids(reader, *exits, "exits"), reader.place(toml_line(*exits), "exits"));
     graph = std::move(builder).build();
   }
@@ -135,7 +135,7 @@ void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Sc
   }
   const toml::node& start = reader.require("start");
   scenario.starts = find_vertices(reader, scenario.graph, start, "start", read_vertex_ids(reader, start, "start"));
-  require_reachable_exit(scenario.graph, scenario.starts, reader.file(), reader.place(toml_line(start), "start"));
+  require_reachable_exit(scenario.graph, scenario.starts, reader.file_of(start), reader.place(toml_line(start), "start"));
   scenario.step_cap = static_cast<std::uint64_t>(
       reader.integer_or("step_cap", 4 * static_cast<std::int64_t>(scenario.graph.vertex_count()), 1,
                         std::numeric_limits<std::uint32_t>::max()));
@@ -158,14 +158,12 @@ void read_fusion(TomlTableReader& root, Scenario& scenario) {
 
 } // namespace
 
-Scenario parse_scenario(const std::string& text, const fs::path& file, const PlannerRegistry& registry,
-                        const MapResolver& resolve_map) {
-  const toml::table root = parse_toml(text, file);
+Scenario parse_scenario(const ScenarioSource& source, const PlannerRegistry& registry, const MapResolver& resolve_map) {
   Scenario scenario;
-  scenario.file = file;
-  scenario.text = text;
-  TomlTableReader reader(root, "", file);
-  scenario.name = reader.text_or("name", file.stem().string());
+  scenario.file = source.file;
+  scenario.text = source.text;
+  TomlTableReader reader(source.table, "", source.file);
+  scenario.name = reader.text_or("name", source.file.stem().string());
   scenario.description = reader.text_or("description", "");
   read_run_settings(reader, scenario);
   read_map_and_places(reader, resolve_map, scenario);
@@ -174,6 +172,11 @@ Scenario parse_scenario(const std::string& text, const fs::path& file, const Pla
   read_fusion(reader, scenario);
   reader.finish();
   return scenario;
+}
+
+Scenario parse_scenario(const std::string& text, const fs::path& file, const PlannerRegistry& registry,
+                        const MapResolver& resolve_map) {
+  return parse_scenario(scenario_source(text, file), registry, resolve_map);
 }
 
 std::string_view length_unit(const Scenario& scenario) { return scenario.graph.lengths_are_arcs() ? "arcs" : "m"; }

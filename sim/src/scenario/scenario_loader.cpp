@@ -3,7 +3,6 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/io/file_io.hpp"
 #include "hazsim/map/map_io.hpp"
 
 #include <fmt/format.h>
@@ -13,27 +12,29 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// "@data/…" is relative to the data directory; anything else to the scenario's directory.
-fs::path resolve_path(const std::string& path, const MapReference& reference, const std::string& place) {
+// "@data/…" is relative to the data directory; anything else to the directory of the scenario
+// file that names it.
+fs::path resolve_path(const std::string& path, const fs::path& scenario_file, const std::string& place) {
   constexpr std::string_view data_prefix = "@data/";
   if (path.starts_with(data_prefix)) {
     const auto root = paths::locate_data();
     if (!root) {
-      throw InputError(reference.scenario_file.string(), place,
+      throw InputError(scenario_file.string(), place,
                        "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)");
     }
     return root->directory / path.substr(data_prefix.size());
   }
   const fs::path given(path);
-  return given.is_absolute() ? given : reference.scenario_file.parent_path() / given;
+  return given.is_absolute() ? given : scenario_file.parent_path() / given;
 }
 
 } // namespace
 
 ResolvedMap read_referenced_map(const MapReference& reference) {
-  const fs::path map_file = resolve_path(reference.file, reference, reference.file_place);
-  const fs::path edges_file =
-      reference.edges.empty() ? fs::path() : resolve_path(reference.edges, reference, reference.edges_place);
+  const fs::path map_file = resolve_path(reference.file, reference.scenario_file, reference.file_place);
+  const fs::path edges_file = reference.edges.empty() ? fs::path()
+                                                      : resolve_path(reference.edges, reference.edges_scenario_file,
+                                                                     reference.edges_place);
   ResolvedMap resolved{read_map(map_file, edges_file), ""};
   resolved.source = fmt::format("{} (sha256 {})", map_file.string(), sha256_file(map_file));
   if (map_form(map_file) == MapForm::authors) {
@@ -44,7 +45,7 @@ ResolvedMap read_referenced_map(const MapReference& reference) {
 }
 
 Scenario load_scenario(const fs::path& file, const PlannerRegistry& registry) {
-  return parse_scenario(read_file(file), file, registry, read_referenced_map);
+  return parse_scenario(read_scenario_source(file), registry, read_referenced_map);
 }
 
 } // namespace hazsim

@@ -17,6 +17,7 @@ namespace {
 SegmentSpec read_segment(TomlTableReader& reader, const Graph& graph, bool& takes_remaining) {
   SegmentSpec segment;
   segment.line = reader.table_line();
+  segment.file = reader.file();
   segment.name = reader.text(reader.require("name"), "name");
   const toml::node& vertices = reader.require("vertices");
   takes_remaining = vertices.is_string() && vertices.as_string()->get() == "remaining";
@@ -52,7 +53,7 @@ std::vector<std::uint32_t> assign_segments(std::vector<SegmentSpec>& segments, s
   for (std::uint32_t s = 0; s < segments.size(); ++s) {
     for (VertexIndex v : segments[s].vertices) {
       if (segment_of[v] != none) {
-        throw InputError(file, fmt::format("line {} (segments[{}].vertices)", segments[s].vertices_line, s),
+        throw InputError(segments[s].file, fmt::format("line {} (segments[{}].vertices)", segments[s].vertices_line, s),
                          fmt::format("vertex '{}' is already in segment '{}'", graph.vertex(v).id,
                                      segments[segment_of[v]].name));
       }

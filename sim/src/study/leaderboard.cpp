@@ -6,6 +6,7 @@
 #include "hazsim/core/stats.hpp"
 #include "hazsim/engine/decision_timing.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/scenario/scenario_source.hpp"
 #include "hazsim/study/generated_scenario.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
 
@@ -52,7 +53,7 @@ std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const 
                   "# leaderboard's. Rewritten by every run of the leaderboard: edit those files, not this one.\n",
                   spec.file.filename().string(), set.scenario.string());
   write_file_atomically(member.scenario_file,
-                        scenario_text_with_overrides(read_file(set.scenario), set.scenario,
+                        scenario_text_with_overrides(read_scenario_source(set.scenario).text, set.scenario,
                                                      scenario_overrides(spec, runs), header));
   return {member};
 }

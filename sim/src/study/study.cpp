@@ -30,8 +30,8 @@ bool resumable(const fs::path& directory, const Experiment& experiment) {
 
 std::vector<StudyMember> write_study_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
                                                const ExperimentFiles& files, const fs::path& directory) {
-  const std::string base_text = read_file(family.base);
   const Scenario base = load_scenario(family.base, registry);
+  const std::string& base_text = base.text; // with `extends` resolved: the generated files extend nothing
   const ResolvedGenerator generator = resolve_generator(family, Dataset::load(paths::dataset_file(files.dataset)));
   const fs::path scenarios = directory / "scenarios";
   fs::remove_all(scenarios); // no file of an earlier, larger count survives

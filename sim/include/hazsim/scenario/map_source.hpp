@@ -14,8 +14,9 @@ namespace hazsim {
 
 //! The `file` and `edges` keys of `[map]`, as written, with their places for messages.
 struct MapReference {
-  std::filesystem::path scenario_file;
-  std::string file;        //!< "@data/…", relative to the scenario's directory, or absolute
+  std::filesystem::path scenario_file; //!< the scenario file that gives `file` (with `extends`, maybe a base)
+  std::filesystem::path edges_scenario_file; //!< the one that gives `edges`
+  std::string file;        //!< "@data/…", relative to the directory of scenario_file, or absolute
   std::string edges;       //!< the authors' edge file; empty when not given
   std::string file_place;  //!< "line N (map.file)"
   std::string edges_place; //!< "line N (map.edges)"; empty when not given

@@ -17,6 +17,7 @@
 #include "hazsim/planners/planner_metrics.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/map_source.hpp"
+#include "hazsim/scenario/scenario_source.hpp"
 
 #include <array>
 #include <cstdint>
@@ -57,6 +58,7 @@ struct SegmentSpec {
   std::vector<VertexIndex> vertices;
   std::vector<std::string> scenes; //!< "movie/scene" ids
   std::vector<int> scene_lines;
+  std::string file;      //!< the file the table was written in (with `extends`, maybe a base file)
   int line = 0;          //!< of the [[segments]] table
   int vertices_line = 0; //!< of its `vertices` key
 };
@@ -70,12 +72,15 @@ struct PlannerSpec {
   std::vector<MetricSpec> metrics;
   std::vector<Modality> modalities;
   std::vector<int> modality_lines;
+  std::string file; //!< the file the table was written in (with `extends`, maybe a base file)
   int line = 0;
 };
 
 struct Scenario {
   std::filesystem::path file;
-  std::string text;        //!< the file's content, recorded in the results
+  //! What the results record of the scenario: the file's content, or for a file that `extends`
+  //! another the merged scenario (ScenarioSource::text, scenario_source.hpp).
+  std::string text;
   std::string name;
   std::string description;
   std::uint64_t seed = 0;
@@ -107,10 +112,13 @@ struct Scenario {
 //! observes everything reachable.
 inline constexpr std::uint32_t kMaxSensingRange = 1'000'000;
 
-//! Reads and checks a scenario from its text; `file` names it in messages. Planner names and
-//! parameters are checked against `registry` (and completed with their defaults); the base map is
-//! read by `resolve_map` (scenario_loader.hpp's read_referenced_map reads it from disk), so this
-//! function itself does no I/O. load_scenario (scenario_loader.hpp) reads a file.
+//! Reads and checks a scenario from its merged table (scenario_source.hpp); every problem names the
+//! file and line its node was written at. Planner names and parameters are checked against
+//! `registry` (and completed with their defaults); the base map is read by `resolve_map`
+//! (scenario_loader.hpp's read_referenced_map reads it from disk), so this function does no I/O.
+//! load_scenario (scenario_loader.hpp) reads a file.
+Scenario parse_scenario(const ScenarioSource& source, const PlannerRegistry& registry, const MapResolver& resolve_map);
+//! The same from the text of `file` (which names it in messages); reads files only for `extends`.
 Scenario parse_scenario(const std::string& text, const std::filesystem::path& file, const PlannerRegistry& registry,
                         const MapResolver& resolve_map);
 

@@ -17,11 +17,12 @@ namespace hazsim {
 std::string scenario_number(std::uint32_t index, std::uint32_t count);
 
 //! The TOML text of scenario `index` of `family`, variant `variant` (null: base). `base_text` is
-//! the base scenario's file content; `base` the scenario it parses to (for vertex ids).
+//! the base scenario's text (Scenario::text: its `extends` resolved); `base` the scenario it parses
+//! to (for vertex ids).
 std::string generated_scenario_text(const FamilySpec& family, const std::string& base_text, const Scenario& base,
                                     const GeneratedHazards& hazards, std::uint32_t index, const VariantSpec* variant);
 
-//! The text of the scenario file `base_file` (content `base_text`) with the top-level keys of
+//! The text of the scenario file `base_file` (`base_text`: ScenarioSource::text) with the top-level keys of
 //! `overrides` set and its relative map paths made absolute, so that it may be written anywhere;
 //! `header` (comment lines) goes first.
 std::string scenario_text_with_overrides(const std::string& base_text, const std::filesystem::path& base_file,
