@@ -44,6 +44,23 @@ TEST(CliData, InfoJsonHasThePublishedCounts) {
   EXPECT_EQ(stats["tied_images"], 138);
 }
 
+TEST(CliData, ScenesListsTheTestScenesWithTheirDanger) {
+  const std::string dataset = testing::real_dataset_file().string();
+  const ProcessResult text = run_hazsim({"data", "scenes", "--dataset", dataset});
+  ASSERT_EQ(text.exit_status, 0) << text.standard_error;
+  EXPECT_THAT(text.standard_output, StartsWith("test scenes of dataset " + dataset + ": 8 scenes, 101 images\n"));
+  EXPECT_THAT(text.standard_output, HasSubstr("mean level  mode   D=1   D=2   D=3   D=4   D=5\n"));
+  const ProcessResult csv = run_hazsim({"data", "scenes", "--dataset", dataset, "--csv"});
+  ASSERT_EQ(csv.exit_status, 0) << csv.standard_error;
+  EXPECT_THAT(csv.standard_output, StartsWith("scene,images,mean_level,mode,level_1,level_2,level_3,level_4,level_5\n"));
+  EXPECT_EQ(testing::line_count(csv.standard_output), 1 + 8);
+  // iros22.toml's intact interior: its 12 images all have ground truth 1.
+  EXPECT_THAT(csv.standard_output, ::testing::ContainsRegex("\nTitanic/FancyInterior_59,12,[0-9.e-]+,1,12,0,0,0,0\n"));
+  const ProcessResult train = run_hazsim({"data", "scenes", "--dataset", dataset, "--split", "train", "--csv"});
+  EXPECT_EQ(testing::line_count(train.standard_output), 1 + 56);
+  expect_one_line_error(run_hazsim({"data", "scenes", "--dataset", dataset, "--split", "holdout"}), "--split");
+}
+
 TEST(CliData, ATypoOfASubcommandOrAnOptionNamesTheNearestOne) {
   expect_one_line_error(run_hazsim({"swep", "x.toml"}), "; did you mean 'sweep' (not 'swep')?");
   expect_one_line_error(run_hazsim({"data", "scens"}), "did you mean 'scenes' (not 'scens')?");

@@ -7,6 +7,7 @@
 #include "hazsim/data/dataset_stats.hpp"
 #include "hazsim/data/embedding_import.hpp"
 #include "hazsim/data/embeddings.hpp"
+#include "hazsim/data/scene_summary.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 
@@ -142,6 +143,37 @@ void add_info(CLI::App& data) {
   });
 }
 
+struct ScenesOptions {
+  std::string dataset;
+  std::string split = "test";
+  bool csv = false;
+};
+
+void add_scenes(CLI::App& data) {
+  auto options = std::make_shared<ScenesOptions>();
+  auto* command = data.add_subcommand("scenes", "List the scenes of a split (default: test, what hazard segments "
+                                                "draw from) with their images and danger");
+  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
+  command->add_option("--split", options->split, "train, val or test")->check(CLI::IsMember({"train", "val", "test"}));
+  command->add_flag("--csv", options->csv, "print CSV: scene,images,mean_level,mode,level_1..level_5");
+  command->footer("mean level: the mean over a scene's images of the vote PMF's mean level; mode: the most common "
+                  "ground truth D̃; D=1 … D=5: images per D̃.");
+  command->callback([options] {
+    const std::filesystem::path file = paths::dataset_file(options->dataset);
+    const std::vector<SceneSummary> scenes = scene_summaries(Dataset::load(file), *parse_split(options->split));
+    if (options->csv) {
+      fmt::print("{}", scene_summaries_csv(scenes));
+      return;
+    }
+    std::size_t images = 0;
+    for (const SceneSummary& scene : scenes) {
+      images += scene.images;
+    }
+    fmt::print("{} scenes of dataset {}: {} scenes, {} images\n{}", options->split, file.string(), scenes.size(), images,
+               scene_summaries_text(scenes));
+  });
+}
+
 } // namespace
 
 void add_data_command(CLI::App& app) {
@@ -152,6 +184,7 @@ void add_data_command(CLI::App& app) {
   add_embeddings(*data);
   add_prepare(*data);
   add_info(*data);
+  add_scenes(*data);
 }
 
 } // namespace hazsim::cli

@@ -1,6 +1,7 @@
 #include "hazsim/study/scenario_generator.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/data/scene_summary.hpp"
 
 #include "generators.hpp"
 
@@ -15,23 +16,9 @@ namespace {
 
 // The mean true danger Σ d·p(d) of a scene's test images, for the default intact scene.
 std::map<std::string, double> test_scene_mean_danger(const Dataset& dataset) {
-  std::map<std::string, std::pair<double, std::size_t>> sums;
-  for (const Image& image : dataset.images()) {
-    if (image.split != Split::test) {
-      continue;
-    }
-    const DangerPmf pmf = pmf_from_votes(image.votes);
-    double mean = 0;
-    for (int d = 1; d <= kDangerLevels; ++d) {
-      mean += d * pmf[static_cast<std::size_t>(d - 1)];
-    }
-    auto& [sum, count] = sums[dataset.scenes()[image.scene_index].id()];
-    sum += mean;
-    ++count;
-  }
   std::map<std::string, double> means;
-  for (const auto& [scene, sum_count] : sums) {
-    means[scene] = sum_count.first / static_cast<double>(sum_count.second);
+  for (const SceneSummary& scene : scene_summaries(dataset, Split::test)) {
+    means[scene.id] = scene.mean_level;
   }
   return means;
 }
