@@ -140,9 +140,9 @@ class PythonModule(unittest.TestCase):
         records = two.records()
         checking = records[records.planner == "test-checking"]
         self.assertEqual(len(checking), 2 * 4 * RUNS)
-        self.assertTrue((checking.problems == 0).all())          # every query looked as documented
-        self.assertTrue((checking.calls == checking.replans).all())  # one call per replan, reported per run
-        self.assertTrue(records[records.planner != "test-checking"].calls.isna().all())
+        self.assertTrue((checking.metric_problems == 0).all())  # every query looked as documented
+        self.assertTrue((checking.metric_calls == checking.replans).all())  # one call per replan, per run
+        self.assertTrue(records[records.planner != "test-checking"].metric_calls.isna().all())
 
     def test_a_python_shortest_path_gives_the_built_in_records(self):
         scenario = self.load([{"name": "shortest-path", "modalities": ["no-sensor", "vision"]},

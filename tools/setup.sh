@@ -18,13 +18,13 @@ HAZSIM="$BUILD/hazsim"
 # Where the upstream repositories live (a mirror can be given, e.g. file:///srv/mirrors).
 UPSTREAM=${HAZSIM_UPSTREAM_BASE:-https://github.com}
 
-# Build tools, libraries and the Python used by analysis/ — all from Debian.
+# Build tools, libraries, and the Python that analysis/ and the Python module (python/) use — all from Debian.
 PACKAGES=(
   g++ cmake make git ca-certificates pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   librandom123-dev libtomlplusplus-dev libboost-dev nlohmann-json3-dev libsvm-dev liblinear-dev libssl-dev
   libsqlite3-dev
-  python3 python3-h5py python3-matplotlib python3-pil python3-numpy python3-pandas pybind11-dev python3-pybind11
+  python3 python3-h5py python3-matplotlib python3-pil python3-numpy python3-pandas python3-dev pybind11-dev python3-pybind11
 )
 
 # Only for `make test-sanitize` and `make fuzz`: clang's sanitizer runtimes and libFuzzer, and LLVM's

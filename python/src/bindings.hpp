@@ -12,7 +12,8 @@ void bind_errors(py::module_& module);    // errors.cpp: hazsim's exceptions as 
 void bind_views(py::module_& module);     // views.cpp: Graph, MissionStart, Query, RandomStream
 void bind_planners(py::module_& module);  // planners.cpp: register_planner, make_planner, plug-ins
 void bind_scenarios(py::module_& module); // scenarios.cpp: Scenario, load_scenario, replay
-void bind_sweeps(py::module_& module);    // sweeps.cpp: sweep, study, reading results
+void bind_sweeps(py::module_& module);    // sweeps.cpp: sweep, study
+void bind_results(py::module_& module);   // results.cpp: a results.h5 read as columns
 void bind_env(py::module_& module);       // env.cpp: Env, a mission stepped by hand
 
 } // namespace hazsim::python

@@ -16,5 +16,6 @@ PYBIND11_MODULE(_hazsim, module) {
   python::bind_planners(module);
   python::bind_scenarios(module);
   python::bind_sweeps(module);
+  python::bind_results(module);
   python::bind_env(module);
 }

@@ -11,6 +11,7 @@
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/results/mission_trace_json.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
+#include "hazsim/scenario/scenario_source.hpp"
 #include "hazsim/study/generated_scenario.hpp"
 
 #include <pybind11/stl.h>
@@ -94,14 +95,18 @@ toml::table override_table(const py::dict& overrides) { return toml_table(overri
 std::string key_list(const py::dict& overrides) {
   std::string keys;
   for (const auto& [name, value] : overrides) {
-    keys += (keys.empty() ? "" : ", ") + py::str(name).cast<std::string>();
+    if (!keys.empty()) {
+      keys += ", ";
+    }
+    keys += py::str(name).cast<std::string>(); // (not a + b: GCC 12 warns falsely of an overflow there)
   }
   return keys;
 }
 
 // The scenario text with the overrides applied (the file's own text without any).
+// With `extends`, the merged scenario, which reads the same beside the file (scenario_source.hpp).
 std::string scenario_text(const std::filesystem::path& file, const py::dict& overrides) {
-  const std::string text = read_file(file);
+  const std::string text = read_scenario_source(file).text;
   if (overrides.empty()) {
     return text;
   }
@@ -114,14 +119,14 @@ std::shared_ptr<ScenarioHandle> load(const std::filesystem::path& file, const py
   auto handle = std::make_shared<ScenarioHandle>();
   handle->file = file;
   handle->files = experiment_files(files);
-  const std::string text = scenario_text(file, overrides);
   Scenario scenario = [&] {
+    if (overrides.empty()) { // the file as the CLI reads it, its `extends` chain included
+      return load_scenario(file, planner_registry());
+    }
+    const std::string text = scenario_text(file, overrides);
     try {
       return parse_scenario(text, file, planner_registry(), read_referenced_map);
     } catch (const InputError& error) {
-      if (overrides.empty()) {
-        throw;
-      }
       // The lines are those of the text with the overrides applied, which the caller can print.
       throw InputError(fmt::format("{} (lines of the scenario with the overrides {}: hazsim.scenario_text(path, "
                                    "**overrides))",
