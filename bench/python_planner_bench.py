@@ -9,24 +9,13 @@ difference: what the interpreter and the GIL cost per call. One run each: a meas
 
 import argparse
 import time
-from collections import deque
 
 import hazsim
 
 
 class HopsShortestPath(hazsim.Planner):
     def begin_mission(self, start):
-        graph = start.graph
-        self.hops = [None] * graph.vertex_count
-        queue = deque(start.exits)
-        for exit_vertex in start.exits:
-            self.hops[exit_vertex] = 0
-        while queue:
-            v = queue.popleft()
-            for u in graph.in_neighbours(v):
-                if self.hops[u] is None:
-                    self.hops[u] = self.hops[v] + 1
-                    queue.append(u)
+        self.hops = start.graph.hops_to_exits(start.exits)  # arcs to the nearest exit, None if none
 
     def next_vertex(self, query):
         reachable = [w for w in query.graph.out_neighbours(query.current) if self.hops[w] is not None]

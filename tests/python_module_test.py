@@ -22,21 +22,26 @@ IROS22 = os.path.join(ROOT, "scenarios", "iros22.toml")
 RUNS = 30
 
 
+def python_hops(graph, exits):
+    """Arcs from every vertex to the nearest exit, breadth-first backwards, in Python."""
+    hops = [None] * graph.vertex_count
+    queue = deque(exits)
+    for exit_vertex in exits:
+        hops[exit_vertex] = 0
+    while queue:
+        v = queue.popleft()
+        for u in graph.in_neighbours(v):
+            if hops[u] is None:
+                hops[u] = hops[v] + 1
+                queue.append(u)
+    return hops
+
+
 class HopsShortestPath(hazsim.Planner):
     """The built-in shortest-path (metric "hops") in Python."""
 
     def begin_mission(self, start):
-        graph = start.graph
-        self.hops = [None] * graph.vertex_count
-        queue = deque(start.exits)
-        for exit_vertex in start.exits:
-            self.hops[exit_vertex] = 0
-        while queue:
-            v = queue.popleft()
-            for u in graph.in_neighbours(v):
-                if self.hops[u] is None:
-                    self.hops[u] = self.hops[v] + 1
-                    queue.append(u)
+        self.hops = python_hops(start.graph, start.exits)
 
     def next_vertex(self, query):
         reachable = [w for w in query.graph.out_neighbours(query.current) if self.hops[w] is not None]
@@ -155,6 +160,15 @@ class PythonModule(unittest.TestCase):
         self.assertEqual(len(built_in), 2 * 4 * RUNS)
         self.assertTrue(built_in.equals(in_python))
         self.assertGreater(built_in.success.sum(), 0)  # not a comparison of nothing
+
+    def test_the_graphs_hops_to_exits_is_the_breadth_first_search(self):
+        graph = self.load([{"name": "shortest-path", "modalities": ["no-sensor"]}]).graph
+        self.assertEqual(graph.hops_to_exits(), python_hops(graph, graph.exits))
+        one_exit = graph.hops_to_exits([graph.exits[0]])
+        self.assertEqual(one_exit, python_hops(graph, [graph.exits[0]]))
+        self.assertNotEqual(one_exit, graph.hops_to_exits())
+        with self.assertRaises(IndexError):
+            graph.hops_to_exits([graph.vertex_count])
 
     def test_results_read_back_as_the_summary_and_records_say(self):
         scenario = self.load([{"name": "shortest-path", "modalities": ["no-sensor"]},

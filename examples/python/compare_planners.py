@@ -11,7 +11,6 @@ The figure and the per-cell table go to DIR (default results/python-example/).
 """
 
 import argparse
-from collections import deque
 from pathlib import Path
 
 import matplotlib
@@ -31,17 +30,7 @@ class SafestStep(hazsim.Planner):
         self.closer_only = closer_only
 
     def begin_mission(self, start):
-        graph = start.graph
-        self.hops = [None] * graph.vertex_count
-        queue = deque(start.exits)
-        for exit_vertex in start.exits:
-            self.hops[exit_vertex] = 0
-        while queue:  # arcs to the nearest exit, breadth-first backwards
-            v = queue.popleft()
-            for u in graph.in_neighbours(v):
-                if self.hops[u] is None:
-                    self.hops[u] = self.hops[v] + 1
-                    queue.append(u)
+        self.hops = start.graph.hops_to_exits(start.exits)  # arcs to the nearest exit, None if none
 
     def next_vertex(self, query):
         here = self.hops[query.current]

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -25,24 +26,33 @@ template <class T> py::array_t<T> frozen(py::array_t<T> array) {
   return array;
 }
 
-// The lease and owner every view carries.
-struct ViewBase {
+// A view of a `Target` hazsim owns, with the lease that says it is still there and the owner that
+// keeps it alive (a Scenario, an Env), or None.
+template <class Target> struct ViewOf {
+  Target* target = nullptr;
   std::shared_ptr<const Lease> lease;
-  py::object owner; // keeps what the view points into alive (a Scenario, an Env), or None
+  py::object owner;
   void check() const {
     if (lease) {
       lease->check();
     }
   }
+  Target& get() const {
+    check();
+    return *target;
+  }
 };
 
-struct GraphView : ViewBase {
-  const Graph* graph = nullptr;
+template <class View, class Target>
+py::object make_view(Target& target, std::shared_ptr<const Lease> lease, py::object owner) {
+  View view;
+  view.target = &target;
+  view.lease = std::move(lease);
+  view.owner = std::move(owner);
+  return py::cast(std::move(view));
+}
 
-  const Graph& get() const {
-    check();
-    return *graph;
-  }
+struct GraphView : ViewOf<const Graph> {
   VertexIndex vertex(std::int64_t v) const {
     if (v < 0 || static_cast<std::uint64_t>(v) >= get().vertex_count()) {
       throw py::index_error("vertex index " + std::to_string(v) + " is outside 0.." +
@@ -61,33 +71,42 @@ struct GraphView : ViewBase {
     std::sort(result.begin(), result.end());
     return result;
   }
-};
-
-struct StartView : ViewBase {
-  const MissionStart* start = nullptr;
-  const MissionStart& get() const {
-    check();
-    return *start;
+  // Arcs from every vertex to the nearest of `exits`, breadth-first backwards along the arcs.
+  py::list hops_to(const std::vector<VertexIndex>& exits) const {
+    const Graph& g = get();
+    constexpr std::uint32_t unreached = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> hops(g.vertex_count(), unreached);
+    std::vector<VertexIndex> queue;
+    for (VertexIndex e : exits) {
+      if (hops[vertex(e)] == unreached) {
+        hops[e] = 0;
+        queue.push_back(e);
+      }
+    }
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const VertexIndex v = queue[head];
+      for (ArcIndex a : g.in_arcs(v)) {
+        const VertexIndex u = g.arc(a).source;
+        if (hops[u] == unreached) {
+          hops[u] = hops[v] + 1;
+          queue.push_back(u);
+        }
+      }
+    }
+    py::list result;
+    for (std::uint32_t h : hops) {
+      result.append(h == unreached ? py::object(py::none()) : py::object(py::int_(h)));
+    }
+    return result;
   }
 };
 
-struct RandomView : ViewBase {
-  RandomStream* random = nullptr;
-  RandomStream& get() const {
-    check();
-    return *random;
-  }
-};
+struct StartView : ViewOf<const MissionStart> {};
+struct RandomView : ViewOf<RandomStream> {};
 
-struct QueryView : ViewBase {
-  const PlanningQuery* query = nullptr;
+struct QueryView : ViewOf<const PlanningQuery> {
   // Copies made on first access.
   mutable py::object beliefs, survival, observed, changed;
-
-  const PlanningQuery& get() const {
-    check();
-    return *query;
-  }
 };
 
 py::tuple vertex_tuple(std::span<const VertexIndex> vertices) {
@@ -144,6 +163,13 @@ void bind_graph(py::module_& module) {
            "the vertices one arc from v, in increasing index")
       .def("in_neighbours", [](const GraphView& g, std::int64_t v) { return g.neighbours(v, false); },
            "the vertices with an arc to v, in increasing index")
+      .def("hops_to_exits",
+           [](const GraphView& g, const std::optional<std::vector<VertexIndex>>& exits) {
+             return g.hops_to(exits ? *exits : g.get().exits());
+           },
+           py::arg("exits") = py::none(),
+           "arcs from every vertex to the nearest exit (of `exits`, default the map's), None where none is reachable: "
+           "a list indexed by vertex")
       .def("arc_length",
            [](const GraphView& g, std::int64_t v, std::int64_t w) {
              const std::optional<ArcIndex> a = g.get().find_arc(g.vertex(v), g.vertex(w));
@@ -256,13 +282,7 @@ void bind_query(py::module_& module) {
           },
           "the vertices whose ŝ changed since the previous query (meaningful when not all_changed)")
       .def_property_readonly("random",
-                             [](const QueryView& q) {
-                               RandomView view;
-                               view.lease = q.lease;
-                               view.owner = q.owner;
-                               view.random = &q.get().random;
-                               return view;
-                             })
+                             [](const QueryView& q) { return make_view<RandomView>(q.get().random, q.lease, q.owner); })
       .def("__repr__", [](const QueryView& q) {
         const PlanningQuery& query = q.get();
         return "<hazsim.Query: vertex " + std::to_string(query.current) + ", step " + std::to_string(query.step) +
@@ -293,27 +313,15 @@ py::object observed_array(std::span<const std::uint8_t> observed) {
 }
 
 py::object graph_view(const Graph& graph, std::shared_ptr<const Lease> lease, py::object owner) {
-  GraphView view;
-  view.graph = &graph;
-  view.lease = std::move(lease);
-  view.owner = std::move(owner);
-  return py::cast(std::move(view));
+  return make_view<GraphView>(graph, std::move(lease), std::move(owner));
 }
 
 py::object start_view(const MissionStart& start, std::shared_ptr<const Lease> lease, py::object owner) {
-  StartView view;
-  view.start = &start;
-  view.lease = std::move(lease);
-  view.owner = std::move(owner);
-  return py::cast(std::move(view));
+  return make_view<StartView>(start, std::move(lease), std::move(owner));
 }
 
 py::object query_view(const PlanningQuery& query, std::shared_ptr<const Lease> lease, py::object owner) {
-  QueryView view;
-  view.query = &query;
-  view.lease = std::move(lease);
-  view.owner = std::move(owner);
-  return py::cast(std::move(view));
+  return make_view<QueryView>(query, std::move(lease), std::move(owner));
 }
 
 const MissionStart& start_of(py::handle view) {
