@@ -5,6 +5,7 @@ has those frames at the size asked for; bad input is one line, exit status 2 and
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -93,6 +94,17 @@ class AnimateMission(unittest.TestCase):
                 self.assertEqual(gif.size, (round(width * 40), round(height * 40)))
                 self.assertEqual(gif.info["duration"], 250)  # 4 frames per second
             self.assertFalse(any(".tmp" in name for name in os.listdir(self.directory.name)))
+
+    def test_an_mp4_has_the_same_frames_where_ffmpeg_is_present(self):
+        if shutil.which("ffmpeg") is None or shutil.which("ffprobe") is None:
+            self.skipTest("ffmpeg is not installed (it is optional: hazsim's set-up does not install it)")
+        for end, trace in self.traces.items():
+            out = self.path(f"{end}.mp4")
+            result = run([PYTHON, SCRIPT, self.path(f"{end}.json"), "--out", out, "--dpi", "40"])
+            self.assertEqual(result.returncode, 0, result.stderr)
+            probe = checked(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                             "stream=nb_read_frames", "-of", "csv=p=0", out])
+            self.assertEqual(int(probe.stdout.strip()), len(trace["decisions"]) + 1, end)
 
     def test_each_frame_draws_its_decision(self):
         for end, trace in self.traces.items():
