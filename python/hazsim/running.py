@@ -103,9 +103,7 @@ class Study:
 def study(path, out=None, threads: Optional[int] = None, restart: bool = False, *, runs: Optional[int] = None,
           count: Optional[int] = None, files: Optional[dict] = None) -> Study:
     """Runs (or continues) the family or leaderboard file `path` as `hazsim study` does, with the
-    Python planners registered so far; out defaults to results/<name> as on the command line."""
-    out = Path(out) if out is not None else None
-    if out is None:
-        name = tomllib.loads(Path(path).read_text()).get("name", Path(path).stem)
-        out = Path("results") / name
-    return Study(_hazsim._study(str(path), str(out), threads, restart, dict(files or {}), runs, count))
+    Python planners registered so far; out defaults to <results>/<name> as on the command line
+    (`$HAZSIM_RESULTS`, else results/ beside hazsim's sources)."""
+    out = "" if out is None else str(out)
+    return Study(_hazsim._study(str(path), out, threads, restart, dict(files or {}), runs, count))

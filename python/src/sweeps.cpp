@@ -7,6 +7,7 @@
 #include "scenarios.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/paths.hpp"
 #include "hazsim/core/stop_on_signals.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
@@ -110,17 +111,17 @@ py::dict study(const std::filesystem::path& file, const std::filesystem::path& o
   const std::string text = read_file(file);
   const ThreadCount thread_count(threads);
   if (is_leaderboard(parse_toml(text, file))) {
+    const LeaderboardSpec spec = parse_leaderboard(text, file);
     LeaderboardOptions options;
-    options.directory = out;
+    options.directory = out.empty() ? paths::results_directory() / spec.name : out; // as `hazsim study`
     options.files = experiment_files(files);
     options.restart = restart;
     options.runs = runs;
     options.count = count;
     options.stop_requested = &stop_requested;
-    const LeaderboardSpec spec = parse_leaderboard(text, file);
     const LeaderboardOutcome outcome = long_call([&] { return run_leaderboard(spec, planner_registry(), options); });
     if (outcome.interrupted) {
-      raise_interrupted(out / "sets", "hazsim.study(...) again");
+      raise_interrupted(options.directory / "sets", "hazsim.study(...) again");
     }
     return py::dict(py::arg("kind") = "leaderboard", py::arg("csv") = outcome.csv,
                     py::arg("markdown") = outcome.markdown, py::arg("simulated") = outcome.simulated,
@@ -129,15 +130,15 @@ py::dict study(const std::filesystem::path& file, const std::filesystem::path& o
   if (runs || count) {
     throw UsageError("runs and count apply to leaderboards; a family file sets its own");
   }
+  const FamilySpec family = parse_family(text, file);
   StudyOptions options;
-  options.directory = out;
+  options.directory = out.empty() ? paths::results_directory() / family.name : out; // as `hazsim study`
   options.files = experiment_files(files);
   options.restart = restart;
   options.stop_requested = &stop_requested;
-  const FamilySpec family = parse_family(text, file);
   const StudyOutcome outcome = long_call([&] { return run_study(family, planner_registry(), options); });
   if (outcome.interrupted) {
-    raise_interrupted(out / "sweeps", "hazsim.study(...) again");
+    raise_interrupted(options.directory / "sweeps", "hazsim.study(...) again");
   }
   std::vector<std::filesystem::path> sweeps;
   for (const StudyMember& member : outcome.members) {
