@@ -7,7 +7,8 @@
 #   3. the scenario families at 1000 runs per cell (school-segments and school-blobs pre-registered,
 #      school-decision-points designed after measuring iros22), with their plots;
 #   4. the planners' leaderboard, short (5 scenarios per family, 50 runs; make bench runs it whole);
-#   5. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
+#   5. a planner written in Python, swept beside the built-ins from the Python module;
+#   6. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
 # Every cache, table and sweep whose inputs key is unchanged is reused (sweeps and studies with
 # --reuse / automatically), so a second run with nothing changed prints and redraws the plots only.
 # HAZSIM_VISION_IMPORT=preds.csv uses a real CNN's outputs instead of the surrogate CNN.
@@ -66,6 +67,7 @@ sweep() {
     --json "$out/mission_VL-10_tau3_run17.json" >/dev/null
   FIGURES+=("$("$PYTHON" analysis/plot_success_rate.py "$out/results.h5" --out "$out/success_rate.png")   ($name: success rate and gain vs τ, the paper's Fig. 8)")
   FIGURES+=("$("$PYTHON" analysis/plot_map.py "$out/mission_VL-10_tau3_run17.json" --out "$out/mission_VL-10_tau3_run17.png")   ($name: one mission, the beliefs at each choice)")
+  FIGURES+=("$("$PYTHON" analysis/animate_mission.py "$out/mission_VL-10_tau3_run17.json" --out "$out/mission_VL-10_tau3_run17.gif")   ($name: the same mission animated, a frame per decision)")
 }
 sweep iros22
 sweep iros22-corridor-fire
@@ -86,6 +88,12 @@ study school-decision-points
 section "The planners' leaderboard, short: 5 scenarios per family, 50 runs each (make bench runs it whole)"
 "$HAZSIM" study scenarios/leaderboard.toml --runs 50 --count 5 --out "$RESULTS/leaderboard-short" --quiet
 FIGURES+=("$("$PYTHON" analysis/plot_leaderboard.py "$RESULTS/leaderboard-short" "${SURROGATE[@]}")   (planners: gain against decision time, short leaderboard)")
+
+section "A planner written in Python beside the built-ins (examples/python/compare_planners.py, docs/python.md)"
+python_example=$(PYTHONPATH="${HAZSIM_BUILD_DIR:-$ROOT/build}/python" "$PYTHON" examples/python/compare_planners.py \
+  --out "$RESULTS/python-example")
+echo "$python_example"
+FIGURES+=("$(sed -n 's/^plot: //p' <<<"$python_example")   (a Python planner against risk-aware and the oracle, paired per run)")
 
 section "Reproducing the paper (hazsim claims; the README explains each row)"
 "$HAZSIM" claims "${COLUMNS[@]}" --out "$RESULTS/reproducing_the_paper.md"

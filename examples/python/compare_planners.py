@@ -58,7 +58,7 @@ def main():
         {"name": "risk-aware", "modalities": [arguments.modality, "oracle"]},
         {"name": "safest-step", "modalities": [arguments.modality]},
     ])
-    results = hazsim.sweep(scenario, out=arguments.out / "sweep")
+    results = hazsim.sweep(scenario, out=arguments.out / "sweep", reuse=True)  # a second run reuses it
     summary = results.summary()
 
     # Paired on the run: the same worlds for every planner.
