@@ -6,6 +6,7 @@ python_docs_test.py.)"""
 
 import filecmp
 import os
+import shutil
 import subprocess
 import tempfile
 import textwrap
@@ -181,6 +182,14 @@ class PythonModule(unittest.TestCase):
         per_cell = records.groupby(["planner", "modality", "tau"], sort=False).success.sum().reset_index()
         self.assertEqual(list(per_cell.success), list(summary.successes))
         self.assertTrue(results.summary().equals(summary))
+        # A results.h5 alone (no summary.csv beside it) gives the same rows, from the file itself.
+        os.mkdir(self.path("alone"))
+        shutil.copy(self.path("read-back/results.h5"), self.path("alone/results.h5"))
+        alone = hazsim.open_results(self.path("alone/results.h5")).summary()
+        self.assertEqual(list(alone.columns), list(summary.columns))
+        self.assertTrue(alone[["planner", "modality", "tau", "runs", "successes"]].equals(
+            summary[["planner", "modality", "tau", "runs", "successes"]]))
+        self.assertTrue(np.allclose(alone.rate, summary.rate, atol=5e-7, rtol=0))
 
     def test_parameters_are_declared_and_checked_like_the_cpp_planners(self):
         info = hazsim.planner_info("test-checking")
