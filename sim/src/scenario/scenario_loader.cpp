@@ -4,6 +4,7 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/map/map_io.hpp"
+#include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>
 
@@ -15,17 +16,18 @@ namespace {
 // "@data/…" is relative to the data directory; anything else to the directory of the scenario
 // file that names it.
 fs::path resolve_path(const std::string& path, const fs::path& scenario_file, const std::string& place) {
-  constexpr std::string_view data_prefix = "@data/";
-  if (path.starts_with(data_prefix)) {
+  if (map_path_is_relative(path)) {
+    return scenario_file.parent_path() / path;
+  }
+  if (path.starts_with(kDataPathPrefix)) {
     const auto root = paths::locate_data();
     if (!root) {
       throw InputError(scenario_file.string(), place,
                        "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)");
     }
-    return root->directory / path.substr(data_prefix.size());
+    return root->directory / path.substr(kDataPathPrefix.size());
   }
-  const fs::path given(path);
-  return given.is_absolute() ? given : scenario_file.parent_path() / given;
+  return path; // absolute
 }
 
 } // namespace

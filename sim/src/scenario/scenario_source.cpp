@@ -5,6 +5,7 @@
 #include "hazsim/core/nearest_name.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
+#include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>
 
@@ -113,7 +114,7 @@ void rebase_map_paths(toml::table& copy, const toml::table& merged, const fs::pa
   }
   for (const char* key : {"file", "edges"}) {
     const toml::value<std::string>* path = (*map)[key].as_string();
-    if (!path || path->get().starts_with("@data/") || fs::path(path->get()).is_absolute() || !path->source().path) {
+    if (!path || !map_path_is_relative(path->get()) || !path->source().path) {
       continue;
     }
     const fs::path origin = fs::absolute(fs::path(*path->source().path).parent_path() / path->get()).lexically_normal();

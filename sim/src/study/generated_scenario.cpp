@@ -1,6 +1,7 @@
 #include "hazsim/study/generated_scenario.hpp"
 
 #include "hazsim/io/toml_table_reader.hpp"
+#include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>
 
@@ -30,7 +31,7 @@ void anchor_map_paths(toml::table& root, const fs::path& base_file) {
   for (const char* key : {"file", "edges"}) {
     if (const toml::value<std::string>* path = (*map)[key].as_string()) {
       const std::string& text = path->get();
-      if (!text.starts_with("@data/") && !fs::path(text).is_absolute()) {
+      if (map_path_is_relative(text)) {
         map->insert_or_assign(key, fs::absolute(base_file.parent_path() / text).lexically_normal().string());
       }
     }

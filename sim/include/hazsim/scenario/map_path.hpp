@@ -1,0 +1,17 @@
+#pragma once
+//! \file map_path.hpp
+//! The one rule for the paths a scenario's `[map]` gives (`file`, `edges`): "@data/…" is inside the
+//! data directory, an absolute path is itself, and any other path is relative to the directory of
+//! the scenario file that writes it. Reading a map, rebasing an extending scenario's paths and
+//! anchoring a generated scenario's all follow it.
+
+#include <string_view>
+
+namespace hazsim {
+
+inline constexpr std::string_view kDataPathPrefix = "@data/";
+
+//! Whether `path` is relative to the scenario file that writes it (neither "@data/…" nor absolute).
+bool map_path_is_relative(std::string_view path);
+
+} // namespace hazsim
