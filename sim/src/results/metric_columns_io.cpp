@@ -129,12 +129,17 @@ std::vector<double> read_metric_column(const std::filesystem::path& results, std
     run_group.fail(kGroup, fmt::format("cell {} (planner '{}') has no metrics: its planner declares none", cell,
                                        planners[cell]));
   }
-  const h5::Node group = run_group.group(kGroup).group(name);
+  return read_metric_values(run_group.group(kGroup).group(name), cell, planners[cell], metric,
+                            static_cast<std::uint64_t>(std::max<std::int64_t>(runs, 0)));
+}
+
+std::vector<double> read_metric_values(const h5::Node& group, std::size_t cell, const std::string& planner,
+                                       std::string_view metric, std::uint64_t runs) {
   if (!group.has(metric)) {
-    group.fail(metric, fmt::format("cell {} (planner '{}') has no metric '{}' (its metrics: {})", cell,
-                                   planners[cell], metric, group.string_attribute("names")));
+    group.fail(metric, fmt::format("cell {} (planner '{}') has no metric '{}' (its metrics: {})", cell, planner,
+                                   metric, group.string_attribute("names")));
   }
-  const std::vector<double> values = group.read_shaped<double>(metric, {static_cast<hsize_t>(std::max<std::int64_t>(runs, 0))});
+  const std::vector<double> values = group.read_shaped<double>(metric, {static_cast<hsize_t>(runs)});
   for (std::size_t r = 0; r < values.size(); ++r) {
     if (!std::isfinite(values[r])) {
       group.fail(metric, fmt::format("run {}: {} is not a finite number", r, values[r]));

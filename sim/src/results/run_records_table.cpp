@@ -49,7 +49,7 @@ std::vector<std::string> split_names(const std::string& list) {
   return names;
 }
 
-void read_metrics(const fs::path& results, const h5::Node& runs, RunRecordsTable& table) {
+void read_metrics(const h5::Node& runs, RunRecordsTable& table) {
   if (!runs.has("metrics")) {
     return; // no planner of the sweep declares metrics
   }
@@ -58,7 +58,8 @@ void read_metrics(const fs::path& results, const h5::Node& runs, RunRecordsTable
     if (!metrics.has(std::to_string(c))) {
       continue;
     }
-    for (const std::string& name : split_names(metrics.group(std::to_string(c)).string_attribute("names"))) {
+    const h5::Node cell_metrics = metrics.group(std::to_string(c));
+    for (const std::string& name : split_names(cell_metrics.string_attribute("names"))) {
       auto column = std::find_if(table.metrics.begin(), table.metrics.end(),
                                  [&](const RunMetricColumn& m) { return m.name == name; });
       if (column == table.metrics.end()) {
@@ -66,7 +67,8 @@ void read_metrics(const fs::path& results, const h5::Node& runs, RunRecordsTable
                                  std::vector<std::uint8_t>(table.row_count(), 0)});
         column = table.metrics.end() - 1;
       }
-      const std::vector<double> values = read_metric_column(results, c, name); // checks shape and finiteness
+      // Checks shape and finiteness, as read_metric_column does, in the file already open.
+      const std::vector<double> values = read_metric_values(cell_metrics, c, table.cell_planner[c], name, table.runs);
       std::copy(values.begin(), values.end(), column->values.begin() + static_cast<std::ptrdiff_t>(c * table.runs));
       std::fill_n(column->present.begin() + static_cast<std::ptrdiff_t>(c * table.runs), table.runs, 1);
     }
@@ -116,7 +118,7 @@ RunRecordsTable read_run_records(const fs::path& results) {
   const auto negative_or_not_finite = [](double value, std::size_t) { return !std::isfinite(value) || value < 0; };
   check_rows(runs, "time", table.time, table.runs, negative_or_not_finite, "not a finite number ≥ 0");
   check_rows(runs, "path_length", table.path_length, table.runs, negative_or_not_finite, "not a finite number ≥ 0");
-  read_metrics(results, runs, table);
+  read_metrics(runs, table);
   return table;
 }
 

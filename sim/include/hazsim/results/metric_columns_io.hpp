@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -38,5 +39,11 @@ std::vector<double> read_metric_rows(const h5::Node& runs, const Experiment& exp
 //! ones it has), or the column is malformed (not [runs] numbers, or a value that is not finite).
 std::vector<double> read_metric_column(const std::filesystem::path& results, std::size_t cell,
                                        std::string_view metric);
+
+//! The same from the open group `runs/metrics/<cell>` of a file already checked (its planner
+//! label `planner` and `runs` for the messages and the shape): a reader of every column opens the
+//! file once.
+std::vector<double> read_metric_values(const h5::Node& cell_metrics, std::size_t cell, const std::string& planner,
+                                       std::string_view metric, std::uint64_t runs);
 
 } // namespace hazsim
