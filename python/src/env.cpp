@@ -27,24 +27,21 @@ namespace {
 std::size_t find_env_cell(const Experiment& experiment, const std::string& modality, int tau,
                           const std::optional<std::string>& planner) {
   std::set<std::string> modalities;
-  for (std::size_t c = 0; c < experiment.cells().size(); ++c) {
-    const Cell& cell = experiment.cells()[c];
-    const std::string& label = experiment.scenario().planners[cell.planner].label;
-    if (!planner || *planner == label) {
-      modalities.insert(cell.modality.name());
-      if (cell.modality.name() == modality && cell.tau == tau) {
-        return c;
-      }
+  for (const PlannerSpec& spec : experiment.scenario().planners) {
+    if (planner && *planner != spec.label) {
+      continue;
     }
-  }
-  std::string known;
-  for (const std::string& name : modalities) {
-    known += (known.empty() ? "" : ", ") + name;
+    if (const std::optional<std::size_t> cell = experiment.find_cell(spec.label, modality, tau)) {
+      return *cell;
+    }
+    for (const Modality& m : spec.modalities) {
+      modalities.insert(m.name());
+    }
   }
   throw py::value_error(fmt::format("the scenario has no cell with modality '{}' and τ = {}{} (its modalities: {}; "
                                     "its τ values: {})",
-                                    modality, tau, planner ? " of planner '" + *planner + "'" : "", known,
-                                    fmt::join(experiment.scenario().taus, ", ")));
+                                    modality, tau, planner ? " of planner '" + *planner + "'" : "",
+                                    fmt::join(modalities, ", "), fmt::join(experiment.scenario().taus, ", ")));
 }
 
 class MissionEnv {
@@ -96,13 +93,7 @@ public:
     return query_ ? query_view(*query_, step_lease_, self) : py::object(py::none());
   }
   std::vector<VertexIndex> actions() const {
-    std::vector<VertexIndex> result;
-    if (query_) {
-      for (ArcIndex a : experiment().graph().out_arcs(query_->current)) {
-        result.push_back(experiment().graph().arc(a).target);
-      }
-    }
-    return result;
+    return query_ ? sorted_neighbours(experiment().graph(), query_->current, true) : std::vector<VertexIndex>();
   }
   std::uint64_t run() const { return run_; }
   py::dict cell() const {
@@ -124,13 +115,7 @@ private:
     return *stepper_;
   }
 
-  std::uint64_t checked_run(std::uint64_t run) const {
-    if (run >= experiment().scenario().runs) {
-      throw py::index_error(fmt::format("run {} is outside the scenario's runs 0..{}", run,
-                                        experiment().scenario().runs - 1));
-    }
-    return run;
-  }
+  std::uint64_t checked_run(std::uint64_t run) const { return require_run(experiment(), run); }
 
   VertexIndex checked_action(const py::object& action) const {
     if (action.is_none()) {

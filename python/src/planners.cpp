@@ -32,6 +32,20 @@ PlannerRegistry& mutable_registry() {
 
 int sweeps_in_progress = 0; // guarded by the GIL
 
+// `call` would change the registry, which the threads of a running sweep read; `advice` says when to.
+void require_no_sweep(const std::string& call, const std::string& advice) {
+  if (sweeps_in_progress > 0) {
+    throw std::runtime_error(call + ": a sweep is running; " + advice + " before sweeping");
+  }
+}
+
+const PlannerInfo& registered(const std::string& name) {
+  if (!mutable_registry().contains(name)) {
+    throw py::key_error("no planner '" + name + "' is registered");
+  }
+  return mutable_registry().info(name);
+}
+
 // "ValueError: message (planner.py:12, in next_vertex)".
 std::string python_error_text(const py::error_already_set& error) {
   std::string text = py::str(error.type().attr("__name__")).cast<std::string>() + ": " +
@@ -77,15 +91,9 @@ VertexIndex vertex_answer(const py::object& answer) {
 class PythonPlanner final : public Planner {
 public:
   PythonPlanner(py::object instance, std::size_t metric_count)
-      : instance_(std::move(instance)), next_vertex_(instance_.attr("next_vertex")), metric_count_(metric_count) {
-    for (const char* name : {"begin_mission", "end_mission", "report_metrics"}) {
-      if (py::hasattr(instance_, name)) {
-        (name == std::string_view("begin_mission") ? begin_
-         : name == std::string_view("end_mission") ? end_
-                                                   : report_) = instance_.attr(name);
-      }
-    }
-  }
+      : instance_(std::move(instance)), next_vertex_(instance_.attr("next_vertex")),
+        begin_(method_or_null("begin_mission")), end_(method_or_null("end_mission")),
+        report_(method_or_null("report_metrics")), metric_count_(metric_count) {}
   ~PythonPlanner() override {
     py::gil_scoped_acquire gil; // the last references to Python objects go with the GIL held
     instance_ = py::object();
@@ -132,6 +140,11 @@ public:
   }
 
 private:
+  // The bound method, or a null object when the planner does not define it.
+  py::object method_or_null(const char* name) const {
+    return py::hasattr(instance_, name) ? py::object(instance_.attr(name)) : py::object();
+  }
+
   py::object instance_, next_vertex_, begin_, end_, report_;
   std::size_t metric_count_;
 };
@@ -187,9 +200,7 @@ ParameterSpec parameter_spec(const py::handle declaration) {
 
 void register_planner(const std::string& name, py::object factory, const py::list& declarations,
                       const std::string& description, const std::vector<std::pair<std::string, std::string>>& metrics) {
-  if (sweeps_in_progress > 0) {
-    throw std::runtime_error("register_planner: a sweep is running; register planners before sweeping");
-  }
+  require_no_sweep("register_planner", "register planners");
   std::vector<ParameterSpec> parameters;
   for (const py::handle declaration : declarations) {
     parameters.push_back(parameter_spec(declaration));
@@ -266,18 +277,11 @@ void bind_planners(py::module_& module) {
              py::arg("description"), py::arg("metrics"));
   module.def("planner_names", [] { return planner_registry().names(); }, "the registered planners, sorted");
   module.def("planner_info",
-             [](const std::string& name) {
-               if (!planner_registry().contains(name)) {
-                 throw py::key_error("no planner '" + name + "' is registered");
-               }
-               return planner_description(planner_registry().info(name));
-             },
+             [](const std::string& name) { return planner_description(registered(name)); },
              py::arg("name"), "a planner's description, parameters (name, type, default, allowed, doc) and metrics");
   module.def("load_plugin",
              [](const std::string& file) {
-               if (sweeps_in_progress > 0) {
-                 throw std::runtime_error("load_plugin: a sweep is running; load plug-ins before sweeping");
-               }
+               require_no_sweep("load_plugin", "load plug-ins");
                // Kept loaded for the process: planners made from it may live as long.
                static auto* libraries = new std::vector<std::unique_ptr<PluginLibrary>>();
                libraries->push_back(std::make_unique<PluginLibrary>(file, mutable_registry()));
@@ -291,9 +295,7 @@ void bind_planners(py::module_& module) {
   module.def(
       "make_planner",
       [](const std::string& name, const py::kwargs& parameters) {
-        if (!planner_registry().contains(name)) {
-          throw py::key_error("no planner '" + name + "' is registered");
-        }
+        registered(name);
         PlannerParameters given;
         for (const auto& [key, value] : parameters) {
           const auto text = key.cast<std::string>();

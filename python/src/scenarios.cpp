@@ -150,9 +150,7 @@ py::list cell_list(const Experiment& experiment) {
 py::dict replay(const std::shared_ptr<ScenarioHandle>& handle, const std::string& planner,
                 const std::string& modality, int tau, std::uint64_t run, bool trace) {
   const Experiment& experiment = handle->experiment();
-  if (run >= experiment.scenario().runs) {
-    throw py::index_error(fmt::format("run {} is outside the scenario's runs 0..{}", run, experiment.scenario().runs - 1));
-  }
+  require_run(experiment, run);
   const std::size_t cell = experiment.require_cell(planner, modality, tau);
   std::vector<TraceEntry> entries;
   std::vector<double> metrics;
@@ -192,6 +190,13 @@ ExperimentFiles experiment_files(const py::dict& files) {
     }
   }
   return result;
+}
+
+std::uint64_t require_run(const Experiment& experiment, std::uint64_t run) {
+  if (run >= experiment.scenario().runs) {
+    throw py::index_error(fmt::format("run {} is outside the scenario's runs 0..{}", run, experiment.scenario().runs - 1));
+  }
+  return run;
 }
 
 py::dict record_dict(const Experiment& experiment, const MissionRecord& record) {

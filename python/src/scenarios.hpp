@@ -23,6 +23,9 @@ struct ScenarioHandle {
 //! Input files from a dict with the keys dataset, language_cache, vision_cache, tempering (each optional).
 ExperimentFiles experiment_files(const py::dict& files);
 
+//! `run` when the scenario has it, else IndexError.
+std::uint64_t require_run(const Experiment& experiment, std::uint64_t run);
+
 //! A mission's record as a dict: end, success, steps, replans, time, path_length, final_vertex
 //! (its index) and final_vertex_id.
 py::dict record_dict(const Experiment& experiment, const MissionRecord& record);

@@ -26,6 +26,13 @@ template <class T> py::array_t<T> frozen(py::array_t<T> array) {
   return array;
 }
 
+// A read-only numpy copy of `values`.
+template <class T> py::array_t<T> frozen_copy(std::span<const T> values) {
+  py::array_t<T> array(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), array.mutable_data());
+  return frozen(array);
+}
+
 // A view of a `Target` hazsim owns, with the lease that says it is still there and the owner that
 // keeps it alive (a Scenario, an Env), or None.
 template <class Target> struct ViewOf {
@@ -60,16 +67,8 @@ struct GraphView : ViewOf<const Graph> {
     }
     return static_cast<VertexIndex>(v);
   }
-  // Neighbours along out- or in-arcs, in increasing vertex index (the arcs' own order, sorted to say so).
   std::vector<VertexIndex> neighbours(std::int64_t v, bool out) const {
-    const Graph& g = get();
-    const VertexIndex u = vertex(v);
-    std::vector<VertexIndex> result;
-    for (ArcIndex a : out ? g.out_arcs(u) : g.in_arcs(u)) {
-      result.push_back(out ? g.arc(a).target : g.arc(a).source);
-    }
-    std::sort(result.begin(), result.end());
-    return result;
+    return sorted_neighbours(get(), vertex(v), out);
   }
   // Arcs from every vertex to the nearest of `exits`, breadth-first backwards along the arcs.
   py::list hops_to(const std::vector<VertexIndex>& exits) const {
@@ -117,11 +116,7 @@ py::tuple vertex_tuple(std::span<const VertexIndex> vertices) {
   return result;
 }
 
-py::array_t<double> pmf_array(const DangerPmf& pmf) {
-  py::array_t<double> array(static_cast<py::ssize_t>(pmf.size()));
-  std::copy(pmf.begin(), pmf.end(), array.mutable_data());
-  return frozen(array);
-}
+py::array_t<double> pmf_array(const DangerPmf& pmf) { return frozen_copy(std::span<const double>(pmf)); }
 
 template <class View> py::object cached(py::object& slot, const View& view, py::object (*make)(const View&)) {
   view.check();
@@ -274,11 +269,8 @@ void bind_query(py::module_& module) {
       .def_property_readonly(
           "changed",
           [](const QueryView& q) {
-            return cached<QueryView>(q.changed, q, [](const QueryView& v) {
-              py::array_t<std::uint32_t> array(static_cast<py::ssize_t>(v.get().changed.size()));
-              std::copy(v.get().changed.begin(), v.get().changed.end(), array.mutable_data());
-              return py::object(frozen(array));
-            });
+            return cached<QueryView>(q.changed, q,
+                                     [](const QueryView& v) { return py::object(frozen_copy(v.get().changed)); });
           },
           "the vertices whose ŝ changed since the previous query (meaningful when not all_changed)")
       .def_property_readonly("random",
@@ -300,10 +292,15 @@ py::object beliefs_array(std::span<const DangerPmf> beliefs) {
   return frozen(array);
 }
 
-py::object survival_array(std::span<const double> survival) {
-  py::array_t<double> array(static_cast<py::ssize_t>(survival.size()));
-  std::copy(survival.begin(), survival.end(), array.mutable_data());
-  return frozen(array);
+py::object survival_array(std::span<const double> survival) { return frozen_copy(survival); }
+
+std::vector<VertexIndex> sorted_neighbours(const Graph& graph, VertexIndex v, bool out) {
+  std::vector<VertexIndex> result;
+  for (ArcIndex a : out ? graph.out_arcs(v) : graph.in_arcs(v)) {
+    result.push_back(out ? graph.arc(a).target : graph.arc(a).source);
+  }
+  std::sort(result.begin(), result.end()); // the arcs' own order already; sorted to promise it
+  return result;
 }
 
 py::object observed_array(std::span<const std::uint8_t> observed) {

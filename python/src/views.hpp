@@ -15,6 +15,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace hazsim::python {
 
@@ -52,6 +53,9 @@ py::object query_view(const PlanningQuery& query, std::shared_ptr<const Lease> l
 //! The C++ objects behind views (checked: TypeError for another object, RuntimeError after the lease).
 const MissionStart& start_of(py::handle view);
 const PlanningQuery& query_of(py::handle view);
+
+//! The vertices one arc from `v` (out) or with an arc to `v` (in), in increasing index.
+std::vector<VertexIndex> sorted_neighbours(const Graph& graph, VertexIndex v, bool out);
 
 //! Read-only numpy copies: beliefs V × 5, survival V (float64), observed flags V (bool).
 py::object beliefs_array(std::span<const DangerPmf> beliefs);
