@@ -32,3 +32,24 @@ find_library(LIBLINEAR_LIBRARY linear REQUIRED)
 add_library(liblinear::liblinear UNKNOWN IMPORTED)
 set_target_properties(liblinear::liblinear PROPERTIES IMPORTED_LOCATION ${LIBLINEAR_LIBRARY}
                       INTERFACE_INCLUDE_DIRECTORIES ${LIBLINEAR_INCLUDE_DIR})
+
+# MPI (OpenMPI from Debian): `mpirun -np N hazsim sweep|study` spreads a sweep's blocks over the
+# ranks of a job (sim/src/distributed, docs/mpi.md). Optional: without it hazsim runs on one process
+# and refuses to be started as several ranks. Not under sanitizers: OpenMPI's own allocations and
+# threads would drown their reports.
+set(HAZSIM_MPI AUTO CACHE STRING "Sweeps across MPI ranks: AUTO (when MPI is found), ON (required) or OFF")
+set_property(CACHE HAZSIM_MPI PROPERTY STRINGS AUTO ON OFF)
+set(HAZSIM_HAVE_MPI OFF)
+if(HAZSIM_MPI STREQUAL "ON" OR (HAZSIM_MPI STREQUAL "AUTO" AND NOT HAZSIM_SANITIZE))
+  if(HAZSIM_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS CXX)
+  else()
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  if(MPI_CXX_FOUND)
+    set(HAZSIM_HAVE_MPI ON)
+    message(STATUS "hazsim: MPI ${MPI_CXX_VERSION} found (${MPIEXEC_EXECUTABLE}): sweeps and studies run across ranks")
+  else()
+    message(STATUS "hazsim: no MPI found: sweeps run on one process (install libopenmpi-dev for MPI)")
+  endif()
+endif()

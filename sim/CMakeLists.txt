@@ -50,6 +50,11 @@ target_link_libraries(libhazsim
 if(HAZSIM_OPENMP)
   target_link_libraries(libhazsim PUBLIC $<BUILD_INTERFACE:OpenMP::OpenMP_CXX>)
 endif()
+# distributed/'s MPI parts compile only with HAZSIM_HAVE_MPI; the CLI tests it to offer mpirun.
+if(HAZSIM_HAVE_MPI)
+  target_link_libraries(libhazsim PUBLIC $<BUILD_INTERFACE:MPI::MPI_CXX>)
+  target_compile_definitions(libhazsim PUBLIC $<BUILD_INTERFACE:HAZSIM_HAVE_MPI>)
+endif()
 # Eigen's own OpenMP GEMM would make results depend on the thread count; hazsim parallelises
 # above it (folds, models, binary problems).
 target_compile_definitions(libhazsim PRIVATE

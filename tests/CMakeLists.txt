@@ -13,6 +13,9 @@ target_compile_definitions(hazsim_tests PRIVATE
   HAZSIM_CLI="$<TARGET_FILE:hazsim_cli>"
   HAZSIM_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   HAZSIM_PYTHON="${HAZSIM_PYTHON}")
+if(HAZSIM_HAVE_MPI) # cli_mpi_test.cpp: `mpirun -np N hazsim …`
+  target_compile_definitions(hazsim_tests PRIVATE HAZSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(hazsim_tests hazsim_cli)
 gtest_discover_tests(hazsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 

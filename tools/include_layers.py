@@ -34,7 +34,7 @@ ORDER = [
     ["planners"],
     ["scenario"],
     ["engine"],
-    ["results"],
+    ["results", "distributed"],
     ["study"],
     ["app"],
 ]

@@ -1,6 +1,7 @@
 // hazsim: the command line. A thin layer over libhazsim; see `hazsim --help`.
 
 #include "commands.hpp"
+#include "mpi_ranks.hpp"
 #include "typo_hint.hpp"
 
 #include "hazsim/core/error.hpp"
@@ -36,21 +37,33 @@ int main(int argc, char** argv) {
   hazsim::cli::add_planners_command(app);
   hazsim::cli::add_bench_command(app);
 
+  // Under an MPI launcher, every rank parses the same command line; rank 0 alone reports, for
+  // the whole job (the other ranks' failures reach it as messages).
+  const auto report = [] { return !hazsim::cli::quiet_rank(); };
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    const int status = app.exit(error);
-    return status == 0 ? 0 : hazsim::kExitBadInput;
+    const hazsim::cli::MpiRanks ranks(argc, argv);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& error) {
+      const int status = hazsim::cli::quiet_rank() ? (error.get_exit_code() == 0 ? 0 : 1) : app.exit(error);
+      return status == 0 ? 0 : hazsim::kExitBadInput;
+    }
   } catch (const hazsim::cli::CommandExit& exit) {
     return exit.status;
   } catch (const hazsim::InputError& error) {
-    fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    if (report()) {
+      fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    }
     return hazsim::kExitBadInput;
   } catch (const hazsim::UsageError& error) {
-    fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    if (report()) {
+      fmt::print(stderr, "hazsim: error: {}\n", error.what());
+    }
     return hazsim::kExitBadInput;
   } catch (const std::exception& error) {
-    fmt::print(stderr, "hazsim: internal error (please report): {}\n", error.what());
+    if (report()) {
+      fmt::print(stderr, "hazsim: internal error (please report): {}\n", error.what());
+    }
     return 1;
   }
   return 0;

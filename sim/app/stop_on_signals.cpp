@@ -1,7 +1,11 @@
 #include "stop_on_signals.hpp"
 
+#include "hazsim/distributed/mpi_launch.hpp"
+
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
@@ -33,6 +37,9 @@ std::string shell_quoted(const std::string& word) {
 
 std::string this_command_line(std::initializer_list<std::string_view> drop, std::string_view append) {
   std::string command = "cd " + shell_quoted(std::filesystem::current_path().string()) + " &&";
+  if (const std::optional<int> ranks = mpi_launch_size(); ranks && *ranks > 1) {
+    command += fmt::format(" mpirun -np {}", *ranks); // any number of ranks may continue it (docs/mpi.md)
+  }
   std::string arguments;
   try {
     arguments = read_file("/proc/self/cmdline");

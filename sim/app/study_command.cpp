@@ -3,6 +3,7 @@
 // current block; the same command continues it.
 
 #include "commands.hpp"
+#include "mpi_ranks.hpp"
 #include "stop_on_signals.hpp"
 
 #include "hazsim/core/paths.hpp"
@@ -12,6 +13,9 @@
 #include "hazsim/study/leaderboard.hpp"
 #include "hazsim/study/study.hpp"
 #include "hazsim/study/study_report.hpp"
+#ifdef HAZSIM_HAVE_MPI
+#include "hazsim/distributed/mpi_sweep_runner.hpp"
+#endif
 
 #include <fmt/format.h>
 
@@ -55,8 +59,30 @@ void print_gains(const StudyOutcome& outcome) {
   throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
 }
 
+#ifdef HAZSIM_HAVE_MPI
+// A rank other than 0 of an MPI job: each block rank 0 sends names the generated scenario it
+// belongs to (rank 0 wrote it); the rank loads it as rank 0 does (sweep_study_member) and keeps
+// the latest one.
+void serve(const StudyCommandOptions& options, const PlannerRegistry& registry) {
+  std::filesystem::path loaded_file;
+  std::unique_ptr<LoadedExperiment> loaded;
+  const StopOnSignals stop_on_signals;
+  serve_blocks(
+      *mpi_job(),
+      [&](const std::filesystem::path& scenario_file) {
+        if (!loaded || loaded_file != scenario_file) {
+          loaded.reset();
+          loaded = load_experiment(scenario_file, options.files, registry, 0, RecordsMode::all);
+          loaded_file = scenario_file;
+        }
+        return ResolvedSweep{*loaded->experiment, registry};
+      },
+      &stop_requested);
+}
+#endif
+
 void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry,
-                          const LeaderboardSpec& spec) {
+                          const LeaderboardSpec& spec, SweepRunner* runner) {
   LeaderboardOptions run;
   run.directory = options.output.empty() ? paths::results_directory() / spec.name : std::filesystem::path(options.output);
   run.files = options.files;
@@ -68,6 +94,7 @@ void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegis
     run.count = options.count;
   }
   run.stop_requested = &stop_requested;
+  run.runner = runner;
   if (!options.quiet) {
     run.starting = [](const std::string& set, const StudyMember& member, std::size_t position, std::size_t members) {
       fmt::print(stderr, "leaderboard: {} {}/{}: {}\n", set, position + 1, members, member.summary);
@@ -105,9 +132,25 @@ void run(const StudyCommandOptions& options) {
   for (const std::string& plugin : options.plugins) {
     plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
   }
+#ifdef HAZSIM_HAVE_MPI
+  std::optional<MpiSweepRunner> across_ranks;
+  if (mpi_job() != nullptr) {
+    if (mpi_job()->rank() != 0) {
+      serve(options, registry);
+      return;
+    }
+    across_ranks.emplace(*mpi_job());
+    if (!options.quiet) {
+      fmt::print(stderr, "study: every sweep across {} MPI ranks\n", mpi_job()->size());
+    }
+  }
+  SweepRunner* runner = across_ranks ? &*across_ranks : nullptr;
+#else
+  SweepRunner* runner = nullptr;
+#endif
   const std::string text = read_file(options.family);
   if (is_leaderboard(parse_toml(text, options.family))) {
-    run_leaderboard_file(options, registry, parse_leaderboard(text, options.family));
+    run_leaderboard_file(options, registry, parse_leaderboard(text, options.family), runner);
     return;
   }
   if (options.runs > 0 || options.count > 0) {
@@ -119,6 +162,7 @@ void run(const StudyCommandOptions& options) {
   study.files = options.files;
   study.restart = options.restart;
   study.stop_requested = &stop_requested;
+  study.runner = runner;
   if (!options.quiet) {
     study.starting = [](const StudyMember& member, std::size_t position, std::size_t members) {
       fmt::print(stderr, "study: {}/{} scenario {} ({}): {}\n", position + 1, members, member.number, member.variant,

@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
+#include "mpi_ranks.hpp"
 #include "stop_on_signals.hpp"
 
 #include "hazsim/core/error.hpp"
@@ -13,6 +14,9 @@
 #include "hazsim/core/resource_usage.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
+#ifdef HAZSIM_HAVE_MPI
+#include "hazsim/distributed/mpi_sweep_runner.hpp"
+#endif
 
 #include <fmt/format.h>
 
@@ -94,18 +98,49 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
   // Whole missions per second on ordinary maps; slow sweeps (huge maps) keep two decimals.
   const std::string rate_text = rate >= 10 ? fmt::format("{:.0f}", rate) : fmt::format("{:.2f}", rate);
   const std::size_t cells = result.cells.size();
-  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {} threads: {} missions/s, "
-             "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB\n",
+  const std::string workers = outcome.ranks > 1 ? fmt::format("{} MPI ranks ({} threads in all)", outcome.ranks,
+                                                                outcome.threads)
+                                                  : fmt::format("{} threads", outcome.threads);
+  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {}: {} missions/s, "
+             "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB{}\n",
              simulated, cells, (simulated / std::max<std::size_t>(cells, 1)),
              result.resumed_at > 0 ? fmt::format(", resumed at run {}", result.resumed_at) : std::string(),
-             outcome.seconds, outcome.threads, rate_text,
+             outcome.seconds, workers, rate_text,
              outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
-             static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0));
+             static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0), outcome.ranks > 1 ? " (rank 0's)" : "");
 }
+
+#ifdef HAZSIM_HAVE_MPI
+// A rank other than 0 of an MPI job: it loads the experiment from the same command line when rank
+// 0 sends its first block, and simulates what rank 0 sends until the job ends.
+void serve(const SweepCommandOptions& options, std::optional<RecordsMode> records) {
+  std::unique_ptr<ExperimentSession> session;
+  const StopOnSignals stop_on_signals;
+  serve_blocks(
+      *mpi_job(),
+      [&](const std::filesystem::path&) {
+        if (!session) {
+          session = open_session(options.experiment, options.runs, records);
+        }
+        return ResolvedSweep{session->experiment(), session->registry};
+      },
+      &stop_requested);
+}
+#endif
 
 void run(const SweepCommandOptions& options) {
   const std::optional<RecordsMode> records =
       options.records.empty() ? std::nullopt : parse_records_mode(options.records);
+#ifdef HAZSIM_HAVE_MPI
+  std::optional<MpiSweepRunner> across_ranks;
+  if (mpi_job() != nullptr) {
+    if (mpi_job()->rank() != 0) {
+      serve(options, records);
+      return;
+    }
+    across_ranks.emplace(*mpi_job());
+  }
+#endif
   const auto session = open_session(options.experiment, options.runs, records);
   const Experiment& experiment = session->experiment();
   ResumableSweepOptions sweep;
@@ -126,6 +161,23 @@ void run(const SweepCommandOptions& options) {
     }
   };
   sweep.stop_requested = &stop_requested;
+#ifdef HAZSIM_HAVE_MPI
+  if (across_ranks) {
+    sweep.runner = &*across_ranks;
+    if (!options.quiet) {
+      const std::uint64_t runs = experiment.scenario().runs;
+      const std::uint64_t block_runs = sweep_block_runs(runs, options.block_runs);
+      const std::uint64_t blocks = (runs + block_runs - 1) / block_runs;
+      const auto ranks = static_cast<std::uint64_t>(mpi_job()->size());
+      fmt::print(stderr, "sweep: across {} MPI ranks\n", ranks);
+      if (!options.resume && blocks < 2 * ranks) {
+        fmt::print(stderr, "sweep: only {} blocks of {} runs for {} ranks, so some ranks will wait: --block-runs {} "
+                           "gives each rank about four\n",
+                   blocks, block_runs, ranks, std::max<std::uint64_t>(1, runs / (4 * ranks)));
+      }
+    }
+  }
+#endif
   const ResumableSweepOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;
     return run_resumable_sweep(experiment, session->registry, sweep);

@@ -1,12 +1,12 @@
 #include "hazsim/engine/sweep.hpp"
 
+#include "hazsim/engine/block_totals.hpp"
 #include "hazsim/engine/metric_row.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
 #include "hazsim/core/version.hpp"
-#include "hazsim/engine/world.hpp"
 
 #include <algorithm>
 #include <array>
@@ -43,33 +43,6 @@ struct ThreadState {
   MissionWorkspace workspace;
 };
 
-void add_block_totals(const Experiment& experiment, const RunBlock& block, std::vector<CellTotals>& totals) {
-  const std::size_t cells = block.cells;
-  std::vector<std::optional<std::size_t>> baseline(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    baseline[c] = experiment.baseline_cell(c);
-  }
-  for (std::uint64_t r = 0; r < block.runs; ++r) {
-    const MissionRecord* row = block.records.data() + r * cells;
-    for (std::size_t c = 0; c < cells; ++c) {
-      const MissionRecord& record = row[c];
-      CellTotals& total = totals[c];
-      ++total.runs;
-      total.successes += record.success() ? 1 : 0;
-      total.hazard += record.end == MissionEnd::hazard ? 1 : 0;
-      total.step_cap += record.end == MissionEnd::step_cap ? 1 : 0;
-      total.stranded += record.end == MissionEnd::stranded ? 1 : 0;
-      total.steps += record.steps;
-      total.replans += record.replans;
-      total.time += record.time;
-      total.path_length += record.path_length;
-      if (baseline[c]) {
-        total.versus_baseline.add(record.success(), row[*baseline[c]].success());
-      }
-    }
-  }
-}
-
 int thread_count() {
 #ifdef _OPENMP
   return omp_get_max_threads();
@@ -96,10 +69,10 @@ class SweepRun {
 public:
   SweepRun(const Experiment& experiment, const PlannerRegistry& registry, const SweepOptions& options)
       : experiment_(experiment), registry_(registry), options_(options), cells_(experiment.cells().size()),
-        runs_(experiment.scenario().runs), block_runs_(sweep_block_runs(runs_, options.block_runs)),
+        runs_(options.end_run > 0 ? std::min(options.end_run, experiment.scenario().runs) : experiment.scenario().runs), block_runs_(sweep_block_runs(runs_, options.block_runs)),
         metric_row_(MetricRow::of(experiment)), next_run_(options.first_run) {
-    if (options.first_run > runs_ || (options.first_run > 0 && options.initial_totals.size() != cells_)) {
-      throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+    if (options.first_run > runs_ || (options.end_run > 0 && options.end_run <= options.first_run) || (options.first_run > 0 && options.initial_totals.size() != cells_)) {
+      throw std::logic_error("run_sweep: a resumed sweep needs first_run ≤ runs (< end_run) and the totals of every cell");
     }
     for (BlockBuffer& buffer : buffers_) {
       buffer.records.resize(block_runs_ * cells_);

@@ -162,7 +162,9 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
     // leaving this scope (normally or by an exception) waits until every block is in the journal.
     WriteBehindSink behind(journal);
     sweep.sink = &behind;
-    outcome.sweep = run_sweep(experiment, registry, sweep);
+    LocalSweepRunner local;
+    SweepRunner& runner = options.runner ? *options.runner : local;
+    outcome.sweep = runner.run(experiment, registry, sweep);
     behind.finish();
   } catch (...) {
     // A failure before any block was saved leaves nothing worth resuming; after, the saved

@@ -18,13 +18,7 @@ void WriteBehindSink::wait_until_idle(std::unique_lock<std::mutex>& lock) {
 }
 
 void WriteBehindSink::write_block(const RunBlock& block) {
-  OwnedBlock copy{block.first_run,
-                  block.runs,
-                  block.cells,
-                  {block.records.begin(), block.records.end()},
-                  {block.starts.begin(), block.starts.end()},
-                  {block.totals.begin(), block.totals.end()},
-                  {block.metrics.begin(), block.metrics.end()}};
+  OwnedRunBlock copy = OwnedRunBlock::copy_of(block);
   std::unique_lock<std::mutex> lock(mutex_);
   wait_until_idle(lock); // one block at a time: bounded memory, and blocks stay in order
   if (failure_) {
@@ -50,7 +44,7 @@ void WriteBehindSink::write_loop() {
     if (!pending_) {
       return; // closing, nothing left
     }
-    const OwnedBlock block = std::move(*pending_);
+    const OwnedRunBlock block = std::move(*pending_);
     pending_.reset();
     busy_ = true;
     lock.unlock();

@@ -265,6 +265,7 @@ LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerReg
     StudyOptions study;
     study.files = options.files;
     study.stop_requested = options.stop_requested;
+    study.runner = options.runner;
     std::vector<SweepOutcomes> outcomes;
     for (std::size_t m = 0; m < members.size(); ++m) {
       if (options.starting) {

@@ -61,6 +61,7 @@ std::optional<SweepOutcomes> sweep_study_member(const StudyMember& member, const
   sweep.policy = resumable(member.directory, *loaded->experiment) ? JournalPolicy::resume : JournalPolicy::restart;
   sweep.reuse = true;
   sweep.stop_requested = options.stop_requested;
+  sweep.runner = options.runner;
   const ResumableSweepOutcome swept = run_resumable_sweep(*loaded->experiment, registry, sweep);
   reused = swept.reused;
   if (swept.interrupted()) {

@@ -6,7 +6,9 @@
 //! The points (docs/data-formats.md, "Sweep journal"): `block-temporary` (a block's file is
 //! written under its temporary name, not yet renamed), `block-committed` (renamed and fsynced),
 //! `results-temporary` (results.h5 written, not renamed; index 0) and `results-committed`
-//! (results.h5 and the summaries in place, the journal not yet removed; index 0).
+//! (results.h5 and the summaries in place, the journal not yet removed; index 0). In an MPI job,
+//! `rank<R>-block` (R ≥ 1) kills rank R once it has simulated its block number `index` (counted
+//! from 0 over the job), before sending it to rank 0.
 
 #include <cstdint>
 #include <string_view>

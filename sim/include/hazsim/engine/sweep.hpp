@@ -71,6 +71,9 @@ struct SweepOptions {
   //! an earlier sweep had them after that run (so the result is bit-identical to an unbroken one).
   std::uint64_t first_run = 0;
   std::vector<CellTotals> initial_totals; //!< empty: all zero (required when first_run > 0)
+  //! Stop before this run (0: the scenario's runs): a part of a sweep, as an MPI rank simulates
+  //! one block of it. The totals then add runs first_run .. end_run − 1 to `initial_totals`.
+  std::uint64_t end_run = 0;
   //! Polled after every block; when it reads true the sweep stops there (a consistent state:
   //! every finished block is with the sink) and the outcome says it was interrupted.
   const std::atomic<bool>* stop_requested = nullptr;
@@ -84,7 +87,8 @@ struct SweepOutcome {
   std::uint64_t replans = 0;      //!< in totals
   std::uint64_t missions_simulated = 0; //!< by this call (not restored from a checkpoint)
   double seconds = 0; //!< wall time of the simulation (not of loading)
-  int threads = 1;
+  int threads = 1; //!< that simulated (over every rank of an MPI job)
+  int ranks = 1;   //!< MPI ranks that shared the runs (1: this process alone)
 };
 
 //! Runs the sweep (or its remainder from options.first_run). An exception in any mission (e.g. a PlannerError) stops it and is rethrown

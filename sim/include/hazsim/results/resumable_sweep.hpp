@@ -9,6 +9,7 @@
 //! (`hazsim sweep`), the Python bindings and MPI all call this.
 
 #include "hazsim/engine/sweep.hpp"
+#include "hazsim/engine/sweep_runner.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -47,6 +48,10 @@ struct ResumableSweepOptions {
   std::function<void(const std::string&)> not_reusing;
   //! Polled between blocks; when it reads true the sweep stops with every finished block saved.
   const std::atomic<bool>* stop_requested = nullptr;
+  //! Who simulates the runs; nullptr: this process's threads (run_sweep). The MPI runner spreads
+  //! them over a job's ranks (distributed/mpi_sweep_runner.hpp); the journal and the results are
+  //! this process's either way.
+  SweepRunner* runner = nullptr;
 };
 
 struct ResumableSweepOutcome {

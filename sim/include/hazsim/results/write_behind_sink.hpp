@@ -8,6 +8,7 @@
 //! else uses it during a sweep). A crash at any moment leaves the wrapped sink with a prefix of
 //! whole blocks, as without write-behind.
 
+#include "hazsim/engine/owned_run_block.hpp"
 #include "hazsim/engine/sweep.hpp"
 
 #include <condition_variable>
@@ -34,24 +35,13 @@ public:
   void finish();
 
 private:
-  // A block with its own storage.
-  struct OwnedBlock {
-    std::uint64_t first_run = 0, runs = 0;
-    std::size_t cells = 0;
-    std::vector<MissionRecord> records;
-    std::vector<VertexIndex> starts;
-    std::vector<CellTotals> totals;
-    std::vector<double> metrics;
-    RunBlock view() const { return RunBlock{first_run, runs, cells, records, starts, totals, metrics}; }
-  };
-
   void write_loop();
   void wait_until_idle(std::unique_lock<std::mutex>& lock);
 
   SweepSink& inner_;
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::optional<OwnedBlock> pending_; // queued, not yet taken by the writer
+  std::optional<OwnedRunBlock> pending_; // queued, not yet taken by the writer
   bool busy_ = false;                 // the writer holds a block
   bool closing_ = false;
   std::exception_ptr failure_;

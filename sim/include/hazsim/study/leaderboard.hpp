@@ -98,6 +98,7 @@ struct LeaderboardOptions {
   std::optional<std::uint32_t> count; //!< at most this many scenarios of each family
   std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
   const std::atomic<bool>* stop_requested = nullptr;
+  SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
 };
 
 struct LeaderboardOutcome {

@@ -8,6 +8,7 @@
 //! Ctrl-C loses at most one block of runs. Then `DIR/study.csv`, `study_gains.csv`,
 //! `study_claims.csv` and `study.md` are written (study_report.hpp).
 
+#include "hazsim/engine/sweep_runner.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/study/family.hpp"
@@ -40,6 +41,7 @@ struct StudyOptions {
   std::function<void(const StudyMember&, std::size_t position, std::size_t members)> starting;
   std::function<void(const StudyMember&, bool reused)> finished;
   const std::atomic<bool>* stop_requested = nullptr; //!< polled between the sweeps' blocks
+  SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
 };
 
 struct StudyOutcome {

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# `make bench`, the MPI part (docs/mpi.md, "Measured"): the paper's sweep (scenarios/iros22.toml,
+# 64 cells × 1000 runs) on one process and across 1, 2 and 3 MPI ranks, and the cost of one block
+# — the slope of the sweep's time over its number of blocks, on one process and across 2 ranks.
+# On a 2-core machine, 3 ranks (and 2 ranks × 2 threads) oversubscribe the cores: those rows
+# measure the overhead of sharing, not a speed-up. Times are the sweep's own ("simulated … in X s":
+# from the first block out to the last one handed off), medians of 5; nothing is asserted.
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+BUILD="${HAZSIM_BUILD_DIR:-$ROOT/build}"
+cd "$ROOT"
+MPIRUN=(mpirun --oversubscribe --allow-run-as-root)
+SCENARIO=scenarios/iros22.toml
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+
+# sweep_seconds RANKS THREADS [OPTIONS…]: the median sweep time of 5 (RANKS 0: no mpirun at all).
+sweep_seconds() {
+  local ranks=$1 threads=$2
+  shift 2
+  for run in 1 2 3 4 5; do
+    rm -rf "$OUT/sweep"
+    if [ "$ranks" = 0 ]; then
+      OMP_NUM_THREADS=$threads "$BUILD/hazsim" sweep "$SCENARIO" --out "$OUT/sweep" --quiet "$@"
+    else
+      OMP_NUM_THREADS=$threads "${MPIRUN[@]}" -np "$ranks" "$BUILD/hazsim" sweep "$SCENARIO" --out "$OUT/sweep" --quiet "$@"
+    fi | grep -oP '^simulated .* in \K[0-9.]+'
+  done | sort -g | sed -n 3p
+}
+
+echo "== $SCENARIO across MPI ranks on $(nproc) cores (median sweep time of 5; 20 blocks of 50 runs)"
+reference=$(sweep_seconds 0 2)
+printf '   %-36s %7.3f s\n' "one process, 2 threads" "$reference"
+single=$(sweep_seconds 0 1)
+printf '   %-36s %7.3f s\n' "one process, 1 thread" "$single"
+for ranks in 1 2 3; do
+  seconds=$(sweep_seconds "$ranks" 1)
+  note=""
+  [ "$ranks" -gt "$(nproc)" ] && note="  (oversubscribed: $ranks ranks on $(nproc) cores)"
+  printf '   %-36s %7.3f s   %.2f× one process on 2 threads%s\n' "mpirun -np $ranks, 1 thread per rank" "$seconds" \
+    "$(awk -v a="$reference" -v b="$seconds" 'BEGIN { print a / b }')" "$note"
+done
+seconds=$(sweep_seconds 2 2)
+printf '   %-36s %7.3f s   %.2f× one process on 2 threads  (oversubscribed: 4 threads on %s cores)\n' \
+  "mpirun -np 2, 2 threads per rank" "$seconds" "$(awk -v a="$reference" -v b="$seconds" 'BEGIN { print a / b }')" "$(nproc)"
+
+echo
+echo "== The cost of a block: the same 1000 runs in 1 … 500 blocks (least-squares slope of time over blocks)"
+for mode in "0 2" "2 1"; do
+  read -r ranks threads <<<"$mode"
+  label=$([ "$ranks" = 0 ] && echo "one process, 2 threads" || echo "mpirun -np 2, 1 thread per rank")
+  points=""
+  for block_runs in 1000 200 50 10 2; do
+    seconds=$(sweep_seconds "$ranks" "$threads" --block-runs "$block_runs")
+    points+="$((1000 / block_runs)) $seconds"$'\n'
+    printf '   %-36s %4d blocks %8.3f s\n' "$label" "$((1000 / block_runs))" "$seconds"
+  done
+  printf '%s' "$points" | awk -v label="$label" '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
+    END { slope = (n * sxy - sx * sy) / (n * sxx - sx * sx)
+          printf "   %-36s %.2f ms per block (a block: its records sent, handed off, journalled with an fsync)\n", label, 1000 * slope }'
+done

@@ -1,0 +1,84 @@
+#pragma once
+//! \file block_scheduler.hpp
+//! Rank 0's bookkeeping in a distributed sweep: which block goes out next, and what to do with the
+//! blocks that come back. Blocks go out in increasing order to whichever rank asks first (dynamic
+//! distribution: a rank that draws cheap blocks takes more of them), at most `window` blocks ahead
+//! of the first one not yet handed off, so blocks that come back early wait in bounded memory.
+//! Blocks come back in any order and are handed off in run order — totals (block_totals.hpp), the
+//! sink (the journal), progress, the stop request — as run_sweep hands its blocks off, so the
+//! outcome, and every file made from it, is the same bytes as one process's sweep.
+//!
+//! No MPI here: the message loop (mpi_sweep_runner.hpp) and rank 0's own simulating thread both
+//! call it, so every member is thread-safe.
+
+#include "hazsim/engine/owned_run_block.hpp"
+#include "hazsim/engine/sweep.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace hazsim {
+
+//! Runs first_run .. first_run + runs − 1.
+struct BlockRange {
+  std::uint64_t first_run = 0;
+  std::uint64_t runs = 0;
+};
+
+class BlockScheduler {
+public:
+  //! The sweep of `experiment` as `options` describes it (first_run, initial_totals, block_runs,
+  //! end_run, sink, progress, stop_requested are honoured as run_sweep honours them).
+  BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window);
+
+  //! The next block to simulate. Without `wait`: nothing when no block can go out now (the window
+  //! is full) or ever; with `wait`, it waits while the window is full, and gives nothing only when
+  //! no block will ever go out again (all are out, the sweep stops, or it failed).
+  std::optional<BlockRange> take(bool wait);
+  //! A block taken before, simulated (its totals empty): kept until every block before it is back,
+  //! then handed off.
+  void deliver(OwnedRunBlock block);
+  //! A block taken before whose simulation failed. The failure of the lowest such block is the
+  //! sweep's; the blocks before it are still handed off when they come back, the ones after are
+  //! dropped.
+  void fail(std::uint64_t first_run, std::exception_ptr failure);
+  //! No block goes out any more; the ones out are still handed off when they come back.
+  void request_stop();
+  //! Every block taken has come back, and none will go out any more.
+  bool settled() const;
+  //! After settled(): what run_sweep would return (interrupted when it stopped before the last
+  //! run), with `threads` as the threads that simulated; or the sweep's failure, rethrown.
+  SweepOutcome outcome(int threads) const;
+
+private:
+  std::uint64_t block_index(std::uint64_t first_run) const { return (first_run - first_run_) / block_runs_; }
+  void hand_off_ready(); // with mutex_ held
+  void hand_off(const OwnedRunBlock& block);
+  bool stop_seen() const;
+
+  const Experiment& experiment_;
+  const SweepOptions& options_;
+  const std::uint64_t first_run_, end_run_, block_runs_, blocks_, window_;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::uint64_t next_block_ = 0;                  // the next block to go out
+  std::uint64_t handed_off_ = 0;                  // blocks handed off, from block 0
+  std::uint64_t out_ = 0;                         // blocks taken and not back yet
+  std::map<std::uint64_t, OwnedRunBlock> waiting_; // back, not yet handed off
+  bool stopping_ = false;
+  std::optional<std::uint64_t> failed_block_;
+  std::exception_ptr failure_;
+  std::vector<CellTotals> totals_;
+  std::uint64_t runs_done_ = 0;
+  std::uint64_t missions_simulated_ = 0;
+};
+
+} // namespace hazsim

@@ -1,0 +1,22 @@
+#pragma once
+//! \file block_simulation.hpp
+//! One block of a sweep's runs, simulated on this process's threads and kept: what every rank of
+//! an MPI job does with a block it is given. The records of run r are those of any other sweep of
+//! the experiment (each run's world is drawn from its own random stream), so a block simulated on
+//! any rank, by any number of threads, is the same bytes.
+
+#include "hazsim/engine/owned_run_block.hpp"
+
+#include <cstdint>
+
+namespace hazsim {
+
+class Experiment;
+class PlannerRegistry;
+
+//! Runs first_run .. first_run + runs − 1 of every cell, with no totals (OwnedRunBlock::totals
+//! empty). A failure in a mission is rethrown, the lowest run's (as run_sweep does).
+OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
+                             std::uint64_t runs);
+
+} // namespace hazsim

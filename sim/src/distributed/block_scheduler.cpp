@@ -1,0 +1,156 @@
+#include "hazsim/distributed/block_scheduler.hpp"
+
+#include "hazsim/engine/block_totals.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hazsim {
+
+namespace {
+
+std::uint64_t end_run_of(const Experiment& experiment, const SweepOptions& options) {
+  const std::uint64_t runs = experiment.scenario().runs;
+  return options.end_run > 0 ? std::min(options.end_run, runs) : runs;
+}
+
+} // namespace
+
+BlockScheduler::BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window)
+    : experiment_(experiment), options_(options), first_run_(options.first_run),
+      end_run_(end_run_of(experiment, options)), block_runs_(sweep_block_runs(end_run_, options.block_runs)),
+      blocks_(end_run_ > first_run_ ? (end_run_ - first_run_ + block_runs_ - 1) / block_runs_ : 0),
+      window_(std::max<std::uint64_t>(window, 1)), runs_done_(options.first_run) {
+  const std::size_t cells = experiment.cells().size();
+  if (options.first_run > end_run_ || (options.first_run > 0 && options.initial_totals.size() != cells)) {
+    throw std::logic_error("BlockScheduler: a resumed sweep needs first_run ≤ runs and the totals of every cell");
+  }
+  totals_ = options.initial_totals.empty() ? std::vector<CellTotals>(cells) : options.initial_totals;
+}
+
+bool BlockScheduler::stop_seen() const {
+  return options_.stop_requested != nullptr && options_.stop_requested->load();
+}
+
+std::optional<BlockRange> BlockScheduler::take(bool wait) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    if (stop_seen()) {
+      stopping_ = true;
+    }
+    if (stopping_ || next_block_ == blocks_) {
+      return std::nullopt;
+    }
+    if (next_block_ < handed_off_ + window_) {
+      const std::uint64_t first = first_run_ + next_block_ * block_runs_;
+      ++next_block_;
+      ++out_;
+      return BlockRange{first, std::min(block_runs_, end_run_ - first)};
+    }
+    if (!wait) {
+      return std::nullopt;
+    }
+    // Woken by every block that comes back; the stop flag is also read at least this often.
+    changed_.wait_for(lock, std::chrono::milliseconds(100));
+  }
+}
+
+void BlockScheduler::deliver(OwnedRunBlock block) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::uint64_t index = block_index(block.first_run);
+    --out_;
+    if (!failed_block_ || index < *failed_block_) {
+      waiting_.emplace(index, std::move(block));
+      hand_off_ready();
+    }
+  }
+  changed_.notify_all();
+}
+
+void BlockScheduler::fail(std::uint64_t first_run, std::exception_ptr failure) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const std::uint64_t index = block_index(first_run);
+    --out_;
+    if (!failed_block_ || index < *failed_block_) {
+      failed_block_ = index;
+      failure_ = std::move(failure);
+      waiting_.erase(waiting_.upper_bound(index), waiting_.end());
+    }
+    stopping_ = true;
+  }
+  changed_.notify_all();
+}
+
+void BlockScheduler::request_stop() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+}
+
+bool BlockScheduler::settled() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return out_ == 0 && (stopping_ || next_block_ == blocks_);
+}
+
+// The blocks that are back and next in run order, one after the other. A failure of the sink (a
+// full disk) is the failure of that block: nothing after it is handed off.
+void BlockScheduler::hand_off_ready() {
+  for (auto next = waiting_.find(handed_off_); next != waiting_.end(); next = waiting_.find(handed_off_)) {
+    const OwnedRunBlock block = std::move(next->second);
+    waiting_.erase(next);
+    try {
+      hand_off(block);
+    } catch (...) {
+      failed_block_ = handed_off_;
+      failure_ = std::current_exception();
+      waiting_.clear();
+      stopping_ = true;
+      return;
+    }
+    ++handed_off_;
+    if (stop_seen()) {
+      stopping_ = true; // as run_sweep: the request is honoured between blocks
+    }
+  }
+}
+
+void BlockScheduler::hand_off(const OwnedRunBlock& block) {
+  RunBlock view = block.view();
+  add_block_totals(experiment_, view, totals_);
+  view.totals = totals_;
+  if (options_.sink != nullptr) {
+    options_.sink->write_block(view);
+  }
+  runs_done_ = block.first_run + block.runs;
+  missions_simulated_ += block.runs * block.cells;
+  if (options_.progress) {
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    options_.progress(SweepProgress{runs_done_, end_run_, seconds});
+  }
+}
+
+SweepOutcome BlockScheduler::outcome(int threads) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (failure_) {
+    std::rethrow_exception(failure_);
+  }
+  SweepOutcome outcome;
+  outcome.totals = totals_;
+  outcome.runs_done = runs_done_;
+  outcome.interrupted = runs_done_ < end_run_;
+  for (const CellTotals& total : totals_) {
+    outcome.missions += total.runs;
+    outcome.replans += total.replans;
+  }
+  outcome.missions_simulated = missions_simulated_;
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  outcome.threads = threads;
+  return outcome;
+}
+
+} // namespace hazsim

@@ -1,0 +1,39 @@
+#include "hazsim/distributed/block_simulation.hpp"
+
+#include "hazsim/scenario/experiment.hpp"
+
+#include <stdexcept>
+
+namespace hazsim {
+
+namespace {
+
+// Keeps the one block the partial sweep hands off.
+class KeepBlock final : public SweepSink {
+public:
+  void write_block(const RunBlock& block) override {
+    kept = OwnedRunBlock::copy_of(block);
+    kept.totals.clear(); // the partial sweep's totals count this block alone: meaningless to the sweep
+  }
+  OwnedRunBlock kept;
+};
+
+} // namespace
+
+OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
+                             std::uint64_t runs) {
+  KeepBlock keep;
+  SweepOptions options;
+  options.first_run = first_run;
+  options.end_run = first_run + runs;
+  options.block_runs = runs;
+  options.initial_totals.resize(experiment.cells().size());
+  options.sink = &keep;
+  run_sweep(experiment, registry, options);
+  if (keep.kept.runs != runs) {
+    throw std::logic_error("simulate_block: the partial sweep did not hand off its one block");
+  }
+  return std::move(keep.kept);
+}
+
+} // namespace hazsim

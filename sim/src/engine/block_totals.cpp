@@ -1,0 +1,36 @@
+#include "hazsim/engine/block_totals.hpp"
+
+#include "hazsim/scenario/experiment.hpp"
+
+#include <optional>
+
+namespace hazsim {
+
+void add_block_totals(const Experiment& experiment, const RunBlock& block, std::vector<CellTotals>& totals) {
+  const std::size_t cells = block.cells;
+  std::vector<std::optional<std::size_t>> baseline(cells);
+  for (std::size_t c = 0; c < cells; ++c) {
+    baseline[c] = experiment.baseline_cell(c);
+  }
+  for (std::uint64_t r = 0; r < block.runs; ++r) {
+    const MissionRecord* row = block.records.data() + r * cells;
+    for (std::size_t c = 0; c < cells; ++c) {
+      const MissionRecord& record = row[c];
+      CellTotals& total = totals[c];
+      ++total.runs;
+      total.successes += record.success() ? 1 : 0;
+      total.hazard += record.end == MissionEnd::hazard ? 1 : 0;
+      total.step_cap += record.end == MissionEnd::step_cap ? 1 : 0;
+      total.stranded += record.end == MissionEnd::stranded ? 1 : 0;
+      total.steps += record.steps;
+      total.replans += record.replans;
+      total.time += record.time;
+      total.path_length += record.path_length;
+      if (baseline[c]) {
+        total.versus_baseline.add(record.success(), row[*baseline[c]].success());
+      }
+    }
+  }
+}
+
+} // namespace hazsim

@@ -1,0 +1,181 @@
+// `mpirun -np N hazsim sweep|study` (distributed/, docs/mpi.md): the same bytes as one process
+// for N = 1, 2, 3; a job killed (a rank other than 0, or rank 0 while it writes the journal)
+// resumed by a job of the same or another N, or by one process; a rank that fails stops the job
+// with one line naming it; commands that do not run across ranks refuse. The ranks share this
+// machine's cores (--oversubscribe), each on one thread.
+#ifdef HAZSIM_HAVE_MPI
+
+#include "sweep_resume_support.hpp"
+
+#include "hazsim/core/subprocess.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+namespace hazsim::testing {
+namespace {
+
+using ::testing::HasSubstr;
+
+// `mpirun -np <ranks> hazsim <arguments>`, each rank on one OpenMP thread.
+ProcessResult mpirun(int ranks, const std::vector<std::string>& arguments, const std::vector<std::string>& environment = {}) {
+  std::vector<std::string> command{"env", "OMP_NUM_THREADS=1"};
+  command.insert(command.end(), environment.begin(), environment.end());
+  command.insert(command.end(), {HAZSIM_MPIEXEC, "--oversubscribe", "--allow-run-as-root", "-np", std::to_string(ranks),
+                                 HAZSIM_CLI});
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  return run_process(command);
+}
+
+// The lines hazsim itself printed on stderr (mpirun adds its own banners about the ranks).
+std::vector<std::string> hazsim_lines(const std::string& standard_error) {
+  std::vector<std::string> lines;
+  std::stringstream text(standard_error);
+  for (std::string line; std::getline(text, line);) {
+    if (line.starts_with("hazsim:")) {
+      lines.push_back(line);
+    }
+  }
+  return lines;
+}
+
+// The resume tests' scenario (600 runs in twelve blocks of 50) and its sweep by one process.
+class MpiSweep : public ::testing::Test {
+protected:
+  SmallInputs inputs;
+  fs::path scenario = inputs.write_scenario(resume_scenario(inputs));
+  fs::path reference = inputs.dir / "reference";
+
+  void SetUp() override { ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0); }
+};
+
+TEST_F(MpiSweep, OneTwoAndThreeRanksGiveTheBytesOfOneProcess) {
+  for (const int ranks : {1, 2, 3}) {
+    SCOPED_TRACE(fmt::format("{} ranks", ranks));
+    const fs::path out = inputs.dir / fmt::format("ranks-{}", ranks);
+    const ProcessResult result = mpirun(ranks, sweep_arguments(inputs, scenario, out));
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    expect_same_results(reference, out);
+    if (ranks > 1) {
+      EXPECT_THAT(result.standard_output, HasSubstr(fmt::format("on {} MPI ranks ({} threads in all)", ranks, ranks)));
+    }
+  }
+}
+
+// SIGKILL of rank 2 once it has simulated its second block: the job ends, the journal holds whole
+// blocks only, and the same job resumes it to the bytes of one process.
+TEST_F(MpiSweep, AKilledRankLeavesAJournalThatResumes) {
+  const fs::path out = inputs.dir / "rank-killed";
+  const ProcessResult killed = mpirun(3, sweep_arguments(inputs, scenario, out), {"HAZSIM_TEST_KILL_AT=rank2-block:1"});
+  EXPECT_NE(killed.exit_status, 0);
+  EXPECT_FALSE(fs::exists(out / "results.h5"));
+  ASSERT_TRUE(SweepJournal::exists(out)) << killed.standard_error;
+  EXPECT_LT(block_files(out).size(), 12u);
+  const ProcessResult resumed = mpirun(3, sweep_arguments(inputs, scenario, out, {"--resume"}));
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  expect_same_results(reference, out);
+}
+
+// A journal is the same whoever wrote it: a job of 3 ranks killed while rank 0 commits its fifth
+// block goes on with 2 ranks, then (killed again) with one process; one process's journal goes
+// on with 3 ranks.
+TEST_F(MpiSweep, AnyNumberOfRanksResumesAnyJournal) {
+  const fs::path out = inputs.dir / "three-two-one";
+  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, out), {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status, 0);
+  ASSERT_EQ(block_files(out).size(), 5u);
+  EXPECT_NE(mpirun(2, sweep_arguments(inputs, scenario, out, {"--resume"}), {"HAZSIM_TEST_KILL_AT=block-committed:8"})
+                .exit_status,
+            0);
+  ASSERT_EQ(block_files(out).size(), 9u);
+  const ProcessResult alone = sweep(inputs, scenario, out, {"--resume"});
+  ASSERT_EQ(alone.exit_status, 0) << alone.standard_error;
+  expect_same_results(reference, out);
+
+  const fs::path other = inputs.dir / "one-three";
+  EXPECT_EQ(sweep(inputs, scenario, other, {}, {"HAZSIM_TEST_KILL_AT=block-committed:2"}).exit_status, kKilled);
+  const ProcessResult three = mpirun(3, sweep_arguments(inputs, scenario, other, {"--resume"}));
+  ASSERT_EQ(three.exit_status, 0) << three.standard_error;
+  EXPECT_THAT(three.standard_output, HasSubstr("resumed at run 150"));
+  expect_same_results(reference, other);
+}
+
+// A rank whose inputs differ from rank 0's (here rank 2 is given other --runs, MPMD style) stops
+// the job: one line from hazsim, naming the rank, exit status 2, and no results (the blocks saved
+// before the failed one, if any, stay in the journal).
+TEST_F(MpiSweep, ARankThatFailsStopsTheJobWithOneLineNamingIt) {
+  const fs::path out = inputs.dir / "differs";
+  std::vector<std::string> arguments = sweep_arguments(inputs, scenario, out);
+  arguments.emplace_back(":");
+  arguments.insert(arguments.end(), {"-np", "1", HAZSIM_CLI});
+  const std::vector<std::string> other = sweep_arguments(inputs, scenario, out, {"--runs", "601"});
+  arguments.insert(arguments.end(), other.begin(), other.end());
+  const ProcessResult result = mpirun(2, arguments);
+  EXPECT_EQ(result.exit_status, 2) << result.standard_error;
+  const std::vector<std::string> lines = hazsim_lines(result.standard_error);
+  ASSERT_EQ(lines.size(), 1u) << result.standard_error;
+  EXPECT_THAT(lines[0], ::testing::StartsWith("hazsim: error: rank 2: its inputs differ from rank 0's"));
+  EXPECT_FALSE(fs::exists(out / "results.h5"));
+}
+
+TEST_F(MpiSweep, CommandsThatDoNotRunAcrossRanksRefuse) {
+  const ProcessResult result = mpirun(2, {"planners"});
+  EXPECT_EQ(result.exit_status, 2);
+  const std::vector<std::string> lines = hazsim_lines(result.standard_error);
+  ASSERT_EQ(lines.size(), 1u) << result.standard_error;
+  EXPECT_THAT(lines[0], HasSubstr("`hazsim planners` does not run across MPI ranks"));
+  EXPECT_EQ(result.standard_output, "");
+}
+
+// A study: every member's blocks spread over the ranks; study.csv and every results.h5 are the
+// bytes of the study run by one process.
+TEST(MpiStudy, ThreeRanksGiveTheStudyOfOneProcess) {
+  SmallInputs inputs;
+  inputs.write_scenario(inputs.scenario_text(), "base.toml");
+  const fs::path family = inputs.write_scenario(R"(name = "tiny"
+base = "base.toml"
+count = 3
+runs = 200
+
+[generator]
+kind = "random-segments"
+seed = 3
+intact_probability = 0.4
+
+[[variants]]
+name = "range-2"
+sensing_range = 2
+)",
+                                                "family.toml");
+  const auto study = [&](const fs::path& out) {
+    return std::vector<std::string>{"study",          family.string(),      "--out",          out.string(),
+                                    "--dataset",      inputs.files.dataset, "--language-cache", inputs.files.language_cache,
+                                    "--vision-cache", inputs.files.vision_cache, "--quiet"};
+  };
+  // The same output directory for both: results.h5 records the scenario files' paths.
+  const fs::path out = inputs.dir / "study";
+  const ProcessResult single = run_hazsim(study(out), {"OMP_NUM_THREADS=1"});
+  ASSERT_EQ(single.exit_status, 0) << single.standard_error;
+  const fs::path alone = inputs.dir / "alone";
+  fs::rename(out, alone);
+  const ProcessResult job = mpirun(3, study(out));
+  ASSERT_EQ(job.exit_status, 0) << job.standard_error;
+  EXPECT_EQ(read_file(alone / "study.csv"), read_file(out / "study.csv"));
+  EXPECT_EQ(read_file(alone / "study_gains.csv"), read_file(out / "study_gains.csv"));
+  EXPECT_EQ(read_file(alone / "study_claims.csv"), read_file(out / "study_claims.csv"));
+  int members = 0;
+  for (const auto& entry : fs::directory_iterator(alone / "sweeps")) {
+    const fs::path name = entry.path().filename();
+    EXPECT_TRUE(read_file(entry.path() / "results.h5") == read_file(out / "sweeps" / name / "results.h5"))
+        << name << ": results.h5 differs";
+    EXPECT_EQ(read_file(entry.path() / "summary.csv"), read_file(out / "sweeps" / name / "summary.csv")) << name;
+    ++members;
+  }
+  EXPECT_EQ(members, 6);
+}
+
+} // namespace
+} // namespace hazsim::testing
+
+#endif // HAZSIM_HAVE_MPI
