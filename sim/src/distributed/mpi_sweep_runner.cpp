@@ -55,68 +55,23 @@ private:
   std::thread thread_;
 };
 
-} // namespace
-
-MpiSweepRunner::MpiSweepRunner(const MpiJob& job) : job_(job) {
-  if (job.rank() != 0) {
-    throw std::logic_error("MpiSweepRunner runs on rank 0; the other ranks serve_blocks");
+// Rank 0's main thread during one sweep: tasks out to the ranks that are free, their answers in.
+class RankZeroLoop {
+public:
+  RankZeroLoop(const MpiJob& job, BlockScheduler& scheduler, TaskMessage task)
+      : job_(job), scheduler_(scheduler), task_(std::move(task)), busy_(static_cast<std::size_t>(job.size()), false),
+        threads_(static_cast<std::size_t>(job.size()), 0) {
+    threads_[0] = static_cast<std::uint32_t>(threads_here());
   }
-}
 
-SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegistry& registry,
-                                 const SweepOptions& options) {
-  const int ranks = job_.size();
-  // Two blocks per rank may be out or waiting: every rank has one to simulate while the one
-  // before it is still out elsewhere.
-  BlockScheduler scheduler(experiment, options, 2 * static_cast<std::uint64_t>(ranks));
-  TaskMessage task{++sweeps_, experiment.scenario().file.string(), sweep_inputs_key(experiment), {}};
-  std::vector<bool> busy(static_cast<std::size_t>(ranks), false);
-  std::vector<std::uint32_t> threads(static_cast<std::size_t>(ranks), 0);
-  threads[0] = static_cast<std::uint32_t>(threads_here());
-  const auto give_work = [&] {
-    for (int rank = 1; rank < ranks; ++rank) {
-      if (!busy[rank]) {
-        if (const std::optional<BlockRange> range = scheduler.take(false)) {
-          task.range = *range;
-          job_.send(rank, MessageTag::task, encode(task));
-          busy[rank] = true;
-        }
-      }
-    }
-  };
-  // Every message from a rank with a block out is read, even when rank 0 fails meanwhile: a rank
-  // left blocked in sending its block could not hear that the job is over.
-  const auto receive = [&](MpiJob::Message message) {
-    switch (message.tag) {
-    case MessageTag::block: {
-      BlockMessage block = decode_block(message.bytes);
-      busy[message.source] = false;
-      threads[message.source] = block.threads;
-      scheduler.deliver(std::move(block.block));
-      break;
-    }
-    case MessageTag::failure: {
-      const FailureMessage failure = decode_failure(message.bytes);
-      busy[message.source] = false;
-      scheduler.fail(failure.first_run, failure_from_rank(failure, message.source));
-      break;
-    }
-    case MessageTag::stop:
-      scheduler.request_stop();
-      break;
-    default:
-      throw std::logic_error(fmt::format("rank 0 got an unexpected message (tag {}) from rank {}",
-                                         static_cast<int>(message.tag), message.source));
-    }
-  };
-  {
-    const LocalShare local(scheduler, experiment, registry);
+  // Until every block is back and none will go out any more.
+  void run(const std::atomic<bool>* stop_requested) {
     PollBackoff backoff;
     try {
       give_work();
-      while (!scheduler.settled()) {
-        if (options.stop_requested != nullptr && options.stop_requested->load()) {
-          scheduler.request_stop();
+      while (!scheduler_.settled()) {
+        if (stop_requested != nullptr && stop_requested->load()) {
+          scheduler_.request_stop();
         }
         if (std::optional<MpiJob::Message> message = job_.poll()) {
           receive(std::move(*message));
@@ -127,22 +82,97 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
         give_work(); // also when rank 0's own block freed the window
       }
     } catch (...) {
-      scheduler.request_stop();
-      while (std::find(busy.begin(), busy.end(), true) != busy.end()) {
-        MpiJob::Message message = job_.wait();
-        if (message.tag == MessageTag::block || message.tag == MessageTag::failure) {
-          busy[message.source] = false;
-        }
-      }
+      drain();
       throw;
     }
   }
-  std::uint32_t total_threads = 0;
-  for (const std::uint32_t t : threads) {
-    total_threads += t;
+
+  // The threads that simulated, over every rank that sent a block.
+  int threads() const {
+    std::uint32_t total = 0;
+    for (const std::uint32_t t : threads_) {
+      total += t;
+    }
+    return static_cast<int>(total);
   }
-  SweepOutcome outcome = scheduler.outcome(static_cast<int>(total_threads));
-  outcome.ranks = ranks;
+
+private:
+  void give_work() {
+    for (int rank = 1; rank < job_.size(); ++rank) {
+      if (!busy_[rank]) {
+        if (const std::optional<BlockRange> range = scheduler_.take(false)) {
+          task_.range = *range;
+          job_.send(rank, MessageTag::task, encode(task_));
+          busy_[rank] = true;
+        }
+      }
+    }
+  }
+
+  void receive(MpiJob::Message message) {
+    switch (message.tag) {
+    case MessageTag::block: {
+      BlockMessage block = decode_block(message.bytes);
+      busy_[message.source] = false;
+      threads_[message.source] = block.threads;
+      scheduler_.deliver(std::move(block.block));
+      break;
+    }
+    case MessageTag::failure: {
+      const FailureMessage failure = decode_failure(message.bytes);
+      busy_[message.source] = false;
+      scheduler_.fail(failure.first_run, failure_from_rank(failure, message.source));
+      break;
+    }
+    case MessageTag::stop:
+      scheduler_.request_stop();
+      break;
+    default:
+      throw std::logic_error(fmt::format("rank 0 got an unexpected message (tag {}) from rank {}",
+                                         static_cast<int>(message.tag), message.source));
+    }
+  }
+
+  // When rank 0 itself fails mid-sweep: the answer of every rank with a block out is still read,
+  // for a rank left blocked in sending its block could not hear that the job is over.
+  void drain() {
+    scheduler_.request_stop();
+    while (std::find(busy_.begin(), busy_.end(), true) != busy_.end()) {
+      const MpiJob::Message message = job_.wait();
+      if (message.tag == MessageTag::block || message.tag == MessageTag::failure) {
+        busy_[message.source] = false;
+      }
+    }
+  }
+
+  const MpiJob& job_;
+  BlockScheduler& scheduler_;
+  TaskMessage task_;
+  std::vector<bool> busy_;             // per rank: a block is out there
+  std::vector<std::uint32_t> threads_; // per rank: the threads it simulated with
+};
+
+} // namespace
+
+MpiSweepRunner::MpiSweepRunner(const MpiJob& job) : job_(job) {
+  if (job.rank() != 0) {
+    throw std::logic_error("MpiSweepRunner runs on rank 0; the other ranks serve_blocks");
+  }
+}
+
+SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegistry& registry,
+                                 const SweepOptions& options) {
+  // Two blocks per rank may be out or waiting: every rank has one to simulate while the one
+  // before it is still out elsewhere.
+  BlockScheduler scheduler(experiment, options, 2 * static_cast<std::uint64_t>(job_.size()));
+  RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
+                                                 sweep_inputs_key(experiment), {}});
+  {
+    const LocalShare local(scheduler, experiment, registry); // joined before the outcome is read
+    loop.run(options.stop_requested);
+  }
+  SweepOutcome outcome = scheduler.outcome(loop.threads());
+  outcome.ranks = job_.size();
   return outcome;
 }
 
