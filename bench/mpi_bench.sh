@@ -45,12 +45,13 @@ printf '   %-36s %7.3f s   %.2f× one process on 2 threads  (oversubscribed: 4 t
   "mpirun -np 2, 2 threads per rank" "$seconds" "$(awk -v a="$reference" -v b="$seconds" 'BEGIN { print a / b }')" "$(nproc)"
 
 echo
-echo "== The cost of a block: the same 1000 runs in 1 … 500 blocks (least-squares slope of time over blocks)"
+echo "== The cost of a block: the same 1000 runs in 5 … 500 blocks (least-squares slope of time over blocks;"
+echo "   not 1 block, which 2 ranks of 1 thread cannot share while one process's 2 threads do)"
 for mode in "0 2" "2 1"; do
   read -r ranks threads <<<"$mode"
   label=$([ "$ranks" = 0 ] && echo "one process, 2 threads" || echo "mpirun -np 2, 1 thread per rank")
   points=""
-  for block_runs in 1000 200 50 10 2; do
+  for block_runs in 200 50 10 2; do
     seconds=$(sweep_seconds "$ranks" "$threads" --block-runs "$block_runs")
     points+="$((1000 / block_runs)) $seconds"$'\n'
     printf '   %-36s %4d blocks %8.3f s\n' "$label" "$((1000 / block_runs))" "$seconds"

@@ -77,6 +77,14 @@ echo "   hour on 2 cores; finished sweeps are reused by a second run)"
 /usr/bin/python3 analysis/plot_leaderboard.py "$RESULTS/leaderboard"
 
 echo
+if command -v mpirun >/dev/null 2>&1 && [ -f "$RESULTS/perception/vision_cache.h5" ]; then
+  echo "== MPI: the same sweep across ranks, and the cost of a block (bench/mpi_bench.sh)"
+  HAZSIM_BUILD_DIR="$BUILD" bench/mpi_bench.sh
+  echo "== MPI: rank 0's work per record (decode, hand-off with the totals) and a rank's encoding (Google Benchmark)"
+  "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_EncodeBlock|BM_RankZeroHandOff|BM_SimulateBlock' --benchmark_min_time=1
+  echo
+fi
+
 echo "== A planner written in Python against the same planner in C++ (bench/python_planner_bench.py)"
 PYTHONPATH="$BUILD/python" /usr/bin/python3 bench/python_planner_bench.py
 

@@ -111,16 +111,23 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
 }
 
 #ifdef HAZSIM_HAVE_MPI
-// A rank other than 0 of an MPI job: it loads the experiment from the same command line when rank
-// 0 sends its first block, and simulates what rank 0 sends until the job ends.
+// A rank other than 0 of an MPI job: it loads the experiment from the same command line while rank
+// 0 does, and simulates what rank 0 sends until the job ends. A failure to load is rank 0's to
+// report: it is the answer to the first block this rank is sent.
 void serve(const SweepCommandOptions& options, std::optional<RecordsMode> records) {
-  std::unique_ptr<ExperimentSession> session;
   const StopOnSignals stop_on_signals;
+  std::unique_ptr<ExperimentSession> session;
+  std::exception_ptr load_failure;
+  try {
+    session = open_session(options.experiment, options.runs, records);
+  } catch (...) {
+    load_failure = std::current_exception();
+  }
   serve_blocks(
       *mpi_job(),
       [&](const std::filesystem::path&) {
-        if (!session) {
-          session = open_session(options.experiment, options.runs, records);
+        if (load_failure) {
+          std::rethrow_exception(load_failure);
         }
         return ResolvedSweep{session->experiment(), session->registry};
       },

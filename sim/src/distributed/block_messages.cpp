@@ -27,6 +27,7 @@ public:
     bytes_.insert(bytes_.end(), data, data + values.size_bytes());
   }
   void put_string(const std::string& text) { put_array(std::span<const char>(text.data(), text.size())); }
+  void reserve(std::size_t bytes) { bytes_.reserve(bytes); }
   std::vector<std::byte> take() { return std::move(bytes_); }
 
 private:
@@ -106,6 +107,7 @@ TaskMessage decode_task(std::span<const std::byte> bytes) {
 std::vector<std::byte> encode(const BlockMessage& message) {
   const OwnedRunBlock& block = message.block;
   ByteWriter out;
+  out.reserve(64 + 29 * block.records.size() + 4 * block.starts.size() + 8 * block.metrics.size());
   out.put(message.sweep);
   out.put(message.threads);
   out.put(block.first_run);

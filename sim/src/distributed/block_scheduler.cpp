@@ -57,15 +57,14 @@ std::optional<BlockRange> BlockScheduler::take(bool wait) {
 }
 
 void BlockScheduler::deliver(OwnedRunBlock block) {
-  {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    const std::uint64_t index = block_index(block.first_run);
-    --out_;
-    if (!failed_block_ || index < *failed_block_) {
-      waiting_.emplace(index, std::move(block));
-      hand_off_ready();
-    }
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::uint64_t index = block_index(block.first_run);
+  --out_;
+  if (!failed_block_ || index < *failed_block_) {
+    waiting_.emplace(index, std::move(block));
+    hand_off_ready(lock);
   }
+  lock.unlock();
   changed_.notify_all();
 }
 
@@ -94,29 +93,45 @@ void BlockScheduler::request_stop() {
 
 bool BlockScheduler::settled() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return out_ == 0 && (stopping_ || next_block_ == blocks_);
+  return out_ == 0 && !handing_off_ && (stopping_ || next_block_ == blocks_);
 }
 
-// The blocks that are back and next in run order, one after the other. A failure of the sink (a
-// full disk) is the failure of that block: nothing after it is handed off.
-void BlockScheduler::hand_off_ready() {
+// The blocks that are back and next in run order, one after the other, by one thread at a time:
+// a thread that delivers while another hands off leaves its block to that one. The lock is let go
+// while a block is handed off, for the sink may wait on a disk (the journal's fsync) and the other
+// ranks' blocks must go on coming and going meanwhile. A failure of the sink (a full disk) is the
+// failure of that block: nothing after it is handed off.
+void BlockScheduler::hand_off_ready(std::unique_lock<std::mutex>& lock) {
+  if (handing_off_) {
+    return;
+  }
+  handing_off_ = true;
+  // (The failed block itself never comes back, so the blocks before it are handed off, and none after.)
   for (auto next = waiting_.find(handed_off_); next != waiting_.end(); next = waiting_.find(handed_off_)) {
     const OwnedRunBlock block = std::move(next->second);
     waiting_.erase(next);
+    lock.unlock();
+    std::exception_ptr failure;
     try {
       hand_off(block);
     } catch (...) {
+      failure = std::current_exception();
+    }
+    lock.lock();
+    if (failure) {
       failed_block_ = handed_off_;
-      failure_ = std::current_exception();
+      failure_ = failure;
       waiting_.clear();
       stopping_ = true;
-      return;
+      break;
     }
     ++handed_off_;
     if (stop_seen()) {
       stopping_ = true; // as run_sweep: the request is honoured between blocks
     }
+    changed_.notify_all(); // the window moved
   }
+  handing_off_ = false;
 }
 
 void BlockScheduler::hand_off(const OwnedRunBlock& block) {

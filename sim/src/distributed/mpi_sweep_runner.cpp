@@ -59,7 +59,7 @@ private:
 class RankZeroLoop {
 public:
   RankZeroLoop(const MpiJob& job, BlockScheduler& scheduler, TaskMessage task)
-      : job_(job), scheduler_(scheduler), task_(std::move(task)), busy_(static_cast<std::size_t>(job.size()), false),
+      : job_(job), scheduler_(scheduler), task_(std::move(task)), out_(static_cast<std::size_t>(job.size()), 0),
         threads_(static_cast<std::size_t>(job.size()), 0) {
     threads_[0] = static_cast<std::uint32_t>(threads_here());
   }
@@ -97,14 +97,18 @@ public:
   }
 
 private:
+  // Each rank holds up to kTasksAhead blocks: the one it simulates and the next, already in its
+  // queue when it sends the first back, so it never waits for rank 0 to answer.
   void give_work() {
     for (int rank = 1; rank < job_.size(); ++rank) {
-      if (!busy_[rank]) {
-        if (const std::optional<BlockRange> range = scheduler_.take(false)) {
-          task_.range = *range;
-          job_.send(rank, MessageTag::task, encode(task_));
-          busy_[rank] = true;
+      while (out_[rank] < kTasksAhead) {
+        const std::optional<BlockRange> range = scheduler_.take(false);
+        if (!range) {
+          return;
         }
+        task_.range = *range;
+        job_.send(rank, MessageTag::task, encode(task_));
+        ++out_[rank];
       }
     }
   }
@@ -113,14 +117,14 @@ private:
     switch (message.tag) {
     case MessageTag::block: {
       BlockMessage block = decode_block(message.bytes);
-      busy_[message.source] = false;
+      --out_[message.source];
       threads_[message.source] = block.threads;
       scheduler_.deliver(std::move(block.block));
       break;
     }
     case MessageTag::failure: {
       const FailureMessage failure = decode_failure(message.bytes);
-      busy_[message.source] = false;
+      --out_[message.source];
       scheduler_.fail(failure.first_run, failure_from_rank(failure, message.source));
       break;
     }
@@ -137,10 +141,10 @@ private:
   // for a rank left blocked in sending its block could not hear that the job is over.
   void drain() {
     scheduler_.request_stop();
-    while (std::find(busy_.begin(), busy_.end(), true) != busy_.end()) {
+    while (std::any_of(out_.begin(), out_.end(), [](int out) { return out > 0; })) {
       const MpiJob::Message message = job_.wait();
       if (message.tag == MessageTag::block || message.tag == MessageTag::failure) {
-        busy_[message.source] = false;
+        --out_[message.source];
       }
     }
   }
@@ -148,7 +152,8 @@ private:
   const MpiJob& job_;
   BlockScheduler& scheduler_;
   TaskMessage task_;
-  std::vector<bool> busy_;             // per rank: a block is out there
+  static constexpr int kTasksAhead = 2;
+  std::vector<int> out_;               // per rank: the blocks out there
   std::vector<std::uint32_t> threads_; // per rank: the threads it simulated with
 };
 
@@ -162,9 +167,9 @@ MpiSweepRunner::MpiSweepRunner(const MpiJob& job) : job_(job) {
 
 SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegistry& registry,
                                  const SweepOptions& options) {
-  // Two blocks per rank may be out or waiting: every rank has one to simulate while the one
-  // before it is still out elsewhere.
-  BlockScheduler scheduler(experiment, options, 2 * static_cast<std::uint64_t>(job_.size()));
+  // Three blocks per rank may be out or waiting: every rank holds two (RankZeroLoop::give_work)
+  // while the one before them is still out elsewhere.
+  BlockScheduler scheduler(experiment, options, 3 * static_cast<std::uint64_t>(job_.size()));
   RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
                                                  sweep_inputs_key(experiment), {}});
   {

@@ -58,8 +58,9 @@ public:
 
 private:
   std::uint64_t block_index(std::uint64_t first_run) const { return (first_run - first_run_) / block_runs_; }
-  void hand_off_ready(); // with mutex_ held
-  void hand_off(const OwnedRunBlock& block);
+  void hand_off_ready(std::unique_lock<std::mutex>& lock);
+  void hand_off(const OwnedRunBlock& block); // without the lock, by the one thread handing_off_
+
   bool stop_seen() const;
 
   const Experiment& experiment_;
@@ -74,6 +75,7 @@ private:
   std::uint64_t out_ = 0;                         // blocks taken and not back yet
   std::map<std::uint64_t, OwnedRunBlock> waiting_; // back, not yet handed off
   bool stopping_ = false;
+  bool handing_off_ = false; // a thread is handing blocks off (the totals and the sink are its)
   std::optional<std::uint64_t> failed_block_;
   std::exception_ptr failure_;
   std::vector<CellTotals> totals_;
