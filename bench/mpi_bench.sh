@@ -47,16 +47,19 @@ printf '   %-36s %7.3f s   %.2f× one process on 2 threads  (oversubscribed: 4 t
 echo
 echo "== The cost of a block: the same 1000 runs in 5 … 500 blocks (least-squares slope of time over blocks;"
 echo "   not 1 block, which 2 ranks of 1 thread cannot share while one process's 2 threads do)"
-for mode in "0 2" "2 1"; do
-  read -r ranks threads <<<"$mode"
-  label=$([ "$ranks" = 0 ] && echo "one process, 2 threads" || echo "mpirun -np 2, 1 thread per rank")
-  points=""
-  for block_runs in 200 50 10 2; do
-    seconds=$(sweep_seconds "$ranks" "$threads" --block-runs "$block_runs")
-    points+="$((1000 / block_runs)) $seconds"$'\n'
-    printf '   %-36s %4d blocks %8.3f s\n' "$label" "$((1000 / block_runs))" "$seconds"
-  done
-  printf '%s' "$points" | awk -v label="$label" '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
-    END { slope = (n * sxy - sx * sy) / (n * sxx - sx * sx)
-          printf "   %-36s %.2f ms per block (a block: its records sent, handed off, journalled with an fsync)\n", label, 1000 * slope }'
+# Both ways at each block count in turn, so that the machine's drift falls on both alike.
+single_points="" mpi_points=""
+for block_runs in 200 50 10 2; do
+  blocks=$((1000 / block_runs))
+  single=$(sweep_seconds 0 2 --block-runs "$block_runs")
+  across=$(sweep_seconds 2 1 --block-runs "$block_runs")
+  single_points+="$blocks $single"$'\n'
+  mpi_points+="$blocks $across"$'\n'
+  printf '   %4d blocks: one process, 2 threads %7.3f s   mpirun -np 2, 1 thread per rank %7.3f s\n' "$blocks" "$single" "$across"
 done
+slope() { awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 } END { print 1000 * (n * sxy - sx * sy) / (n * sxx - sx * sx) }'; }
+single_slope=$(printf '%s' "$single_points" | slope)
+mpi_slope=$(printf '%s' "$mpi_points" | slope)
+printf '   per block: one process %.2f ms, across 2 ranks %.2f ms: %.2f ms more per block across ranks\n' \
+  "$single_slope" "$mpi_slope" "$(awk -v a="$single_slope" -v b="$mpi_slope" 'BEGIN { print b - a }')"
+echo "   (one process's block: handed off, journalled with an fsync; across ranks also: sent, received, decoded)"

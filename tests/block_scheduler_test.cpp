@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 namespace hazsim::testing {
 namespace {
@@ -226,6 +227,48 @@ TEST_F(BlockSchedulerTest, AStopLetsTheBlocksOutComeBack) {
   EXPECT_TRUE(outcome.interrupted);
   EXPECT_EQ(outcome.runs_done, 60u);
   EXPECT_EQ(outcome.totals[0].runs, 60u);
+}
+
+// As rank 0 runs it: two threads take, simulate and deliver blocks while a third hands them off;
+// the sink sees the unbroken sweep's blocks, in order, and the outcome is the unbroken one.
+TEST_F(BlockSchedulerTest, HandedOffOnAThreadOfItsOwnWhileOthersDeliver) {
+  RecordingSink sink;
+  SweepOptions options;
+  options.block_runs = 30;
+  options.sink = &sink;
+  BlockScheduler scheduler(experiment, options, 3, HandOff::on_a_thread_of_its_own);
+  const auto simulate = [&] {
+    while (const std::optional<BlockRange> range = scheduler.take(true)) {
+      scheduler.deliver(simulated(*range));
+    }
+  };
+  {
+    std::thread hand_off([&] { scheduler.hand_off_until_settled(); });
+    std::thread first(simulate), second(simulate);
+    first.join();
+    second.join();
+    hand_off.join();
+  }
+  ASSERT_TRUE(scheduler.settled());
+  expect_same_blocks(unbroken_blocks.blocks, sink.blocks);
+  expect_same_totals(unbroken.totals, scheduler.outcome(2).totals);
+}
+
+// Given up (rank 0 failed): nothing more goes out or is handed off, and it settles at once.
+TEST_F(BlockSchedulerTest, AnAbandonedSweepSettlesWithBlocksStillOut) {
+  RecordingSink sink;
+  SweepOptions options;
+  options.block_runs = 30;
+  options.sink = &sink;
+  BlockScheduler scheduler(experiment, options, 100, HandOff::on_a_thread_of_its_own);
+  const BlockRange first = *scheduler.take(false);
+  (void)scheduler.take(false);
+  scheduler.abandon();
+  EXPECT_TRUE(scheduler.settled());
+  EXPECT_FALSE(scheduler.take(false));
+  scheduler.deliver(simulated(first)); // a late block is dropped
+  scheduler.hand_off_until_settled();
+  EXPECT_TRUE(sink.blocks.empty());
 }
 
 } // namespace

@@ -17,11 +17,12 @@ std::uint64_t end_run_of(const Experiment& experiment, const SweepOptions& optio
 
 } // namespace
 
-BlockScheduler::BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window)
+BlockScheduler::BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window,
+                               HandOff hand_off)
     : experiment_(experiment), options_(options), first_run_(options.first_run),
       end_run_(end_run_of(experiment, options)), block_runs_(sweep_block_runs(end_run_, options.block_runs)),
       blocks_(end_run_ > first_run_ ? (end_run_ - first_run_ + block_runs_ - 1) / block_runs_ : 0),
-      window_(std::max<std::uint64_t>(window, 1)), runs_done_(options.first_run) {
+      window_(std::max<std::uint64_t>(window, 1)), hand_off_mode_(hand_off), runs_done_(options.first_run) {
   const std::size_t cells = experiment.cells().size();
   if (options.first_run > end_run_ || (options.first_run > 0 && options.initial_totals.size() != cells)) {
     throw std::logic_error("BlockScheduler: a resumed sweep needs first_run ≤ runs and the totals of every cell");
@@ -60,9 +61,11 @@ void BlockScheduler::deliver(OwnedRunBlock block) {
   std::unique_lock<std::mutex> lock(mutex_);
   const std::uint64_t index = block_index(block.first_run);
   --out_;
-  if (!failed_block_ || index < *failed_block_) {
+  if (!abandoned_ && (!failed_block_ || index < *failed_block_)) {
     waiting_.emplace(index, std::move(block));
-    hand_off_ready(lock);
+    if (hand_off_mode_ == HandOff::by_the_delivering_thread) {
+      hand_off_ready(lock);
+    }
   }
   lock.unlock();
   changed_.notify_all();
@@ -93,7 +96,40 @@ void BlockScheduler::request_stop() {
 
 bool BlockScheduler::settled() const {
   const std::lock_guard<std::mutex> lock(mutex_);
-  return out_ == 0 && !handing_off_ && (stopping_ || next_block_ == blocks_);
+  return settled_locked();
+}
+
+void BlockScheduler::abandon() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    abandoned_ = true;
+    stopping_ = true;
+    waiting_.clear();
+  }
+  changed_.notify_all();
+}
+
+bool BlockScheduler::settled_locked() const {
+  if (abandoned_) {
+    return !handing_off_;
+  }
+  const bool ready = waiting_.contains(handed_off_); // back, next, not yet handed off
+  return out_ == 0 && !handing_off_ && !ready && (stopping_ || next_block_ == blocks_);
+}
+
+void BlockScheduler::hand_off_until_settled() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    hand_off_ready(lock);
+    if (settled_locked()) {
+      return;
+    }
+    // Woken by every block that comes back and every stop; the stop flag is also read this often.
+    changed_.wait_for(lock, std::chrono::milliseconds(100));
+    if (stop_seen()) {
+      stopping_ = true;
+    }
+  }
 }
 
 // The blocks that are back and next in run order, one after the other, by one thread at a time:

@@ -55,6 +55,18 @@ private:
   std::thread thread_;
 };
 
+// The thread that hands rank 0's blocks off, in run order, as they become ready.
+class HandOffThread {
+public:
+  explicit HandOffThread(BlockScheduler& scheduler) : thread_([&scheduler] { scheduler.hand_off_until_settled(); }) {}
+  ~HandOffThread() { thread_.join(); }
+  HandOffThread(const HandOffThread&) = delete;
+  HandOffThread& operator=(const HandOffThread&) = delete;
+
+private:
+  std::thread thread_;
+};
+
 // Rank 0's main thread during one sweep: tasks out to the ranks that are free, their answers in.
 class RankZeroLoop {
 public:
@@ -140,7 +152,7 @@ private:
   // When rank 0 itself fails mid-sweep: the answer of every rank with a block out is still read,
   // for a rank left blocked in sending its block could not hear that the job is over.
   void drain() {
-    scheduler_.request_stop();
+    scheduler_.abandon();
     while (std::any_of(out_.begin(), out_.end(), [](int out) { return out > 0; })) {
       const MpiJob::Message message = job_.wait();
       if (message.tag == MessageTag::block || message.tag == MessageTag::failure) {
@@ -169,11 +181,15 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
                                  const SweepOptions& options) {
   // Three blocks per rank may be out or waiting: every rank holds two (RankZeroLoop::give_work)
   // while the one before them is still out elsewhere.
-  BlockScheduler scheduler(experiment, options, 3 * static_cast<std::uint64_t>(job_.size()));
+  BlockScheduler scheduler(experiment, options, 3 * static_cast<std::uint64_t>(job_.size()),
+                           HandOff::on_a_thread_of_its_own);
   RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
                                                  sweep_inputs_key(experiment), {}});
   {
-    const LocalShare local(scheduler, experiment, registry); // joined before the outcome is read
+    // Both joined before the outcome is read: rank 0's own share, and the hand-off (totals,
+    // journal, progress), which then keeps neither the message loop nor the share waiting.
+    const LocalShare local(scheduler, experiment, registry);
+    const HandOffThread hand_off(scheduler);
     loop.run(options.stop_requested);
   }
   SweepOutcome outcome = scheduler.outcome(loop.threads());

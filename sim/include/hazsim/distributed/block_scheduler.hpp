@@ -31,11 +31,18 @@ struct BlockRange {
   std::uint64_t runs = 0;
 };
 
+//! Who hands the blocks off. By the delivering thread: deliver() returns once every block it made
+//! ready is handed off. On a thread of its own: deliver() only leaves the block, and one thread
+//! runs hand_off_until_settled(), so that a thread that delivers — rank 0's message loop, its
+//! simulating thread — never waits on the sink (the journal's fsync).
+enum class HandOff { by_the_delivering_thread, on_a_thread_of_its_own };
+
 class BlockScheduler {
 public:
   //! The sweep of `experiment` as `options` describes it (first_run, initial_totals, block_runs,
   //! end_run, sink, progress, stop_requested are honoured as run_sweep honours them).
-  BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window);
+  BlockScheduler(const Experiment& experiment, const SweepOptions& options, std::uint64_t window,
+                 HandOff hand_off = HandOff::by_the_delivering_thread);
 
   //! The next block to simulate. Without `wait`: nothing when no block can go out now (the window
   //! is full) or ever; with `wait`, it waits while the window is full, and gives nothing only when
@@ -50,7 +57,13 @@ public:
   void fail(std::uint64_t first_run, std::exception_ptr failure);
   //! No block goes out any more; the ones out are still handed off when they come back.
   void request_stop();
-  //! Every block taken has come back, and none will go out any more.
+  //! The caller failed and gives the sweep up: nothing goes out or is handed off any more, the
+  //! blocks that come back are dropped, and settled() holds once no hand-off is under way.
+  void abandon();
+  //! With HandOff::on_a_thread_of_its_own, on that one thread: hands blocks off as they become
+  //! ready, and returns once settled().
+  void hand_off_until_settled();
+  //! Every block taken has come back and is handed off (or dropped), and none will go out any more.
   bool settled() const;
   //! After settled(): what run_sweep would return (interrupted when it stopped before the last
   //! run), with `threads` as the threads that simulated; or the sweep's failure, rethrown.
@@ -59,6 +72,7 @@ public:
 private:
   std::uint64_t block_index(std::uint64_t first_run) const { return (first_run - first_run_) / block_runs_; }
   void hand_off_ready(std::unique_lock<std::mutex>& lock);
+  bool settled_locked() const;
   void hand_off(const OwnedRunBlock& block); // without the lock, by the one thread handing_off_
 
   bool stop_seen() const;
@@ -66,6 +80,7 @@ private:
   const Experiment& experiment_;
   const SweepOptions& options_;
   const std::uint64_t first_run_, end_run_, block_runs_, blocks_, window_;
+  const HandOff hand_off_mode_;
   const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
 
   mutable std::mutex mutex_;
@@ -76,6 +91,7 @@ private:
   std::map<std::uint64_t, OwnedRunBlock> waiting_; // back, not yet handed off
   bool stopping_ = false;
   bool handing_off_ = false; // a thread is handing blocks off (the totals and the sink are its)
+  bool abandoned_ = false;
   std::optional<std::uint64_t> failed_block_;
   std::exception_ptr failure_;
   std::vector<CellTotals> totals_;
