@@ -271,5 +271,53 @@ TEST_F(BlockSchedulerTest, AnAbandonedSweepSettlesWithBlocksStillOut) {
   EXPECT_TRUE(sink.blocks.empty());
 }
 
+// A stop on a rank: its block is given up between runs (no partial block reaches the sink), and
+// rank 0's scheduler, told so, ends the sweep interrupted after the blocks that were back.
+TEST_F(BlockSchedulerTest, ABlockGivenUpAtAStopInterruptsTheSweepBeforeIt) {
+  const std::atomic<bool> stop{true};
+  EXPECT_FALSE(simulate_block_unless(experiment, registry, 0, 30, stop));
+  const std::atomic<bool> go_on{false};
+  ASSERT_TRUE(simulate_block_unless(experiment, registry, 0, 30, go_on));
+
+  RecordingSink sink;
+  SweepOptions options;
+  options.block_runs = 30;
+  options.sink = &sink;
+  BlockScheduler scheduler(experiment, options, 100);
+  const BlockRange first = *scheduler.take(false);
+  const BlockRange second = *scheduler.take(false);
+  const BlockRange third = *scheduler.take(false);
+  scheduler.deliver(simulated(first));
+  scheduler.drop(second.first_run);
+  EXPECT_FALSE(scheduler.take(false)) << "nothing goes out after a block is given up";
+  scheduler.deliver(simulated(third));
+  ASSERT_TRUE(scheduler.settled());
+  const SweepOutcome outcome = scheduler.outcome(1);
+  EXPECT_TRUE(outcome.interrupted);
+  EXPECT_EQ(outcome.runs_done, 30u);
+  ASSERT_EQ(sink.blocks.size(), 1u);
+}
+
+// run_sweep's abandon_requested: read before every run, the block in progress dropped.
+TEST_F(BlockSchedulerTest, AnAbandonedSweepKeepsOnlyWholeBlocks) {
+  RecordingSink sink;
+  std::atomic<bool> abandon{false};
+  SweepOptions options;
+  options.block_runs = 30;
+  options.sink = &sink;
+  options.abandon_requested = &abandon;
+  options.progress = [&](const SweepProgress& progress) {
+    if (progress.runs_done == 60) {
+      abandon = true;
+    }
+  };
+  const SweepOutcome outcome = run_sweep(experiment, registry, options);
+  EXPECT_TRUE(outcome.interrupted);
+  EXPECT_GE(outcome.runs_done, 60u);
+  EXPECT_LT(outcome.runs_done, 300u);
+  EXPECT_EQ(outcome.runs_done % 30, 0u) << "whole blocks only";
+  EXPECT_EQ(sink.blocks.size(), outcome.runs_done / 30);
+}
+
 } // namespace
 } // namespace hazsim::testing

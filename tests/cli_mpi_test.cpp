@@ -119,6 +119,58 @@ TEST_F(MpiSweep, ARankThatFailsStopsTheJobWithOneLineNamingIt) {
   EXPECT_FALSE(fs::exists(out / "results.h5"));
 }
 
+// A signal to mpirun, while blocks are being saved; the stopped job is finished by a job of
+// another N, to the bytes of one process.
+class MpiStop : public MpiSweep {
+protected:
+  fs::path big = inputs.write_scenario(resume_scenario(inputs, 40000), "big.toml"); // seconds, not one
+  fs::path unbroken = inputs.dir / "big-reference";
+
+  void SetUp() override {
+    MpiSweep::SetUp();
+    ASSERT_EQ(sweep(inputs, big, unbroken).exit_status, 0);
+  }
+
+  // Starts 3 ranks on `out`, sends mpirun `signal` once 3 blocks are saved; stderr as it ended.
+  std::string stopped_by(int signal, const fs::path& out) {
+    const fs::path errors = inputs.dir / ("signal-" + std::to_string(signal) + ".txt");
+    BackgroundSweep job(sweep_arguments(inputs, big, out), errors,
+                        {"/usr/bin/env", "OMP_NUM_THREADS=1", HAZSIM_MPIEXEC, "--oversubscribe", "--allow-run-as-root",
+                         "-np", "3"});
+    wait_for_blocks(job, out, 3);
+    job.signal(signal);
+    EXPECT_NE(job.wait(), 0);
+    return read_file(errors);
+  }
+
+  void expect_resumed_by_two_ranks(const fs::path& out) {
+    EXPECT_FALSE(fs::exists(out / "results.h5"));
+    ASSERT_TRUE(SweepJournal::exists(out));
+    const ProcessResult resumed = mpirun(2, sweep_arguments(inputs, big, out, {"--resume"}));
+    ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+    expect_same_results(unbroken, out);
+  }
+};
+
+// SIGUSR1, which mpirun passes on to every rank and then lets the job end by itself: every rank
+// gives up its block, rank 0 saves what was back and says how far it got and how to go on.
+TEST_F(MpiStop, SigusrOneStopsTheJobBetweenBlocksSayingHowToGoOn) {
+  const fs::path out = inputs.dir / "usr1";
+  const std::string message = stopped_by(SIGUSR1, out);
+  EXPECT_THAT(message, HasSubstr("hazsim: stopped by SIGUSR1 after ")) << message;
+  EXPECT_THAT(message, HasSubstr(" mpirun -np 3 ")) << "the resume line is a job's";
+  EXPECT_THAT(message, HasSubstr("--resume"));
+  expect_resumed_by_two_ranks(out);
+}
+
+// SIGTERM (what Ctrl-C and a batch system's time limit send): mpirun ends the job itself about a
+// second later and shows no more of the ranks' output, but the journal is whole.
+TEST_F(MpiStop, SigtermLeavesAJournalThatResumes) {
+  const fs::path out = inputs.dir / "term";
+  (void)stopped_by(SIGTERM, out);
+  expect_resumed_by_two_ranks(out);
+}
+
 TEST_F(MpiSweep, CommandsThatDoNotRunAcrossRanksRefuse) {
   const ProcessResult result = mpirun(2, {"planners"});
   EXPECT_EQ(result.exit_status, 2);

@@ -13,12 +13,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <csignal>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <thread>
 #include <filesystem>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
+
+extern char** environ;
 
 namespace hazsim::testing {
 
@@ -117,6 +124,61 @@ inline void expect_same_results(const fs::path& expected, const fs::path& actual
   EXPECT_EQ(read_file(expected / "summary.md"), read_file(actual / "summary.md"));
   EXPECT_EQ(read_file(expected / "results.h5"), read_file(actual / "results.h5")); // byte for byte
   EXPECT_FALSE(fs::exists(SweepJournal::directory_of(actual))) << "the journal is removed at the end";
+}
+
+// A sweep started in the background: the tests kill it from outside at a moment of their choice.
+class BackgroundSweep {
+public:
+  //! `launcher` (a program and its arguments, e.g. mpirun's) comes before hazsim when given.
+  BackgroundSweep(const std::vector<std::string>& arguments, const fs::path& error_file,
+                  const std::vector<std::string>& launcher = {}) {
+    std::vector<std::string> argv = launcher;
+    argv.emplace_back(HAZSIM_CLI);
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    std::vector<char*> pointers;
+    for (std::string& word : argv) {
+      pointers.push_back(word.data());
+    }
+    pointers.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, error_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    const int status = posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, pointers.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (status != 0) {
+      throw std::runtime_error("cannot start hazsim");
+    }
+  }
+  ~BackgroundSweep() {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      wait();
+    }
+  }
+  BackgroundSweep(const BackgroundSweep&) = delete;
+  BackgroundSweep& operator=(const BackgroundSweep&) = delete;
+
+  void signal(int number) const { ::kill(pid_, number); }
+  //! The exit status, or 128 + signal number.
+  int wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+  }
+  bool running() const { return ::waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+private:
+  pid_t pid_ = -1;
+};
+
+// Waits (at most 60 s) until the sweep in `out` has saved at least `blocks` blocks.
+inline void wait_for_blocks(const BackgroundSweep& sweep, const fs::path& out, std::size_t blocks) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (block_files(out).size() < blocks && sweep.running() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 } // namespace hazsim::testing

@@ -27,8 +27,6 @@
 #include <sys/wait.h>
 #include <thread>
 
-extern char** environ;
-
 namespace hazsim {
 namespace {
 
@@ -43,58 +41,8 @@ using testing::kKilled;
 using testing::resume_scenario;
 using testing::sweep;
 using testing::sweep_arguments;
-
-// A sweep started in the background: the tests kill it from outside at a moment of their choice.
-class BackgroundSweep {
-public:
-  BackgroundSweep(const std::vector<std::string>& arguments, const fs::path& error_file) {
-    std::vector<std::string> argv{HAZSIM_CLI};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
-    std::vector<char*> pointers;
-    for (std::string& word : argv) {
-      pointers.push_back(word.data());
-    }
-    pointers.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 2, error_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    const int status = posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, pointers.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (status != 0) {
-      throw std::runtime_error("cannot start hazsim");
-    }
-  }
-  ~BackgroundSweep() {
-    if (pid_ > 0) {
-      ::kill(pid_, SIGKILL);
-      wait();
-    }
-  }
-  BackgroundSweep(const BackgroundSweep&) = delete;
-  BackgroundSweep& operator=(const BackgroundSweep&) = delete;
-
-  void signal(int number) const { ::kill(pid_, number); }
-  //! The exit status, or 128 + signal number.
-  int wait() {
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
-  }
-  bool running() const { return ::waitpid(pid_, nullptr, WNOHANG) == 0; }
-
-private:
-  pid_t pid_ = -1;
-};
-
-// Waits (at most 60 s) until the sweep in `out` has saved at least `blocks` blocks.
-void wait_for_blocks(const BackgroundSweep& sweep, const fs::path& out, std::size_t blocks) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (block_files(out).size() < blocks && sweep.running() && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-}
+using testing::BackgroundSweep;
+using testing::wait_for_blocks;
 
 struct ResumeFixture : ::testing::Test {
   SmallInputs inputs;

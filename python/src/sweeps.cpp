@@ -69,7 +69,7 @@ template <class Call> auto long_call(Call&& call) {
 [[noreturn]] void raise_interrupted(const std::filesystem::path& kept, const std::string& continue_with) {
   PyErr_SetString(PyExc_KeyboardInterrupt,
                   fmt::format("stopped by {}; the finished blocks are kept in {}; {} continues",
-                              stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", kept.string(), continue_with)
+                              stop_signal_name(), kept.string(), continue_with)
                       .c_str());
   throw py::error_already_set();
 }

@@ -54,7 +54,7 @@ void print_gains(const StudyOutcome& outcome) {
 
 [[noreturn]] void stopped(const std::filesystem::path& directory) {
   fmt::print(stderr, "hazsim: study stopped by {}; finished sweeps are kept in {}\n",
-             stop_signal.load() == SIGTERM ? "SIGTERM" : "SIGINT", directory.string());
+             stop_signal_name(), directory.string());
   fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--restart"}, ""));
   throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
 }

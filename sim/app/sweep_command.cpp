@@ -74,7 +74,7 @@ void report_interruption(const ResumableSweepOutcome& outcome, const Experiment&
     fmt::print(stderr, "\n"); // end the progress bar's line
   }
   fmt::print(stderr, "hazsim: stopped by {} after {} of {} runs; the finished blocks are kept in {}\n",
-             signal == SIGTERM ? "SIGTERM" : "SIGINT", outcome.sweep.runs_done, experiment.scenario().runs,
+             stop_signal_name(), outcome.sweep.runs_done, experiment.scenario().runs,
              outcome.journal.string());
   fmt::print(stderr, "hazsim: to continue: {}\n", this_command_line({"--resume", "--restart"}, "--resume"));
   throw CommandExit{128 + (signal == 0 ? SIGINT : signal)};

@@ -25,11 +25,24 @@ StopOnSignals::StopOnSignals() {
   action.sa_flags = SA_RESETHAND;
   sigaction(SIGINT, &action, &previous_interrupt_);
   sigaction(SIGTERM, &action, &previous_terminate_);
+  sigaction(SIGUSR1, &action, &previous_user_);
 }
 
 StopOnSignals::~StopOnSignals() {
   sigaction(SIGINT, &previous_interrupt_, nullptr);
   sigaction(SIGTERM, &previous_terminate_, nullptr);
+  sigaction(SIGUSR1, &previous_user_, nullptr);
+}
+
+const char* stop_signal_name() {
+  switch (stop_signal.load()) {
+  case SIGTERM:
+    return "SIGTERM";
+  case SIGUSR1:
+    return "SIGUSR1";
+  default:
+    return "SIGINT";
+  }
 }
 
 } // namespace hazsim

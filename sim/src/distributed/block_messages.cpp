@@ -163,6 +163,22 @@ BlockMessage decode_block(std::span<const std::byte> bytes) {
   return message;
 }
 
+std::vector<std::byte> encode(const DroppedMessage& message) {
+  ByteWriter out;
+  out.put(message.sweep);
+  out.put(message.first_run);
+  return out.take();
+}
+
+DroppedMessage decode_dropped(std::span<const std::byte> bytes) {
+  ByteReader in(bytes, "dropped");
+  DroppedMessage message;
+  message.sweep = in.get<std::uint64_t>();
+  message.first_run = in.get<std::uint64_t>();
+  in.finish();
+  return message;
+}
+
 std::vector<std::byte> encode(const FailureMessage& message) {
   ByteWriter out;
   out.put(message.sweep);

@@ -99,6 +99,16 @@ bool BlockScheduler::settled() const {
   return settled_locked();
 }
 
+void BlockScheduler::drop(std::uint64_t first_run) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    (void)first_run; // the block never comes back, so no block after it is handed off
+    --out_;
+    stopping_ = true;
+  }
+  changed_.notify_all();
+}
+
 void BlockScheduler::abandon() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);

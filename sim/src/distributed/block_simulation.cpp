@@ -20,8 +20,9 @@ public:
 
 } // namespace
 
-OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
-                             std::uint64_t runs) {
+std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment, const PlannerRegistry& registry,
+                                                   std::uint64_t first_run, std::uint64_t runs,
+                                                   const std::atomic<bool>& abandon) {
   KeepBlock keep;
   SweepOptions options;
   options.first_run = first_run;
@@ -29,11 +30,20 @@ OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry
   options.block_runs = runs;
   options.initial_totals.resize(experiment.cells().size());
   options.sink = &keep;
-  run_sweep(experiment, registry, options);
+  options.abandon_requested = &abandon;
+  if (run_sweep(experiment, registry, options).interrupted) {
+    return std::nullopt;
+  }
   if (keep.kept.runs != runs) {
     throw std::logic_error("simulate_block: the partial sweep did not hand off its one block");
   }
   return std::move(keep.kept);
+}
+
+OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
+                             std::uint64_t runs) {
+  const std::atomic<bool> never{false};
+  return *simulate_block_unless(experiment, registry, first_run, runs, never);
 }
 
 } // namespace hazsim

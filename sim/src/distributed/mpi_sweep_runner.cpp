@@ -33,14 +33,21 @@ int threads_here() {
 // thread, so it is given the main thread's count.
 class LocalShare {
 public:
-  LocalShare(BlockScheduler& scheduler, const Experiment& experiment, const PlannerRegistry& registry)
-      : thread_([&scheduler, &experiment, &registry, threads = threads_here()] {
+  LocalShare(BlockScheduler& scheduler, const Experiment& experiment, const PlannerRegistry& registry,
+             const std::atomic<bool>& stop_requested)
+      : thread_([&scheduler, &experiment, &registry, &stop_requested, threads = threads_here()] {
 #ifdef _OPENMP
           omp_set_num_threads(threads);
 #endif
           while (const std::optional<BlockRange> range = scheduler.take(true)) {
             try {
-              scheduler.deliver(simulate_block(experiment, registry, range->first_run, range->runs));
+              std::optional<OwnedRunBlock> block =
+                  simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested);
+              if (block) {
+                scheduler.deliver(std::move(*block));
+              } else {
+                scheduler.drop(range->first_run);
+              }
             } catch (...) { // named as the other ranks' failures are
               scheduler.fail(range->first_run,
                              failure_from_rank(describe_failure(0, range->first_run, std::current_exception()), 0));
@@ -140,6 +147,10 @@ private:
       scheduler_.fail(failure.first_run, failure_from_rank(failure, message.source));
       break;
     }
+    case MessageTag::dropped:
+      --out_[message.source];
+      scheduler_.drop(decode_dropped(message.bytes).first_run);
+      break;
     case MessageTag::stop:
       scheduler_.request_stop();
       break;
@@ -155,7 +166,7 @@ private:
     scheduler_.abandon();
     while (std::any_of(out_.begin(), out_.end(), [](int out) { return out > 0; })) {
       const MpiJob::Message message = job_.wait();
-      if (message.tag == MessageTag::block || message.tag == MessageTag::failure) {
+      if (message.tag == MessageTag::block || message.tag == MessageTag::failure || message.tag == MessageTag::dropped) {
         --out_[message.source];
       }
     }
@@ -188,7 +199,9 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
   {
     // Both joined before the outcome is read: rank 0's own share, and the hand-off (totals,
     // journal, progress), which then keeps neither the message loop nor the share waiting.
-    const LocalShare local(scheduler, experiment, registry);
+    const std::atomic<bool> never{false};
+    const LocalShare local(scheduler, experiment, registry,
+                           options.stop_requested != nullptr ? *options.stop_requested : never);
     const HandOffThread hand_off(scheduler);
     loop.run(options.stop_requested);
   }
@@ -232,10 +245,18 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
                                      "rank must read the same scenario, map, dataset and caches, with the same hazsim",
                                      task.scenario_file, key.substr(0, 12), task.inputs_key.substr(0, 12)));
       }
-      BlockMessage block{task.sweep, static_cast<std::uint32_t>(threads_here()),
-                         simulate_block(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs)};
+      const std::atomic<bool> never{false};
+      std::optional<OwnedRunBlock> simulated =
+          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs,
+                                stop_requested != nullptr ? *stop_requested : never);
+      if (!simulated) { // a stop: answered at once, for mpirun gives the ranks a second to exit
+        job.send(0, MessageTag::dropped, encode(DroppedMessage{task.sweep, task.range.first_run}));
+        pass_on_stop();
+        continue;
+      }
       crash_at_kill_point(kill_point, blocks_simulated++); // "rank<R>-block:<k>": its k-th block, not sent
-      job.send(0, MessageTag::block, encode(block));
+      job.send(0, MessageTag::block, encode(BlockMessage{task.sweep, static_cast<std::uint32_t>(threads_here()),
+                                                         std::move(*simulated)}));
     } catch (...) {
       job.send(0, MessageTag::failure, encode(describe_failure(task.sweep, task.range.first_run, std::current_exception())));
     }

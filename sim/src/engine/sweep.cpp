@@ -90,6 +90,9 @@ public:
     if (failure_) {
       std::rethrow_exception(failure_);
     }
+    if (abandoned_.load() && outcome_.runs_done < runs_) {
+      outcome_.interrupted = true;
+    }
     for (const CellTotals& total : outcome_.totals) {
       outcome_.missions += total.runs;
       outcome_.replans += total.replans;
@@ -122,6 +125,11 @@ private:
     while (!stop_.load(std::memory_order_acquire)) {
       const std::uint64_t run = next_run_.fetch_add(1, std::memory_order_relaxed);
       if (run >= runs_) {
+        break;
+      }
+      if (options_.abandon_requested != nullptr && options_.abandon_requested->load(std::memory_order_relaxed)) {
+        abandoned_.store(true, std::memory_order_relaxed); // the block in progress is dropped
+        stop();
         break;
       }
       const std::uint64_t block = block_of(run);
@@ -269,6 +277,7 @@ private:
   std::exception_ptr failure_;
   std::atomic<std::uint64_t> failed_run_{std::numeric_limits<std::uint64_t>::max()};
   std::atomic<bool> stop_{false};
+  std::atomic<bool> abandoned_{false}; // options_.abandon_requested was seen
 };
 
 } // namespace

@@ -2,7 +2,8 @@
 //! \file block_messages.hpp
 //! What the ranks of a distributed sweep say to each other, as bytes (docs/mpi.md, "Messages").
 //! Rank 0 sends a task (a block of a sweep) or shutdown; a rank answers with the simulated block,
-//! or with its failure; any rank may ask for a stop (it got SIGINT or SIGTERM). Every message
+//! with its failure, or, at a stop, with the block given up; any rank may ask for a stop (it got
+//! SIGINT or SIGTERM). Every message
 //! names the sweep it belongs to (rank 0 numbers them, 1, 2, … within a job: one per member of a
 //! study). Records are packed field by field, so no padding byte travels; all ranks run the same
 //! binary on the same kind of machine, so numbers go as their native bytes.
@@ -28,6 +29,7 @@ enum class MessageTag : int {
   failure = 3,  //!< rank → rank 0: the block could not be simulated
   stop = 4,     //!< rank → rank 0: stop the job between blocks (a signal reached this rank)
   shutdown = 5, //!< rank 0 → rank: the job is over
+  dropped = 6,  //!< rank → rank 0: the block was given up at a stop (a signal reached this rank)
 };
 
 struct TaskMessage {
@@ -53,13 +55,21 @@ struct FailureMessage {
   std::string message;
 };
 
+//! A block given up at a stop.
+struct DroppedMessage {
+  std::uint64_t sweep = 0;
+  std::uint64_t first_run = 0;
+};
+
 std::vector<std::byte> encode(const TaskMessage& message);
+std::vector<std::byte> encode(const DroppedMessage& message);
 std::vector<std::byte> encode(const BlockMessage& message);
 std::vector<std::byte> encode(const FailureMessage& message);
 //! Each throws std::runtime_error for bytes that are not a whole message of its kind.
 TaskMessage decode_task(std::span<const std::byte> bytes);
 BlockMessage decode_block(std::span<const std::byte> bytes);
 FailureMessage decode_failure(std::span<const std::byte> bytes);
+DroppedMessage decode_dropped(std::span<const std::byte> bytes);
 
 //! The failure message of the exception `failure` (of the block at `first_run`).
 FailureMessage describe_failure(std::uint64_t sweep, std::uint64_t first_run, std::exception_ptr failure);

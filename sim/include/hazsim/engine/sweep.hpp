@@ -77,6 +77,10 @@ struct SweepOptions {
   //! Polled after every block; when it reads true the sweep stops there (a consistent state:
   //! every finished block is with the sink) and the outcome says it was interrupted.
   const std::atomic<bool>* stop_requested = nullptr;
+  //! Polled before every run; when it reads true the sweep stops at once, dropping the block in
+  //! progress (every block handed off before is whole), and the outcome says it was interrupted.
+  //! For a rank of an MPI job, which must answer a stop within the second mpirun gives it.
+  const std::atomic<bool>* abandon_requested = nullptr;
 };
 
 struct SweepOutcome {
