@@ -27,6 +27,9 @@ export OMP_PROC_BIND=close OMP_PLACES=cores
 
 srun --kill-on-bad-exit=1 --mpi=pmix "$HAZSIM" study "$FAMILY" --out "$OUT" --quiet
 # Without Slurm's PMIx plug-in:
+#   (then ask for `#SBATCH --signal=B:USR1@120` instead, start mpirun in the background and pass the
+#   signal on: `trap 'kill -USR1 $pid' USR1; mpirun … & pid=$!; wait $pid; wait $pid`: mpirun hands
+#   SIGUSR1 to every rank and lets the job end by itself, docs/mpi.md "Graceful stop")
 #   mpirun -np "$SLURM_NTASKS" --map-by ppr:1:node:pe="$SLURM_CPUS_PER_TASK" "$HAZSIM" study "$FAMILY" --out "$OUT" --quiet
 #
 # The resume line, after a stop (any number of nodes):

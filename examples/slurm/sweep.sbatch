@@ -38,6 +38,9 @@ arguments=(sweep "$SCENARIO" --out "$OUT" --quiet)
 # --kill-on-bad-exit: a rank that dies ends the job at once (its blocks are simply not saved).
 srun --kill-on-bad-exit=1 --mpi=pmix "$HAZSIM" "${arguments[@]}"
 # Without Slurm's PMIx plug-in, OpenMPI's own launcher does the same:
+#   (then ask for `#SBATCH --signal=B:USR1@120` instead, start mpirun in the background and pass the
+#   signal on: `trap 'kill -USR1 $pid' USR1; mpirun … & pid=$!; wait $pid; wait $pid`: mpirun hands
+#   SIGUSR1 to every rank and lets the job end by itself, docs/mpi.md "Graceful stop")
 #   mpirun -np "$SLURM_NTASKS" --map-by ppr:1:node:pe="$SLURM_CPUS_PER_TASK" "$HAZSIM" "${arguments[@]}"
 #
 # The resume line, after a stop (the journal knows its block size; the number of nodes may differ):

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <thread>
 
@@ -28,51 +29,32 @@ int threads_here() {
 #endif
 }
 
-// Rank 0's own share of the blocks, simulated on a thread of its own. That thread is not an
-// OpenMP thread: it would start with OMP_NUM_THREADS, not with what --threads set on the main
-// thread, so it is given the main thread's count.
-class LocalShare {
-public:
-  LocalShare(BlockScheduler& scheduler, const Experiment& experiment, const PlannerRegistry& registry,
-             const std::atomic<bool>& stop_requested)
-      : thread_([&scheduler, &experiment, &registry, &stop_requested, threads = threads_here()] {
+// Rank 0's own share of the blocks, on a thread of its own until no block goes out any more. That
+// thread is not an OpenMP thread: it would start with OMP_NUM_THREADS, not with what --threads set
+// on the main thread, so it is given the main thread's count.
+void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& experiment,
+                              const PlannerRegistry& registry, const std::atomic<bool>& stop_requested,
+                              int threads) {
 #ifdef _OPENMP
-          omp_set_num_threads(threads);
+  omp_set_num_threads(threads);
+#else
+  (void)threads;
 #endif
-          while (const std::optional<BlockRange> range = scheduler.take(true)) {
-            try {
-              std::optional<OwnedRunBlock> block =
-                  simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested);
-              if (block) {
-                scheduler.deliver(std::move(*block));
-              } else {
-                scheduler.drop(range->first_run);
-              }
-            } catch (...) { // named as the other ranks' failures are
-              scheduler.fail(range->first_run,
-                             failure_from_rank(describe_failure(0, range->first_run, std::current_exception()), 0));
-            }
-          }
-        }) {}
-  ~LocalShare() { thread_.join(); }
-  LocalShare(const LocalShare&) = delete;
-  LocalShare& operator=(const LocalShare&) = delete;
-
-private:
-  std::thread thread_;
-};
-
-// The thread that hands rank 0's blocks off, in run order, as they become ready.
-class HandOffThread {
-public:
-  explicit HandOffThread(BlockScheduler& scheduler) : thread_([&scheduler] { scheduler.hand_off_until_settled(); }) {}
-  ~HandOffThread() { thread_.join(); }
-  HandOffThread(const HandOffThread&) = delete;
-  HandOffThread& operator=(const HandOffThread&) = delete;
-
-private:
-  std::thread thread_;
-};
+  while (const std::optional<BlockRange> range = scheduler.take(true)) {
+    try {
+      std::optional<OwnedRunBlock> block =
+          simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested);
+      if (block) {
+        scheduler.deliver(std::move(*block));
+      } else {
+        scheduler.drop(range->first_run);
+      }
+    } catch (...) { // named as the other ranks' failures are
+      scheduler.fail(range->first_run,
+                     failure_from_rank(describe_failure(0, range->first_run, std::current_exception()), 0));
+    }
+  }
+}
 
 // Rank 0's main thread during one sweep: tasks out to the ranks that are free, their answers in.
 class RankZeroLoop {
@@ -197,12 +179,13 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
   RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
                                                  sweep_inputs_key(experiment), {}});
   {
-    // Both joined before the outcome is read: rank 0's own share, and the hand-off (totals,
-    // journal, progress), which then keeps neither the message loop nor the share waiting.
+    // Both joined (jthread) before the outcome is read: rank 0's own share, and the hand-off
+    // (totals, journal, progress), which then keeps neither the message loop nor the share waiting.
     const std::atomic<bool> never{false};
-    const LocalShare local(scheduler, experiment, registry,
-                           options.stop_requested != nullptr ? *options.stop_requested : never);
-    const HandOffThread hand_off(scheduler);
+    const std::jthread share(simulate_rank_zero_share, std::ref(scheduler), std::cref(experiment), std::cref(registry),
+                             std::cref(options.stop_requested != nullptr ? *options.stop_requested : never),
+                             threads_here());
+    const std::jthread hand_off([&scheduler] { scheduler.hand_off_until_settled(); });
     loop.run(options.stop_requested);
   }
   SweepOutcome outcome = scheduler.outcome(loop.threads());
