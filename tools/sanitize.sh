@@ -8,7 +8,7 @@ ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 JOBS=${JOBS:-$(nproc)}
 # Tests that run threads carry one of these words in their name.
-THREADED_TESTS=${HAZSIM_THREADED_TESTS:-'Parallel|Threads|CrossValidation|WriteBehind'}
+THREADED_TESTS=${HAZSIM_THREADED_TESTS:-'Parallel|Threads|CrossValidation|WriteBehind|BlockScheduler'}
 
 tools/setup.sh analysis-packages
 unset MAKEFLAGS MFLAGS MAKELEVEL
