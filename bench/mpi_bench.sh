@@ -57,9 +57,13 @@ for block_runs in 200 50 10 2; do
   mpi_points+="$blocks $across"$'\n'
   printf '   %4d blocks: one process, 2 threads %7.3f s   mpirun -np 2, 1 thread per rank %7.3f s\n' "$blocks" "$single" "$across"
 done
-slope() { awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 } END { print 1000 * (n * sxy - sx * sy) / (n * sxx - sx * sx) }'; }
+slope() { awk '$1 <= 100 { n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 } END { print 1000 * (n * sxy - sx * sy) / (n * sxx - sx * sx) }'; }
 single_slope=$(printf '%s' "$single_points" | slope)
 mpi_slope=$(printf '%s' "$mpi_points" | slope)
-printf '   per block: one process %.2f ms, across 2 ranks %.2f ms: %.2f ms more per block across ranks\n' \
+printf '   per block, 5 to 100 blocks (10 to 200 runs each): one process %.2f ms, across 2 ranks %.2f ms: %.2f ms more\n' \
   "$single_slope" "$mpi_slope" "$(awk -v a="$single_slope" -v b="$mpi_slope" 'BEGIN { print b - a }')"
 echo "   (one process's block: handed off, journalled with an fsync; across ranks also: sent, received, decoded)"
+awk -v single="$(printf '%s' "$single_points" | awk '$1 == 500 { print $2 }')" \
+    -v across="$(printf '%s' "$mpi_points" | awk '$1 == 500 { print $2 }')" \
+  'BEGIN { printf "   at 500 blocks of 2 runs the journal sets the pace: %.2f ms per block on one process, %.2f ms across 2 ranks\n",
+           1000 * single / 500, 1000 * across / 500 }'
