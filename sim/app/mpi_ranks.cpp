@@ -56,7 +56,8 @@ MpiRanks::MpiRanks(int& argc, char**& argv) {
       ::close(null);
     }
   }
-  if (!runs_across_ranks(command) && command != "--help" && command != "-h" && command != "--version") {
+  const bool no_command = command.empty() || command == "--help" || command == "-h" || command == "--version";
+  if (!runs_across_ranks(command) && !no_command) {
     refuse(!quiet, fmt::format("`hazsim {}` does not run across MPI ranks (only `hazsim sweep` and `hazsim study` "
                                "do): run it without mpirun, or with -np 1",
                                command));
