@@ -59,14 +59,17 @@ protected:
       load_experiment(inputs.write_scenario(resume_scenario(inputs, 300)), inputs.files, registry);
   const Experiment& experiment = *loaded->experiment;
 
-  // The unbroken sweep in blocks of 30, as one process runs it.
-  RecordingSink unbroken_blocks;
-  SweepOutcome unbroken = run_sweep(experiment, registry, [this] {
+  // The sweep in blocks of 30 runs, handing its blocks to `sink` (none when null).
+  static SweepOptions in_blocks_of_30(SweepSink* sink = nullptr) {
     SweepOptions options;
     options.block_runs = 30;
-    options.sink = &unbroken_blocks;
+    options.sink = sink;
     return options;
-  }());
+  }
+
+  // The unbroken sweep in blocks of 30, as one process runs it.
+  RecordingSink unbroken_blocks;
+  SweepOutcome unbroken = run_sweep(experiment, registry, in_blocks_of_30(&unbroken_blocks));
 
   OwnedRunBlock simulated(const BlockRange& range) {
     return simulate_block(experiment, registry, range.first_run, range.runs);
@@ -85,9 +88,7 @@ TEST_F(BlockSchedulerTest, ABlockSimulatedAloneIsTheSweepsBlock) {
 TEST_F(BlockSchedulerTest, BlocksBackInAnyOrderAreHandedOffInRunOrder) {
   RecordingSink sink;
   std::vector<SweepProgress> progress;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   options.progress = [&](const SweepProgress& p) { progress.push_back(p); };
   BlockScheduler scheduler(experiment, options, 100);
   std::vector<BlockRange> out;
@@ -118,8 +119,7 @@ TEST_F(BlockSchedulerTest, BlocksBackInAnyOrderAreHandedOffInRunOrder) {
 
 // A resumed sweep: the blocks after run 150, from the totals the unbroken sweep had there.
 TEST_F(BlockSchedulerTest, AResumedSweepContinuesFromItsTotals) {
-  SweepOptions options;
-  options.block_runs = 30;
+  SweepOptions options = in_blocks_of_30();
   options.first_run = 150;
   options.initial_totals = unbroken_blocks.blocks[4].totals;
   BlockScheduler scheduler(experiment, options, 100);
@@ -140,8 +140,7 @@ TEST_F(BlockSchedulerTest, AResumedSweepContinuesFromItsTotals) {
 
 // At most `window` blocks are out or waiting: the next goes out when the first is handed off.
 TEST_F(BlockSchedulerTest, TheWindowBoundsTheBlocksOutAndWaiting) {
-  SweepOptions options;
-  options.block_runs = 30;
+  SweepOptions options = in_blocks_of_30();
   BlockScheduler scheduler(experiment, options, 2);
   const std::optional<BlockRange> first = scheduler.take(false);
   const std::optional<BlockRange> second = scheduler.take(false);
@@ -159,9 +158,7 @@ TEST_F(BlockSchedulerTest, TheWindowBoundsTheBlocksOutAndWaiting) {
 // blocks before it are handed off, those after it are not.
 TEST_F(BlockSchedulerTest, TheLowestFailedBlockIsTheSweepsFailure) {
   RecordingSink sink;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 100);
   std::vector<BlockRange> out;
   for (int i = 0; i < 5; ++i) {
@@ -194,9 +191,7 @@ TEST_F(BlockSchedulerTest, ASinkFailureIsTheFailureOfItsBlock) {
       }
     }
   } sink;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 100);
   const BlockRange first = *scheduler.take(false);
   const BlockRange second = *scheduler.take(false);
@@ -211,8 +206,7 @@ TEST_F(BlockSchedulerTest, ASinkFailureIsTheFailureOfItsBlock) {
 // says it was interrupted after them.
 TEST_F(BlockSchedulerTest, AStopLetsTheBlocksOutComeBack) {
   std::atomic<bool> stop{false};
-  SweepOptions options;
-  options.block_runs = 30;
+  SweepOptions options = in_blocks_of_30();
   options.stop_requested = &stop;
   BlockScheduler scheduler(experiment, options, 100);
   const BlockRange first = *scheduler.take(false);
@@ -233,9 +227,7 @@ TEST_F(BlockSchedulerTest, AStopLetsTheBlocksOutComeBack) {
 // the sink sees the unbroken sweep's blocks, in order, and the outcome is the unbroken one.
 TEST_F(BlockSchedulerTest, HandedOffOnAThreadOfItsOwnWhileOthersDeliver) {
   RecordingSink sink;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 3, HandOff::on_a_thread_of_its_own);
   const auto simulate = [&] {
     while (const std::optional<BlockRange> range = scheduler.take(true)) {
@@ -257,9 +249,7 @@ TEST_F(BlockSchedulerTest, HandedOffOnAThreadOfItsOwnWhileOthersDeliver) {
 // Given up (rank 0 failed): nothing more goes out or is handed off, and it settles at once.
 TEST_F(BlockSchedulerTest, AnAbandonedSweepSettlesWithBlocksStillOut) {
   RecordingSink sink;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 100, HandOff::on_a_thread_of_its_own);
   const BlockRange first = *scheduler.take(false);
   (void)scheduler.take(false);
@@ -280,9 +270,7 @@ TEST_F(BlockSchedulerTest, ABlockGivenUpAtAStopInterruptsTheSweepBeforeIt) {
   ASSERT_TRUE(simulate_block_unless(experiment, registry, 0, 30, go_on));
 
   RecordingSink sink;
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 100);
   const BlockRange first = *scheduler.take(false);
   const BlockRange second = *scheduler.take(false);
@@ -302,9 +290,7 @@ TEST_F(BlockSchedulerTest, ABlockGivenUpAtAStopInterruptsTheSweepBeforeIt) {
 TEST_F(BlockSchedulerTest, AnAbandonedSweepKeepsOnlyWholeBlocks) {
   RecordingSink sink;
   std::atomic<bool> abandon{false};
-  SweepOptions options;
-  options.block_runs = 30;
-  options.sink = &sink;
+  SweepOptions options = in_blocks_of_30(&sink);
   options.abandon_requested = &abandon;
   options.progress = [&](const SweepProgress& progress) {
     if (progress.runs_done == 60) {
