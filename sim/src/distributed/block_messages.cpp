@@ -49,7 +49,10 @@ public:
       fail();
     }
     std::vector<T> values(count);
-    std::memcpy(values.data(), take(count * sizeof(T)), count * sizeof(T));
+    const std::byte* source = take(count * sizeof(T));
+    if (count > 0) { // an empty vector's data() may be null, which memcpy may not be given
+      std::memcpy(values.data(), source, count * sizeof(T));
+    }
     return values;
   }
   std::string get_string() {
