@@ -265,18 +265,18 @@ TEST_F(BlockSchedulerTest, AnAbandonedSweepSettlesWithBlocksStillOut) {
 // rank 0's scheduler, told so, ends the sweep interrupted after the blocks that were back.
 TEST_F(BlockSchedulerTest, ABlockGivenUpAtAStopInterruptsTheSweepBeforeIt) {
   const std::atomic<bool> stop{true};
-  EXPECT_FALSE(simulate_block_unless(experiment, registry, 0, 30, stop));
+  EXPECT_FALSE(simulate_block_unless(experiment, registry, 0, 30, &stop));
   const std::atomic<bool> go_on{false};
-  ASSERT_TRUE(simulate_block_unless(experiment, registry, 0, 30, go_on));
+  ASSERT_TRUE(simulate_block_unless(experiment, registry, 0, 30, &go_on));
 
   RecordingSink sink;
   SweepOptions options = in_blocks_of_30(&sink);
   BlockScheduler scheduler(experiment, options, 100);
   const BlockRange first = *scheduler.take(false);
-  const BlockRange second = *scheduler.take(false);
+  ASSERT_TRUE(scheduler.take(false)); // the second block, given up below
   const BlockRange third = *scheduler.take(false);
   scheduler.deliver(simulated(first));
-  scheduler.drop(second.first_run);
+  scheduler.drop(); // the second block
   EXPECT_FALSE(scheduler.take(false)) << "nothing goes out after a block is given up";
   scheduler.deliver(simulated(third));
   ASSERT_TRUE(scheduler.settled());

@@ -99,10 +99,9 @@ bool BlockScheduler::settled() const {
   return settled_locked();
 }
 
-void BlockScheduler::drop(std::uint64_t first_run) {
+void BlockScheduler::drop() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
-    (void)first_run; // the block never comes back, so no block after it is handed off
     --out_;
     stopping_ = true;
   }
@@ -204,10 +203,7 @@ SweepOutcome BlockScheduler::outcome(int threads) const {
   outcome.totals = totals_;
   outcome.runs_done = runs_done_;
   outcome.interrupted = runs_done_ < end_run_;
-  for (const CellTotals& total : totals_) {
-    outcome.missions += total.runs;
-    outcome.replans += total.replans;
-  }
+  count_missions_and_replans(outcome);
   outcome.missions_simulated = missions_simulated_;
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   outcome.threads = threads;

@@ -22,7 +22,7 @@ public:
 
 std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment, const PlannerRegistry& registry,
                                                    std::uint64_t first_run, std::uint64_t runs,
-                                                   const std::atomic<bool>& abandon) {
+                                                   const std::atomic<bool>* abandon) {
   KeepBlock keep;
   SweepOptions options;
   options.first_run = first_run;
@@ -30,7 +30,7 @@ std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment,
   options.block_runs = runs;
   options.initial_totals.resize(experiment.cells().size());
   options.sink = &keep;
-  options.abandon_requested = &abandon;
+  options.abandon_requested = abandon;
   if (run_sweep(experiment, registry, options).interrupted) {
     return std::nullopt;
   }
@@ -42,8 +42,7 @@ std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment,
 
 OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
                              std::uint64_t runs) {
-  const std::atomic<bool> never{false};
-  return *simulate_block_unless(experiment, registry, first_run, runs, never);
+  return *simulate_block_unless(experiment, registry, first_run, runs, nullptr);
 }
 
 } // namespace hazsim

@@ -33,7 +33,7 @@ int threads_here() {
 // thread is not an OpenMP thread: it would start with OMP_NUM_THREADS, not with what --threads set
 // on the main thread, so it is given the main thread's count.
 void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& experiment,
-                              const PlannerRegistry& registry, const std::atomic<bool>& stop_requested,
+                              const PlannerRegistry& registry, const std::atomic<bool>* stop_requested,
                               int threads) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
@@ -47,7 +47,7 @@ void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& exper
       if (block) {
         scheduler.deliver(std::move(*block));
       } else {
-        scheduler.drop(range->first_run);
+        scheduler.drop();
       }
     } catch (...) { // named as the other ranks' failures are
       scheduler.fail(range->first_run,
@@ -65,15 +65,13 @@ public:
     threads_[0] = static_cast<std::uint32_t>(threads_here());
   }
 
-  // Until every block is back and none will go out any more.
-  void run(const std::atomic<bool>* stop_requested) {
+  // Until every block is back and none will go out any more. (The scheduler reads the sweep's
+  // stop request itself.)
+  void run() {
     PollBackoff backoff;
     try {
       give_work();
       while (!scheduler_.settled()) {
-        if (stop_requested != nullptr && stop_requested->load()) {
-          scheduler_.request_stop();
-        }
         if (std::optional<MpiJob::Message> message = job_.poll()) {
           receive(std::move(*message));
           backoff.reset();
@@ -131,7 +129,8 @@ private:
     }
     case MessageTag::dropped:
       --out_[message.source];
-      scheduler_.drop(decode_dropped(message.bytes).first_run);
+      (void)decode_dropped(message.bytes); // checked whole; which block it was changes nothing here
+      scheduler_.drop();
       break;
     case MessageTag::stop:
       scheduler_.request_stop();
@@ -181,12 +180,10 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
   {
     // Both joined (jthread) before the outcome is read: rank 0's own share, and the hand-off
     // (totals, journal, progress), which then keeps neither the message loop nor the share waiting.
-    const std::atomic<bool> never{false};
     const std::jthread share(simulate_rank_zero_share, std::ref(scheduler), std::cref(experiment), std::cref(registry),
-                             std::cref(options.stop_requested != nullptr ? *options.stop_requested : never),
-                             threads_here());
+                             options.stop_requested, threads_here());
     const std::jthread hand_off([&scheduler] { scheduler.hand_off_until_settled(); });
-    loop.run(options.stop_requested);
+    loop.run();
   }
   SweepOutcome outcome = scheduler.outcome(loop.threads());
   outcome.ranks = job_.size();
@@ -228,10 +225,8 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
                                      "rank must read the same scenario, map, dataset and caches, with the same hazsim",
                                      task.scenario_file, key.substr(0, 12), task.inputs_key.substr(0, 12)));
       }
-      const std::atomic<bool> never{false};
       std::optional<OwnedRunBlock> simulated =
-          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs,
-                                stop_requested != nullptr ? *stop_requested : never);
+          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs, stop_requested);
       if (!simulated) { // a stop: answered at once, for mpirun gives the ranks a second to exit
         job.send(0, MessageTag::dropped, encode(DroppedMessage{task.sweep, task.range.first_run}));
         pass_on_stop();

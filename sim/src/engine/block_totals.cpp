@@ -33,4 +33,13 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
   }
 }
 
+void count_missions_and_replans(SweepOutcome& outcome) {
+  outcome.missions = 0;
+  outcome.replans = 0;
+  for (const CellTotals& total : outcome.totals) {
+    outcome.missions += total.runs;
+    outcome.replans += total.replans;
+  }
+}
+
 } // namespace hazsim

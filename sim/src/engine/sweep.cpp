@@ -93,10 +93,7 @@ public:
     if (abandoned_.load() && outcome_.runs_done < runs_) {
       outcome_.interrupted = true;
     }
-    for (const CellTotals& total : outcome_.totals) {
-      outcome_.missions += total.runs;
-      outcome_.replans += total.replans;
-    }
+    count_missions_and_replans(outcome_);
     outcome_.seconds = elapsed();
     return outcome_;
   }

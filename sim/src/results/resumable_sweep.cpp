@@ -2,6 +2,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/fault_injection.hpp"
+#include "hazsim/engine/block_totals.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/results/results_file.hpp"
@@ -101,10 +102,7 @@ ResumableSweepOutcome reused_outcome(const Experiment& experiment, const Resumab
   SweepOutcome& sweep = outcome.sweep;
   sweep.totals = std::move(totals);
   sweep.runs_done = experiment.scenario().runs;
-  for (const CellTotals& cell : sweep.totals) {
-    sweep.missions += cell.runs;
-    sweep.replans += cell.replans;
-  }
+  count_missions_and_replans(sweep);
   outcome.cells = summarise_cells(experiment, sweep);
   outcome.results = options.directory / "results.h5";
   outcome.summary_csv = options.directory / "summary.csv";

@@ -57,8 +57,9 @@ public:
   void fail(std::uint64_t first_run, std::exception_ptr failure);
   //! No block goes out any more; the ones out are still handed off when they come back.
   void request_stop();
-  //! A block taken before, given up at a stop: the sweep stops, interrupted before that block.
-  void drop(std::uint64_t first_run);
+  //! A block taken before, given up at a stop: the sweep stops, interrupted before that block
+  //! (which never comes back, so no block after it is handed off).
+  void drop();
   //! The caller failed and gives the sweep up: nothing goes out or is handed off any more, the
   //! blocks that come back are dropped, and settled() holds once no hand-off is under way.
   void abandon();

@@ -20,10 +20,10 @@ class PlannerRegistry;
 //! empty). A failure in a mission is rethrown, the lowest run's (as run_sweep does).
 OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
                              std::uint64_t runs);
-//! The same, given up (nothing) as soon as `abandon` reads true: between runs, so within one run's
-//! time — how a rank answers a stop while mpirun waits for it to exit.
+//! The same, given up (nothing) as soon as `abandon` reads true (never when null): between runs,
+//! so within one run's time — how a rank answers a stop while mpirun waits for it to exit.
 std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment, const PlannerRegistry& registry,
                                                    std::uint64_t first_run, std::uint64_t runs,
-                                                   const std::atomic<bool>& abandon);
+                                                   const std::atomic<bool>* abandon);
 
 } // namespace hazsim
