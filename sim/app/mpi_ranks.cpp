@@ -3,10 +3,9 @@
 #include "commands.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/stop_on_signals.hpp"
 #include "hazsim/distributed/mpi_launch.hpp"
-#ifdef HAZSIM_HAVE_MPI
 #include "hazsim/distributed/mpi_job.hpp"
-#endif
 
 #include <fmt/format.h>
 
@@ -14,6 +13,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
+#include <stdexcept>
 #include <unistd.h>
 
 namespace hazsim::cli {
@@ -86,5 +86,23 @@ MpiJob* mpi_job() {
 }
 
 bool quiet_rank() { return quiet; }
+
+std::unique_ptr<SweepRunner> job_sweep_runner() {
+#ifdef HAZSIM_HAVE_MPI
+  if (the_job && the_job->rank() == 0) {
+    return std::make_unique<MpiSweepRunner>(*the_job);
+  }
+#endif
+  return nullptr;
+}
+
+void serve_rank_zero(const SweepResolver& resolve) {
+#ifdef HAZSIM_HAVE_MPI
+  serve_blocks(*the_job, resolve, &stop_requested);
+#else
+  (void)resolve;
+  throw std::logic_error("serve_rank_zero: this hazsim has no MPI, so it is never a rank other than 0");
+#endif
+}
 
 } // namespace hazsim::cli

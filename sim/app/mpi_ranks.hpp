@@ -5,12 +5,10 @@
 // simulate the blocks rank 0 sends them (`hazsim sweep` and `hazsim study`; the other commands
 // refuse to run as several ranks).
 
+#include "hazsim/distributed/mpi_sweep_runner.hpp" // declarations only: no MPI header
+
 #include <memory>
 #include <string_view>
-
-namespace hazsim {
-class MpiJob;
-}
 
 namespace hazsim::cli {
 
@@ -27,7 +25,14 @@ public:
 
 //! The job this process is a rank of, or nullptr when it runs alone.
 MpiJob* mpi_job();
-//! Whether this process is a rank other than 0, which prints nothing.
+//! Whether this process is a rank other than 0, which prints nothing and serves rank 0.
 bool quiet_rank();
+
+//! On rank 0 of a job, the runner that spreads a command's sweeps over the job's ranks; nullptr when
+//! this process runs alone.
+std::unique_ptr<SweepRunner> job_sweep_runner();
+//! On a rank other than 0: simulates the blocks rank 0 sends, each with the experiment `resolve`
+//! gives for it, until rank 0 ends the job (serve_blocks, with the signals' stop_requested).
+void serve_rank_zero(const SweepResolver& resolve);
 
 } // namespace hazsim::cli

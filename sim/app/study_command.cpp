@@ -13,9 +13,6 @@
 #include "hazsim/study/leaderboard.hpp"
 #include "hazsim/study/study.hpp"
 #include "hazsim/study/study_report.hpp"
-#ifdef HAZSIM_HAVE_MPI
-#include "hazsim/distributed/mpi_sweep_runner.hpp"
-#endif
 
 #include <fmt/format.h>
 
@@ -59,7 +56,6 @@ void print_gains(const StudyOutcome& outcome) {
   throw CommandExit{128 + (stop_signal.load() == 0 ? SIGINT : stop_signal.load())};
 }
 
-#ifdef HAZSIM_HAVE_MPI
 // A rank other than 0 of an MPI job: each block rank 0 sends names the generated scenario it
 // belongs to (rank 0 wrote it); the rank loads it as rank 0 does (sweep_study_member) and keeps
 // the latest one.
@@ -67,19 +63,15 @@ void serve(const StudyCommandOptions& options, const PlannerRegistry& registry) 
   std::filesystem::path loaded_file;
   std::unique_ptr<LoadedExperiment> loaded;
   const StopOnSignals stop_on_signals;
-  serve_blocks(
-      *mpi_job(),
-      [&](const std::filesystem::path& scenario_file) {
-        if (!loaded || loaded_file != scenario_file) {
-          loaded.reset();
-          loaded = load_experiment(scenario_file, options.files, registry, 0, RecordsMode::all);
-          loaded_file = scenario_file;
-        }
-        return ResolvedSweep{*loaded->experiment, registry};
-      },
-      &stop_requested);
+  serve_rank_zero([&](const std::filesystem::path& scenario_file) {
+    if (!loaded || loaded_file != scenario_file) {
+      loaded.reset();
+      loaded = load_experiment(scenario_file, options.files, registry, 0, RecordsMode::all);
+      loaded_file = scenario_file;
+    }
+    return ResolvedSweep{*loaded->experiment, registry};
+  });
 }
-#endif
 
 void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry,
                           const LeaderboardSpec& spec, SweepRunner* runner) {
@@ -132,22 +124,15 @@ void run(const StudyCommandOptions& options) {
   for (const std::string& plugin : options.plugins) {
     plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
   }
-#ifdef HAZSIM_HAVE_MPI
-  std::optional<MpiSweepRunner> across_ranks;
-  if (mpi_job() != nullptr) {
-    if (mpi_job()->rank() != 0) {
-      serve(options, registry);
-      return;
-    }
-    across_ranks.emplace(*mpi_job());
-    if (!options.quiet) {
-      fmt::print(stderr, "study: every sweep across {} MPI ranks\n", mpi_job()->size());
-    }
+  if (quiet_rank()) {
+    serve(options, registry);
+    return;
   }
-  SweepRunner* runner = across_ranks ? &*across_ranks : nullptr;
-#else
-  SweepRunner* runner = nullptr;
-#endif
+  const std::unique_ptr<SweepRunner> across_ranks = job_sweep_runner();
+  if (across_ranks && !options.quiet) {
+    fmt::print(stderr, "study: every sweep across {} MPI ranks\n", mpi_job()->size());
+  }
+  SweepRunner* runner = across_ranks.get();
   const std::string text = read_file(options.family);
   if (is_leaderboard(parse_toml(text, options.family))) {
     run_leaderboard_file(options, registry, parse_leaderboard(text, options.family), runner);

@@ -14,9 +14,6 @@
 #include "hazsim/core/resource_usage.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
-#ifdef HAZSIM_HAVE_MPI
-#include "hazsim/distributed/mpi_sweep_runner.hpp"
-#endif
 
 #include <fmt/format.h>
 
@@ -110,7 +107,6 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
              static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0), outcome.ranks > 1 ? " (rank 0's)" : "");
 }
 
-#ifdef HAZSIM_HAVE_MPI
 // A rank other than 0 of an MPI job: it loads the experiment from the same command line while rank
 // 0 does, and simulates what rank 0 sends until the job ends. A failure to load is rank 0's to
 // report: it is the answer to the first block this rank is sent.
@@ -123,31 +119,22 @@ void serve(const SweepCommandOptions& options, std::optional<RecordsMode> record
   } catch (...) {
     load_failure = std::current_exception();
   }
-  serve_blocks(
-      *mpi_job(),
-      [&](const std::filesystem::path&) {
-        if (load_failure) {
-          std::rethrow_exception(load_failure);
-        }
-        return ResolvedSweep{session->experiment(), session->registry};
-      },
-      &stop_requested);
+  serve_rank_zero([&](const std::filesystem::path&) {
+    if (load_failure) {
+      std::rethrow_exception(load_failure);
+    }
+    return ResolvedSweep{session->experiment(), session->registry};
+  });
 }
-#endif
 
 void run(const SweepCommandOptions& options) {
   const std::optional<RecordsMode> records =
       options.records.empty() ? std::nullopt : parse_records_mode(options.records);
-#ifdef HAZSIM_HAVE_MPI
-  std::optional<MpiSweepRunner> across_ranks;
-  if (mpi_job() != nullptr) {
-    if (mpi_job()->rank() != 0) {
-      serve(options, records);
-      return;
-    }
-    across_ranks.emplace(*mpi_job());
+  if (quiet_rank()) {
+    serve(options, records);
+    return;
   }
-#endif
+  const std::unique_ptr<SweepRunner> across_ranks = job_sweep_runner();
   const auto session = open_session(options.experiment, options.runs, records);
   const Experiment& experiment = session->experiment();
   ResumableSweepOptions sweep;
@@ -168,9 +155,8 @@ void run(const SweepCommandOptions& options) {
     }
   };
   sweep.stop_requested = &stop_requested;
-#ifdef HAZSIM_HAVE_MPI
+  sweep.runner = across_ranks.get();
   if (across_ranks) {
-    sweep.runner = &*across_ranks;
     if (!options.quiet) {
       const std::uint64_t runs = experiment.scenario().runs;
       const std::uint64_t block_runs = sweep_block_runs(runs, options.block_runs);
@@ -184,7 +170,6 @@ void run(const SweepCommandOptions& options) {
       }
     }
   }
-#endif
   const ResumableSweepOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;
     return run_resumable_sweep(experiment, session->registry, sweep);
