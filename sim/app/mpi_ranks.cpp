@@ -27,7 +27,9 @@ bool quiet = false;
 // The subcommand: hazsim takes no global option before it but --help and --version.
 std::string_view subcommand_of(int argc, char** argv) { return argc > 1 ? std::string_view(argv[1]) : ""; }
 
+#ifdef HAZSIM_HAVE_MPI
 bool runs_across_ranks(std::string_view command) { return command == "sweep" || command == "study"; }
+#endif
 
 // Rank 0 alone says why the job stops; every rank then exits with status 2.
 [[noreturn]] void refuse(bool rank_zero, const std::string& why) {
