@@ -64,6 +64,15 @@ TEST_F(MpiSweep, OneTwoAndThreeRanksGiveTheBytesOfOneProcess) {
   }
 }
 
+// results.h5's bytes do not depend on the block size either (results_file_test.cpp has one
+// process's block sizes and threads): 3 ranks in blocks of 7 runs give one process's file.
+TEST_F(MpiSweep, ThreeRanksInBlocksOfSevenGiveTheBytesOfOneProcess) {
+  const fs::path out = inputs.dir / "ranks-3-blocks-7";
+  const ProcessResult result = mpirun(3, sweep_arguments(inputs, scenario, out, {"--block-runs", "7"}));
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_TRUE(read_file(reference / "results.h5") == read_file(out / "results.h5")) << "results.h5 differs";
+}
+
 // SIGKILL of rank 2 once it has simulated its second block: the job ends, the journal holds whole
 // blocks only, and the same job resumes it to the bytes of one process.
 TEST_F(MpiSweep, AKilledRankLeavesAJournalThatResumes) {
@@ -119,25 +128,20 @@ TEST_F(MpiSweep, ARankThatFailsStopsTheJobWithOneLineNamingIt) {
   EXPECT_FALSE(fs::exists(out / "results.h5"));
 }
 
-// A signal to mpirun, while blocks are being saved; the stopped job is finished by a job of
-// another N, to the bytes of one process.
+// A signal to mpirun while rank 0 is saving block 1 (its journal writer held there until the
+// signal reaches it); the stopped job is finished by a job of another N, to the bytes of one
+// process. The window of blocks out (three per rank) keeps the job from finishing meanwhile.
 class MpiStop : public MpiSweep {
 protected:
-  fs::path big = inputs.write_scenario(resume_scenario(inputs, 40000), "big.toml"); // seconds, not one
-  fs::path unbroken = inputs.dir / "big-reference";
-
-  void SetUp() override {
-    MpiSweep::SetUp();
-    ASSERT_EQ(sweep(inputs, big, unbroken).exit_status, 0);
-  }
-
-  // Starts 3 ranks on `out`, sends mpirun `signal` once 3 blocks are saved; stderr as it ended.
+  // Starts 3 ranks on `out`, sends mpirun `signal` once rank 0 is paused; stderr as it ended.
   std::string stopped_by(int signal, const fs::path& out) {
     const fs::path errors = inputs.dir / ("signal-" + std::to_string(signal) + ".txt");
-    BackgroundSweep job(sweep_arguments(inputs, big, out), errors,
+    const fs::path paused = inputs.dir / ("paused-" + std::to_string(signal));
+    BackgroundSweep job(sweep_arguments(inputs, scenario, out), errors,
                         {"/usr/bin/env", "OMP_NUM_THREADS=1", HAZSIM_MPIEXEC, "--oversubscribe", "--allow-run-as-root",
-                         "-np", "3"});
-    wait_for_blocks(job, out, 3);
+                         "-np", "3"},
+                        testing::pause_at("block-committed:1", paused));
+    EXPECT_TRUE(testing::wait_until_paused(job, paused)) << read_file(errors);
     job.signal(signal);
     EXPECT_NE(job.wait(), 0);
     return read_file(errors);
@@ -146,14 +150,15 @@ protected:
   void expect_resumed_by_two_ranks(const fs::path& out) {
     EXPECT_FALSE(fs::exists(out / "results.h5"));
     ASSERT_TRUE(SweepJournal::exists(out));
-    const ProcessResult resumed = mpirun(2, sweep_arguments(inputs, big, out, {"--resume"}));
+    EXPECT_GE(block_files(out).size(), 2u);
+    const ProcessResult resumed = mpirun(2, sweep_arguments(inputs, scenario, out, {"--resume"}));
     ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
-    expect_same_results(unbroken, out);
+    expect_same_results(reference, out);
   }
 };
 
-// SIGUSR1, which mpirun passes on to every rank and then lets the job end by itself: every rank
-// gives up its block, rank 0 saves what was back and says how far it got and how to go on.
+// SIGUSR1, which mpirun passes on to every rank at once and then lets the job end by itself: every
+// rank gives up its block, rank 0 saves what was back and says how far it got and how to go on.
 TEST_F(MpiStop, SigusrOneStopsTheJobBetweenBlocksSayingHowToGoOn) {
   const fs::path out = inputs.dir / "usr1";
   const std::string message = stopped_by(SIGUSR1, out);
@@ -163,8 +168,9 @@ TEST_F(MpiStop, SigusrOneStopsTheJobBetweenBlocksSayingHowToGoOn) {
   expect_resumed_by_two_ranks(out);
 }
 
-// SIGTERM (what Ctrl-C and a batch system's time limit send): mpirun ends the job itself about a
-// second later and shows no more of the ranks' output, but the journal is whole.
+// SIGTERM (what Ctrl-C and a batch system's time limit send): mpirun sends the ranks SIGCONT at
+// once, SIGTERM a second later and SIGKILL a second after that (OpenMPI's odls_base_sigkill_timeout,
+// docs/mpi.md), and shows no more of the ranks' output; the journal is whole.
 TEST_F(MpiStop, SigtermLeavesAJournalThatResumes) {
   const fs::path out = inputs.dir / "term";
   (void)stopped_by(SIGTERM, out);

@@ -20,6 +20,7 @@
 #include <sys/wait.h>
 #include <thread>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -126,12 +127,14 @@ inline void expect_same_results(const fs::path& expected, const fs::path& actual
   EXPECT_FALSE(fs::exists(SweepJournal::directory_of(actual))) << "the journal is removed at the end";
 }
 
-// A sweep started in the background: the tests kill it from outside at a moment of their choice.
+// A sweep started in the background: the tests signal or kill it from outside, once it has reached
+// a state of their choice (wait_until_paused).
 class BackgroundSweep {
 public:
-  //! `launcher` (a program and its arguments, e.g. mpirun's) comes before hazsim when given.
+  //! `launcher` (a program and its arguments, e.g. mpirun's) comes before hazsim when given;
+  //! `environment` ("NAME=value") is added to this process's.
   BackgroundSweep(const std::vector<std::string>& arguments, const fs::path& error_file,
-                  const std::vector<std::string>& launcher = {}) {
+                  const std::vector<std::string>& launcher = {}, const std::vector<std::string>& environment = {}) {
     std::vector<std::string> argv = launcher;
     argv.emplace_back(HAZSIM_CLI);
     argv.insert(argv.end(), arguments.begin(), arguments.end());
@@ -140,18 +143,27 @@ public:
       pointers.push_back(word.data());
     }
     pointers.push_back(nullptr);
+    std::vector<std::string> variables = environment;
+    std::vector<char*> environment_pointers;
+    for (char** variable = environ; *variable != nullptr; ++variable) {
+      environment_pointers.push_back(*variable);
+    }
+    for (std::string& variable : variables) {
+      environment_pointers.push_back(variable.data());
+    }
+    environment_pointers.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 2, error_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    const int status = posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, pointers.data(), environ);
+    const int status = posix_spawn(&pid_, argv[0].c_str(), &actions, nullptr, pointers.data(), environment_pointers.data());
     posix_spawn_file_actions_destroy(&actions);
     if (status != 0) {
       throw std::runtime_error("cannot start hazsim");
     }
   }
   ~BackgroundSweep() {
-    if (pid_ > 0) {
+    if (!exit_status_) {
       ::kill(pid_, SIGKILL);
       wait();
     }
@@ -162,23 +174,47 @@ public:
   void signal(int number) const { ::kill(pid_, number); }
   //! The exit status, or 128 + signal number.
   int wait() {
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    pid_ = -1;
-    return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+    if (!exit_status_) {
+      int status = 0;
+      ::waitpid(pid_, &status, 0);
+      exit_status_ = decoded(status);
+    }
+    return *exit_status_;
   }
-  bool running() const { return ::waitpid(pid_, nullptr, WNOHANG) == 0; }
+  //! False once it has ended (its exit status is then kept for wait()).
+  bool running() {
+    int status = 0;
+    if (!exit_status_ && ::waitpid(pid_, &status, WNOHANG) == pid_) {
+      exit_status_ = decoded(status);
+    }
+    return !exit_status_;
+  }
 
 private:
+  static int decoded(int status) { return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status); }
+
   pid_t pid_ = -1;
+  std::optional<int> exit_status_;
 };
 
-// Waits (at most 60 s) until the sweep in `out` has saved at least `blocks` blocks.
-inline void wait_for_blocks(const BackgroundSweep& sweep, const fs::path& out, std::size_t blocks) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (block_files(out).size() < blocks && sweep.running() && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+// The environment that pauses a sweep at a fault point (core/fault_injection.hpp) until it is
+// signalled, announcing the pause in `paused_file`.
+inline std::vector<std::string> pause_at(const std::string& point, const fs::path& paused_file) {
+  return {"HAZSIM_TEST_PAUSE_AT=" + point, "HAZSIM_TEST_PAUSED_FILE=" + paused_file.string()};
+}
+
+// Waits until the sweep has announced its pause in `paused_file`; false when it ended first. The
+// state is reached by the sweep's own hook, so this holds on any machine, however fast or loaded;
+// the loop only looks for the file (and the ten minutes are a guard against a hang, not a timing).
+inline bool wait_until_paused(BackgroundSweep& sweep, const fs::path& paused_file) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(10);
+  while (!fs::exists(paused_file)) {
+    if (!sweep.running() || std::chrono::steady_clock::now() > give_up) {
+      return false;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
+  return true;
 }
 
 } // namespace hazsim::testing

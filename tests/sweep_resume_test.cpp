@@ -1,5 +1,5 @@
-// Crash-safe, resumable sweeps: a sweep killed (SIGKILL) at named points and at an arbitrary
-// moment, or stopped by SIGINT, resumes to results identical to an unbroken sweep's, cell by cell,
+// Crash-safe, resumable sweeps: a sweep killed (SIGKILL) at named points and mid-block from
+// outside, or stopped by SIGINT, resumes to results identical to an unbroken sweep's, cell by cell,
 // run by run and byte for byte; resuming is refused for another scenario or hazsim; records
 // "none" streams; no NaN reaches a result file.
 
@@ -18,14 +18,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <fcntl.h>
 #include <regex>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <thread>
 
 namespace hazsim {
 namespace {
@@ -42,7 +40,6 @@ using testing::resume_scenario;
 using testing::sweep;
 using testing::sweep_arguments;
 using testing::BackgroundSweep;
-using testing::wait_for_blocks;
 
 struct ResumeFixture : ::testing::Test {
   SmallInputs inputs;
@@ -109,53 +106,52 @@ TEST_F(SweepResume, StrayTemporariesAreRemovedOnResume) {
   expect_same_results(reference, out);
 }
 
-// An externally timed SIGKILL, once blocks are being saved (most likely while missions run),
-// on two threads.
-TEST_F(SweepResume, KilledFromOutsideOnTwoThreadsResumesIdentically) {
-  const fs::path big_scenario = inputs.write_scenario(resume_scenario(inputs, 4000), "big.toml");
-  const fs::path unbroken = inputs.dir / "big-reference";
-  ASSERT_EQ(sweep(inputs, big_scenario, unbroken, {"--threads", "2"}).exit_status, 0);
-  const fs::path out = inputs.dir / "big";
+// A SIGKILL from outside while a block is half simulated: one thread is held after run 130 (block
+// 2 cannot be handed off), the other simulates on until the buffers are full. The journal then
+// holds whole blocks only, and the resumed sweep is identical.
+TEST_F(SweepResume, KilledFromOutsideMidBlockOnTwoThreadsResumesIdentically) {
+  const fs::path out = inputs.dir / "mid-block";
+  const fs::path paused = inputs.dir / "paused";
   {
-    BackgroundSweep background(sweep_arguments(inputs, big_scenario, out, {"--threads", "2"}), inputs.dir / "err.txt");
-    wait_for_blocks(background, out, 3);
-    std::this_thread::sleep_for(std::chrono::microseconds(700));
+    BackgroundSweep background(sweep_arguments(inputs, scenario, out, {"--threads", "2"}), inputs.dir / "err.txt", {},
+                               testing::pause_at("run-simulated:130", paused));
+    ASSERT_TRUE(testing::wait_until_paused(background, paused)) << read_file(inputs.dir / "err.txt");
     background.signal(SIGKILL);
-    EXPECT_EQ(background.wait(), kKilled) << "the sweep ended before the kill; make the scenario bigger";
+    EXPECT_EQ(background.wait(), kKilled);
   }
   EXPECT_FALSE(fs::exists(out / "results.h5"));
-  const ProcessResult resumed = sweep(inputs, big_scenario, out, {"--resume", "--threads", "1"});
+  EXPECT_LE(block_files(out).size(), 2u) << "block 2 was never complete";
+  const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume", "--threads", "1"});
   ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
-  expect_same_results(unbroken, out);
+  expect_same_results(reference, out);
 }
 
-// SIGINT: the sweep stops after the current block, says how far it got and how to resume, exits
-// 130 and writes no results; the resumed sweep is identical.
-TEST_F(SweepResume, InterruptedOnTwoThreadsStopsConsistentlyAndResumes) {
-  const fs::path big_scenario = inputs.write_scenario(resume_scenario(inputs, 4000), "big.toml");
-  const fs::path unbroken = inputs.dir / "big-reference";
-  ASSERT_EQ(sweep(inputs, big_scenario, unbroken, {"--threads", "2"}).exit_status, 0);
-  const fs::path out = inputs.dir / "big";
+// SIGINT while block 1 is being saved (the journal's writer is held after its commit): the sweep
+// stops after the block it was handing off (block 2: the writer takes one block at a time), says
+// how far it got and how to resume, exits 130 and writes no results; the resumed sweep is
+// identical.
+TEST_F(SweepResume, InterruptedOnTwoThreadsStopsAfterTheCurrentBlockAndResumes) {
+  const fs::path out = inputs.dir / "interrupted";
   const fs::path errors = inputs.dir / "sigint.txt";
+  const fs::path paused = inputs.dir / "paused";
   {
-    BackgroundSweep background(sweep_arguments(inputs, big_scenario, out, {"--threads", "2"}), errors);
-    wait_for_blocks(background, out, 2);
+    BackgroundSweep background(sweep_arguments(inputs, scenario, out, {"--threads", "2"}), errors, {},
+                               testing::pause_at("block-committed:1", paused));
+    ASSERT_TRUE(testing::wait_until_paused(background, paused)) << read_file(errors);
     background.signal(SIGINT);
     EXPECT_EQ(background.wait(), 130);
   }
   const std::string message = read_file(errors);
-  std::smatch match;
-  ASSERT_TRUE(std::regex_search(message, match, std::regex(R"(stopped by SIGINT after (\d+) of 4000 runs)"))) << message;
-  const std::uint64_t done = std::stoull(match[1]);
-  EXPECT_EQ(done % 50, 0u);
-  EXPECT_EQ(block_files(out).size(), done / 50) << "every finished block, and only those, is saved";
+  EXPECT_THAT(message, HasSubstr("stopped by SIGINT after 150 of 600 runs")) << message;
+  EXPECT_EQ(block_files(out).size(), 3u) << "every finished block, and only those, is saved";
   EXPECT_THAT(message, HasSubstr("to continue: cd "));
   EXPECT_THAT(message, HasSubstr(" --resume\n"));
   EXPECT_FALSE(fs::exists(out / "results.h5"));
   EXPECT_FALSE(fs::exists(out / "summary.csv"));
-  const ProcessResult resumed = sweep(inputs, big_scenario, out, {"--resume", "--threads", "2"});
+  const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume", "--threads", "2"});
   ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
-  expect_same_results(unbroken, out);
+  EXPECT_THAT(resumed.standard_output, HasSubstr("resumed at run 150"));
+  expect_same_results(reference, out);
 }
 
 TEST_F(SweepResume, RefusedForAnotherScenarioVersionOrRecordsMode) {

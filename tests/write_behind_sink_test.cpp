@@ -1,31 +1,62 @@
-// The write-behind sink: every block reaches the wrapped sink whole, in order and from one thread
-// at a time, even when the wrapped sink is slow; its failure reaches the sweep.
+// The write-behind sink: the sweep moves on while the wrapped sink is still writing; every block
+// reaches the wrapped sink whole, in order and from one thread at a time; its failure reaches the
+// sweep. A writer held at a gate, not a slow one, makes the states the tests need.
 
 #include "hazsim/results/write_behind_sink.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace hazsim {
 namespace {
 
-// Records what it is given; optionally slow, optionally failing at a block.
+// Holds the writer of one block until the test opens it; the test can wait until the writer is there.
+class Gate {
+public:
+  void hold_at(std::uint64_t first_run) { held_run_ = first_run; }
+  void pass(std::uint64_t first_run) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    if (first_run != held_run_) {
+      return;
+    }
+    waiting_ = true;
+    changed_.notify_all();
+    changed_.wait(lock, [this] { return open_; });
+  }
+  void wait_until_held() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [this] { return waiting_; });
+  }
+  void open() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    changed_.notify_all();
+  }
+
+private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::uint64_t held_run_ = ~std::uint64_t{0};
+  bool waiting_ = false, open_ = false;
+};
+
+// Records what it is given; optionally held at a gate, optionally failing at a block.
 class RecordingSink final : public SweepSink {
 public:
+  Gate gate;
   std::vector<std::uint64_t> first_runs;
   std::vector<std::uint64_t> successes; // totals[0].successes of each block
   std::atomic<int> inside{0};
   int most_inside = 0;
   std::uint64_t fail_at = ~std::uint64_t{0};
-  std::chrono::milliseconds delay{0};
 
   void write_block(const RunBlock& block) override {
     most_inside = std::max(most_inside, ++inside);
-    std::this_thread::sleep_for(delay);
+    gate.pass(block.first_run);
     if (block.first_run == fail_at) {
       --inside;
       throw std::runtime_error("disk full");
@@ -47,12 +78,15 @@ void hand_off(SweepSink& sink, std::uint64_t first, std::vector<MissionRecord>& 
 
 TEST(WriteBehindSink, EveryBlockArrivesWholeAndInOrderWhileTheSweepMovesOn) {
   RecordingSink inner;
-  inner.delay = std::chrono::milliseconds(5);
+  inner.gate.hold_at(0);
   std::vector<MissionRecord> records(6);
   std::vector<CellTotals> totals(3);
   {
     WriteBehindSink behind(inner);
-    for (std::uint64_t first = 0; first < 20; first += 2) {
+    hand_off(behind, 0, records, totals); // returns while the writer is held with block 0
+    inner.gate.wait_until_held();
+    inner.gate.open();
+    for (std::uint64_t first = 2; first < 20; first += 2) {
       hand_off(behind, first, records, totals);
     }
     behind.finish();
@@ -78,7 +112,6 @@ TEST(WriteBehindSink, TheWrappedSinksFailureReachesTheSweep) {
 
 TEST(WriteBehindSink, LeavingTheScopeWritesWhatIsQueued) {
   RecordingSink inner;
-  inner.delay = std::chrono::milliseconds(20);
   std::vector<MissionRecord> records(6);
   std::vector<CellTotals> totals(3);
   {

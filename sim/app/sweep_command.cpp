@@ -177,6 +177,10 @@ void run(const SweepCommandOptions& options) {
   if (outcome.interrupted()) {
     report_interruption(outcome, experiment);
   }
+  if (stop_requested.load()) { // came after the last block had been simulated: said, not silent
+    fmt::print(stderr, "hazsim: {} came after the last block was simulated; the sweep is complete\n",
+               stop_signal_name());
+  }
   print_report(experiment, outcome);
 }
 

@@ -201,7 +201,7 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
   // The inputs key of the last experiment resolved (resolvers load a scenario file once).
   const Experiment* keyed = nullptr;
   std::string keyed_file, key;
-  const std::string kill_point = fmt::format("rank{}-block", job.rank());
+  const std::string fault_point = fmt::format("rank{}-block", job.rank());
   std::uint64_t blocks_simulated = 0;
   while (true) {
     const MpiJob::Message message = job.wait(pass_on_stop);
@@ -232,7 +232,7 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
         pass_on_stop();
         continue;
       }
-      crash_at_kill_point(kill_point, blocks_simulated++); // "rank<R>-block:<k>": its k-th block, not sent
+      reach_fault_point(fault_point, blocks_simulated++); // "rank<R>-block:<k>": its k-th block, not sent
       job.send(0, MessageTag::block, encode(BlockMessage{task.sweep, static_cast<std::uint32_t>(threads_here()),
                                                          std::move(*simulated)}));
     } catch (...) {

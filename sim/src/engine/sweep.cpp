@@ -6,6 +6,7 @@
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
+#include "hazsim/core/fault_injection.hpp"
 #include "hazsim/core/version.hpp"
 
 #include <algorithm>
@@ -136,6 +137,9 @@ private:
       }
       BlockBuffer& buffer = buffers_[block % kBuffers];
       simulate_run(state, run, buffer, static_cast<std::size_t>(run - block_first(block)));
+      if (fault_points_) {
+        reach_fault_point("run-simulated", run); // before the run counts: its block cannot be handed off
+      }
       if (buffer.finished.fetch_add(1, std::memory_order_acq_rel) + 1 == block_count(block)) {
         // The block's last run: hand it off after the blocks before it.
         if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) == block; })) {
@@ -264,6 +268,7 @@ private:
   const std::uint64_t runs_;
   const std::uint64_t block_runs_;
   const MetricRow metric_row_;
+  const bool fault_points_ = fault_points_requested(); // read once: a run is too short to read the environment
   SweepOutcome outcome_; // written by the thread handing a block off, one at a time
   std::array<BlockBuffer, kBuffers> buffers_;
   std::atomic<std::uint64_t> next_run_;

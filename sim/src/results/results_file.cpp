@@ -191,7 +191,7 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   group.write("difference_ci_high", difference_high);
   group.write("mcnemar_p", mcnemar_p);
   file_.reset(); // close before the rename
-  crash_at_kill_point("results-temporary", 0);
+  reach_fault_point("results-temporary", 0);
   output_.commit();
 }
 

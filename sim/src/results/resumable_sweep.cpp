@@ -180,7 +180,7 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
   outcome.summary_csv = options.directory / "summary.csv";
   outcome.summary_md = options.directory / "summary.md";
   write_results(experiment, journal, outcome);
-  crash_at_kill_point("results-committed", 0);
+  reach_fault_point("results-committed", 0);
   journal.remove();
   return outcome;
 }

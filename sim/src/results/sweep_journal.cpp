@@ -321,7 +321,7 @@ void SweepJournal::write_block(const RunBlock& block) {
         write_records(root.create_group("runs"), *experiment_, block);
       }
     } // closed before the fsync and rename
-    crash_at_kill_point("block-temporary", index);
+    reach_fault_point("block-temporary", index);
     output.commit();
   }
   if (header_.records == RecordsMode::none && !blocks_.empty()) {
@@ -331,7 +331,7 @@ void SweepJournal::write_block(const RunBlock& block) {
   blocks_.push_back(block.first_run);
   runs_done_ = block.first_run + block.runs;
   totals_.assign(block.totals.begin(), block.totals.end());
-  crash_at_kill_point("block-committed", index);
+  reach_fault_point("block-committed", index);
 }
 
 void SweepJournal::replay_records(const std::function<void(const RunBlock&)>& visit) const {
