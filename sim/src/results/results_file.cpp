@@ -33,6 +33,8 @@ ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& expe
   }
   const std::size_t cells = experiment.cells().size();
   const hsize_t chunk = chunk_rows(cells, experiment.scenario().runs);
+  chunk_rows_ = chunk;
+  waiting_.cells = cells;
   const h5::Node runs = file_->create_group("runs");
   runs.create_growable<std::uint32_t>("start", {}, chunk);
   runs.create_growable<std::uint8_t>("success", {cells}, chunk);
@@ -122,18 +124,72 @@ void ResultsWriter::write_map() const {
   map.write_strings("segment_scenes", scenes);
 }
 
+namespace {
+
+// Rows [begin, begin + count) of a block, as a block.
+RunBlock rows_of(const RunBlock& block, std::uint64_t begin, std::uint64_t count) {
+  const std::size_t width = block.runs > 0 ? block.metrics.size() / block.runs : 0;
+  return RunBlock{block.first_run + begin,
+                  count,
+                  block.cells,
+                  block.records.subspan(begin * block.cells, count * block.cells),
+                  block.starts.subspan(begin, count),
+                  block.totals,
+                  block.metrics.subspan(begin * width, count * width)};
+}
+
+void append_to(OwnedRunBlock& waiting, const RunBlock& rows) {
+  if (waiting.runs == 0) {
+    waiting.first_run = rows.first_run;
+  }
+  waiting.runs += rows.runs;
+  waiting.records.insert(waiting.records.end(), rows.records.begin(), rows.records.end());
+  waiting.starts.insert(waiting.starts.end(), rows.starts.begin(), rows.starts.end());
+  waiting.metrics.insert(waiting.metrics.end(), rows.metrics.begin(), rows.metrics.end());
+}
+
+void clear(OwnedRunBlock& waiting) {
+  waiting.runs = 0;
+  waiting.records.clear();
+  waiting.starts.clear();
+  waiting.metrics.clear();
+}
+
+} // namespace
+
 void ResultsWriter::write_block(const RunBlock& block) {
-  if (block.first_run != runs_written_) {
+  if (block.first_run != runs_received_) {
     throw std::logic_error("ResultsWriter: blocks out of order");
   }
   require_finite_block(experiment_, block, output_.destination().string());
-  runs_written_ += block.runs;
+  runs_received_ += block.runs;
   if (experiment_.scenario().records == RecordsMode::none) {
     return;
   }
-  const RecordColumns columns = RecordColumns::of(block.records);
+  // Whole chunks only: first the chunk that the waiting rows began, then the block's own whole
+  // chunks straight from its storage, and what is left waits for the next block.
+  std::uint64_t used = 0;
+  if (waiting_.runs > 0) {
+    used = std::min(block.runs, chunk_rows_ - waiting_.runs);
+    append_to(waiting_, rows_of(block, 0, used));
+    if (waiting_.runs < chunk_rows_) {
+      return;
+    }
+    append_runs(waiting_.view());
+    clear(waiting_);
+  }
+  for (; block.runs - used >= chunk_rows_; used += chunk_rows_) {
+    append_runs(rows_of(block, used, chunk_rows_));
+  }
+  if (used < block.runs) {
+    append_to(waiting_, rows_of(block, used, block.runs - used));
+  }
+}
+
+void ResultsWriter::append_runs(const RunBlock& rows) const {
+  const RecordColumns columns = RecordColumns::of(rows.records);
   const h5::Node runs = file_->group("runs");
-  runs.append_rows<std::uint32_t>("start", block.starts);
+  runs.append_rows<std::uint32_t>("start", rows.starts);
   runs.append_rows<std::uint8_t>("success", columns.success);
   runs.append_rows<std::uint8_t>("end", columns.end);
   runs.append_rows<std::uint32_t>("steps", columns.steps);
@@ -141,11 +197,15 @@ void ResultsWriter::write_block(const RunBlock& block) {
   runs.append_rows<double>("time", columns.time);
   runs.append_rows<double>("path_length", columns.path_length);
   runs.append_rows<std::uint32_t>("final_vertex", columns.final_vertex);
-  append_metric_columns(runs, experiment_, block);
+  append_metric_columns(runs, experiment_, rows);
 }
 
 void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   require_finite_cells(experiment_, cells, output_.destination().string());
+  if (waiting_.runs > 0) {
+    append_runs(waiting_.view());
+    clear(waiting_);
+  }
   const h5::Node group = file_->create_group("cells");
   std::vector<std::string> planner, planner_name, modality;
   std::vector<std::int32_t> tau;

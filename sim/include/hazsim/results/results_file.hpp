@@ -2,10 +2,14 @@
 //! \file results_file.hpp
 //! `results.h5` (`hazsim-results`, version 1; layout in docs/data-formats.md): the resolved
 //! scenario and the inputs' provenance as root attributes, the map, every run's record per cell
-//! in datasets that grow block by block along the run axis (unless the scenario's records mode is
-//! "none") with the planners' per-run metrics beside them (metric_columns_io.hpp, which also reads
-//! one cell's metric column back), and per-cell counts and statistics. No NaN or infinity is
-//! written (result_guard.hpp).
+//! in datasets that grow along the run axis (unless the scenario's records mode is "none") with
+//! the planners' per-run metrics beside them (metric_columns_io.hpp, which also reads one cell's
+//! metric column back), and per-cell counts and statistics. No NaN or infinity is written
+//! (result_guard.hpp).
+//! The bytes of the file depend on its content only: the runs are written in pieces of one chunk
+//! (a number of rows fixed by the scenario's runs and cells), whatever the size of the blocks they
+//! arrive in, so the HDF5 library sees the same calls in the same order for any block size, thread
+//! count or number of MPI ranks, and allocates the file the same way.
 //! The file is written under a temporary name and renamed into place when the sweep is complete;
 //! read_finished_results reads back what a later sweep needs to reuse it, and what its summary
 //! tables are made from (cell_summaries).
@@ -13,6 +17,7 @@
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/io/h5.hpp"
+#include "hazsim/engine/owned_run_block.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 
@@ -40,11 +45,15 @@ public:
 private:
   void write_metadata() const;
   void write_map() const;
+  //! Appends `rows` to the run datasets: one chunk's rows, or the last rows at the end.
+  void append_runs(const RunBlock& rows) const;
 
   const Experiment& experiment_;
   AtomicFile output_;
   std::optional<h5::Node> file_;
-  std::uint64_t runs_written_ = 0;
+  std::uint64_t runs_received_ = 0;
+  std::uint64_t chunk_rows_ = 1;
+  OwnedRunBlock waiting_; //!< rows received but fewer than a chunk's, not yet written
 };
 
 //! What a finished results.h5 records about the sweep that wrote it: enough to tell whether it
