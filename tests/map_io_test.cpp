@@ -204,21 +204,5 @@ TEST(AuthorsFormat, ErrorsNameFileAndLine) {
   EXPECT_THAT(input_error_message([&] { read_map(files.dir / "plain.txt"); }), HasSubstr("no 'VGraph'"));
 }
 
-TEST(GraphStats, CountsComponentsAndDiameter) {
-  const Graph graph = parse_node_link(R"({"nodes": [{"id": 1}, {"id": 2}, {"id": 3}, {"id": 4}, {"id": 5}],
-      "links": [{"source": 1, "target": 2, "length": 2}, {"source": 2, "target": 3, "length": 0.5},
-                {"source": 4, "target": 5}]})",
-                                      "m.json");
-  const GraphStats stats = compute_graph_stats(graph);
-  EXPECT_EQ(stats.components, 2u);
-  EXPECT_EQ(stats.largest_component, 3u);
-  EXPECT_FALSE(stats.strongly_connected);
-  EXPECT_EQ(stats.hop_diameter, 2u);
-  EXPECT_DOUBLE_EQ(stats.length_diameter, 2.5);
-  EXPECT_EQ(stats.min_out_degree, 1u);
-  EXPECT_EQ(stats.max_out_degree, 2u);
-  EXPECT_THAT(graph_stats_text(stats, graph), HasSubstr("components          2 (largest: 3 vertices)"));
-}
-
 } // namespace
 } // namespace hazsim

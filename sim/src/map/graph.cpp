@@ -265,15 +265,18 @@ Graph GraphBuilder::build() && {
   return Graph(std::move(vertices_), std::move(links_), directed_);
 }
 
-std::vector<bool> reachable_from(const Graph& graph, VertexIndex start) {
+namespace {
+
+// Breadth first from `origin`, along the arcs out of each vertex (`forward`) or into it.
+std::vector<bool> breadth_first(const Graph& graph, VertexIndex origin, bool forward) {
   std::vector<bool> seen(graph.vertex_count(), false);
-  std::deque<VertexIndex> frontier{start};
-  seen[start] = true;
+  std::deque<VertexIndex> frontier{origin};
+  seen[origin] = true;
   while (!frontier.empty()) {
     const VertexIndex v = frontier.front();
     frontier.pop_front();
-    for (ArcIndex a : graph.out_arcs(v)) {
-      const VertexIndex w = graph.arc(a).target;
+    for (ArcIndex a : forward ? graph.out_arcs(v) : graph.in_arcs(v)) {
+      const VertexIndex w = forward ? graph.arc(a).target : graph.arc(a).source;
       if (!seen[w]) {
         seen[w] = true;
         frontier.push_back(w);
@@ -282,6 +285,12 @@ std::vector<bool> reachable_from(const Graph& graph, VertexIndex start) {
   }
   return seen;
 }
+
+} // namespace
+
+std::vector<bool> reachable_from(const Graph& graph, VertexIndex start) { return breadth_first(graph, start, true); }
+
+std::vector<bool> reaching(const Graph& graph, VertexIndex target) { return breadth_first(graph, target, false); }
 
 bool Graph::lengths_are_arcs() const {
   return std::none_of(links_.begin(), links_.end(), [this](const Link& link) {

@@ -97,9 +97,10 @@ std::pair<VertexIndex, double> farthest_in_length(const Graph& graph, VertexInde
   return farthest;
 }
 
-bool reaches_everything(const Graph& graph) {
-  const std::vector<bool> seen = reachable_from(graph, 0);
-  return std::all_of(seen.begin(), seen.end(), [](bool s) { return s; });
+// Strongly connected: vertex 0 reaches every vertex and every vertex reaches vertex 0.
+bool strongly_connected(const Graph& graph) {
+  const auto all = [](const std::vector<bool>& seen) { return std::all_of(seen.begin(), seen.end(), [](bool s) { return s; }); };
+  return all(reachable_from(graph, 0)) && all(reaching(graph, 0));
 }
 
 } // namespace
@@ -125,7 +126,7 @@ GraphStats compute_graph_stats(const Graph& graph) {
     stats.min_out_degree = 0;
   }
   stats.strongly_connected = graph.vertex_count() > 0 && stats.components == 1 &&
-                             (!graph.directed() || reaches_everything(graph));
+                             (!graph.directed() || strongly_connected(graph));
   std::vector<std::uint32_t> hops;
   std::vector<double> lengths;
   stats.diameter_exact = graph.vertex_count() <= kExactDiameterLimit;

@@ -160,6 +160,8 @@ private:
 
 //! Vertices reachable from `start` along arcs (breadth first), as a membership mask.
 std::vector<bool> reachable_from(const Graph& graph, VertexIndex start);
+//! Vertices from which `target` is reachable along arcs (breadth first over the reversed arcs).
+std::vector<bool> reaching(const Graph& graph, VertexIndex target);
 
 //! Throws InputError(origin, place, …) unless some exit is reachable from every start.
 void require_reachable_exit(const Graph& graph, std::span<const VertexIndex> starts, std::string_view origin,
