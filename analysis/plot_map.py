@@ -136,7 +136,7 @@ def spectral_layout(ids, links):
     index = {vertex: i for i, vertex in enumerate(ids)}
     n = len(ids)
     laplacian = np.zeros((n, n))
-    for source, target in links:
+    for source, target, *_ in links:  # a trace's links also carry their length
         a, b = index[source], index[target]
         if a != b:
             laplacian[a, b] = laplacian[b, a] = -1.0
@@ -176,7 +176,7 @@ def map_layout(trace):
         "x": x,
         "y": y,
         "exit": [bool(vertex["exit"]) for vertex in trace["vertices"]],
-        "links": [tuple(link) for link in trace["links"]],
+        "links": [tuple(link[:2]) for link in trace["links"]],  # (source, target); the length is not drawn
         "start": trace["start"],
     }
 

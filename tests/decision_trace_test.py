@@ -1,7 +1,8 @@
 """Every decision of a traced mission re-derived from its `hazsim run --json` trace alone, by an
 independent implementation in Python: the entry weights from the recorded ŝ (risk-aware:
-−log clamp(ŝ, ε, 1); shortest-path: 1 per arc), the cost of the best way from every candidate to
-an exit by Dijkstra over the trace's links with (cost, arcs) labels, the choice as the minimum of
+−log clamp(ŝ, ε, 1); shortest-path: 1 per arc, or the arc's length from the trace's links with
+`metric = "length"`), the cost of the best way from every candidate to an exit by Dijkstra over
+the trace's links with (cost, arcs) labels, the choice as the minimum of
 (weight + cost, arcs) with ties to the lower vertex index, and whether it was a tie and what
 settled it. The structured keys of the same traces (every decision's beliefs, arc, observations
 and danger, and `last_entry`) are checked against the rest of each trace. The traces are missions
@@ -26,6 +27,12 @@ modalities = ["no-sensor", "vision", "oracle"]
 [[planners]]
 name = "shortest-path"
 modalities = ["no-sensor"]
+
+[[planners]]
+name = "shortest-path"
+label = "shortest-length"
+metric = "length"
+modalities = ["no-sensor"]
 """
 
 
@@ -36,17 +43,18 @@ def checked(command, environment):
     return result
 
 
-def costs_to_exits(trace, weight_of_entering):
-    """Least (cost, arcs) from every vertex to an exit, and that exit, where entering w costs
-    weight_of_entering(w); Dijkstra from the exits over the reversed links. A vertex's exit is the
-    exit of its best successor (the lowest index among equally good ones), as in path_search.hpp."""
+def costs_to_exits(trace, weight_of_arc):
+    """Least (cost, arcs) from every vertex to an exit, and that exit, where the arc u → w costs
+    weight_of_arc(w, length); Dijkstra from the exits over the reversed links. A vertex's exit is
+    the exit of its best successor (the lowest index among equally good ones), as in
+    path_search.hpp."""
     ids = [v["id"] for v in trace["vertices"]]
     index = {vertex_id: i for i, vertex_id in enumerate(ids)}
-    into = {i: [] for i in range(len(ids))}  # into[w]: the u with an arc u → w
-    for source, target in trace["links"]:
-        into[index[target]].append(index[source])
+    into = {i: {} for i in range(len(ids))}  # into[w][u]: the length of the arc u → w
+    for source, target, length in trace["links"]:
+        into[index[target]][index[source]] = length
         if not trace["directed"]:
-            into[index[source]].append(index[target])
+            into[index[source]][index[target]] = length
     label = {i: (0.0, 0, i) for i, v in enumerate(trace["vertices"]) if v["exit"]}
     successor = {}
     heap = [(0.0, 0, i) for i in label]
@@ -59,8 +67,8 @@ def costs_to_exits(trace, weight_of_entering):
         settled.add(vertex)
         if vertex in successor:  # settled after every successor as good as its label
             label[vertex] = (cost, arcs, label[successor[vertex]][2])
-        for u in sorted(set(into[vertex])):
-            candidate = (cost + weight_of_entering(vertex), arcs + 1)
+        for u in sorted(into[vertex]):
+            candidate = (cost + weight_of_arc(vertex, into[vertex][u]), arcs + 1)
             if u not in label or candidate < label[u][:2]:
                 label[u] = (*candidate, None)
                 successor[u] = vertex
@@ -75,14 +83,18 @@ def rederive(trace, decision):
     survival = decision["survival"]
     if trace["planner_name"] == "risk-aware":
         epsilon = trace["planner_parameters"]["epsilon"]
-        weight = lambda w: -math.log(min(max(survival[w], epsilon), 1.0))  # noqa: E731
+        weight = lambda w, length: -math.log(min(max(survival[w], epsilon), 1.0))  # noqa: E731
+    elif trace["planner_parameters"]["metric"] == "length":
+        weight = lambda w, length: length  # noqa: E731
     else:
-        weight = lambda w: 1.0  # noqa: E731 (metric "hops")
+        weight = lambda w, length: 1.0  # noqa: E731 (metric "hops")
     best, ids, index = costs_to_exits(trace, weight)
     here = index[decision["vertex"]]
-    neighbours = sorted({index[t] for s, t in trace["links"] if index[s] == here} |
-                        ({index[s] for s, t in trace["links"] if index[t] == here} if not trace["directed"] else set()))
-    candidates = [(w, weight(w), best[w][0], best[w][1] + 1, ids[best[w][2]]) for w in neighbours if w in best]
+    out_of_here = {index[t]: length for s, t, length in trace["links"] if index[s] == here}
+    if not trace["directed"]:
+        out_of_here.update({index[s]: length for s, t, length in trace["links"] if index[t] == here})
+    candidates = [(w, weight(w, out_of_here[w]), best[w][0], best[w][1] + 1, ids[best[w][2]])
+                  for w in sorted(out_of_here) if w in best]
     if not candidates:
         return candidates, None, False, "none"
     least = min(c[1] + c[2] for c in candidates)
@@ -125,14 +137,15 @@ class DecisionTraces(unittest.TestCase):
     def every_trace(self):
         """(what it is, trace) of every mission the tests read."""
         for planner, modality in (("risk-aware", "vision"), ("risk-aware", "no-sensor"), ("risk-aware", "oracle"),
-                                  ("shortest-path", "no-sensor")):
+                                  ("shortest-path", "no-sensor"), ("shortest-length", "no-sensor")):
             for tau in (2, 3):
                 for run in range(6):
                     yield f"{planner}/{modality}/τ={tau} run {run}", self.trace(planner, modality, tau, run)
 
     def test_every_decision_follows_from_the_trace_alone(self):
-        decisions = ties = settled_by_index = 0
+        decisions = ties = settled_by_index = on_lengths = 0
         for mission, trace in self.every_trace():
+            on_lengths += len(trace["decisions"]) if trace["planner_parameters"].get("metric") == "length" else 0
             for decision in trace["decisions"]:
                 candidates, chosen, tie, settled = rederive(trace, decision)
                 where = f"{mission} step {decision['step']}"
@@ -151,6 +164,7 @@ class DecisionTraces(unittest.TestCase):
                 ties += tie
                 settled_by_index += settled == "vertex index"
         self.assertGreater(decisions, 300)
+        self.assertGreater(on_lengths, 30)
         self.assertGreater(ties, 0)            # no-sensor and shortest-path tie often
         self.assertGreater(settled_by_index, 0)
 

@@ -136,7 +136,9 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
                         {"final_vertex", graph.vertex(record.final_vertex).id}};
   json links = json::array();
   for (const Link& link : graph.links()) {
-    links.push_back({graph.vertex(link.source).id, graph.vertex(link.target).id});
+    // With its length, so that a decision on lengths (shortest-path's metric "length") can be
+    // re-derived from the trace alone.
+    links.push_back({graph.vertex(link.source).id, graph.vertex(link.target).id, graph.link_length(link)});
   }
   json path = json::array({graph.vertex(world.start).id});
   json events = json::array();
