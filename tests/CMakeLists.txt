@@ -17,7 +17,14 @@ if(HAZSIM_HAVE_MPI) # cli_mpi_test.cpp: `mpirun -np N hazsim …`
   target_compile_definitions(hazsim_tests PRIVATE HAZSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 add_dependencies(hazsim_tests hazsim_cli)
-gtest_discover_tests(hazsim_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# The tests that signal, kill, resume or race a running sweep (and the MPI jobs) carry the label
+# `signals`: `make test-repeat` runs them 20 times in a row (ctest -L signals --repeat
+# until-fail:20), to show that none of them passes or fails by chance.
+set(HAZSIM_SIGNAL_TESTS
+    "SweepResume*:Mpi*:WriteBehindSink.*:BlockSchedulerTest.*:SweepReuse.AnInterruptedSweepIsNeverReusedNorOverwritten:ResultsFile.*")
+gtest_discover_tests(hazsim_tests TEST_FILTER "-${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+gtest_discover_tests(hazsim_tests TEST_FILTER "${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT 300 LABELS signals)
 
 file(GLOB HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
 # python_*_test.py test the Python module, which a sanitizer build does not have (python/CMakeLists.txt).

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# `make fuzz-long`: the long fuzz campaign. Every libFuzzer target in tests/fuzz runs from its seed
+# corpus until FUZZ_RUNS executions (default 10⁷) or FUZZ_MAX_SECONDS (default 7200: two CPU-hours,
+# one process on one core), whichever comes first, FUZZ_JOBS targets at a time (default: the
+# cores). Then the inputs that raised coverage are merged, minimised, into tests/fuzz/corpus/<target>/
+# (libFuzzer's -merge=1 keeps only those that add coverage to the committed seeds), and a table
+# gives per target the executions, the time, the coverage (libFuzzer's `cov` edges and `ft`
+# features) before and after, the inputs added and the findings. A finding (a crash, a leak, or an
+# input running over 30 s) is kept in build-fuzz/findings/<target>/ and makes the campaign fail.
+set -euo pipefail
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$ROOT"
+RUNS=${FUZZ_RUNS:-10000000}
+MAX_SECONDS=${FUZZ_MAX_SECONDS:-7200}
+JOBS=${FUZZ_JOBS:-$(nproc)}
+BUILD=${FUZZ_BUILD:-build-fuzz}
+CAMPAIGN="$BUILD/campaign"
+
+tools/setup.sh analysis-packages >/dev/null
+unset MAKEFLAGS MFLAGS MAKELEVEL
+[ -f "$BUILD/CMakeCache.txt" ] || CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DHAZSIM_SANITIZE=address -DHAZSIM_FUZZ=ON -DHAZSIM_BUILD_TESTS=OFF -DHAZSIM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$BUILD" -j "$(nproc)" | grep -E 'error|warning:' || true
+mkdir -p "$CAMPAIGN"
+
+# coverage TARGET DIR: "cov ft" of a run over DIR without fuzzing (libFuzzer's INITED line).
+coverage() {
+  ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/$1_fuzz" -runs=0 "$2" 2>&1 |
+    awk '/INITED/ { for (i = 1; i < NF; i++) { if ($i == "cov:") c = $(i + 1); if ($i == "ft:") f = $(i + 1) } }
+         END { print (c == "" ? 0 : c), (f == "" ? 0 : f) }'
+}
+
+# campaign TARGET: fuzz, then merge what raised coverage into the seeds; one summary line in
+# $CAMPAIGN/TARGET.row.
+campaign() {
+  local target=$1 seeds="tests/fuzz/corpus/$1" work="$CAMPAIGN/$1/corpus" findings="$BUILD/findings/$1"
+  local log="$CAMPAIGN/$1/fuzz.log" status=0 started ended
+  rm -rf "$CAMPAIGN/$1"
+  mkdir -p "$work" "$findings"
+  cp "$seeds"/* "$work/"
+  read -r cov_before ft_before < <(coverage "$target" "$seeds")
+  local files_before
+  files_before=$(ls "$seeds" | wc -l)
+  started=$EPOCHREALTIME
+  ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -runs="$RUNS" -max_total_time="$MAX_SECONDS" \
+    -timeout=30 -artifact_prefix="$findings/" -print_final_stats=1 "$work" >"$log" 2>&1 || status=$?
+  ended=$EPOCHREALTIME
+  local executions finding=none
+  executions=$(grep -oP 'stat::number_of_executed_units:\s*\K[0-9]+' "$log" || echo 0)
+  if [ "$status" -ne 0 ]; then
+    finding=$(ls "$findings" | head -1)
+  else
+    ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/${target}_fuzz" -merge=1 "$seeds" "$work" >"$CAMPAIGN/$1/merge.log" 2>&1
+  fi
+  read -r cov_after ft_after < <(coverage "$target" "$seeds")
+  printf '| %s | %s | %.0f | %s → %s | %s → %s | %s | %s |\n' "$target" "$executions" \
+    "$(awk -v a="$started" -v b="$ended" 'BEGIN { print b - a }')" "$cov_before" "$cov_after" "$ft_before" "$ft_after" \
+    "$(( $(ls "$seeds" | wc -l) - files_before ))" "$finding" >"$CAMPAIGN/$1.row"
+  return "$status"
+}
+export -f campaign coverage
+export BUILD CAMPAIGN RUNS MAX_SECONDS
+
+targets=$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)
+status=0
+printf '%s\n' $targets | xargs -P "$JOBS" -I{} bash -c 'campaign {}' || status=$?
+echo "| target | executions | seconds | coverage (cov) | features (ft) | inputs added | finding |"
+echo "| --- | ---: | ---: | --- | --- | ---: | --- |"
+for target in $targets; do cat "$CAMPAIGN/$target.row"; done
+[ "$status" -eq 0 ] || echo "fuzz-long: a finding; its reproducer is in $BUILD/findings/<target>/, the log in $CAMPAIGN/<target>/fuzz.log"
+exit "$status"
