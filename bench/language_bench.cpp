@@ -7,7 +7,7 @@
 #include "hazsim/data/embeddings.hpp"
 #include "hazsim/language/language_likelihood.hpp"
 #include "hazsim/language/language_perception.hpp"
-#include "hazsim/language/language_table.hpp"
+#include "hazsim/tables/language_table.hpp"
 #include "hazsim/core/paths.hpp"
 
 #include <benchmark/benchmark.h>

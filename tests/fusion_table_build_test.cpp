@@ -1,7 +1,7 @@
 // Table III kept up to date (fusion_table_build.hpp): measured once, then reused while the key of
 // its inputs — both caches' keys and every setting — is unchanged, and measured again otherwise.
 
-#include "hazsim/fusion/fusion_table_build.hpp"
+#include "hazsim/tables/fusion_table_build.hpp"
 #include "hazsim/io/file_io.hpp"
 
 #include "sim_fixtures.hpp"

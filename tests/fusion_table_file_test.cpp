@@ -2,7 +2,7 @@
 // of another layout or with inconsistent contents is refused naming the object.
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/fusion/fusion_table_file.hpp"
+#include "hazsim/tables/fusion_table_file.hpp"
 #include "hazsim/io/h5.hpp"
 
 #include "sim_fixtures.hpp"

@@ -1,8 +1,9 @@
 #include "hazsim/core/error.hpp"
-#include "hazsim/fusion/fusion_table.hpp"
-#include "hazsim/fusion/fusion_table_file.hpp"
-#include "hazsim/fusion/fusion_table_report.hpp"
+#include "hazsim/tables/fusion_table.hpp"
+#include "hazsim/tables/fusion_table_file.hpp"
+#include "hazsim/tables/fusion_table_report.hpp"
 #include "hazsim/io/h5.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
@@ -182,6 +183,7 @@ TEST(FusionTable, TakesTheTestImagesAndTheirUsableWordsFromTheCaches) {
   const LanguageCache language = testing::synthetic_language_cache(
       dataset, [](const KeywordTuple& tuple) { return tuple.text == "w0" ? 0 : tuple.rating; });
   VisionRequest request;
+  request.like_row = table_one_row(request.like);
   request.folds = 3;
   VisionCache vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
   const FusionTableInputs inputs = fusion_table_inputs(dataset, vision, language);

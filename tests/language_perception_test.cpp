@@ -2,7 +2,7 @@
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/language/language_likelihood.hpp"
 #include "hazsim/language/language_perception.hpp"
-#include "hazsim/language/language_table.hpp"
+#include "hazsim/tables/language_table.hpp"
 
 #include "language_test_data.hpp"
 #include "test_support.hpp"

@@ -4,8 +4,8 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/h5.hpp"
-#include "hazsim/language/language_table.hpp"
-#include "hazsim/language/language_table_file.hpp"
+#include "hazsim/tables/language_table.hpp"
+#include "hazsim/tables/language_table_file.hpp"
 
 #include "language_test_data.hpp"
 #include "test_support.hpp"

@@ -1,4 +1,4 @@
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,10 @@
-// The reliability of ŝ (fusion/reliability.hpp) and its reports.
+// The reliability of ŝ (tables/reliability.hpp) and its reports.
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/fusion/reliability.hpp"
-#include "hazsim/fusion/reliability_report.hpp"
+#include "hazsim/tables/reliability.hpp"
+#include "hazsim/tables/reliability_report.hpp"
 #include "hazsim/io/h5.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
 #include "synthetic_data.hpp"
@@ -188,6 +189,7 @@ TEST(ReliabilityInputs, TestImagesWithTheirUsableWords) {
   const LanguageCache language = testing::synthetic_language_cache(
       dataset, [](const KeywordTuple& tuple) { return tuple.text == "w0" ? 0 : tuple.rating; });
   VisionRequest request;
+  request.like_row = table_one_row(request.like);
   request.folds = 3;
   VisionCache vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
   const ReliabilityInputs inputs = reliability_inputs(dataset, vision, language);

@@ -4,9 +4,11 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/fusion/tempering.hpp"
-#include "hazsim/fusion/tempering_build.hpp"
-#include "hazsim/fusion/tempering_fit.hpp"
+#include "hazsim/tables/tempering_choice.hpp"
+#include "hazsim/tables/tempering_build.hpp"
+#include "hazsim/tables/tempering_fit.hpp"
 #include "hazsim/io/h5.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 #include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
@@ -169,6 +171,7 @@ struct SyntheticCaches {
   VisionCache vision;
   SyntheticCaches() {
     VisionRequest request;
+    request.like_row = table_one_row(request.like);
     request.folds = 3;
     vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
   }
@@ -238,11 +241,11 @@ TEST(TemperingFile, RoundTripsAndRefusesBadContent) {
   EXPECT_EQ(loaded.alpha_for(0), 1.0);
   EXPECT_THROW(loaded.alpha_for(4), UsageError);
   EXPECT_THROW(loaded.alpha_for(-1), std::invalid_argument);
-  EXPECT_EQ(loaded.mismatch(caches.vision, caches.language, 1e-3), "");
-  EXPECT_THAT(loaded.mismatch(caches.vision, caches.language, 1e-4), HasSubstr("likelihood floor"));
+  EXPECT_EQ(loaded.mismatch(caches.vision.provenance.inputs_key, caches.language.provenance.inputs_key, 1e-3), "");
+  EXPECT_THAT(loaded.mismatch(caches.vision.provenance.inputs_key, caches.language.provenance.inputs_key, 1e-4), HasSubstr("likelihood floor"));
   VisionCache other = caches.vision;
   other.provenance.inputs_key = "another";
-  EXPECT_THAT(loaded.mismatch(other, caches.language, 1e-3), HasSubstr("another vision cache"));
+  EXPECT_THAT(loaded.mismatch(other.provenance.inputs_key, caches.language.provenance.inputs_key, 1e-3), HasSubstr("another vision cache"));
   EXPECT_THROW(choose_tempering((caches.dir / "t.h5").string(), other, caches.language, 1e-3), InputError);
   EXPECT_EQ(choose_tempering((caches.dir / "t.h5").string(), caches.vision, caches.language, 1e-3).tempering->alphas(),
             made.alphas());

@@ -1,4 +1,6 @@
 #include "hazsim/core/error.hpp"
+#include "hazsim/tables/paper_tables.hpp"
+#include "hazsim/tables/vision_calibration.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
 #include "synthetic_data.hpp"
@@ -17,6 +19,7 @@ using testing::TempDir;
 VisionRequest surrogate_request(std::uint64_t seed = 1, std::string like = "VGG-13",
                                 SurrogateCalibration on = SurrogateCalibration::test) {
   VisionRequest request;
+  request.like_row = table_one_row(like);
   request.like = std::move(like);
   request.seed = seed;
   request.folds = 3;

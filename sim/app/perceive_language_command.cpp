@@ -9,7 +9,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/data/keyword_text.hpp"
 #include "hazsim/language/language_perception.hpp"
-#include "hazsim/language/language_table.hpp"
+#include "hazsim/tables/language_table.hpp"
 #include "hazsim/perception/likelihood_report.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/version.hpp"

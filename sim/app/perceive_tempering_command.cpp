@@ -6,9 +6,9 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/data/dataset.hpp"
-#include "hazsim/fusion/fusion_caches.hpp"
+#include "hazsim/tables/fusion_caches.hpp"
 #include "hazsim/fusion/prior.hpp"
-#include "hazsim/fusion/tempering_build.hpp"
+#include "hazsim/tables/tempering_build.hpp"
 
 #include <fmt/format.h>
 

@@ -7,7 +7,8 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/perception/likelihood_report.hpp"
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/paper_tables.hpp"
+#include "hazsim/tables/vision_calibration.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 #include "hazsim/vision/vision_surrogate_fit.hpp"
@@ -145,6 +146,9 @@ void run_vision(const VisionOptions& options) {
   VisionRequest request;
   request.source = options.import_file.empty() ? VisionSourceKind::surrogate : VisionSourceKind::import;
   request.like = options.like;
+  if (request.source == VisionSourceKind::surrogate) {
+    request.like_row = table_one_row(options.like); // an unknown row is refused before any work
+  }
   request.seed = options.seed;
   request.calibrate_on = *parse_calibration(options.calibrate_on);
   request.import_file = options.import_file;

@@ -230,4 +230,14 @@ Dataset Dataset::load(const fs::path& path) {
                       path.string());
 }
 
+std::vector<std::size_t> images_of_split(const Dataset& dataset, Split split) {
+  std::vector<std::size_t> images;
+  for (std::size_t i = 0; i < dataset.images().size(); ++i) {
+    if (dataset.images()[i].split == split) {
+      images.push_back(i);
+    }
+  }
+  return images;
+}
+
 } // namespace hazsim

@@ -1,11 +1,8 @@
 #include "hazsim/fusion/tempering.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/core/paths.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
-#include "hazsim/language/language_cache.hpp"
-#include "hazsim/vision/vision_cache.hpp"
 
 #include <fmt/format.h>
 
@@ -39,15 +36,15 @@ std::vector<double> FusionTempering::alphas() const {
   return values;
 }
 
-std::string FusionTempering::mismatch(const VisionCache& vision, const LanguageCache& language,
+std::string FusionTempering::mismatch(const std::string& vision_inputs_key, const std::string& language_inputs_key,
                                       double likelihood_floor) const {
-  if (sources.vision_inputs_key != vision.provenance.inputs_key) {
+  if (sources.vision_inputs_key != vision_inputs_key) {
     return fmt::format("fitted on another vision cache (inputs key {}…, this one is {}…)",
-                       sources.vision_inputs_key.substr(0, 12), vision.provenance.inputs_key.substr(0, 12));
+                       sources.vision_inputs_key.substr(0, 12), vision_inputs_key.substr(0, 12));
   }
-  if (sources.language_inputs_key != language.provenance.inputs_key) {
+  if (sources.language_inputs_key != language_inputs_key) {
     return fmt::format("fitted on another language cache (inputs key {}…, this one is {}…)",
-                       sources.language_inputs_key.substr(0, 12), language.provenance.inputs_key.substr(0, 12));
+                       sources.language_inputs_key.substr(0, 12), language_inputs_key.substr(0, 12));
   }
   if (settings.fusion.likelihood_floor != likelihood_floor) {
     return fmt::format("fitted with likelihood floor {:g}, not {:g}", settings.fusion.likelihood_floor,
@@ -162,35 +159,6 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
                               static_cast<std::size_t>(samples[i])});
   }
   return tempering;
-}
-
-TemperingChoice choose_tempering(const std::string& explicit_file, const VisionCache& vision,
-                                 const LanguageCache& language, double likelihood_floor) {
-  TemperingChoice choice;
-  if (!explicit_file.empty()) {
-    FusionTempering tempering = FusionTempering::load(explicit_file);
-    if (const std::string reason = tempering.mismatch(vision, language, likelihood_floor); !reason.empty()) {
-      throw InputError(explicit_file, "", reason + ": refit with `hazsim perceive tempering`");
-    }
-    choice.tempering = std::move(tempering);
-    choice.file = explicit_file;
-    return choice;
-  }
-  const std::filesystem::path file = paths::default_fusion_tempering();
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) {
-    choice.note = fmt::format("no tempering file at {} (run `hazsim perceive tempering`, or pass --tempering FILE)",
-                              file.string());
-    return choice;
-  }
-  FusionTempering tempering = FusionTempering::load(file);
-  if (const std::string reason = tempering.mismatch(vision, language, likelihood_floor); !reason.empty()) {
-    choice.note = fmt::format("{} is stale ({}): run `hazsim perceive tempering`", file.string(), reason);
-    return choice;
-  }
-  choice.tempering = std::move(tempering);
-  choice.file = file.string();
-  return choice;
 }
 
 void observe_tempered(DangerPosterior& posterior, const LikelihoodMatrix& vision_likelihood, int vision,

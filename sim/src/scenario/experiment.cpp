@@ -132,7 +132,8 @@ void Experiment::check_modalities() const {
       }
       if (modality.tempered()) {
         const std::string mismatch =
-            inputs_.tempering->mismatch(*inputs_.vision, *inputs_.language, scenario_.fusion.likelihood_floor);
+            inputs_.tempering->mismatch(inputs_.vision->provenance.inputs_key, inputs_.language->provenance.inputs_key,
+                                        scenario_.fusion.likelihood_floor);
         if (!mismatch.empty()) {
           throw InputError(planner.file, place,
                            fmt::format("{} needs exponents fitted on the caches in use, but {} {} (run `hazsim "

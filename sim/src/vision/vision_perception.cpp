@@ -4,10 +4,8 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/core/hash.hpp"
-#include "hazsim/perception/paper_tables.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/vision/vision_import.hpp"
-#include "hazsim/vision/vision_surrogate_fit.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -45,44 +43,11 @@ json metrics_json(const DangerMetrics& metrics) {
   return {{"top1", metrics.top1}, {"rmse", metrics.rmse}, {"off_by_1", metrics.off_by_one}};
 }
 
-PaperMetrics table_one_row(const std::string& name) {
-  const auto row = find_paper_table_one_row(name);
-  if (!row) {
-    throw UsageError(fmt::format("--like '{}' is not a row of the paper's Table I ({})", name, paper_table_one_names()));
-  }
-  return *row;
-}
-
-// The votes, ground truths and dataset indices of the images a surrogate is calibrated on.
-struct CalibrationImages {
-  std::vector<DangerVotes> votes;
-  std::vector<int> truth;
-  std::vector<std::uint64_t> index;
-  SurrogateFitImages view() const { return {votes, truth, index}; }
-};
-
-CalibrationImages calibration_images(const Dataset& dataset, SurrogateCalibration on) {
-  CalibrationImages images;
-  for (std::size_t i = 0; i < dataset.images().size(); ++i) {
-    const Image& image = dataset.images()[i];
-    if ((image.split == Split::test) == (on == SurrogateCalibration::test)) {
-      images.votes.push_back(image.votes);
-      images.truth.push_back(image.mode);
-      images.index.push_back(i);
-    }
-  }
-  return images;
-}
-
-MetricTarget target_of(const PaperMetrics& row) {
-  return MetricTarget{row.top1_percent / 100, row.rmse, row.off_by_one_percent / 100};
-}
-
 // Fits the surrogate to the row on the calibration images and runs it on every image.
 void fill_from_surrogate(const Dataset& dataset, const VisionRequest& request, VisionCache& cache) {
-  const PaperMetrics row = table_one_row(request.like);
+  const PaperMetrics& row = *request.like_row;
   const CalibrationImages images = calibration_images(dataset, request.calibrate_on);
-  const MetricTarget target = target_of(row);
+  const MetricTarget target = metric_target(row);
   const SurrogateFit fit = fit_surrogate(images.view(), target, request.seed);
   const SurrogateParameters& p = fit.parameters;
   const std::string_view on = calibration_name(request.calibrate_on);
@@ -158,35 +123,21 @@ std::optional<SurrogateCalibration> parse_calibration(std::string_view text) {
   return std::nullopt;
 }
 
-VisionCalibrationRow calibrate_surrogate(const Dataset& dataset, const std::string& row, SurrogateCalibration on,
-                                         std::uint64_t seed) {
-  VisionCalibrationRow result;
-  result.target = table_one_row(row);
-  result.row = std::string(result.target.name);
-  result.calibrated_on = on;
-  const CalibrationImages images = calibration_images(dataset, on);
-  result.parameters = fit_surrogate(images.view(), target_of(result.target), seed).parameters;
-  const CalibrationImages test = calibration_images(dataset, SurrogateCalibration::test);
-  result.expected_test = expected_surrogate_metrics(test.votes, test.truth, result.parameters);
-  std::vector<int> predicted;
-  for (std::size_t k = 0; k < test.votes.size(); ++k) {
-    predicted.push_back(surrogate_output(test.votes[k], result.parameters, seed, test.index[k]).level);
+CalibrationImages calibration_images(const Dataset& dataset, SurrogateCalibration on) {
+  CalibrationImages images;
+  for (std::size_t i = 0; i < dataset.images().size(); ++i) {
+    const Image& image = dataset.images()[i];
+    if ((image.split == Split::test) == (on == SurrogateCalibration::test)) {
+      images.votes.push_back(image.votes);
+      images.truth.push_back(image.mode);
+      images.index.push_back(i);
+    }
   }
-  result.realised_test = danger_metrics(predicted, test.truth);
-  return result;
+  return images;
 }
 
-std::string vision_calibration_csv(std::span<const VisionCalibrationRow> rows) {
-  std::string csv = "row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,off1_test,sigma,"
-                    "lapse,temperature\n";
-  for (const VisionCalibrationRow& r : rows) {
-    csv += fmt::format("{},{},{:.2f},{:.4f},{:.2f},{:.2f},{:.4f},{:.2f},{:.6f},{:.6f},{:.6f}\n", r.row,
-                       calibration_name(r.calibrated_on), 100 * r.expected_test.top1, r.expected_test.rmse,
-                       100 * r.expected_test.off_by_one, 100 * r.realised_test.top1, r.realised_test.rmse,
-                       100 * r.realised_test.off_by_one, r.parameters.noise_sd, r.parameters.lapse_rate,
-                       r.parameters.temperature);
-  }
-  return csv;
+MetricTarget metric_target(const PaperMetrics& row) {
+  return MetricTarget{row.top1_percent / 100, row.rmse, row.off_by_one_percent / 100};
 }
 
 StoredLikelihood vision_likelihood(const Dataset& dataset, std::span<const std::int8_t> prediction, int folds) {
@@ -224,8 +175,8 @@ VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& requ
   if (request.source == VisionSourceKind::import) {
     import_text = read_file(request.import_file);
     import_sha256 = sha256_bytes(import_text);
-  } else {
-    table_one_row(request.like); // an unknown row is refused before any work
+  } else if (!request.like_row) {
+    throw std::logic_error("build_vision_cache: a surrogate request needs the Table I row it imitates");
   }
   const std::string key = inputs_key(dataset, request, import_sha256);
   VisionBuild build;
@@ -243,16 +194,6 @@ VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& requ
   build.cache.save(output);
   build.rebuilt = true;
   return build;
-}
-
-std::vector<std::size_t> images_of_split(const Dataset& dataset, Split split) {
-  std::vector<std::size_t> images;
-  for (std::size_t i = 0; i < dataset.images().size(); ++i) {
-    if (dataset.images()[i].split == split) {
-      images.push_back(i);
-    }
-  }
-  return images;
 }
 
 DangerMetrics vision_metrics(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images) {

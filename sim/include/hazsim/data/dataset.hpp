@@ -86,4 +86,7 @@ private:
   std::unordered_map<std::string, std::size_t> image_by_path_;
 };
 
+//! The images of `split`, in dataset order.
+std::vector<std::size_t> images_of_split(const Dataset& dataset, Split split);
+
 } // namespace hazsim

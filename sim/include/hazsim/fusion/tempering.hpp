@@ -31,9 +31,6 @@
 
 namespace hazsim {
 
-struct LanguageCache;
-struct VisionCache;
-
 //! How the exponents are fitted (recorded in the file and in its inputs key).
 struct TemperingSettings {
   int max_words = 20;       //!< K_max: fit α_1 … α_K, K = min(K_max, most usable words of a fit image)
@@ -90,9 +87,10 @@ struct FusionTempering {
   //! α_1 … α_K.
   std::vector<double> alphas() const;
 
-  //! Why these exponents do not belong to fusion with these caches and this floor (a cache's
-  //! inputs key or the floor differs), or "" when they do.
-  std::string mismatch(const VisionCache& vision, const LanguageCache& language, double likelihood_floor) const;
+  //! Why these exponents do not belong to fusion with the caches of these inputs keys and this
+  //! floor (a cache's inputs key or the floor differs), or "" when they do.
+  std::string mismatch(const std::string& vision_inputs_key, const std::string& language_inputs_key,
+                       double likelihood_floor) const;
 
   //! Writes the file atomically.
   void save(const std::filesystem::path& path) const;
@@ -100,20 +98,6 @@ struct FusionTempering {
   //! losses); InputError naming the file otherwise.
   static FusionTempering load(const std::filesystem::path& path);
 };
-
-//! The exponents a table or measurement of VLt rows uses, and where they came from.
-struct TemperingChoice {
-  std::optional<FusionTempering> tempering; //!< nothing: no VLt rows
-  std::string file;                         //!< the file read ("" when none)
-  std::string note;                         //!< without exponents: why (for the output)
-};
-
-//! `explicit_file` when given — InputError when it is not a readable tempering file or was fitted
-//! on other caches or another floor (FusionTempering::mismatch); else the default file
-//! (paths::default_fusion_tempering) when it exists and matches; else nothing, with a note that
-//! says why (no file; a stale file).
-TemperingChoice choose_tempering(const std::string& explicit_file, const VisionCache& vision,
-                                 const LanguageCache& language, double likelihood_floor);
 
 //! Fuses y_V (when not 0) and `words` into `posterior` as missions and tables do, the words raised
 //! to `alpha`: l_V(y_V | d) · Πₖ l_L(y_Lᵏ | d)^α. α = 1 is plain fusion, bit for bit.

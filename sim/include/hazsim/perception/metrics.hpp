@@ -5,8 +5,17 @@
 
 #include <cstddef>
 #include <span>
+#include <string_view>
 
 namespace hazsim {
+
+//! One row of a published table of the three metrics (the paper's Tables I–III, tables/paper_tables.hpp).
+struct PaperMetrics {
+  std::string_view name;
+  double top1_percent = 0;
+  double rmse = 0;
+  double off_by_one_percent = 0;
+};
 
 struct DangerMetrics {
   std::size_t count = 0;

@@ -8,9 +8,9 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/perception/metrics.hpp"
-#include "hazsim/perception/paper_tables.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 #include "hazsim/vision/vision_surrogate.hpp"
+#include "hazsim/vision/vision_surrogate_fit.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -40,7 +40,8 @@ std::optional<SurrogateCalibration> parse_calibration(std::string_view text);
 //! What `hazsim perceive vision` was asked to build.
 struct VisionRequest {
   VisionSourceKind source = VisionSourceKind::surrogate;
-  std::string like = "VGG-13";        //!< surrogate: the Table I row to imitate
+  std::string like = "VGG-13";        //!< surrogate: the Table I row to imitate, as asked (in the inputs key)
+  std::optional<PaperMetrics> like_row; //!< surrogate: that row's published metrics (tables/paper_tables.hpp)
   std::uint64_t seed = 1;             //!< surrogate: the noise seed
   SurrogateCalibration calibrate_on = SurrogateCalibration::test; //!< surrogate: where the row is matched
   std::filesystem::path import_file;  //!< import: the CSV file
@@ -54,17 +55,26 @@ struct VisionBuild {
 };
 
 //! Builds the cache for `request` and writes it to `output` atomically, unless a cache with the
-//! same inputs key is already there (and `force` is false). Throws UsageError for an unknown
-//! Table I row or folds that cannot be made, InputError for a bad import file.
+//! same inputs key is already there (and `force` is false). Throws UsageError for folds that
+//! cannot be made, InputError for a bad import file; a surrogate request needs its `like_row`.
 VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& request,
                                const std::filesystem::path& output, bool force);
+
+//! The votes, ground truths and dataset indices of the images a surrogate is calibrated on.
+struct CalibrationImages {
+  std::vector<DangerVotes> votes;
+  std::vector<int> truth;
+  std::vector<std::uint64_t> index;
+  SurrogateFitImages view() const { return {votes, truth, index}; }
+};
+CalibrationImages calibration_images(const Dataset& dataset, SurrogateCalibration on);
+
+//! The fit's target: a published row's metrics as fractions.
+MetricTarget metric_target(const PaperMetrics& row);
 
 //! l_V: the confusion of `prediction` against D̃ over the train+val images that have a prediction
 //! (prediction 0 = none), by scene folds (cross_validate_fixed_predictions).
 StoredLikelihood vision_likelihood(const Dataset& dataset, std::span<const std::int8_t> prediction, int folds);
-
-//! The images of `split`, in dataset order.
-std::vector<std::size_t> images_of_split(const Dataset& dataset, Split split);
 
 //! Metrics of the cached y_V against D̃ over those of `images` that have a prediction.
 DangerMetrics vision_metrics(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images);
@@ -76,26 +86,6 @@ std::vector<std::size_t> images_without_prediction(const VisionCache& cache, std
 //! message counts them and names the first.
 void require_vision_predictions(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images,
                                 std::string_view purpose);
-
-//! One line of `vision_calibration.csv`: a surrogate calibrated to a Table I row on some images, with
-//! its expected metrics over its own noise on the test images and the metrics of its draw there.
-struct VisionCalibrationRow {
-  std::string row;                     //!< the Table I row, e.g. "VGG-13"
-  SurrogateCalibration calibrated_on = SurrogateCalibration::test;
-  DangerMetrics expected_test;         //!< expected over the surrogate's noise, test images
-  DangerMetrics realised_test;         //!< the draw of `seed`, test images
-  SurrogateParameters parameters;
-  PaperMetrics target;                 //!< the row as published
-};
-
-//! Fits the surrogate to Table I row `row` on the chosen images (with the test images' expected and
-//! realised metrics); UsageError for an unknown row.
-VisionCalibrationRow calibrate_surrogate(const Dataset& dataset, const std::string& row, SurrogateCalibration on,
-                                         std::uint64_t seed);
-
-//! `row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,off1_test,sigma,lapse,temperature`
-//! with top-1 and off-by-1 in percent (expected: over the noise on test; test: the seed's draw).
-std::string vision_calibration_csv(std::span<const VisionCalibrationRow> rows);
 
 //! "surrogate CNN like VGG-13" or "imported CNN outputs": how tables and plots name the source.
 std::string vision_source_label(const VisionCache& cache);

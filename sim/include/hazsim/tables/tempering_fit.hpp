@@ -24,7 +24,9 @@
 //! rather than through DangerPosterior, for speed; the two agree up to rounding.
 
 #include "hazsim/fusion/tempering.hpp"
+#include "hazsim/language/language_cache.hpp"
 #include "hazsim/perception/likelihood_matrix.hpp"
+#include "hazsim/vision/vision_cache.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -4,7 +4,7 @@
 //! provenance that keys it (its HDF5 file is fusion_table_file.hpp). Every form names the vision
 //! source, so that a table made with the surrogate CNN says so.
 
-#include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/tables/fusion_table.hpp"
 #include "hazsim/io/provenance.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"

@@ -1,4 +1,6 @@
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/paper_tables.hpp"
+
+#include "hazsim/core/error.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -28,6 +30,18 @@ constexpr std::array<PaperMetrics, 16> kTableOne{{
     {"EfficientNet-b3", 36.6, 1.58, 72.3},
     {"EfficientNet-b4", 47.5, 1.49, 72.3},
     {"EfficientNet-b5", 34.7, 1.70, 63.4},
+    {"Randomized", 20.0, 2.0, 52.0},
+}};
+
+constexpr std::array<PaperMetrics, 9> kTableTwo{{
+    {"1-NN", 27.2, 1.72, 64.5},
+    {"3-NN", 28.8, 1.79, 61.0},
+    {"5-NN", 30.8, 1.70, 66.3},
+    {"11-NN", 32.4, 1.58, 68.4},
+    {"LR", 36.9, 1.67, 67.1},
+    {"SVM-linear", 37.1, 1.68, 66.8},
+    {"SVM-poly", 37.1, 1.64, 68.5},
+    {"SVM-rbf", 37.6, 1.63, 68.5},
     {"Randomized", 20.0, 2.0, 52.0},
 }};
 
@@ -72,6 +86,22 @@ std::span<const PaperMetrics> paper_table_one() { return kTableOne; }
 
 std::optional<PaperMetrics> find_paper_table_one_row(std::string_view name) {
   return find_row(kTableOne, canonical_row_name(name));
+}
+
+PaperMetrics table_one_row(std::string_view name) {
+  const std::optional<PaperMetrics> row = find_paper_table_one_row(name);
+  if (!row) {
+    throw UsageError(fmt::format("--like '{}' is not a row of the paper's Table I ({})", name, paper_table_one_names()));
+  }
+  return *row;
+}
+
+std::span<const PaperMetrics> paper_table_two() { return kTableTwo; }
+
+std::optional<PaperMetrics> find_paper_table_two_row(std::string_view model) {
+  const auto row = std::find_if(kTableTwo.begin(), kTableTwo.end(),
+                                [&](const PaperMetrics& candidate) { return candidate.name == model; });
+  return row == kTableTwo.end() ? std::nullopt : std::optional<PaperMetrics>(*row);
 }
 
 std::vector<std::string> table_one_row_names() {

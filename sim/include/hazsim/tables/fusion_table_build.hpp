@@ -6,7 +6,7 @@
 //! `hazsim perceive fusion --table` again with nothing changed prints the same table without
 //! redrawing the words. Either way the CSV and Markdown copies are (re)written from the table.
 
-#include "hazsim/fusion/fusion_table_file.hpp"
+#include "hazsim/tables/fusion_table_file.hpp"
 
 #include <filesystem>
 

@@ -5,8 +5,8 @@
 //! `hazsim perceive fusion --table` with the same inputs key prints the table again. The one writer
 //! and reader of that file: what it writes, it reads back bit for bit.
 
-#include "hazsim/fusion/fusion_table.hpp"
-#include "hazsim/fusion/fusion_table_report.hpp"
+#include "hazsim/tables/fusion_table.hpp"
+#include "hazsim/tables/fusion_table_report.hpp"
 #include "hazsim/io/provenance.hpp"
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "hazsim/language/language_table_file.hpp"
+#include "hazsim/tables/language_table_file.hpp"
 
 #include "hazsim/core/version.hpp"
 #include "hazsim/io/atomic_file.hpp"

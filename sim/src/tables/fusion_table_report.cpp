@@ -1,11 +1,11 @@
-#include "hazsim/fusion/fusion_table_report.hpp"
+#include "hazsim/tables/fusion_table_report.hpp"
 
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/library_fingerprint.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/data/dataset.hpp"
-#include "hazsim/fusion/fusion_table_file.hpp"
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/fusion_table_file.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

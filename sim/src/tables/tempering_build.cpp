@@ -1,4 +1,4 @@
-#include "hazsim/fusion/tempering_build.hpp"
+#include "hazsim/tables/tempering_build.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"

@@ -1,4 +1,4 @@
-#include "hazsim/fusion/tempering_fit.hpp"
+#include "hazsim/tables/tempering_fit.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/rng.hpp"

@@ -1,4 +1,4 @@
-#include "hazsim/fusion/reliability.hpp"
+#include "hazsim/tables/reliability.hpp"
 
 #include "hazsim/core/rng.hpp"
 #include "hazsim/data/dataset.hpp"

@@ -5,7 +5,7 @@
 //! refitted only when that key differs from the one on disk.
 
 #include "hazsim/fusion/tempering.hpp"
-#include "hazsim/fusion/tempering_fit.hpp"
+#include "hazsim/tables/tempering_fit.hpp"
 
 #include <filesystem>
 #include <optional>

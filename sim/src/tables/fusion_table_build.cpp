@@ -1,4 +1,4 @@
-#include "hazsim/fusion/fusion_table_build.hpp"
+#include "hazsim/tables/fusion_table_build.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"

@@ -1,4 +1,4 @@
-#include "hazsim/language/language_table.hpp"
+#include "hazsim/tables/language_table.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
@@ -6,7 +6,8 @@
 #include "hazsim/core/version.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/language/language_perception.hpp"
-#include "hazsim/language/language_table_file.hpp"
+#include "hazsim/tables/language_table_file.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 
 #include <fmt/format.h>
 #include <libsvm/svm.h>
@@ -21,24 +22,6 @@
 namespace hazsim {
 namespace {
 
-constexpr std::array<PaperMetrics, 9> kTableTwo{{
-    {"1-NN", 27.2, 1.72, 64.5},
-    {"3-NN", 28.8, 1.79, 61.0},
-    {"5-NN", 30.8, 1.70, 66.3},
-    {"11-NN", 32.4, 1.58, 68.4},
-    {"LR", 36.9, 1.67, 67.1},
-    {"SVM-linear", 37.1, 1.68, 66.8},
-    {"SVM-poly", 37.1, 1.64, 68.5},
-    {"SVM-rbf", 37.6, 1.63, 68.5},
-    {"Randomized", 20.0, 2.0, 52.0},
-}};
-
-std::optional<PaperMetrics> paper_row(std::string_view model) {
-  const auto row = std::find_if(kTableTwo.begin(), kTableTwo.end(),
-                                [&](const PaperMetrics& candidate) { return candidate.name == model; });
-  return row == kTableTwo.end() ? std::nullopt : std::optional<PaperMetrics>(*row);
-}
-
 // The SVMs take longest (the linear kernel most): starting them first balances the threads.
 int expected_cost(std::string_view model) {
   if (model == "SVM-linear") {
@@ -51,8 +34,6 @@ int expected_cost(std::string_view model) {
 }
 
 } // namespace
-
-std::span<const PaperMetrics> paper_table_two() { return kTableTwo; }
 
 std::vector<LanguageTableRow> measure_language_table(const Dataset& dataset, const KeywordFeatures& features,
                                                      const LanguageTuples& tuples,
@@ -188,7 +169,7 @@ std::string language_table_csv(std::span<const LanguageTableRow> rows) {
 namespace {
 // The paper's three numbers for a model as text ("-" where the paper has no such row).
 std::array<std::string, 3> paper_cells(const std::string& model) {
-  const auto paper = paper_row(model);
+  const auto paper = find_paper_table_two_row(model);
   if (!paper) {
     return {"-", "-", "-"};
   }

@@ -1,4 +1,4 @@
-#include "hazsim/fusion/fusion_table.hpp"
+#include "hazsim/tables/fusion_table.hpp"
 
 #include "hazsim/fusion/tempering.hpp"
 

@@ -6,7 +6,7 @@
 //! analysis/plot_reliability.py draws); both documented in docs/data-formats.md. Every form names
 //! the vision source, so that numbers made with the surrogate CNN say so.
 
-#include "hazsim/fusion/reliability.hpp"
+#include "hazsim/tables/reliability.hpp"
 #include "hazsim/io/provenance.hpp"
 
 #include <cstdint>

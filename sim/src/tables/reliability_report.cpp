@@ -1,4 +1,4 @@
-#include "hazsim/fusion/reliability_report.hpp"
+#include "hazsim/tables/reliability_report.hpp"
 
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/version.hpp"

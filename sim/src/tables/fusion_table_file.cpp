@@ -1,8 +1,8 @@
-#include "hazsim/fusion/fusion_table_file.hpp"
+#include "hazsim/tables/fusion_table_file.hpp"
 
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 //! the inputs, so that a later `hazsim perceive language --table` with the same inputs key prints
 //! it again instead of refitting eight classifiers. The one writer and reader of that file.
 
-#include "hazsim/language/language_table.hpp"
+#include "hazsim/tables/language_table.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "hazsim/fusion/fusion_caches.hpp"
+#include "hazsim/tables/fusion_caches.hpp"
 
 #include "hazsim/core/paths.hpp"
 #include "hazsim/perception/cache_checks.hpp"

@@ -9,7 +9,7 @@
 #include "hazsim/io/provenance.hpp"
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/perception/metrics.hpp"
-#include "hazsim/perception/paper_tables.hpp"
+#include "hazsim/tables/paper_tables.hpp"
 
 #include <array>
 #include <filesystem>
@@ -21,7 +21,6 @@ namespace hazsim {
 
 //! Table II as published, keyed like table_model_names() (the paper's "Logistic Regression" is
 //! "LR", "SVM (RBF kernel)" is "SVM-rbf"), then the paper's "Randomized" baseline.
-std::span<const PaperMetrics> paper_table_two();
 
 //! One measured row.
 struct LanguageTableRow {
