@@ -1,6 +1,6 @@
 """Fusion metrics against the number of words the human says, with ±1 sd bands over the draws.
 
-Reads only the fusion table result (`hazsim-fusion-table`, version 1, written by
+Reads only the fusion table result (`hazsim-fusion-table`, version 2, written by
 `hazsim perceive fusion --table`). m = 0 is vision alone; VL-m fuses vision with m words; the
 language-only row (one word) is drawn as a dashed level with its band; the paper's Table III is
 marked where it has values. A surrogate vision source is named in the title.
@@ -23,7 +23,7 @@ PANELS = [("top-1 accuracy (%)", 0, 100.0), ("RMSE (levels)", 1, 1.0), ("off-by-
 
 
 def read_table(path):
-    with open_layout(path, "hazsim-fusion-table", 1) as table:
+    with open_layout(path, "hazsim-fusion-table", 2) as table:
         rows = {
             "modality": [m.decode() if isinstance(m, bytes) else m for m in table["modality"][...]],
             "words": table["words"][...],

@@ -1,6 +1,6 @@
 """Reliability diagram of the estimated survival ŝ = Σ_(d≤τ) b(d), per modality and τ.
 
-Reads only the reliability result (`hazsim-reliability`, version 1, written by
+Reads only the reliability result (`hazsim-reliability`, version 2, written by
 `hazsim perceive reliability`). Each panel is one τ (and the last pools every τ): a point per
 equal-width bin of ŝ at (mean ŝ in the bin, observed survival rate in the bin), its area growing
 with the bin's share of the forecasts; a calibrated modality lies on the diagonal. The top row has
@@ -25,7 +25,7 @@ from hazsim_files import open_layout, perception_directory, run, save_figure, te
 
 
 def read_reliability(path):
-    with open_layout(path, "hazsim-reliability", 1) as f:
+    with open_layout(path, "hazsim-reliability", 2) as f:
         data = {name: f[name][...] for name in ("words", "alpha", "tau", "n", "brier", "ece", "bin_count",
                                                 "bin_mean_estimate", "bin_mean_outcome")}
         data["modality"] = [m.decode() if isinstance(m, bytes) else m for m in f["modality"][...]]

@@ -2,7 +2,7 @@
 Wilson intervals (the paper's Fig. 8), and under it the gain over the baseline: each cell's paired
 difference with the baseline cell at the same τ, with its paired 95 % interval.
 
-Reads only a sweep's results (`hazsim-results`, version 1, written by `hazsim sweep`): `cells/rate`,
+Reads only a sweep's results (`hazsim-results`, version 2, written by `hazsim sweep`): `cells/rate`,
 `ci_low`, `ci_high` for the top panel, `cells/difference`, `difference_ci_low`, `difference_ci_high`
 for the gain panel. Around each τ the curves are spread sideways so that their intervals do not
 hide each other; a curve's markers, line and bars move together. With more than 8 curves the figure
@@ -50,7 +50,7 @@ def strings(dataset):
 
 def read_cells(path):
     """The per-cell columns the figure draws, and the attributes its title names."""
-    with open_layout(path, "hazsim-results", 1) as results:
+    with open_layout(path, "hazsim-results", 2) as results:
         cells = results["cells"]
         table = {
             "planner": strings(cells["planner"]),

@@ -61,7 +61,7 @@ def write_fusion_table(path):
     rng = np.random.default_rng(3)
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-fusion-table"
-        f.attrs["version"] = np.int64(1)
+        f.attrs["version"] = np.int64(2)
         f.attrs["repeats"] = np.int64(5)
         f.attrs["images"] = np.int64(101)
         f.attrs["vision_source"] = "surrogate"
@@ -97,7 +97,7 @@ def write_reliability(path, tempered=True, source="surrogate"):
     outcome[counts == 0] = np.nan
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-reliability"
-        f.attrs["version"] = np.int64(1)
+        f.attrs["version"] = np.int64(2)
         for name, value in (("images", 101), ("draws", 20), ("bins", bins), ("seed", 1)):
             f.attrs[name] = np.int64(value)
         f.attrs["vision_source"] = source
@@ -141,7 +141,7 @@ def write_results(path, planners, taus=(1, 2, 3), surrogate=True, baseline="shor
     difference_high = np.where(base >= 0, difference + rng.uniform(0.05, 0.09, count), 0.0)
     with h5py.File(path, "w") as f:
         f.attrs["filetype"] = "hazsim-results"
-        f.attrs["version"] = np.int64(1)
+        f.attrs["version"] = np.int64(2)
         f.attrs["scenario_name"] = "synthetic-escape"
         f.attrs["runs"] = np.int64(runs)
         f.attrs["vision_is_surrogate"] = np.int64(1 if surrogate else 0)
@@ -485,7 +485,7 @@ class ReliabilityPlot(PlotTest):
         write_fusion_table(self.path("t.h5"))
         wrong = run_script("plot_reliability.py", "--reliability", self.path("t.h5"), "--out", self.path("z.png"))
         self.assertEqual(wrong.returncode, 2)
-        self.assertIn("expected 'hazsim-reliability' version 1", wrong.stderr)
+        self.assertIn("expected 'hazsim-reliability' version 2", wrong.stderr)
         self.assertFalse(os.path.exists(self.path("z.png")))
 
 

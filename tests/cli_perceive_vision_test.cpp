@@ -162,7 +162,8 @@ TEST(CliPerceiveFusion, PerfectEstimatesOnASyntheticDatasetGiveAPerfectTable) {
       .save(dir / "l.h5");
   const ProcessResult result =
       run_hazsim({"perceive", "fusion", "--table", "--dataset", data, "--vision", (dir / "v.h5").string(), "--language",
-                  (dir / "l.h5").string(), "--repeats", "7", "--max-words", "8", "--out", (dir / "table").string()});
+                  (dir / "l.h5").string(), "--repeats", "7", "--max-words", "8", "--out", (dir / "table").string()},
+                 results_in(dir)); // not the user's default tempering file
   ASSERT_EQ(result.exit_status, 0) << result.standard_error;
   EXPECT_THAT(result.standard_output, ::testing::Not(HasSubstr("SURROGATE")));
   const std::string table = read_file(dir / "table" / "fusion_table.csv");

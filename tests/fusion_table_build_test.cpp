@@ -3,6 +3,8 @@
 
 #include "hazsim/tables/fusion_table_build.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/language/language_cache.hpp"
+#include "hazsim/vision/vision_perception.hpp"
 
 #include "sim_fixtures.hpp"
 #include "test_support.hpp"
@@ -26,30 +28,33 @@ struct FusionReuse : ::testing::Test {
     return s;
   }();
 
-  FusionTableBuild build(bool force = false) const {
-    const FusionTableSources sources{vision.source, "synthetic vision", vision.source_detail, language.model,
-                                     language.trained_on, "", "", ""};
-    return measure_or_reuse_fusion_table(dataset, vision, language, settings, sources, dir.path(), force);
+  FusionTableFiles files = fusion_table_files(dir.path());
+
+  Derived<StoredFusionTable> build(bool force = false) const {
+    CacheSources sources;
+    describe_vision_cache(sources, vision, "v.h5");
+    describe_language_cache(sources, language, "l.h5");
+    return reuse_or_build_fusion_table(dataset, vision, language, settings, sources, dir.path(), force);
   }
 };
 
 TEST_F(FusionReuse, MeasuredOnceThenReusedWithTheSameFiles) {
-  const FusionTableBuild first = build();
+  const Derived<StoredFusionTable> first = build();
   EXPECT_TRUE(first.rebuilt);
-  EXPECT_EQ(first.file, dir / "fusion_table.h5");
-  EXPECT_EQ(first.stored.provenance.inputs_key, fusion_table_provenance(dataset, vision, language, settings).inputs_key);
-  const std::string csv = read_file(first.csv);
-  const std::string markdown = read_file(first.markdown);
-  const std::string h5 = read_file(first.file);
-  fs::remove(first.csv);
-  fs::remove(first.markdown);
-  const FusionTableBuild again = build();
+  EXPECT_EQ(files.file, dir / "fusion_table.h5");
+  EXPECT_EQ(first.content.provenance.inputs_key, fusion_table_provenance(dataset, vision, language, settings).inputs_key);
+  const std::string csv = read_file(files.csv);
+  const std::string markdown = read_file(files.markdown);
+  const std::string h5 = read_file(files.file);
+  fs::remove(files.csv);
+  fs::remove(files.markdown);
+  const Derived<StoredFusionTable> again = build();
   EXPECT_FALSE(again.rebuilt);
-  EXPECT_EQ(fusion_table_text(again.stored.table, again.stored.sources),
-            fusion_table_text(first.stored.table, first.stored.sources));
-  EXPECT_EQ(read_file(again.csv), csv); // written again from the stored table
-  EXPECT_EQ(read_file(again.markdown), markdown);
-  EXPECT_EQ(read_file(again.file), h5); // not rewritten
+  EXPECT_EQ(fusion_table_text(again.content.table, again.content.sources),
+            fusion_table_text(first.content.table, first.content.sources));
+  EXPECT_EQ(read_file(files.csv), csv); // written again from the stored table
+  EXPECT_EQ(read_file(files.markdown), markdown);
+  EXPECT_EQ(read_file(files.file), h5); // not rewritten
   EXPECT_TRUE(build(true).rebuilt);     // --force
 }
 

@@ -29,7 +29,7 @@ FusionTable small_table(int repeats = 6, int max_words = 3) {
       fusion_table_inputs(dataset, testing::small_vision_cache(), testing::small_language_cache(dataset)), settings);
 }
 
-const FusionTableSources kSources{"surrogate", "surrogate CNN like VGG-13", "detail", "synthetic", "train", "", "", ""};
+const CacheSources kSources = testing::table_sources("surrogate", "surrogate CNN like VGG-13", "detail", "synthetic", "train");
 
 void expect_same_metrics(const DangerMetrics& a, const DangerMetrics& b) {
   EXPECT_EQ(a.count, b.count);
@@ -75,7 +75,7 @@ TEST(FusionTableFile, SavedTablesReadBackBitForBit) {
 
 TEST(FusionTableFile, BadFilesAreRefusedNamingTheObject) {
   TempDir dir;
-  const auto refused = [&](const FusionTable& table, const FusionTableSources& sources, const std::string& expected) {
+  const auto refused = [&](const FusionTable& table, const CacheSources& sources, const std::string& expected) {
     save_fusion_table(dir / "bad.h5", table, sources, Provenance{"a", "b", "c", "key"});
     try {
       load_fusion_table(dir / "bad.h5");
@@ -96,9 +96,9 @@ TEST(FusionTableFile, BadFilesAreRefusedNamingTheObject) {
   FusionTable bad_prior = small_table();
   bad_prior.settings.fusion.prior = {0.5, 0.5, 0.5, 0.5, 0.5};
   refused(bad_prior, kSources, "does not sum to 1");
-  FusionTableSources unknown = kSources;
+  CacheSources unknown = kSources;
   unknown.vision_source = "dream";
-  refused(small_table(), unknown, "expected 'surrogate' or 'import'");
+  refused(small_table(), unknown, "expected 'surrogate', 'import' or 'none'");
 
   testing::write_text(dir / "text.h5", "not HDF5");
   EXPECT_THROW(load_fusion_table(dir / "text.h5"), InputError);

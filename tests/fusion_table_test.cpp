@@ -185,7 +185,7 @@ TEST(FusionTable, TakesTheTestImagesAndTheirUsableWordsFromTheCaches) {
   VisionRequest request;
   request.like_row = table_one_row(request.like);
   request.folds = 3;
-  VisionCache vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
+  VisionCache vision = reuse_or_build_vision_cache(dataset, request, dir / "v.h5", false).content;
   const FusionTableInputs inputs = fusion_table_inputs(dataset, vision, language);
   const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
   ASSERT_EQ(inputs.images.size(), test.size());
@@ -267,14 +267,14 @@ TEST(FusionTableReport, CsvHasTheIssuesHeaderAndEveryFormNamesASurrogate) {
   inputs.images.push_back({0, 3, 3, {3, 2}});
   inputs.images.push_back({1, 5, 4, {5, 5, 5}});
   const FusionTable table = compute_fusion_table(inputs, settings(10, 3));
-  const FusionTableSources surrogate{"surrogate", "surrogate CNN like VGG-13", "detail", "SVM-rbf", "train", "", "", ""};
+  const CacheSources surrogate = testing::table_sources("surrogate", "surrogate CNN like VGG-13", "detail", "SVM-rbf", "train");
   const std::string csv = fusion_table_csv(table, surrogate);
   EXPECT_TRUE(csv.starts_with("modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n"
                               "vision,50.0000,0.0000,0.70711,0.00000,100.0000,0.0000,surrogate\nlanguage,"));
   EXPECT_EQ(testing::line_count(csv), 1 + 2 + 3);
   EXPECT_THAT(fusion_table_text(table, surrogate), HasSubstr("surrogate CNN like VGG-13 — a SURROGATE, not a real CNN"));
   EXPECT_THAT(fusion_table_markdown(table, surrogate), HasSubstr("vision from a SURROGATE CNN"));
-  const FusionTableSources imported{"import", "imported CNN outputs", "detail", "SVM-rbf", "train", "", "", ""};
+  const CacheSources imported = testing::table_sources("import", "imported CNN outputs", "detail", "SVM-rbf", "train");
   EXPECT_THAT(fusion_table_text(table, imported), ::testing::Not(HasSubstr("SURROGATE")));
   EXPECT_THAT(fusion_table_text(table, surrogate), HasSubstr("VL-2"));
 

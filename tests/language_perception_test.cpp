@@ -264,17 +264,17 @@ TEST(LanguageCache, InputsKeyChangesWithEveryInputAndParameter) {
 TEST(LanguageCache, StaleOrMissingCachesAreDetected) {
   SyntheticLanguageFiles files;
   const auto path = files.directory / "language.h5";
-  EXPECT_FALSE(recorded_language_inputs_key(path));
+  EXPECT_FALSE(recorded_inputs_key(path, {LanguageCache::kFiletype, LanguageCache::kVersion}));
   testing::write_text(path, "not HDF5");
-  EXPECT_FALSE(recorded_language_inputs_key(path));
+  EXPECT_FALSE(recorded_inputs_key(path, {LanguageCache::kFiletype, LanguageCache::kVersion}));
   LanguagePerceptionSettings settings = fast_settings();
   settings.model = "5-NN";
   const LanguageCache cache = build_language_cache(files.dataset, files.store, settings, "r");
   cache.save(path);
   const std::string current = language_inputs_key(files.dataset.source_sha256(), files.store.source().sha256, settings);
-  EXPECT_EQ(recorded_language_inputs_key(path), current);
+  EXPECT_EQ(recorded_inputs_key(path, {LanguageCache::kFiletype, LanguageCache::kVersion}), current);
   settings.folds = 4;
-  EXPECT_NE(recorded_language_inputs_key(path),
+  EXPECT_NE(recorded_inputs_key(path, {LanguageCache::kFiletype, LanguageCache::kVersion}),
             language_inputs_key(files.dataset.source_sha256(), files.store.source().sha256, settings));
   EXPECT_THROW(LanguageCache::load(path, files.dataset.keywords().size() + 1), InputError); // another dataset
 }

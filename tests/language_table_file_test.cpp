@@ -1,5 +1,5 @@
 // Table II kept as a file (language_table_file.hpp) and reused while its inputs key is unchanged
-// (measure_or_reuse_language_table in language_table.hpp).
+// (reuse_or_build_language_table in language_table.hpp).
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
@@ -149,78 +149,78 @@ TEST(LanguageTableReuse, RowsRecordTheirSolverAndEachSolverHasItsOwnTable) {
   ClassifierSettings libsvm, liblinear;
   libsvm.linear_svm_solver = LinearSvmSolver::libsvm;
   liblinear.linear_svm_solver = LinearSvmSolver::liblinear;
-  const LanguageTableBuild by_libsvm =
-      measure_or_reuse_language_table(files.dataset, files.store_file, models, libsvm, directory, false);
-  ASSERT_EQ(by_libsvm.table.rows.size(), 2u);
-  EXPECT_EQ(by_libsvm.table.rows[1].solver, "libsvm C-SVC, one-vs-one");
-  EXPECT_EQ(by_libsvm.table.rows[0].solver, "liblinear -s 0, one-vs-rest");
-  const LanguageTableBuild by_liblinear =
-      measure_or_reuse_language_table(files.dataset, files.store_file, models, liblinear, directory, false);
+  const Derived<LanguageTable> by_libsvm =
+      reuse_or_build_language_table(files.dataset, files.store_file, models, libsvm, directory, false);
+  ASSERT_EQ(by_libsvm.content.rows.size(), 2u);
+  EXPECT_EQ(by_libsvm.content.rows[1].solver, "libsvm C-SVC, one-vs-one");
+  EXPECT_EQ(by_libsvm.content.rows[0].solver, "liblinear -s 0, one-vs-rest");
+  const Derived<LanguageTable> by_liblinear =
+      reuse_or_build_language_table(files.dataset, files.store_file, models, liblinear, directory, false);
   EXPECT_TRUE(by_liblinear.rebuilt) << "a libsvm table must not stand for a liblinear one";
-  EXPECT_EQ(by_liblinear.table.rows[1].solver, "liblinear -s 3, one-vs-one");
+  EXPECT_EQ(by_liblinear.content.rows[1].solver, "liblinear -s 3, one-vs-one");
   // The solver is stored in the file and shown in the printed and Markdown tables.
-  const LanguageTable loaded = load_language_table(by_liblinear.file);
+  const LanguageTable loaded = load_language_table(language_table_files(directory).file);
   EXPECT_EQ(loaded.rows[1].solver, "liblinear -s 3, one-vs-one");
   EXPECT_THAT(loaded.inputs, HasSubstr("\"linear_svm_solver\":\"liblinear\""));
-  EXPECT_THAT(read_file(by_liblinear.markdown), HasSubstr("| liblinear -s 3, one-vs-one |"));
+  EXPECT_THAT(read_file(language_table_files(directory).markdown), HasSubstr("| liblinear -s 3, one-vs-one |"));
   EXPECT_THAT(language_table_text(loaded.rows), HasSubstr("liblinear -s 3, one-vs-one"));
-  EXPECT_FALSE(measure_or_reuse_language_table(files.dataset, files.store_file, models, liblinear, directory, false).rebuilt);
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, models, libsvm, directory, false).rebuilt);
+  EXPECT_FALSE(reuse_or_build_language_table(files.dataset, files.store_file, models, liblinear, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, files.store_file, models, libsvm, directory, false).rebuilt);
 }
 
 TEST(LanguageTableReuse, MeasuredOnceThenReusedUntilAnInputChanges) {
   SyntheticLanguageFiles files;
   const fs::path directory = files.directory / "perception";
   const ClassifierSettings settings;
-  const LanguageTableBuild first =
-      measure_or_reuse_language_table(files.dataset, files.store_file, kModels, settings, directory, false);
+  const Derived<LanguageTable> first =
+      reuse_or_build_language_table(files.dataset, files.store_file, kModels, settings, directory, false);
   EXPECT_TRUE(first.rebuilt);
-  ASSERT_EQ(first.table.rows.size(), 2u);
-  EXPECT_EQ(first.file, directory / "language_table.h5");
-  EXPECT_EQ(first.table.provenance.inputs_key,
+  ASSERT_EQ(first.content.rows.size(), 2u);
+  const LanguageTableFiles written = language_table_files(directory);
+  EXPECT_EQ(written.file, directory / "language_table.h5");
+  EXPECT_EQ(first.content.provenance.inputs_key,
             language_table_inputs_key(files.dataset.source_sha256(), "synthetic-vectors", kModels, settings));
-  const std::string csv = read_file(first.csv);
-  const std::string markdown = read_file(first.markdown);
+  const std::string csv = read_file(written.csv);
+  const std::string markdown = read_file(written.markdown);
 
   // Nothing changed: the file is reused, and the CSV and Markdown are written again from it.
-  fs::remove(first.csv);
-  fs::remove(first.markdown);
-  const LanguageTableBuild again =
-      measure_or_reuse_language_table(files.dataset, files.store_file, kModels, settings, directory, false);
+  fs::remove(written.csv);
+  fs::remove(written.markdown);
+  const Derived<LanguageTable> again =
+      reuse_or_build_language_table(files.dataset, files.store_file, kModels, settings, directory, false);
   EXPECT_FALSE(again.rebuilt);
-  EXPECT_EQ(again.seconds, 0);
-  expect_same_rows(again.table.rows, first.table.rows);
-  EXPECT_EQ(read_file(again.csv), csv);
-  EXPECT_EQ(read_file(again.markdown), markdown);
+  expect_same_rows(again.content.rows, first.content.rows);
+  EXPECT_EQ(read_file(written.csv), csv);
+  EXPECT_EQ(read_file(written.markdown), markdown);
 
   ClassifierSettings faster = settings;
   faster.svm_cache_mb = 3;
-  EXPECT_FALSE(measure_or_reuse_language_table(files.dataset, files.store_file, kModels, faster, directory, false).rebuilt);
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, kModels, settings, directory, true).rebuilt)
+  EXPECT_FALSE(reuse_or_build_language_table(files.dataset, files.store_file, kModels, faster, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, files.store_file, kModels, settings, directory, true).rebuilt)
       << "--force";
 
   ClassifierSettings seeded = settings;
   seeded.seed = 5;
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, kModels, seeded, directory, false).rebuilt);
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, kModels, settings, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, files.store_file, kModels, seeded, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, files.store_file, kModels, settings, directory, false).rebuilt);
   const std::vector<std::string> more{"1-NN", "3-NN", "LR"};
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, files.store_file, more, settings, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, files.store_file, more, settings, directory, false).rebuilt);
 
   // Other word vectors (another source hash) and another dataset make the table stale.
   const fs::path other_store = files.directory / "other.h5";
   EmbeddingStore::save(other_store, testing::synthetic_embeddings(), EmbeddingSource{"other", "glove-text", "other-hash"});
-  EXPECT_TRUE(measure_or_reuse_language_table(files.dataset, other_store, more, settings, directory, false).rebuilt);
-  EXPECT_FALSE(measure_or_reuse_language_table(files.dataset, other_store, more, settings, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(files.dataset, other_store, more, settings, directory, false).rebuilt);
+  EXPECT_FALSE(reuse_or_build_language_table(files.dataset, other_store, more, settings, directory, false).rebuilt);
   const Dataset other_dataset = Dataset::from_records(files.dataset.images(), files.dataset.keywords(), "other-data",
                                                       "another dataset");
-  EXPECT_TRUE(measure_or_reuse_language_table(other_dataset, other_store, more, settings, directory, false).rebuilt);
+  EXPECT_TRUE(reuse_or_build_language_table(other_dataset, other_store, more, settings, directory, false).rebuilt);
 
   // A damaged file is measured again and replaced.
   testing::write_text(directory / "language_table.h5", "damaged");
-  const LanguageTableBuild repaired =
-      measure_or_reuse_language_table(other_dataset, other_store, more, settings, directory, false);
+  const Derived<LanguageTable> repaired =
+      reuse_or_build_language_table(other_dataset, other_store, more, settings, directory, false);
   EXPECT_TRUE(repaired.rebuilt);
-  EXPECT_NO_THROW(load_language_table(repaired.file));
+  EXPECT_NO_THROW(load_language_table(written.file));
 }
 
 } // namespace

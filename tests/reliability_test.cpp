@@ -160,8 +160,9 @@ TEST(ReliabilityReport, CsvColumnsPooledRowsAndTheHdf5File) {
   ReliabilitySettings s = settings(10, {1, 3});
   s.tempered_alpha = {0.9, 0.7, 0.5};
   const ReliabilityTable table = compute_reliability(inputs, s);
-  const ReliabilitySources surrogate{"surrogate", "surrogate CNN like VGG-13", "detail", "SVM-rbf", "uniform",
-                                     "t.h5", "key", ""};
+  CacheSources surrogate = testing::table_sources("surrogate", "surrogate CNN like VGG-13", "detail", "SVM-rbf", "train");
+  surrogate.tempering_file = "t.h5";
+  surrogate.tempering_inputs_key = "key";
   const std::string csv = reliability_csv(table, surrogate);
   EXPECT_TRUE(csv.starts_with("modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source\n"
                               "no-sensor,0,1.000000,1,10,"));
@@ -177,6 +178,8 @@ TEST(ReliabilityReport, CsvColumnsPooledRowsAndTheHdf5File) {
   const h5::Node file = h5::Node::open_file(dir / "r.h5");
   h5::require_layout(file, kReliabilityFiletype, kReliabilityVersion);
   EXPECT_EQ(file.string_attribute("vision_source"), "surrogate");
+  EXPECT_EQ(read_cache_sources(file).tempering_file, "t.h5");
+  EXPECT_EQ(file.string_attribute("prior_name"), "uniform");
   EXPECT_EQ(file.read_strings("modality").size(), 35u);
   EXPECT_EQ(file.read_shaped<std::int64_t>("bin_count", {35, 10}).size(), 350u);
   EXPECT_EQ(file.read_shaped<double>("bin_edges", {11}).back(), 1.0);
@@ -191,7 +194,7 @@ TEST(ReliabilityInputs, TestImagesWithTheirUsableWords) {
   VisionRequest request;
   request.like_row = table_one_row(request.like);
   request.folds = 3;
-  VisionCache vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
+  VisionCache vision = reuse_or_build_vision_cache(dataset, request, dir / "v.h5", false).content;
   const ReliabilityInputs inputs = reliability_inputs(dataset, vision, language);
   const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
   ASSERT_EQ(inputs.images.size(), test.size());

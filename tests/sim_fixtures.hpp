@@ -3,6 +3,7 @@
 // matching language and vision caches with known likelihoods, a diamond-shaped map and a scenario
 // over them, all written into a TempDir. Header-only (the test CMakeLists globs *_test.cpp).
 
+#include "hazsim/perception/cache_sources.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/engine/mission.hpp"
@@ -101,6 +102,18 @@ inline VisionCache small_vision_cache(bool surrogate = true) {
   cache.source_detail = "synthetic test cache";
   cache.provenance = Provenance{"synthetic", "", "test", "vision-key"};
   return cache;
+}
+
+// What a table records of its caches: a vision source of this kind, a language model, no tempering.
+inline CacheSources table_sources(std::string kind, std::string label, std::string detail, std::string model,
+                                  std::string trained_on) {
+  CacheSources sources;
+  sources.vision_source = std::move(kind);
+  sources.vision_label = std::move(label);
+  sources.vision_detail = std::move(detail);
+  sources.language_model = std::move(model);
+  sources.language_trained_on = std::move(trained_on);
+  return sources;
 }
 
 // A diamond: s → a → e and s → b → e, plus a dead end s → d. Edges are undirected.

@@ -173,7 +173,7 @@ struct SyntheticCaches {
     VisionRequest request;
     request.like_row = table_one_row(request.like);
     request.folds = 3;
-    vision = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
+    vision = reuse_or_build_vision_cache(dataset, request, dir / "v.h5", false).content;
   }
 };
 
@@ -217,7 +217,9 @@ TEST(TemperingInputs, TrainAndValImagesWithOutOfFoldWordsAndLeaveOneFoldOutLikel
 TEST(TemperingFile, RoundTripsAndRefusesBadContent) {
   SyntheticCaches caches;
   const TemperingInputs inputs = tempering_inputs(caches.dataset, caches.vision, caches.language);
-  const TemperingSources sources = tempering_sources(caches.vision, "v.h5", caches.language, "l.h5");
+  CacheSources sources;
+  describe_vision_cache(sources, caches.vision, "v.h5");
+  describe_language_cache(sources, caches.language, "l.h5");
   const FusionTempering made = make_tempering(caches.dataset, inputs, sources, "vectors", settings(3, 5));
   ASSERT_EQ(made.max_words(), 3);
   made.save(caches.dir / "t.h5");
@@ -229,6 +231,11 @@ TEST(TemperingFile, RoundTripsAndRefusesBadContent) {
   EXPECT_EQ(loaded.rows[2].images, made.rows[2].images);
   EXPECT_EQ(loaded.folds, 3);
   EXPECT_EQ(loaded.fit_images, 72u);
+  EXPECT_EQ(loaded.images_without_vision, inputs.images_without_vision);
+  EXPECT_EQ(loaded.images_without_words, inputs.images_without_words);
+  EXPECT_EQ(loaded.sources.vision_cache, "v.h5");
+  EXPECT_EQ(loaded.sources.language_cache, "l.h5");
+  EXPECT_FALSE(loaded.sources.has_tempering());
   EXPECT_EQ(loaded.settings.draws, 5);
   EXPECT_EQ(loaded.settings.fusion.prior, made.settings.fusion.prior);
   EXPECT_EQ(loaded.sources.vision_source, "surrogate");
@@ -261,26 +268,28 @@ TEST(TemperingFile, RoundTripsAndRefusesBadContent) {
   EXPECT_THROW(FusionTempering::load(caches.dir / "v.h5"), InputError);   // another layout
 }
 
+const DerivedFileLayout kTemperingLayout{FusionTempering::kFiletype, FusionTempering::kVersion};
+
 TEST(TemperingFile, IsRefittedExactlyWhenItsInputsChange) {
   SyntheticCaches caches;
   const auto file = caches.dir / "results" / "fusion_tempering.h5";
-  const TemperingBuild first =
-      build_or_reuse_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3), file, false);
+  const Derived<FusionTempering> first =
+      reuse_or_build_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3), file, false);
   EXPECT_TRUE(first.rebuilt);
-  EXPECT_EQ(recorded_tempering_inputs_key(file), first.tempering.provenance.inputs_key);
-  const TemperingBuild again =
-      build_or_reuse_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3), file, false);
+  EXPECT_EQ(recorded_inputs_key(file, kTemperingLayout), first.content.provenance.inputs_key);
+  const Derived<FusionTempering> again =
+      reuse_or_build_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3), file, false);
   EXPECT_FALSE(again.rebuilt);
-  EXPECT_EQ(again.tempering.alphas(), first.tempering.alphas());
-  EXPECT_TRUE(build_or_reuse_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3),
+  EXPECT_EQ(again.content.alphas(), first.content.alphas());
+  EXPECT_TRUE(reuse_or_build_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 3),
                                        file, true)
                   .rebuilt);
-  EXPECT_TRUE(build_or_reuse_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 4),
+  EXPECT_TRUE(reuse_or_build_tempering(caches.dataset, caches.vision, "v.h5", caches.language, "l.h5", settings(4, 4),
                                        file, false)
                   .rebuilt);
   LanguageCache relabelled = caches.language;
   relabelled.provenance.inputs_key = "another-language";
-  EXPECT_TRUE(build_or_reuse_tempering(caches.dataset, caches.vision, "v.h5", relabelled, "l.h5", settings(4, 4), file,
+  EXPECT_TRUE(reuse_or_build_tempering(caches.dataset, caches.vision, "v.h5", relabelled, "l.h5", settings(4, 4), file,
                                        false)
                   .rebuilt);
   // Every setting is in the key.
@@ -297,7 +306,7 @@ TEST(TemperingFile, IsRefittedExactlyWhenItsInputsChange) {
   }
   EXPECT_EQ(keys.size(), variants.size());
   EXPECT_NE(tempering_inputs_key("v", "l", settings(4, 3)), tempering_inputs_key("w", "l", settings(4, 3)));
-  EXPECT_FALSE(recorded_tempering_inputs_key(caches.dir / "none.h5"));
+  EXPECT_FALSE(recorded_inputs_key(caches.dir / "none.h5", kTemperingLayout));
 }
 
 } // namespace

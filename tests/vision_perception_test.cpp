@@ -42,31 +42,31 @@ Dataset with_other_test_labels(const Dataset& dataset) {
 TEST(VisionPerception, SurrogateCacheIsLabelledRebuiltOnlyWhenInputsChange) {
   TempDir dir;
   const Dataset dataset = testing::synthetic_dataset();
-  const VisionBuild first = build_vision_cache(dataset, surrogate_request(), dir / "v.h5", false);
+  const Derived<VisionCache> first = reuse_or_build_vision_cache(dataset, surrogate_request(), dir / "v.h5", false);
   EXPECT_TRUE(first.rebuilt);
-  EXPECT_TRUE(first.cache.is_surrogate());
-  EXPECT_THAT(first.cache.source_detail, HasSubstr("surrogate CNN (not a real network) like VGG-13"));
-  EXPECT_EQ(vision_source_label(first.cache), "surrogate CNN like VGG-13");
-  const auto parameters = nlohmann::json::parse(first.cache.source_parameters);
+  EXPECT_TRUE(first.content.is_surrogate());
+  EXPECT_THAT(first.content.source_detail, HasSubstr("surrogate CNN (not a real network) like VGG-13"));
+  EXPECT_EQ(vision_source_label(first.content), "surrogate CNN like VGG-13");
+  const auto parameters = nlohmann::json::parse(first.content.source_parameters);
   EXPECT_EQ(parameters["like"], "VGG-13");
   EXPECT_EQ(parameters["seed"], 1);
   EXPECT_EQ(parameters["fit"]["splits"], "test"); // Table I is a test-set table
-  EXPECT_THAT(first.cache.source_detail, HasSubstr("calibrated to Table I's VGG-13 (47.5 / 1.24 / 79.2) on the"));
-  EXPECT_EQ(first.cache.likelihood.per_fold.size(), 3u);
-  EXPECT_TRUE(std::all_of(first.cache.prediction.begin(), first.cache.prediction.end(),
+  EXPECT_THAT(first.content.source_detail, HasSubstr("calibrated to Table I's VGG-13 (47.5 / 1.24 / 79.2) on the"));
+  EXPECT_EQ(first.content.likelihood.per_fold.size(), 3u);
+  EXPECT_TRUE(std::all_of(first.content.prediction.begin(), first.content.prediction.end(),
                           [](std::int8_t y) { return is_danger_level(y); }));
 
-  const VisionBuild again = build_vision_cache(dataset, surrogate_request(), dir / "v.h5", false);
+  const Derived<VisionCache> again = reuse_or_build_vision_cache(dataset, surrogate_request(), dir / "v.h5", false);
   EXPECT_FALSE(again.rebuilt);
-  EXPECT_EQ(again.cache.prediction, first.cache.prediction);
-  EXPECT_TRUE(build_vision_cache(dataset, surrogate_request(), dir / "v.h5", true).rebuilt);
+  EXPECT_EQ(again.content.prediction, first.content.prediction);
+  EXPECT_TRUE(reuse_or_build_vision_cache(dataset, surrogate_request(), dir / "v.h5", true).rebuilt);
 
-  const VisionBuild other_seed = build_vision_cache(dataset, surrogate_request(2), dir / "v.h5", false);
+  const Derived<VisionCache> other_seed = reuse_or_build_vision_cache(dataset, surrogate_request(2), dir / "v.h5", false);
   EXPECT_TRUE(other_seed.rebuilt);
-  EXPECT_NE(other_seed.cache.confidence, first.cache.confidence);
-  EXPECT_TRUE(build_vision_cache(dataset, surrogate_request(2, "ResNet-101"), dir / "v.h5", false).rebuilt);
+  EXPECT_NE(other_seed.content.confidence, first.content.confidence);
+  EXPECT_TRUE(reuse_or_build_vision_cache(dataset, surrogate_request(2, "ResNet-101"), dir / "v.h5", false).rebuilt);
   EXPECT_TRUE(
-      build_vision_cache(dataset, surrogate_request(2, "ResNet-101", SurrogateCalibration::train_and_val), dir / "v.h5", false)
+      reuse_or_build_vision_cache(dataset, surrogate_request(2, "ResNet-101", SurrogateCalibration::train_and_val), dir / "v.h5", false)
           .rebuilt);
 }
 
@@ -93,8 +93,8 @@ TEST(VisionPerception, TrainAndValCalibrationNeverLooksAtTestLabels) {
   const Dataset dataset = testing::synthetic_dataset();
   const Dataset relabelled = with_other_test_labels(dataset);
   const VisionRequest request = surrogate_request(1, "VGG-13", SurrogateCalibration::train_and_val);
-  const VisionCache a = build_vision_cache(dataset, request, dir / "a.h5", false).cache;
-  const VisionCache b = build_vision_cache(relabelled, request, dir / "b.h5", false).cache;
+  const VisionCache a = reuse_or_build_vision_cache(dataset, request, dir / "a.h5", false).content;
+  const VisionCache b = reuse_or_build_vision_cache(relabelled, request, dir / "b.h5", false).content;
   const auto pa = nlohmann::json::parse(a.source_parameters), pb = nlohmann::json::parse(b.source_parameters);
   EXPECT_EQ(pa["noise_sd"], pb["noise_sd"]);
   EXPECT_EQ(pa["lapse_rate"], pb["lapse_rate"]);
@@ -108,14 +108,14 @@ TEST(VisionPerception, TrainAndValCalibrationNeverLooksAtTestLabels) {
 TEST(VisionPerception, UnknownTableOneRowIsRefusedWithTheNames) {
   TempDir dir;
   try {
-    build_vision_cache(testing::synthetic_dataset(), surrogate_request(1, "AlexNet"), dir / "v.h5", false);
+    reuse_or_build_vision_cache(testing::synthetic_dataset(), surrogate_request(1, "AlexNet"), dir / "v.h5", false);
     FAIL();
   } catch (const UsageError& error) {
     EXPECT_THAT(error.what(), HasSubstr("'AlexNet' is not a row of the paper's Table I (VGG-11, VGG-13"));
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "v.h5"));
   // The paper's own spelling is accepted.
-  EXPECT_NO_THROW(build_vision_cache(testing::synthetic_dataset(), surrogate_request(1, "vggnet-16"), dir / "v.h5", false));
+  EXPECT_NO_THROW(reuse_or_build_vision_cache(testing::synthetic_dataset(), surrogate_request(1, "vggnet-16"), dir / "v.h5", false));
 }
 
 TEST(VisionPerception, PartialImportIsCachedButRefusedByWhatNeedsTheMissingImages) {
@@ -132,7 +132,7 @@ TEST(VisionPerception, PartialImportIsCachedButRefusedByWhatNeedsTheMissingImage
   request.source = VisionSourceKind::import;
   request.import_file = dir / "preds.csv";
   request.folds = 3;
-  const VisionCache cache = build_vision_cache(dataset, request, dir / "v.h5", false).cache;
+  const VisionCache cache = reuse_or_build_vision_cache(dataset, request, dir / "v.h5", false).content;
   EXPECT_FALSE(cache.is_surrogate());
   EXPECT_EQ(vision_source_label(cache), "imported CNN outputs");
   EXPECT_THAT(cache.source_detail, HasSubstr("preds.csv (sha256 "));

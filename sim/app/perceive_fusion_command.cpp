@@ -86,22 +86,16 @@ void run_table(const FusionOptions& options) {
   if (tempering.tempering) {
     settings.tempered_alpha = tempering.tempering->alphas();
   }
-  const FusionTableSources sources{vision.source,
-                                   vision_source_label(vision),
-                                   vision.source_detail,
-                                   language.model,
-                                   language.trained_on,
-                                   tempering.file,
-                                   tempering.tempering ? tempering.tempering->provenance.inputs_key : "",
-                                   tempering.note};
+  CacheSources sources = sources_of(caches);
+  describe_tempering_choice(sources, tempering);
   const fs::path directory = options.output.empty() ? paths::perception_directory() : fs::path(options.output);
-  const FusionTableBuild build =
-      measure_or_reuse_fusion_table(dataset, vision, language, settings, sources, directory, options.force);
+  const Derived<StoredFusionTable> build =
+      reuse_or_build_fusion_table(dataset, vision, language, settings, sources, directory, options.force);
   if (!build.rebuilt) {
-    fmt::print("fusion table: {} up to date (inputs key {})\n", build.file.string(),
-               build.stored.provenance.inputs_key.substr(0, 12));
+    fmt::print("fusion table: {} up to date (inputs key {})\n", fusion_table_files(directory).file.string(),
+               build.content.provenance.inputs_key.substr(0, 12));
   }
-  fmt::print("{}\n{}: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(build.stored.table, build.stored.sources),
+  fmt::print("{}\n{}: {}/fusion_table.{{csv,md,h5}}\n", fusion_table_text(build.content.table, build.content.sources),
              build.rebuilt ? "written" : "reused (csv and md rewritten from it)", directory.string());
 }
 

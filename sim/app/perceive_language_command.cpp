@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <map>
+#include <chrono>
 #include <memory>
 
 namespace hazsim::cli {
@@ -54,12 +55,15 @@ void run_table(const LanguageOptions& options, const std::filesystem::path& data
   settings.svm_cache_mb = options.svm_cache_mb;
   settings.seed = options.seed;
   settings.linear_svm_solver = parse_linear_svm_solver(options.linear_solver);
-  const LanguageTableBuild build =
-      measure_or_reuse_language_table(Dataset::load(dataset_file), store_file, table_model_names(), settings,
-                                      paths::perception_directory(), options.force);
-  const LanguageTable& table = build.table;
+  const auto started = std::chrono::steady_clock::now();
+  const Derived<LanguageTable> build =
+      reuse_or_build_language_table(Dataset::load(dataset_file), store_file, table_model_names(), settings,
+                                    paths::perception_directory(), options.force);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  const LanguageTableFiles files = language_table_files(paths::perception_directory());
+  const LanguageTable& table = build.content;
   if (!build.rebuilt) {
-    fmt::print("language table: {} up to date (inputs key {})\n", build.file.string(),
+    fmt::print("language table: {} up to date (inputs key {})\n", files.file.string(),
                table.provenance.inputs_key.substr(0, 12));
   }
   print_counts(table.counts);
@@ -67,10 +71,10 @@ void run_table(const LanguageOptions& options, const std::filesystem::path& data
              table.counts[0].used, table.counts[2].used);
   fmt::print("{}", language_table_text(table.rows));
   if (build.rebuilt) {
-    fmt::print("wrote {}, language_table.csv and language_table.md ({:.1f} s, {} threads)\n", build.file.string(),
-               build.seconds, available_threads());
+    fmt::print("wrote {}, language_table.csv and language_table.md ({:.1f} s, {} threads)\n", files.file.string(),
+               seconds, available_threads());
   } else {
-    fmt::print("wrote {} and language_table.md from it\n", build.csv.string());
+    fmt::print("wrote {} and language_table.md from it\n", files.csv.string());
   }
 }
 
@@ -116,19 +120,20 @@ void run_cache(const LanguageOptions& options, const std::filesystem::path& data
   const std::filesystem::path output =
       options.output.empty() ? paths::default_language_cache() : std::filesystem::path(options.output);
   const Dataset dataset = Dataset::load(dataset_file);
-  const LanguageBuild build = build_or_reuse_language_cache(dataset, store_file, settings, output, options.force);
+  LanguageBuildTimes times;
+  const Derived<LanguageCache> build =
+      reuse_or_build_language_cache(dataset, store_file, settings, output, options.force, &times);
   if (!build.rebuilt) {
     fmt::print("language cache: {} up to date (inputs key {})\n", output.string(),
-               build.cache.provenance.inputs_key.substr(0, 12));
+               build.content.provenance.inputs_key.substr(0, 12));
   } else {
     // Printed only once the cache is saved, so that a refused request prints nothing on stdout.
-    print_counts(recorded_split_counts(build.cache));
+    print_counts(recorded_split_counts(build.content));
     fmt::print("language cache: {} built in {:.1f} s ({}-fold likelihood {:.1f} s, final model with probabilities "
                "{:.1f} s, concurrently; {} threads)\n",
-               output.string(), build.times.total, settings.folds, build.times.likelihood, build.times.final_model,
-               available_threads());
+               output.string(), times.total, settings.folds, times.likelihood, times.final_model, available_threads());
   }
-  print_cache_summary(build.cache);
+  print_cache_summary(build.content);
 }
 
 void add_language(CLI::App& perceive) {

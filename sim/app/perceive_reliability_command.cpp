@@ -67,6 +67,7 @@ void run_reliability(const ReliabilityOptions& options) {
         "--prior '{}': expected 'uniform', 'test-mean', 'train+val' or five positive numbers p1,…,p5", options.prior));
   }
   settings.fusion.prior = prior_pmf(*prior, dataset);
+  settings.prior_name = prior->name();
   settings.fusion.likelihood_floor = options.floor;
   const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
   const TemperingChoice tempering = choose_tempering(options.tempering, caches.vision, caches.language, options.floor);
@@ -75,14 +76,8 @@ void run_reliability(const ReliabilityOptions& options) {
   }
   const ReliabilityTable table =
       compute_reliability(reliability_inputs(dataset, caches.vision, caches.language), settings);
-  const ReliabilitySources sources{caches.vision.source,
-                                   vision_source_label(caches.vision),
-                                   caches.vision.source_detail,
-                                   caches.language.model,
-                                   prior->name(),
-                                   tempering.file,
-                                   tempering.tempering ? tempering.tempering->provenance.inputs_key : "",
-                                   tempering.note};
+  CacheSources sources = sources_of(caches);
+  describe_tempering_choice(sources, tempering);
   const std::filesystem::path directory =
       options.output.empty() ? paths::perception_directory() : std::filesystem::path(options.output);
   write_file_atomically(directory / "reliability.csv", reliability_csv(table, sources));

@@ -30,9 +30,9 @@ struct TemperingOptions {
   bool force = false;
 };
 
-void print_tempering(const TemperingBuild& build, const std::filesystem::path& output) {
-  const FusionTempering& t = build.tempering;
-  const TemperingSources& s = t.sources;
+void print_tempering(const Derived<FusionTempering>& build, const std::filesystem::path& output) {
+  const FusionTempering& t = build.content;
+  const CacheSources& s = t.sources;
   fmt::print("fusion tempering: {} {} (inputs key {})\n", output.string(), build.rebuilt ? "written" : "up to date",
              t.provenance.inputs_key.substr(0, 12));
   fmt::print("from the vision cache   {}: {}{}\n", s.vision_cache, s.vision_source == "surrogate" ? "SURROGATE — " : "",
@@ -42,10 +42,8 @@ void print_tempering(const TemperingBuild& build, const std::filesystem::path& o
   fmt::print("fit: {}-fold over the train+val scenes (the language likelihood's folds; each fold scored with the "
              "likelihoods of the others and out-of-fold y_L), {} images with y_V and a usable word",
              t.folds, t.fit_images);
-  if (build.rebuilt) {
-    fmt::print(" ({} without y_V and {} without a usable word left out)", build.images_without_vision,
-               build.images_without_words);
-  }
+  fmt::print(" ({} without y_V and {} without a usable word left out)", t.images_without_vision,
+             t.images_without_words);
   fmt::print(";\n     {} draws of words per image (seed {}), prior {}, likelihood floor {:g}, α in [{:g}, {:g}]\n",
              t.settings.draws, t.settings.seed, t.settings.prior_name, t.settings.fusion.likelihood_floor,
              t.settings.alpha_min, t.settings.alpha_max);
@@ -79,8 +77,8 @@ void run_tempering(const TemperingOptions& options) {
   const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
   const std::filesystem::path output =
       options.output.empty() ? paths::default_fusion_tempering() : std::filesystem::path(options.output);
-  const TemperingBuild build = build_or_reuse_tempering(dataset, caches.vision, caches.vision_file, caches.language,
-                                                        caches.language_file, settings, output, options.force);
+  const Derived<FusionTempering> build = reuse_or_build_tempering(
+      dataset, caches.vision, caches.vision_file, caches.language, caches.language_file, settings, output, options.force);
   print_tempering(build, output);
 }
 

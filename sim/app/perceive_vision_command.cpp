@@ -155,8 +155,8 @@ void run_vision(const VisionOptions& options) {
   request.folds = options.folds;
   const std::filesystem::path output =
       options.output.empty() ? paths::default_vision_cache() : std::filesystem::path(options.output);
-  const VisionBuild build = build_vision_cache(dataset, request, output, options.force);
-  const VisionCache& cache = build.cache;
+  const Derived<VisionCache> build = reuse_or_build_vision_cache(dataset, request, output, options.force);
+  const VisionCache& cache = build.content;
 
   fmt::print("vision cache: {} {}\n", output.string(), build.rebuilt ? "written" : "up to date");
   fmt::print("source: {}{}\n", cache.is_surrogate() ? "SURROGATE — " : "", cache.source_detail);

@@ -79,16 +79,9 @@ void FusionTempering::save(const std::filesystem::path& path) const {
     file.set_attribute("alpha_min", settings.alpha_min);
     file.set_attribute("alpha_max", settings.alpha_max);
     file.set_attribute("fit_images", static_cast<std::int64_t>(fit_images));
-    file.set_attribute("vision_cache", sources.vision_cache);
-    file.set_attribute("vision_source", sources.vision_source);
-    file.set_attribute("vision_label", sources.vision_label);
-    file.set_attribute("vision_detail", sources.vision_detail);
-    file.set_attribute("vision_inputs_key", sources.vision_inputs_key);
-    file.set_attribute("language_cache", sources.language_cache);
-    file.set_attribute("language_model", sources.language_model);
-    file.set_attribute("language_trained_on", sources.language_trained_on);
-    file.set_attribute("language_truth", sources.language_truth);
-    file.set_attribute("language_inputs_key", sources.language_inputs_key);
+    file.set_attribute("images_without_vision", static_cast<std::int64_t>(images_without_vision));
+    file.set_attribute("images_without_words", static_cast<std::int64_t>(images_without_words));
+    write_cache_sources(file, sources);
     const DangerPmf& prior = settings.fusion.prior;
     file.write("prior", std::vector<double>(prior.begin(), prior.end()));
     file.write("words", words);
@@ -116,17 +109,9 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
   settings.alpha_min = file.double_attribute("alpha_min");
   settings.alpha_max = file.double_attribute("alpha_max");
   tempering.fit_images = static_cast<std::size_t>(file.int_attribute("fit_images"));
-  TemperingSources& sources = tempering.sources;
-  sources.vision_cache = file.string_attribute("vision_cache");
-  sources.vision_source = file.string_attribute("vision_source");
-  sources.vision_label = file.string_attribute("vision_label");
-  sources.vision_detail = file.string_attribute("vision_detail");
-  sources.vision_inputs_key = file.string_attribute("vision_inputs_key");
-  sources.language_cache = file.string_attribute("language_cache");
-  sources.language_model = file.string_attribute("language_model");
-  sources.language_trained_on = file.string_attribute("language_trained_on");
-  sources.language_truth = file.string_attribute("language_truth");
-  sources.language_inputs_key = file.string_attribute("language_inputs_key");
+  tempering.images_without_vision = static_cast<std::size_t>(file.int_attribute("images_without_vision"));
+  tempering.images_without_words = static_cast<std::size_t>(file.int_attribute("images_without_words"));
+  tempering.sources = read_cache_sources(file);
 
   const auto prior = file.read_shaped<double>("prior", {kDangerLevels});
   std::copy(prior.begin(), prior.end(), settings.fusion.prior.begin());
@@ -159,6 +144,12 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
                               static_cast<std::size_t>(samples[i])});
   }
   return tempering;
+}
+
+void describe_tempering(CacheSources& sources, const FusionTempering& tempering, const std::filesystem::path& file) {
+  sources.tempering_file = file.string();
+  sources.tempering_inputs_key = tempering.provenance.inputs_key;
+  sources.tempering_note.clear();
 }
 
 void observe_tempered(DangerPosterior& posterior, const LikelihoodMatrix& vision_likelihood, int vision,

@@ -115,4 +115,12 @@ LanguageCache LanguageCache::load(const fs::path& path, std::size_t keyword_coun
   return cache;
 }
 
+void describe_language_cache(CacheSources& sources, const LanguageCache& cache, const std::filesystem::path& file) {
+  sources.language_cache = file.string();
+  sources.language_model = cache.model;
+  sources.language_trained_on = cache.trained_on;
+  sources.language_truth = cache.likelihood.truth;
+  sources.language_inputs_key = cache.provenance.inputs_key;
+}
+
 } // namespace hazsim

@@ -156,20 +156,6 @@ LanguageCache build_language_cache(const Dataset& dataset, const EmbeddingStore&
   return cache;
 }
 
-std::optional<std::string> recorded_language_inputs_key(const std::filesystem::path& path) {
-  std::error_code error;
-  if (!std::filesystem::exists(path, error)) {
-    return std::nullopt;
-  }
-  try {
-    const h5::Node file = h5::Node::open_file(path);
-    h5::require_layout(file, LanguageCache::kFiletype, LanguageCache::kVersion);
-    return read_provenance(file).inputs_key;
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-}
-
 std::array<LanguageSplitCounts, kSplitCount> recorded_split_counts(const LanguageCache& cache) {
   std::array<LanguageSplitCounts, kSplitCount> counts{};
   const nlohmann::json build = nlohmann::json::parse(cache.build_settings, nullptr, false);
@@ -196,20 +182,19 @@ std::string embedding_source_sha256(const std::filesystem::path& store_file) {
   return source->sha256;
 }
 
-LanguageBuild build_or_reuse_language_cache(const Dataset& dataset, const std::filesystem::path& store_file,
-                                            const LanguagePerceptionSettings& settings,
-                                            const std::filesystem::path& output, bool force) {
+Derived<LanguageCache> reuse_or_build_language_cache(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                     const LanguagePerceptionSettings& settings,
+                                                     const std::filesystem::path& output, bool force,
+                                                     LanguageBuildTimes* times) {
   const std::string key = language_inputs_key(dataset.source_sha256(), embedding_source_sha256(store_file), settings);
-  LanguageBuild build;
-  if (!force && recorded_language_inputs_key(output) == key) {
-    build.cache = LanguageCache::load(output, dataset.keywords().size());
-    return build;
-  }
-  const EmbeddingStore store = EmbeddingStore::load(store_file);
-  build.cache = build_language_cache(dataset, store, settings, std::string(build_info().git_revision), &build.times);
-  build.cache.save(output);
-  build.rebuilt = true;
-  return build;
+  return reuse_or_build(
+      output, {LanguageCache::kFiletype, LanguageCache::kVersion}, key, force,
+      [&](const std::filesystem::path& file) { return LanguageCache::load(file, dataset.keywords().size()); },
+      [&] {
+        const EmbeddingStore store = EmbeddingStore::load(store_file);
+        return build_language_cache(dataset, store, settings, std::string(build_info().git_revision), times);
+      },
+      [](const LanguageCache& cache, const std::filesystem::path& file) { cache.save(file); });
 }
 
 LanguageCache load_current_language_cache(const std::filesystem::path& cache_file, const Dataset& dataset,

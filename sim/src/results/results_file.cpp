@@ -8,6 +8,8 @@
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/core/fault_injection.hpp"
 #include "hazsim/core/version.hpp"
+#include "hazsim/perception/cache_sources.hpp"
+#include "hazsim/vision/vision_perception.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -71,15 +73,17 @@ void ResultsWriter::write_metadata() const {
   root.set_attribute("sensing_range", static_cast<std::int64_t>(scenario.sensing_range));
   root.set_attribute("prior", scenario.prior.name());
   root.set_attribute("dataset_file", inputs.dataset_file);
-  root.set_attribute("language_cache", inputs.language ? inputs.language_file : "none");
-  root.set_attribute("language_model", inputs.language ? inputs.language->model : "none");
-  root.set_attribute("language_inputs_key", inputs.language ? inputs.language->provenance.inputs_key : "");
-  root.set_attribute("vision_cache", inputs.vision ? inputs.vision_file : "none");
-  root.set_attribute("vision_source", inputs.vision ? inputs.vision->source : "none");
-  root.set_attribute("vision_source_detail", inputs.vision ? inputs.vision->source_detail : "");
-  root.set_attribute("vision_inputs_key", inputs.vision ? inputs.vision->provenance.inputs_key : "");
-  root.set_attribute("tempering_file", inputs.tempering ? inputs.tempering_file : "none");
-  root.set_attribute("tempering_inputs_key", inputs.tempering ? inputs.tempering->provenance.inputs_key : "");
+  CacheSources sources; // only the caches the cells need were read
+  if (inputs.vision) {
+    describe_vision_cache(sources, *inputs.vision, inputs.vision_file);
+  }
+  if (inputs.language) {
+    describe_language_cache(sources, *inputs.language, inputs.language_file);
+  }
+  if (inputs.tempering) {
+    describe_tempering(sources, *inputs.tempering, inputs.tempering_file);
+  }
+  write_cache_sources(root, sources);
   root.set_attribute("vision_is_surrogate", static_cast<std::int64_t>(experiment_.vision_is_surrogate() ? 1 : 0));
 }
 

@@ -1,5 +1,7 @@
 #include "hazsim/tables/fusion_caches.hpp"
 
+#include "hazsim/vision/vision_perception.hpp"
+
 #include "hazsim/core/paths.hpp"
 #include "hazsim/perception/cache_checks.hpp"
 
@@ -16,6 +18,13 @@ FusionCaches load_fusion_caches(const Dataset& dataset, const std::string& visio
   require_same_dataset(caches.vision_file, caches.vision.provenance, dataset);
   require_same_dataset(caches.language_file, caches.language.provenance, dataset);
   return caches;
+}
+
+CacheSources sources_of(const FusionCaches& caches) {
+  CacheSources sources;
+  describe_vision_cache(sources, caches.vision, caches.vision_file);
+  describe_language_cache(sources, caches.language, caches.language_file);
+  return sources;
 }
 
 } // namespace hazsim

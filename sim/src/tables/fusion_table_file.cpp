@@ -42,7 +42,7 @@ std::int64_t count_attribute(const h5::Node& file, std::string_view name, std::i
 
 } // namespace
 
-void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
+void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const CacheSources& sources,
                        const Provenance& provenance) {
   const auto rows = static_cast<hsize_t>(table.rows.size());
   const auto repeats = static_cast<hsize_t>(table.settings.repeats);
@@ -78,14 +78,7 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
     file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
     file.set_attribute("images", static_cast<std::int64_t>(table.images));
     file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
-    file.set_attribute("vision_source", sources.vision_source);
-    file.set_attribute("vision_label", sources.vision_label);
-    file.set_attribute("vision_detail", sources.vision_detail);
-    file.set_attribute("language_model", sources.language_model);
-    file.set_attribute("language_trained_on", sources.language_trained_on);
-    file.set_attribute("tempering_file", sources.tempering_file);
-    file.set_attribute("tempering_inputs_key", sources.tempering_inputs_key);
-    file.set_attribute("tempering_note", sources.tempering_note);
+    write_cache_sources(file, sources);
     file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
     file.set_attribute("language_map_differs", table.language_map_differs);
     const auto& prior = table.settings.fusion.prior;
@@ -105,20 +98,12 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
 
 namespace {
 
-FusionTableSources read_sources(const h5::Node& file) {
-  FusionTableSources sources;
-  sources.vision_source = file.string_attribute("vision_source");
-  sources.vision_label = file.string_attribute("vision_label");
-  sources.vision_detail = file.string_attribute("vision_detail");
-  sources.language_model = file.string_attribute("language_model");
-  sources.language_trained_on = file.string_attribute("language_trained_on");
-  sources.tempering_file = file.string_attribute("tempering_file");
-  sources.tempering_inputs_key = file.string_attribute("tempering_inputs_key");
-  sources.tempering_note = file.string_attribute("tempering_note");
-  if (sources.vision_source != "surrogate" && sources.vision_source != "import") {
-    file.fail("vision_source", fmt::format("is '{}', expected 'surrogate' or 'import'", sources.vision_source));
+// The caches of a table: both were read, so there is a vision source.
+CacheSources read_sources(const h5::Node& file) {
+  CacheSources sources = read_cache_sources(file);
+  if (!sources.has_vision()) {
+    file.fail("vision_source", "is 'none': a fusion table is measured from a vision cache");
   }
-
   return sources;
 }
 

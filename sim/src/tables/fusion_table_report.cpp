@@ -16,14 +16,14 @@
 namespace hazsim {
 namespace {
 
-bool is_surrogate(const FusionTableSources& sources) { return sources.vision_source == "surrogate"; }
+bool is_surrogate(const CacheSources& sources) { return sources.vision_source == "surrogate"; }
 
 std::string prior_text(const DangerPmf& prior) {
   const bool uniform = std::all_of(prior.begin(), prior.end(), [&](double p) { return std::abs(p - 0.2) < 1e-12; });
   return uniform ? "uniform" : fmt::format("{:.4g}", fmt::join(prior, ", "));
 }
 
-std::string tempering_caption(const FusionTable& table, const FusionTableSources& sources) {
+std::string tempering_caption(const FusionTable& table, const CacheSources& sources) {
   if (table.settings.tempered_alpha.empty()) {
     return sources.tempering_note.empty() ? "" : fmt::format("tempered: no VLt rows — {}\n", sources.tempering_note);
   }
@@ -32,7 +32,7 @@ std::string tempering_caption(const FusionTable& table, const FusionTableSources
                      sources.tempering_file);
 }
 
-std::string caption(const FusionTable& table, const FusionTableSources& sources) {
+std::string caption(const FusionTable& table, const CacheSources& sources) {
   return fmt::format(
       "Table III (measured): danger of the {} test images; mean ± sd over R = {} draws of words (seed {})\n"
       "vision:   {}{}\n          {}\n"
@@ -54,7 +54,7 @@ std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
 
 } // namespace
 
-std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources) {
+std::string fusion_table_text(const FusionTable& table, const CacheSources& sources) {
   std::string text = caption(table, sources) + "\n";
   text += fmt::format("{:<10} {:^41}   {:^22}   {}\n", "", fmt::format("measured, mean ± sd over {} draws", table.settings.repeats),
                       "paper (Table III)", "images with");
@@ -75,7 +75,7 @@ std::string fusion_table_text(const FusionTable& table, const FusionTableSources
   return text;
 }
 
-std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources) {
+std::string fusion_table_csv(const FusionTable& table, const CacheSources& sources) {
   // The seven columns, then where the vision estimates came from: every row is derived
   // from them, and a surrogate must be named wherever its outputs appear.
   std::string csv = "modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n";
@@ -87,7 +87,7 @@ std::string fusion_table_csv(const FusionTable& table, const FusionTableSources&
   return csv;
 }
 
-std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources) {
+std::string fusion_table_markdown(const FusionTable& table, const CacheSources& sources) {
   std::string md = fmt::format("# Table III (measured){}\n\n", is_surrogate(sources) ? " — vision from a SURROGATE CNN" : "");
   md += "```\n" + caption(table, sources) + "```\n\n";
   md += "| modality | top-1 % | RMSE | off-by-1 % | paper top-1 | paper RMSE | paper off-by-1 | images with < m words |\n"

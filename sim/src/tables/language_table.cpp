@@ -107,54 +107,38 @@ std::string language_table_inputs_key(const std::string& dataset_sha256, const s
 
 namespace {
 
-// The table in `file` when it holds one made from the inputs with this key; an unreadable file
-// counts as stale (it is measured again and replaced).
-std::optional<LanguageTable> current_table(const std::filesystem::path& file, const std::string& key) {
-  std::error_code error;
-  if (!std::filesystem::exists(file, error)) {
-    return std::nullopt;
-  }
-  try {
-    LanguageTable table = load_language_table(file);
-    return table.provenance.inputs_key == key ? std::optional<LanguageTable>(std::move(table)) : std::nullopt;
-  } catch (const InputError&) {
-    return std::nullopt;
-  }
-}
-
 } // namespace
 
-LanguageTableBuild measure_or_reuse_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
-                                                   std::span<const std::string> models,
-                                                   const ClassifierSettings& settings,
-                                                   const std::filesystem::path& directory, bool force) {
+LanguageTableFiles language_table_files(const std::filesystem::path& directory) {
+  return {directory / "language_table.h5", directory / "language_table.csv", directory / "language_table.md"};
+}
+
+Derived<LanguageTable> reuse_or_build_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                     std::span<const std::string> models,
+                                                     const ClassifierSettings& settings,
+                                                     const std::filesystem::path& directory, bool force) {
   const std::string embeddings_sha256 = embedding_source_sha256(store_file);
   const std::string inputs = language_table_inputs(dataset.source_sha256(), embeddings_sha256, models, settings);
   const std::string key = sha256_bytes(inputs);
-  LanguageTableBuild build;
-  build.file = directory / "language_table.h5";
-  build.csv = directory / "language_table.csv";
-  build.markdown = directory / "language_table.md";
-  std::optional<LanguageTable> found = force ? std::nullopt : current_table(build.file, key);
-  if (found) {
-    build.table = std::move(*found);
-  } else {
-    const auto start = std::chrono::steady_clock::now();
-    const EmbeddingStore store = EmbeddingStore::load(store_file);
-    const KeywordFeatures features = keyword_features(dataset, store);
-    const LanguageTuples tuples = language_tuples(dataset, features);
-    build.table.rows = measure_language_table(dataset, features, tuples, models, settings);
-    build.table.counts = tuples.counts;
-    build.table.provenance =
-        Provenance{dataset.source_sha256(), embeddings_sha256, std::string(build_info().git_revision), key};
-    build.table.inputs = inputs;
-    build.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    save_language_table(build.file, build.table);
-    build.rebuilt = true;
-  }
-  write_file_atomically(build.csv, language_table_csv(build.table.rows));
-  write_file_atomically(build.markdown, language_table_markdown(build.table.rows));
-  return build;
+  const LanguageTableFiles files = language_table_files(directory);
+  Derived<LanguageTable> built = reuse_or_build(
+      files.file, {kLanguageTableFiletype, kLanguageTableVersion}, key, force, load_language_table,
+      [&] {
+        const EmbeddingStore store = EmbeddingStore::load(store_file);
+        const KeywordFeatures features = keyword_features(dataset, store);
+        const LanguageTuples tuples = language_tuples(dataset, features);
+        LanguageTable table;
+        table.rows = measure_language_table(dataset, features, tuples, models, settings);
+        table.counts = tuples.counts;
+        table.provenance =
+            Provenance{dataset.source_sha256(), embeddings_sha256, std::string(build_info().git_revision), key};
+        table.inputs = inputs;
+        return table;
+      },
+      [](const LanguageTable& table, const std::filesystem::path& file) { save_language_table(file, table); });
+  write_file_atomically(files.csv, language_table_csv(built.content.rows));
+  write_file_atomically(files.markdown, language_table_markdown(built.content.rows));
+  return built;
 }
 
 std::string language_table_csv(std::span<const LanguageTableRow> rows) {

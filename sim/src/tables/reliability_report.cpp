@@ -12,7 +12,7 @@
 namespace hazsim {
 namespace {
 
-bool is_surrogate(const ReliabilitySources& sources) { return sources.vision_source == "surrogate"; }
+bool is_surrogate(const CacheSources& sources) { return sources.vision_source == "surrogate"; }
 
 std::string tau_name(int tau) { return tau == 0 ? "all" : std::to_string(tau); }
 
@@ -30,14 +30,14 @@ std::vector<std::vector<const ReliabilityRow*>> by_modality(const ReliabilityTab
 
 } // namespace
 
-std::string reliability_text(const ReliabilityTable& table, const ReliabilitySources& sources) {
+std::string reliability_text(const ReliabilityTable& table, const CacheSources& sources) {
   const ReliabilitySettings& settings = table.settings;
   std::string text = fmt::format(
       "Reliability of the estimated survival ŝ = Σ_(d≤τ) b(d) on the {} test images × {} draws (seed {})\n"
       "vision:   {}{}\nlanguage: {}\nfusion:   prior {}, likelihood floor {:g}; outcome o ~ Bernoulli(P_true(D ≤ τ)) "
       "as a mission draws it\n",
       table.images, settings.draws, settings.seed, sources.vision_label,
-      is_surrogate(sources) ? " — a SURROGATE, not a real CNN" : "", sources.language_model, sources.prior_name,
+      is_surrogate(sources) ? " — a SURROGATE, not a real CNN" : "", sources.language_model, settings.prior_name,
       settings.fusion.likelihood_floor);
   if (!sources.tempering_file.empty()) {
     text += fmt::format("tempered: VLt-k raises the words' likelihood to α_k from {}\n", sources.tempering_file);
@@ -94,7 +94,7 @@ std::string reliability_text(const ReliabilityTable& table, const ReliabilitySou
   return text;
 }
 
-std::string reliability_csv(const ReliabilityTable& table, const ReliabilitySources& sources) {
+std::string reliability_csv(const ReliabilityTable& table, const CacheSources& sources) {
   std::string csv = "modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source\n";
   for (const ReliabilityRow& row : table.rows) {
     const CalibrationSummary& c = row.calibration;
@@ -118,7 +118,7 @@ Provenance reliability_provenance(const std::string& dataset_sha256, const std::
 }
 
 void save_reliability(const std::filesystem::path& path, const ReliabilityTable& table,
-                      const ReliabilitySources& sources, const Provenance& provenance) {
+                      const CacheSources& sources, const Provenance& provenance) {
   const auto rows = static_cast<hsize_t>(table.rows.size());
   const auto bins = static_cast<hsize_t>(table.settings.bins);
   std::vector<std::string> modality;
@@ -157,13 +157,8 @@ void save_reliability(const std::filesystem::path& path, const ReliabilityTable&
     file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
     file.set_attribute("bins", static_cast<std::int64_t>(table.settings.bins));
     file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
-    file.set_attribute("prior_name", sources.prior_name);
-    file.set_attribute("vision_source", sources.vision_source);
-    file.set_attribute("vision_label", sources.vision_label);
-    file.set_attribute("vision_detail", sources.vision_detail);
-    file.set_attribute("language_model", sources.language_model);
-    file.set_attribute("tempering_file", sources.tempering_file);
-    file.set_attribute("tempering_inputs_key", sources.tempering_inputs_key);
+    file.set_attribute("prior_name", table.settings.prior_name);
+    write_cache_sources(file, sources);
     const DangerPmf& prior = table.settings.fusion.prior;
     file.write("prior", std::vector<double>(prior.begin(), prior.end()));
     file.write_strings("modality", modality);

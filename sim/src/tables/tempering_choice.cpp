@@ -28,7 +28,13 @@ TemperingChoice choose_tempering(const std::string& explicit_file, const VisionC
                               file.string());
     return choice;
   }
-  FusionTempering tempering = FusionTempering::load(file);
+  FusionTempering tempering;
+  try {
+    tempering = FusionTempering::load(file);
+  } catch (const InputError& unreadable) { // written by another hazsim, or cut short: stale, not fatal
+    choice.note = fmt::format("{} cannot be used ({}): run `hazsim perceive tempering`", file.string(), unreadable.what());
+    return choice;
+  }
   if (const std::string reason = tempering.mismatch(vision.provenance.inputs_key, language.provenance.inputs_key, likelihood_floor); !reason.empty()) {
     choice.note = fmt::format("{} is stale ({}): run `hazsim perceive tempering`", file.string(), reason);
     return choice;
@@ -36,6 +42,16 @@ TemperingChoice choose_tempering(const std::string& explicit_file, const VisionC
   choice.tempering = std::move(tempering);
   choice.file = file.string();
   return choice;
+}
+
+void describe_tempering_choice(CacheSources& sources, const TemperingChoice& choice) {
+  if (choice.tempering) {
+    describe_tempering(sources, *choice.tempering, choice.file);
+  } else {
+    sources.tempering_file.clear();
+    sources.tempering_inputs_key.clear();
+    sources.tempering_note = choice.note;
+  }
 }
 
 } // namespace hazsim

@@ -95,18 +95,6 @@ void fill_from_import(const Dataset& dataset, const VisionRequest& request, cons
                                 .dump();
 }
 
-bool up_to_date(const fs::path& output, const Dataset& dataset, const std::string& key, VisionCache& cache) {
-  if (!fs::exists(output)) {
-    return false;
-  }
-  try {
-    cache = VisionCache::load(output, dataset.images().size());
-  } catch (const InputError&) {
-    return false; // unreadable or of an older layout: rebuild it
-  }
-  return cache.provenance.inputs_key == key && cache.provenance.dataset_sha256 == dataset.source_sha256();
-}
-
 } // namespace
 
 std::string_view calibration_name(SurrogateCalibration calibration) {
@@ -169,31 +157,31 @@ StoredLikelihood vision_likelihood(const Dataset& dataset, std::span<const std::
       std::string(kTruth));
 }
 
-VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& request, const fs::path& output,
-                               bool force) {
+Derived<VisionCache> reuse_or_build_vision_cache(const Dataset& dataset, const VisionRequest& request,
+                                                 const fs::path& output, bool force) {
   std::string import_text, import_sha256;
   if (request.source == VisionSourceKind::import) {
     import_text = read_file(request.import_file);
     import_sha256 = sha256_bytes(import_text);
   } else if (!request.like_row) {
-    throw std::logic_error("build_vision_cache: a surrogate request needs the Table I row it imitates");
+    throw std::logic_error("reuse_or_build_vision_cache: a surrogate request needs the Table I row it imitates");
   }
   const std::string key = inputs_key(dataset, request, import_sha256);
-  VisionBuild build;
-  if (!force && up_to_date(output, dataset, key, build.cache)) {
-    return build;
-  }
-  build.cache = VisionCache{};
-  if (request.source == VisionSourceKind::surrogate) {
-    fill_from_surrogate(dataset, request, build.cache);
-  } else {
-    fill_from_import(dataset, request, import_text, import_sha256, build.cache);
-  }
-  build.cache.likelihood = vision_likelihood(dataset, build.cache.prediction, request.folds);
-  build.cache.provenance = provenance_for(dataset, key);
-  build.cache.save(output);
-  build.rebuilt = true;
-  return build;
+  return reuse_or_build(
+      output, {VisionCache::kFiletype, VisionCache::kVersion}, key, force,
+      [&](const fs::path& file) { return VisionCache::load(file, dataset.images().size()); },
+      [&] {
+        VisionCache cache;
+        if (request.source == VisionSourceKind::surrogate) {
+          fill_from_surrogate(dataset, request, cache);
+        } else {
+          fill_from_import(dataset, request, import_text, import_sha256, cache);
+        }
+        cache.likelihood = vision_likelihood(dataset, cache.prediction, request.folds);
+        cache.provenance = provenance_for(dataset, key);
+        return cache;
+      },
+      [](const VisionCache& cache, const fs::path& file) { cache.save(file); });
 }
 
 DangerMetrics vision_metrics(const Dataset& dataset, const VisionCache& cache, std::span<const std::size_t> images) {
@@ -239,6 +227,14 @@ std::string vision_source_label(const VisionCache& cache) {
     }
   }
   return like.empty() ? "surrogate CNN" : "surrogate CNN like " + like;
+}
+
+void describe_vision_cache(CacheSources& sources, const VisionCache& cache, const std::filesystem::path& file) {
+  sources.vision_cache = file.string();
+  sources.vision_source = cache.source;
+  sources.vision_label = vision_source_label(cache);
+  sources.vision_detail = cache.source_detail;
+  sources.vision_inputs_key = cache.provenance.inputs_key;
 }
 
 } // namespace hazsim

@@ -20,6 +20,7 @@
 #include "hazsim/core/danger.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/io/provenance.hpp"
+#include "hazsim/perception/cache_sources.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -52,30 +53,20 @@ struct TemperedWords {
   std::size_t samples = 0;      //!< images × draws scored
 };
 
-//! What the fit read: the two caches (their files, sources and inputs keys).
-struct TemperingSources {
-  std::string vision_cache;        //!< the file
-  std::string vision_source;       //!< "surrogate" or "import"
-  std::string vision_label;        //!< e.g. "surrogate CNN like VGG-13"
-  std::string vision_detail;
-  std::string vision_inputs_key;
-  std::string language_cache;
-  std::string language_model;
-  std::string language_trained_on;
-  std::string language_truth;      //!< what l_L's columns condition on ("mode" or "rating")
-  std::string language_inputs_key;
-};
-
 //! The fitted exponents α_1 … α_K with how and from what they were fitted.
 struct FusionTempering {
   static constexpr std::string_view kFiletype = "hazsim-fusion-tempering";
-  static constexpr std::int64_t kVersion = 1;
+  //! Version 2: the caches read as CacheSources (perception/cache_sources.hpp), and the images
+  //! left out of the fit.
+  static constexpr std::int64_t kVersion = 2;
 
   std::vector<TemperedWords> rows; //!< k = 1 … K, in order
   TemperingSettings settings;
   int folds = 0;                   //!< K-fold over the train+val scenes (the language cache's folds)
   std::size_t fit_images = 0;      //!< train+val images with y_V and at least one usable word
-  TemperingSources sources;
+  std::size_t images_without_vision = 0; //!< train+val images left out: no y_V
+  std::size_t images_without_words = 0;  //!< train+val images left out: no usable word
+  CacheSources sources;            //!< the two caches it was fitted on (no tempering part)
   Provenance provenance;
 
   //! K: the largest number of words an exponent was fitted for.
@@ -98,6 +89,9 @@ struct FusionTempering {
   //! losses); InputError naming the file otherwise.
   static FusionTempering load(const std::filesystem::path& path);
 };
+
+//! Fills the tempering part of `sources`: these exponents, read from `file`.
+void describe_tempering(CacheSources& sources, const FusionTempering& tempering, const std::filesystem::path& file);
 
 //! Fuses y_V (when not 0) and `words` into `posterior` as missions and tables do, the words raised
 //! to `alpha`: l_V(y_V | d) · Πₖ l_L(y_Lᵏ | d)^α. α = 1 is plain fusion, bit for bit.

@@ -8,6 +8,7 @@
 
 #include "hazsim/language/classifier.hpp"
 #include "hazsim/core/danger.hpp"
+#include "hazsim/perception/cache_sources.hpp"
 #include "hazsim/perception/likelihood_io.hpp"
 #include "hazsim/io/provenance.hpp"
 
@@ -66,5 +67,8 @@ struct LanguageCache {
   //! Reads and checks a cache; `keyword_count` is the dataset's number of tuples (checked).
   static LanguageCache load(const std::filesystem::path& path, std::size_t keyword_count);
 };
+
+//! Fills the language half of `sources`: the cache read from `file`.
+void describe_language_cache(CacheSources& sources, const LanguageCache& cache, const std::filesystem::path& file);
 
 } // namespace hazsim

@@ -5,6 +5,7 @@
 //! probabilities for every keyword tuple of the dataset. The cache records the key of everything
 //! that determines it, so it is rebuilt exactly when an input or a parameter changes.
 
+#include "hazsim/io/derived_file.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/language/language_likelihood.hpp"
@@ -53,10 +54,6 @@ LanguageCache build_language_cache(const Dataset& dataset, const EmbeddingStore&
                                    const LanguagePerceptionSettings& settings, const std::string& git_revision,
                                    LanguageBuildTimes* times = nullptr);
 
-//! The inputs key recorded in the language cache at `path`, or nothing when there is no readable
-//! cache of this layout there.
-std::optional<std::string> recorded_language_inputs_key(const std::filesystem::path& path);
-
 //! The SHA-256 of the word vectors' source recorded in the embedding store at `store_file`;
 //! InputError when it is not a readable store (run `make setup` or `hazsim data embeddings`).
 std::string embedding_source_sha256(const std::filesystem::path& store_file);
@@ -64,18 +61,13 @@ std::string embedding_source_sha256(const std::filesystem::path& store_file);
 //! The tuple counts per split that a cache recorded when it was built (its build settings).
 std::array<LanguageSplitCounts, kSplitCount> recorded_split_counts(const LanguageCache& cache);
 
-//! A language cache built, or found up to date.
-struct LanguageBuild {
-  LanguageCache cache;
-  bool rebuilt = false;     //!< false when the cache at the output was up to date
-  LanguageBuildTimes times; //!< of the build (zeros when reused)
-};
-
-//! The cache for these inputs and settings at `output`: reused when the file there records the
-//! same inputs key (and `force` is false), else built from the store and saved atomically.
-LanguageBuild build_or_reuse_language_cache(const Dataset& dataset, const std::filesystem::path& store_file,
-                                            const LanguagePerceptionSettings& settings,
-                                            const std::filesystem::path& output, bool force);
+//! The cache for these inputs and settings at `output` (io/derived_file.hpp): reused when the
+//! file there records the same inputs key (and `force` is false), else built from the store (and
+//! the build's times put in `times` when given) and saved atomically.
+Derived<LanguageCache> reuse_or_build_language_cache(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                     const LanguagePerceptionSettings& settings,
+                                                     const std::filesystem::path& output, bool force,
+                                                     LanguageBuildTimes* times = nullptr);
 
 //! The cache at `cache_file` with its fitted model, checked to be made from this dataset and the
 //! store's word vectors (what asking the model about new words needs); UsageError when there is

@@ -1,6 +1,6 @@
 #pragma once
 //! \file results_file.hpp
-//! `results.h5` (`hazsim-results`, version 1; layout in docs/data-formats.md): the resolved
+//! `results.h5` (`hazsim-results`, version 2; layout in docs/data-formats.md): the resolved
 //! scenario and the inputs' provenance as root attributes, the map, every run's record per cell
 //! in datasets that grow along the run axis (unless the scenario's records mode is "none") with
 //! the planners' per-run metrics beside them (metric_columns_io.hpp, which also reads one cell's
@@ -30,7 +30,9 @@
 namespace hazsim {
 
 inline constexpr std::string_view kResultsFiletype = "hazsim-results";
-inline constexpr std::int64_t kResultsVersion = 1;
+//! Version 2: the caches read as CacheSources (perception/cache_sources.hpp: `vision_detail` for
+//! version 1's `vision_source_detail`, a cache not read has an empty name instead of "none").
+inline constexpr std::int64_t kResultsVersion = 2;
 
 class ResultsWriter final : public SweepSink {
 public:

@@ -25,4 +25,7 @@ struct FusionCaches {
 //! or one made from another dataset.
 FusionCaches load_fusion_caches(const Dataset& dataset, const std::string& vision_file, const std::string& language_file);
 
+//! The two caches as a file records them (perception/cache_sources.hpp; no tempering part).
+CacheSources sources_of(const FusionCaches& caches);
+
 } // namespace hazsim

@@ -1,6 +1,6 @@
 #pragma once
 //! \file fusion_table_file.hpp
-//! The measured Table III as a versioned HDF5 file (`hazsim-fusion-table`, version 1, layout in
+//! The measured Table III as a versioned HDF5 file (`hazsim-fusion-table`, version 2, layout in
 //! docs/data-formats.md), which the plots in analysis/ read and from which a later
 //! `hazsim perceive fusion --table` with the same inputs key prints the table again. The one writer
 //! and reader of that file: what it writes, it reads back bit for bit.
@@ -17,17 +17,18 @@ namespace hazsim {
 
 //! Filetype and version of that file.
 inline constexpr std::string_view kFusionTableFiletype = "hazsim-fusion-table";
-inline constexpr std::int64_t kFusionTableVersion = 1;
+//! Version 2: the caches read as CacheSources (perception/cache_sources.hpp).
+inline constexpr std::int64_t kFusionTableVersion = 2;
 
 //! What the file holds.
 struct StoredFusionTable {
   FusionTable table;
-  FusionTableSources sources;
+  CacheSources sources;
   Provenance provenance; //!< inputs_key is fusion_table_provenance(…) of the request that made it
 };
 
 //! Writes the `hazsim-fusion-table` file atomically.
-void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const FusionTableSources& sources,
+void save_fusion_table(const std::filesystem::path& path, const FusionTable& table, const CacheSources& sources,
                        const Provenance& provenance);
 
 //! Reads a file written by save_fusion_table and checks its layout: filetype and version, the

@@ -9,32 +9,22 @@
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
+#include "hazsim/perception/cache_sources.hpp"
+
 #include <filesystem>
 #include <string>
 
 namespace hazsim {
 
-//! What the table's estimates came from.
-struct FusionTableSources {
-  std::string vision_source;  //!< "surrogate" or "import" (VisionCache::source)
-  std::string vision_label;   //!< e.g. "surrogate CNN like VGG-13"
-  std::string vision_detail;  //!< VisionCache::source_detail
-  std::string language_model; //!< LanguageCache::model
-  std::string language_trained_on;
-  std::string tempering_file;       //!< the exponents of the VLt rows ("" without them)
-  std::string tempering_inputs_key; //!< that file's inputs key ("" without it)
-  std::string tempering_note;       //!< why there are no VLt rows, when there are none
-};
-
 //! The aligned table with the paper's Table III beside it.
-std::string fusion_table_text(const FusionTable& table, const FusionTableSources& sources);
+std::string fusion_table_text(const FusionTable& table, const CacheSources& sources);
 
 //! `modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source`, one line per row; top-1 and
 //! off-by-1 in percent, RMSE in levels.
-std::string fusion_table_csv(const FusionTable& table, const FusionTableSources& sources);
+std::string fusion_table_csv(const FusionTable& table, const CacheSources& sources);
 
 //! A Markdown copy of the text table.
-std::string fusion_table_markdown(const FusionTable& table, const FusionTableSources& sources);
+std::string fusion_table_markdown(const FusionTable& table, const CacheSources& sources);
 
 //! The provenance of a table measured from these caches with these settings: its inputs key
 //! changes exactly when the table would (caches' keys, repeats, seed, words, prior, floor, and

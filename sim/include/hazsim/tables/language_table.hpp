@@ -6,6 +6,7 @@
 //! (language_table_file.hpp) with the key of its inputs and measured again only when that key
 //! changes: measure_or_reuse_language_table makes that decision.
 
+#include "hazsim/io/derived_file.hpp"
 #include "hazsim/io/provenance.hpp"
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/perception/metrics.hpp"
@@ -62,22 +63,20 @@ std::string language_table_inputs(const std::string& dataset_sha256, const std::
 std::string language_table_inputs_key(const std::string& dataset_sha256, const std::string& embeddings_sha256,
                                       std::span<const std::string> models, const ClassifierSettings& settings);
 
-//! Table II measured, or found up to date.
-struct LanguageTableBuild {
-  LanguageTable table;
-  bool rebuilt = false;   //!< false when the file in the directory recorded the same inputs key
-  double seconds = 0;     //!< wall time of the measurement (0 when reused)
-  std::filesystem::path file, csv, markdown; //!< language_table.h5, .csv and .md in the directory
+//! language_table.h5, .csv and .md in `directory`.
+struct LanguageTableFiles {
+  std::filesystem::path file, csv, markdown;
 };
+LanguageTableFiles language_table_files(const std::filesystem::path& directory);
 
-//! Table II for these inputs in `directory`: reused when `language_table.h5` there records the same
-//! inputs key (and `force` is false), else measured from the store (loaded only then) and saved
-//! atomically. Either way `language_table.csv` and `.md` are (re)written from it. A file that
-//! cannot be read is measured again, as any stale cache is.
-LanguageTableBuild measure_or_reuse_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
-                                                   std::span<const std::string> models,
-                                                   const ClassifierSettings& settings,
-                                                   const std::filesystem::path& directory, bool force);
+//! Table II for these inputs in `directory` (io/derived_file.hpp): reused when `language_table.h5`
+//! there records the same inputs key (and `force` is false), else measured from the store (loaded
+//! only then) and saved atomically. Either way `language_table.csv` and `.md` are (re)written from
+//! it. A file that cannot be read is measured again, as any stale one is.
+Derived<LanguageTable> reuse_or_build_language_table(const Dataset& dataset, const std::filesystem::path& store_file,
+                                                     std::span<const std::string> models,
+                                                     const ClassifierSettings& settings,
+                                                     const std::filesystem::path& directory, bool force);
 
 //! `model,top1,rmse,off_by_1` with top-1 and off-by-1 in percent.
 std::string language_table_csv(std::span<const LanguageTableRow> rows);

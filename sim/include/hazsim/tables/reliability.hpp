@@ -56,6 +56,7 @@ struct ReliabilitySettings {
   std::uint64_t seed = 1;
   int bins = 10;                           //!< of the ECE and the diagram
   FusionSettings fusion;                   //!< prior and likelihood floor
+  std::string prior_name = "uniform";      //!< PriorSpec::name() of fusion.prior, for the record
   //! α_1 … α_K of tempered fusion: VLt-k rows for the k ≤ K. Empty: no VLt rows.
   std::vector<double> tempered_alpha;
 };

@@ -9,6 +9,8 @@
 #include "hazsim/tables/reliability.hpp"
 #include "hazsim/io/provenance.hpp"
 
+#include "hazsim/perception/cache_sources.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -16,24 +18,13 @@
 
 namespace hazsim {
 
-//! What the measurement's estimates came from.
-struct ReliabilitySources {
-  std::string vision_source;  //!< "surrogate" or "import"
-  std::string vision_label;   //!< e.g. "surrogate CNN like VGG-13"
-  std::string vision_detail;
-  std::string language_model;
-  std::string prior_name;     //!< PriorSpec::name()
-  std::string tempering_file;       //!< "" without VLt rows
-  std::string tempering_inputs_key; //!< "" without VLt rows
-  std::string tempering_note;       //!< why there are no VLt rows, when there are none
-};
 
 //! The aligned table: per modality, Brier and ECE per τ and pooled, mean ŝ against mean o.
-std::string reliability_text(const ReliabilityTable& table, const ReliabilitySources& sources);
+std::string reliability_text(const ReliabilityTable& table, const CacheSources& sources);
 
 //! Header `modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source`;
 //! `tau` is `all` on the pooled rows.
-std::string reliability_csv(const ReliabilityTable& table, const ReliabilitySources& sources);
+std::string reliability_csv(const ReliabilityTable& table, const CacheSources& sources);
 
 //! Its provenance: the inputs key changes exactly when the numbers would (caches' keys, settings,
 //! the exponents).
@@ -43,10 +34,11 @@ Provenance reliability_provenance(const std::string& dataset_sha256, const std::
 
 //! Writes the `hazsim-reliability` file atomically.
 void save_reliability(const std::filesystem::path& path, const ReliabilityTable& table,
-                      const ReliabilitySources& sources, const Provenance& provenance);
+                      const CacheSources& sources, const Provenance& provenance);
 
 //! Filetype and version of that file.
 inline constexpr std::string_view kReliabilityFiletype = "hazsim-reliability";
-inline constexpr std::int64_t kReliabilityVersion = 1;
+//! Version 2: the caches read as CacheSources (perception/cache_sources.hpp).
+inline constexpr std::int64_t kReliabilityVersion = 2;
 
 } // namespace hazsim

@@ -24,6 +24,9 @@ struct TemperingChoice {
 //! on other caches or another floor (FusionTempering::mismatch); else the default file
 //! (paths::default_fusion_tempering) when it exists and matches; else nothing, with a note that
 //! says why (no file; a stale file).
+//! Fills the tempering part of `sources`: the file chosen, or the note that says why none was.
+void describe_tempering_choice(CacheSources& sources, const TemperingChoice& choice);
+
 TemperingChoice choose_tempering(const std::string& explicit_file, const VisionCache& vision,
                                  const LanguageCache& language, double likelihood_floor);
 

@@ -7,6 +7,8 @@
 //! A cache is rebuilt only when its inputs key (dataset, source, parameters) changes.
 
 #include "hazsim/data/dataset.hpp"
+#include "hazsim/io/derived_file.hpp"
+#include "hazsim/perception/cache_sources.hpp"
 #include "hazsim/perception/metrics.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 #include "hazsim/vision/vision_surrogate.hpp"
@@ -48,17 +50,12 @@ struct VisionRequest {
   int folds = 9;                      //!< K of the K-fold likelihood
 };
 
-//! A built (or reused) cache.
-struct VisionBuild {
-  VisionCache cache;
-  bool rebuilt = false; //!< false when the cache on disk was up to date
-};
-
-//! Builds the cache for `request` and writes it to `output` atomically, unless a cache with the
-//! same inputs key is already there (and `force` is false). Throws UsageError for folds that
-//! cannot be made, InputError for a bad import file; a surrogate request needs its `like_row`.
-VisionBuild build_vision_cache(const Dataset& dataset, const VisionRequest& request,
-                               const std::filesystem::path& output, bool force);
+//! The cache for `request` at `output` (io/derived_file.hpp): reused when the file there records
+//! the same inputs key (and `force` is false), else built and written atomically. Throws
+//! UsageError for folds that cannot be made, InputError for a bad import file; a surrogate request
+//! needs its `like_row`.
+Derived<VisionCache> reuse_or_build_vision_cache(const Dataset& dataset, const VisionRequest& request,
+                                                 const std::filesystem::path& output, bool force);
 
 //! The votes, ground truths and dataset indices of the images a surrogate is calibrated on.
 struct CalibrationImages {
@@ -89,5 +86,8 @@ void require_vision_predictions(const Dataset& dataset, const VisionCache& cache
 
 //! "surrogate CNN like VGG-13" or "imported CNN outputs": how tables and plots name the source.
 std::string vision_source_label(const VisionCache& cache);
+
+//! Fills the vision half of `sources`: the cache read from `file`.
+void describe_vision_cache(CacheSources& sources, const VisionCache& cache, const std::filesystem::path& file);
 
 } // namespace hazsim
