@@ -49,7 +49,7 @@ TEST(CliData, ScenesListsTheTestScenesWithTheirDanger) {
   const ProcessResult text = run_hazsim({"data", "scenes", "--dataset", dataset});
   ASSERT_EQ(text.exit_status, 0) << text.standard_error;
   EXPECT_THAT(text.standard_output, StartsWith("test scenes of dataset " + dataset + ": 8 scenes, 101 images\n"));
-  EXPECT_THAT(text.standard_output, HasSubstr("mean level  mode   D=1   D=2   D=3   D=4   D=5\n"));
+  EXPECT_THAT(text.standard_output, HasSubstr("mean level  mode  D=1  D=2  D=3  D=4  D=5\n"));
   const ProcessResult csv = run_hazsim({"data", "scenes", "--dataset", dataset, "--csv"});
   ASSERT_EQ(csv.exit_status, 0) << csv.standard_error;
   EXPECT_THAT(csv.standard_output, StartsWith("scene,images,mean_level,mode,level_1,level_2,level_3,level_4,level_5\n"));

@@ -71,7 +71,7 @@ TEST(CliPerceiveLanguage, TableWritesCsvAndMarkdown) {
   EXPECT_THAT(table.standard_output, HasSubstr("SVM-rbf"));
   const auto directory = world.files.directory / "results" / "perception";
   const std::string csv = read_file(directory / "language_table.csv");
-  EXPECT_THAT(csv, StartsWith("model,top1,rmse,off_by_1\n1-NN,"));
+  EXPECT_THAT(csv, StartsWith("model,top1,rmse,off_by_1,paper_top1,paper_rmse,paper_off_by_1,solver\n1-NN,"));
   EXPECT_EQ(line_count(csv), 9);
   EXPECT_THAT(read_file(directory / "language_table.md"), HasSubstr("| SVM-linear |"));
   EXPECT_TRUE(std::filesystem::exists(directory / "language_table.h5"));

@@ -59,7 +59,7 @@ TEST(CliPerceiveTempering, FitsOncePrintsTheTableAndRefitsWhenASettingChanges) {
   EXPECT_THAT(fitted.standard_output, HasSubstr(world.language));
   EXPECT_THAT(fitted.standard_output, HasSubstr("3-fold over the train+val scenes"));
   EXPECT_THAT(fitted.standard_output, HasSubstr("log-loss at α_k"));
-  EXPECT_THAT(fitted.standard_output, ::testing::ContainsRegex("\n +4 +[0-9.]+ +72 "));
+  EXPECT_THAT(fitted.standard_output, ::testing::ContainsRegex("\n4 +[0-9.]+ +72 "));
   EXPECT_TRUE(fs::exists(file));
   const ProcessResult again = world.run({"perceive", "tempering", "--draws", "3", "--max-words", "4"});
   ASSERT_EQ(again.exit_status, 0);
@@ -117,7 +117,7 @@ TEST(CliPerceiveReliability, WritesTheCsvAndTheDiagramFile) {
   EXPECT_THAT(result.standard_output, HasSubstr("no α fitted for k = 5"));
   const std::string csv = read_file(world.perception() / "reliability.csv");
   EXPECT_TRUE(csv.starts_with("modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,"
-                              "vision_source\nno-sensor,0,1.000000,1,96,"));
+                              "vision_source\nno-sensor,0,1,1,96,"));
   // no-sensor, vision, L-1, VL-1, VL-3, VL-5, VLt-1, VLt-3: 4 τ and the pooled row each.
   EXPECT_EQ(testing::line_count(csv), 1 + 8 * 5);
   EXPECT_THAT(csv, HasSubstr("\nVLt-3,3,"));

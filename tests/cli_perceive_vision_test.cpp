@@ -116,7 +116,8 @@ TEST(CliPerceiveFusion, TableWritesTheThreeFilesAndNamesTheSurrogate) {
   EXPECT_THAT(result.standard_output, HasSubstr("VL-10"));
   const fs::path perception = dir / "results" / "perception";
   const std::string csv = read_file(perception / "fusion_table.csv");
-  EXPECT_TRUE(csv.starts_with("modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\nvision,"));
+  EXPECT_TRUE(csv.starts_with("modality,words,alpha,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,paper_top1,"
+                              "paper_rmse,paper_off1,images_short_of_words,vision_source\nvision,"));
   EXPECT_THAT(csv, HasSubstr(",surrogate\n"));
   EXPECT_EQ(testing::line_count(csv), 13);
   EXPECT_TRUE(fs::exists(perception / "fusion_table.md"));
@@ -168,9 +169,10 @@ TEST(CliPerceiveFusion, PerfectEstimatesOnASyntheticDatasetGiveAPerfectTable) {
   EXPECT_THAT(result.standard_output, ::testing::Not(HasSubstr("SURROGATE")));
   const std::string table = read_file(dir / "table" / "fusion_table.csv");
   EXPECT_EQ(testing::line_count(table), 1 + 2 + 8);
-  EXPECT_THAT(table, HasSubstr("\nvision,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
-  EXPECT_THAT(table, HasSubstr("\nlanguage,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
-  EXPECT_THAT(table, HasSubstr("\nVL-8,100.0000,0.0000,0.00000,0.00000,100.0000,0.0000,import\n"));
+  // modality, words, α, top-1 mean and sd, RMSE mean and sd, off-by-1 mean and sd: exactly perfect.
+  EXPECT_THAT(table, HasSubstr("\nvision,0,1,100,0,0,0,100,0,47.5,1.24,79.2,,import\n"));
+  EXPECT_THAT(table, HasSubstr("\nlanguage,1,1,100,0,0,0,100,0,37.6,1.63,68.5,0,import\n"));
+  EXPECT_THAT(table, HasSubstr("\nVL-8,8,1,100,0,0,0,100,0,,,,16,import\n"));
   // 6 words per image: VL-7 and VL-8 say all 6 for each of the 16 test images.
   EXPECT_THAT(result.standard_output, ::testing::ContainsRegex("VL-7 .* 16\n"));
 }

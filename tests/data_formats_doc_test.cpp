@@ -252,6 +252,8 @@ modalities = ["vision"]
             testing::kKilled);
   ASSERT_EQ(testing::block_files(killed).size(), 1u);
   expect_documented(document, testing::block_files(killed).front());
+  run_ok({"export", (out / "results.h5").string(), "--format", "h5", "--out", (inputs.dir / "export.h5").string()});
+  expect_documented(document, inputs.dir / "export.h5");
   // The inputs of the sweep, written as hazsim writes them.
   expect_documented(document, inputs.files.dataset);
   const fs::path map = inputs.dir / "diamond.h5";

@@ -269,8 +269,9 @@ TEST(FusionTableReport, CsvHasTheIssuesHeaderAndEveryFormNamesASurrogate) {
   const FusionTable table = compute_fusion_table(inputs, settings(10, 3));
   const CacheSources surrogate = testing::table_sources("surrogate", "surrogate CNN like VGG-13", "detail", "SVM-rbf", "train");
   const std::string csv = fusion_table_csv(table, surrogate);
-  EXPECT_TRUE(csv.starts_with("modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n"
-                              "vision,50.0000,0.0000,0.70711,0.00000,100.0000,0.0000,surrogate\nlanguage,"));
+  EXPECT_TRUE(csv.starts_with("modality,words,alpha,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,paper_top1,"
+                              "paper_rmse,paper_off1,images_short_of_words,vision_source\n"
+                              "vision,0,1,50,0,0.707106781186547")); // every digit of the RMSE
   EXPECT_EQ(testing::line_count(csv), 1 + 2 + 3);
   EXPECT_THAT(fusion_table_text(table, surrogate), HasSubstr("surrogate CNN like VGG-13 — a SURROGATE, not a real CNN"));
   EXPECT_THAT(fusion_table_markdown(table, surrogate), HasSubstr("vision from a SURROGATE CNN"));

@@ -292,9 +292,9 @@ TEST(LanguageTable, RowsCsvAndPaperNumbers) {
   // Test tuples are rated with their image's level 4 times in 5 (once a neighbour): top-1 = 80 %.
   EXPECT_NEAR(rows[7].metrics.top1, 0.8, 1e-12);
   const std::string csv = language_table_csv(rows);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "model,top1,rmse,off_by_1");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "model,top1,rmse,off_by_1,paper_top1,paper_rmse,paper_off_by_1,solver");
   EXPECT_EQ(testing::line_count(csv), 9);
-  EXPECT_THAT(csv, ::testing::HasSubstr("\nSVM-rbf,80.00,0.4472,100.00\n"));
+  EXPECT_THAT(csv, ::testing::HasSubstr(fmt::format("\nSVM-rbf,80,{},100,37.6,1.63,68.5,", rows[7].metrics.rmse)));
   EXPECT_THAT(language_table_markdown(rows), ::testing::HasSubstr("| SVM-rbf | 80.0 | 0.45 | 100.0 | 37.6 | 1.63 | 68.5 |"));
   EXPECT_EQ(paper_table_two().size(), 9u);
   EXPECT_EQ(paper_table_two()[4].name, "LR");

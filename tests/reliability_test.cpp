@@ -165,9 +165,9 @@ TEST(ReliabilityReport, CsvColumnsPooledRowsAndTheHdf5File) {
   surrogate.tempering_inputs_key = "key";
   const std::string csv = reliability_csv(table, surrogate);
   EXPECT_TRUE(csv.starts_with("modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source\n"
-                              "no-sensor,0,1.000000,1,10,"));
+                              "no-sensor,0,1,1,10,"));
   EXPECT_EQ(testing::line_count(csv), 1 + 7 * 5); // no-sensor, vision, L-1, VL-1, VL-3, VLt-1, VLt-3
-  EXPECT_THAT(csv, HasSubstr("\nVLt-3,3,0.500000,all,40,"));
+  EXPECT_THAT(csv, HasSubstr("\nVLt-3,3,0.5,all,40,"));
   EXPECT_THAT(csv, HasSubstr(",surrogate\n"));
   const std::string text = reliability_text(table, surrogate);
   EXPECT_THAT(text, HasSubstr("a SURROGATE, not a real CNN"));

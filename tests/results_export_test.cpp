@@ -202,9 +202,9 @@ TEST_F(ResultsExportTest, SummaryIsTheSweepsSummaryCsvInBothFormats) {
         EXPECT_EQ(row[k], want[k]) << "cell " << c << ", column " << expected[0][k];
       }
     }
-    // summary.csv rounds the rates to 6 decimals; the export keeps every bit.
+    // summary.csv and the export are one table: every bit of every rate.
     for (std::size_t k : {5, 6, 7}) {
-      EXPECT_EQ(fmt::format("{:.6f}", std::stod(exported[1 + c][k])), want[k]) << "cell " << c;
+      EXPECT_EQ(exported[1 + c][k], want[k]) << "cell " << c;
     }
   }
   for (const auto& [k, column] : {std::pair{5, "rate"}, std::pair{6, "ci_low"}, std::pair{7, "ci_high"}}) {

@@ -54,8 +54,8 @@ TEST(SceneSummaries, ModeTiesGoToTheLowerLevel) {
 TEST(SceneSummaries, PrintAsATableAndAsCsv) {
   const auto scenes = scene_summaries(testing::small_dataset(), Split::test);
   const std::string text = scene_summaries_text(scenes);
-  EXPECT_THAT(text, HasSubstr("scene        images  mean level  mode   D=1   D=2   D=3   D=4   D=5\n"));
-  EXPECT_THAT(text, HasSubstr("Fire/Hall_2       2        4.07     5     0     0     0     0     2\n"));
+  EXPECT_THAT(text, HasSubstr("scene        images  mean level  mode  D=1  D=2  D=3  D=4  D=5\n"));
+  EXPECT_THAT(text, HasSubstr("Fire/Hall_2       2        4.07     5    0    0    0    0    2\n"));
   const std::string csv = scene_summaries_csv(scenes);
   EXPECT_THAT(csv, HasSubstr(fmt::format("scene,images,mean_level,mode,level_1,level_2,level_3,level_4,level_5\n"
                                          "Calm/Room_1,2,{},1,2,0,0,0,0\n",

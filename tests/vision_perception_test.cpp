@@ -84,7 +84,7 @@ TEST(VisionPerception, TestCalibrationMatchesTheRowsExpectedTestMetrics) {
   EXPECT_GT(elsewhere.expected_test.top1, row.expected_test.top1 + 0.02);
   const std::string csv = vision_calibration_csv(std::vector<VisionCalibrationRow>{row, elsewhere});
   EXPECT_THAT(csv, ::testing::StartsWith("row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,"
-                                       "off1_test,sigma,lapse,temperature\nVGG-13,test,"));
+                                       "off1_test,paper_top1,paper_rmse,paper_off1,sigma,lapse,temperature\nVGG-13,test,"));
   EXPECT_THAT(csv, HasSubstr("\nVGG-13,train+val,"));
 }
 

@@ -8,7 +8,9 @@
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/tables/fusion_caches.hpp"
 #include "hazsim/fusion/prior.hpp"
+#include "hazsim/io/table_text.hpp"
 #include "hazsim/tables/tempering_build.hpp"
+#include "hazsim/tables/tempering_report.hpp"
 
 #include <fmt/format.h>
 
@@ -48,12 +50,7 @@ void print_tempering(const Derived<FusionTempering>& build, const std::filesyste
              t.settings.draws, t.settings.seed, t.settings.prior_name, t.settings.fusion.likelihood_floor,
              t.settings.alpha_min, t.settings.alpha_max);
   fmt::print("score: mean cross-entropy −Σ_d p(d) log p_α(d | y_V, k words) against each image's vote PMF p\n\n");
-  fmt::print("{:>4} {:>8} {:>8} {:>16} {:>14} {:>10}\n", "k", "α_k", "images", "log-loss at α_k", "at α = 1", "gain");
-  for (const TemperedWords& row : t.rows) {
-    const bool at_bound = row.alpha <= t.settings.alpha_min * 1.001 || row.alpha >= t.settings.alpha_max * 0.999;
-    fmt::print("{:>4} {:8.4f} {:8} {:16.5f} {:14.5f} {:10.5f}{}\n", row.words, row.alpha, row.images, row.log_loss,
-               row.log_loss_at_one, row.log_loss_at_one - row.log_loss, at_bound ? "   (at the interval's end)" : "");
-  }
+  fmt::print("{}", table_text(tempering_table(t)));
   if (t.max_words() < t.settings.max_words) {
     fmt::print("no fit image has more than {} usable words: no α beyond k = {}\n", t.max_words(), t.max_words());
   }

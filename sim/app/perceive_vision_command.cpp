@@ -9,6 +9,7 @@
 #include "hazsim/perception/likelihood_report.hpp"
 #include "hazsim/tables/paper_tables.hpp"
 #include "hazsim/tables/vision_calibration.hpp"
+#include "hazsim/io/table_text.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 #include "hazsim/vision/vision_surrogate_fit.hpp"
@@ -103,14 +104,7 @@ void write_calibration_table(const Dataset& dataset, const std::vector<std::stri
   write_file_atomically(file, vision_calibration_csv(table));
   fmt::print("calibration of the surrogate (expected = over its noise on the 101 test images; test = seed {}'s "
              "draw there), target Table I:\n", seed);
-  fmt::print("  {:<16} {:<10} {:>20} {:>22} {:>20}\n", "row", "calibrated", "top-1 % exp/test/paper",
-             "RMSE exp/test/paper", "off-1 % exp/test/paper");
-  for (const VisionCalibrationRow& r : table) {
-    fmt::print("  {:<16} {:<10} {:>6.1f} {:>6.1f} {:>6.1f} {:>7.2f} {:>6.2f} {:>6.2f} {:>6.1f} {:>6.1f} {:>6.1f}\n", r.row,
-               calibration_name(r.calibrated_on), 100 * r.expected_test.top1, 100 * r.realised_test.top1,
-               r.target.top1_percent, r.expected_test.rmse, r.realised_test.rmse, r.target.rmse,
-               100 * r.expected_test.off_by_one, 100 * r.realised_test.off_by_one, r.target.off_by_one_percent);
-  }
+  fmt::print("{}", table_text(vision_calibration_table(table), "  "));
   fmt::print("wrote {}\n", file.string());
 }
 

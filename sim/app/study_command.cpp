@@ -8,9 +8,11 @@
 
 #include "hazsim/core/paths.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/io/table_text.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/planners/plugin.hpp"
 #include "hazsim/study/leaderboard.hpp"
+#include "hazsim/study/leaderboard_report.hpp"
 #include "hazsim/study/study.hpp"
 #include "hazsim/study/study_report.hpp"
 
@@ -40,13 +42,14 @@ struct StudyCommandOptions {
 };
 
 void print_gains(const StudyOutcome& outcome) {
-  fmt::print("mean gain over the baseline (points, mean over τ), across scenarios: mean [q1, median, q3] max; oracle "
-             "headroom\n");
-  for (const GainDistribution& g : gain_distributions(outcome)) {
-    fmt::print("  {:<10} {:<14} {:<16} {:+6.1f} [{:+6.1f} {:+6.1f} {:+6.1f}] {:+6.1f}   headroom {:+6.1f}\n", g.variant,
-               g.planner, g.modality, 100 * g.mean, 100 * g.q1, 100 * g.median, 100 * g.q3, 100 * g.max,
-               100 * g.oracle_headroom);
+  fmt::print("gain over the baseline (points, mean over τ), across scenarios, and the share of the oracle's "
+             "headroom:\n");
+  const std::vector<GainDistribution> gains = gain_distributions(outcome);
+  std::vector<const GainDistribution*> rows;
+  for (const GainDistribution& g : gains) {
+    rows.push_back(&g);
   }
+  fmt::print("{}", table_text(study_gains_table(rows), "  "));
 }
 
 [[noreturn]] void stopped(const std::filesystem::path& directory) {
@@ -100,13 +103,13 @@ void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegis
     stopped(run.directory / "sets");
   }
   fmt::print("gap closed between {} and its oracle, mean over τ (planner × modality per set):\n", spec.reference);
+  std::vector<const LeaderboardRow*> means;
   for (const LeaderboardRow& row : outcome.rows) {
     if (row.tau == 0 && row.gap_closed && row.modality != "oracle") {
-      fmt::print("  {:<18} {:<20} {:<10} rate {:5.1f} %  gain {:+5.1f}  gap closed {:+5.0f} %  {:8.1f} µs/decision\n",
-                 row.scenario_set, row.planner, row.modality, 100 * row.rate, 100 * row.gain, 100 * *row.gap_closed,
-                 row.us_per_decision);
+      means.push_back(&row);
     }
   }
+  fmt::print("{}", table_text(leaderboard_table(means, spec.reference, true), "  "));
   fmt::print("leaderboard of {} sweeps ({} simulated, {} reused){}\n", outcome.simulated + outcome.reused,
              outcome.simulated, outcome.reused,
              outcome.vision_source == "surrogate" ? "; vision from the SURROGATE CNN" : "");

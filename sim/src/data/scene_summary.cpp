@@ -1,6 +1,7 @@
 #include "hazsim/data/scene_summary.hpp"
 
-#include "hazsim/io/csv_field.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -37,33 +38,31 @@ std::vector<SceneSummary> scene_summaries(const Dataset& dataset, Split split) {
   return scenes;
 }
 
+ExportTable scene_summaries_table(const std::vector<SceneSummary>& scenes) {
+  ExportTable table{"scenes", scenes.size(), {}, {"scene"}};
+  table.columns = {
+      text_column("scene", [&scenes](std::size_t r) { return scenes[r].id; }),
+      integer_column("images", [&scenes](std::size_t r) { return static_cast<std::int64_t>(scenes[r].images); }),
+      real_column("mean_level", [&scenes](std::size_t r) { return scenes[r].mean_level; })
+          .titled("mean level")
+          .shown(fixed(2)),
+      integer_column("mode", [&scenes](std::size_t r) { return scenes[r].mode; }),
+  };
+  for (int d = 1; d <= kDangerLevels; ++d) { // images whose ground truth D̃ is d
+    const auto level = static_cast<std::size_t>(d - 1);
+    table.columns.push_back(integer_column(fmt::format("level_{}", d), [&scenes, level](std::size_t r) {
+                              return static_cast<std::int64_t>(scenes[r].levels[level]);
+                            }).titled(fmt::format("D={}", d)));
+  }
+  return table;
+}
+
 std::string scene_summaries_text(const std::vector<SceneSummary>& scenes) {
-  std::size_t width = 5;
-  for (const SceneSummary& scene : scenes) {
-    width = std::max(width, scene.id.size());
-  }
-  std::string text = fmt::format("{:<{}}  {:>6}  {:>10}  {:>4}", "scene", width, "images", "mean level", "mode");
-  for (int d = 1; d <= kDangerLevels; ++d) {
-    text += fmt::format("  {:>4}", fmt::format("D={}", d)); // images whose ground truth D̃ is d
-  }
-  text += "\n";
-  for (const SceneSummary& scene : scenes) {
-    text += fmt::format("{:<{}}  {:>6}  {:>10.2f}  {:>4}", scene.id, width, scene.images, scene.mean_level, scene.mode);
-    for (std::size_t count : scene.levels) {
-      text += fmt::format("  {:>4}", count);
-    }
-    text += "\n";
-  }
-  return text;
+  return table_text(scene_summaries_table(scenes));
 }
 
 std::string scene_summaries_csv(const std::vector<SceneSummary>& scenes) {
-  std::string text = "scene,images,mean_level,mode,level_1,level_2,level_3,level_4,level_5\n";
-  for (const SceneSummary& scene : scenes) {
-    text += fmt::format("{},{},{},{},{}\n", csv_field(scene.id), scene.images, scene.mean_level, scene.mode,
-                        fmt::join(scene.levels, ","));
-  }
-  return text;
+  return table_csv(scene_summaries_table(scenes));
 }
 
 } // namespace hazsim

@@ -82,7 +82,7 @@ private:
       status = sqlite3_bind_int64(statement, index, *integer);
     } else if (const auto* real = std::get_if<double>(&value)) {
       status = sqlite3_bind_double(statement, index, *real);
-    } else if (const auto* text = std::get_if<std::string_view>(&value)) {
+    } else if (const auto* text = std::get_if<std::string>(&value)) {
       // Transient: SQLite copies the text, which need not outlive the call.
       status = sqlite3_bind_text(statement, index, text->data(), static_cast<int>(text->size()), SQLITE_TRANSIENT);
     } else {

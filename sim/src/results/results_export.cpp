@@ -2,7 +2,9 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/atomic_file.hpp"
-#include "hazsim/results/export_csv.hpp"
+#include "hazsim/io/h5.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_h5.hpp"
 #include "hazsim/results/export_sqlite.hpp"
 #include "hazsim/results/results_file.hpp"
 
@@ -14,6 +16,9 @@ namespace hazsim {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr std::string_view kExportFiletype = "hazsim-export";
+constexpr std::int64_t kExportVersion = 1;
 
 // An export names its file exactly; a mistyped directory is refused, not created.
 void require_directory(const fs::path& out) {
@@ -30,7 +35,7 @@ void write_csv_files(const std::vector<std::pair<fs::path, const ExportTable*>>&
   for (const auto& [path, table] : files) {
     outputs.push_back(std::make_unique<AtomicFile>(path));
     std::ofstream stream(outputs.back()->temporary_path(), std::ios::binary);
-    write_export_csv(stream, *table);
+    write_table_csv(stream, *table);
     stream.close();
     if (!stream) {
       throw InputError(path.string(), "", "cannot write the file");
@@ -58,7 +63,7 @@ ExportOutcome export_results(const ExportRequest& request) {
                      "(--summary-only)");
   }
   const std::vector<CellSummary> cells = cell_summaries(finished);
-  const ExportTable summary = summary_export_table(cells, finished.vision_source);
+  const ExportTable summary = summary_table(cells, finished.vision_source);
   std::optional<RunRecordsTable> records;
   std::optional<ExportTable> records_table;
   if (!request.summary_only) {
@@ -68,6 +73,20 @@ ExportOutcome export_results(const ExportRequest& request) {
   ExportOutcome outcome;
   outcome.summary_rows = summary.rows;
   outcome.record_rows = records_table ? records_table->rows : 0;
+  if (request.format == ExportFormat::h5) {
+    AtomicFile output(request.out);
+    {
+      const h5::Node file = h5::Node::create_file(output.temporary_path());
+      h5::stamp_layout(file, kExportFiletype, kExportVersion);
+      if (records_table) {
+        write_table_h5(file, *records_table);
+      }
+      write_table_h5(file, summary);
+    }
+    output.commit();
+    outcome.files.push_back(request.out);
+    return outcome;
+  }
   if (request.format == ExportFormat::sqlite) {
     std::vector<const ExportTable*> tables;
     if (records_table) {

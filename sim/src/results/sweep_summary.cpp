@@ -1,6 +1,7 @@
 #include "hazsim/results/sweep_summary.hpp"
 
-#include "hazsim/io/csv_field.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 
 #include <fmt/format.h>
 
@@ -47,37 +48,150 @@ std::string vision_source_note(const Experiment& experiment) {
   return "Vision estimates are a real CNN's outputs (" + vision->source_detail + ").";
 }
 
-std::string summary_csv(std::string_view vision_source, const std::vector<CellSummary>& cells) {
-  std::string text = std::string(kSummaryCsvHeader) + "\n";
-  for (const CellSummary& cell : cells) {
-    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{}\n", csv_field(cell.planner), csv_field(cell.modality),
-                        cell.tau, cell.totals.runs, cell.totals.successes, cell.rate, cell.interval.low,
-                        cell.interval.high, vision_source);
-  }
-  return text;
+ExportTable summary_table(const std::vector<CellSummary>& cells, const std::string& vision_source) {
+  ExportTable table{"summary", cells.size(), {}, {"planner", "modality", "tau"}};
+  table.columns = {
+      text_column("planner", [&cells](std::size_t row) { return cells[row].planner; }),
+      text_column("modality", [&cells](std::size_t row) { return cells[row].modality; }),
+      integer_column("tau", [&cells](std::size_t row) { return cells[row].tau; }),
+      integer_column("runs", [&cells](std::size_t row) { return static_cast<std::int64_t>(cells[row].totals.runs); }),
+      integer_column("successes",
+                     [&cells](std::size_t row) { return static_cast<std::int64_t>(cells[row].totals.successes); }),
+      real_column("rate", [&cells](std::size_t row) { return cells[row].rate; }).shown(percent(1)).titled("success %"),
+      real_column("ci_low", [&cells](std::size_t row) { return cells[row].interval.low; }).shown(percent(1)),
+      real_column("ci_high", [&cells](std::size_t row) { return cells[row].interval.high; }).shown(percent(1)),
+      text_column("vision_source", [vision_source](std::size_t) { return vision_source; }),
+  };
+  return table;
+}
+
+std::string summary_csv(const std::string& vision_source, const std::vector<CellSummary>& cells) {
+  return table_csv(summary_table(cells, vision_source));
 }
 
 std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells) {
-  return summary_csv(experiment.vision_source(), cells);
+  return summary_csv(std::string(experiment.vision_source()), cells);
 }
 
 namespace {
 
-std::string percent(double fraction) { return fmt::format("{:.1f}", 100.0 * fraction); }
-
 std::string p_value(double p) { return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p); }
 
 // Rows (planner/modality) in cell order, each with its cells by τ.
-std::vector<std::pair<std::string, std::map<int, const CellSummary*>>> rows_by_tau(const std::vector<CellSummary>& cells) {
-  std::vector<std::pair<std::string, std::map<int, const CellSummary*>>> rows;
-  for (const CellSummary& cell : cells) {
-    const std::string name = cell.planner + " " + cell.modality;
-    if (rows.empty() || rows.back().first != name) {
-      rows.emplace_back(name, std::map<int, const CellSummary*>{});
+struct SummaryRow {
+  std::string planner, modality;
+  std::map<int, const CellSummary*> by_tau;
+  double mean_rate() const {
+    double sum = 0;
+    for (const auto& [tau, cell] : by_tau) {
+      sum += cell->rate;
     }
-    rows.back().second[cell.tau] = &cell;
+    return sum / static_cast<double>(by_tau.size());
+  }
+  //! The mean paired difference with the baseline over τ; nothing when a τ has no baseline.
+  std::optional<double> mean_difference() const {
+    double sum = 0;
+    for (const auto& [tau, cell] : by_tau) {
+      if (!cell->baseline) {
+        return std::nullopt;
+      }
+      sum += cell->versus_baseline.difference;
+    }
+    return sum / static_cast<double>(by_tau.size());
+  }
+};
+
+std::vector<SummaryRow> rows_by_tau(const std::vector<CellSummary>& cells) {
+  std::vector<SummaryRow> rows;
+  for (const CellSummary& cell : cells) {
+    if (rows.empty() || rows.back().planner != cell.planner || rows.back().modality != cell.modality) {
+      rows.push_back({cell.planner, cell.modality, {}});
+    }
+    rows.back().by_tau[cell.tau] = &cell;
   }
   return rows;
+}
+
+// summary.md's table for one τ: every cell of that τ with its paired comparison.
+ExportTable tau_table(const std::vector<const CellSummary*>& cells) {
+  const auto cell = [&cells](std::size_t row) -> const CellSummary& { return *cells[row]; };
+  const auto compared = [cell](std::size_t row) { return cell(row).baseline.has_value(); };
+  ExportTable table{"summary_tau", cells.size(), {}, {"planner", "modality"}};
+  table.columns = {
+      text_column("planner", [cell](std::size_t row) { return cell(row).planner; }),
+      text_column("modality", [cell](std::size_t row) { return cell(row).modality; }),
+      real_column("rate", [cell](std::size_t row) { return cell(row).rate; }).titled("success %").shown(percent(1)),
+      text_column("ci", [cell](std::size_t row) {
+        return fmt::format("[{:.1f}, {:.1f}]", 100 * cell(row).interval.low, 100 * cell(row).interval.high);
+      }).titled("95 % CI"),
+      optional_real_column("difference",
+                           [cell, compared](std::size_t row) {
+                             return compared(row) ? std::optional(cell(row).versus_baseline.difference) : std::nullopt;
+                           })
+          .titled("Δ vs baseline")
+          .shown(signed_points(1)),
+      optional_real_column("mcnemar_p",
+                           [cell, compared](std::size_t row) {
+                             return compared(row) ? std::optional(cell(row).versus_baseline.mcnemar_p) : std::nullopt;
+                           })
+          .titled("McNemar p")
+          .shown([](const ExportValue& p) { return p_value(std::get<double>(p)); }),
+      integer_column("hazard", [cell](std::size_t row) { return static_cast<std::int64_t>(cell(row).totals.hazard); }),
+      integer_column("step_cap", [cell](std::size_t row) { return static_cast<std::int64_t>(cell(row).totals.step_cap); })
+          .titled("step cap"),
+      real_column("mean_steps",
+                  [cell](std::size_t row) {
+                    return static_cast<double>(cell(row).totals.steps) /
+                           static_cast<double>(std::max<std::uint64_t>(cell(row).totals.runs, 1));
+                  })
+          .titled("mean steps")
+          .shown(fixed(1)),
+  };
+  return table;
+}
+
+// summary.md's means over τ.
+ExportTable means_table(const std::vector<SummaryRow>& rows) {
+  ExportTable table{"summary_means", rows.size(), {}, {"planner", "modality"}};
+  table.columns = {
+      text_column("planner", [&rows](std::size_t row) { return rows[row].planner; }),
+      text_column("modality", [&rows](std::size_t row) { return rows[row].modality; }),
+      real_column("mean_rate", [&rows](std::size_t row) { return rows[row].mean_rate(); })
+          .titled("mean success %")
+          .shown(percent(1)),
+      optional_real_column("mean_difference", [&rows](std::size_t row) { return rows[row].mean_difference(); })
+          .titled("mean Δ vs baseline")
+          .shown(signed_points(1)),
+  };
+  return table;
+}
+
+// The terminal's pivot: one row per planner/modality, the rate and its interval per τ, the means.
+ExportTable pivot_table(const std::vector<SummaryRow>& rows, const std::vector<int>& taus) {
+  ExportTable table{"summary_by_tau", rows.size(), {}, {"planner", "modality"}};
+  table.columns.push_back(text_column("row", [&rows](std::size_t row) {
+                            return rows[row].planner + " " + rows[row].modality;
+                          }).titled("success % [95% CI]"));
+  for (const int tau : taus) {
+    table.columns.push_back(text_column(fmt::format("tau_{}", tau), [&rows, tau](std::size_t row) {
+                              const auto found = rows[row].by_tau.find(tau);
+                              if (found == rows[row].by_tau.end()) {
+                                return std::string("—");
+                              }
+                              const CellSummary& cell = *found->second;
+                              return fmt::format("{:5.1f} [{:4.1f},{:5.1f}]", 100 * cell.rate, 100 * cell.interval.low,
+                                                 100 * cell.interval.high);
+                            }).titled(fmt::format("τ={}", tau)));
+    table.columns.back().type = ExportType::real; // right-aligned: a number with its interval
+  }
+  table.columns.push_back(
+      real_column("mean", [&rows](std::size_t row) { return rows[row].mean_rate(); }).shown(percent(1)));
+  table.columns.push_back(optional_real_column("mean_difference", [&rows](std::size_t row) {
+                            return rows[row].mean_difference();
+                          })
+                              .titled("mean Δ")
+                              .shown(signed_points(1)));
+  return table;
 }
 
 } // namespace
@@ -108,68 +222,19 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
   text += "\nSuccess rates in %, with 95 % Wilson intervals. Δ is the paired difference with the baseline "
           "(same runs, same worlds) in percentage points, p the exact McNemar p-value.\n";
   for (int tau : scenario.taus) {
-    text += fmt::format("\n## τ = {}\n\n", tau);
-    text += "| planner | modality | success % | 95 % CI | Δ vs baseline | McNemar p | hazard | step cap | mean steps |\n";
-    text += "|---|---|---:|---|---:|---:|---:|---:|---:|\n";
+    std::vector<const CellSummary*> of_tau;
     for (const CellSummary& cell : cells) {
-      if (cell.tau != tau) {
-        continue;
+      if (cell.tau == tau) {
+        of_tau.push_back(&cell);
       }
-      const double runs = static_cast<double>(std::max<std::uint64_t>(cell.totals.runs, 1));
-      text += fmt::format("| {} | {} | {} | [{}, {}] | {} | {} | {} | {} | {:.1f} |\n", cell.planner, cell.modality,
-                          percent(cell.rate), percent(cell.interval.low), percent(cell.interval.high),
-                          cell.baseline ? fmt::format("{:+.1f}", 100.0 * cell.versus_baseline.difference) : "—",
-                          cell.baseline ? p_value(cell.versus_baseline.mcnemar_p) : "—", cell.totals.hazard,
-                          cell.totals.step_cap, static_cast<double>(cell.totals.steps) / runs);
     }
+    text += fmt::format("\n## τ = {}\n\n", tau) + table_markdown(tau_table(of_tau));
   }
-  text += "\n## Mean over τ\n\n| planner | modality | mean success % | mean Δ vs baseline |\n|---|---|---:|---:|\n";
-  for (const auto& [name, by_tau] : rows_by_tau(cells)) {
-    double rate = 0;
-    double difference = 0;
-    bool compared = true;
-    for (const auto& [tau, cell] : by_tau) {
-      rate += cell->rate;
-      difference += cell->versus_baseline.difference;
-      compared = compared && cell->baseline.has_value();
-    }
-    const auto count = static_cast<double>(by_tau.size());
-    const CellSummary& first = *by_tau.begin()->second;
-    text += fmt::format("| {} | {} | {} | {} |\n", first.planner, first.modality, percent(rate / count),
-                        compared ? fmt::format("{:+.1f}", 100.0 * difference / count) : "—");
-  }
-  return text;
+  return text + "\n## Mean over τ\n\n" + table_markdown(means_table(rows_by_tau(cells)));
 }
 
 std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells) {
-  const auto& taus = experiment.scenario().taus;
-  std::string text = fmt::format("{:<32}", "success % [95% CI]");
-  for (int tau : taus) {
-    text += fmt::format("{:>20}", fmt::format("τ={}", tau));
-  }
-  text += fmt::format("{:>10}{:>12}\n", "mean", "mean Δ");
-  for (const auto& [name, by_tau] : rows_by_tau(cells)) {
-    text += fmt::format("{:<32}", name);
-    double rate = 0;
-    double difference = 0;
-    bool compared = true;
-    for (int tau : taus) {
-      const auto found = by_tau.find(tau);
-      if (found == by_tau.end()) {
-        text += fmt::format("{:>20}", "—");
-        continue;
-      }
-      const CellSummary& cell = *found->second;
-      text += fmt::format("{:>20}", fmt::format("{:5.1f} [{:4.1f},{:5.1f}]", 100 * cell.rate, 100 * cell.interval.low,
-                                                 100 * cell.interval.high));
-      rate += cell.rate;
-      difference += cell.versus_baseline.difference;
-      compared = compared && cell.baseline.has_value();
-    }
-    const auto count = static_cast<double>(by_tau.size());
-    text += fmt::format("{:>10.1f}{:>12}\n", 100 * rate / count,
-                        compared ? fmt::format("{:+.1f}", 100 * difference / count) : "—");
-  }
+  std::string text = table_text(pivot_table(rows_by_tau(cells), experiment.scenario().taus));
   if (const std::string note = vision_source_note(experiment); !note.empty()) {
     text += note + "\n";
   }

@@ -1,6 +1,8 @@
 #include "hazsim/study/leaderboard_report.hpp"
 
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -16,19 +18,89 @@ std::string points(double difference, double low, double high) {
 
 } // namespace
 
-void write_leaderboard_csv(const std::vector<LeaderboardRow>& rows, const std::filesystem::path& file) {
-  std::string text = "planner,modality,scenario_set,tau,runs,rate,gain_vs_baseline,gain_ci_low,gain_ci_high,"
-                     "gap_closed,us_per_decision,gain_vs_reference,reference_ci_low,reference_ci_high,"
-                     "timed_decisions,gap_ci_low,gap_ci_high\n";
-  for (const LeaderboardRow& row : rows) {
-    text += fmt::format("{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{},{:.3f},{:.6f},{:.6f},{:.6f},{},{},{}\n",
-                        row.planner, row.modality, row.scenario_set, tau_text(row.tau), row.runs, row.rate, row.gain,
-                        row.gain_low, row.gain_high, row.gap_closed ? fmt::format("{:.6f}", *row.gap_closed) : "",
-                        row.us_per_decision, row.gain_over_reference, row.reference_low, row.reference_high,
-                        row.timed_decisions, row.gap_interval ? fmt::format("{:.6f}", row.gap_interval->low) : "",
-                        row.gap_interval ? fmt::format("{:.6f}", row.gap_interval->high) : "");
+ExportTable leaderboard_table(const std::vector<const LeaderboardRow*>& rows, const std::string& reference,
+                              bool with_set) {
+  const auto row_of = [&rows](std::size_t r) -> const LeaderboardRow& { return *rows[r]; };
+  const auto real = [row_of](std::string name, double LeaderboardRow::*field) {
+    return real_column(std::move(name), [row_of, field](std::size_t r) { return row_of(r).*field; }).for_machines_only();
+  };
+  const auto gap_bound = [row_of](double Interval::*bound) {
+    return [row_of, bound](std::size_t r) {
+      const auto& gap = row_of(r).gap_interval;
+      return gap ? std::optional((*gap).*bound) : std::nullopt;
+    };
+  };
+  ExportTable table{"leaderboard", rows.size(), {}, {"planner", "modality", "scenario_set", "tau"}};
+  table.columns = {
+      text_column("planner", [row_of](std::size_t r) { return row_of(r).planner; }),
+      text_column("modality", [row_of](std::size_t r) { return row_of(r).modality; }),
+      text_column("scenario_set", [row_of](std::size_t r) { return row_of(r).scenario_set; }).titled("set"),
+      text_column("tau", [row_of](std::size_t r) { return tau_text(row_of(r).tau); }).for_machines_only(),
+      integer_column("runs", [row_of](std::size_t r) { return static_cast<std::int64_t>(row_of(r).runs); }).for_machines_only(),
+      real_column("rate", [row_of](std::size_t r) { return row_of(r).rate; })
+          .titled("success")
+          .shown([](const ExportValue& v) { return fmt::format("{:.1f} %", 100 * std::get<double>(v)); }),
+      real("gain_vs_baseline", &LeaderboardRow::gain),
+      real("gain_ci_low", &LeaderboardRow::gain_low),
+      real("gain_ci_high", &LeaderboardRow::gain_high),
+      text_column("gain", [row_of](std::size_t r) {
+        return points(row_of(r).gain, row_of(r).gain_low, row_of(r).gain_high);
+      }).titled("gain"),
+      text_column("versus_reference", [row_of](std::size_t r) {
+        return points(row_of(r).gain_over_reference, row_of(r).reference_low, row_of(r).reference_high);
+      }).titled("vs " + reference),
+      optional_real_column("gap_closed", [row_of](std::size_t r) { return row_of(r).gap_closed; }).for_machines_only(),
+      text_column("gap", [row_of](std::size_t r) {
+        const LeaderboardRow& row = row_of(r);
+        if (!row.gap_closed) {
+          return std::string("–");
+        }
+        return row.gap_interval ? fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100 * *row.gap_closed,
+                                              100 * row.gap_interval->low, 100 * row.gap_interval->high)
+                                : fmt::format("{:.0f} %", 100 * *row.gap_closed);
+      }).titled("gap closed"),
+      real_column("us_per_decision", [row_of](std::size_t r) { return row_of(r).us_per_decision; })
+          .titled("µs/decision")
+          .shown(fixed(1)),
+      real("gain_vs_reference", &LeaderboardRow::gain_over_reference),
+      real("reference_ci_low", &LeaderboardRow::reference_low),
+      real("reference_ci_high", &LeaderboardRow::reference_high),
+      integer_column("timed_decisions", [row_of](std::size_t r) { return static_cast<std::int64_t>(row_of(r).timed_decisions); })
+          .for_machines_only(),
+      optional_real_column("gap_ci_low", gap_bound(&Interval::low)).for_machines_only(),
+      optional_real_column("gap_ci_high", gap_bound(&Interval::high)).for_machines_only(),
+  };
+  // The text columns made for people (gain, vs reference, gap) are not data: CSV and SQLite keep
+  // the numbers they are made of.
+  for (ExportColumn& column : table.columns) {
+    if (column.name == "scenario_set") {
+      column.for_people = with_set;
+    }
+    if (column.name == "gain" || column.name == "versus_reference" || column.name == "gap") {
+      column.type = ExportType::real; // right-aligned
+    }
   }
-  write_file_atomically(file, text);
+  return table;
+}
+
+namespace {
+
+// The columns of leaderboard.csv: the table without the columns made for people.
+ExportTable machine_columns(ExportTable table) {
+  std::erase_if(table.columns, [](const ExportColumn& c) {
+    return c.name == "gain" || c.name == "versus_reference" || c.name == "gap";
+  });
+  return table;
+}
+
+} // namespace
+
+void write_leaderboard_csv(const std::vector<LeaderboardRow>& rows, const std::filesystem::path& file) {
+  std::vector<const LeaderboardRow*> all;
+  for (const LeaderboardRow& row : rows) {
+    all.push_back(&row);
+  }
+  write_file_atomically(file, table_csv(machine_columns(leaderboard_table(all, ""))));
 }
 
 void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOutcome& outcome,
@@ -62,21 +134,13 @@ void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOu
       }
     }
     text += fmt::format("## {} ({} missions per cell)\n\n", set, runs);
-    text += fmt::format("| planner | modality | success | gain | vs {} | gap closed | µs/decision |\n", spec.reference);
-    text += "| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+    std::vector<const LeaderboardRow*> means;
     for (const LeaderboardRow& row : outcome.rows) {
-      if (row.scenario_set != set || row.tau != 0) {
-        continue;
+      if (row.scenario_set == set && row.tau == 0) {
+        means.push_back(&row);
       }
-      text += fmt::format("| {} | {} | {:.1f} % | {} | {} | {} | {:.1f} |\n", row.planner, row.modality,
-                          100 * row.rate, points(row.gain, row.gain_low, row.gain_high),
-                          points(row.gain_over_reference, row.reference_low, row.reference_high),
-                          !row.gap_closed    ? std::string("–")
-                          : row.gap_interval ? fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100 * *row.gap_closed,
-                                                           100 * row.gap_interval->low, 100 * row.gap_interval->high)
-                                             : fmt::format("{:.0f} %", 100 * *row.gap_closed),
-                          row.us_per_decision);
     }
+    text += table_markdown(leaderboard_table(means, spec.reference));
     text += "\n";
   }
   text += "Per τ: leaderboard.csv. Each scenario's sweep: sets/<set>/sweeps/<NNN>/results.h5.\n";

@@ -6,7 +6,12 @@
 #include "hazsim/study/paper_claims.hpp"
 #include "hazsim/study/study_report.hpp"
 
+#include "hazsim/io/table_text.hpp"
+
 #include <fmt/format.h>
+
+#include <functional>
+#include <memory>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -78,30 +83,34 @@ std::string claim_cell(const ReproductionColumn& column, std::size_t claim) {
 
 } // namespace
 
-std::string reproduction_table_markdown(const std::vector<ReproductionColumn>& columns) {
-  std::string md = "| | the paper |";
-  std::string rule = "| --- | --- |";
-  for (const ReproductionColumn& column : columns) {
-    md += fmt::format(" {} |", column.name);
-    rule += " --- |";
-  }
-  md += "\n" + rule + "\n";
-  const auto row = [&](const std::string& label, const std::string& paper, auto&& cell) {
-    md += fmt::format("| {} | {} |", label, paper);
-    for (const ReproductionColumn& column : columns) {
-      md += fmt::format(" {} |", cell(column));
-    }
-    md += "\n";
+ExportTable reproduction_table(const std::vector<ReproductionColumn>& columns) {
+  struct Row {
+    std::string label, paper;
+    std::function<std::string(const ReproductionColumn&)> cell;
   };
-  row("VL-10's gain over shortest-path (points, mean over τ)", "+19",
-      [](const ReproductionColumn& c) { return gain_cell(c, "VL-10"); });
-  row("vision's gain", "—", [](const ReproductionColumn& c) { return gain_cell(c, "vision"); });
-  row("VLt-10's gain (tempered, beyond the paper)", "—", [](const ReproductionColumn& c) { return gain_cell(c, "VLt-10"); });
-  row("the oracle's gain (the headroom)", "—", [](const ReproductionColumn& c) { return gain_cell(c, "oracle"); });
+  auto rows = std::make_shared<std::vector<Row>>(std::vector<Row>{
+      {"VL-10's gain over shortest-path (points, mean over τ)", "+19",
+       [](const ReproductionColumn& c) { return gain_cell(c, "VL-10"); }},
+      {"vision's gain", "—", [](const ReproductionColumn& c) { return gain_cell(c, "vision"); }},
+      {"VLt-10's gain (tempered, beyond the paper)", "—", [](const ReproductionColumn& c) { return gain_cell(c, "VLt-10"); }},
+      {"the oracle's gain (the headroom)", "—", [](const ReproductionColumn& c) { return gain_cell(c, "oracle"); }},
+  });
   for (std::size_t claim = 0; claim < paper_claims().size(); ++claim) {
-    row(std::string(paper_claims()[claim].statement), std::string(paper_claims()[claim].paper),
-        [claim](const ReproductionColumn& c) { return claim_cell(c, claim); });
+    rows->push_back({std::string(paper_claims()[claim].statement), std::string(paper_claims()[claim].paper),
+                     [claim](const ReproductionColumn& c) { return claim_cell(c, claim); }});
   }
+  ExportTable table{"reproducing_the_paper", rows->size(), {}, {"row"}};
+  // The rows own their texts; the table keeps them alive.
+  table.columns.push_back(text_column("row", [rows](std::size_t r) { return (*rows)[r].label; }).titled(""));
+  table.columns.push_back(text_column("paper", [rows](std::size_t r) { return (*rows)[r].paper; }).titled("the paper"));
+  for (const ReproductionColumn& column : columns) {
+    table.columns.push_back(text_column(column.name, [rows, &column](std::size_t r) { return (*rows)[r].cell(column); }));
+  }
+  return table;
+}
+
+std::string reproduction_table_markdown(const std::vector<ReproductionColumn>& columns) {
+  std::string md = table_markdown(reproduction_table(columns));
   bool surrogate = false;
   for (const ReproductionColumn& column : columns) {
     for (const SweepOutcomes& sweep : column.sweeps) {

@@ -1,6 +1,8 @@
 #include "hazsim/study/study_report.hpp"
 
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 #include "hazsim/study/paper_claims.hpp"
 
 #include <fmt/format.h>
@@ -35,48 +37,152 @@ std::vector<std::string> variants_of(const StudyOutcome& outcome) {
   return variants;
 }
 
-std::string study_csv(const StudyOutcome& outcome) {
-  std::string csv = "scenario,variant,planner,modality,tau,runs,successes,rate,ci_low,ci_high,baseline_rate,gain,"
-                    "gain_ci_low,gain_ci_high,mcnemar_p\n";
+// study.csv: every cell of every member.
+ExportTable study_table(const std::vector<std::pair<const StudyMember*, const SweepCellOutcome*>>& cells) {
+  const auto member = [&cells](std::size_t r) -> const StudyMember& { return *cells[r].first; };
+  const auto cell = [&cells](std::size_t r) -> const SweepCellOutcome& { return *cells[r].second; };
+  // The baseline itself has no gain: its fields are NULL rather than a misleading 0.
+  const auto gain_field = [cell](auto field) {
+    return [cell, field](std::size_t r) { return cell(r).baseline ? std::optional<double>(field(cell(r))) : std::nullopt; };
+  };
+  ExportTable table{"study", cells.size(), {}, {"scenario", "variant", "planner", "modality", "tau"}};
+  table.columns = {
+      text_column("scenario", [member](std::size_t r) { return member(r).number; }),
+      text_column("variant", [member](std::size_t r) { return member(r).variant; }),
+      text_column("planner", [cell](std::size_t r) { return cell(r).planner; }),
+      text_column("modality", [cell](std::size_t r) { return cell(r).modality; }),
+      integer_column("tau", [cell](std::size_t r) { return cell(r).tau; }),
+      integer_column("runs", [cell](std::size_t r) { return static_cast<std::int64_t>(cell(r).runs); }),
+      integer_column("successes", [cell](std::size_t r) { return static_cast<std::int64_t>(cell(r).successes); }),
+      real_column("rate", [cell](std::size_t r) { return cell(r).rate; }),
+      real_column("ci_low", [cell](std::size_t r) { return cell(r).interval.low; }),
+      real_column("ci_high", [cell](std::size_t r) { return cell(r).interval.high; }),
+      optional_real_column("baseline_rate", gain_field([](const SweepCellOutcome& c) { return c.baseline_rate; })),
+      optional_real_column("gain", gain_field([](const SweepCellOutcome& c) { return c.gain.difference; })),
+      optional_real_column("gain_ci_low", gain_field([](const SweepCellOutcome& c) { return c.gain.difference_interval.low; })),
+      optional_real_column("gain_ci_high",
+                           gain_field([](const SweepCellOutcome& c) { return c.gain.difference_interval.high; })),
+      optional_real_column("mcnemar_p", gain_field([](const SweepCellOutcome& c) { return c.gain.mcnemar_p; })),
+  };
+  return table;
+}
+
+std::vector<std::pair<const StudyMember*, const SweepCellOutcome*>> every_cell(const StudyOutcome& outcome) {
+  std::vector<std::pair<const StudyMember*, const SweepCellOutcome*>> cells;
   for (std::size_t m = 0; m < outcome.outcomes.size(); ++m) {
-    const StudyMember& member = outcome.members[m];
     for (const SweepCellOutcome& cell : outcome.outcomes[m].cells) {
-      csv += fmt::format("{},{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},", member.number, member.variant, cell.planner,
-                         cell.modality, cell.tau, cell.runs, cell.successes, cell.rate, cell.interval.low,
-                         cell.interval.high);
-      // The baseline itself has no gain: its fields stay empty rather than a misleading 0.
-      csv += cell.baseline ? fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{:.6g}\n", cell.baseline_rate,
-                                         cell.gain.difference, cell.gain.difference_interval.low,
-                                         cell.gain.difference_interval.high, cell.gain.mcnemar_p)
-                           : std::string(",,,,\n");
+      cells.emplace_back(&outcome.members[m], &cell);
     }
   }
-  return csv;
+  return cells;
 }
 
-std::string gains_csv(const std::vector<GainDistribution>& gains) {
-  std::string csv = "variant,planner,modality,scenarios,mean,q1,median,q3,min,max,oracle_headroom\n";
-  for (const GainDistribution& g : gains) {
-    csv += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", g.variant, g.planner,
-                       g.modality, g.scenarios, g.mean, g.q1, g.median, g.q3, g.min, g.max, g.oracle_headroom);
-  }
-  return csv;
+// study_gains.csv, and (for one variant, with the share of the oracle's headroom) study.md's table.
+} // namespace
+
+ExportTable study_gains_table(const std::vector<const GainDistribution*>& gains) {
+  const auto gain = [&gains](std::size_t r) -> const GainDistribution& { return *gains[r]; };
+  const auto points_of = [gain](double GainDistribution::*field) {
+    return [gain, field](std::size_t r) { return gain(r).*field; };
+  };
+  ExportTable table{"study_gains", gains.size(), {}, {"variant", "planner", "modality"}};
+  table.columns = {
+      text_column("variant", [gain](std::size_t r) { return gain(r).variant; }),
+      text_column("planner", [gain](std::size_t r) { return gain(r).planner; }),
+      text_column("modality", [gain](std::size_t r) { return gain(r).modality; }),
+      integer_column("scenarios", [gain](std::size_t r) { return static_cast<std::int64_t>(gain(r).scenarios); }),
+      real_column("mean", points_of(&GainDistribution::mean)).titled("mean gain").shown(signed_points(1)),
+      real_column("q1", points_of(&GainDistribution::q1)).shown(signed_points(1)),
+      real_column("median", points_of(&GainDistribution::median)).shown(signed_points(1)),
+      real_column("q3", points_of(&GainDistribution::q3)).shown(signed_points(1)),
+      real_column("min", points_of(&GainDistribution::min)).shown(signed_points(1)).for_machines_only(),
+      real_column("max", points_of(&GainDistribution::max)).shown(signed_points(1)),
+      real_column("oracle_headroom", points_of(&GainDistribution::oracle_headroom)).for_machines_only(),
+      optional_real_column("share_of_headroom",
+                           [gain](std::size_t r) {
+                             return gain(r).oracle_headroom > 1e-12
+                                        ? std::optional(gain(r).mean / gain(r).oracle_headroom)
+                                        : std::nullopt;
+                           })
+          .titled("share of oracle headroom")
+          .shown(percent(0)),
+  };
+  return table;
 }
 
-std::string claims_csv(const StudyOutcome& outcome) {
-  std::string csv = "variant,claim,supported,contradicted,undecided,cases\n";
-  for (const std::string& variant : variants_of(outcome)) {
+namespace {
+
+struct ClaimRow {
+  std::string variant;
+  std::size_t claim = 0;
+  ClaimTally tally;
+};
+
+std::vector<ClaimRow> claim_rows(const StudyOutcome& outcome, const std::vector<std::string>& variants) {
+  std::vector<ClaimRow> rows;
+  for (const std::string& variant : variants) {
     const auto tallies = tally_claims(outcomes_of(outcome, variant));
     for (std::size_t c = 0; c < tallies.size(); ++c) {
-      csv += fmt::format("{},{},{},{},{},{}\n", variant, paper_claims()[c].key, tallies[c].supported,
-                         tallies[c].contradicted, tallies[c].undecided, tallies[c].decided_or_not());
+      rows.push_back({variant, c, tallies[c]});
     }
   }
-  return csv;
+  return rows;
 }
 
-std::string percent(std::size_t part, std::size_t whole) {
-  return whole == 0 ? "—" : fmt::format("{:.0f} %", 100.0 * static_cast<double>(part) / static_cast<double>(whole));
+// study_claims.csv, and (for one variant, as shares of the cases) study.md's claims table.
+ExportTable claims_table(const std::vector<ClaimRow>& rows) {
+  const auto row_of = [&rows](std::size_t r) -> const ClaimRow& { return rows[r]; };
+  const auto count = [row_of](std::size_t ClaimTally::*field) {
+    return [row_of, field](std::size_t r) { return static_cast<std::int64_t>(row_of(r).tally.*field); };
+  };
+  ExportTable table{"study_claims", rows.size(), {}, {"variant", "claim"}};
+  table.columns = {
+      text_column("variant", [row_of](std::size_t r) { return row_of(r).variant; }).for_machines_only(),
+      text_column("claim", [row_of](std::size_t r) { return std::string(paper_claims()[row_of(r).claim].key); })
+          .for_machines_only(),
+      text_column("statement", [row_of](std::size_t r) { return std::string(paper_claims()[row_of(r).claim].statement); })
+          .titled("claim")
+          .for_machines_only(),
+      text_column("paper", [row_of](std::size_t r) { return std::string(paper_claims()[row_of(r).claim].paper); })
+          .titled("the paper")
+          .for_machines_only(),
+      integer_column("supported", count(&ClaimTally::supported)).for_machines_only(),
+      integer_column("contradicted", count(&ClaimTally::contradicted)).for_machines_only(),
+      integer_column("undecided", count(&ClaimTally::undecided)).for_machines_only(),
+      integer_column("cases", [row_of](std::size_t r) { return static_cast<std::int64_t>(row_of(r).tally.decided_or_not()); })
+          .for_machines_only(),
+  };
+  return table;
+}
+
+// The claims table study.md shows: the statement, the paper, and the tallies as shares.
+ExportTable claims_shares_table(const std::vector<ClaimRow>& rows) {
+  ExportTable table = claims_table(rows);
+  const auto row_of = [&rows](std::size_t r) -> const ClaimRow& { return rows[r]; };
+  const auto share = [row_of](std::size_t ClaimTally::*field) {
+    return [row_of, field](std::size_t r) -> std::optional<double> {
+      const ClaimTally& t = row_of(r).tally;
+      return t.decided_or_not() == 0 ? std::nullopt
+                                     : std::optional(static_cast<double>(t.*field) / static_cast<double>(t.decided_or_not()));
+    };
+  };
+  std::vector<ExportColumn> shown;
+  for (const ExportColumn& column : table.columns) {
+    if (column.name == "statement" || column.name == "paper") {
+      ExportColumn visible = column;
+      visible.for_people = true;
+      shown.push_back(visible);
+    }
+  }
+  const auto as_share = [](const ExportValue& v) { return fmt::format("{:.0f} %", 100 * std::get<double>(v)); };
+  shown.push_back(optional_real_column("supported", share(&ClaimTally::supported)).shown(as_share));
+  shown.push_back(optional_real_column("contradicted", share(&ClaimTally::contradicted)).shown(as_share));
+  shown.push_back(optional_real_column("undecided", share(&ClaimTally::undecided)).shown(as_share));
+  shown.push_back(integer_column("cases", [row_of](std::size_t r) {
+    return static_cast<std::int64_t>(row_of(r).tally.decided_or_not());
+  }));
+  table.columns = std::move(shown);
+  return table;
 }
 
 std::string markdown(const FamilySpec& family, const StudyOutcome& outcome, const std::vector<GainDistribution>& gains) {
@@ -97,27 +203,15 @@ std::string markdown(const FamilySpec& family, const StudyOutcome& outcome, cons
         "knowing every vertex's true danger PMF buys.\n";
   for (const std::string& variant : variants_of(outcome)) {
     md += fmt::format("\n## Variant `{}`\n\n", variant);
-    md += "| planner | modality | scenarios | mean gain | q1 | median | q3 | max | share of oracle headroom |\n";
-    md += "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    std::vector<const GainDistribution*> of_variant;
     for (const GainDistribution& g : gains) {
-      if (g.variant != variant) {
-        continue;
+      if (g.variant == variant) {
+        of_variant.push_back(&g);
       }
-      const std::string share = g.oracle_headroom > 1e-12 ? fmt::format("{:.0f} %", 100 * g.mean / g.oracle_headroom)
-                                                          : std::string("—");
-      md += fmt::format("| {} | {} | {} | {:+.1f} | {:+.1f} | {:+.1f} | {:+.1f} | {:+.1f} | {} |\n", g.planner,
-                        g.modality, g.scenarios, 100 * g.mean, 100 * g.q1, 100 * g.median, 100 * g.q3, 100 * g.max,
-                        share);
     }
-    const auto tallies = tally_claims(outcomes_of(outcome, variant));
+    md += table_markdown(study_gains_table(of_variant));
     md += fmt::format("\nThe paper's claims, over scenario × τ (exact McNemar, p < {}):\n\n", kClaimSignificance);
-    md += "| claim | the paper | supported | contradicted | undecided | cases |\n| --- | --- | ---: | ---: | ---: | ---: |\n";
-    for (std::size_t c = 0; c < tallies.size(); ++c) {
-      const ClaimTally& t = tallies[c];
-      md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", paper_claims()[c].statement, paper_claims()[c].paper,
-                        percent(t.supported, t.decided_or_not()), percent(t.contradicted, t.decided_or_not()),
-                        percent(t.undecided, t.decided_or_not()), t.decided_or_not());
-    }
+    md += table_markdown(claims_shares_table(claim_rows(outcome, {variant})));
   }
   md += "\nEvery scenario is in `scenarios/`, and `hazsim sweep scenarios/NNN.toml` gives the numbers above for it; "
         "`study.csv` has every cell.\n";
@@ -184,9 +278,13 @@ void write_study_report(const FamilySpec& family, StudyOutcome& outcome, const s
   outcome.gains_csv = directory / "study_gains.csv";
   outcome.claims_csv = directory / "study_claims.csv";
   outcome.markdown = directory / "study.md";
-  write_file_atomically(outcome.study_csv, study_csv(outcome));
-  write_file_atomically(outcome.gains_csv, gains_csv(gains));
-  write_file_atomically(outcome.claims_csv, claims_csv(outcome));
+  std::vector<const GainDistribution*> every_gain;
+  for (const GainDistribution& g : gains) {
+    every_gain.push_back(&g);
+  }
+  write_file_atomically(outcome.study_csv, table_csv(study_table(every_cell(outcome))));
+  write_file_atomically(outcome.gains_csv, table_csv(study_gains_table(every_gain)));
+  write_file_atomically(outcome.claims_csv, table_csv(claims_table(claim_rows(outcome, variants_of(outcome)))));
   write_file_atomically(outcome.markdown, markdown(family, outcome, gains));
 }
 

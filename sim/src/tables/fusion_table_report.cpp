@@ -6,6 +6,8 @@
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/tables/fusion_table_file.hpp"
 #include "hazsim/tables/paper_tables.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -44,64 +46,77 @@ std::string caption(const FusionTable& table, const CacheSources& sources) {
       tempering_caption(table, sources);
 }
 
-std::string paper_cells(const FusionTableRow& row, std::string_view missing) {
+// The paper's Table III number of a row, when the paper has that row.
+std::optional<double> paper_value(const FusionTableRow& row, double PaperMetrics::*field) {
   const auto paper = find_paper_table_three_row(row.modality);
-  if (!paper) {
-    return fmt::format("{:>6} {:>6} {:>8}", missing, missing, missing);
-  }
-  return fmt::format("{:6.1f} {:6.2f} {:8.1f}", paper->top1_percent, paper->rmse, paper->off_by_one_percent);
+  return paper ? std::optional<double>((*paper).*field) : std::nullopt;
 }
 
 } // namespace
 
+ExportTable fusion_table_export(const FusionTable& table, const CacheSources& sources) {
+  const auto& rows = table.rows;
+  const auto row_of = [&rows](std::size_t r) -> const FusionTableRow& { return rows[r]; };
+  ExportTable result{"fusion_table", rows.size(), {}, {"modality"}};
+  result.columns = {
+      text_column("modality", [row_of](std::size_t r) { return row_of(r).modality; }),
+      integer_column("words", [row_of](std::size_t r) { return row_of(r).words; }).for_machines_only(),
+      real_column("alpha", [row_of](std::size_t r) { return row_of(r).alpha; }).titled("α").shown(fixed(3)),
+      real_column("top1_mean", [row_of](std::size_t r) { return 100 * row_of(r).mean.top1; })
+          .titled("top-1 %")
+          .shown(fixed(1)),
+      real_column("top1_sd", [row_of](std::size_t r) { return 100 * row_of(r).sd.top1; }).titled("±").shown(fixed(1)),
+      real_column("rmse_mean", [row_of](std::size_t r) { return row_of(r).mean.rmse; }).titled("RMSE").shown(fixed(2)),
+      real_column("rmse_sd", [row_of](std::size_t r) { return row_of(r).sd.rmse; }).titled("±").shown(fixed(2)),
+      real_column("off1_mean", [row_of](std::size_t r) { return 100 * row_of(r).mean.off_by_one; })
+          .titled("off-by-1 %")
+          .shown(fixed(1)),
+      real_column("off1_sd", [row_of](std::size_t r) { return 100 * row_of(r).sd.off_by_one; })
+          .titled("±")
+          .shown(fixed(1)),
+      optional_real_column("paper_top1", [row_of](std::size_t r) { return paper_value(row_of(r), &PaperMetrics::top1_percent); })
+          .titled("paper top-1")
+          .shown(fixed(1)),
+      optional_real_column("paper_rmse", [row_of](std::size_t r) { return paper_value(row_of(r), &PaperMetrics::rmse); })
+          .titled("paper RMSE")
+          .shown(fixed(2)),
+      optional_real_column("paper_off1",
+                           [row_of](std::size_t r) { return paper_value(row_of(r), &PaperMetrics::off_by_one_percent); })
+          .titled("paper off-by-1")
+          .shown(fixed(1)),
+      optional_integer_column("images_short_of_words",
+                              [row_of](std::size_t r) {
+                                return row_of(r).modality == "vision"
+                                           ? std::nullopt
+                                           : std::optional(static_cast<std::int64_t>(row_of(r).images_short_of_words));
+                              })
+          .titled("images with < m words"),
+      // Every row is derived from the vision estimates, and a surrogate is named wherever its
+      // outputs appear.
+      text_column("vision_source", [vision = sources.vision_source](std::size_t) { return vision; }).for_machines_only(),
+  };
+  return result;
+}
+
 std::string fusion_table_text(const FusionTable& table, const CacheSources& sources) {
-  std::string text = caption(table, sources) + "\n";
-  text += fmt::format("{:<10} {:^41}   {:^22}   {}\n", "", fmt::format("measured, mean ± sd over {} draws", table.settings.repeats),
-                      "paper (Table III)", "images with");
-  text += fmt::format("{:<10} {:>13} {:>13} {:>13}   {:>6} {:>6} {:>8}   {}\n", "modality", "top-1 %", "RMSE",
-                      "off-by-1 %", "top-1", "RMSE", "off-by-1", "< m words");
-  for (const FusionTableRow& row : table.rows) {
-    text += fmt::format("{:<10} {:6.1f} ± {:4.1f} {:6.2f} ± {:4.2f} {:6.1f} ± {:4.1f}   {}   {}{}\n", row.modality,
-                        100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
-                        100 * row.sd.off_by_one, paper_cells(row, "—"),
-                        row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words),
-                        row.modality.starts_with("VLt-") ? fmt::format("   α = {:.3f}", row.alpha) : "");
-  }
-  text += fmt::format(
-      "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's D̃; the "
-      "paper's\nlanguage row repeats its Table II, words against their annotator's rating); VL-m scores the fused MAP.\n"
-      "vision-only MAP differs from y_V on {} of {} images; one-word MAP differs from y_L on {:.1f} % of draws.\n",
-      table.vision_map_differs, table.images, 100 * table.language_map_differs);
-  return text;
+  return caption(table, sources) +
+         fmt::format("measured: mean ± sd over {} draws of words; paper: Table III\n\n", table.settings.repeats) +
+         table_text(fusion_table_export(table, sources)) +
+         fmt::format(
+             "\nvision and language score y_V and y_L themselves (language: one word per image, against the image's "
+             "D̃; the paper's\nlanguage row repeats its Table II, words against their annotator's rating); VL-m scores "
+             "the fused MAP.\nvision-only MAP differs from y_V on {} of {} images; one-word MAP differs from y_L on "
+             "{:.1f} % of draws.\n",
+             table.vision_map_differs, table.images, 100 * table.language_map_differs);
 }
 
 std::string fusion_table_csv(const FusionTable& table, const CacheSources& sources) {
-  // The seven columns, then where the vision estimates came from: every row is derived
-  // from them, and a surrogate must be named wherever its outputs appear.
-  std::string csv = "modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source\n";
-  for (const FusionTableRow& row : table.rows) {
-    csv += fmt::format("{},{:.4f},{:.4f},{:.5f},{:.5f},{:.4f},{:.4f},{}\n", row.modality, 100 * row.mean.top1,
-                       100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
-                       100 * row.sd.off_by_one, sources.vision_source);
-  }
-  return csv;
+  return table_csv(fusion_table_export(table, sources));
 }
 
 std::string fusion_table_markdown(const FusionTable& table, const CacheSources& sources) {
-  std::string md = fmt::format("# Table III (measured){}\n\n", is_surrogate(sources) ? " — vision from a SURROGATE CNN" : "");
-  md += "```\n" + caption(table, sources) + "```\n\n";
-  md += "| modality | top-1 % | RMSE | off-by-1 % | paper top-1 | paper RMSE | paper off-by-1 | images with < m words |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const FusionTableRow& row : table.rows) {
-    const auto paper = find_paper_table_three_row(row.modality);
-    md += fmt::format("| {} | {:.1f} ± {:.1f} | {:.2f} ± {:.2f} | {:.1f} ± {:.1f} | {} | {} | {} | {} |\n", row.modality,
-                      100 * row.mean.top1, 100 * row.sd.top1, row.mean.rmse, row.sd.rmse, 100 * row.mean.off_by_one,
-                      100 * row.sd.off_by_one, paper ? fmt::format("{:.1f}", paper->top1_percent) : "—",
-                      paper ? fmt::format("{:.2f}", paper->rmse) : "—",
-                      paper ? fmt::format("{:.1f}", paper->off_by_one_percent) : "—",
-                      row.modality == "vision" ? std::string("") : std::to_string(row.images_short_of_words));
-  }
-  return md;
+  return fmt::format("# Table III (measured){}\n\n", is_surrogate(sources) ? " — vision from a SURROGATE CNN" : "") +
+         "```\n" + caption(table, sources) + "```\n\n" + table_markdown(fusion_table_export(table, sources));
 }
 
 Provenance fusion_table_provenance(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language,

@@ -5,6 +5,8 @@
 #include "hazsim/core/parallel_tasks.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/io/file_io.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 #include "hazsim/language/language_perception.hpp"
 #include "hazsim/tables/language_table_file.hpp"
 #include "hazsim/tables/paper_tables.hpp"
@@ -141,48 +143,47 @@ Derived<LanguageTable> reuse_or_build_language_table(const Dataset& dataset, con
   return built;
 }
 
-std::string language_table_csv(std::span<const LanguageTableRow> rows) {
-  std::string csv = "model,top1,rmse,off_by_1\n";
-  for (const LanguageTableRow& row : rows) {
-    csv += fmt::format("{},{:.2f},{:.4f},{:.2f}\n", row.model, 100 * row.metrics.top1, row.metrics.rmse,
-                       100 * row.metrics.off_by_one);
-  }
-  return csv;
+namespace {
+
+// The paper's Table II number of a model, when the paper has that model.
+std::optional<double> paper_value(const std::string& model, double PaperMetrics::*field) {
+  const auto paper = find_paper_table_two_row(model);
+  return paper ? std::optional<double>((*paper).*field) : std::nullopt;
 }
 
-namespace {
-// The paper's three numbers for a model as text ("-" where the paper has no such row).
-std::array<std::string, 3> paper_cells(const std::string& model) {
-  const auto paper = find_paper_table_two_row(model);
-  if (!paper) {
-    return {"-", "-", "-"};
-  }
-  return {fmt::format("{:.1f}", paper->top1_percent), fmt::format("{:.2f}", paper->rmse),
-          fmt::format("{:.1f}", paper->off_by_one_percent)};
-}
 } // namespace
 
-std::string language_table_markdown(std::span<const LanguageTableRow> rows) {
-  std::string text = "| model | top-1 % | RMSE | off-by-1 % | paper top-1 % | paper RMSE | paper off-by-1 % | solver |\n"
-                     "| --- | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
-  for (const LanguageTableRow& row : rows) {
-    const auto paper = paper_cells(row.model);
-    text += fmt::format("| {} | {:.1f} | {:.2f} | {:.1f} | {} | {} | {} | {} |\n", row.model, 100 * row.metrics.top1,
-                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2], row.solver);
-  }
-  return text;
+ExportTable language_table_export(std::span<const LanguageTableRow> rows) {
+  const auto row_of = [rows](std::size_t r) -> const LanguageTableRow& { return rows[r]; };
+  ExportTable table{"language_table", rows.size(), {}, {"model"}};
+  table.columns = {
+      text_column("model", [row_of](std::size_t r) { return row_of(r).model; }),
+      real_column("top1", [row_of](std::size_t r) { return 100 * row_of(r).metrics.top1; }).titled("top-1 %").shown(fixed(1)),
+      real_column("rmse", [row_of](std::size_t r) { return row_of(r).metrics.rmse; }).titled("RMSE").shown(fixed(2)),
+      real_column("off_by_1", [row_of](std::size_t r) { return 100 * row_of(r).metrics.off_by_one; })
+          .titled("off-by-1 %")
+          .shown(fixed(1)),
+      optional_real_column("paper_top1", [row_of](std::size_t r) { return paper_value(row_of(r).model, &PaperMetrics::top1_percent); })
+          .titled("paper top-1 %")
+          .shown(fixed(1)),
+      optional_real_column("paper_rmse", [row_of](std::size_t r) { return paper_value(row_of(r).model, &PaperMetrics::rmse); })
+          .titled("paper RMSE")
+          .shown(fixed(2)),
+      optional_real_column("paper_off_by_1",
+                           [row_of](std::size_t r) { return paper_value(row_of(r).model, &PaperMetrics::off_by_one_percent); })
+          .titled("paper off-by-1 %")
+          .shown(fixed(1)),
+      text_column("solver", [row_of](std::size_t r) { return row_of(r).solver; }),
+  };
+  return table;
 }
 
-std::string language_table_text(std::span<const LanguageTableRow> rows) {
-  std::string text = fmt::format("{:<12}{:>22}   {:>22}\n{:<12}{:>8}{:>7}{:>9}   {:>8}{:>7}{:>9}\n", "",
-                                 "hazsim (test tuples)", "paper (Table II)", "model", "top-1", "RMSE",
-                                 "off-by-1", "top-1", "RMSE", "off-by-1");
-  for (const LanguageTableRow& row : rows) {
-    const auto paper = paper_cells(row.model);
-    text += fmt::format("{:<12}{:>8.1f}{:>7.2f}{:>9.1f}   {:>8}{:>7}{:>9}   {}\n", row.model, 100 * row.metrics.top1,
-                        row.metrics.rmse, 100 * row.metrics.off_by_one, paper[0], paper[1], paper[2], row.solver);
-  }
-  return text;
+std::string language_table_csv(std::span<const LanguageTableRow> rows) { return table_csv(language_table_export(rows)); }
+
+std::string language_table_markdown(std::span<const LanguageTableRow> rows) {
+  return table_markdown(language_table_export(rows));
 }
+
+std::string language_table_text(std::span<const LanguageTableRow> rows) { return table_text(language_table_export(rows)); }
 
 } // namespace hazsim

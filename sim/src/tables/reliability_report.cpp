@@ -4,6 +4,8 @@
 #include "hazsim/core/version.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
+#include "hazsim/io/table_csv.hpp"
+#include "hazsim/io/table_text.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -26,6 +28,58 @@ std::vector<std::vector<const ReliabilityRow*>> by_modality(const ReliabilityTab
     groups.back().push_back(&row);
   }
   return groups;
+}
+
+using Groups = std::vector<std::vector<const ReliabilityRow*>>;
+
+std::string tau_heading(int tau) { return tau == 0 ? "pooled" : "τ = " + tau_name(tau); }
+
+// Brier and ECE of every modality at every τ and pooled: one row per modality.
+ExportTable scores_by_tau(const Groups& groups) {
+  ExportTable table{"reliability_scores", groups.size(), {}, {"modality"}};
+  table.columns.push_back(text_column("modality", [&groups](std::size_t r) { return groups[r].front()->modality; }));
+  table.columns.push_back(optional_real_column("alpha", [&groups](std::size_t r) {
+                            const ReliabilityRow& first = *groups[r].front();
+                            return first.modality.starts_with("VLt-") ? std::optional(first.alpha) : std::nullopt;
+                          })
+                              .titled("α")
+                              .shown(fixed(3)));
+  for (std::size_t k = 0; k < groups.front().size(); ++k) {
+    const std::string at = tau_heading(groups.front()[k]->tau);
+    table.columns.push_back(real_column(fmt::format("brier_{}", k), [&groups, k](std::size_t r) {
+                              return groups[r][k]->calibration.brier;
+                            })
+                                .titled("Brier " + at)
+                                .shown(fixed(4)));
+    table.columns.push_back(real_column(fmt::format("ece_{}", k), [&groups, k](std::size_t r) {
+                              return groups[r][k]->calibration.ece;
+                            })
+                                .titled("ECE " + at)
+                                .shown(fixed(4)));
+  }
+  return table;
+}
+
+// Mean ŝ of every modality at every τ, then the mean outcome and the mean true survival (the same
+// for every modality: they are the images').
+ExportTable means_by_tau(const Groups& groups) {
+  const std::size_t modalities = groups.size();
+  ExportTable table{"reliability_means", modalities + 2, {}, {"row"}};
+  table.columns.push_back(text_column("row", [&groups, modalities](std::size_t r) {
+                            return r < modalities ? groups[r].front()->modality : r == modalities ? "mean o" : "P_true";
+                          }).titled("mean ŝ"));
+  for (std::size_t k = 0; k < groups.front().size(); ++k) {
+    table.columns.push_back(real_column(fmt::format("at_{}", k), [&groups, k, modalities](std::size_t r) {
+                              if (r < modalities) {
+                                return groups[r][k]->calibration.mean_estimate;
+                              }
+                              const ReliabilityRow& first = *groups.front()[k];
+                              return r == modalities ? first.calibration.mean_outcome : first.mean_true;
+                            })
+                                .titled(tau_heading(groups.front()[k]->tau))
+                                .shown(fixed(4)));
+  }
+  return table;
 }
 
 } // namespace
@@ -52,57 +106,38 @@ std::string reliability_text(const ReliabilityTable& table, const CacheSources& 
                         table.images_short_of_words);
   }
   const auto groups = by_modality(table);
-  std::string header = fmt::format("\n{:<10} {:>6} ", "", "");
-  std::string columns = fmt::format("{:<10} {:>6} ", "modality", "α");
-  for (const ReliabilityRow* row : groups.front()) {
-    header += fmt::format(" {:^15}", row->tau == 0 ? "pooled" : "τ = " + tau_name(row->tau));
-    columns += fmt::format(" {:>7} {:>7}", "Brier", "ECE");
-  }
-  text += header + "\n" + columns + "\n";
-  for (const auto& group : groups) {
-    const ReliabilityRow& first = *group.front();
-    text += fmt::format("{:<10} {:>6}", first.modality,
-                        first.modality.starts_with("VLt-") ? fmt::format("{:.3f}", first.alpha) : "");
-    for (const ReliabilityRow* row : group) {
-      text += fmt::format("  {:7.4f} {:7.4f}", row->calibration.brier, row->calibration.ece);
-    }
-    text += "\n";
-  }
-  text += fmt::format("\n{:<10}", "mean ŝ");
-  for (const ReliabilityRow* row : groups.front()) {
-    text += fmt::format(" {:>8}", row->tau == 0 ? "pooled" : "τ = " + tau_name(row->tau));
-  }
-  text += "\n";
-  for (const auto& group : groups) {
-    text += fmt::format("{:<10}", group.front()->modality);
-    for (const ReliabilityRow* row : group) {
-      text += fmt::format(" {:8.4f}", row->calibration.mean_estimate);
-    }
-    text += "\n";
-  }
-  text += fmt::format("{:<10}", "mean o");
-  for (const ReliabilityRow* row : groups.front()) {
-    text += fmt::format(" {:8.4f}", row->calibration.mean_outcome);
-  }
-  text += fmt::format("\n{:<10}", "P_true");
-  for (const ReliabilityRow* row : groups.front()) {
-    text += fmt::format(" {:8.4f}", row->mean_true);
-  }
-  text += fmt::format("\nBrier = mean (ŝ − o)²; ECE over {} equal-width bins of ŝ: Σ_b (n_b/N) |mean ŝ_b − mean o_b|; "
+  text += "\n" + table_text(scores_by_tau(groups)) + "\n" + table_text(means_by_tau(groups));
+  text += fmt::format("Brier = mean (ŝ − o)²; ECE over {} equal-width bins of ŝ: Σ_b (n_b/N) |mean ŝ_b − mean o_b|; "
                       "n = {} per τ\n",
                       settings.bins, groups.front().front()->calibration.count);
   return text;
 }
 
+ExportTable reliability_export(const ReliabilityTable& table, const CacheSources& sources) {
+  const auto row_of = [&table](std::size_t r) -> const ReliabilityRow& { return table.rows[r]; };
+  ExportTable result{"reliability", table.rows.size(), {}, {"modality", "tau"}};
+  result.columns = {
+      text_column("modality", [row_of](std::size_t r) { return row_of(r).modality; }),
+      integer_column("words", [row_of](std::size_t r) { return row_of(r).words; }),
+      real_column("alpha", [row_of](std::size_t r) { return row_of(r).alpha; }).titled("α").shown(fixed(3)),
+      text_column("tau", [row_of](std::size_t r) { return tau_name(row_of(r).tau); }).titled("τ"),
+      integer_column("n", [row_of](std::size_t r) { return static_cast<std::int64_t>(row_of(r).calibration.count); }),
+      real_column("brier", [row_of](std::size_t r) { return row_of(r).calibration.brier; }).titled("Brier").shown(fixed(4)),
+      real_column("ece", [row_of](std::size_t r) { return row_of(r).calibration.ece; }).titled("ECE").shown(fixed(4)),
+      real_column("mean_estimate", [row_of](std::size_t r) { return row_of(r).calibration.mean_estimate; })
+          .titled("mean ŝ")
+          .shown(fixed(4)),
+      real_column("mean_outcome", [row_of](std::size_t r) { return row_of(r).calibration.mean_outcome; })
+          .titled("mean o")
+          .shown(fixed(4)),
+      real_column("mean_true", [row_of](std::size_t r) { return row_of(r).mean_true; }).titled("P_true").shown(fixed(4)),
+      text_column("vision_source", [vision = sources.vision_source](std::size_t) { return vision; }).for_machines_only(),
+  };
+  return result;
+}
+
 std::string reliability_csv(const ReliabilityTable& table, const CacheSources& sources) {
-  std::string csv = "modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source\n";
-  for (const ReliabilityRow& row : table.rows) {
-    const CalibrationSummary& c = row.calibration;
-    csv += fmt::format("{},{},{:.6f},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", row.modality, row.words, row.alpha,
-                       tau_name(row.tau), c.count, c.brier, c.ece, c.mean_estimate, c.mean_outcome, row.mean_true,
-                       sources.vision_source);
-  }
-  return csv;
+  return table_csv(reliability_export(table, sources));
 }
 
 Provenance reliability_provenance(const std::string& dataset_sha256, const std::string& embeddings_sha256,

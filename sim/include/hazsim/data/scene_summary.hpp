@@ -6,6 +6,7 @@
 //! its levels count its images by ground truth D̃; its mode is the most common D̃ (ties: the lower).
 
 #include "hazsim/data/dataset.hpp"
+#include "hazsim/io/table.hpp"
 
 #include <array>
 #include <cstddef>
@@ -25,7 +26,10 @@ struct SceneSummary {
 //! Every scene of `split` that has an image, ordered by id.
 std::vector<SceneSummary> scene_summaries(const Dataset& dataset, Split split);
 
-//! An aligned table for people, one line per scene after a header.
+//! The table, declared once (io/table.hpp): scene, images, mean_level, mode, level_1 … level_5.
+ExportTable scene_summaries_table(const std::vector<SceneSummary>& scenes);
+
+//! Its aligned text for people, one line per scene after a header.
 std::string scene_summaries_text(const std::vector<SceneSummary>& scenes);
 //! CSV with the header `scene,images,mean_level,mode,level_1,level_2,level_3,level_4,level_5`
 //! (the mean level in full precision).

@@ -6,6 +6,7 @@
 //!   - CSV: `out` holds the records and `<stem>-summary<extension>` beside it the summary
 //!     (`iros22.csv` → `iros22-summary.csv`; summary_csv_path).
 //!   - SQLite: the database `out` holds both tables.
+//!   - HDF5: the file `out` (`hazsim-export`, version 1) holds both as groups (io/table_h5.hpp).
 //! With `summary_only`, the summary alone: the CSV file `out` itself, or a database with the table
 //! `summary` only — the one export of a results.h5 with records "none", which has no records.
 //! Everything is read before anything is written; every file is written under a temporary name and
@@ -18,7 +19,7 @@
 
 namespace hazsim {
 
-enum class ExportFormat { csv, sqlite };
+enum class ExportFormat { csv, sqlite, h5 };
 
 struct ExportRequest {
   std::filesystem::path results; //!< a results.h5

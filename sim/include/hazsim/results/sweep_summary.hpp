@@ -1,12 +1,13 @@
 #pragma once
 //! \file sweep_summary.hpp
-//! Per-cell statistics of a sweep and the tables made from them: `summary.csv` (header
-//! `planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source`), `summary.md`, and the table the CLI
-//! prints. A surrogate vision cache is named in every one of them.
+//! Per-cell statistics of a sweep and the tables made from them, each declared once (io/table.hpp):
+//! `summary.csv`, the per-τ tables of `summary.md`, and the table the CLI prints. A surrogate
+//! vision cache is named in every one of them.
 
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/core/stats.hpp"
 #include "hazsim/engine/sweep.hpp"
+#include "hazsim/io/table.hpp"
 
 #include <optional>
 #include <string>
@@ -33,13 +34,15 @@ CellSummary summarise_cell(std::string planner, std::string modality, int tau, c
                            std::optional<std::size_t> baseline);
 std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome);
 
-//! The CSV header line, without newline.
-inline constexpr const char* kSummaryCsvHeader = "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source";
+//! The table `summary`, one row per cell (planner, modality, tau, runs, successes, rate, ci_low,
+//! ci_high, vision_source): declared once, it is summary.csv (table_csv: every number exact, as
+//! `hazsim export` writes it too) and the `summary` table of an export. The last column names the
+//! vision source on every row ("surrogate", "import" or "none"), so that no copy of a cell hides
+//! that its estimates came from the surrogate.
+ExportTable summary_table(const std::vector<CellSummary>& cells, const std::string& vision_source);
 
-//! summary.csv; the last column names the vision source on every row ("surrogate", "import" or
-//! "none"), so that no copy of a cell hides that its estimates came from the surrogate. Labels are
-//! quoted as RFC 4180 says when they need it (io/csv_field.hpp).
-std::string summary_csv(std::string_view vision_source, const std::vector<CellSummary>& cells);
+//! summary.csv: table_csv of summary_table.
+std::string summary_csv(const std::string& vision_source, const std::vector<CellSummary>& cells);
 std::string summary_csv(const Experiment& experiment, const std::vector<CellSummary>& cells);
 //! summary.md: the scenario, the inputs and one table per τ with the paired comparisons.
 std::string summary_markdown(const Experiment& experiment, const std::vector<CellSummary>& cells);

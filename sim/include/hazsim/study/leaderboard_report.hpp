@@ -12,12 +12,19 @@
 //! from the reference, planner's and oracle's, averaged over τ); us_per_decision measured (decision_timing.hpp) — the one column that is
 //! not reproducible. leaderboard.md: the same, mean over τ, per set, with how it was obtained.
 
+#include "hazsim/io/table.hpp"
 #include "hazsim/study/leaderboard.hpp"
 
 #include <filesystem>
 #include <vector>
 
 namespace hazsim {
+
+//! The rows as a table (io/table.hpp): leaderboard.csv's columns, and for people the success, the
+//! gains with their intervals (against the baseline and against `reference`), the gap closed and
+//! the decision time; the set too when `with_set`.
+ExportTable leaderboard_table(const std::vector<const LeaderboardRow*>& rows, const std::string& reference,
+                              bool with_set = false);
 
 void write_leaderboard_csv(const std::vector<LeaderboardRow>& rows, const std::filesystem::path& file);
 void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOutcome& outcome,

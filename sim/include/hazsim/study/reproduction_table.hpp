@@ -6,6 +6,7 @@
 //! values that support or contradict it, a study column the shares over scenario × τ; the
 //! headline row is VL-10's gain over the shortest-path baseline (the paper: +19 points).
 
+#include "hazsim/io/table.hpp"
 #include "hazsim/study/sweep_outcomes.hpp"
 
 #include <filesystem>
@@ -26,6 +27,9 @@ struct ReproductionColumn {
 ReproductionColumn reproduction_column(const std::string& name, const std::filesystem::path& path);
 
 //! The table as Markdown, with a line saying how every cell was obtained.
+//! The table, declared once (io/table.hpp): one row per claim or gain, the paper's number, then
+//! one text column per scenario or study (the columns must outlive the table).
+ExportTable reproduction_table(const std::vector<ReproductionColumn>& columns);
 std::string reproduction_table_markdown(const std::vector<ReproductionColumn>& columns);
 
 } // namespace hazsim

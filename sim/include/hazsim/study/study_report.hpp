@@ -10,6 +10,7 @@
 //!                     or leave it undecided under a paired test (paper_claims.hpp)
 //!   study.md          the same for people, with what the study was made from
 
+#include "hazsim/io/table.hpp"
 #include "hazsim/study/family.hpp"
 #include "hazsim/study/study.hpp"
 
@@ -32,6 +33,10 @@ double quantile(std::vector<double> values, double q);
 
 //! Per variant, planner and modality (first-seen order), over the outcomes of the members.
 std::vector<GainDistribution> gain_distributions(const StudyOutcome& outcome);
+
+//! The gains as a table (io/table.hpp): study_gains.csv's columns, and for people the mean gain,
+//! its quartiles and maximum in points and the share of the oracle's headroom.
+ExportTable study_gains_table(const std::vector<const GainDistribution*>& gains);
 
 //! Writes the four files into `directory` (each atomically) and sets their paths in `outcome`.
 void write_study_report(const FamilySpec& family, StudyOutcome& outcome, const std::filesystem::path& directory);

@@ -9,6 +9,7 @@
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
+#include "hazsim/io/table.hpp"
 #include "hazsim/perception/cache_sources.hpp"
 
 #include <filesystem>
@@ -16,11 +17,16 @@
 
 namespace hazsim {
 
-//! The aligned table with the paper's Table III beside it.
+//! The table, declared once (io/table.hpp): per row the modality, the words and α, the mean and
+//! sd of the three metrics over the repeats (top-1 and off-by-1 in percent, RMSE in levels), the
+//! paper's Table III numbers (NULL where the paper has no such row), the images short of words
+//! (NULL for vision), and the vision source.
+ExportTable fusion_table_export(const FusionTable& table, const CacheSources& sources);
+
+//! The aligned table with the paper's Table III beside it, under its caption.
 std::string fusion_table_text(const FusionTable& table, const CacheSources& sources);
 
-//! `modality,top1_mean,top1_sd,rmse_mean,rmse_sd,off1_mean,off1_sd,vision_source`, one line per row; top-1 and
-//! off-by-1 in percent, RMSE in levels.
+//! fusion_table.csv: every column of fusion_table_export, every number exact.
 std::string fusion_table_csv(const FusionTable& table, const CacheSources& sources);
 
 //! A Markdown copy of the text table.

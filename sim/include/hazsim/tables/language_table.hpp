@@ -8,6 +8,7 @@
 
 #include "hazsim/io/derived_file.hpp"
 #include "hazsim/io/provenance.hpp"
+#include "hazsim/io/table.hpp"
 #include "hazsim/language/language_data.hpp"
 #include "hazsim/perception/metrics.hpp"
 #include "hazsim/tables/paper_tables.hpp"
@@ -78,11 +79,15 @@ Derived<LanguageTable> reuse_or_build_language_table(const Dataset& dataset, con
                                                      const ClassifierSettings& settings,
                                                      const std::filesystem::path& directory, bool force);
 
-//! `model,top1,rmse,off_by_1` with top-1 and off-by-1 in percent.
+//! Table II, declared once (io/table.hpp): per model its top-1 and off-by-1 in percent and RMSE in
+//! levels, the paper's numbers beside them (NULL for a model the paper does not have), the solver.
+ExportTable language_table_export(std::span<const LanguageTableRow> rows);
+
+//! language_table.csv: every column of language_table_export, every number exact.
 std::string language_table_csv(std::span<const LanguageTableRow> rows);
-//! A Markdown table with the paper's numbers beside ours and each row's solver.
+//! Its Markdown form: the paper's numbers beside ours and each row's solver.
 std::string language_table_markdown(std::span<const LanguageTableRow> rows);
-//! Aligned text for the terminal, the paper's numbers beside ours, then each row's solver.
+//! Its aligned text for the terminal.
 std::string language_table_text(std::span<const LanguageTableRow> rows);
 
 } // namespace hazsim

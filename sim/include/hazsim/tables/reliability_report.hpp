@@ -9,6 +9,7 @@
 #include "hazsim/tables/reliability.hpp"
 #include "hazsim/io/provenance.hpp"
 
+#include "hazsim/io/table.hpp"
 #include "hazsim/perception/cache_sources.hpp"
 
 #include <cstdint>
@@ -22,8 +23,12 @@ namespace hazsim {
 //! The aligned table: per modality, Brier and ECE per τ and pooled, mean ŝ against mean o.
 std::string reliability_text(const ReliabilityTable& table, const CacheSources& sources);
 
-//! Header `modality,words,alpha,tau,n,brier,ece,mean_estimate,mean_outcome,mean_true,vision_source`;
-//! `tau` is `all` on the pooled rows.
+//! The table, declared once (io/table.hpp): one row per modality and τ, then one pooled over τ
+//! per modality (`tau` "all"): modality, words, alpha, tau, n, brier, ece, mean_estimate,
+//! mean_outcome, mean_true, vision_source.
+ExportTable reliability_export(const ReliabilityTable& table, const CacheSources& sources);
+
+//! reliability.csv: every column of reliability_export, every number exact.
 std::string reliability_csv(const ReliabilityTable& table, const CacheSources& sources);
 
 //! Its provenance: the inputs key changes exactly when the numbers would (caches' keys, settings,

@@ -6,6 +6,7 @@
 //! surrogate comes to each network the paper measured.
 
 #include "hazsim/data/dataset.hpp"
+#include "hazsim/io/table.hpp"
 #include "hazsim/perception/metrics.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 #include "hazsim/vision/vision_surrogate.hpp"
@@ -31,8 +32,13 @@ struct VisionCalibrationRow {
 VisionCalibrationRow calibrate_surrogate(const Dataset& dataset, const std::string& row, SurrogateCalibration on,
                                          std::uint64_t seed);
 
-//! `row,calibrated_on,top1_expected,rmse_expected,off1_expected,top1_test,rmse_test,off1_test,sigma,lapse,temperature`
-//! with top-1 and off-by-1 in percent (expected: over the noise on test; test: the seed's draw).
+//! The table, declared once (io/table.hpp): row, calibrated_on, top1_expected, rmse_expected,
+//! off1_expected, top1_test, rmse_test, off1_test, paper_top1, paper_rmse, paper_off1, sigma,
+//! lapse, temperature; top-1 and off-by-1 in percent (expected: over the noise on test; test: the
+//! seed's draw; paper: the Table I row).
+ExportTable vision_calibration_table(std::span<const VisionCalibrationRow> rows);
+
+//! vision_calibration.csv: every column, every number exact.
 std::string vision_calibration_csv(std::span<const VisionCalibrationRow> rows);
 
 } // namespace hazsim

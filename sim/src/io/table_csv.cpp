@@ -1,8 +1,10 @@
-#include "hazsim/results/export_csv.hpp"
+#include "hazsim/io/table_csv.hpp"
 
 #include "hazsim/io/csv_field.hpp"
 
 #include <fmt/format.h>
+
+#include <sstream>
 
 namespace hazsim {
 
@@ -12,12 +14,12 @@ struct CsvValue {
   std::string operator()(std::monostate) const { return ""; }
   std::string operator()(std::int64_t value) const { return fmt::format("{}", value); }
   std::string operator()(double value) const { return fmt::format("{}", value); }
-  std::string operator()(std::string_view value) const { return csv_field(value); }
+  std::string operator()(const std::string& value) const { return csv_field(value); }
 };
 
 } // namespace
 
-void write_export_csv(std::ostream& out, const ExportTable& table) {
+void write_table_csv(std::ostream& out, const ExportTable& table) {
   std::string line;
   for (const ExportColumn& column : table.columns) {
     if (!line.empty()) {
@@ -36,6 +38,12 @@ void write_export_csv(std::ostream& out, const ExportTable& table) {
     }
     out << line << '\n';
   }
+}
+
+std::string table_csv(const ExportTable& table) {
+  std::ostringstream out;
+  write_table_csv(out, table);
+  return out.str();
 }
 
 } // namespace hazsim
