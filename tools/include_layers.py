@@ -35,6 +35,7 @@ ORDER = [
     ["engine"],
     ["results", "distributed"],
     ["study"],
+    ["session"],
     ["app"],
 ]
 RANK = {folder: rank for rank, floor in enumerate(ORDER) for folder in floor}

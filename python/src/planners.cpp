@@ -11,7 +11,7 @@
 
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/planners/planner_parameters.hpp"
-#include "hazsim/planners/plugin.hpp"
+#include "hazsim/session/planner_session.hpp"
 
 #include <pybind11/stl.h>
 
@@ -23,12 +23,16 @@
 namespace hazsim::python {
 namespace {
 
-// Leaked on purpose: its factories hold Python objects, which must not be released after the
-// interpreter has finalised (as a static's destructor would).
-PlannerRegistry& mutable_registry() {
-  static PlannerRegistry* registry = new PlannerRegistry(PlannerRegistry::with_builtins());
-  return *registry;
+// The module's planners, as the command line's (session/planner_session.hpp), for the life of the
+// process. Leaked on purpose: its factories hold Python objects, which must not be released after
+// the interpreter has finalised (as a static's destructor would), and planners made from a
+// plug-in's code may live as long.
+PlannerSession& planner_session() {
+  static PlannerSession* session = new PlannerSession();
+  return *session;
 }
+
+PlannerRegistry& mutable_registry() { return planner_session().registry(); }
 
 int sweeps_in_progress = 0; // guarded by the GIL
 
@@ -282,9 +286,7 @@ void bind_planners(py::module_& module) {
   module.def("load_plugin",
              [](const std::string& file) {
                require_no_sweep("load_plugin", "load plug-ins");
-               // Kept loaded for the process: planners made from it may live as long.
-               static auto* libraries = new std::vector<std::unique_ptr<PluginLibrary>>();
-               libraries->push_back(std::make_unique<PluginLibrary>(file, mutable_registry()));
+               planner_session().load_plugin(file);
              },
              py::arg("file"), "loads a C++ planner plug-in library (as hazsim --plugin does)");
 

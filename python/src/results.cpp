@@ -25,7 +25,7 @@ py::dict columns(const ExportTable& table) {
     if (column.type == ExportType::text) {
       py::list values;
       for (std::size_t row = 0; row < table.rows; ++row) {
-        values.append(py::str(std::string(std::get<std::string_view>(column.value(row)))));
+        values.append(py::str(std::get<std::string>(column.value(row))));
       }
       result[py::str(column.name)] = values;
     } else if (column.type == ExportType::integer && !column.nullable) {
@@ -63,7 +63,7 @@ void bind_results(py::module_& module) {
       "_read_summary",
       [](const std::filesystem::path& results) {
         const FinishedResults finished = read_finished_results(results);
-        return columns(summary_export_table(cell_summaries(finished), finished.vision_source));
+        return columns(summary_table(cell_summaries(finished), finished.vision_source));
       },
       py::arg("results"), "the `summary` table of hazsim export, as columns");
 }

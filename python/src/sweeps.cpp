@@ -7,55 +7,20 @@
 #include "scenarios.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/core/paths.hpp"
 #include "hazsim/core/stop_on_signals.hpp"
-#include "hazsim/io/file_io.hpp"
-#include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
-#include "hazsim/study/leaderboard.hpp"
-#include "hazsim/study/study.hpp"
+#include "hazsim/session/study_file.hpp"
+#include "hazsim/session/thread_count.hpp"
 
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <fmt/format.h>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <optional>
 
 namespace hazsim::python {
 namespace {
-
-// Sets OpenMP's thread count for one call, and restores it.
-class ThreadCount {
-public:
-  explicit ThreadCount(const std::optional<int>& threads) {
-#ifdef _OPENMP
-    previous_ = omp_get_max_threads();
-    if (threads) {
-      if (*threads < 1) {
-        throw py::value_error(fmt::format("threads = {}: it must be at least 1", *threads));
-      }
-      omp_set_num_threads(*threads);
-    }
-#else
-    (void)threads;
-#endif
-  }
-  ~ThreadCount() {
-#ifdef _OPENMP
-    omp_set_num_threads(previous_);
-#endif
-  }
-  ThreadCount(const ThreadCount&) = delete;
-  ThreadCount& operator=(const ThreadCount&) = delete;
-
-private:
-  int previous_ = 1;
-};
 
 // Runs a long library call: the registry is frozen, the GIL released, and SIGINT/SIGTERM stop it
 // between blocks (Python's own handler could not run until the call returned).
@@ -92,7 +57,7 @@ py::dict sweep(const std::shared_ptr<ScenarioHandle>& scenario, const std::files
       progress(p.runs_done, p.runs_total, p.seconds);
     };
   }
-  const ThreadCount thread_count(threads);
+  const ScopedThreadCount thread_count(threads);
   const ResumableSweepOutcome outcome =
       long_call([&] { return run_resumable_sweep(scenario->experiment(), planner_registry(), options); });
   if (outcome.interrupted()) {
@@ -108,46 +73,32 @@ py::dict sweep(const std::shared_ptr<ScenarioHandle>& scenario, const std::files
 py::dict study(const std::filesystem::path& file, const std::filesystem::path& out, std::optional<int> threads,
                bool restart, const py::dict& files, std::optional<std::uint64_t> runs,
                std::optional<std::uint32_t> count) {
-  const std::string text = read_file(file);
-  const ThreadCount thread_count(threads);
-  if (is_leaderboard(parse_toml(text, file))) {
-    const LeaderboardSpec spec = parse_leaderboard(text, file);
-    LeaderboardOptions options;
-    options.directory = out.empty() ? paths::results_directory() / spec.name : out; // as `hazsim study`
-    options.files = experiment_files(files);
-    options.restart = restart;
-    options.runs = runs;
-    options.count = count;
-    options.stop_requested = &stop_requested;
-    const LeaderboardOutcome outcome = long_call([&] { return run_leaderboard(spec, planner_registry(), options); });
-    if (outcome.interrupted) {
-      raise_interrupted(options.directory / "sets", "hazsim.study(...) again");
-    }
-    return py::dict(py::arg("kind") = "leaderboard", py::arg("csv") = outcome.csv,
-                    py::arg("markdown") = outcome.markdown, py::arg("simulated") = outcome.simulated,
-                    py::arg("reused") = outcome.reused);
-  }
-  if (runs || count) {
-    throw UsageError("runs and count apply to leaderboards; a family file sets its own");
-  }
-  const FamilySpec family = parse_family(text, file);
-  StudyOptions options;
-  options.directory = out.empty() ? paths::results_directory() / family.name : out; // as `hazsim study`
+  const ScopedThreadCount thread_count(threads);
+  StudyFileOptions options;
+  options.directory = out;
   options.files = experiment_files(files);
   options.restart = restart;
+  options.runs = runs;
+  options.count = count;
   options.stop_requested = &stop_requested;
-  const StudyOutcome outcome = long_call([&] { return run_study(family, planner_registry(), options); });
-  if (outcome.interrupted) {
-    raise_interrupted(options.directory / "sweeps", "hazsim.study(...) again");
+  const StudyFileOutcome outcome = long_call([&] { return run_study_file(file, planner_registry(), options); });
+  if (outcome.interrupted()) {
+    raise_interrupted(outcome.kept(), "hazsim.study(...) again");
   }
+  if (const auto* leaderboard = std::get_if<LeaderboardRun>(&outcome.run)) {
+    const LeaderboardOutcome& board = leaderboard->outcome;
+    return py::dict(py::arg("kind") = "leaderboard", py::arg("csv") = board.csv, py::arg("markdown") = board.markdown,
+                    py::arg("simulated") = board.simulated, py::arg("reused") = board.reused);
+  }
+  const StudyOutcome& study = std::get<FamilyRun>(outcome.run).outcome;
   std::vector<std::filesystem::path> sweeps;
-  for (const StudyMember& member : outcome.members) {
+  for (const StudyMember& member : study.members) {
     sweeps.push_back(member.directory);
   }
-  return py::dict(py::arg("kind") = "study", py::arg("study_csv") = outcome.study_csv,
-                  py::arg("gains_csv") = outcome.gains_csv, py::arg("claims_csv") = outcome.claims_csv,
-                  py::arg("markdown") = outcome.markdown, py::arg("sweeps") = sweeps,
-                  py::arg("simulated") = outcome.simulated, py::arg("reused") = outcome.reused);
+  return py::dict(py::arg("kind") = "study", py::arg("study_csv") = study.study_csv,
+                  py::arg("gains_csv") = study.gains_csv, py::arg("claims_csv") = study.claims_csv,
+                  py::arg("markdown") = study.markdown, py::arg("sweeps") = sweeps,
+                  py::arg("simulated") = study.simulated, py::arg("reused") = study.reused);
 }
 
 } // namespace

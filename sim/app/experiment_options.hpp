@@ -1,12 +1,13 @@
 #pragma once
 // Options shared by `hazsim sweep` and `hazsim run`: input files, plug-ins and threads.
 
-#include "hazsim/scenario/experiment_loader.hpp"
-#include "hazsim/planners/plugin.hpp"
+#include "hazsim/session/experiment_session.hpp"
+#include "hazsim/session/thread_count.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,21 +17,24 @@ struct ExperimentOptions {
   std::string scenario;
   ExperimentFiles files;
   std::vector<std::string> plugins;
-  int threads = 0;
+  int threads = 0; //!< 0: OpenMP's own
 };
 
 void add_experiment_options(CLI::App& command, ExperimentOptions& options);
+//! The option `--threads`, of any command that simulates.
+void add_threads_option(CLI::App& command, int& threads);
+//! What `--threads N` asks for (nothing for 0).
+std::optional<int> threads_asked(int threads);
 
-//! The planners (built-ins and plug-ins) and the loaded experiment, destroyed in the right order:
-//! the experiment, then the registry, then the plug-in libraries whose code they use.
-struct ExperimentSession {
-  std::vector<std::unique_ptr<PluginLibrary>> plugins;
-  PlannerRegistry registry;
-  std::unique_ptr<LoadedExperiment> loaded;
-  const Experiment& experiment() const { return *loaded->experiment; }
+//! The thread count the options ask for (for the whole command) and the loaded experiment.
+struct CommandSession {
+  ScopedThreadCount threads;
+  std::unique_ptr<ExperimentSession> session;
+  const Experiment& experiment() const { return session->experiment(); }
+  const PlannerRegistry& registry() const { return session->registry(); }
 };
 
-std::unique_ptr<ExperimentSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override = 0,
-                                                std::optional<RecordsMode> records_override = std::nullopt);
+std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override = 0,
+                                             std::optional<RecordsMode> records_override = std::nullopt);
 
 } // namespace hazsim::cli

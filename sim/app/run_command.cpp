@@ -47,7 +47,7 @@ void run(const RunOptions& options) {
   const bool want_trace = options.trace || options.json_given;
   std::vector<double> metrics;
   const MissionRecord record =
-      replay_mission(experiment, session->registry, cell, options.run, want_trace ? &trace : nullptr, &metrics);
+      replay_mission(experiment, session->registry(), cell, options.run, want_trace ? &trace : nullptr, &metrics);
   const std::string json = options.json_given ? mission_trace_json(experiment, cell, options.run, record, trace) : "";
   // With the JSON on stdout, stdout carries nothing else: the document replaces the text trace and
   // the summary moves to stderr.

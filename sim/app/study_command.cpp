@@ -3,14 +3,17 @@
 // current block; the same command continues it.
 
 #include "commands.hpp"
+#include "experiment_options.hpp"
 #include "mpi_ranks.hpp"
-#include "stop_on_signals.hpp"
+#include "continue_hint.hpp"
 
 #include "hazsim/core/paths.hpp"
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/table_text.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
-#include "hazsim/planners/plugin.hpp"
+#include "hazsim/session/planner_session.hpp"
+#include "hazsim/session/study_file.hpp"
+#include "hazsim/session/thread_count.hpp"
 #include "hazsim/study/leaderboard.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
 #include "hazsim/study/study.hpp"
@@ -21,10 +24,6 @@
 #include <cstdio>
 #include <memory>
 #include <unistd.h>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace hazsim::cli {
 namespace {
@@ -76,32 +75,7 @@ void serve(const StudyCommandOptions& options, const PlannerRegistry& registry) 
   });
 }
 
-void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegistry& registry,
-                          const LeaderboardSpec& spec, SweepRunner* runner) {
-  LeaderboardOptions run;
-  run.directory = options.output.empty() ? paths::results_directory() / spec.name : std::filesystem::path(options.output);
-  run.files = options.files;
-  run.restart = options.restart;
-  if (options.runs > 0) {
-    run.runs = options.runs;
-  }
-  if (options.count > 0) {
-    run.count = options.count;
-  }
-  run.stop_requested = &stop_requested;
-  run.runner = runner;
-  if (!options.quiet) {
-    run.starting = [](const std::string& set, const StudyMember& member, std::size_t position, std::size_t members) {
-      fmt::print(stderr, "leaderboard: {} {}/{}: {}\n", set, position + 1, members, member.summary);
-    };
-  }
-  const LeaderboardOutcome outcome = [&] {
-    const StopOnSignals stop_on_signals;
-    return run_leaderboard(spec, registry, run);
-  }();
-  if (outcome.interrupted) {
-    stopped(run.directory / "sets");
-  }
+void print_leaderboard(const LeaderboardSpec& spec, const LeaderboardOutcome& outcome) {
   fmt::print("gap closed between {} and its oracle, mean over τ (planner × modality per set):\n", spec.reference);
   std::vector<const LeaderboardRow*> means;
   for (const LeaderboardRow& row : outcome.rows) {
@@ -116,59 +90,59 @@ void run_leaderboard_file(const StudyCommandOptions& options, const PlannerRegis
   fmt::print("leaderboard: {}\n             {}\n", outcome.markdown.string(), outcome.csv.string());
 }
 
+void print_study(const StudyOutcome& outcome) {
+  print_gains(outcome);
+  fmt::print("study of {} sweeps ({} simulated, {} reused){}\n", outcome.members.size(), outcome.simulated,
+             outcome.reused, outcome.vision_source == "surrogate" ? "; vision from the SURROGATE CNN" : "");
+  fmt::print("study: {}\n       {}\n       {}\n       {}\n", outcome.markdown.string(), outcome.study_csv.string(),
+             outcome.gains_csv.string(), outcome.claims_csv.string());
+}
+
 void run(const StudyCommandOptions& options) {
-#ifdef _OPENMP
-  if (options.threads > 0) {
-    omp_set_num_threads(options.threads);
-  }
-#endif
-  PlannerRegistry registry = PlannerRegistry::with_builtins();
-  std::vector<std::unique_ptr<PluginLibrary>> plugins;
-  for (const std::string& plugin : options.plugins) {
-    plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
-  }
+  const ScopedThreadCount threads(threads_asked(options.threads));
+  const PlannerSession planners(options.plugins);
   if (quiet_rank()) {
-    serve(options, registry);
+    serve(options, planners.registry());
     return;
   }
   const std::unique_ptr<SweepRunner> across_ranks = job_sweep_runner();
   if (across_ranks && !options.quiet) {
     fmt::print(stderr, "study: every sweep across {} MPI ranks\n", mpi_job()->size());
   }
-  SweepRunner* runner = across_ranks.get();
-  const std::string text = read_file(options.family);
-  if (is_leaderboard(parse_toml(text, options.family))) {
-    run_leaderboard_file(options, registry, parse_leaderboard(text, options.family), runner);
-    return;
+  StudyFileOptions run;
+  run.directory = options.output;
+  run.files = options.files;
+  run.restart = options.restart;
+  if (options.runs > 0) {
+    run.runs = options.runs;
   }
-  if (options.runs > 0 || options.count > 0) {
-    throw UsageError("--runs and --count apply to leaderboards; a family file sets its own");
+  if (options.count > 0) {
+    run.count = options.count;
   }
-  const FamilySpec family = parse_family(text, options.family);
-  StudyOptions study;
-  study.directory = options.output.empty() ? paths::results_directory() / family.name : std::filesystem::path(options.output);
-  study.files = options.files;
-  study.restart = options.restart;
-  study.stop_requested = &stop_requested;
-  study.runner = runner;
+  run.stop_requested = &stop_requested;
+  run.runner = across_ranks.get();
   if (!options.quiet) {
-    study.starting = [](const StudyMember& member, std::size_t position, std::size_t members) {
-      fmt::print(stderr, "study: {}/{} scenario {} ({}): {}\n", position + 1, members, member.number, member.variant,
-                 member.summary);
+    run.starting = [](const std::string& set, const StudyMember& member, std::size_t position, std::size_t members) {
+      if (set.empty()) {
+        fmt::print(stderr, "study: {}/{} scenario {} ({}): {}\n", position + 1, members, member.number, member.variant,
+                   member.summary);
+      } else {
+        fmt::print(stderr, "leaderboard: {} {}/{}: {}\n", set, position + 1, members, member.summary);
+      }
     };
   }
-  const StudyOutcome outcome = [&] {
+  const StudyFileOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;
-    return run_study(family, registry, study);
+    return run_study_file(options.family, planners.registry(), run);
   }();
-  if (outcome.interrupted) {
-    stopped(study.directory / "sweeps");
+  if (outcome.interrupted()) {
+    stopped(outcome.kept());
   }
-  print_gains(outcome);
-  fmt::print("study of {} sweeps ({} simulated, {} reused){}\n", outcome.members.size(), outcome.simulated,
-             outcome.reused, outcome.vision_source == "surrogate" ? "; vision from the SURROGATE CNN" : "");
-  fmt::print("study: {}\n       {}\n       {}\n       {}\n", outcome.markdown.string(), outcome.study_csv.string(),
-             outcome.gains_csv.string(), outcome.claims_csv.string());
+  if (const auto* leaderboard = std::get_if<LeaderboardRun>(&outcome.run)) {
+    print_leaderboard(leaderboard->spec, leaderboard->outcome);
+  } else {
+    print_study(std::get<FamilyRun>(outcome.run).outcome);
+  }
 }
 
 } // namespace
@@ -188,8 +162,7 @@ void add_study_command(CLI::App& app) {
   command->add_option("--tempering", options->files.tempering,
                       "exponents of tempered fusion for VLt-k (default: results/perception/fusion_tempering.h5)");
   command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
-  command->add_option("--threads", options->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)")
-      ->check(CLI::Range(1, 4096));
+  add_threads_option(*command, options->threads);
   command->add_option("--runs", options->runs, "leaderboards: runs per scenario, replacing the file's (a short version)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
   command->add_option("--count", options->count, "leaderboards: at most this many scenarios of each family")

@@ -6,7 +6,7 @@
 #include "commands.hpp"
 #include "experiment_options.hpp"
 #include "mpi_ranks.hpp"
-#include "stop_on_signals.hpp"
+#include "continue_hint.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/file_io.hpp"
@@ -112,7 +112,7 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
 // report: it is the answer to the first block this rank is sent.
 void serve(const SweepCommandOptions& options, std::optional<RecordsMode> records) {
   const StopOnSignals stop_on_signals;
-  std::unique_ptr<ExperimentSession> session;
+  std::unique_ptr<CommandSession> session;
   std::exception_ptr load_failure;
   try {
     session = open_session(options.experiment, options.runs, records);
@@ -123,7 +123,7 @@ void serve(const SweepCommandOptions& options, std::optional<RecordsMode> record
     if (load_failure) {
       std::rethrow_exception(load_failure);
     }
-    return ResolvedSweep{session->experiment(), session->registry};
+    return ResolvedSweep{session->experiment(), session->registry()};
   });
 }
 
@@ -172,7 +172,7 @@ void run(const SweepCommandOptions& options) {
   }
   const ResumableSweepOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;
-    return run_resumable_sweep(experiment, session->registry, sweep);
+    return run_resumable_sweep(experiment, session->registry(), sweep);
   }();
   if (outcome.interrupted()) {
     report_interruption(outcome, experiment);

@@ -1,4 +1,4 @@
-#include "stop_on_signals.hpp"
+#include "continue_hint.hpp"
 
 #include "hazsim/distributed/mpi_launch.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// The command that continues a stopped command (a sweep, a study); the stopping itself is
+// The hint that continues a stopped command (a sweep, a study): this very command line, run from
+// the same directory, as `hazsim: to continue: …` prints it. The stopping itself is
 // core/stop_on_signals.hpp.
 
 #include "hazsim/core/stop_on_signals.hpp"

@@ -1,0 +1,35 @@
+#pragma once
+//! \file experiment_session.hpp
+//! A scenario loaded against the data with the planners of a front end: the experiment, then the
+//! registry, then the plug-in libraries whose code they use, destroyed in that order.
+
+#include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/session/planner_session.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hazsim {
+
+struct ExperimentSession {
+  PlannerSession planners;
+  std::unique_ptr<LoadedExperiment> loaded;
+
+  explicit ExperimentSession(const std::vector<std::string>& plugin_files) : planners(plugin_files) {}
+  const Experiment& experiment() const { return *loaded->experiment; }
+  const PlannerRegistry& registry() const { return planners.registry(); }
+};
+
+//! Loads the plug-ins, then the scenario with its data (load_experiment: `runs_override` > 0 and
+//! `records_override` replace the scenario's).
+std::unique_ptr<ExperimentSession> open_experiment_session(const std::filesystem::path& scenario,
+                                                           const ExperimentFiles& files,
+                                                           const std::vector<std::string>& plugin_files,
+                                                           std::uint64_t runs_override = 0,
+                                                           std::optional<RecordsMode> records_override = std::nullopt);
+
+} // namespace hazsim

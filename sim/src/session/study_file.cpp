@@ -1,0 +1,74 @@
+#include "hazsim/session/study_file.hpp"
+
+#include "hazsim/core/error.hpp"
+#include "hazsim/core/paths.hpp"
+#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
+
+namespace hazsim {
+
+namespace {
+
+LeaderboardRun run_leaderboard_file(LeaderboardSpec spec, const PlannerRegistry& registry,
+                                    const StudyFileOptions& options, const std::filesystem::path& directory) {
+  LeaderboardOptions run;
+  run.directory = directory;
+  run.files = options.files;
+  run.restart = options.restart;
+  run.runs = options.runs;
+  run.count = options.count;
+  run.stop_requested = options.stop_requested;
+  run.runner = options.runner;
+  run.starting = options.starting;
+  LeaderboardOutcome outcome = run_leaderboard(spec, registry, run);
+  return {std::move(spec), std::move(outcome)};
+}
+
+FamilyRun run_family_file(FamilySpec family, const PlannerRegistry& registry, const StudyFileOptions& options,
+                          const std::filesystem::path& directory) {
+  StudyOptions study;
+  study.directory = directory;
+  study.files = options.files;
+  study.restart = options.restart;
+  study.stop_requested = options.stop_requested;
+  study.runner = options.runner;
+  if (options.starting) {
+    study.starting = [starting = options.starting](const StudyMember& member, std::size_t position, std::size_t members) {
+      starting("", member, position, members);
+    };
+  }
+  StudyOutcome outcome = run_study(family, registry, study);
+  return {std::move(family), std::move(outcome)};
+}
+
+std::filesystem::path directory_for(const StudyFileOptions& options, const std::string& name) {
+  return options.directory.empty() ? paths::results_directory() / name : options.directory;
+}
+
+} // namespace
+
+bool StudyFileOutcome::interrupted() const {
+  return std::visit([](const auto& r) { return r.outcome.interrupted; }, run);
+}
+
+std::filesystem::path StudyFileOutcome::kept() const {
+  return directory / (std::holds_alternative<FamilyRun>(run) ? "sweeps" : "sets");
+}
+
+StudyFileOutcome run_study_file(const std::filesystem::path& file, const PlannerRegistry& registry,
+                                const StudyFileOptions& options) {
+  const std::string text = read_file(file);
+  if (is_leaderboard(parse_toml(text, file))) {
+    LeaderboardSpec spec = parse_leaderboard(text, file);
+    const std::filesystem::path directory = directory_for(options, spec.name);
+    return {run_leaderboard_file(std::move(spec), registry, options, directory), directory};
+  }
+  if (options.runs || options.count) {
+    throw UsageError("runs and count apply to leaderboards, not to a family file (which sets its own)");
+  }
+  FamilySpec family = parse_family(text, file);
+  const std::filesystem::path directory = directory_for(options, family.name);
+  return {run_family_file(std::move(family), registry, options, directory), directory};
+}
+
+} // namespace hazsim
