@@ -236,9 +236,8 @@ TEST(FusionTable, TemperedRowsWithExponentOneAreTheVlRowsAndLeaveTheOthersAlone)
       EXPECT_EQ(vlt.per_repeat[k].off_by_one, vl.per_repeat[k].off_by_one) << m;
     }
   }
-  EXPECT_EQ(fusion_table_csv(tempered, {"surrogate", "s", "d", "SVM-rbf", "train", "", "", ""})
-                .starts_with(fusion_table_csv(plain, {"surrogate", "s", "d", "SVM-rbf", "train", "", "", ""})),
-            true);
+  const CacheSources sources = testing::table_sources("surrogate", "s", "d", "SVM-rbf", "train");
+  EXPECT_EQ(fusion_table_csv(tempered, sources).starts_with(fusion_table_csv(plain, sources)), true);
 }
 
 TEST(FusionTable, TemperedRowsUseTheExponentOfTheWordsSaid) {

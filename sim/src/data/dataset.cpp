@@ -12,22 +12,6 @@
 namespace hazsim {
 namespace fs = std::filesystem;
 
-std::string_view split_name(Split split) {
-  switch (split) {
-  case Split::train: return "train";
-  case Split::val: return "val";
-  case Split::test: return "test";
-  }
-  return "?";
-}
-
-std::optional<Split> parse_split(std::string_view name) {
-  if (name == "train") return Split::train;
-  if (name == "val") return Split::val;
-  if (name == "test") return Split::test;
-  return std::nullopt;
-}
-
 namespace {
 
 // "image 7 (Movie/Scene/key)": the row, and where the image sits in the original pickle.

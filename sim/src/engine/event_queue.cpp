@@ -5,21 +5,6 @@
 
 namespace hazsim {
 
-std::string_view event_name(EventKind kind) {
-  switch (kind) {
-  case EventKind::observe: return "observe";
-  case EventKind::replan: return "replan";
-  case EventKind::depart: return "depart";
-  case EventKind::arrive: return "arrive";
-  case EventKind::survival_check: return "survival";
-  case EventKind::exit: return "exit";
-  case EventKind::death: return "death";
-  case EventKind::step_cap: return "step-cap";
-  case EventKind::stranded: return "stranded";
-  }
-  return "?";
-}
-
 namespace {
 // A min-heap on (time, sequence) through std::*_heap, which build max-heaps.
 bool later(const Event& a, const Event& b) {

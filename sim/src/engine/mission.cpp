@@ -17,16 +17,6 @@
 
 namespace hazsim {
 
-std::string_view mission_end_name(MissionEnd end) {
-  switch (end) {
-  case MissionEnd::exit: return "exit";
-  case MissionEnd::hazard: return "hazard";
-  case MissionEnd::step_cap: return "step-cap";
-  case MissionEnd::stranded: return "stranded";
-  }
-  return "?";
-}
-
 namespace {
 
 // A planner leading a stepped mission. Every call into the planner's own code is guarded: an

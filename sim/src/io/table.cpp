@@ -30,30 +30,43 @@ std::string ExportColumn::shown_value(std::size_t row) const {
   return show ? show(v) : show_plainly(v);
 }
 
+namespace {
+
+ExportColumn column_of(std::string name, ExportType type, bool nullable, std::function<ExportValue(std::size_t)> value) {
+  ExportColumn column;
+  column.name = std::move(name);
+  column.type = type;
+  column.nullable = nullable;
+  column.value = std::move(value);
+  return column;
+}
+
+} // namespace
+
 ExportColumn integer_column(std::string name, std::function<std::int64_t(std::size_t)> value) {
-  return {std::move(name), ExportType::integer, false, [value](std::size_t row) { return ExportValue(value(row)); }};
+  return column_of(std::move(name), ExportType::integer, false, [value](std::size_t row) { return ExportValue(value(row)); });
 }
 
 ExportColumn real_column(std::string name, std::function<double(std::size_t)> value) {
-  return {std::move(name), ExportType::real, false, [value](std::size_t row) { return ExportValue(value(row)); }};
+  return column_of(std::move(name), ExportType::real, false, [value](std::size_t row) { return ExportValue(value(row)); });
 }
 
 ExportColumn text_column(std::string name, std::function<std::string(std::size_t)> value) {
-  return {std::move(name), ExportType::text, false, [value](std::size_t row) { return ExportValue(value(row)); }};
+  return column_of(std::move(name), ExportType::text, false, [value](std::size_t row) { return ExportValue(value(row)); });
 }
 
 ExportColumn optional_real_column(std::string name, std::function<std::optional<double>(std::size_t)> value) {
-  return {std::move(name), ExportType::real, true, [value](std::size_t row) {
-            const std::optional<double> v = value(row);
-            return v ? ExportValue(*v) : ExportValue();
-          }};
+  return column_of(std::move(name), ExportType::real, true, [value](std::size_t row) {
+    const std::optional<double> v = value(row);
+    return v ? ExportValue(*v) : ExportValue();
+  });
 }
 
 ExportColumn optional_integer_column(std::string name, std::function<std::optional<std::int64_t>(std::size_t)> value) {
-  return {std::move(name), ExportType::integer, true, [value](std::size_t row) {
-            const std::optional<std::int64_t> v = value(row);
-            return v ? ExportValue(*v) : ExportValue();
-          }};
+  return column_of(std::move(name), ExportType::integer, true, [value](std::size_t row) {
+    const std::optional<std::int64_t> v = value(row);
+    return v ? ExportValue(*v) : ExportValue();
+  });
 }
 
 namespace {

@@ -71,7 +71,10 @@ std::string table_text(const ExportTable& table, std::string_view indent) {
   for (const auto& line : cells) {
     std::string out(indent);
     for (std::size_t c = 0; c < line.size(); ++c) {
-      out += (c > 0 ? "  " : "") + padded(line[c], widths[c], columns[c]->type != ExportType::text);
+      if (c > 0) {
+        out += "  ";
+      }
+      out += padded(line[c], widths[c], columns[c]->type != ExportType::text);
     }
     out.erase(out.find_last_not_of(' ') + 1);
     text += out + "\n";
@@ -86,7 +89,9 @@ std::string table_markdown(const ExportTable& table) {
   for (std::size_t line = 0; line < cells.size(); ++line) {
     text += "|";
     for (const std::string& cell : cells[line]) {
-      text += " " + escaped(cell) + " |";
+      text += ' '; // (not " " + …: GCC 12 warns falsely of an overlapping copy there)
+      text += escaped(cell);
+      text += " |";
     }
     text += "\n";
     if (line == 0) {

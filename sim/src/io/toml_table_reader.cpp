@@ -143,6 +143,11 @@ std::string TomlTableReader::text_or(std::string_view key, std::string fallback)
 
 std::string TomlTableReader::choice(const toml::node& node, std::string_view key,
                                     std::initializer_list<std::string_view> choices) const {
+  return choice(node, key, std::vector<std::string_view>(choices));
+}
+
+std::string TomlTableReader::choice(const toml::node& node, std::string_view key,
+                                    const std::vector<std::string_view>& choices) const {
   const std::string value = text(node, key);
   if (std::find(choices.begin(), choices.end(), value) == choices.end()) {
     std::string allowed;

@@ -22,16 +22,9 @@ const std::vector<std::string>& table_model_names() {
   return names;
 }
 
-std::string_view linear_svm_solver_name(LinearSvmSolver solver) {
-  return solver == LinearSvmSolver::liblinear ? "liblinear" : "libsvm";
-}
-
 LinearSvmSolver parse_linear_svm_solver(std::string_view name) {
-  if (name == "libsvm") {
-    return LinearSvmSolver::libsvm;
-  }
-  if (name == "liblinear") {
-    return LinearSvmSolver::liblinear;
+  if (const std::optional<LinearSvmSolver> solver = kLinearSvmSolverWords.parse(name)) {
+    return *solver;
   }
   throw UsageError("unknown linear SVM solver '" + std::string(name) + "' (known: libsvm, liblinear)");
 }

@@ -3,18 +3,6 @@
 
 namespace hazsim {
 
-std::string_view truth_name(LikelihoodTruth truth) { return truth == LikelihoodTruth::mode ? "mode" : "rating"; }
-
-std::optional<LikelihoodTruth> parse_truth(std::string_view name) {
-  if (name == "mode") {
-    return LikelihoodTruth::mode;
-  }
-  if (name == "rating") {
-    return LikelihoodTruth::rating;
-  }
-  return std::nullopt;
-}
-
 CrossValidatedLikelihood language_likelihood(const Dataset& dataset, const KeywordFeatures& features,
                                              std::span<const std::size_t> tuples,
                                              const LanguageLikelihoodSettings& settings) {

@@ -28,9 +28,9 @@ ExportTable records_export_table(const RunRecordsTable& t) {
   };
   for (const RunMetricColumn& metric : t.metrics) {
     // Prefixed: a metric named like a record field ("steps") must not clash with it.
-    table.columns.push_back({"metric_" + metric.name, ExportType::real, true, [&metric](std::size_t row) {
-                               return metric.present[row] ? ExportValue(metric.values[row]) : ExportValue();
-                             }});
+    table.columns.push_back(optional_real_column("metric_" + metric.name, [&metric](std::size_t row) {
+      return metric.present[row] ? std::optional<double>(metric.values[row]) : std::nullopt;
+    }));
   }
   return table;
 }

@@ -15,24 +15,6 @@ namespace hazsim {
 namespace fs = std::filesystem;
 using namespace scenario_sections;
 
-std::string_view world_model_name(WorldModel model) {
-  return model == WorldModel::per_transition ? "per-transition" : "static";
-}
-
-std::string_view image_draw_name(ImageDraw draw) { return draw == ImageDraw::per_run ? "per-run" : "fixed"; }
-
-std::string_view records_mode_name(RecordsMode mode) { return mode == RecordsMode::all ? "all" : "none"; }
-
-std::optional<RecordsMode> parse_records_mode(std::string_view text) {
-  if (text == "all") {
-    return RecordsMode::all;
-  }
-  if (text == "none") {
-    return RecordsMode::none;
-  }
-  return std::nullopt;
-}
-
 namespace {
 
 constexpr std::int64_t kMaxRuns = 1'000'000'000'000; // 10¹²: far beyond any sweep, far below overflow
@@ -77,12 +59,11 @@ PriorSpec read_prior(const TomlTableReader& reader, const toml::node& node) {
 }
 
 WorldModel read_world(const TomlTableReader& reader, const toml::node& node) {
-  return reader.choice(node, "world", {"per-transition", "static"}) == "static" ? WorldModel::static_world
-                                                                                : WorldModel::per_transition;
+  return reader.choice(node, "world", kWorldModelWords);
 }
 
 ImageDraw read_images(const TomlTableReader& reader, const toml::node& node) {
-  return reader.choice(node, "images", {"per-run", "fixed"}) == "fixed" ? ImageDraw::fixed : ImageDraw::per_run;
+  return reader.choice(node, "images", kImageDrawWords);
 }
 
 std::uint32_t read_sensing_range(const TomlTableReader& reader, const toml::node& node) {
@@ -101,7 +82,7 @@ void read_run_settings(TomlTableReader& reader, Scenario& scenario) {
     scenario.images = read_images(reader, *images);
   }
   if (const toml::node* records = reader.get("records")) {
-    scenario.records = *parse_records_mode(reader.choice(*records, "records", {"all", "none"}));
+    scenario.records = reader.choice(*records, "records", kRecordsModeWords);
   }
   if (const toml::node* range = reader.get("sensing_range")) {
     scenario.sensing_range = read_sensing_range(reader, *range);

@@ -15,15 +15,6 @@
 namespace hazsim {
 namespace fs = std::filesystem;
 
-std::string_view generator_kind_name(GeneratorKind kind) {
-  switch (kind) {
-  case GeneratorKind::random_segments: return "random-segments";
-  case GeneratorKind::random_blobs: return "random-blobs";
-  case GeneratorKind::decision_point: return "decision-point";
-  }
-  return "?";
-}
-
 namespace {
 
 double probability(TomlTableReader& reader, std::string_view key, double fallback) {

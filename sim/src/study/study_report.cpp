@@ -220,15 +220,23 @@ std::string markdown(const FamilySpec& family, const StudyOutcome& outcome, cons
 
 } // namespace
 
-double quantile(std::vector<double> values, double q) {
-  if (values.empty()) {
+namespace {
+
+double quantile_of_sorted(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) {
     return 0;
   }
-  std::sort(values.begin(), values.end());
-  const double position = q * static_cast<double>(values.size() - 1);
+  const double position = q * static_cast<double>(sorted.size() - 1);
   const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - static_cast<double>(below)) * (values[above] - values[below]);
+  const std::size_t above = std::min(below + 1, sorted.size() - 1);
+  return sorted[below] + (position - static_cast<double>(below)) * (sorted[above] - sorted[below]);
+}
+
+} // namespace
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  return quantile_of_sorted(values, q);
 }
 
 std::vector<GainDistribution> gain_distributions(const StudyOutcome& outcome) {
@@ -261,11 +269,12 @@ std::vector<GainDistribution> gain_distributions(const StudyOutcome& outcome) {
       const double n = static_cast<double>(std::max<std::size_t>(values.size(), 1));
       g.mean = total / n;
       g.oracle_headroom = total_headroom / n;
-      g.q1 = quantile(values, 0.25);
-      g.median = quantile(values, 0.5);
-      g.q3 = quantile(values, 0.75);
-      g.min = quantile(values, 0);
-      g.max = quantile(values, 1);
+      std::sort(values.begin(), values.end());
+      g.q1 = quantile_of_sorted(values, 0.25);
+      g.median = quantile_of_sorted(values, 0.5);
+      g.q3 = quantile_of_sorted(values, 0.75);
+      g.min = quantile_of_sorted(values, 0);
+      g.max = quantile_of_sorted(values, 1);
       gains.push_back(std::move(g));
     }
   }

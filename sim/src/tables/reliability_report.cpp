@@ -106,7 +106,10 @@ std::string reliability_text(const ReliabilityTable& table, const CacheSources& 
                         table.images_short_of_words);
   }
   const auto groups = by_modality(table);
-  text += "\n" + table_text(scores_by_tau(groups)) + "\n" + table_text(means_by_tau(groups));
+  text += '\n'; // (appended piece by piece: GCC 12 warns falsely of an overlapping copy in "\n" + …)
+  text += table_text(scores_by_tau(groups));
+  text += '\n';
+  text += table_text(means_by_tau(groups));
   text += fmt::format("Brier = mean (ŝ − o)²; ECE over {} equal-width bins of ŝ: Σ_b (n_b/N) |mean ŝ_b − mean o_b|; "
                       "n = {} per τ\n",
                       settings.bins, groups.front().front()->calibration.count);

@@ -97,20 +97,6 @@ void fill_from_import(const Dataset& dataset, const VisionRequest& request, cons
 
 } // namespace
 
-std::string_view calibration_name(SurrogateCalibration calibration) {
-  return calibration == SurrogateCalibration::test ? "test" : "train+val";
-}
-
-std::optional<SurrogateCalibration> parse_calibration(std::string_view text) {
-  if (text == "test") {
-    return SurrogateCalibration::test;
-  }
-  if (text == "train+val") {
-    return SurrogateCalibration::train_and_val;
-  }
-  return std::nullopt;
-}
-
 CalibrationImages calibration_images(const Dataset& dataset, SurrogateCalibration on) {
   CalibrationImages images;
   for (std::size_t i = 0; i < dataset.images().size(); ++i) {

@@ -4,6 +4,7 @@
 //! tuples) as imported into hazsim's HDF5 layout `hazsim-dataset` (see docs/data-formats.md).
 //! Every C++ reader of the data goes through this module.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/core/danger.hpp"
 
 #include <cstdint>
@@ -19,8 +20,9 @@ namespace hazsim {
 
 enum class Split : std::uint8_t { train = 0, val = 1, test = 2 };
 inline constexpr int kSplitCount = 3;
-std::string_view split_name(Split split);
-std::optional<Split> parse_split(std::string_view name);
+inline const EnumText<Split> kSplitWords{{Split::train, "train"}, {Split::val, "val"}, {Split::test, "test"}};
+inline std::string_view split_name(Split split) { return kSplitWords.name(split); }
+inline std::optional<Split> parse_split(std::string_view name) { return kSplitWords.parse(name); }
 
 //! One annotated image. Its index in Dataset::images() is its identity everywhere in hazsim.
 struct Image {

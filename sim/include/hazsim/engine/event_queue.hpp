@@ -4,6 +4,7 @@
 //! the same time happen in the order they were scheduled, so a mission is a deterministic sequence
 //! whatever the number of events due at one instant (and several teams could share one queue).
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/map/graph.hpp"
 
 #include <cstdint>
@@ -24,7 +25,11 @@ enum class EventKind : std::uint8_t {
   stranded,       //!< the planner sees no way to an exit
 };
 
-std::string_view event_name(EventKind kind);
+inline const EnumText<EventKind> kEventWords{
+    {EventKind::observe, "observe"}, {EventKind::replan, "replan"},     {EventKind::depart, "depart"},
+    {EventKind::arrive, "arrive"},   {EventKind::survival_check, "survival"}, {EventKind::exit, "exit"},
+    {EventKind::death, "death"},     {EventKind::step_cap, "step-cap"}, {EventKind::stranded, "stranded"}};
+inline std::string_view event_name(EventKind kind) { return kEventWords.name(kind); }
 
 struct Event {
   double time = 0;

@@ -7,6 +7,7 @@
 //! drawn for that entry is ≤ τ. The mission ends at an exit (success), on a deadly draw, at the
 //! step cap, or when the planner sees no way out.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/engine/event_queue.hpp"
 #include "hazsim/engine/mission_trace.hpp"
 #include "hazsim/core/danger.hpp"
@@ -29,7 +30,11 @@ struct World;
 
 // MissionEnd, how a mission ended, is in planners/planner.hpp (planners are told it).
 
-std::string_view mission_end_name(MissionEnd end);
+inline const EnumText<MissionEnd> kMissionEndWords{{MissionEnd::exit, "exit"},
+                                                   {MissionEnd::hazard, "hazard"},
+                                                   {MissionEnd::step_cap, "step-cap"},
+                                                   {MissionEnd::stranded, "stranded"}};
+inline std::string_view mission_end_name(MissionEnd end) { return kMissionEndWords.name(end); }
 
 //! What a sweep records of every mission.
 struct MissionRecord {

@@ -7,6 +7,8 @@
 //! "FILE: line N (path.to.key): problem". FILE is the file a node was parsed from (toml++ keeps it
 //! in the node's source): a scenario merged from several files (`extends`) names each one's own.
 
+#include "hazsim/core/enum_text.hpp"
+
 #include <toml++/toml.h>
 
 #include <cstdint>
@@ -15,6 +17,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hazsim {
 
@@ -61,6 +64,11 @@ public:
   std::string text_or(std::string_view key, std::string fallback);
   //! A string that must be one of `choices`.
   std::string choice(const toml::node& node, std::string_view key, std::initializer_list<std::string_view> choices) const;
+  std::string choice(const toml::node& node, std::string_view key, const std::vector<std::string_view>& choices) const;
+  //! The value of an enumeration that the node's text names (EnumText's words are the choices).
+  template <class Enum> Enum choice(const toml::node& node, std::string_view key, const EnumText<Enum>& words) const {
+    return *words.parse(choice(node, key, words.words()));
+  }
   bool flag(const toml::node& node, std::string_view key) const;
   const toml::array& array(const toml::node& node, std::string_view key, bool allow_empty = false) const;
   //! The table a key holds ([name] or an inline table).

@@ -4,6 +4,7 @@
 //! interface: fit on a feature matrix with danger labels 1..5, predict a level, and predict class
 //! probabilities where the model has them. A registry makes each model by its Table II key.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/core/danger.hpp"
 #include "hazsim/io/h5.hpp"
 
@@ -54,7 +55,9 @@ enum class LinearSvmSolver {
 };
 
 //! "libsvm" or "liblinear".
-std::string_view linear_svm_solver_name(LinearSvmSolver solver);
+inline const EnumText<LinearSvmSolver> kLinearSvmSolverWords{{LinearSvmSolver::libsvm, "libsvm"},
+                                                             {LinearSvmSolver::liblinear, "liblinear"}};
+inline std::string_view linear_svm_solver_name(LinearSvmSolver solver) { return kLinearSvmSolverWords.name(solver); }
 //! The solver of that name; UsageError naming the known ones otherwise.
 LinearSvmSolver parse_linear_svm_solver(std::string_view name);
 

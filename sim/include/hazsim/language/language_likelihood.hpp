@@ -5,6 +5,7 @@
 //! η of K − 1 folds predicting the held-out fold. "True" D is, by default, the ground-truth danger
 //! D̃ of the word's image — fusion estimates an image's danger — or the annotator's rating η.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/language/language_data.hpp"
 
@@ -18,8 +19,9 @@ namespace hazsim {
 enum class LikelihoodTruth { mode, rating };
 
 //! "mode" or "rating" (the `truth` attribute of a stored likelihood).
-std::string_view truth_name(LikelihoodTruth truth);
-std::optional<LikelihoodTruth> parse_truth(std::string_view name);
+inline const EnumText<LikelihoodTruth> kTruthWords{{LikelihoodTruth::mode, "mode"}, {LikelihoodTruth::rating, "rating"}};
+inline std::string_view truth_name(LikelihoodTruth truth) { return kTruthWords.name(truth); }
+inline std::optional<LikelihoodTruth> parse_truth(std::string_view name) { return kTruthWords.parse(name); }
 
 struct LanguageLikelihoodSettings {
   std::string model = "SVM-rbf";

@@ -9,6 +9,7 @@
 //! perception caches (scene names, the number of words a human can say) are made by Experiment,
 //! which reports the same lines, kept here in `line` fields.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/fusion/prior.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
@@ -47,11 +48,17 @@ enum class RecordsMode {
   none, //!< per-cell results only: O(block) memory and disk however many runs
 };
 
-std::string_view world_model_name(WorldModel model);
-std::string_view image_draw_name(ImageDraw draw);
-std::string_view records_mode_name(RecordsMode mode);
+//! The words of the scenario keys `world`, `images` and `records`.
+inline const EnumText<WorldModel> kWorldModelWords{{WorldModel::per_transition, "per-transition"},
+                                                   {WorldModel::static_world, "static"}};
+inline const EnumText<ImageDraw> kImageDrawWords{{ImageDraw::per_run, "per-run"}, {ImageDraw::fixed, "fixed"}};
+inline const EnumText<RecordsMode> kRecordsModeWords{{RecordsMode::all, "all"}, {RecordsMode::none, "none"}};
+
+inline std::string_view world_model_name(WorldModel model) { return kWorldModelWords.name(model); }
+inline std::string_view image_draw_name(ImageDraw draw) { return kImageDrawWords.name(draw); }
+inline std::string_view records_mode_name(RecordsMode mode) { return kRecordsModeWords.name(mode); }
 //! "all" or "none"; anything else is nullopt.
-std::optional<RecordsMode> parse_records_mode(std::string_view text);
+inline std::optional<RecordsMode> parse_records_mode(std::string_view text) { return kRecordsModeWords.parse(text); }
 
 struct SegmentSpec {
   std::string name;

@@ -18,6 +18,7 @@
 //! sensing_range = 2
 //! ```
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/core/danger.hpp"
 
 #include <toml++/toml.h>
@@ -37,7 +38,10 @@ enum class GeneratorKind {
 };
 
 //! "random-segments", "random-blobs", "decision-point".
-std::string_view generator_kind_name(GeneratorKind kind);
+inline const EnumText<GeneratorKind> kGeneratorKindWords{{GeneratorKind::random_segments, "random-segments"},
+                                                         {GeneratorKind::random_blobs, "random-blobs"},
+                                                         {GeneratorKind::decision_point, "decision-point"}};
+inline std::string_view generator_kind_name(GeneratorKind kind) { return kGeneratorKindWords.name(kind); }
 
 //! How the family's scenarios are drawn. Scenes are test-set "movie/scene" ids.
 struct GeneratorSpec {

@@ -6,6 +6,7 @@
 //! cross-validated over the scenes of train+val by the code the language likelihood uses.
 //! A cache is rebuilt only when its inputs key (dataset, source, parameters) changes.
 
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/io/derived_file.hpp"
 #include "hazsim/perception/cache_sources.hpp"
@@ -36,8 +37,10 @@ enum class VisionSourceKind { surrogate, import };
 enum class SurrogateCalibration { test, train_and_val };
 
 //! "test" or "train+val".
-std::string_view calibration_name(SurrogateCalibration calibration);
-std::optional<SurrogateCalibration> parse_calibration(std::string_view text);
+inline const EnumText<SurrogateCalibration> kCalibrationWords{{SurrogateCalibration::test, "test"},
+                                                             {SurrogateCalibration::train_and_val, "train+val"}};
+inline std::string_view calibration_name(SurrogateCalibration on) { return kCalibrationWords.name(on); }
+inline std::optional<SurrogateCalibration> parse_calibration(std::string_view text) { return kCalibrationWords.parse(text); }
 
 //! What `hazsim perceive vision` was asked to build.
 struct VisionRequest {
