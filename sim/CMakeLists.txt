@@ -29,6 +29,7 @@ set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner_metrics.hpp
   hazsim/planners/planner_registry.hpp
   hazsim/core/danger.hpp
+  hazsim/core/enum_text.hpp
   hazsim/core/error.hpp
   hazsim/core/rng.hpp
   hazsim/map/graph.hpp

@@ -16,9 +16,10 @@ namespace hazsim {
 HindsightPlanner::HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon,
                                    std::optional<SpatialBeliefSettings> spread)
     : samples_(samples), unknown_(unknown), epsilon_(epsilon) {
-  if (samples < 1 || !(epsilon > 0 && epsilon < 1)) {
-    throw std::invalid_argument("hindsight: samples must be ≥ 1 and epsilon in (0, 1)");
-  }
+  Settings declared;
+  declared.samples = samples;
+  declared.epsilon = epsilon;
+  parameters().require(declared, "hindsight");
   if (spread) {
     if (unknown != UnknownImages::prior) {
       throw std::invalid_argument("hindsight: spatial beliefs replace the prior, so unknown must be \"prior\"");
@@ -115,22 +116,27 @@ void HindsightPlanner::report_metrics(std::span<double> values) const {
   values[1] = static_cast<double>(contested_);
 }
 
+const ParameterSet<HindsightPlanner::Settings>& HindsightPlanner::parameters() {
+  static const ParameterSet<Settings> declared =
+      ParameterSet<Settings>()
+          .integer("samples", &Settings::samples, ParameterRange::closed(1, 100000), "worlds sampled per replan")
+          .choice("unknown", &Settings::unknown, kUnknownImagesWords, kUnknownImagesDoc)
+          .choice("beliefs", &Settings::beliefs, kHindsightBeliefsWords,
+                  "an unobserved vertex's level: from the prior, or from its marginal under the spreading field of "
+                  "the spatial planner (needs unknown = \"prior\")")
+          .number(kCouplingParameter, &Settings::coupling)
+          .number(kEpsilonParameter, &Settings::epsilon);
+  return declared;
+}
+
 void register_hindsight_planner(PlannerRegistry& registry) {
   registry.add("hindsight",
                "hindsight optimisation: the first arc with the best mean survival over sampled worlds",
-               {ParameterSpec::integer("samples", HindsightPlanner::kDefaultSamples,
-                                       "worlds sampled per replan")
-                    .at_least(1)
-                    .at_most(100000),
-                unknown_images_parameter(),
-                ParameterSpec::text("beliefs", "independent", {"independent", "spatial"},
-                                    "an unobserved vertex's level: from the prior, or from its marginal under the "
-                                    "spreading field of the spatial planner (needs unknown = \"prior\")"),
-                coupling_parameter(kFittedCoupling), epsilon_parameter()},
+               HindsightPlanner::parameters().specs(),
                [](const PlannerParameters& parameters) {
-                 const bool spatial = parameters.text("beliefs") == "spatial";
-                 const UnknownImages unknown = unknown_images(parameters);
-                 if (spatial && unknown != UnknownImages::prior) {
+                 const HindsightPlanner::Settings settings = HindsightPlanner::parameters().settings(parameters);
+                 const bool spatial = settings.beliefs == HindsightBeliefs::spatial;
+                 if (spatial && settings.unknown != UnknownImages::prior) {
                    throw PlannerParameterError("beliefs",
                                                "beliefs = \"spatial\" draws unobserved levels instead of the prior, "
                                                "so it needs unknown = \"prior\"");
@@ -138,10 +144,9 @@ void register_hindsight_planner(PlannerRegistry& registry) {
                  std::optional<SpatialBeliefSettings> spread;
                  if (spatial) {
                    spread = SpatialBeliefSettings{};
-                   spread->coupling = parameters.number("coupling");
+                   spread->coupling = settings.coupling;
                  }
-                 return std::make_unique<HindsightPlanner>(parameters.integer("samples"), unknown,
-                                                           parameters.number("epsilon"), spread);
+                 return std::make_unique<HindsightPlanner>(settings.samples, settings.unknown, settings.epsilon, spread);
                },
                {},
                {{"decisions", "replans at which two or more neighbours reach an exit: the choices made"},

@@ -32,13 +32,7 @@ void append_bit(std::string& key, std::size_t& bits, bool bit) {
 
 } // namespace
 
-PomcpPlanner::PomcpPlanner(const Settings& settings) : settings_(settings) {
-  if (settings.simulations < 1 || settings.max_nodes < 1 || !(settings.exploration >= 0) ||
-      !(settings.confidence >= 0) || settings.depth < 0 || !(settings.epsilon > 0 && settings.epsilon < 1)) {
-    throw std::invalid_argument("pomcp: simulations and max_nodes must be ≥ 1, exploration, confidence and depth "
-                                "≥ 0, and epsilon in (0, 1)");
-  }
-}
+PomcpPlanner::PomcpPlanner(const Settings& settings) : settings_(settings) { parameters().require(settings, "pomcp"); }
 
 void PomcpPlanner::begin_mission(const MissionStart& start) {
   (void)start;
@@ -305,44 +299,31 @@ VertexIndex PomcpPlanner::next_vertex(const PlanningQuery& query) {
   return chosen;
 }
 
+const ParameterSet<PomcpPlanner::Settings>& PomcpPlanner::parameters() {
+  static const ParameterSet<Settings> declared =
+      ParameterSet<Settings>()
+          .integer("simulations", &Settings::simulations, ParameterRange::closed(1, 10000000),
+                   "simulations (tree descents) per decision")
+          .number("exploration", &Settings::exploration, ParameterRange::closed(0, 100),
+                  "UCT's exploration constant, times the risk-aware estimate of the root's survival (the scale of the "
+                  "values compared)")
+          .number("confidence", &Settings::confidence, ParameterRange::closed(0, 100),
+                  "standard errors by which a root action's mean must beat the risk-aware choice's to be taken "
+                  "instead (0: the highest mean)")
+          .choice("unknown", &Settings::unknown, kUnknownImagesWords, kUnknownImagesDoc)
+          .integer("depth", &Settings::depth, ParameterRange::closed(0, 1000000),
+                   "arcs a simulation may walk before it counts as lost (0: the arcs left, or 4·|V|)")
+          .integer("max_nodes", &Settings::max_nodes, ParameterRange::closed(1, 100000000),
+                   "nodes the tree may hold; at the cap new histories are rolled out without a node")
+          .number(kEpsilonParameter, &Settings::epsilon);
+  return declared;
+}
+
 void register_pomcp_planner(PlannerRegistry& registry) {
-  const PomcpPlanner::Settings defaults;
-  registry.add(
-      "pomcp", "Monte Carlo tree search over beliefs (POMCP): UCT on simulated worlds and observations",
-      {ParameterSpec::integer("simulations", defaults.simulations, "simulations (tree descents) per decision")
-           .at_least(1)
-           .at_most(10000000),
-       ParameterSpec::number("exploration", defaults.exploration,
-                             "UCT's exploration constant, times the risk-aware estimate of the root's survival "
-                             "(the scale of the values compared)")
-           .at_least(0)
-           .at_most(100),
-       ParameterSpec::number("confidence", defaults.confidence,
-                             "standard errors by which a root action's mean must beat the risk-aware choice's to be "
-                             "taken instead (0: the highest mean)")
-           .at_least(0)
-           .at_most(100),
-       unknown_images_parameter(),
-       ParameterSpec::integer("depth", defaults.depth,
-                              "arcs a simulation may walk before it counts as lost (0: the arcs left, or 4·|V|)")
-           .at_least(0)
-           .at_most(1000000),
-       ParameterSpec::integer("max_nodes", defaults.max_nodes,
-                              "nodes the tree may hold; at the cap new histories are rolled out without a node")
-           .at_least(1)
-           .at_most(100000000),
-       epsilon_parameter()},
-      [](const PlannerParameters& parameters) {
-        PomcpPlanner::Settings settings;
-        settings.simulations = parameters.integer("simulations");
-        settings.exploration = parameters.number("exploration");
-        settings.confidence = parameters.number("confidence");
-        settings.unknown = unknown_images(parameters);
-        settings.depth = parameters.integer("depth");
-        settings.max_nodes = parameters.integer("max_nodes");
-        settings.epsilon = parameters.number("epsilon");
-        return std::make_unique<PomcpPlanner>(settings);
-      });
+  registry.add("pomcp", "Monte Carlo tree search over beliefs (POMCP): UCT on simulated worlds and observations",
+               PomcpPlanner::parameters().specs(), [](const PlannerParameters& parameters) {
+                 return std::make_unique<PomcpPlanner>(PomcpPlanner::parameters().settings(parameters));
+               });
 }
 
 } // namespace hazsim

@@ -8,22 +8,27 @@
 
 namespace hazsim {
 
-RiskAwarePlanner::RiskAwarePlanner(double epsilon, SearchMode mode) : epsilon_(epsilon), mode_(mode) {
-  if (!(epsilon > 0 && epsilon < 1)) {
-    throw std::invalid_argument("risk-aware: epsilon must lie in (0, 1)");
-  }
+const ParameterSet<RiskAwarePlanner::Settings>& RiskAwarePlanner::parameters() {
+  static const ParameterSet<Settings> declared =
+      ParameterSet<Settings>()
+          .number(kEpsilonParameter, &Settings::epsilon)
+          .choice("search", &Settings::search, kSearchModeWords,
+                  "the lazy incremental search kept across a mission's replans, or a full search per replan (the same "
+                  "decisions; for checking)");
+  return declared;
 }
+
+RiskAwarePlanner::RiskAwarePlanner(const Settings& settings) : epsilon_(settings.epsilon), mode_(settings.search) {
+  parameters().require(settings, "risk-aware");
+}
+
+RiskAwarePlanner::RiskAwarePlanner() : RiskAwarePlanner(Settings{}) {}
+
+RiskAwarePlanner::RiskAwarePlanner(double epsilon, SearchMode mode) : RiskAwarePlanner(Settings{epsilon, mode}) {}
 
 // Clamped to [epsilon, 1] so that every weight is finite and ≥ 0, as the search requires (a
 // survival of 1 + 1e-16 gave -2e-16, and a cycle of such arcs never settled).
 double survival_weight(double survival, double epsilon) { return -std::log(std::clamp(survival, epsilon, 1.0)); }
-
-ParameterSpec epsilon_parameter() {
-  return ParameterSpec::number("epsilon", RiskAwarePlanner::kDefaultEpsilon,
-                               "estimated survival is clamped below at epsilon before the logarithm")
-      .greater_than(0)
-      .less_than(1);
-}
 
 double RiskAwarePlanner::weight(double survival) const { return survival_weight(survival, epsilon_); }
 
@@ -158,14 +163,8 @@ std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery
 void register_risk_aware_planner(PlannerRegistry& registry) {
   registry.add("risk-aware",
                "the paper's receding-horizon planner: safest path on weights -log max(s, epsilon), first arc, replan",
-               {epsilon_parameter(),
-                ParameterSpec::text("search", "incremental", {"incremental", "full"},
-                                    "the lazy incremental search kept across a mission's replans, or a full "
-                                    "search per replan (the same decisions; for checking)")},
-               [](const PlannerParameters& parameters) {
-                 return std::make_unique<RiskAwarePlanner>(parameters.number("epsilon"),
-                                                           parameters.text("search") == "full" ? SearchMode::full
-                                                                                               : SearchMode::incremental);
+               RiskAwarePlanner::parameters().specs(), [](const PlannerParameters& parameters) {
+                 return std::make_unique<RiskAwarePlanner>(RiskAwarePlanner::parameters().settings(parameters));
                });
 }
 

@@ -36,16 +36,21 @@ std::optional<DecisionExplanation> ShortestPathPlanner::explain(const PlanningQu
   return explain_cheapest(std::move(candidates));
 }
 
+const ParameterSet<ShortestPathPlanner::Settings>& ShortestPathPlanner::parameters() {
+  static const ParameterSet<Settings> declared = ParameterSet<Settings>().choice(
+      "metric", &Settings::metric, kPathMetricWords, "what a path's length counts: arcs (hops) or metres (length)");
+  return declared;
+}
+
 void register_shortest_path_planner(PlannerRegistry& registry) {
   registry.add("shortest-path", "the paper's baseline: shortest path to the nearest exit, ignoring danger",
-               {ParameterSpec::text("metric", "hops", {"hops", "length"},
-                                    "what a path's length counts: arcs (hops) or metres (length)")},
+               ShortestPathPlanner::parameters().specs(),
                [](const PlannerParameters& parameters) {
-                 return std::make_unique<ShortestPathPlanner>(parameters.text("metric") == "hops" ? PathMetric::hops
-                                                                                                  : PathMetric::length);
+                 return std::make_unique<ShortestPathPlanner>(ShortestPathPlanner::parameters().settings(parameters).metric);
                },
                [](const Graph& graph, const PlannerParameters& parameters) {
-                 if (parameters.text("metric") == "length" && graph.lengths_are_arcs()) {
+                 if (ShortestPathPlanner::parameters().settings(parameters).metric == PathMetric::length &&
+                     graph.lengths_are_arcs()) {
                    throw PlannerParameterError("metric", "\"length\" needs link lengths, but the map has none (no "
                                                          "link gives a length and no linked vertices have "
                                                          "coordinates): every arc counts 1, so use \"hops\"");

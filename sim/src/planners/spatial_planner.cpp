@@ -61,30 +61,32 @@ std::optional<DecisionExplanation> SpatialPlanner::explain(const PlanningQuery& 
   return search_.explain(stored_query(query));
 }
 
-ParameterSpec coupling_parameter(double fallback) {
-  return ParameterSpec::number("coupling", fallback,
-                               fmt::format("λ: the chance that a neighbour shares a vertex's danger level (default: "
-                                           "fitted on scenarios/families/training/, {})",
-                                           kFittedCoupling))
-      .at_least(0)
-      .less_than(1);
+const SharedParameter kCouplingParameter{
+    "coupling", ParameterRange::closed_open(0, 1),
+    fmt::format("λ: the chance that a neighbour shares a vertex's danger level (default: fitted on "
+                "scenarios/families/training/, {})",
+                kFittedCoupling)};
+
+const ParameterSet<SpatialPlanner::Settings>& SpatialPlanner::parameters() {
+  static const ParameterSet<Settings> declared =
+      ParameterSet<Settings>()
+          .number(kCouplingParameter, &Settings::coupling)
+          .integer("iterations", &Settings::iterations, ParameterRange::closed(1, 10000),
+                   "sweeps of loopy belief propagation at most per replan")
+          .number(kEpsilonParameter, &Settings::epsilon);
+  return declared;
 }
 
 void register_spatial_planner(PlannerRegistry& registry) {
   registry.add("spatial",
                "the risk-aware search on beliefs spread by a Markov random field over the map (an observed hazard "
                "raises the danger expected next to it)",
-               {coupling_parameter(kFittedCoupling),
-                ParameterSpec::integer("iterations", SpatialBeliefSettings{}.iterations,
-                                       "sweeps of loopy belief propagation at most per replan")
-                    .at_least(1)
-                    .at_most(10000),
-                epsilon_parameter()},
-               [](const PlannerParameters& parameters) {
-                 SpatialBeliefSettings settings;
-                 settings.coupling = parameters.number("coupling");
-                 settings.iterations = static_cast<std::uint32_t>(parameters.integer("iterations"));
-                 return std::make_unique<SpatialPlanner>(settings, parameters.number("epsilon"));
+               SpatialPlanner::parameters().specs(), [](const PlannerParameters& parameters) {
+                 const SpatialPlanner::Settings settings = SpatialPlanner::parameters().settings(parameters);
+                 SpatialBeliefSettings spread;
+                 spread.coupling = settings.coupling;
+                 spread.iterations = settings.iterations;
+                 return std::make_unique<SpatialPlanner>(spread, settings.epsilon);
                });
 }
 

@@ -39,6 +39,8 @@
 #include "hazsim/planners/spatial_beliefs.hpp"
 #include "hazsim/planners/unknown_images.hpp"
 
+#include "hazsim/planners/planner_parameters.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -48,9 +50,24 @@ namespace hazsim {
 
 class PlannerRegistry;
 
+//! Where hindsight's sampled worlds take an unobserved vertex's level.
+enum class HindsightBeliefs { independent, spatial };
+inline const EnumText<HindsightBeliefs> kHindsightBeliefsWords{{HindsightBeliefs::independent, "independent"},
+                                                               {HindsightBeliefs::spatial, "spatial"}};
+
 class HindsightPlanner final : public Planner {
 public:
   static constexpr std::int64_t kDefaultSamples = 16;
+  struct Settings {
+    std::int64_t samples = kDefaultSamples;
+    UnknownImages unknown = UnknownImages::prior;
+    HindsightBeliefs beliefs = HindsightBeliefs::independent;
+    double coupling = kFittedCoupling;
+    double epsilon = 1e-6;
+  };
+  //! Its parameters, declared once (planner_parameters.hpp).
+  static const ParameterSet<Settings>& parameters();
+
   //! `spread`: draw unobserved levels from the field's marginals (unknown must be prior).
   HindsightPlanner(std::int64_t samples, UnknownImages unknown, double epsilon,
                    std::optional<SpatialBeliefSettings> spread = std::nullopt);

@@ -56,6 +56,8 @@
 #include "hazsim/planners/pomcp_tree.hpp"
 #include "hazsim/planners/unknown_images.hpp"
 
+#include "hazsim/planners/planner_parameters.hpp"
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -75,6 +77,9 @@ public:
     std::int64_t max_nodes = 1 << 16;
     double epsilon = 1e-6;
   };
+  //! Its parameters, declared once (planner_parameters.hpp).
+  static const ParameterSet<Settings>& parameters();
+  //! std::invalid_argument for settings outside the declared ranges.
   explicit PomcpPlanner(const Settings& settings);
 
   void begin_mission(const MissionStart& start) override;

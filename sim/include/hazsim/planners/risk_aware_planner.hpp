@@ -33,12 +33,27 @@ class PlannerRegistry;
 
 //! How the risk-aware planner searches: both give the same answers.
 enum class SearchMode { incremental, full };
+inline const EnumText<SearchMode> kSearchModeWords{{SearchMode::incremental, "incremental"}, {SearchMode::full, "full"}};
+
+//! The parameter `epsilon` of the planners that weigh vertices by survival_weight: ŝ is clamped
+//! below at ε, in (0, 1).
+inline const SharedParameter kEpsilonParameter{"epsilon", ParameterRange::open(0, 1),
+                                               "estimated survival is clamped below at epsilon before the logarithm"};
 
 class RiskAwarePlanner final : public Planner {
 public:
   static constexpr double kDefaultEpsilon = 1e-6;
-  //! ε must lie in (0, 1).
-  explicit RiskAwarePlanner(double epsilon = kDefaultEpsilon, SearchMode mode = SearchMode::incremental);
+  struct Settings {
+    double epsilon = kDefaultEpsilon;
+    SearchMode search = SearchMode::incremental;
+  };
+  //! Its parameters, declared once (planner_parameters.hpp).
+  static const ParameterSet<Settings>& parameters();
+
+  //! std::invalid_argument for settings outside the declared ranges (ε in (0, 1)).
+  explicit RiskAwarePlanner(const Settings& settings);
+  RiskAwarePlanner();
+  RiskAwarePlanner(double epsilon, SearchMode mode = SearchMode::incremental);
 
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
@@ -91,9 +106,6 @@ private:
 //! −log clamp(ŝ, ε, 1): the weight of entering a vertex of estimated survival ŝ, finite and ≥ 0
 //! (every planner that runs the risk-aware search weighs vertices so).
 double survival_weight(double survival, double epsilon);
-//! The parameter `epsilon` (default kDefaultEpsilon, in (0, 1)) of the planners that use survival_weight.
-ParameterSpec epsilon_parameter();
-
 //! Registers `risk-aware` (parameters: epsilon, search).
 void register_risk_aware_planner(PlannerRegistry& registry);
 

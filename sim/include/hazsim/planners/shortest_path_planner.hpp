@@ -6,6 +6,7 @@
 
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner.hpp"
+#include "hazsim/planners/planner_parameters.hpp"
 
 #include <vector>
 
@@ -14,9 +15,16 @@ namespace hazsim {
 class PlannerRegistry;
 
 enum class PathMetric { hops, length };
+inline const EnumText<PathMetric> kPathMetricWords{{PathMetric::hops, "hops"}, {PathMetric::length, "length"}};
 
 class ShortestPathPlanner final : public Planner {
 public:
+  struct Settings {
+    PathMetric metric = PathMetric::hops;
+  };
+  //! Its parameters, declared once (planner_parameters.hpp).
+  static const ParameterSet<Settings>& parameters();
+
   explicit ShortestPathPlanner(PathMetric metric = PathMetric::hops) : metric_(metric) {}
 
   void begin_mission(const MissionStart& start) override;

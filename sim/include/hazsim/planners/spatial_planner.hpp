@@ -27,8 +27,19 @@ namespace hazsim {
 
 class PlannerRegistry;
 
+//! The parameter `coupling` (λ of spatial_beliefs.hpp) of `spatial` and `hindsight`.
+extern const SharedParameter kCouplingParameter;
+
 class SpatialPlanner final : public Planner {
 public:
+  struct Settings {
+    double coupling = kFittedCoupling;
+    std::uint32_t iterations = SpatialBeliefSettings{}.iterations;
+    double epsilon = RiskAwarePlanner::kDefaultEpsilon;
+  };
+  //! Its parameters, declared once (planner_parameters.hpp).
+  static const ParameterSet<Settings>& parameters();
+
   SpatialPlanner(SpatialBeliefSettings settings, double epsilon);
 
   void begin_mission(const MissionStart& start) override;
@@ -50,9 +61,6 @@ private:
   bool first_query_ = true;
 };
 
-//! The `coupling` parameter (λ of spatial_beliefs.hpp), defaulting to the fitted value; shared by
-//! `spatial` and `hindsight`.
-ParameterSpec coupling_parameter(double fallback);
 
 //! Registers `spatial` (parameters: coupling, iterations, epsilon).
 void register_spatial_planner(PlannerRegistry& registry);

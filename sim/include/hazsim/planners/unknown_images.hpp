@@ -16,11 +16,11 @@ namespace hazsim {
 
 //! Where a sampled world takes the image of a vertex not yet observed.
 enum class UnknownImages { pools, prior };
-
-//! The parameter `unknown`: "prior" (the default) or "pools".
-ParameterSpec unknown_images_parameter();
-//! The value of `unknown` among resolved parameters.
-UnknownImages unknown_images(const PlannerParameters& parameters);
+//! The words of the parameter `unknown` (the planners that sample worlds declare it).
+inline const EnumText<UnknownImages> kUnknownImagesWords{{UnknownImages::prior, "prior"}, {UnknownImages::pools, "pools"}};
+inline constexpr const char* kUnknownImagesDoc =
+    "an unobserved vertex's image: a level from the prior and an image of that level, or from its segment's pool "
+    "(knowledge the risk-aware planner does not use)";
 
 //! An image for the unobserved vertex v: simulator.sample_image(v, random) with pools, else
 //! simulator.sample_image_from_prior(random).
