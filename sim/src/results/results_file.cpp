@@ -6,6 +6,7 @@
 #include "hazsim/results/metric_columns_io.hpp"
 #include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
+#include "hazsim/scenario/scenario_keys.hpp"
 #include "hazsim/core/fault_injection.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/perception/cache_sources.hpp"
@@ -65,13 +66,18 @@ void ResultsWriter::write_metadata() const {
   root.set_attribute("scenario_sha256", sha256_bytes(scenario.text));
   root.set_attribute("scenario_text", scenario.text);
   root.set_attribute("scenario_resolved", resolved_scenario_json(scenario));
-  root.set_attribute("seed", static_cast<std::int64_t>(scenario.seed));
-  root.set_attribute("runs", static_cast<std::int64_t>(scenario.runs));
-  root.set_attribute("records", records_mode_name(scenario.records));
+  for (const ScenarioKey& key : scenario_keys()) { // @seed, @runs, @records, @sensing_range, @prior
+    if (key.recorded) {
+      const nlohmann::ordered_json value = key.resolved(scenario);
+      if (value.is_string()) {
+        root.set_attribute(key.name, value.get<std::string>());
+      } else {
+        root.set_attribute(key.name, value.get<std::int64_t>());
+      }
+    }
+  }
   root.set_attribute("length_unit", length_unit(scenario));
   root.set_attribute("time_unit", time_unit(scenario));
-  root.set_attribute("sensing_range", static_cast<std::int64_t>(scenario.sensing_range));
-  root.set_attribute("prior", scenario.prior.name());
   root.set_attribute("dataset_file", inputs.dataset_file);
   CacheSources sources; // only the caches the cells need were read
   if (inputs.vision) {

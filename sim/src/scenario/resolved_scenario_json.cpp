@@ -1,6 +1,7 @@
 // The resolved scenario as JSON: what results.h5 records and what a sweep's inputs key hashes.
 
 #include "hazsim/scenario/scenario.hpp"
+#include "hazsim/scenario/scenario_keys.hpp"
 
 #include "hazsim/core/hash.hpp"
 
@@ -23,14 +24,9 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["description"] = scenario.description;
   document["file"] = scenario.file.string();
   document["sha256"] = sha256_bytes(scenario.text);
-  document["seed"] = scenario.seed;
-  document["runs"] = scenario.runs;
-  document["taus"] = scenario.taus;
-  document["world"] = world_model_name(scenario.world);
-  document["images"] = image_draw_name(scenario.images);
-  document["step_cap"] = scenario.step_cap;
-  document["speed"] = scenario.speed;
-  document["records"] = records_mode_name(scenario.records);
+  for (const ScenarioKey& key : scenario_keys()) { // every value the file sets (scenario_keys.hpp)
+    document[std::string(key.name)] = key.resolved(scenario);
+  }
   document["map"] = scenario.map_source;
   document["vertices"] = graph.vertex_count();
   document["starts"] = ids(scenario.starts);
@@ -55,8 +51,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   }
   document["planners"] = planners;
   document["baseline"] = scenario.baseline;
-  document["sensing_range"] = scenario.sensing_range;
-  document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}, {"prior", scenario.prior.name()}};
+  document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}};
   return document.dump();
 }
 

@@ -4,6 +4,8 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 
+#include "hazsim/scenario/scenario_keys.hpp"
+
 #include "scenario_sections.hpp"
 
 #include <fmt/format.h>
@@ -16,87 +18,6 @@ namespace fs = std::filesystem;
 using namespace scenario_sections;
 
 namespace {
-
-constexpr std::int64_t kMaxRuns = 1'000'000'000'000; // 10¹²: far beyond any sweep, far below overflow
-
-std::vector<int> read_taus(TomlTableReader& reader) {
-  const toml::node& node = reader.require("taus");
-  const toml::array& list = reader.array(node, "taus");
-  std::vector<int> taus;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const int tau = static_cast<int>(reader.integer(list[i], indexed_key("taus", i), 1, kDangerLevels));
-    if (std::find(taus.begin(), taus.end(), tau) != taus.end()) {
-      reader.fail(list[i], indexed_key("taus", i), fmt::format("τ = {} is listed twice", tau));
-    }
-    taus.push_back(tau);
-  }
-  return taus;
-}
-
-// `prior`: "uniform", "test-mean", "train+val", or five positive numbers (normalised).
-PriorSpec read_prior(const TomlTableReader& reader, const toml::node& node) {
-  if (node.is_string()) {
-    const std::string name = reader.choice(node, "prior", {"uniform", "test-mean", "train+val"});
-    return *parse_named_prior(name);
-  }
-  if (!node.is_array()) {
-    reader.fail(node, "prior", "must be \"uniform\", \"test-mean\", \"train+val\" or an array of five positive "
-                               "numbers, not " + toml_type_name(node));
-  }
-  const toml::array& list = reader.array(node, "prior");
-  if (list.size() != kDangerLevels) {
-    reader.fail(node, "prior", fmt::format("an array prior needs five numbers p1..p5, not {}", list.size()));
-  }
-  DangerPmf values{};
-  for (std::size_t d = 0; d < list.size(); ++d) {
-    values[d] = reader.number(list[d], indexed_key("prior", d));
-  }
-  const auto prior = prior_from_values(values);
-  if (!prior) {
-    reader.fail(node, "prior", "every p_d must be positive (a zero would rule a level out whatever is observed)");
-  }
-  return *prior;
-}
-
-WorldModel read_world(const TomlTableReader& reader, const toml::node& node) {
-  return reader.choice(node, "world", kWorldModelWords);
-}
-
-ImageDraw read_images(const TomlTableReader& reader, const toml::node& node) {
-  return reader.choice(node, "images", kImageDrawWords);
-}
-
-std::uint32_t read_sensing_range(const TomlTableReader& reader, const toml::node& node) {
-  return static_cast<std::uint32_t>(reader.integer(node, "sensing_range", 1, kMaxSensingRange));
-}
-
-// The keys that say how runs are drawn and what is kept: seed, runs, taus, world, images, records, speed.
-void read_run_settings(TomlTableReader& reader, Scenario& scenario) {
-  scenario.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
-  scenario.runs = static_cast<std::uint64_t>(reader.integer("runs", 1, kMaxRuns));
-  scenario.taus = read_taus(reader);
-  if (const toml::node* world = reader.get("world")) {
-    scenario.world = read_world(reader, *world);
-  }
-  if (const toml::node* images = reader.get("images")) {
-    scenario.images = read_images(reader, *images);
-  }
-  if (const toml::node* records = reader.get("records")) {
-    scenario.records = reader.choice(*records, "records", kRecordsModeWords);
-  }
-  if (const toml::node* range = reader.get("sensing_range")) {
-    scenario.sensing_range = read_sensing_range(reader, *range);
-  }
-  if (const toml::node* prior = reader.get("prior")) {
-    scenario.prior = read_prior(reader, *prior);
-  }
-  if (const toml::node* speed = reader.get("speed")) {
-    scenario.speed = reader.number(*speed, "speed");
-    if (!(scenario.speed > 0)) {
-      reader.fail(*speed, "speed", "must be positive");
-    }
-  }
-}
 
 // [map], then `exits`, `start` and `step_cap`, which name its vertices.
 void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Scenario& scenario) {
@@ -117,9 +38,6 @@ void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Sc
   const toml::node& start = reader.require("start");
   scenario.starts = find_vertices(reader, scenario.graph, start, "start", read_vertex_ids(reader, start, "start"));
   require_reachable_exit(scenario.graph, scenario.starts, reader.file_of(start), reader.place(toml_line(start), "start"));
-  scenario.step_cap = static_cast<std::uint64_t>(
-      reader.integer_or("step_cap", 4 * static_cast<std::int64_t>(scenario.graph.vertex_count()), 1,
-                        std::numeric_limits<std::uint32_t>::max()));
 }
 
 void read_fusion(TomlTableReader& root, Scenario& scenario) {
@@ -146,8 +64,9 @@ Scenario parse_scenario(const ScenarioSource& source, const PlannerRegistry& reg
   TomlTableReader reader(source.table, "", source.file);
   scenario.name = reader.text_or("name", source.file.stem().string());
   scenario.description = reader.text_or("description", "");
-  read_run_settings(reader, scenario);
+  read_scenario_keys(reader, scenario, false);
   read_map_and_places(reader, resolve_map, scenario);
+  read_scenario_keys(reader, scenario, true);
   read_segments(reader, scenario);
   read_planners(reader, registry, scenario);
   read_fusion(reader, scenario);
@@ -170,17 +89,12 @@ std::string_view time_unit(const Scenario& scenario) {
 }
 
 void check_override(const TomlTableReader& reader, std::string_view key, const toml::node& node) {
-  if (key == "sensing_range") {
-    (void)read_sensing_range(reader, node);
-  } else if (key == "prior") {
-    (void)read_prior(reader, node);
-  } else if (key == "world") {
-    (void)read_world(reader, node);
-  } else if (key == "images") {
-    (void)read_images(reader, node);
-  } else {
+  const ScenarioKey* declared = find_scenario_key(key);
+  if (declared == nullptr || !declared->overridable) {
     throw std::invalid_argument("check_override: '" + std::string(key) + "' cannot be overridden");
   }
+  Scenario scratch;
+  declared->read(reader, &node, scratch);
 }
 
 bool scenario_needs_vision(const Scenario& scenario) {

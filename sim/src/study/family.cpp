@@ -1,5 +1,7 @@
 #include "hazsim/study/family.hpp"
 
+#include "hazsim/scenario/scenario_keys.hpp"
+
 #include "hazsim/io/file_io.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/scenario/scenario.hpp"
@@ -105,16 +107,20 @@ std::vector<VariantSpec> read_variants(TomlTableReader& root) {
     if (!names.insert(variant.name).second) {
       reader.fail(name, "name", "variant name '" + variant.name + "' is used twice ('base' is the family itself)");
     }
-    for (std::string_view key : kOverridableKeys) {
-      if (const toml::node* value = reader.get(key)) {
-        check_override(reader, key, *value);
-        variant.overrides.insert_or_assign(key, *value);
+    std::vector<std::string_view> overridable;
+    for (const ScenarioKey& key : scenario_keys()) {
+      if (!key.overridable) {
+        continue;
+      }
+      overridable.push_back(key.name);
+      if (const toml::node* value = reader.get(key.name)) {
+        check_override(reader, key.name, *value);
+        variant.overrides.insert_or_assign(key.name, *value);
       }
     }
     reader.finish();
     if (variant.overrides.empty()) {
-      reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}",
-                                                   fmt::join(kOverridableKeys, ", ")));
+      reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}", fmt::join(overridable, ", ")));
     }
     variants.push_back(std::move(variant));
   }

@@ -131,7 +131,7 @@ Scenario parse_scenario(const std::string& text, const std::filesystem::path& fi
 
 //! The top-level keys a study's variant may override (study/family.hpp), in the order they are
 //! documented: they change how runs are sensed and drawn, not the map, the hazards or the planners.
-inline constexpr std::array<std::string_view, 4> kOverridableKeys{"sensing_range", "prior", "world", "images"};
+//! (The keys a family variant may override are the ScenarioKeys marked overridable: scenario_keys.hpp.)
 
 //! Checks the value of an overridable top-level key as parse_scenario would, reporting problems
 //! through `reader` (at the node's line, under `key`); std::invalid_argument for another key.

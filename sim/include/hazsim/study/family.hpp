@@ -62,7 +62,7 @@ struct GeneratorSpec {
   int line = 0;
 };
 
-//! A variant: a name and the top-level scenario keys it overrides (scenario.hpp's kOverridableKeys).
+//! A variant: a name and the top-level scenario keys it overrides (the ScenarioKeys marked overridable, scenario_keys.hpp).
 struct VariantSpec {
   std::string name;
   toml::table overrides;
