@@ -21,7 +21,7 @@ set_target_properties(libhazsim PROPERTIES OUTPUT_NAME hazsim EXPORT_NAME hazsim
 # The plug-in API: the headers a planner includes, i.e. planners/planner_registry.hpp with everything it
 # includes, map/path_search.hpp (TargetSearch, used by examples/greedy_planner) and its incremental
 # form map/incremental_target_search.hpp. Only these
-# are installed; none may reach Eigen, HDF5 or OpenMP (tests/example_planner_test.py checks).
+# are installed; none may reach Eigen, HDF5 or OpenMP (tests/examples/example_planner_test.py checks).
 set(HAZSIM_PLANNER_API_HEADERS
   hazsim/planners/planner.hpp
   hazsim/planners/observation_simulator.hpp

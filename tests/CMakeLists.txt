@@ -3,8 +3,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-file(GLOB HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} test_support.cpp)
+# tests/<folder>/ mirrors sim/src/<folder>/ (app/ the CLI's); support/ holds the shared fixtures.
+file(GLOB_RECURSE HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER HAZSIM_TEST_SOURCES EXCLUDE REGEX "/fuzz/")
+add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} support/test_support.cpp)
+target_include_directories(hazsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 # libsvm: the SVM tests compare hazsim's models with libsvm evaluating its kernels itself. SQLite:
 # the export tests read the databases back.
 target_link_libraries(hazsim_tests PRIVATE libhazsim hazsim_warnings GTest::gtest_main GTest::gmock
@@ -26,7 +29,7 @@ gtest_discover_tests(hazsim_tests TEST_FILTER "-${HAZSIM_SIGNAL_TESTS}" DISCOVER
 gtest_discover_tests(hazsim_tests TEST_FILTER "${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60
                      PROPERTIES TIMEOUT 300 LABELS signals)
 
-file(GLOB HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
+file(GLOB_RECURSE HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
 # python_*_test.py test the Python module, which a sanitizer build does not have (python/CMakeLists.txt).
 if(NOT TARGET hazsim_python)
   list(FILTER HAZSIM_PYTHON_TESTS EXCLUDE REGEX "/python_[^/]*_test\\.py$")

@@ -4,7 +4,7 @@
 //! vertex may show (its segment's pool, which the scenario states), the danger an image deals, and
 //! the belief the cell's modality would form on observing it. Nothing here depends on the images a
 //! run actually drew, so a planner that uses it still cannot see the truth of a vertex the team
-//! has not observed (tests/planner_query_test.cpp). The engine implements it for every mission
+//! has not observed (tests/planners/planner_query_test.cpp). The engine implements it for every mission
 //! (engine/mission_observation_simulator.hpp); a query without one has `observations == nullptr`.
 
 #include "hazsim/core/danger.hpp"

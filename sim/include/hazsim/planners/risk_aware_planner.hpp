@@ -15,7 +15,7 @@
 //! missions and, at each replan, recomputes the weights of the vertices the query lists as changed
 //! and settles only what the current vertex needs; "full" reruns TargetSearch over all weights when
 //! the belief revision changes (the reference). Both give the same decisions and explanations
-//! (tests/incremental_target_search_test.cpp).
+//! (tests/map/incremental_target_search_test.cpp).
 
 #include "hazsim/map/graph_identity.hpp"
 #include "hazsim/map/incremental_target_search.hpp"

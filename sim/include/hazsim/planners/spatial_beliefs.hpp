@@ -16,7 +16,7 @@
 //! prediction of d_v from b_o. The marginals of the unobserved vertices come from loopy belief
 //! propagation (Pearl 1988; Yedidia, Freeman & Weiss 2003, "Understanding belief propagation and
 //! its generalizations"): exact where the unobserved vertices form a forest
-//! (tests/spatial_beliefs_test.cpp checks it against enumeration), an approximation on the map's
+//! (tests/planners/spatial_beliefs_test.cpp checks it against enumeration), an approximation on the map's
 //! cycles. Messages are updated in place in vertex order until none moves by more than
 //! `tolerance`, at most `iterations` sweeps: deterministic, O(iterations · |E| · 5). λ is fitted on
 //! generated families (study/spatial_coupling_fit.hpp), never on those a planner is scored on.
@@ -33,7 +33,7 @@
 namespace hazsim {
 
 //! λ as fitted on the training families (scenarios/families/training/, under the uniform prior) by
-//! `hazsim fit spatial scenarios/families/training/*.toml`; tests/spatial_coupling_fit_test.cpp
+//! `hazsim fit spatial scenarios/families/training/*.toml`; tests/study/spatial_coupling_fit_test.cpp
 //! checks that the fit still gives it. The default of the planners' `coupling`.
 inline constexpr double kFittedCoupling = 0.7981;
 

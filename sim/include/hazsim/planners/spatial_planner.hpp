@@ -11,7 +11,7 @@
 //!
 //! The default coupling is fitted (study/spatial_coupling_fit.hpp) on the families in
 //! scenarios/families/training/, drawn with their own seeds — never on the scenarios it is scored
-//! on; tests/spatial_coupling_fit_test.cpp re-fits it. Cost per replan: the propagation
+//! on; tests/study/spatial_coupling_fit_test.cpp re-fits it. Cost per replan: the propagation
 //! (O(iterations · |E|)) plus the incremental search on the vertices whose ŝ moved.
 
 #include "hazsim/planners/planner.hpp"

@@ -2,7 +2,7 @@
 """Writes the binary cases of the bad-input catalogue (pickles, HDF5 datasets and perception caches).
 
 Usage: make_cases.py DIRECTORY (a copy of this catalogue), with Debian's python3 (h5py).
-tests/bad_inputs_test.py runs it on a temporary copy before every run: the binary cases are made,
+tests/app/bad_inputs_test.py runs it on a temporary copy before every run: the binary cases are made,
 never committed. Every case is synthetic: nothing here is derived from the dataset. Each case
 NAME.ext lands beside its NAME.ext.expect (written by hand, committed).
 """

@@ -17,7 +17,7 @@ import numpy as np
 
 import hazsim
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
 IROS22 = os.path.join(ROOT, "scenarios", "iros22.toml")
 RUNS = 30

@@ -12,7 +12,7 @@ import subprocess
 import tempfile
 import unittest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.path.dirname(os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim")))
 EXAMPLE = os.path.join(ROOT, "examples", "greedy_planner")
 LOOKAHEAD = os.path.join(ROOT, "examples", "lookahead_planner")

@@ -10,7 +10,7 @@ import sys
 import matplotlib
 import numpy as np
 
-ANALYSIS = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "analysis")
+ANALYSIS = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "analysis")
 
 
 def analysis_module(name):

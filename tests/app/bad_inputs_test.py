@@ -1,4 +1,4 @@
-"""The bad-input catalogue: every file under tests/bad_inputs/ beside its NAME.expect.
+"""The bad-input catalogue: every file under tests/app/bad_inputs/ beside its NAME.expect.
 
 An .expect file holds
     args: the hazsim arguments, with {input} for the case file, {here} for its directory (where

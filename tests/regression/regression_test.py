@@ -16,7 +16,7 @@ import os
 import subprocess
 import unittest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
 WORK = os.path.join(os.path.dirname(HAZSIM), "regression")
 REFERENCE = os.path.join(ROOT, "tests", "regression", "iros22_200.csv")

@@ -15,7 +15,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_checks import analysis_module, axes_by_gid, check_map_figure, errorbar_data, legend_texts  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
 PYTHON = "/usr/bin/python3"
 MODALITIES = ["no-sensor", "vision", "full-knowledge", "oracle"]

@@ -9,10 +9,10 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "tools"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "tools"))
 import import_dataset  # noqa: E402
 
-SCRIPT = os.path.join(os.path.dirname(__file__), "..", "tools", "import_dataset.py")
+SCRIPT = os.path.join(os.path.dirname(__file__), "..", "..", "tools", "import_dataset.py")
 
 
 def numpy_scalar_opcodes(code, raw):

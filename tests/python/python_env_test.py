@@ -11,7 +11,7 @@ import numpy as np
 
 import hazsim
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
 RUNS = 25
 MODALITIES = ["no-sensor", "vision", "oracle"]
