@@ -5,6 +5,9 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <vector>
 
 namespace hazsim {
 namespace {
@@ -54,6 +57,28 @@ TEST(H5, ForeignAndMissingFilesAreInputErrors) {
   EXPECT_THROW(h5::Node::open_file(dir / "missing.h5"), InputError);
   testing::write_text(dir / "empty.h5", "");
   EXPECT_THROW(h5::Node::open_file(dir / "empty.h5"), InputError);
+}
+
+// A damaged file whose text attribute holds an array of strings (found by the long fuzz campaign:
+// reading it as one string wrote the array past the buffer): a one-line InputError.
+TEST(H5, AStringAttributeHoldingSeveralStringsIsRefused) {
+  TempDir dir;
+  {
+    const h5::Node file = h5::Node::create_file(dir / "array.h5");
+    const hsize_t count = 8;
+    const hid_t space = H5Screate_simple(1, &count, nullptr);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t attribute = H5Acreate2(file.id(), "filetype", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<const char*> values(count, "text");
+    H5Awrite(attribute, type, values.data());
+    H5Aclose(attribute);
+    H5Tclose(type);
+    H5Sclose(space);
+  }
+  const h5::Node file = h5::Node::open_file(dir / "array.h5");
+  const std::string message = testing::input_error_message([&] { (void)file.string_attribute("filetype"); });
+  EXPECT_THAT(message, ::testing::HasSubstr("attribute 'filetype' is not one string"));
 }
 
 } // namespace

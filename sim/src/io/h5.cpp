@@ -234,6 +234,12 @@ std::string Node::string_attribute(std::string_view name) const {
   if (H5Tget_class(type.get()) != H5T_STRING) {
     fail("", "attribute '" + cstr(name) + "' is not a string");
   }
+  // One string is read: an attribute holding several would be written past the buffer (a fuzz
+  // finding: a damaged file's array of strings overflowed the heap).
+  Id space(H5Aget_space(attribute.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1) {
+    fail("", "attribute '" + cstr(name) + "' is not one string");
+  }
   auto values = read_string_values(type.get(), 1, [&](hid_t memory_type, void* buffer) {
     return H5Aread(attribute.get(), memory_type, buffer);
   });
