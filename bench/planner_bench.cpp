@@ -6,7 +6,7 @@
 
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/map/map_generators.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"

@@ -1,100 +1,65 @@
 #!/usr/bin/env python3
-"""The sizes a reader meets in libhazsim and the CLI: lines per source file and per function.
+"""The size of libhazsim's and the CLI's code: the longest functions (by Universal Ctags, which
+knows where a C++ function ends) and the longest files, against the limits docs/architecture.md
+sets — a function of at most 80 lines, a file of at most 500.
 
-    tools/code_size.py [--root TREE] [--top N]
-
-Prints the longest files, the longest functions (from the line of their name to their closing
-brace, as written, comments included) and the median file. Functions are found by a small brace
-scanner over the code with comments and string literals blanked out: a `{` whose preceding text has
-a parameter list and is not a control statement, a class, a namespace or an initialiser opens a
-function; everything up to the matching `}` (lambdas and local classes included) belongs to it. It
-is a measurement for notes and reviews, not a parser.
+    tools/code_size.py             # the longest functions and files
+    tools/code_size.py --check     # the same, exit status 1 when one is over its limit
 """
 import argparse
-import re
-import statistics
+import json
+import subprocess
+import sys
 from pathlib import Path
 
-SOURCES = ("sim/src", "sim/app", "sim/include")
-NOT_FUNCTIONS = re.compile(r"^\s*(namespace|class|struct|enum|union|if|for|while|switch|catch|do|else|try|extern)\b")
+ROOT = Path(__file__).resolve().parent.parent
+FUNCTION_LIMIT = 80
+FILE_LIMIT = 500
 
 
-def blank_comments_and_strings(text):
-    """The text with comments and string/character literals replaced by spaces (newlines kept)."""
-    out, i, n = [], 0, len(text)
-    while i < n:
-        if text.startswith("//", i):
-            j = text.find("\n", i)
-            j = n if j < 0 else j
-            out.append(" " * (j - i))
-            i = j
-        elif text.startswith("/*", i):
-            j = text.find("*/", i + 2)
-            j = n if j < 0 else j + 2
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        elif text[i] in "\"'":
-            quote, j = text[i], i + 1
-            if text[i] == '"' and i > 0 and text[i - 1] == "R":  # raw string R"(…)"
-                end = text.find(')"', i)
-                j = n if end < 0 else end + 2
-            else:
-                while j < n and text[j] != quote:
-                    j += 2 if text[j] == "\\" else 1
-                j += 1
-            out.append(re.sub(r"[^\n]", " ", text[i:j]))
-            i = j
-        else:
-            out.append(text[i])
-            i += 1
-    return "".join(out)
+def functions(root):
+    """(lines, path, first line, name) of every named function in sim/."""
+    result = subprocess.run(["ctags", "--output-format=json", "--fields=+ne", "--kinds-C++=f", "--languages=C++",
+                             "-R", "-f", "-", "sim"], cwd=root, capture_output=True, text=True, check=True)
+    rows = []
+    for line in result.stdout.splitlines():
+        tag = json.loads(line)
+        if tag.get("kind") == "function" and "end" in tag and not tag["name"].startswith("__anon"):
+            rows.append((tag["end"] - tag["line"] + 1, tag["path"], tag["line"], tag["name"]))
+    return sorted(rows, reverse=True)
 
 
-def functions(path):
-    """(name, first line, lines) of every function defined in the file."""
-    code = blank_comments_and_strings(path.read_text(encoding="utf-8"))
-    found, depth, start, header_begin = [], 0, None, 0
-    for i, c in enumerate(code):
-        if c in ";}" and start is None:
-            header_begin = i + 1
-        if c == "{":
-            header = code[header_begin:i]
-            if start is None and "(" in header and ")" in header and not NOT_FUNCTIONS.match(header.strip() or "x") \
-                    and not header.rstrip().endswith("=") and "=" not in header.split("(")[0]:
-                name = re.findall(r"([~\w:]+)\s*\(", header)
-                start = (name[0] if name else "?", code.count("\n", 0, header_begin + len(header) - len(header.lstrip())) + 1,
-                         depth)
-            depth += 1
-            if start is None:
-                header_begin = i + 1
-        elif c == "}":
-            depth -= 1
-            if start is not None and depth == start[2]:
-                last = code.count("\n", 0, i) + 1
-                found.append((start[0], start[1], last - start[1] + 1))
-                start = None
-                header_begin = i + 1
-    return found
+def files(root):
+    """(lines, path) of every source and header in sim/."""
+    rows = []
+    for path in sorted((root / "sim").rglob("*")):
+        if path.suffix in (".cpp", ".hpp"):
+            rows.append((len(path.read_text(encoding="utf-8").splitlines()), path.relative_to(root).as_posix()))
+    return sorted(rows, reverse=True)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--root", type=Path, default=Path(__file__).resolve().parent.parent)
-    parser.add_argument("--top", type=int, default=5)
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="exit status 1 when a function or a file is too long")
+    parser.add_argument("--root", type=Path, default=ROOT)
+    parser.add_argument("--most", type=int, default=5, help="how many of each to list")
     arguments = parser.parse_args()
-    files = [p for base in SOURCES for p in sorted((arguments.root / base).rglob("*")) if p.suffix in (".cpp", ".hpp")]
-    sizes = sorted(((len(p.read_text(encoding="utf-8").splitlines()), p) for p in files), reverse=True)
-    print(f"{len(files)} files; median {statistics.median(s for s, _ in sizes):.0f} lines")
-    print("longest files:")
-    for lines, path in sizes[: arguments.top]:
-        print(f"  {lines:5d}  {path.relative_to(arguments.root)}")
-    every = [(lines, name, path, line) for path in files if path.suffix == ".cpp"
-             for name, line, lines in functions(path)]
-    every.sort(reverse=True)
-    print(f"longest functions (of {len(every)}):")
-    for lines, name, path, line in every[: arguments.top]:
-        print(f"  {lines:5d}  {name}  ({path.relative_to(arguments.root)}:{line})")
+    longest_functions = functions(arguments.root)
+    longest_files = files(arguments.root)
+    print(f"{len(longest_functions)} functions; longest:")
+    for lines, path, first, name in longest_functions[:arguments.most]:
+        print(f"  {lines:4} lines  {path}:{first} {name}")
+    print(f"{len(longest_files)} files; longest:")
+    for lines, path in longest_files[:arguments.most]:
+        print(f"  {lines:4} lines  {path}")
+    over = [f"{path}:{first} {name} ({lines} lines)" for lines, path, first, name in longest_functions
+            if lines > FUNCTION_LIMIT]
+    over += [f"{path} ({lines} lines)" for lines, path in longest_files if lines > FILE_LIMIT]
+    print(f"over the limits ({FUNCTION_LIMIT} lines a function, {FILE_LIMIT} a file): {len(over)}")
+    for item in over:
+        print(f"  {item}")
+    return 1 if arguments.check and over else 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -3,7 +3,9 @@
 # corpus until FUZZ_RUNS executions (default 10⁷) or FUZZ_MAX_SECONDS (default 7200: two CPU-hours,
 # one process on one core), whichever comes first, FUZZ_JOBS targets at a time (default: the
 # cores). Then the inputs that raised coverage are merged, minimised, into tests/fuzz/corpus/<target>/
-# (libFuzzer's -merge=1 keeps only those that add coverage to the committed seeds), and a table
+# (libFuzzer's -merge=1 keeps only those that add coverage to the committed seeds; with
+# -use_counters=0 coverage means the edges reached, not how often, so that a handful of inputs
+# stand for the campaign rather than thousands), and a table
 # gives per target the executions, the time, the coverage (libFuzzer's `cov` edges and `ft`
 # features) before and after, the inputs added and the findings. A finding (a crash, a leak, or an
 # input running over 30 s) is kept in build-fuzz/findings/<target>/ and makes the campaign fail.
@@ -30,6 +32,11 @@ coverage() {
          END { print (c == "" ? 0 : c), (f == "" ? 0 : f) }'
 }
 
+# merge TARGET SEEDS CORPUS: the inputs of CORPUS that reach edges SEEDS does not, into SEEDS.
+merge() {
+  ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/$1_fuzz" -merge=1 -use_counters=0 "$2" "$3" >"$CAMPAIGN/$1/merge.log" 2>&1
+}
+
 # campaign TARGET: fuzz, then merge what raised coverage into the seeds; one summary line in
 # $CAMPAIGN/TARGET.row.
 campaign() {
@@ -50,7 +57,7 @@ campaign() {
   if [ "$status" -ne 0 ]; then
     finding=$(ls "$findings" | head -1)
   else
-    ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/${target}_fuzz" -merge=1 "$seeds" "$work" >"$CAMPAIGN/$1/merge.log" 2>&1
+    merge "$target" "$seeds" "$work"
   fi
   read -r cov_after ft_after < <(coverage "$target" "$seeds")
   printf '| %s | %s | %.0f | %s → %s | %s → %s | %s | %s |\n' "$target" "$executions" \
@@ -58,7 +65,7 @@ campaign() {
     "$(( $(ls "$seeds" | wc -l) - files_before ))" "$finding" >"$CAMPAIGN/$1.row"
   return "$status"
 }
-export -f campaign coverage
+export -f campaign coverage merge
 export BUILD CAMPAIGN RUNS MAX_SECONDS
 
 targets=$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)

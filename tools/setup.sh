@@ -23,7 +23,7 @@ PACKAGES=(
   g++ cmake make git ca-certificates pkg-config
   libeigen3-dev libhdf5-dev libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev
   librandom123-dev libtomlplusplus-dev libboost-dev nlohmann-json3-dev libsvm-dev liblinear-dev libssl-dev
-  libsqlite3-dev libopenmpi-dev openmpi-bin
+  libsqlite3-dev libopenmpi-dev openmpi-bin universal-ctags
   python3 python3-h5py python3-matplotlib python3-pil python3-numpy python3-pandas python3-dev pybind11-dev python3-pybind11
 )
 

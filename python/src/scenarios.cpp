@@ -8,7 +8,7 @@
 #include "views.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/results/mission_trace_json.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/scenario/scenario_source.hpp"

@@ -7,10 +7,10 @@
 #include "hazsim/core/paths.hpp"
 #include "hazsim/engine/replan_benchmark.hpp"
 #include "hazsim/map/map_generators.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

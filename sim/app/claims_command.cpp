@@ -4,7 +4,7 @@
 #include "commands.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/study/reproduction_table.hpp"
 
 #include <fmt/format.h>

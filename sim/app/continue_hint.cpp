@@ -3,7 +3,7 @@
 #include "hazsim/distributed/mpi_launch.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include <fmt/format.h>
 

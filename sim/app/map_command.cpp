@@ -6,7 +6,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/map/graph_stats.hpp"
 #include "hazsim/map/map_generators.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/scenario.hpp"
 

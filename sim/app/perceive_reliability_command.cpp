@@ -13,7 +13,7 @@
 #include "hazsim/tables/reliability_report.hpp"
 #include "hazsim/fusion/tempering.hpp"
 #include "hazsim/tables/tempering_choice.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 
 #include <fmt/format.h>

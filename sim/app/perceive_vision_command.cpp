@@ -5,7 +5,7 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/perception/likelihood_report.hpp"
 #include "hazsim/tables/paper_tables.hpp"
 #include "hazsim/tables/vision_calibration.hpp"

@@ -6,7 +6,7 @@
 #include "experiment_options.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/results/mission_trace_json.hpp"

@@ -8,7 +8,7 @@
 #include "continue_hint.hpp"
 
 #include "hazsim/core/paths.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/table_text.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/session/planner_session.hpp"

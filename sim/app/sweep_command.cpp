@@ -9,7 +9,7 @@
 #include "continue_hint.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/resource_usage.hpp"
 #include "hazsim/results/resumable_sweep.hpp"

@@ -2,7 +2,7 @@
 // no file, and the paired comparison docs/data-formats.md describes — scenarios/iros22-with-spatial.toml
 // swept beside scenarios/iros22.toml gives iros22's records, run by run, in iros22's cells.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 

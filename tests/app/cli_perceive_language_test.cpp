@@ -1,7 +1,7 @@
 // `hazsim perceive language` and `hazsim perceive word` on the synthetic word world (fast), and
 // their refusals.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "language_test_data.hpp"
 #include "test_support.hpp"

@@ -2,7 +2,7 @@
 // `hazsim perceive reliability` on the synthetic dataset (fast): output, files, staleness and
 // one-line errors.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "synthetic_data.hpp"
 #include "test_support.hpp"

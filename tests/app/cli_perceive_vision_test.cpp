@@ -2,7 +2,7 @@
 // files, exit status and one-line errors. The language cache here is a synthetic stand-in built
 // by the test (the real one is `hazsim perceive language`'s); only the plumbing is checked.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 

@@ -2,7 +2,7 @@
 // replays, and one-line errors without partial output.
 
 #include "hazsim/io/h5.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "sim_fixtures.hpp"
 #include "test_support.hpp"

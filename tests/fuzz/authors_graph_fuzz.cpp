@@ -4,7 +4,7 @@
 #include "fuzz_support.hpp"
 #include "map_check.hpp"
 
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input = hazsim::fuzz::as_text(data, size);

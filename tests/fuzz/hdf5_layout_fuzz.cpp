@@ -10,7 +10,7 @@
 #include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/data/embeddings.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_cache.hpp"

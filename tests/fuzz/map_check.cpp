@@ -1,7 +1,7 @@
 #include "map_check.hpp"
 
 #include "hazsim/map/graph_stats.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 #include "fuzz_support.hpp"
 #include "map_check.hpp"
 
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   hazsim::fuzz::expect_clean([&] {

@@ -11,7 +11,7 @@
 #include "fuzz_support.hpp"
 
 #include "hazsim/scenario/experiment.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"

@@ -1,5 +1,5 @@
 #include "hazsim/io/atomic_file.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "test_support.hpp"
 

@@ -11,7 +11,7 @@
 // in the section its row points to ("above": Likelihood groups), names its members. The section
 // "Every HDF5 file" holds what all files carry.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "language_test_data.hpp"
 #include "sweep_resume_support.hpp"

@@ -3,7 +3,7 @@
 // other along the arcs, not only along the links.
 
 #include "hazsim/map/graph_stats.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include "test_support.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "hazsim/map/incremental_target_search.hpp"
 #include "hazsim/map/map_generators.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/rng.hpp"

@@ -3,12 +3,12 @@
 // fast paths (ids that are indices, links in increasing order) against the general ones.
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/map/map_file.hpp"
 #include "hazsim/map/map_generators.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include "test_support.hpp"
 

@@ -1,6 +1,6 @@
 // Planners on hand-made graphs with known safest paths; the multi-target search; the registry.
 
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/map/path_search.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"

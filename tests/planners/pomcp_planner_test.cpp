@@ -6,7 +6,7 @@
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/engine/mission_observation_simulator.hpp"
 #include "hazsim/engine/world.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"

@@ -3,7 +3,7 @@
 
 #include "hazsim/planners/spatial_beliefs.hpp"
 
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 #include "hazsim/planners/spatial_planner.hpp"
 
 #include "hazsim/engine/mission.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "hazsim/results/results_export.hpp"
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/results/metric_columns_io.hpp"
 #include "hazsim/results/resumable_sweep.hpp"

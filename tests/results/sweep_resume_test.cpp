@@ -4,7 +4,7 @@
 // "none" streams; no NaN reaches a result file.
 
 #include "hazsim/scenario/scenario_loader.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/results/results_file.hpp"

@@ -3,7 +3,7 @@
 // untouched or rewritten byte for byte — and any change of the scenario, of a perception cache, of
 // --runs or --records, or an interrupted sweep in the way, runs the sweep instead.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/results/sweep_journal.hpp"
 
 #include "sim_fixtures.hpp"

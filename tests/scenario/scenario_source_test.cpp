@@ -5,7 +5,7 @@
 #include "hazsim/scenario/scenario_source.hpp"
 
 #include "hazsim/core/hash.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 

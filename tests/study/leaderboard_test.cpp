@@ -4,7 +4,7 @@
 #include "hazsim/study/leaderboard.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
 
 #include "sim_fixtures.hpp"

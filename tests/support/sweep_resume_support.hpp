@@ -3,7 +3,7 @@
 // the journal's block files, and the check that two sweeps' final results are the same, cell by
 // cell, run by run (the planners' metric columns included) and byte for byte.
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/results/sweep_journal.hpp"
 

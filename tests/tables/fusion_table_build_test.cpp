@@ -2,7 +2,7 @@
 // its inputs — both caches' keys and every setting — is unchanged, and measured again otherwise.
 
 #include "hazsim/tables/fusion_table_build.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/vision/vision_perception.hpp"
 

@@ -2,7 +2,7 @@
 // (reuse_or_build_language_table in language_table.hpp).
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/tables/language_table.hpp"
 #include "hazsim/tables/language_table_file.hpp"

@@ -1,7 +1,7 @@
 #include "hazsim/data/embedding_import.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/core/hash.hpp"
 
 #include <fmt/format.h>

@@ -116,26 +116,11 @@ void write_map_file(const Graph& graph, const fs::path& file, const std::string&
   output.commit();
 }
 
-Graph read_map_file(const fs::path& file) {
-  const h5::Node root = h5::Node::open_file(file);
-  h5::require_layout(root, kMapFiletype, kMapVersion);
-  const std::int64_t directed_flag = root.has_attribute("directed") ? root.int_attribute("directed") : -1;
-  if (directed_flag != 0 && directed_flag != 1) {
-    root.fail("", "attribute 'directed' missing or not 0 or 1");
-  }
-  const bool directed = directed_flag == 1;
+namespace {
 
-  std::vector<hsize_t> shape;
-  const std::vector<std::uint64_t> offsets = root.read<std::uint64_t>("link_offsets", &shape);
-  if (shape.size() != 1 || offsets.size() < 2) {
-    root.fail("link_offsets", "expected one entry per vertex plus one (and at least one vertex)");
-  }
-  const std::size_t n = offsets.size() - 1;
-  if (n >= kNoVertex - 1) {
-    root.fail("link_offsets", "too many vertices");
-  }
-  std::vector<Vertex> vertices(n);
-
+// The vertex ids: `id` (every id an integer) or `id_text` with `id_is_integer`; no duplicate.
+void read_ids(const h5::Node& root, std::vector<Vertex>& vertices) {
+  const std::size_t n = vertices.size();
   if (root.has("id")) {
     std::vector<std::int64_t> ids = root.read_shaped<std::int64_t>("id", {n});
     for (std::size_t v = 0; v < n; ++v) {
@@ -149,34 +134,40 @@ Graph read_map_file(const fs::path& file) {
     if (const auto twin = std::adjacent_find(ids.begin(), ids.end()); twin != ids.end()) {
       root.fail("id", "duplicate vertex id '" + std::to_string(*twin) + "'");
     }
-  } else if (root.has("id_text")) {
-    std::vector<std::string> ids = root.read_strings("id_text");
-    if (ids.size() != n) {
-      root.fail("id_text", fmt::format("{} ids for {} vertices", ids.size(), n));
-    }
-    const std::vector<std::uint8_t> integer = read_flags(root, "id_is_integer", n);
-    for (std::size_t v = 0; v < n; ++v) {
-      std::int64_t value = 0;
-      if (ids[v].empty()) {
-        root.fail("id_text", fmt::format("entry {} is an empty id", v));
-      }
-      if (integer[v] && !integer_text(ids[v], value)) {
-        root.fail("id_text", fmt::format("entry {} ('{}') is marked an integer but is not one", v, ids[v]));
-      }
-      vertices[v].id = std::move(ids[v]);
-      vertices[v].integer_id = integer[v] == 1;
-    }
-    std::vector<VertexIndex> by_id(n);
-    std::iota(by_id.begin(), by_id.end(), 0U);
-    std::sort(by_id.begin(), by_id.end(), [&](VertexIndex a, VertexIndex b) { return vertices[a].id < vertices[b].id; });
-    for (std::size_t i = 1; i < n; ++i) {
-      if (vertices[by_id[i]].id == vertices[by_id[i - 1]].id) {
-        root.fail("id_text", "duplicate vertex id '" + vertices[by_id[i]].id + "'");
-      }
-    }
-  } else {
+    return;
+  }
+  if (!root.has("id_text")) {
     root.fail("id", "missing (neither 'id' nor 'id_text' is present)");
   }
+  std::vector<std::string> ids = root.read_strings("id_text");
+  if (ids.size() != n) {
+    root.fail("id_text", fmt::format("{} ids for {} vertices", ids.size(), n));
+  }
+  const std::vector<std::uint8_t> integer = read_flags(root, "id_is_integer", n);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::int64_t value = 0;
+    if (ids[v].empty()) {
+      root.fail("id_text", fmt::format("entry {} is an empty id", v));
+    }
+    if (integer[v] && !integer_text(ids[v], value)) {
+      root.fail("id_text", fmt::format("entry {} ('{}') is marked an integer but is not one", v, ids[v]));
+    }
+    vertices[v].id = std::move(ids[v]);
+    vertices[v].integer_id = integer[v] == 1;
+  }
+  std::vector<VertexIndex> by_id(n);
+  std::iota(by_id.begin(), by_id.end(), 0U);
+  std::sort(by_id.begin(), by_id.end(), [&](VertexIndex a, VertexIndex b) { return vertices[a].id < vertices[b].id; });
+  for (std::size_t i = 1; i < n; ++i) {
+    if (vertices[by_id[i]].id == vertices[by_id[i - 1]].id) {
+      root.fail("id_text", "duplicate vertex id '" + vertices[by_id[i]].id + "'");
+    }
+  }
+}
+
+// Coordinates (finite, within ±kMaxMapCoordinate), floors, rooms and exit flags.
+void read_vertex_attributes(const h5::Node& root, std::vector<Vertex>& vertices) {
+  const std::size_t n = vertices.size();
   if (root.has("x") || root.has("y") || root.has("has_position")) {
     const std::vector<double> x = root.read_shaped<double>("x", {n});
     const std::vector<double> y = root.read_shaped<double>("y", {n});
@@ -221,28 +212,14 @@ Graph read_map_file(const fs::path& file) {
   for (std::size_t v = 0; v < n; ++v) {
     vertices[v].exit = exits[v] == 1;
   }
+}
 
-  if (offsets[0] != 0) {
-    root.fail("link_offsets", fmt::format("starts at {}, not 0", offsets[0]));
-  }
-  for (std::size_t v = 0; v < n; ++v) {
-    if (offsets[v + 1] < offsets[v]) {
-      root.fail("link_offsets", fmt::format("not monotone: entry {} ({}) is below entry {} ({})", v + 1, offsets[v + 1],
-                                            v, offsets[v]));
-    }
-  }
-  const std::vector<std::uint32_t> targets = root.read<std::uint32_t>("link_targets", &shape);
-  if (shape.size() != 1 || targets.size() != offsets[n]) {
-    root.fail("link_targets", fmt::format("{} entries, link_offsets ends at {}", targets.size(), offsets[n]));
-  }
+// `link_length`: per link a given length (finite, ≥ 0, at most kMaxLinkLength) or NaN (derived).
+std::vector<double> read_link_lengths(const h5::Node& root, std::size_t links) {
   std::vector<double> lengths;
   if (root.has("link_length")) {
-    lengths = root.read_shaped<double>("link_length", {targets.size()});
+    lengths = root.read_shaped<double>("link_length", {links});
   }
-  if (targets.size() >= std::numeric_limits<ArcIndex>::max() / 2) {
-    root.fail("link_targets", "too many links");
-  }
-  // Given lengths: NaN marks a link whose length is derived.
   for (std::size_t l = 0; l < lengths.size(); ++l) {
     const double length = lengths[l];
     if (std::isnan(length)) {
@@ -258,13 +235,38 @@ Graph read_map_file(const fs::path& file) {
       root.fail("link_length", fmt::format("entry {} ({:g}) is above {:g} m", l, length, kMaxLinkLength));
     }
   }
-  std::vector<Link> links;
-  links.reserve(targets.size());
-  // Each row strictly increasing (no duplicate), no self-loop, targets in range.
+  return lengths;
+}
+
+// The compressed rows: `link_offsets` from 0, never decreasing; each row strictly increasing (no
+// duplicate), no self-loop, targets in range, an undirected link given once.
+std::vector<Link> read_links(const h5::Node& root, const std::vector<std::uint64_t>& offsets,
+                             const std::vector<Vertex>& vertices, bool directed) {
+  const std::size_t n = vertices.size();
+  if (offsets[0] != 0) {
+    root.fail("link_offsets", fmt::format("starts at {}, not 0", offsets[0]));
+  }
+  for (std::size_t v = 0; v < n; ++v) {
+    if (offsets[v + 1] < offsets[v]) {
+      root.fail("link_offsets", fmt::format("not monotone: entry {} ({}) is below entry {} ({})", v + 1, offsets[v + 1],
+                                            v, offsets[v]));
+    }
+  }
+  std::vector<hsize_t> shape;
+  const std::vector<std::uint32_t> targets = root.read<std::uint32_t>("link_targets", &shape);
+  if (shape.size() != 1 || targets.size() != offsets[n]) {
+    root.fail("link_targets", fmt::format("{} entries, link_offsets ends at {}", targets.size(), offsets[n]));
+  }
+  if (targets.size() >= std::numeric_limits<ArcIndex>::max() / 2) {
+    root.fail("link_targets", "too many links");
+  }
+  const std::vector<double> lengths = read_link_lengths(root, targets.size());
   const auto row_has = [&](std::size_t row, std::uint32_t target) {
     return std::binary_search(targets.begin() + static_cast<std::ptrdiff_t>(offsets[row]),
                               targets.begin() + static_cast<std::ptrdiff_t>(offsets[row + 1]), target);
   };
+  std::vector<Link> links;
+  links.reserve(targets.size());
   for (std::size_t v = 0; v < n; ++v) {
     for (std::uint64_t l = offsets[v]; l < offsets[v + 1]; ++l) {
       const std::uint32_t target = targets[l];
@@ -290,6 +292,32 @@ Graph read_map_file(const fs::path& file) {
       links.push_back(Link{source, target, length});
     }
   }
+  return links;
+}
+
+} // namespace
+
+Graph read_map_file(const fs::path& file) {
+  const h5::Node root = h5::Node::open_file(file);
+  h5::require_layout(root, kMapFiletype, kMapVersion);
+  const std::int64_t directed_flag = root.has_attribute("directed") ? root.int_attribute("directed") : -1;
+  if (directed_flag != 0 && directed_flag != 1) {
+    root.fail("", "attribute 'directed' missing or not 0 or 1");
+  }
+  const bool directed = directed_flag == 1;
+  std::vector<hsize_t> shape;
+  const std::vector<std::uint64_t> offsets = root.read<std::uint64_t>("link_offsets", &shape);
+  if (shape.size() != 1 || offsets.size() < 2) {
+    root.fail("link_offsets", "expected one entry per vertex plus one (and at least one vertex)");
+  }
+  const std::size_t n = offsets.size() - 1;
+  if (n >= kNoVertex - 1) {
+    root.fail("link_offsets", "too many vertices");
+  }
+  std::vector<Vertex> vertices(n);
+  read_ids(root, vertices);
+  read_vertex_attributes(root, vertices);
+  std::vector<Link> links = read_links(root, offsets, vertices, directed);
   return Graph(std::move(vertices), std::move(links), directed);
 }
 

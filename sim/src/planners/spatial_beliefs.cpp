@@ -48,7 +48,6 @@ std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<
     adjacency_ = UndirectedAdjacency(graph);
     adjacency_map_.remember(graph);
   }
-  const UndirectedAdjacency& near = adjacency_;
   result_.assign(beliefs.begin(), beliefs.end());
   last_sweeps_ = 0;
   if (settings_.coupling == 0) {
@@ -59,7 +58,16 @@ std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<
     }
     return result_;
   }
-  // The evidence of the observed neighbours, once.
+  gather_evidence(beliefs, observed, prior);
+  pass_messages(observed, prior);
+  marginals(observed, prior);
+  return result_;
+}
+
+void SpatialBeliefs::gather_evidence(std::span<const DangerPmf> beliefs, std::span<const std::uint8_t> observed,
+                                     const DangerPmf& prior) {
+  const UndirectedAdjacency& near = adjacency_;
+  const std::size_t n = observed.size();
   evidence_.assign(n, kFlat);
   for (VertexIndex u = 0; u < n; ++u) {
     if (observed[u]) {
@@ -77,6 +85,11 @@ std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<
     }
     normalise(evidence_[u]);
   }
+}
+
+void SpatialBeliefs::pass_messages(std::span<const std::uint8_t> observed, const DangerPmf& prior) {
+  const UndirectedAdjacency& near = adjacency_;
+  const std::size_t n = observed.size();
   message_.assign(near.slot_count(), DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2});
   DangerPmf f, updated;
   for (std::uint32_t sweep = 0; sweep < settings_.iterations; ++sweep) {
@@ -114,7 +127,11 @@ std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<
       break;
     }
   }
-  for (VertexIndex u = 0; u < n; ++u) {
+}
+
+void SpatialBeliefs::marginals(std::span<const std::uint8_t> observed, const DangerPmf& prior) {
+  const UndirectedAdjacency& near = adjacency_;
+  for (VertexIndex u = 0; u < observed.size(); ++u) {
     if (observed[u]) {
       continue;
     }
@@ -131,7 +148,6 @@ std::span<const DangerPmf> SpatialBeliefs::spread(const Graph& graph, std::span<
     }
     normalise(marginal);
   }
-  return result_;
 }
 
 } // namespace hazsim

@@ -3,7 +3,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/fault_injection.hpp"
 #include "hazsim/engine/block_totals.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/results/results_file.hpp"
 #include "hazsim/results/sweep_journal.hpp"

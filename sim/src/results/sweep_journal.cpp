@@ -2,7 +2,7 @@
 
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/results/metric_columns_io.hpp"

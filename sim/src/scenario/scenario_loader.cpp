@@ -3,7 +3,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>

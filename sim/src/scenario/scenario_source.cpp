@@ -3,7 +3,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/nearest_name.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/scenario/map_path.hpp"
 

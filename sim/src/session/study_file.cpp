@@ -2,7 +2,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 
 namespace hazsim {

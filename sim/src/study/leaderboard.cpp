@@ -5,7 +5,7 @@
 
 #include "hazsim/core/stats.hpp"
 #include "hazsim/engine/decision_timing.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/scenario/scenario_source.hpp"
 #include "hazsim/study/generated_scenario.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
@@ -126,11 +126,103 @@ std::optional<double> gap(double rate, double reference, double oracle) {
   return (rate - reference) / (oracle - reference);
 }
 
+// One (planner, modality) of a set pooled over its scenarios, at every τ, with the cells it is
+// compared with (the reference's and the oracle's only when both exist: `comparable`).
+struct CurveCells {
+  std::vector<PooledCell> cells, baselines, references, oracles;
+  bool comparable = true;
+};
+
+CurveCells curve_cells(const LeaderboardSpec& spec, const std::string& set, const std::vector<SweepOutcomes>& members,
+                       const std::string& planner, const std::string& modality, const std::string& baseline_modality) {
+  CurveCells curve;
+  for (int tau : spec.taus) {
+    const auto cell = pooled(members, planner, modality, tau);
+    const auto baseline = pooled(members, spec.baseline, baseline_modality, tau);
+    const auto reference = pooled(members, spec.reference, modality, tau);
+    const auto oracle = pooled(members, spec.reference, "oracle", tau);
+    if (!cell || !baseline) {
+      throw UsageError(fmt::format("leaderboard set '{}': no cell {}/{}/τ={} or baseline {}", set, planner, modality,
+                                   tau, spec.baseline));
+    }
+    curve.cells.push_back(*cell);
+    curve.baselines.push_back(*baseline);
+    curve.comparable = curve.comparable && reference && oracle;
+    if (reference && oracle) {
+      curve.references.push_back(*reference);
+      curve.oracles.push_back(*oracle);
+    }
+  }
+  return curve;
+}
+
+// The row of τ number t.
+LeaderboardRow tau_row(const LeaderboardSpec& spec, const CurveCells& curve, std::size_t t, const DecisionTiming& timed) {
+  LeaderboardRow row;
+  row.tau = spec.taus[t];
+  row.runs = curve.cells[t].runs();
+  row.rate = curve.cells[t].rate();
+  const PairedComparison gain = paired(curve.cells[t], curve.baselines[t]);
+  row.gain = gain.difference;
+  row.gain_low = gain.difference_interval.low;
+  row.gain_high = gain.difference_interval.high;
+  if (curve.comparable) {
+    const PairedComparison over = paired(curve.cells[t], curve.references[t]);
+    row.gain_over_reference = over.difference;
+    row.reference_low = over.difference_interval.low;
+    row.reference_high = over.difference_interval.high;
+    row.gap_closed = gap(row.rate, curve.references[t].rate(), curve.oracles[t].rate());
+  }
+  row.us_per_decision = timed.microseconds_per_decision();
+  row.timed_decisions = timed.decisions;
+  return row;
+}
+
+// The row of the mean over τ: each run's differences averaged over τ.
+LeaderboardRow mean_row(const LeaderboardSpec& spec, const CurveCells& curve, const std::vector<DecisionTiming>& timed) {
+  const double taus = static_cast<double>(spec.taus.size());
+  double rate_sum = 0, reference_sum = 0, oracle_sum = 0;
+  DecisionTiming total;
+  for (std::size_t t = 0; t < spec.taus.size(); ++t) {
+    rate_sum += curve.cells[t].rate();
+    if (curve.comparable) {
+      reference_sum += curve.references[t].rate();
+      oracle_sum += curve.oracles[t].rate();
+    }
+    total.decisions += timed[t].decisions;
+    total.seconds += timed[t].seconds;
+  }
+  LeaderboardRow mean;
+  mean.runs = curve.cells.front().runs();
+  mean.rate = rate_sum / taus;
+  const MeanEstimate gain = mean_with_interval(differences_over_tau(curve.cells, curve.baselines));
+  mean.gain = gain.mean;
+  mean.gain_low = gain.interval.low;
+  mean.gain_high = gain.interval.high;
+  if (curve.comparable) {
+    const std::vector<double> over_reference = differences_over_tau(curve.cells, curve.references);
+    const MeanEstimate over = mean_with_interval(over_reference);
+    mean.gain_over_reference = over.mean;
+    mean.reference_low = over.interval.low;
+    mean.reference_high = over.interval.high;
+    mean.gap_closed = gap(mean.rate, reference_sum / taus, oracle_sum / taus);
+    if (mean.gap_closed) {
+      // Run by run, the planner's and the oracle's differences from the reference: the gap
+      // closed is the ratio of their means, with its paired delta-method interval.
+      if (const auto ratio = ratio_of_means(over_reference, differences_over_tau(curve.oracles, curve.references))) {
+        mean.gap_interval = ratio->interval;
+      }
+    }
+  }
+  mean.us_per_decision = total.microseconds_per_decision();
+  mean.timed_decisions = total.decisions;
+  return mean;
+}
+
 // The rows of one set: every (planner, modality) of its first scenario's cells, per τ and mean.
 std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::string& set,
                                      const std::vector<SweepOutcomes>& members,
                                      const std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>& timing) {
-  std::vector<LeaderboardRow> rows;
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const SweepCellOutcome& cell : members.front().cells) {
     const std::pair<std::string, std::string> key{cell.planner, cell.modality};
@@ -146,86 +238,17 @@ std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::str
       break;
     }
   }
+  std::vector<LeaderboardRow> rows;
   for (const auto& [planner, modality] : pairs) {
-    std::vector<PooledCell> cells, baselines, references, oracles;
-    bool comparable = true;
-    for (int tau : spec.taus) {
-      const auto cell = pooled(members, planner, modality, tau);
-      const auto baseline = pooled(members, spec.baseline, baseline_modality, tau);
-      const auto reference = pooled(members, spec.reference, modality, tau);
-      const auto oracle = pooled(members, spec.reference, "oracle", tau);
-      if (!cell || !baseline) {
-        throw UsageError(fmt::format("leaderboard set '{}': no cell {}/{}/τ={} or baseline {}", set, planner, modality,
-                                     tau, spec.baseline));
-      }
-      cells.push_back(*cell);
-      baselines.push_back(*baseline);
-      comparable = comparable && reference && oracle;
-      if (reference && oracle) {
-        references.push_back(*reference);
-        oracles.push_back(*oracle);
-      }
-    }
+    const CurveCells curve = curve_cells(spec, set, members, planner, modality, baseline_modality);
     const auto& timed = timing.at({planner, modality});
-    DecisionTiming total;
-    double rate_sum = 0, reference_sum = 0, oracle_sum = 0;
-    for (std::size_t t = 0; t < spec.taus.size(); ++t) {
-      LeaderboardRow row;
+    for (std::size_t t = 0; t <= spec.taus.size(); ++t) {
+      LeaderboardRow row = t < spec.taus.size() ? tau_row(spec, curve, t, timed[t]) : mean_row(spec, curve, timed);
       row.planner = planner;
       row.modality = modality;
       row.scenario_set = set;
-      row.tau = spec.taus[t];
-      row.runs = cells[t].runs();
-      row.rate = cells[t].rate();
-      const PairedComparison gain = paired(cells[t], baselines[t]);
-      row.gain = gain.difference;
-      row.gain_low = gain.difference_interval.low;
-      row.gain_high = gain.difference_interval.high;
-      if (comparable) {
-        const PairedComparison over = paired(cells[t], references[t]);
-        row.gain_over_reference = over.difference;
-        row.reference_low = over.difference_interval.low;
-        row.reference_high = over.difference_interval.high;
-        row.gap_closed = gap(row.rate, references[t].rate(), oracles[t].rate());
-        reference_sum += references[t].rate();
-        oracle_sum += oracles[t].rate();
-      }
-      row.us_per_decision = timed[t].microseconds_per_decision();
-      row.timed_decisions = timed[t].decisions;
-      total.decisions += timed[t].decisions;
-      total.seconds += timed[t].seconds;
-      rate_sum += row.rate;
-      rows.push_back(row);
+      rows.push_back(std::move(row));
     }
-    const double taus = static_cast<double>(spec.taus.size());
-    LeaderboardRow mean;
-    mean.planner = planner;
-    mean.modality = modality;
-    mean.scenario_set = set;
-    mean.runs = cells.front().runs();
-    mean.rate = rate_sum / taus;
-    const MeanEstimate gain = mean_with_interval(differences_over_tau(cells, baselines));
-    mean.gain = gain.mean;
-    mean.gain_low = gain.interval.low;
-    mean.gain_high = gain.interval.high;
-    if (comparable) {
-      const std::vector<double> over_reference = differences_over_tau(cells, references);
-      const MeanEstimate over = mean_with_interval(over_reference);
-      mean.gain_over_reference = over.mean;
-      mean.reference_low = over.interval.low;
-      mean.reference_high = over.interval.high;
-      mean.gap_closed = gap(mean.rate, reference_sum / taus, oracle_sum / taus);
-      if (mean.gap_closed) {
-        // Run by run, the planner's and the oracle's differences from the reference: the gap
-        // closed is the ratio of their means, with its paired delta-method interval.
-        if (const auto ratio = ratio_of_means(over_reference, differences_over_tau(oracles, references))) {
-          mean.gap_interval = ratio->interval;
-        }
-      }
-    }
-    mean.us_per_decision = total.microseconds_per_decision();
-    mean.timed_decisions = total.decisions;
-    rows.push_back(mean);
   }
   return rows;
 }

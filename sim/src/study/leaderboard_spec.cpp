@@ -2,7 +2,7 @@
 
 #include "hazsim/study/leaderboard.hpp"
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/sensing/modality.hpp"
 

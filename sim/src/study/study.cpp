@@ -1,7 +1,7 @@
 #include "hazsim/study/study.hpp"
 
 #include "hazsim/core/paths.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/results/sweep_journal.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"

@@ -1,6 +1,6 @@
 #include "hazsim/study/study_report.hpp"
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/table_csv.hpp"
 #include "hazsim/io/table_text.hpp"
 #include "hazsim/study/paper_claims.hpp"

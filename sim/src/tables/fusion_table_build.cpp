@@ -1,6 +1,6 @@
 #include "hazsim/tables/fusion_table_build.hpp"
 
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 namespace hazsim {
 

@@ -4,7 +4,7 @@
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/parallel_tasks.hpp"
 #include "hazsim/core/version.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/io/table_csv.hpp"
 #include "hazsim/io/table_text.hpp"
 #include "hazsim/language/language_perception.hpp"

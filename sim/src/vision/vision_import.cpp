@@ -1,7 +1,7 @@
 #include "hazsim/vision/vision_import.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include <fmt/format.h>
 

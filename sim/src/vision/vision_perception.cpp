@@ -2,7 +2,7 @@
 
 #include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/vision/vision_import.hpp"

@@ -61,6 +61,12 @@ public:
 private:
   // Σ_a f(a) ψ(a, ·), normalised, into `out`.
   void propagate(const DangerPmf& f, const DangerPmf& prior, DangerPmf& out) const;
+  // The three steps of spread: the observed neighbours' evidence of each unobserved vertex, the
+  // sweeps of loopy belief propagation among the unobserved, and their marginals into result_.
+  void gather_evidence(std::span<const DangerPmf> beliefs, std::span<const std::uint8_t> observed,
+                       const DangerPmf& prior);
+  void pass_messages(std::span<const std::uint8_t> observed, const DangerPmf& prior);
+  void marginals(std::span<const std::uint8_t> observed, const DangerPmf& prior);
 
   SpatialBeliefSettings settings_;
   // The map's adjacency, rebuilt when another map is passed.

@@ -1,8 +1,9 @@
 #pragma once
 //! \file run_records_table.hpp
 //! Every run's record of a finished results.h5 as one table of plain columns, one row per (cell,
-//! run): what `hazsim export` writes as its `records` table (run_records_csv.hpp,
-//! run_records_sqlite.hpp) and what the Python layer hands over as a pandas DataFrame. Rows are
+//! run): what `hazsim export` writes as its `records` table (export_table.hpp declares it;
+//! io/table_csv.hpp, io/table_h5.hpp and export_sqlite.hpp write it) and what the Python layer
+//! hands over as a pandas DataFrame. Rows are
 //! cell-major, row = cell · runs + run, the transpose of results.h5's [run, cell] datasets. The whole
 //! table is held in memory: cells × runs rows of about 40 bytes, plus 9 bytes per row and metric.
 //!

@@ -1,6 +1,7 @@
 #pragma once
-//! \file map_io.hpp
-//! Reading and writing maps.
+//! \file map_formats.hpp
+//! The map formats hazsim reads and writes — node-link JSON, the authors' text files, the binary
+//! map file (map_file.hpp) — and the one reader that tells them apart by name or content.
 //!
 //! The authors' school graph (basfora/milp_sim, `School_Image_{V,E}Graph_original.txt`): two text
 //! files, each a title line, a column line (`ID X Y`, `ID v1 v2`) and one whitespace-separated row

@@ -1,5 +1,5 @@
 #pragma once
-//! \file file_io.hpp
+//! \file text_file.hpp
 //! Whole-file text input and atomic text output.
 
 #include <filesystem>

@@ -1,8 +1,8 @@
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/atomic_file.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 #include "hazsim/map/map_file.hpp"
 #include "json_member_stream.hpp"
 

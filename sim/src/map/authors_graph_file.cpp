@@ -1,10 +1,10 @@
 // The authors' school graph: two text files of a title line, a column line and whitespace-separated
-// rows (map_io.hpp). Part of map_io.hpp's interface, kept apart from the node-link JSON.
+// rows (map_formats.hpp). Part of map_formats.hpp's interface, kept apart from the node-link JSON.
 
-#include "hazsim/map/map_io.hpp"
+#include "hazsim/map/map_formats.hpp"
 
 #include "hazsim/core/error.hpp"
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

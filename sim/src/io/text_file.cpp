@@ -1,4 +1,4 @@
-#include "hazsim/io/file_io.hpp"
+#include "hazsim/io/text_file.hpp"
 
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/core/error.hpp"
