@@ -4,11 +4,13 @@
 # one process on one core), whichever comes first, FUZZ_JOBS targets at a time (default: the
 # cores). Then the inputs that raised coverage are merged, minimised, into tests/fuzz/corpus/<target>/
 # (libFuzzer's -merge=1 keeps only those that add coverage to the committed seeds; with
-# -use_counters=0 coverage means the edges reached, not how often, so that a handful of inputs
-# stand for the campaign rather than thousands), and a table
+# -use_counters=0 -use_cmp=0 coverage means the edges reached, not how often nor which comparisons
+# were made, so that a few hundred inputs stand for the campaign rather than thousands), and a table
 # gives per target the executions, the time, the coverage (libFuzzer's `cov` edges and `ft`
 # features) before and after, the inputs added and the findings. A finding (a crash, a leak, or an
 # input running over 30 s) is kept in build-fuzz/findings/<target>/ and makes the campaign fail.
+# FUZZ_TARGETS="a b" runs only those targets (default: every directory of tests/fuzz/corpus);
+# FUZZ_MERGE_ONLY=1 skips the fuzzing and merges a previous campaign's corpora again.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
@@ -34,12 +36,20 @@ coverage() {
 
 # merge TARGET SEEDS CORPUS: the inputs of CORPUS that reach edges SEEDS does not, into SEEDS.
 merge() {
-  ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/$1_fuzz" -merge=1 -use_counters=0 "$2" "$3" >"$CAMPAIGN/$1/merge.log" 2>&1
+  ASAN_OPTIONS=detect_leaks=0 "$BUILD/tests/fuzz/$1_fuzz" -merge=1 -use_counters=0 -use_cmp=0 "$2" "$3" \
+    >"$CAMPAIGN/$1/merge.log" 2>&1
 }
 
 # campaign TARGET: fuzz, then merge what raised coverage into the seeds; one summary line in
 # $CAMPAIGN/TARGET.row.
 campaign() {
+  if [ "$MERGE_ONLY" = 1 ]; then
+    local files_before
+    files_before=$(ls "tests/fuzz/corpus/$1" | wc -l)
+    merge "$1" "tests/fuzz/corpus/$1" "$CAMPAIGN/$1/corpus"
+    echo "$1: $(( $(ls "tests/fuzz/corpus/$1" | wc -l) - files_before )) inputs merged" >&2
+    return 0
+  fi
   local target=$1 seeds="tests/fuzz/corpus/$1" work="$CAMPAIGN/$1/corpus" findings="$BUILD/findings/$1"
   local log="$CAMPAIGN/$1/fuzz.log" status=0 started ended
   rm -rf "$CAMPAIGN/$1"
@@ -66,13 +76,14 @@ campaign() {
   return "$status"
 }
 export -f campaign coverage merge
-export BUILD CAMPAIGN RUNS MAX_SECONDS
+MERGE_ONLY=${FUZZ_MERGE_ONLY:-0}
+export BUILD CAMPAIGN RUNS MAX_SECONDS MERGE_ONLY
 
-targets=$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)
+targets=${FUZZ_TARGETS:-$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)}
 status=0
 printf '%s\n' $targets | xargs -P "$JOBS" -I{} bash -c 'campaign {}' || status=$?
 echo "| target | executions | seconds | coverage (cov) | features (ft) | inputs added | finding |"
 echo "| --- | ---: | ---: | --- | --- | ---: | --- |"
-for target in $targets; do cat "$CAMPAIGN/$target.row"; done
+for target in $targets; do cat "$CAMPAIGN/$target.row" 2>/dev/null || true; done
 [ "$status" -eq 0 ] || echo "fuzz-long: a finding; its reproducer is in $BUILD/findings/<target>/, the log in $CAMPAIGN/<target>/fuzz.log"
 exit "$status"

@@ -168,6 +168,19 @@ bool TomlTableReader::flag(const toml::node& node, std::string_view key) const {
   return node.as_boolean()->get();
 }
 
+std::vector<TomlTableReader> TomlTableReader::tables(const toml::node& node, std::string_view key) const {
+  const toml::array& list = array(node, key);
+  std::vector<TomlTableReader> readers;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const toml::table* table = list[i].as_table();
+    if (!table) {
+      fail(list[i], indexed_key(key, i), fmt::format("must be a table ([[{}]])", key_path(key)));
+    }
+    readers.emplace_back(*table, key_path(indexed_key(key, i)), file_);
+  }
+  return readers;
+}
+
 const toml::array& TomlTableReader::array(const toml::node& node, std::string_view key, bool allow_empty) const {
   const toml::array* array = node.as_array();
   if (!array) {

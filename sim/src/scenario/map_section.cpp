@@ -39,16 +39,11 @@ template <class Read> std::size_t for_each_entry(TomlTableReader& map, std::stri
   if (!node) {
     return 0;
   }
-  const toml::array& list = map.array(*node, key);
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const toml::table* table = list[i].as_table();
-    if (!table) {
-      map.fail(list[i], indexed_key(key, i), fmt::format("must be a table ([[{}]])", map.key_path(key)));
-    }
-    TomlTableReader entry(*table, map.key_path(indexed_key(key, i)), map.file());
+  std::vector<TomlTableReader> entries = map.tables(*node, key);
+  for (TomlTableReader& entry : entries) {
     read(entry);
   }
-  return list.size();
+  return entries.size();
 }
 
 } // namespace

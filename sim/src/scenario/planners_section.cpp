@@ -98,14 +98,7 @@ PlannerSpec read_planner(TomlTableReader& reader, const PlannerRegistry& registr
 } // namespace
 
 void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scenario& scenario) {
-  const toml::node& node = root.require("planners");
-  const toml::array& planners = root.array(node, "planners");
-  for (std::size_t i = 0; i < planners.size(); ++i) {
-    const toml::table* table = planners[i].as_table();
-    if (!table) {
-      root.fail(planners[i], indexed_key("planners", i), "must be a table ([[planners]])");
-    }
-    TomlTableReader reader(*table, indexed_key("planners", i), root.file());
+  for (TomlTableReader& reader : root.tables(root.require("planners"), "planners")) {
     PlannerSpec spec = read_planner(reader, registry, scenario.graph);
     for (const PlannerSpec& other : scenario.planners) {
       if (other.label == spec.label) {

@@ -111,15 +111,8 @@ std::vector<VertexIndex> find_vertices(const TomlTableReader& reader, const Grap
 }
 
 void read_segments(TomlTableReader& root, Scenario& scenario) {
-  const toml::node& node = root.require("segments");
-  const toml::array& segments = root.array(node, "segments");
   std::optional<std::size_t> remaining;
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const toml::table* table = segments[i].as_table();
-    if (!table) {
-      root.fail(segments[i], indexed_key("segments", i), "must be a table ([[segments]])");
-    }
-    TomlTableReader reader(*table, indexed_key("segments", i), root.file());
+  for (TomlTableReader& reader : root.tables(root.require("segments"), "segments")) {
     bool takes_remaining = false;
     SegmentSpec segment = read_segment(reader, scenario.graph, takes_remaining);
     for (const SegmentSpec& other : scenario.segments) {
@@ -131,7 +124,7 @@ void read_segments(TomlTableReader& root, Scenario& scenario) {
       if (remaining) {
         reader.fail_at(segment.line, "vertices", "only one segment may take the \"remaining\" vertices");
       }
-      remaining = i;
+      remaining = scenario.segments.size(); // the index this segment is about to take
     }
     scenario.segments.push_back(std::move(segment));
   }

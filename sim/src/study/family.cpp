@@ -89,24 +89,11 @@ std::vector<VariantSpec> read_variants(TomlTableReader& root) {
   if (!node) {
     return variants;
   }
-  const toml::array& list = root.array(*node, "variants");
   std::set<std::string> names{"base"};
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const toml::table* table = list[i].as_table();
-    if (!table) {
-      root.fail(list[i], indexed_key("variants", i), "must be a table ([[variants]])");
-    }
-    TomlTableReader reader(*table, indexed_key("variants", i), root.file());
+  for (TomlTableReader& reader : root.tables(*node, "variants")) {
     VariantSpec variant;
     variant.line = reader.table_line();
-    const toml::node& name = reader.require("name");
-    variant.name = reader.text(name, "name");
-    if (!is_plain_name(variant.name)) {
-      reader.fail(name, "name", "a variant name is letters, digits, '-', '_' and '.' (it names files)");
-    }
-    if (!names.insert(variant.name).second) {
-      reader.fail(name, "name", "variant name '" + variant.name + "' is used twice ('base' is the family itself)");
-    }
+    variant.name = unique_plain_name(reader, names, "variant", "it names files", " ('base' is the family itself)");
     std::vector<std::string_view> overridable;
     for (const ScenarioKey& key : scenario_keys()) {
       if (!key.overridable) {
@@ -154,6 +141,19 @@ FamilySpec parse_family(const std::string& text, const fs::path& file) {
 }
 
 FamilySpec load_family(const fs::path& file) { return parse_family(read_file(file), file); }
+
+std::string unique_plain_name(TomlTableReader& reader, std::set<std::string>& taken, std::string_view what,
+                              std::string_view why, std::string_view twice_note) {
+  const toml::node& node = reader.require("name");
+  std::string name = reader.text(node, "name");
+  if (!is_plain_name(name)) {
+    reader.fail(node, "name", fmt::format("a {} name is letters, digits, '-', '_' and '.' ({})", what, why));
+  }
+  if (!taken.insert(name).second) {
+    reader.fail(node, "name", fmt::format("{} name '{}' is used twice{}", what, name, twice_note));
+  }
+  return name;
+}
 
 bool is_plain_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {

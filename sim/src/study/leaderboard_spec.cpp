@@ -22,25 +22,12 @@ fs::path relative_to(const fs::path& file, const std::string& text) {
 }
 
 std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
-  const toml::array& list = root.array(root.require("sets"), "sets");
   std::vector<LeaderboardSet> sets;
   std::set<std::string> names;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const toml::table* table = list[i].as_table();
-    if (!table) {
-      root.fail(list[i], indexed_key("sets", i), "must be a table ([[sets]])");
-    }
-    TomlTableReader reader(*table, indexed_key("sets", i), root.file());
+  for (TomlTableReader& reader : root.tables(root.require("sets"), "sets")) {
     LeaderboardSet set;
     set.line = reader.table_line();
-    const toml::node& name = reader.require("name");
-    set.name = reader.text(name, "name");
-    if (!is_plain_name(set.name)) {
-      reader.fail(name, "name", "a set name is letters, digits, '-', '_' and '.' (it names a directory)");
-    }
-    if (!names.insert(set.name).second) {
-      reader.fail(name, "name", "set name '" + set.name + "' is used twice");
-    }
+    set.name = unique_plain_name(reader, names, "set", "it names a directory");
     const toml::node* scenario = reader.get("scenario");
     const toml::node* family = reader.get("family");
     if ((scenario == nullptr) == (family == nullptr)) {

@@ -37,6 +37,9 @@ public:
   TomlTableReader(const toml::table& table, std::string path, const std::filesystem::path& file);
 
   std::string key_path(std::string_view key) const;
+  //! The tables of the array of tables `node` (`[[key]]`), each with its reader (path
+  //! `key[i]`, under this table's path), in order: an element that is not a table is refused.
+  std::vector<TomlTableReader> tables(const toml::node& node, std::string_view key) const;
   //! "line N (path.key)".
   std::string place(int line, std::string_view key) const;
   [[noreturn]] void fail(const toml::node& node, std::string_view key, const std::string& problem) const;

@@ -20,12 +20,14 @@
 
 #include "hazsim/core/enum_text.hpp"
 #include "hazsim/core/danger.hpp"
+#include "hazsim/io/toml_table_reader.hpp"
 
 #include <toml++/toml.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -89,6 +91,11 @@ struct FamilySpec {
 
 //! Whether a name may name a file or directory of a study's output: letters, digits, '-', '_', '.'.
 bool is_plain_name(const std::string& name);
+//! The required `name` of a table of `[[variants]]` or `[[sets]]`: plain (it names files or a
+//! directory: `why`) and not in `taken` (which then holds it). The errors say "a <what> name is …"
+//! and "<what> name '…' is used twice<twice_note>".
+std::string unique_plain_name(TomlTableReader& reader, std::set<std::string>& taken, std::string_view what,
+                              std::string_view why, std::string_view twice_note = "");
 
 //! The largest count of scenarios a family may generate.
 inline constexpr std::uint32_t kMaxFamilyScenarios = 100'000;
