@@ -2,6 +2,7 @@
 // test images, from the vision and language caches.
 
 #include "commands.hpp"
+#include "fusion_options.hpp"
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/core/error.hpp"
@@ -32,47 +33,15 @@ struct FusionOptions {
   int repeats = 200;
   std::uint64_t seed = 1;
   int max_words = 10;
-  std::string prior = "uniform";
-  double floor = FusionSettings{}.likelihood_floor;
-  std::string vision;
-  std::string language;
+  FusionInputOptions inputs;
   std::string tempering;
-  std::string dataset;
   std::string output;
   bool force = false;
 };
 
-// --prior: a named prior or five positive numbers p1,…,p5 (normalised).
-PriorSpec parse_prior_option(const std::string& text) {
-  if (const auto named = parse_named_prior(text); named && named->kind != PriorKind::test_mean) {
-    return *named;
-  }
-  DangerPmf values{};
-  std::size_t level = 0, start = 0;
-  while (start <= text.size()) {
-    const auto comma = std::min(text.find(',', start), text.size());
-    double value = 0;
-    const auto [end, error] = std::from_chars(text.data() + start, text.data() + comma, value);
-    if (level == kDangerLevels || error != std::errc{} || end != text.data() + comma) {
-      throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5",
-                                   text));
-    }
-    values[level++] = value;
-    start = comma + 1;
-  }
-  if (level != kDangerLevels) {
-    throw UsageError(fmt::format("--prior '{}': expected five numbers, found {}", text, level));
-  }
-  const auto prior = prior_from_values(values);
-  if (!prior) {
-    throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5", text));
-  }
-  return *prior;
-}
-
 void run_table(const FusionOptions& options) {
-  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
-  const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
+  const Dataset dataset = Dataset::load(paths::dataset_file(options.inputs.dataset));
+  const FusionCaches caches = load_fusion_caches(dataset, options.inputs.vision, options.inputs.language);
   const VisionCache& vision = caches.vision;
   const LanguageCache& language = caches.language;
 
@@ -80,9 +49,9 @@ void run_table(const FusionOptions& options) {
   settings.repeats = options.repeats;
   settings.seed = options.seed;
   settings.max_words = options.max_words;
-  settings.fusion.prior = prior_pmf(parse_prior_option(options.prior), dataset);
-  settings.fusion.likelihood_floor = options.floor;
-  const TemperingChoice tempering = choose_tempering(options.tempering, vision, language, options.floor);
+  settings.fusion.prior = prior_pmf(fusion_prior(options.inputs, TestMeanPrior::refused), dataset);
+  settings.fusion.likelihood_floor = options.inputs.floor;
+  const TemperingChoice tempering = choose_tempering(options.tempering, vision, language, options.inputs.floor);
   if (tempering.tempering) {
     settings.tempered_alpha = tempering.tempering->alphas();
   }
@@ -115,20 +84,11 @@ void add_perceive_fusion_command(CLI::App& perceive) {
   command->add_option("--max-words", options->max_words, "largest m of the VL-m rows")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  command->add_option("--prior", options->prior,
-                      "p(d): 'uniform' (the paper's), 'train+val' (the share of each D̃ among train+val images) or "
-                      "five positive numbers p1,…,p5 (normalised)")
-      ->capture_default_str();
-  command->add_option("--floor", options->floor, "likelihood floor: entries below it are raised to it")
-      ->check(CLI::Range(1e-300, 0.999999))
-      ->capture_default_str();
-  command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
-  command->add_option("--language", options->language,
-                      "language cache (default: <results>/perception/language_cache.h5)");
+  add_fusion_input_options(*command, options->inputs, TestMeanPrior::refused,
+                           "uniform is the paper's, train+val the share of each D̃ among train+val images");
   command->add_option("--tempering", options->tempering,
                       "exponents of tempered fusion for rows VLt-1 … (default: <results>/perception/"
                       "fusion_tempering.h5 when it exists and fits the caches; without one, no VLt rows)");
-  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--out", options->output, "directory of the table files (default: <results>/perception)");
   command->add_flag("--force", options->force, "measure the table even when fusion_table.h5 is up to date");
   command->callback([options] {

@@ -3,6 +3,7 @@
 // data), written to reliability.csv and reliability.h5.
 
 #include "commands.hpp"
+#include "fusion_options.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
@@ -28,12 +29,8 @@ struct ReliabilityOptions {
   std::string words = "1,2,3,5,10";
   int draws = ReliabilitySettings{}.draws;
   std::uint64_t seed = 1;
-  std::string prior = "uniform";
-  double floor = FusionSettings{}.likelihood_floor;
+  FusionInputOptions inputs;
   std::string tempering;
-  std::string vision;
-  std::string language;
-  std::string dataset;
   std::string output;
 };
 
@@ -60,17 +57,14 @@ void run_reliability(const ReliabilityOptions& options) {
   settings.words = parse_words(options.words);
   settings.draws = options.draws;
   settings.seed = options.seed;
-  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
-  const auto prior = parse_prior(options.prior);
-  if (!prior) {
-    throw UsageError(fmt::format(
-        "--prior '{}': expected 'uniform', 'test-mean', 'train+val' or five positive numbers p1,…,p5", options.prior));
-  }
-  settings.fusion.prior = prior_pmf(*prior, dataset);
-  settings.prior_name = prior->name();
-  settings.fusion.likelihood_floor = options.floor;
-  const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
-  const TemperingChoice tempering = choose_tempering(options.tempering, caches.vision, caches.language, options.floor);
+  const Dataset dataset = Dataset::load(paths::dataset_file(options.inputs.dataset));
+  const PriorSpec prior = fusion_prior(options.inputs, TestMeanPrior::allowed);
+  settings.fusion.prior = prior_pmf(prior, dataset);
+  settings.prior_name = prior.name();
+  settings.fusion.likelihood_floor = options.inputs.floor;
+  const FusionCaches caches = load_fusion_caches(dataset, options.inputs.vision, options.inputs.language);
+  const TemperingChoice tempering =
+      choose_tempering(options.tempering, caches.vision, caches.language, options.inputs.floor);
   if (tempering.tempering) {
     settings.tempered_alpha = tempering.tempering->alphas();
   }
@@ -102,20 +96,11 @@ void add_perceive_reliability_command(CLI::App& perceive) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the draws")->capture_default_str();
-  command->add_option("--prior", options->prior,
-                      "p(d): 'uniform' (the missions'), 'test-mean' (the test images' mean vote PMF), 'train+val' or "
-                      "five positive numbers p1,…,p5 (normalised)")
-      ->capture_default_str();
-  command->add_option("--floor", options->floor, "likelihood floor: entries below it are raised to it")
-      ->check(CLI::Range(1e-300, 0.999999))
-      ->capture_default_str();
+  add_fusion_input_options(*command, options->inputs, TestMeanPrior::allowed,
+                           "uniform is the missions', test-mean the test images' mean vote PMF");
   command->add_option("--tempering", options->tempering,
                       "exponents for the VLt-k rows (default: <results>/perception/fusion_tempering.h5 when it exists "
                       "and fits the caches; without one, no VLt rows)");
-  command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
-  command->add_option("--language", options->language,
-                      "language cache (default: <results>/perception/language_cache.h5)");
-  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
   command->add_option("--out", options->output, "directory of reliability.{csv,h5} (default: <results>/perception)");
   command->callback([options] { run_reliability(*options); });
 }

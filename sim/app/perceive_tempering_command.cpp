@@ -2,6 +2,7 @@
 // train+val scenes from the vision and language caches, written to fusion_tempering.h5.
 
 #include "commands.hpp"
+#include "fusion_options.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
@@ -23,11 +24,7 @@ struct TemperingOptions {
   int max_words = TemperingSettings{}.max_words;
   int draws = TemperingSettings{}.draws;
   std::uint64_t seed = 1;
-  std::string prior = "uniform";
-  double floor = FusionSettings{}.likelihood_floor;
-  std::string vision;
-  std::string language;
-  std::string dataset;
+  FusionInputOptions inputs;
   std::string output;
   bool force = false;
 };
@@ -57,21 +54,17 @@ void print_tempering(const Derived<FusionTempering>& build, const std::filesyste
 }
 
 void run_tempering(const TemperingOptions& options) {
-  const Dataset dataset = Dataset::load(paths::dataset_file(options.dataset));
+  const Dataset dataset = Dataset::load(paths::dataset_file(options.inputs.dataset));
   TemperingSettings settings;
   settings.max_words = options.max_words;
   settings.draws = options.draws;
   settings.seed = options.seed;
-  const auto prior = parse_prior(options.prior);
   // The fit reads train+val only; the test images' mean would leak the test set into α.
-  if (!prior || prior->kind == PriorKind::test_mean) {
-    throw UsageError(fmt::format("--prior '{}': expected 'uniform', 'train+val' or five positive numbers p1,…,p5",
-                                 options.prior));
-  }
-  settings.prior_name = prior->name();
-  settings.fusion.prior = prior_pmf(*prior, dataset);
-  settings.fusion.likelihood_floor = options.floor;
-  const FusionCaches caches = load_fusion_caches(dataset, options.vision, options.language);
+  const PriorSpec prior = fusion_prior(options.inputs, TestMeanPrior::refused);
+  settings.prior_name = prior.name();
+  settings.fusion.prior = prior_pmf(prior, dataset);
+  settings.fusion.likelihood_floor = options.inputs.floor;
+  const FusionCaches caches = load_fusion_caches(dataset, options.inputs.vision, options.inputs.language);
   const std::filesystem::path output =
       options.output.empty() ? paths::default_fusion_tempering() : std::filesystem::path(options.output);
   const Derived<FusionTempering> build = reuse_or_build_tempering(
@@ -93,16 +86,7 @@ void add_perceive_tempering_command(CLI::App& perceive) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   command->add_option("--seed", options->seed, "seed of the word draws")->capture_default_str();
-  command->add_option("--prior", options->prior,
-                      "p(d): 'uniform' (the missions'), 'train+val' or five positive numbers p1,…,p5 (normalised)")
-      ->capture_default_str();
-  command->add_option("--floor", options->floor, "likelihood floor: entries below it are raised to it")
-      ->check(CLI::Range(1e-300, 0.999999))
-      ->capture_default_str();
-  command->add_option("--vision", options->vision, "vision cache (default: <results>/perception/vision_cache.h5)");
-  command->add_option("--language", options->language,
-                      "language cache (default: <results>/perception/language_cache.h5)");
-  command->add_option("--dataset", options->dataset, "dataset file (default: dataset.h5 in the cache)");
+  add_fusion_input_options(*command, options->inputs, TestMeanPrior::refused, "uniform is the missions'");
   command->add_option("--out", options->output, "the tempering file (default: <results>/perception/fusion_tempering.h5)");
   command->add_flag("--force", options->force, "refit even when the file is up to date");
   command->callback([options] { run_tempering(*options); });

@@ -1,5 +1,6 @@
 #include "hazsim/fusion/tempering.hpp"
 
+#include "hazsim/fusion/fusion_settings_io.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
@@ -74,7 +75,6 @@ void FusionTempering::save(const std::filesystem::path& path) const {
     file.set_attribute("draws", static_cast<std::int64_t>(settings.draws));
     file.set_attribute("seed", static_cast<std::int64_t>(settings.seed));
     file.set_attribute("max_words_requested", static_cast<std::int64_t>(settings.max_words));
-    file.set_attribute("likelihood_floor", settings.fusion.likelihood_floor);
     file.set_attribute("prior_name", settings.prior_name);
     file.set_attribute("alpha_min", settings.alpha_min);
     file.set_attribute("alpha_max", settings.alpha_max);
@@ -82,8 +82,7 @@ void FusionTempering::save(const std::filesystem::path& path) const {
     file.set_attribute("images_without_vision", static_cast<std::int64_t>(images_without_vision));
     file.set_attribute("images_without_words", static_cast<std::int64_t>(images_without_words));
     write_cache_sources(file, sources);
-    const DangerPmf& prior = settings.fusion.prior;
-    file.write("prior", std::vector<double>(prior.begin(), prior.end()));
+    write_fusion_settings(file, settings.fusion);
     file.write("words", words);
     file.write("alpha", alpha);
     file.write("log_loss", loss);
@@ -104,7 +103,7 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
   settings.draws = static_cast<int>(file.int_attribute("draws"));
   settings.seed = static_cast<std::uint64_t>(file.int_attribute("seed"));
   settings.max_words = static_cast<int>(file.int_attribute("max_words_requested"));
-  settings.fusion.likelihood_floor = file.double_attribute("likelihood_floor");
+  settings.fusion = read_fusion_settings(file);
   settings.prior_name = file.string_attribute("prior_name");
   settings.alpha_min = file.double_attribute("alpha_min");
   settings.alpha_max = file.double_attribute("alpha_max");
@@ -113,8 +112,6 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
   tempering.images_without_words = static_cast<std::size_t>(file.int_attribute("images_without_words"));
   tempering.sources = read_cache_sources(file);
 
-  const auto prior = file.read_shaped<double>("prior", {kDangerLevels});
-  std::copy(prior.begin(), prior.end(), settings.fusion.prior.begin());
   std::vector<hsize_t> shape;
   const auto words = file.read<std::int32_t>("words", &shape);
   if (shape.size() != 1 || words.empty()) {

@@ -368,14 +368,19 @@ std::vector<hsize_t> Node::shape(std::string_view name) const {
   return dims;
 }
 
-template <class T>
-std::vector<T> Node::read(std::string_view name, std::vector<hsize_t>* shape_out) const {
+Id Node::open_numeric_dataset(std::string_view name) const {
   Id dataset = open_dataset(name);
   Id type(H5Dget_type(dataset.get()));
   const H5T_class_t type_class = H5Tget_class(type.get());
   if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
     fail(name, "expected a numeric dataset");
   }
+  return dataset;
+}
+
+template <class T>
+std::vector<T> Node::read(std::string_view name, std::vector<hsize_t>* shape_out) const {
+  Id dataset = open_numeric_dataset(name);
   const std::vector<hsize_t> dims = shape(name);
   std::vector<T> values(element_count(dims));
   if (!values.empty() &&
@@ -390,12 +395,7 @@ std::vector<T> Node::read(std::string_view name, std::vector<hsize_t>* shape_out
 
 template <class T>
 void Node::read_into(std::string_view name, std::span<T> destination, const std::vector<hsize_t>& expected) const {
-  Id dataset = open_dataset(name);
-  Id type(H5Dget_type(dataset.get()));
-  const H5T_class_t type_class = H5Tget_class(type.get());
-  if (type_class != H5T_INTEGER && type_class != H5T_FLOAT) {
-    fail(name, "expected a numeric dataset");
-  }
+  Id dataset = open_numeric_dataset(name);
   const std::vector<hsize_t> dims = shape(name);
   if (dims != expected || element_count(dims) != destination.size()) {
     fail(name, "shape " + shape_text(dims) + ", expected " + shape_text(expected));

@@ -120,10 +120,7 @@ FamilySpec parse_family(const std::string& text, const fs::path& file) {
   const toml::table root = parse_toml(text, file);
   TomlTableReader reader(root, "", file);
   FamilySpec family;
-  family.file = file;
-  family.text = text;
-  family.name = reader.text_or("name", file.stem().string());
-  family.description = reader.text_or("description", "");
+  static_cast<StudyFileHeader&>(family) = read_study_file_header(reader, file, text);
   const fs::path base(reader.text(reader.require("base"), "base"));
   family.base = base.is_absolute() ? base : file.parent_path() / base;
   family.count = static_cast<std::uint32_t>(reader.integer("count", 1, kMaxFamilyScenarios));
@@ -153,6 +150,10 @@ std::string unique_plain_name(TomlTableReader& reader, std::set<std::string>& ta
     reader.fail(node, "name", fmt::format("{} name '{}' is used twice{}", what, name, twice_note));
   }
   return name;
+}
+
+StudyFileHeader read_study_file_header(TomlTableReader& reader, const fs::path& file, const std::string& text) {
+  return {file, text, reader.text_or("name", file.stem().string()), reader.text_or("description", "")};
 }
 
 bool is_plain_name(const std::string& name) {

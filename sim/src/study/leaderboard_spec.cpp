@@ -70,10 +70,7 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file)
   const toml::table root = parse_toml(text, file);
   TomlTableReader reader(root, "", file);
   LeaderboardSpec spec;
-  spec.file = file;
-  spec.text = text;
-  spec.name = reader.text_or("name", file.stem().string());
-  spec.description = reader.text_or("description", "");
+  static_cast<StudyFileHeader&>(spec) = read_study_file_header(reader, file, text);
   spec.runs = static_cast<std::uint64_t>(reader.integer_or("runs", 200, 1, 1'000'000'000));
   if (const toml::node* taus = reader.get("taus")) {
     spec.taus.clear();

@@ -4,6 +4,7 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/language/language_cache.hpp"
+#include "hazsim/core/parallel_tasks.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 #include "hazsim/vision/vision_perception.hpp"
@@ -155,20 +156,7 @@ FusionTable compute_fusion_table(const FusionTableInputs& inputs, const FusionTa
   [[maybe_unused]] const DangerPosterior validated(settings.fusion); // a bad prior or floor fails before any work
   const auto repeats = static_cast<std::size_t>(settings.repeats);
   std::vector<RepeatEstimates> per_repeat(repeats);
-  std::vector<std::exception_ptr> failures(repeats);
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::size_t r = 0; r < repeats; ++r) {
-    try {
-      per_repeat[r] = run_repeat(inputs, settings, r);
-    } catch (...) {
-      failures[r] = std::current_exception(); // exceptions must not leave an OpenMP region
-    }
-  }
-  for (const std::exception_ptr& failure : failures) {
-    if (failure) {
-      std::rethrow_exception(failure);
-    }
-  }
+  run_tasks(repeats, [&](std::size_t r) { per_repeat[r] = run_repeat(inputs, settings, r); });
 
   FusionTable table;
   table.settings = settings;

@@ -1,5 +1,6 @@
 #include "hazsim/tables/fusion_table_file.hpp"
 
+#include "hazsim/fusion/fusion_settings_io.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/h5.hpp"
 #include "hazsim/tables/paper_tables.hpp"
@@ -77,12 +78,10 @@ void save_fusion_table(const std::filesystem::path& path, const FusionTable& tab
     file.set_attribute("repeats", static_cast<std::int64_t>(table.settings.repeats));
     file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
     file.set_attribute("images", static_cast<std::int64_t>(table.images));
-    file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
     write_cache_sources(file, sources);
     file.set_attribute("vision_map_differs", static_cast<std::int64_t>(table.vision_map_differs));
     file.set_attribute("language_map_differs", table.language_map_differs);
-    const auto& prior = table.settings.fusion.prior;
-    file.write("prior", std::vector<double>(prior.begin(), prior.end()));
+    write_fusion_settings(file, table.settings.fusion);
     file.write_strings("modality", modality);
     file.write("words", words);
     file.write("alpha", alpha);
@@ -116,10 +115,7 @@ std::int64_t read_settings(const h5::Node& file, FusionTable& table) {
   table.settings.repeats = static_cast<int>(repeats);
   table.settings.seed = static_cast<std::uint64_t>(file.int_attribute("seed")); // written as its int64 bits
   table.images = static_cast<std::size_t>(count_attribute(file, "images", 1));
-  table.settings.fusion.likelihood_floor = file.double_attribute("likelihood_floor");
-  if (!(table.settings.fusion.likelihood_floor > 0 && table.settings.fusion.likelihood_floor < 1)) {
-    file.fail("likelihood_floor", "is not in (0, 1)");
-  }
+  table.settings.fusion = read_fusion_settings(file);
   table.vision_map_differs = static_cast<std::size_t>(count_attribute(file, "vision_map_differs", 0));
   if (table.vision_map_differs > table.images) {
     file.fail("vision_map_differs", "exceeds the number of images");
@@ -127,18 +123,6 @@ std::int64_t read_settings(const h5::Node& file, FusionTable& table) {
   table.language_map_differs = file.double_attribute("language_map_differs");
   if (!plausible(table.language_map_differs, 1)) {
     file.fail("language_map_differs", "is not a fraction");
-  }
-  const auto prior = file.read_shaped<double>("prior", {kDangerLevels});
-  double total = 0;
-  for (std::size_t d = 0; d < prior.size(); ++d) {
-    if (!std::isfinite(prior[d]) || prior[d] <= 0) {
-      file.fail("prior", fmt::format("p({}) is not a positive number", d + 1));
-    }
-    table.settings.fusion.prior[d] = prior[d];
-    total += prior[d];
-  }
-  if (std::abs(total - 1) > 1e-9) {
-    file.fail("prior", "does not sum to 1");
   }
 
   return repeats;

@@ -1,5 +1,6 @@
 #include "hazsim/tables/reliability.hpp"
 
+#include "hazsim/core/parallel_tasks.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/fusion/tempering.hpp"
@@ -11,7 +12,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <stdexcept>
 
 namespace hazsim {
@@ -175,20 +175,7 @@ ReliabilityTable compute_reliability(const ReliabilityInputs& inputs, const Reli
 
   const auto draws = static_cast<std::size_t>(settings.draws);
   std::vector<DrawAccumulators> per_draw(draws);
-  std::vector<std::exception_ptr> failures(draws);
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::size_t r = 0; r < draws; ++r) {
-    try {
-      per_draw[r] = run_draw(inputs, settings, list, most_words, r);
-    } catch (...) {
-      failures[r] = std::current_exception(); // exceptions must not leave an OpenMP region
-    }
-  }
-  for (const std::exception_ptr& failure : failures) {
-    if (failure) {
-      std::rethrow_exception(failure);
-    }
-  }
+  run_tasks(draws, [&](std::size_t r) { per_draw[r] = run_draw(inputs, settings, list, most_words, r); });
 
   // The mean true survival per τ, pooled last; it depends on the images only.
   const std::size_t taus = settings.taus.size();

@@ -1,5 +1,6 @@
 #include "hazsim/tables/reliability_report.hpp"
 
+#include "hazsim/fusion/fusion_settings_io.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/version.hpp"
 #include "hazsim/io/atomic_file.hpp"
@@ -194,11 +195,9 @@ void save_reliability(const std::filesystem::path& path, const ReliabilityTable&
     file.set_attribute("draws", static_cast<std::int64_t>(table.settings.draws));
     file.set_attribute("seed", static_cast<std::int64_t>(table.settings.seed));
     file.set_attribute("bins", static_cast<std::int64_t>(table.settings.bins));
-    file.set_attribute("likelihood_floor", table.settings.fusion.likelihood_floor);
     file.set_attribute("prior_name", table.settings.prior_name);
     write_cache_sources(file, sources);
-    const DangerPmf& prior = table.settings.fusion.prior;
-    file.write("prior", std::vector<double>(prior.begin(), prior.end()));
+    write_fusion_settings(file, table.settings.fusion);
     file.write_strings("modality", modality);
     file.write("words", words);
     file.write("alpha", alpha);

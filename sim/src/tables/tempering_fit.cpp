@@ -1,6 +1,7 @@
 #include "hazsim/tables/tempering_fit.hpp"
 
 #include "hazsim/core/error.hpp"
+#include "hazsim/core/parallel_tasks.hpp"
 #include "hazsim/core/rng.hpp"
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/language/language_cache.hpp"
@@ -13,7 +14,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <stdexcept>
 
@@ -240,28 +240,17 @@ std::vector<TemperedWords> fit_tempering(const TemperingInputs& inputs, const Te
   const LogTables tables = log_tables(inputs, settings);
   const auto count = static_cast<std::size_t>(limit);
   std::vector<TemperedWords> rows(count);
-  std::vector<std::exception_ptr> failures(count);
   // Every k is fitted on its own, serially inside: the result does not depend on the threads.
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t slot = 0; slot < count; ++slot) {
-    try {
-      const int k = static_cast<int>(slot) + 1;
-      const Samples samples = samples_for(inputs, settings, tables, k);
-      constexpr int kBits = 30;              // α to about 1e-9 relative: far below the draws' noise
-      std::uintmax_t iterations = 200;
-      const auto [alpha, loss] = boost::math::tools::brent_find_minima(
-          [&](double a) { return mean_log_loss(samples, a); }, settings.alpha_min, settings.alpha_max, kBits,
-          iterations);
-      rows[slot] = TemperedWords{k, alpha, loss, mean_log_loss(samples, 1.0), samples.images, samples.base.size()};
-    } catch (...) {
-      failures[slot] = std::current_exception(); // exceptions must not leave an OpenMP region
-    }
-  }
-  for (const std::exception_ptr& failure : failures) {
-    if (failure) {
-      std::rethrow_exception(failure);
-    }
-  }
+  run_tasks(count, [&](std::size_t slot) {
+    const int k = static_cast<int>(slot) + 1;
+    const Samples samples = samples_for(inputs, settings, tables, k);
+    constexpr int kBits = 30;              // α to about 1e-9 relative: far below the draws' noise
+    std::uintmax_t iterations = 200;
+    const auto [alpha, loss] = boost::math::tools::brent_find_minima(
+        [&](double a) { return mean_log_loss(samples, a); }, settings.alpha_min, settings.alpha_max, kBits,
+        iterations);
+    rows[slot] = TemperedWords{k, alpha, loss, mean_log_loss(samples, 1.0), samples.images, samples.base.size()};
+  });
   return rows;
 }
 

@@ -104,6 +104,7 @@ private:
   static Node open_existing(const std::filesystem::path& path, unsigned flags);
   std::string child_path(std::string_view name) const;
   Id open_dataset(std::string_view name) const;
+  Id open_numeric_dataset(std::string_view name) const; //!< integers or reals: what read() converts
 
   Id id_;
   std::string file_;

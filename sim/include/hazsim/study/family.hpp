@@ -71,11 +71,19 @@ struct VariantSpec {
   int line = 0;
 };
 
-struct FamilySpec {
+//! What a family file and a leaderboard file begin with.
+struct StudyFileHeader {
   std::filesystem::path file;
-  std::string text; //!< the family file's content
-  std::string name;
+  std::string text; //!< the file's content
+  std::string name; //!< `name`, else the file's stem
   std::string description;
+};
+
+//! The header of the study file `file` holding `text`, whose top-level table `reader` reads.
+StudyFileHeader read_study_file_header(TomlTableReader& reader, const std::filesystem::path& file,
+                                       const std::string& text);
+
+struct FamilySpec : StudyFileHeader {
   std::filesystem::path base; //!< the base scenario, resolved against the family file's directory
   std::uint32_t count = 0;
   std::optional<std::uint64_t> runs; //!< replaces the base's runs

@@ -53,11 +53,7 @@ struct LeaderboardSet {
   int line = 0;
 };
 
-struct LeaderboardSpec {
-  std::filesystem::path file;
-  std::string text;
-  std::string name;
-  std::string description;
+struct LeaderboardSpec : StudyFileHeader {
   std::uint64_t runs = 200;
   std::vector<int> taus{1, 2, 3, 4};
   std::vector<std::string> modalities;
