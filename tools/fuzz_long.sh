@@ -59,8 +59,12 @@ campaign() {
   local files_before
   files_before=$(ls "$seeds" | wc -l)
   started=$EPOCHREALTIME
-  ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -runs="$RUNS" -max_total_time="$MAX_SECONDS" \
-    -timeout=30 -artifact_prefix="$findings/" -print_final_stats=1 "$work" >"$log" 2>&1 || status=$?
+  # -max_total_time is wall time; bash's `time` gives the CPU time the target really had (less than the
+  # wall time when more targets than cores run, or the machine is busy).
+  local TIMEFORMAT='%U %S'
+  { time ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -runs="$RUNS" -max_total_time="$MAX_SECONDS" \
+    -timeout=30 -artifact_prefix="$findings/" -print_final_stats=1 "$work" >"$log" 2>&1 || status=$?; } \
+    2>"$CAMPAIGN/$1/cpu"
   ended=$EPOCHREALTIME
   local executions finding=none
   executions=$(grep -oP 'stat::number_of_executed_units:\s*\K[0-9]+' "$log" || echo 0)
@@ -70,8 +74,8 @@ campaign() {
     merge "$target" "$seeds" "$work"
   fi
   read -r cov_after ft_after < <(coverage "$target" "$seeds")
-  printf '| %s | %s | %.0f | %s → %s | %s → %s | %s | %s |\n' "$target" "$executions" \
-    "$(awk -v a="$started" -v b="$ended" 'BEGIN { print b - a }')" "$cov_before" "$cov_after" "$ft_before" "$ft_after" \
+  printf '| %s | %s | %.0f | %.0f | %s → %s | %s → %s | %s | %s |\n' "$target" "$executions" \
+    "$(awk -v a="$started" -v b="$ended" 'BEGIN { print b - a }')" "$(awk '{ print $1 + $2 }' "$CAMPAIGN/$1/cpu")" "$cov_before" "$cov_after" "$ft_before" "$ft_after" \
     "$(( $(ls "$seeds" | wc -l) - files_before ))" "$finding" >"$CAMPAIGN/$1.row"
   return "$status"
 }
@@ -82,8 +86,8 @@ export BUILD CAMPAIGN RUNS MAX_SECONDS MERGE_ONLY
 targets=${FUZZ_TARGETS:-$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)}
 status=0
 printf '%s\n' $targets | xargs -P "$JOBS" -I{} bash -c 'campaign {}' || status=$?
-echo "| target | executions | seconds | coverage (cov) | features (ft) | inputs added | finding |"
-echo "| --- | ---: | ---: | --- | --- | ---: | --- |"
+echo "| target | executions | seconds | CPU seconds | coverage (cov) | features (ft) | inputs added | finding |"
+echo "| --- | ---: | ---: | ---: | --- | --- | ---: | --- |"
 for target in $targets; do cat "$CAMPAIGN/$target.row" 2>/dev/null || true; done
 [ "$status" -eq 0 ] || echo "fuzz-long: a finding; its reproducer is in $BUILD/findings/<target>/, the log in $CAMPAIGN/<target>/fuzz.log"
 exit "$status"
