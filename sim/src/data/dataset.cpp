@@ -156,8 +156,7 @@ void Dataset::save(const fs::path& path) const {
 }
 
 Dataset Dataset::load(const fs::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFiletype, kVersion);
+  const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
   const h5::Node group = file.group("images");
   const std::vector<std::string> movie = group.read_strings("movie");
   const std::size_t n = movie.size();

@@ -51,8 +51,7 @@ std::optional<EmbeddingSource> EmbeddingStore::recorded_source(const fs::path& p
     return std::nullopt;
   }
   try {
-    const h5::Node file = h5::Node::open_file(path);
-    h5::require_layout(file, kFiletype, kVersion);
+    const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
     return source_of(file);
   } catch (const InputError&) {
     return std::nullopt;
@@ -60,8 +59,7 @@ std::optional<EmbeddingSource> EmbeddingStore::recorded_source(const fs::path& p
 }
 
 EmbeddingStore EmbeddingStore::load(const fs::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFiletype, kVersion);
+  const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
   EmbeddingStore store;
   const std::int64_t dimensions = file.int_attribute("dimensions");
   const std::int64_t words = file.int_attribute("words");

@@ -94,8 +94,7 @@ void FusionTempering::save(const std::filesystem::path& path) const {
 }
 
 FusionTempering FusionTempering::load(const std::filesystem::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFiletype, kVersion);
+  const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
   FusionTempering tempering;
   tempering.provenance = read_provenance(file);
   tempering.folds = static_cast<int>(file.int_attribute("folds"));

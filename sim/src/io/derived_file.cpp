@@ -11,8 +11,7 @@ std::optional<std::string> recorded_inputs_key(const std::filesystem::path& file
     return std::nullopt;
   }
   try {
-    const h5::Node root = h5::Node::open_file(file);
-    h5::require_layout(root, layout.filetype, layout.version);
+    const h5::Node root = h5::open_layout(file, layout.filetype, layout.version);
     return read_provenance(root).inputs_key;
   } catch (const InputError&) {
     return std::nullopt;

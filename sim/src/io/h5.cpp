@@ -473,26 +473,4 @@ HAZSIM_H5_INSTANTIATE(float)
 HAZSIM_H5_INSTANTIATE(double)
 #undef HAZSIM_H5_INSTANTIATE
 
-void stamp_layout(const Node& root, std::string_view filetype, std::int64_t version) {
-  root.set_attribute("filetype", filetype);
-  root.set_attribute("version", version);
-}
-
-void require_layout(const Node& root, std::string_view filetype, std::int64_t version) {
-  if (!root.has_attribute("filetype")) {
-    throw InputError(root.file_name(), "", "not a " + cstr(filetype) + " file (no 'filetype' attribute)");
-  }
-  const std::string actual = root.string_attribute("filetype");
-  if (actual != filetype) {
-    throw InputError(root.file_name(), "",
-                     "is a '" + actual + "' file, expected '" + cstr(filetype) + "'");
-  }
-  const std::int64_t actual_version = root.has_attribute("version") ? root.int_attribute("version") : -1;
-  if (actual_version != version) {
-    throw InputError(root.file_name(), "",
-                     "layout version " + std::to_string(actual_version) + ", this hazsim reads version " +
-                         std::to_string(version) + " (rebuild it with this hazsim)");
-  }
-}
-
 } // namespace hazsim::h5

@@ -75,8 +75,7 @@ void LanguageCache::save(const fs::path& path) const {
 }
 
 LanguageCache LanguageCache::load(const fs::path& path, std::size_t keyword_count) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFiletype, kVersion);
+  const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
   LanguageCache cache;
   cache.provenance = read_provenance(file);
   if (file.has_attribute("build_settings")) {

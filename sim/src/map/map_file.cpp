@@ -298,8 +298,7 @@ std::vector<Link> read_links(const h5::Node& root, const std::vector<std::uint64
 } // namespace
 
 Graph read_map_file(const fs::path& file) {
-  const h5::Node root = h5::Node::open_file(file);
-  h5::require_layout(root, kMapFiletype, kMapVersion);
+  const h5::Node root = h5::open_layout(file, kMapFiletype, kMapVersion);
   const std::int64_t directed_flag = root.has_attribute("directed") ? root.int_attribute("directed") : -1;
   if (directed_flag != 0 && directed_flag != 1) {
     root.fail("", "attribute 'directed' missing or not 0 or 1");

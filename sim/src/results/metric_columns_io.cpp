@@ -113,8 +113,7 @@ std::vector<double> read_metric_rows(const h5::Node& runs, const Experiment& exp
 
 std::vector<double> read_metric_column(const std::filesystem::path& results, std::size_t cell,
                                        std::string_view metric) {
-  const h5::Node file = h5::Node::open_file(results);
-  h5::require_layout(file, kResultsFiletype, kResultsVersion);
+  const h5::Node file = h5::open_layout(results, kResultsFiletype, kResultsVersion);
   if (file.string_attribute("records") != "all") {
     file.fail("records", "holds no runs (records \"none\"), so no metric columns");
   }

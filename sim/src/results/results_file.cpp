@@ -266,8 +266,7 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
 }
 
 FinishedResults read_finished_results(const fs::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kResultsFiletype, kResultsVersion);
+  const h5::Node file = h5::open_layout(path, kResultsFiletype, kResultsVersion);
   FinishedResults results;
   results.inputs_key = read_provenance(file).inputs_key;
   const std::int64_t runs = file.int_attribute("runs");

@@ -35,8 +35,7 @@ std::vector<int> SweepOutcomes::taus() const {
 }
 
 SweepOutcomes read_sweep_outcomes(const std::filesystem::path& results) {
-  const h5::Node file = h5::Node::open_file(results);
-  h5::require_layout(file, kResultsFiletype, kResultsVersion);
+  const h5::Node file = h5::open_layout(results, kResultsFiletype, kResultsVersion);
   SweepOutcomes outcomes;
   outcomes.file = results;
   outcomes.scenario = file.string_attribute("scenario_name");

@@ -188,23 +188,9 @@ FusionTable compute_fusion_table(const FusionTableInputs& inputs, const FusionTa
 }
 
 FusionTableInputs fusion_table_inputs(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language) {
-  const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
-  require_vision_predictions(dataset, vision, test, "the fusion table");
-  FusionTableInputs inputs;
-  inputs.vision_likelihood = vision.likelihood.mean;
-  inputs.language_likelihood = language.likelihood.mean;
-  for (std::size_t i : test) {
-    FusionTableImage image{i, dataset.images()[i].mode, vision.prediction[i], {}};
-    const auto keywords = dataset.keywords_of(i);
-    const std::size_t first = static_cast<std::size_t>(keywords.data() - dataset.keywords().data());
-    for (std::size_t k = first; k < first + keywords.size(); ++k) {
-      if (language.usable(k) && language.prediction[k] != 0) {
-        image.words.push_back(language.prediction[k]);
-      }
-    }
-    inputs.images.push_back(std::move(image));
-  }
-  return inputs;
+  return test_images<FusionTableImage>(dataset, vision, language, "the fusion table", [&](std::size_t i, int y_v) {
+    return FusionTableImage{i, dataset.images()[i].mode, y_v, {}};
+  });
 }
 
 } // namespace hazsim

@@ -187,8 +187,7 @@ void read_rows(const h5::Node& file, std::int64_t repeats, FusionTable& table) {
 } // namespace
 
 StoredFusionTable load_fusion_table(const std::filesystem::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFusionTableFiletype, kFusionTableVersion);
+  const h5::Node file = h5::open_layout(path, kFusionTableFiletype, kFusionTableVersion);
   StoredFusionTable stored;
   stored.provenance = read_provenance(file);
   stored.sources = read_sources(file);

@@ -59,8 +59,7 @@ void save_language_table(const std::filesystem::path& path, const LanguageTable&
 }
 
 LanguageTable load_language_table(const std::filesystem::path& path) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kLanguageTableFiletype, kLanguageTableVersion);
+  const h5::Node file = h5::open_layout(path, kLanguageTableFiletype, kLanguageTableVersion);
   LanguageTable table;
   table.provenance = read_provenance(file);
   table.inputs = file.string_attribute("inputs");

@@ -143,23 +143,9 @@ DrawAccumulators run_draw(const ReliabilityInputs& inputs, const ReliabilitySett
 } // namespace
 
 ReliabilityInputs reliability_inputs(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language) {
-  const std::vector<std::size_t> test = images_of_split(dataset, Split::test);
-  require_vision_predictions(dataset, vision, test, "the reliability of ŝ");
-  ReliabilityInputs inputs;
-  inputs.vision_likelihood = vision.likelihood.mean;
-  inputs.language_likelihood = language.likelihood.mean;
-  const KeywordTuple* first_keyword = dataset.keywords().data();
-  for (std::size_t i : test) {
-    ReliabilityImage image{i, pmf_from_votes(dataset.images()[i].votes), vision.prediction[i], {}};
-    for (const KeywordTuple& tuple : dataset.keywords_of(i)) {
-      const auto k = static_cast<std::size_t>(&tuple - first_keyword);
-      if (language.usable(k) && language.prediction[k] != 0) {
-        image.words.push_back(language.prediction[k]);
-      }
-    }
-    inputs.images.push_back(std::move(image));
-  }
-  return inputs;
+  return test_images<ReliabilityImage>(dataset, vision, language, "the reliability of ŝ", [&](std::size_t i, int y_v) {
+    return ReliabilityImage{i, pmf_from_votes(dataset.images()[i].votes), y_v, {}};
+  });
 }
 
 ReliabilityTable compute_reliability(const ReliabilityInputs& inputs, const ReliabilitySettings& settings) {

@@ -22,8 +22,7 @@ void VisionCache::save(const fs::path& path) const {
 }
 
 VisionCache VisionCache::load(const fs::path& path, std::size_t image_count) {
-  const h5::Node file = h5::Node::open_file(path);
-  h5::require_layout(file, kFiletype, kVersion);
+  const h5::Node file = h5::open_layout(path, kFiletype, kVersion);
   VisionCache cache;
   cache.provenance = read_provenance(file);
   cache.source = file.string_attribute("source");

@@ -115,5 +115,7 @@ private:
 void stamp_layout(const Node& root, std::string_view filetype, std::int64_t version);
 //! Refuses a file that is not `filetype` at exactly `version`, with one clear message.
 void require_layout(const Node& root, std::string_view filetype, std::int64_t version);
+//! Opens the file at `path` for reading and refuses it unless it is `filetype` at `version`.
+Node open_layout(const std::filesystem::path& path, std::string_view filetype, std::int64_t version);
 
 } // namespace hazsim::h5

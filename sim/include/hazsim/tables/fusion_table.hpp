@@ -24,6 +24,7 @@
 
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/perception/metrics.hpp"
+#include "hazsim/tables/test_images.hpp"
 
 #include <cstdint>
 #include <string>
@@ -44,11 +45,7 @@ struct FusionTableImage {
 };
 
 //! Everything the table reads: the test images and the two mean likelihoods.
-struct FusionTableInputs {
-  std::vector<FusionTableImage> images;
-  LikelihoodMatrix vision_likelihood = LikelihoodMatrix::uniform();
-  LikelihoodMatrix language_likelihood = LikelihoodMatrix::uniform();
-};
+using FusionTableInputs = TestImages<FusionTableImage>;
 
 //! How the table is measured.
 struct FusionTableSettings {

@@ -19,6 +19,7 @@
 
 #include "hazsim/core/calibration.hpp"
 #include "hazsim/fusion/fusion.hpp"
+#include "hazsim/tables/test_images.hpp"
 
 #include <cstdint>
 #include <string>
@@ -39,11 +40,7 @@ struct ReliabilityImage {
 };
 
 //! Everything the measurement reads.
-struct ReliabilityInputs {
-  std::vector<ReliabilityImage> images;
-  LikelihoodMatrix vision_likelihood = LikelihoodMatrix::uniform();
-  LikelihoodMatrix language_likelihood = LikelihoodMatrix::uniform();
-};
+using ReliabilityInputs = TestImages<ReliabilityImage>;
 
 //! The test images with their cached estimates; UsageError when one has no vision prediction.
 ReliabilityInputs reliability_inputs(const Dataset& dataset, const VisionCache& vision, const LanguageCache& language);
