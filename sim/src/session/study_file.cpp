@@ -12,13 +12,10 @@ namespace {
 LeaderboardRun run_leaderboard_file(LeaderboardSpec spec, const PlannerRegistry& registry,
                                     const StudyFileOptions& options, const std::filesystem::path& directory) {
   LeaderboardOptions run;
+  static_cast<StudySweepOptions&>(run) = options;
   run.directory = directory;
-  run.files = options.files;
-  run.restart = options.restart;
   run.runs = options.runs;
   run.count = options.count;
-  run.stop_requested = options.stop_requested;
-  run.runner = options.runner;
   run.starting = options.starting;
   LeaderboardOutcome outcome = run_leaderboard(spec, registry, run);
   return {std::move(spec), std::move(outcome)};
@@ -27,11 +24,8 @@ LeaderboardRun run_leaderboard_file(LeaderboardSpec spec, const PlannerRegistry&
 FamilyRun run_family_file(FamilySpec family, const PlannerRegistry& registry, const StudyFileOptions& options,
                           const std::filesystem::path& directory) {
   StudyOptions study;
+  static_cast<StudySweepOptions&>(study) = options;
   study.directory = directory;
-  study.files = options.files;
-  study.restart = options.restart;
-  study.stop_requested = options.stop_requested;
-  study.runner = options.runner;
   if (options.starting) {
     study.starting = [starting = options.starting](const StudyMember& member, std::size_t position, std::size_t members) {
       starting("", member, position, members);

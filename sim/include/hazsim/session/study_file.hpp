@@ -17,14 +17,10 @@
 
 namespace hazsim {
 
-struct StudyFileOptions {
-  std::filesystem::path directory; //!< empty: <results>/<the file's name>
-  ExperimentFiles files;
-  bool restart = false;
+//! `directory` empty: <results>/<the file's name>.
+struct StudyFileOptions : StudySweepOptions {
   std::optional<std::uint64_t> runs;  //!< a leaderboard's runs per scenario (refused for a family)
   std::optional<std::uint32_t> count; //!< at most this many scenarios per family of a leaderboard (likewise)
-  const std::atomic<bool>* stop_requested = nullptr;
-  SweepRunner* runner = nullptr;
   //! Before each sweep: the set ("" in a family study), the member, its position and the count.
   std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
 };

@@ -86,15 +86,10 @@ struct LeaderboardRow {
   std::uint64_t timed_decisions = 0;
 };
 
-struct LeaderboardOptions {
-  std::filesystem::path directory;
-  ExperimentFiles files;
-  bool restart = false;
+struct LeaderboardOptions : StudySweepOptions {
   std::optional<std::uint64_t> runs;  //!< replaces the file's (a short leaderboard)
   std::optional<std::uint32_t> count; //!< at most this many scenarios of each family
   std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
-  const std::atomic<bool>* stop_requested = nullptr;
-  SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
 };
 
 struct LeaderboardOutcome {

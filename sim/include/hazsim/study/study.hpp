@@ -33,15 +33,19 @@ struct StudyMember {
   std::filesystem::path scenario_file, directory;
 };
 
-struct StudyOptions {
+//! Where and how the sweeps of a study file run: the same for a family study and a leaderboard.
+struct StudySweepOptions {
   std::filesystem::path directory;
   ExperimentFiles files;
   bool restart = false; //!< discard every sweep of an earlier run of the study first
+  const std::atomic<bool>* stop_requested = nullptr; //!< polled between the sweeps' blocks
+  SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
+};
+
+struct StudyOptions : StudySweepOptions {
   //! Called before each member is swept, with its position and whether its results were reused.
   std::function<void(const StudyMember&, std::size_t position, std::size_t members)> starting;
   std::function<void(const StudyMember&, bool reused)> finished;
-  const std::atomic<bool>* stop_requested = nullptr; //!< polled between the sweeps' blocks
-  SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
 };
 
 struct StudyOutcome {
