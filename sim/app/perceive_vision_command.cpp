@@ -92,15 +92,17 @@ void print_surrogate_fit(const Dataset& dataset, const VisionCache& cache) {
   }
 }
 
-// vision_calibration.csv: the requested rows calibrated on test and on train+val, side by side.
-void write_calibration_table(const Dataset& dataset, const std::vector<std::string>& rows, std::uint64_t seed) {
+// vision_calibration.csv, beside the cache it describes (so that `--out` keeps the command out of
+// <results>): the requested rows calibrated on test and on train+val, side by side.
+void write_calibration_table(const Dataset& dataset, const std::vector<std::string>& rows, std::uint64_t seed,
+                             const std::filesystem::path& cache) {
   std::vector<VisionCalibrationRow> table;
   for (const std::string& row : rows) {
     for (SurrogateCalibration on : {SurrogateCalibration::test, SurrogateCalibration::train_and_val}) {
       table.push_back(calibrate_surrogate(dataset, row, on, seed));
     }
   }
-  const std::filesystem::path file = paths::perception_directory() / "vision_calibration.csv";
+  const std::filesystem::path file = cache.parent_path() / "vision_calibration.csv";
   write_file_atomically(file, vision_calibration_csv(table));
   fmt::print("calibration of the surrogate (expected = over its noise on the 101 test images; test = seed {}'s "
              "draw there), target Table I:\n", seed);
@@ -157,7 +159,7 @@ void run_vision(const VisionOptions& options) {
   if (cache.is_surrogate()) {
     print_surrogate_fit(dataset, cache);
     write_calibration_table(dataset, options.table ? table_one_row_names() : std::vector<std::string>{options.like},
-                            options.seed);
+                            options.seed, output);
   } else {
     print_import_summary(dataset, cache);
   }

@@ -52,6 +52,18 @@ TEST(CliPerceiveVision, SurrogateIsTheDefaultAndSaysSoEverywhere) {
   EXPECT_THAT(again.standard_output, HasSubstr("up to date"));
 }
 
+// A command told where to write writes nothing elsewhere: with --out the calibration table goes
+// beside the cache, and <results> stays empty (two tests sharing a checkout's results would race).
+TEST(CliPerceiveVision, WithOutEverythingGoesBesideTheCache) {
+  TempDir dir;
+  const ProcessResult result =
+      run_hazsim({"perceive", "vision", "--out", (dir / "elsewhere" / "cache.h5").string()}, results_in(dir));
+  ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+  EXPECT_TRUE(fs::exists(dir / "elsewhere" / "cache.h5"));
+  EXPECT_TRUE(fs::exists(dir / "elsewhere" / "vision_calibration.csv"));
+  EXPECT_FALSE(fs::exists(dir / "results" / "perception" / "vision_calibration.csv"));
+}
+
 TEST(CliPerceiveVision, RefusesUnknownRowsAndConflictingOptions) {
   TempDir dir;
   expect_one_line_error(run_hazsim({"perceive", "vision", "--like", "AlexNet"}, results_in(dir)),

@@ -1,6 +1,7 @@
 #include "hazsim/data/embedding_import.hpp"
 #include "hazsim/data/embeddings.hpp"
 #include "hazsim/core/error.hpp"
+#include "hazsim/io/h5.hpp"
 
 #include "test_support.hpp"
 
@@ -8,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 namespace hazsim {
 namespace {
@@ -145,6 +147,26 @@ TEST(Embeddings, TruncatedStoreIsRefused) {
   TempDir dir;
   testing::truncate_copy(testing::real_embedding_file(), dir / "cut.h5", 1 << 20);
   EXPECT_THROW(EmbeddingStore::load(dir / "cut.h5"), InputError);
+}
+
+// Found by the long fuzz campaign (hdf5_layout): a `words` attribute near 2^63 made the reader
+// multiply past the range of a signed integer before it had looked at the vectors' shape.
+TEST(Embeddings, AWordCountTheVectorsDoNotHoldIsRefusedBeforeAnyAllocation) {
+  TempDir dir;
+  EmbeddingStore::save(dir / "store.h5", EmbeddingTable{2, {"fire", "calm"}, {1, 2, 3, 4}},
+                       EmbeddingSource{"f", "glove-text", "ab"});
+  for (const std::int64_t words : {std::int64_t{3}, std::int64_t{1} << 40, std::numeric_limits<std::int64_t>::max()}) {
+    {
+      const h5::Node file = h5::Node::open_file_rw(dir / "store.h5");
+      file.set_attribute("words", words);
+    }
+    try {
+      EmbeddingStore::load(dir / "store.h5");
+      ADD_FAILURE() << "words = " << words << " was accepted";
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), ::testing::AnyOf(HasSubstr("vectors"), HasSubstr("implausible"))) << words;
+    }
+  }
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include "hazsim/io/h5.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -63,14 +64,19 @@ EmbeddingStore EmbeddingStore::load(const fs::path& path) {
   EmbeddingStore store;
   const std::int64_t dimensions = file.int_attribute("dimensions");
   const std::int64_t words = file.int_attribute("words");
-  if (dimensions <= 0 || dimensions > 100000 || words < 0) {
+  // Words are indexed by 32 bits; and the vectors' shape is checked before their memory is taken,
+  // so that no attribute alone can ask for more memory than the file's own dataset holds.
+  if (dimensions <= 0 || dimensions > 100000 || words < 0 || words > std::numeric_limits<std::uint32_t>::max()) {
     file.fail("", "implausible 'dimensions' or 'words' attribute");
+  }
+  const std::vector<hsize_t> shape{static_cast<hsize_t>(words), static_cast<hsize_t>(dimensions)};
+  if (file.shape("vectors") != shape) {
+    file.fail("vectors", "its shape is not [words, dimensions]");
   }
   store.dimensions_ = static_cast<int>(dimensions);
   store.count_ = static_cast<std::size_t>(words);
-  store.values_ = LargeBuffer<float>(static_cast<std::size_t>(words * dimensions));
-  file.read_into<float>("vectors", store.values_.span(),
-                        {static_cast<hsize_t>(words), static_cast<hsize_t>(dimensions)});
+  store.values_ = LargeBuffer<float>(static_cast<std::size_t>(words) * static_cast<std::size_t>(dimensions));
+  file.read_into<float>("vectors", store.values_.span(), shape);
   store.offsets_ = file.read_shaped<std::uint64_t>("vocabulary_offsets", {static_cast<hsize_t>(words) + 1});
   const std::vector<std::uint8_t> bytes = file.read<std::uint8_t>("vocabulary");
   store.vocabulary_.assign(bytes.begin(), bytes.end());
