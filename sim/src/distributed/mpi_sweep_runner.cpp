@@ -86,6 +86,18 @@ public:
     }
   }
 
+  // The other ranks' first blocks, given before rank 0 starts on its own share: every rank has
+  // work from the start, whatever the speed of rank 0's threads (so a rank's first kTasksAhead
+  // blocks are known, which the fault points of the MPI tests rely on).
+  void give_first_work() {
+    try {
+      give_work();
+    } catch (...) {
+      drain();
+      throw;
+    }
+  }
+
   // The threads that simulated, over every rank that sent a block.
   int threads() const {
     std::uint32_t total = 0;
@@ -177,6 +189,7 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
                            HandOff::on_a_thread_of_its_own);
   RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
                                                  sweep_inputs_key(experiment), {}});
+  loop.give_first_work();
   {
     // Both joined (jthread) before the outcome is read: rank 0's own share, and the hand-off
     // (totals, journal, progress), which then keeps neither the message loop nor the share waiting.
