@@ -10,7 +10,8 @@
 # features) before and after, the inputs added and the findings. A finding (a crash, a leak, or an
 # input running over 30 s) is kept in build-fuzz/findings/<target>/ and makes the campaign fail.
 # FUZZ_TARGETS="a b" runs only those targets (default: every directory of tests/fuzz/corpus);
-# FUZZ_MERGE_ONLY=1 skips the fuzzing and merges a previous campaign's corpora again.
+# FUZZ_MERGE_ONLY=1 skips the fuzzing and merges a previous campaign's corpora again;
+# FUZZ_SKIP_BUILD=1 fuzzes the targets as they are built (while the sources change under them).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
@@ -24,7 +25,7 @@ tools/setup.sh analysis-packages >/dev/null
 unset MAKEFLAGS MFLAGS MAKELEVEL
 [ -f "$BUILD/CMakeCache.txt" ] || CC=clang-14 CXX=clang++-14 cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHAZSIM_SANITIZE=address -DHAZSIM_FUZZ=ON -DHAZSIM_BUILD_TESTS=OFF -DHAZSIM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$BUILD" -j "$(nproc)" | grep -E 'error|warning:' || true
+[ "${FUZZ_SKIP_BUILD:-0}" = 1 ] || cmake --build "$BUILD" -j "$(nproc)" | grep -E 'error|warning:' || true
 mkdir -p "$CAMPAIGN"
 
 # coverage TARGET DIR: "cov ft" of a run over DIR without fuzzing (libFuzzer's INITED line).
