@@ -27,7 +27,7 @@ ORDER = [
     ["io"],
     ["data"],
     ["map"],
-    ["perception"],
+    ["perception", "hazard"],
     ["fusion"],
     ["language", "vision", "planners"],
     ["sensing", "tables"],

@@ -17,6 +17,14 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
   if (!inputs_.dataset) {
     throw std::invalid_argument("Experiment: no dataset");
   }
+  // Said before any data is read, and before a sweep writes anything: no mission may run as if an
+  // evolving hazard were static.
+  if (!scenario_.hazard.is_static()) {
+    throw InputError(scenario_.file.string(), fmt::format("line {} (hazard.model)", scenario_.hazard.line),
+                     fmt::format("missions under an evolving hazard ('{}') are not simulated yet; `hazsim hazard` "
+                                 "prints the hazard of a run, and sweeps, runs and studies refuse it",
+                                 kHazardModelWords.name(scenario_.hazard.model)));
+  }
   if (scenario_needs_vision(scenario_) && !inputs_.vision) {
     throw std::invalid_argument("Experiment: the scenario needs the vision cache");
   }

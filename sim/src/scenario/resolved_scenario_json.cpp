@@ -8,6 +8,31 @@
 #include <nlohmann/json.hpp>
 
 namespace hazsim {
+namespace {
+
+nlohmann::ordered_json parameters_json(const LinearSpreadParameters& parameters) {
+  nlohmann::ordered_json json{{"growth_mean", parameters.growth_mean},
+                              {"growth_sd", parameters.growth_sd},
+                              {"spread_mean", parameters.spread_mean},
+                              {"spread_sd", parameters.spread_sd}};
+  json["initial"] = parameters.initial ? nlohmann::ordered_json(*parameters.initial) : nlohmann::ordered_json("image");
+  return json;
+}
+
+// The hazard as resolved: the model, its step and the distributions of every segment.
+nlohmann::ordered_json resolved_hazard_json(const HazardSpec& hazard, const std::vector<SegmentSpec>& segments) {
+  nlohmann::ordered_json json{{"model", kHazardModelWords.name(hazard.model)},
+                              {"step", hazard.step},
+                              {"kind", kHazardKindWords.name(hazard.kind)}};
+  nlohmann::ordered_json per_segment = nlohmann::ordered_json::object();
+  for (std::size_t s = 0; s < segments.size(); ++s) {
+    per_segment[segments[s].name] = parameters_json(hazard.segment[s]);
+  }
+  json["segments"] = per_segment;
+  return json;
+}
+
+} // namespace
 
 std::string resolved_scenario_json(const Scenario& scenario) {
   using json = nlohmann::ordered_json;
@@ -52,6 +77,9 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["planners"] = planners;
   document["baseline"] = scenario.baseline;
   document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}};
+  if (!scenario.hazard.is_static()) { // absent for the static model, so that its inputs stay as they were
+    document["hazard"] = resolved_hazard_json(scenario.hazard, scenario.segments);
+  }
   return document.dump();
 }
 

@@ -70,6 +70,7 @@ Scenario parse_scenario(const ScenarioSource& source, const PlannerRegistry& reg
   read_segments(reader, scenario);
   read_planners(reader, registry, scenario);
   read_fusion(reader, scenario);
+  read_hazard(reader, scenario);
   reader.finish();
   return scenario;
 }

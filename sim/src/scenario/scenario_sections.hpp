@@ -27,6 +27,9 @@ std::vector<VertexIndex> find_vertices(const TomlTableReader& reader, const Grap
 //! `[[segments]]`: every vertex in exactly one segment (scenario.graph must be set).
 void read_segments(TomlTableReader& root, Scenario& scenario);
 
+//! `[hazard]` (after the segments, which `[[hazard.segments]]` names): absent, the static model.
+void read_hazard(TomlTableReader& root, Scenario& scenario);
+
 //! `[[planners]]`, checked against the registry's declarations, and the `baseline` key.
 void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scenario& scenario);
 

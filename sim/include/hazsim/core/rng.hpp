@@ -28,6 +28,8 @@ enum class RandomPurpose : std::uint64_t {
   tempering_fit = 11,     //!< (draw, image): keywords drawn when fitting the fusion exponents α_k
   reliability_words = 12, //!< (draw, image): keywords drawn for the reliability of ŝ
   reliability_outcome = 13, //!< (draw, image): the realised survival of the reliability of ŝ
+  hazard_growth = 14,     //!< (run, vertex): ξ_v, a vertex's growth rate in the linear-spread hazard
+  hazard_spread = 15,     //!< (run, lower vertex, higher vertex): λ_uv, a link's spread coefficient
   study_generator = 20,   //!< (scenario, draw): a study generator's hazards (seeded by the family's generator seed)
   user = 1000,            //!< first value free for extensions
 };

@@ -12,6 +12,7 @@
 #include "hazsim/core/enum_text.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/fusion/prior.hpp"
+#include "hazsim/hazard/hazard_spec.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/sensing/modality.hpp"
@@ -113,6 +114,7 @@ struct Scenario {
   std::vector<PlannerSpec> planners;
   std::string baseline;       //!< the label of the planner every cell is compared with ("" = none)
   FusionSettings fusion;       //!< its prior is set from `prior` when the experiment is made
+  HazardSpec hazard;           //!< `[hazard]`: static unless the file says otherwise
 };
 
 //! The largest sensing range a scenario may give (arcs); any range at least a map's hop diameter

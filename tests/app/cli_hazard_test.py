@@ -1,0 +1,98 @@
+"""`hazsim hazard --json` checked from its output alone, by an independent implementation of the
+authors' linear-spread recursion in Python: every step's z recomputed from the vertices' growth
+and initial values and the links' spread, z_v(t) = ξ_v·t + z_v(0) + Σ_u λ_vu·z_u(t−1); every
+level as Python's round (half to even) saturated to 1..5; every level change listed. The scenario
+is iros22-spreading (the school, the authors' smoke defaults), without the planners that need the
+perception caches."""
+
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
+
+SCENARIO = """extends = "{base}"
+runs = 20
+
+[[planners]]
+name = "shortest-path"
+modalities = ["no-sensor"]
+"""
+
+
+def level(z):
+    return min(5, max(1, round(z)))
+
+
+class HazardCommand(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        cls.scenario = os.path.join(cls.directory.name, "spreading.toml")
+        with open(cls.scenario, "w", encoding="utf-8") as handle:
+            handle.write(SCENARIO.format(base=os.path.join(ROOT, "scenarios", "iros22-spreading.toml")))
+        cls.environment = dict(os.environ, HAZSIM_RESULTS=cls.directory.name)
+
+    def hazard(self, *arguments):
+        done = subprocess.run([HAZSIM, "hazard", self.scenario, *arguments], capture_output=True, text=True,
+                              env=self.environment)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        return done.stdout
+
+    def test_every_step_follows_the_recursion_and_every_level_change_is_listed(self):
+        documents = [json.loads(line) for line in self.hazard("--runs", "0:3", "--json").splitlines()]
+        self.assertEqual([d["run"] for d in documents], [0, 1, 2])
+        for document in documents:
+            self.assertEqual(document["model"], "linear-spread")
+            step = document["step"]
+            ids = [v["id"] for v in document["vertices"]]
+            index = {vertex_id: i for i, vertex_id in enumerate(ids)}
+            neighbours = [[] for _ in ids]
+            for link in document["links"]:
+                a, b = index[link["source"]], index[link["target"]]
+                neighbours[a].append((b, link["spread"]))
+                neighbours[b].append((a, link["spread"]))
+            growth = [v["growth"] for v in document["vertices"]]
+            z = [v["initial"] for v in document["vertices"]]
+            self.assertEqual(document["steps"][0]["z"], z)
+            changes = [[[0.0, level(z[v])]] for v in range(len(ids))]
+            for t, recorded in enumerate(document["steps"][1:], start=1):
+                z = [growth[v] * t + document["vertices"][v]["initial"] + sum(lam * z[u] for u, lam in neighbours[v])
+                     for v in range(len(ids))]
+                self.assertAlmostEqual(recorded["time"], t * step)
+                for v in range(len(ids)):
+                    self.assertAlmostEqual(recorded["z"][v], z[v], places=9)
+                    if level(z[v]) != changes[v][-1][1]:
+                        changes[v].append([t * step, level(z[v])])
+            self.assertEqual([v["changes"] for v in document["vertices"]], changes)
+            # The computation stops once every level is 5 for good (no negative draw here).
+            self.assertTrue(all(c[-1][1] == 5 for c in changes))
+
+    def test_a_run_is_the_same_hazard_alone_and_in_a_range(self):
+        alone = json.loads(self.hazard("--run", "2", "--json"))
+        in_range = [json.loads(line) for line in self.hazard("--runs", "1:3", "--json").splitlines()][1]
+        self.assertEqual(alone, in_range)
+
+    def test_a_sweep_refuses_the_evolving_hazard_with_one_line_and_writes_nothing(self):
+        out = os.path.join(self.directory.name, "sweep")
+        done = subprocess.run([HAZSIM, "sweep", self.scenario, "--out", out], capture_output=True, text=True,
+                              env=self.environment)
+        self.assertEqual(done.returncode, 2)
+        self.assertEqual(len(done.stderr.strip().splitlines()), 1, done.stderr)
+        self.assertIn("(hazard.model): missions under an evolving hazard", done.stderr)
+        self.assertFalse(os.path.exists(out))
+
+    def test_a_static_scenario_says_so(self):
+        static = os.path.join(self.directory.name, "static.toml")
+        with open(static, "w", encoding="utf-8") as handle:
+            handle.write(SCENARIO.format(base=os.path.join(ROOT, "scenarios", "iros22.toml")))
+        done = subprocess.run([HAZSIM, "hazard", static], capture_output=True, text=True, env=self.environment)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        self.assertIn("hazard: static", done.stdout)
+
+
+if __name__ == "__main__":
+    unittest.main()
