@@ -13,12 +13,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <csignal>
 #include <fcntl.h>
 #include <spawn.h>
+#include <poll.h>
+#include <sys/inotify.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
-#include <thread>
+#include <unistd.h>
 #include <filesystem>
 #include <optional>
 #include <regex>
@@ -172,6 +174,7 @@ public:
   BackgroundSweep& operator=(const BackgroundSweep&) = delete;
 
   void signal(int number) const { ::kill(pid_, number); }
+  pid_t pid() const { return pid_; }
   //! The exit status, or 128 + signal number.
   int wait() {
     if (!exit_status_) {
@@ -204,17 +207,32 @@ inline std::vector<std::string> pause_at(const std::string& point, const fs::pat
 }
 
 // Waits until the sweep has announced its pause in `paused_file`; false when it ended first. The
-// state is reached by the sweep's own hook, so this holds on any machine, however fast or loaded;
-// the loop only looks for the file (and the ten minutes are a guard against a hang, not a timing).
+// state is reached by the sweep's own hook, and the wait blocks on events — the file appearing in
+// its directory (inotify) or the process ending (its pidfd) — never on a clock or a poll interval,
+// so it holds on any machine, however fast or loaded.
 inline bool wait_until_paused(BackgroundSweep& sweep, const fs::path& paused_file) {
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(10);
-  while (!fs::exists(paused_file)) {
-    if (!sweep.running() || std::chrono::steady_clock::now() > give_up) {
-      return false;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  if (!sweep.running()) { // reaped already: no pidfd to open
+    return fs::exists(paused_file);
   }
-  return true;
+  const int watch = ::inotify_init1(IN_CLOEXEC);
+  const int process = static_cast<int>(::syscall(SYS_pidfd_open, sweep.pid(), 0));
+  if (watch < 0 || process < 0 ||
+      ::inotify_add_watch(watch, paused_file.parent_path().c_str(), IN_CREATE | IN_CLOSE_WRITE | IN_MOVED_TO) < 0) {
+    throw std::runtime_error("wait_until_paused: cannot watch the sweep");
+  }
+  bool paused = false;
+  // Looked at after the watch is set, so that a file written in between is not missed.
+  while (!(paused = fs::exists(paused_file)) && sweep.running()) {
+    pollfd events[2] = {{watch, POLLIN, 0}, {process, POLLIN, 0}};
+    ::poll(events, 2, -1);
+    if (events[0].revents & POLLIN) {
+      alignas(inotify_event) char buffer[4096];
+      [[maybe_unused]] const ssize_t read_bytes = ::read(watch, buffer, sizeof buffer); // drained; the loop looks again
+    }
+  }
+  ::close(watch);
+  ::close(process);
+  return paused;
 }
 
 } // namespace hazsim::testing
