@@ -15,10 +15,13 @@ double normal_draw(RandomStream stream, double mean, double sd) { return mean + 
 const LinearSpreadParameters& link_parameters(const HazardSpec& spec, std::uint32_t a, std::uint32_t b) {
   const LinearSpreadParameters& first = spec.segment[a];
   const LinearSpreadParameters& second = spec.segment[b];
-  if (a == b || first.spread_mean < second.spread_mean) {
+  if (a == b) {
     return first;
   }
-  return second.spread_mean < first.spread_mean ? second : spec.segment[std::min(a, b)];
+  if (first.spread_mean != second.spread_mean) {
+    return first.spread_mean < second.spread_mean ? first : second;
+  }
+  return spec.segment[std::min(a, b)]; // a tie: the lower segment, whichever end is v
 }
 
 } // namespace
