@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
 # `make fuzz-long`: the long fuzz campaign. Every libFuzzer target in tests/fuzz runs from its seed
-# corpus until FUZZ_RUNS executions (default 10⁷) or FUZZ_MAX_SECONDS (default 7200: two CPU-hours,
-# one process on one core), whichever comes first, FUZZ_JOBS targets at a time (default: the
-# cores). Then the inputs that raised coverage are merged, minimised, into tests/fuzz/corpus/<target>/
-# (libFuzzer's -merge=1 keeps only those that add coverage to the committed seeds; with
-# -use_counters=0 -use_cmp=0 coverage means the edges reached, not how often nor which comparisons
-# were made, so that a few hundred inputs stand for the campaign rather than thousands), and a table
-# gives per target the executions, the time, the coverage (libFuzzer's `cov` edges and `ft`
-# features) before and after, the inputs added and the findings. A finding (a crash, a leak, or an
-# input running over 30 s) is kept in build-fuzz/findings/<target>/ and makes the campaign fail.
+# corpus until FUZZ_RUNS executions (default 10⁷) or FUZZ_CPU_SECONDS of CPU time (default 7200: two
+# CPU-hours), whichever comes first, FUZZ_JOBS targets at a time (default: the cores). The CPU budget
+# is kept by this script (libFuzzer's own -max_total_time is wall time, which a busy machine or more
+# targets than cores would turn into much less CPU time): it interrupts a target whose CPU time has
+# reached the budget, and libFuzzer prints its final statistics. FUZZ_MAX_SECONDS (default 43200) only
+# bounds the wall time. Then the inputs that raised coverage are merged, minimised, into
+# tests/fuzz/corpus/<target>/ (libFuzzer's -merge=1 keeps only those that add coverage to the
+# committed seeds; with -use_counters=0 -use_cmp=0 coverage means the edges reached, not how often
+# nor which comparisons were made, so that a few hundred inputs stand for the campaign rather than
+# thousands), and a table gives per target the executions, the wall and CPU time, the coverage
+# (libFuzzer's `cov` edges and `ft` features) before and after, the inputs added and the findings. A
+# finding (a crash, a leak, or an input running over 30 s) is kept in build-fuzz/findings/<target>/
+# and makes the campaign fail.
 # FUZZ_TARGETS="a b" runs only those targets (default: every directory of tests/fuzz/corpus);
 # FUZZ_MERGE_ONLY=1 skips the fuzzing and merges a previous campaign's corpora again;
 # FUZZ_SKIP_BUILD=1 fuzzes the targets as they are built (while the sources change under them).
+# A campaign starts from the committed corpus, so a second one with a smaller FUZZ_CPU_SECONDS
+# continues the first.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
 RUNS=${FUZZ_RUNS:-10000000}
-MAX_SECONDS=${FUZZ_MAX_SECONDS:-7200}
+CPU_SECONDS=${FUZZ_CPU_SECONDS:-7200}
+MAX_SECONDS=${FUZZ_MAX_SECONDS:-43200}
 JOBS=${FUZZ_JOBS:-$(nproc)}
 BUILD=${FUZZ_BUILD:-build-fuzz}
 CAMPAIGN="$BUILD/campaign"
@@ -41,6 +48,26 @@ merge() {
     >"$CAMPAIGN/$1/merge.log" 2>&1
 }
 
+# within_cpu_budget MARKER COMMAND…: runs COMMAND, interrupting it (SIGINT) once its CPU time has
+# reached CPU_SECONDS, and then creating MARKER. libFuzzer exits 72 when interrupted.
+within_cpu_budget() {
+  local marker=$1 ticks pid used
+  shift
+  ticks=$(getconf CLK_TCK)
+  "$@" &
+  pid=$!
+  # /proc/PID/stat fields 14 and 15: user and system time of the process (all its threads), in ticks.
+  while used=$(awk -v t="$ticks" '{ print int(($14 + $15) / t) }' "/proc/$pid/stat" 2>/dev/null); do
+    if [ "$used" -ge "$CPU_SECONDS" ]; then
+      touch "$marker"
+      kill -INT "$pid" 2>/dev/null || true
+      break
+    fi
+    sleep 5
+  done
+  wait "$pid"
+}
+
 # campaign TARGET: fuzz, then merge what raised coverage into the seeds; one summary line in
 # $CAMPAIGN/TARGET.row.
 campaign() {
@@ -60,13 +87,15 @@ campaign() {
   local files_before
   files_before=$(ls "$seeds" | wc -l)
   started=$EPOCHREALTIME
-  # -max_total_time is wall time; bash's `time` gives the CPU time the target really had (less than the
-  # wall time when more targets than cores run, or the machine is busy).
-  local TIMEFORMAT='%U %S'
-  { time ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" -runs="$RUNS" -max_total_time="$MAX_SECONDS" \
-    -timeout=30 -artifact_prefix="$findings/" -print_final_stats=1 "$work" >"$log" 2>&1 || status=$?; } \
-    2>"$CAMPAIGN/$1/cpu"
+  # bash's `time` gives the CPU time the target really had.
+  local TIMEFORMAT='%U %S' spent="$CAMPAIGN/$1/cpu-budget-spent"
+  { time within_cpu_budget "$spent" env ASAN_OPTIONS=detect_leaks=1 "$BUILD/tests/fuzz/${target}_fuzz" \
+    -runs="$RUNS" -max_total_time="$MAX_SECONDS" -timeout=30 -artifact_prefix="$findings/" -print_final_stats=1 \
+    "$work" >"$log" 2>&1 || status=$?; } 2>"$CAMPAIGN/$1/cpu"
   ended=$EPOCHREALTIME
+  if [ "$status" -eq 72 ] && [ -e "$spent" ]; then
+    status=0 # interrupted by the budget, not a finding
+  fi
   local executions finding=none
   executions=$(grep -oP 'stat::number_of_executed_units:\s*\K[0-9]+' "$log" || echo 0)
   if [ "$status" -ne 0 ]; then
@@ -80,9 +109,9 @@ campaign() {
     "$(( $(ls "$seeds" | wc -l) - files_before ))" "$finding" >"$CAMPAIGN/$1.row"
   return "$status"
 }
-export -f campaign coverage merge
+export -f campaign coverage merge within_cpu_budget
 MERGE_ONLY=${FUZZ_MERGE_ONLY:-0}
-export BUILD CAMPAIGN RUNS MAX_SECONDS MERGE_ONLY
+export BUILD CAMPAIGN RUNS CPU_SECONDS MAX_SECONDS MERGE_ONLY
 
 targets=${FUZZ_TARGETS:-$(for corpus in tests/fuzz/corpus/*/; do basename "$corpus"; done)}
 status=0

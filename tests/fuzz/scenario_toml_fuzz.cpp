@@ -1,6 +1,7 @@
 // Scenario TOML files (`hazsim sweep|run SCENARIO`): toml++'s parser, hazsim's scenario checks,
 // their resolution against the data (Experiment: scene names, test split, vision estimates,
-// words a human can say) and, for an accepted scenario, a short sweep and one replayed trace.
+// words a human can say) and, for an accepted scenario, a short sweep and one replayed trace (or,
+// under an evolving [hazard], its first steps as `hazsim hazard` computes them).
 //
 // The real caches are not needed: a synthetic dataset and caches are built in memory. Beside the
 // scenario file lie two maps a scenario can name, `map.json` (node-link) and `school-VGraph.txt`
@@ -12,6 +13,7 @@
 
 #include "hazsim/scenario/experiment.hpp"
 #include "hazsim/io/text_file.hpp"
+#include "hazsim/engine/hazard_run.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
@@ -146,6 +148,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     perception.dataset_file = "dataset.h5";
     perception.language_file = "language.h5";
     perception.vision_file = "vision.h5";
+    if (!scenario.hazard.is_static()) {
+      // As `hazsim hazard` does: the evolving hazard over the scenario loaded with the static model.
+      const HazardSpec hazard = scenario.hazard;
+      scenario.hazard.model = HazardModel::static_hazard;
+      const Experiment experiment(std::move(scenario), perception);
+      const HazardRun run = simulate_hazard_run(experiment, hazard, 0, 1e9, kMaxSteps);
+      (void)hazard_run_json(experiment, hazard, run);
+      (void)hazard_run_text(experiment, hazard, run);
+      return;
+    }
     const Experiment experiment(std::move(scenario), perception);
     simulate(experiment, inputs.registry);
   });
