@@ -43,6 +43,29 @@ else
 fi
 
 echo
+echo "== An evolving hazard: iros22-spreading.toml (the authors' linear-spread smoke) against iros22.toml, the"
+echo "   same 64 cells × 1000 runs; target: ≥ 50 % of the static sweep's missions per second. CPU time (user +"
+echo "   system) of the whole command, the two interleaved, 7 rounds each, medians"
+if [ -f "$RESULTS/perception/language_cache.h5" ] && [ -f "$RESULTS/perception/vision_cache.h5" ]; then
+  OUT=$(mktemp -d)
+  for run in 1 2 3 4 5 6 7; do
+    for scenario in iros22 iros22-spreading; do
+      rm -rf "$OUT/$scenario"
+      /usr/bin/time -f '%U %S' -o "$OUT/time" "$BUILD/hazsim" sweep "scenarios/$scenario.toml" --out "$OUT/$scenario" \
+        --quiet --threads 1 >/dev/null
+      awk '{ print $1 + $2 }' "$OUT/time" >>"$OUT/$scenario.cpu"
+    done
+  done
+  for scenario in iros22 iros22-spreading; do sort -g "$OUT/$scenario.cpu" | sed -n 4p >"$OUT/$scenario.median"; done
+  awk -v s="$(cat "$OUT/iros22.median")" -v d="$(cat "$OUT/iros22-spreading.median")" 'BEGIN {
+    printf "   static %.3f CPU s (%.0f missions per CPU second), spreading %.3f CPU s (%.0f): %.0f %% of the static speed\n",
+           s, 64000 / s, d, 64000 / d, 100 * s / d }'
+  rm -rf "$OUT"
+else
+  echo "   skipped: no perception caches in $RESULTS/perception (run make experiment first)"
+fi
+
+echo
 echo "== Replanning: one risk-aware replan on the school and on grids (Google Benchmark)"
 echo "   BM_ReplanMission*: replans recorded from missions, replayed with search = full and incremental"
 replans=$(mktemp)

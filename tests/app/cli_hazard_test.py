@@ -1,7 +1,8 @@
 """`hazsim hazard --json` checked from its output alone, by an independent implementation of the
 authors' linear-spread recursion in Python: every step's z recomputed from the vertices' growth
 and initial values and the links' spread, z_v(t) = ξ_v·t + z_v(0) + Σ_u λ_vu·z_u(t−1); every
-level as Python's round (half to even) saturated to 1..5; every level change listed. The scenario
+level as Python's round (half to even) saturated to 1..5; every level change listed; and a mission's
+trace (`hazsim run --json`) against it: the same changes, each entry meeting the image shown then. The scenario
 is iros22-spreading (the school, the authors' smoke defaults), without the planners that need the
 perception caches."""
 
@@ -76,14 +77,33 @@ class HazardCommand(unittest.TestCase):
         in_range = [json.loads(line) for line in self.hazard("--runs", "1:3", "--json").splitlines()][1]
         self.assertEqual(alone, in_range)
 
-    def test_a_sweep_refuses_the_evolving_hazard_with_one_line_and_writes_nothing(self):
-        out = os.path.join(self.directory.name, "sweep")
-        done = subprocess.run([HAZSIM, "sweep", self.scenario, "--out", out], capture_output=True, text=True,
-                              env=self.environment)
-        self.assertEqual(done.returncode, 2)
-        self.assertEqual(len(done.stderr.strip().splitlines()), 1, done.stderr)
-        self.assertIn("(hazard.model): missions under an evolving hazard", done.stderr)
-        self.assertFalse(os.path.exists(out))
+    def test_a_mission_meets_the_hazard_hazsim_hazard_prints(self):
+        # Two commands, two outputs: the mission's trace lists the level changes `hazsim hazard` computed
+        # for the run up to the mission's end, and every entry meets the image the vertex showed then.
+        for run in (0, 3, 7):
+            hazard = json.loads(self.hazard("--run", str(run), "--json"))
+            done = subprocess.run([HAZSIM, "run", self.scenario, "--planner", "shortest-path", "--modality", "no-sensor",
+                                   "--tau", "4", "--run", str(run), "--json"], capture_output=True, text=True,
+                                  env=self.environment)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            mission = json.loads(done.stdout)
+            end = mission["record"]["time"]
+            expected = sorted((time, vertex["id"], level) for vertex in hazard["vertices"]
+                              for time, level in vertex["changes"][1:] if time <= end)
+            changes = mission["hazard"]["changes"]
+            self.assertEqual(sorted((c["time"], c["vertex"], c["level"]) for c in changes), expected)
+            self.assertEqual(mission["hazard"]["model"], "linear-spread")
+            entries = [(d["time"], d["vertex"], d["danger"]) for d in mission["decisions"] if d["danger"]]
+            if mission["last_entry"]:
+                last = mission["last_entry"]
+                entries.append((last["time"], last["vertex"], last["danger"]))
+            self.assertTrue(entries)
+            for time, vertex, danger in entries:
+                shown = next(v["image"] for v in mission["vertices"] if v["id"] == vertex)
+                for change in changes: # in time order; a change at the entry's time comes first
+                    if change["time"] <= time and change["vertex"] == vertex:
+                        shown = change["image"]
+                self.assertEqual(danger["image"], shown, (run, time, vertex))
 
     def test_a_static_scenario_says_so(self):
         static = os.path.join(self.directory.name, "static.toml")

@@ -73,6 +73,28 @@ TEST_F(MpiSweep, ThreeRanksInBlocksOfSevenGiveTheBytesOfOneProcess) {
   EXPECT_TRUE(read_file(reference / "results.h5") == read_file(out / "results.h5")) << "results.h5 differs";
 }
 
+// Under an evolving hazard: 1, 2 and 3 ranks (blocks of 50, and of 7 on 3 ranks) give one process's
+// bytes, and a job killed at rank 2's second block resumes to them.
+TEST(MpiSweepUnderAnEvolvingHazard, RanksBlocksAndAResumeGiveTheBytesOfOneProcess) {
+  const SmallInputs inputs{SmallInputs::kEveryLevel};
+  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kSpreadingHazard));
+  const fs::path reference = inputs.dir / "reference";
+  ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0);
+  for (const auto& [ranks, block_runs] : std::vector<std::pair<int, std::string>>{{2, "50"}, {3, "50"}, {3, "7"}}) {
+    SCOPED_TRACE(fmt::format("{} ranks, blocks of {}", ranks, block_runs));
+    const fs::path out = inputs.dir / fmt::format("ranks-{}-blocks-{}", ranks, block_runs);
+    const ProcessResult result = mpirun(ranks, sweep_arguments(inputs, scenario, out, {"--block-runs", block_runs}));
+    ASSERT_EQ(result.exit_status, 0) << result.standard_error;
+    EXPECT_TRUE(read_file(reference / "results.h5") == read_file(out / "results.h5")) << "results.h5 differs";
+  }
+  const fs::path killed = inputs.dir / "killed";
+  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, killed), {"HAZSIM_TEST_KILL_AT=rank2-block:1"}).exit_status, 0);
+  ASSERT_TRUE(SweepJournal::exists(killed));
+  const ProcessResult resumed = mpirun(3, sweep_arguments(inputs, scenario, killed, {"--resume"}));
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+  expect_same_results(reference, killed);
+}
+
 // SIGKILL of rank 2 once it has simulated its second block: the job ends, the journal holds whole
 // blocks only, and the same job resumes it to the bytes of one process.
 TEST_F(MpiSweep, AKilledRankLeavesAJournalThatResumes) {

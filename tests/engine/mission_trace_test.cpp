@@ -169,7 +169,9 @@ TEST_F(MissionTraceTest, EveryEventKeepsWhatTheTeamSensedAndMet) {
         if (entry.danger) {
           const TraceDangerDraw& danger = *entry.danger;
           EXPECT_EQ(danger.visit, visits[entry.event.vertex]++) << where;
-          EXPECT_EQ(danger.level, danger_on_entry(experiment, world, entry.event.vertex, danger.visit)) << where;
+          EXPECT_EQ(danger.level, danger_on_entry(experiment, world.run, entry.event.vertex, danger.visit,
+                                                  world.image[entry.event.vertex]))
+              << where;
           EXPECT_EQ(danger.survived, danger.level <= cell.tau) << where;
           EXPECT_EQ(danger.image, world.image[entry.event.vertex]) << where;
           last_draw = &danger;

@@ -99,6 +99,31 @@ TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecord) {
   }
 }
 
+// The same under an evolving hazard: its timeline is drawn per run, so no thread or block sees
+// another's fire.
+TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecordUnderAnEvolvingHazard) {
+  const SmallInputs every_level{SmallInputs::kEveryLevel};
+  std::string text = every_level.scenario_text(SmallInputs::kPlanners, SmallInputs::kSpreadingHazard);
+  text.replace(text.find("start = \"s\""), std::string("start = \"s\"").size(), "start = [\"s\", \"a\", \"b\", \"d\"]");
+  const auto loaded = load_experiment(every_level.write_scenario(text), every_level.files, registry, 300);
+  const Experiment& experiment = *loaded->experiment;
+  const RecordingSink one = sweep(experiment, 1);
+  ASSERT_EQ(one.records.size(), 300u * experiment.cells().size());
+  for (const RecordingSink& other : {sweep(experiment, 2, 7), sweep(experiment, 4, 300), sweep(experiment, 2, 1)}) {
+    ASSERT_EQ(other.records.size(), one.records.size());
+    for (std::size_t i = 0; i < one.records.size(); ++i) {
+      ASSERT_TRUE(bitwise_equal(one.records[i], other.records[i])) << "record " << i;
+    }
+  }
+  // …and a replay is the sweep's mission.
+  for (std::size_t c = 0; c < experiment.cells().size(); ++c) {
+    for (std::uint64_t run : {0u, 123u, 299u}) {
+      EXPECT_TRUE(bitwise_equal(replay_mission(experiment, registry, c, run), one.records[run * experiment.cells().size() + c]))
+          << experiment.cell_name(c) << " run " << run;
+    }
+  }
+}
+
 // The same with planners that report per-run metrics (the test's random walk and hindsight, whose
 // worlds are sampled from its own streams): every metric, bit for bit, and the records beside them.
 TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyMetric) {

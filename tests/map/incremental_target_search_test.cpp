@@ -250,14 +250,15 @@ modalities = {}
                                                          modalities, modalities));
 }
 
-TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearch) {
-  const testing::SmallInputs inputs;
+// Every mission of the first half of the cells against the matching one of the second half:
+// records, trace texts and every decision's candidates; counts the decisions compared.
+void expect_full_and_incremental_missions_identical(const testing::SmallInputs& inputs, const std::string& scenario,
+                                                    std::uint64_t& decisions) {
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
-  const auto loaded = load_experiment(inputs.write_scenario(fire_grid(inputs)), inputs.files, registry);
+  const auto loaded = load_experiment(inputs.write_scenario(scenario), inputs.files, registry);
   const Experiment& experiment = *loaded->experiment;
   const std::size_t half = experiment.cells().size() / 2;
   ASSERT_GT(half, 0u);
-  std::uint64_t decisions = 0;
   for (std::size_t cell = 0; cell < half; ++cell) {
     for (std::uint64_t run = 0; run < experiment.scenario().runs; ++run) {
       std::vector<TraceEntry> full_trace;
@@ -288,7 +289,24 @@ TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearch) {
       }
     }
   }
+}
+
+TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearch) {
+  const testing::SmallInputs inputs;
+  std::uint64_t decisions = 0;
+  expect_full_and_incremental_missions_identical(inputs, fire_grid(inputs), decisions);
   EXPECT_GT(decisions, 10000u);
+}
+
+// Under an evolving hazard the beliefs change between decisions at vertices the team observes
+// again (and everywhere under full-knowledge and the oracle): the incremental search repairs only
+// those and still answers as the full one.
+TEST(IncrementalTargetSearch, MissionsAreIdenticalWithTheFullSearchUnderAnEvolvingHazard) {
+  const testing::SmallInputs inputs{testing::SmallInputs::kEveryLevel};
+  std::uint64_t decisions = 0;
+  expect_full_and_incremental_missions_identical(inputs, fire_grid(inputs) + testing::SmallInputs::kSpreadingHazard,
+                                                 decisions);
+  EXPECT_GT(decisions, 2000u); // fewer than under the static hazard: the fire kills sooner
 }
 
 // As in a sweep: one planner of each kind goes through every cell of a run before the next run,

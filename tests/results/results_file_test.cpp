@@ -1,6 +1,6 @@
 // results.h5 (results/results_file.hpp): its bytes depend on its content only. A sweep written in
 // blocks of 1, 7, 50 or the default number of runs, on one thread or two, gives one file, byte for
-// byte (the MPI tests add 3 ranks). With 16 cells a chunk holds 512 runs.
+// byte, under the static hazard and an evolving one (the MPI tests add 3 ranks). With 16 cells a chunk holds 512 runs.
 
 #include "hazsim/core/hash.hpp"
 
@@ -37,9 +37,10 @@ ProcessResult sweep_in_blocks(const SmallInputs& inputs, const fs::path& scenari
 }
 
 // Every block size and thread count gives the bytes of blocks of 50 on one thread.
-void expect_one_file(const SmallInputs& inputs, std::uint64_t runs, const std::vector<std::string>& block_sizes) {
-  const fs::path scenario =
-      inputs.write_scenario(testing::resume_scenario(inputs, runs) + kWithMetrics, fmt::format("runs-{}.toml", runs));
+void expect_one_file(const SmallInputs& inputs, std::uint64_t runs, const std::vector<std::string>& block_sizes,
+                     const std::string& extra = "") {
+  const fs::path scenario = inputs.write_scenario(testing::resume_scenario(inputs, runs, extra) + kWithMetrics,
+                                                  fmt::format("runs-{}.toml", runs));
   const fs::path reference = inputs.dir / fmt::format("{}-reference", runs);
   ASSERT_EQ(sweep_in_blocks(inputs, scenario, reference, "50", "1").exit_status, 0);
   const std::string expected = sha256_file(reference / "results.h5");
@@ -59,6 +60,12 @@ void expect_one_file(const SmallInputs& inputs, std::uint64_t runs, const std::v
 TEST(ResultsFile, BytesAreTheSameForEveryBlockSizeAndThreadCount) {
   SmallInputs inputs;
   expect_one_file(inputs, 600, {"", "1", "7", "50"});
+}
+
+// Under an evolving hazard (each run's fire drawn when its world is).
+TEST(ResultsFile, BytesAreTheSameForEveryBlockSizeAndThreadCountUnderAnEvolvingHazard) {
+  SmallInputs inputs{SmallInputs::kEveryLevel};
+  expect_one_file(inputs, 600, {"", "1", "7", "50"}, SmallInputs::kSpreadingHazard);
 }
 
 // 12,000 runs: 24 chunks, and the default blocks (600 runs) are larger than a chunk, so that one

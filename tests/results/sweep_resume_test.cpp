@@ -84,6 +84,23 @@ TEST_F(SweepResume, KilledAtEveryNamedPointResumesIdentically) {
   }
 }
 
+// Under an evolving hazard: killed between blocks and during a block write, resumed on two threads,
+// identical to the unbroken sweep.
+TEST(SweepResumeUnderAnEvolvingHazard, KilledAndResumedIsTheUnbrokenSweep) {
+  const SmallInputs inputs{SmallInputs::kEveryLevel};
+  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kSpreadingHazard));
+  const fs::path reference = inputs.dir / "reference";
+  ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0);
+  for (const std::string point : {"block-committed:4", "block-temporary:9"}) {
+    SCOPED_TRACE(point);
+    const fs::path out = inputs.dir / ("killed-" + std::regex_replace(point, std::regex(":"), "-"));
+    EXPECT_EQ(sweep(inputs, scenario, out, {}, {"HAZSIM_TEST_KILL_AT=" + point}).exit_status, kKilled);
+    const ProcessResult resumed = sweep(inputs, scenario, out, {"--resume", "--threads", "2"});
+    ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
+    expect_same_results(reference, out);
+  }
+}
+
 // Killed, resumed, killed again in the resumed sweep, resumed again.
 TEST_F(SweepResume, KilledTwiceResumesIdentically) {
   const fs::path out = inputs.dir / "twice";

@@ -1,7 +1,6 @@
-// The [hazard] section: its keys as read and resolved, every bad value as one line naming its key,
-// and an evolving hazard refused by everything that would simulate a mission.
+// The [hazard] section: its keys as read and resolved, every bad value as one line naming its key
+// (missions under an evolving hazard: tests/engine/hazard_mission_test.cpp).
 #include "hazsim/core/error.hpp"
-#include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 
@@ -95,17 +94,6 @@ TEST_F(HazardSection, EveryBadValueIsOneLineNamingItsKey) {
               HasSubstr("(hazard.segments[1].segment): segment 'calm' has its hazard parameters set twice"));
   EXPECT_THAT(error(linear + "step = 10\n[[hazard.segments]]\nsegment = \"calm\"\nstep = 3\n"),
               HasSubstr("hazard.segments[0].step"));
-}
-
-TEST_F(HazardSection, AnEvolvingHazardIsRefusedByTheExperimentNeverSimulatedAsStatic) {
-  const std::string text = inputs.scenario_text(std::string(SmallInputs::kPlanners) + "\n[hazard]\nmodel = \"linear-spread\"\nstep = 5\n");
-  try {
-    load_experiment(inputs.write_scenario(text), inputs.files, registry);
-    ADD_FAILURE() << "loaded";
-  } catch (const InputError& failure) {
-    EXPECT_THAT(failure.what(), HasSubstr("(hazard.model): missions under an evolving hazard ('linear-spread') are "
-                                          "not simulated yet"));
-  }
 }
 
 } // namespace

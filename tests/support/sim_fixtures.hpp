@@ -17,7 +17,9 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <span>
 #include <string>
 
 namespace hazsim::testing {
@@ -51,6 +53,33 @@ inline Dataset small_dataset() {
       {4, "boxes", 3}, {4, "mess", 3},
   };
   return Dataset::from_records(std::move(images), std::move(keywords), "synthetic", "small dataset");
+}
+
+// The small dataset and three more test images, of ground truth 2, 3 and 4, in a scene of their
+// own ("Smoke/Stairs_6", used by no segment of the small scenario): an evolving hazard needs a test
+// image of every level (docs/semantics.md §3.7), and the small dataset's test images are of levels
+// 1 and 5 only.
+inline Dataset every_level_dataset() {
+  const Dataset small = small_dataset();
+  std::vector<Image> images(small.images().begin(), small.images().end());
+  std::vector<KeywordTuple> keywords(small.keywords().begin(), small.keywords().end());
+  const std::array<DangerVotes, 3> votes{{{2, 10, 3, 0, 0}, {0, 3, 9, 3, 0}, {0, 0, 3, 9, 3}}};
+  for (std::size_t k = 0; k < votes.size(); ++k) {
+    Image image;
+    image.movie = "Smoke";
+    image.scene = "Stairs_6";
+    image.img_path = image.key = fmt::format("test/smoke/img{}.png", 5 + k);
+    image.split = Split::test;
+    image.votes = votes[k];
+    image.mode = ground_truth_level(votes[k]);
+    images.push_back(image);
+    const auto index = static_cast<std::uint32_t>(images.size() - 1);
+    const int level = static_cast<int>(k) + 2;
+    keywords.push_back({index, "haze", level});
+    keywords.push_back({index, "smell", level});
+    keywords.push_back({index, "cough", level + 1});
+  }
+  return Dataset::from_records(std::move(images), std::move(keywords), "synthetic", "small dataset, every level");
 }
 
 // l(i | d): `diagonal` on the diagonal, the rest of each column spread evenly.
@@ -91,9 +120,13 @@ inline LanguageCache small_language_cache(const Dataset& dataset) {
 
 inline constexpr std::array<std::int8_t, 5> kSmallVisionPredictions{1, 2, 5, 4, 3};
 
-inline VisionCache small_vision_cache(bool surrogate = true) {
+// The predictions of every_level_dataset(): the small dataset's, then 2, 3, 4 for its smoke images.
+inline constexpr std::array<std::int8_t, 8> kEveryLevelVisionPredictions{1, 2, 5, 4, 3, 2, 3, 4};
+
+inline VisionCache small_vision_cache(bool surrogate = true, std::span<const std::int8_t> predictions =
+                                                                 kSmallVisionPredictions) {
   VisionCache cache;
-  for (std::int8_t prediction : kSmallVisionPredictions) {
+  for (std::int8_t prediction : predictions) {
     cache.prediction.push_back(prediction);
     cache.confidence.push_back(one_hot(prediction));
   }
@@ -129,14 +162,20 @@ inline std::string diamond_map_json() {
 
 // All the files of a small experiment in one directory.
 struct SmallInputs {
+  //! SmallInputs inputs{SmallInputs::kEveryLevel}: the dataset is every_level_dataset().
+  static constexpr struct EveryLevel {} kEveryLevel{};
+
   TempDir dir;
-  Dataset dataset = small_dataset();
+  Dataset dataset;
   ExperimentFiles files;
 
-  SmallInputs() {
+  SmallInputs() : SmallInputs(small_dataset(), kSmallVisionPredictions) {}
+  explicit SmallInputs(EveryLevel) : SmallInputs(every_level_dataset(), kEveryLevelVisionPredictions) {}
+
+  SmallInputs(Dataset data, std::span<const std::int8_t> vision_predictions) : dataset(std::move(data)) {
     dataset.save(dir / "dataset.h5");
     small_language_cache(dataset).save(dir / "language.h5");
-    small_vision_cache().save(dir / "vision.h5");
+    small_vision_cache(true, vision_predictions).save(dir / "vision.h5");
     write_text(dir / "diamond.json", diamond_map_json());
     files = ExperimentFiles{(dir / "dataset.h5").string(), (dir / "language.h5").string(),
                             (dir / "vision.h5").string(), ""};
@@ -170,6 +209,17 @@ scenes = ["Fire/Hall_2"]
     write_text(dir / name, text);
     return dir / name;
   }
+
+  //! A fire that grows and spreads fast on the diamond's scale (arcs of √2 m at 1 m/s): a step
+  //! every half second, the building's vertices at level 5 within a few seconds.
+  static constexpr const char* kSpreadingHazard = R"(
+[hazard]
+model = "linear-spread"
+kind = "fire"
+step = 0.5
+spread_mean = 0.3
+spread_sd = 0.1
+)";
 
   static constexpr const char* kPlanners = R"(
 [[planners]]

@@ -37,10 +37,8 @@ HazardRun simulate_hazard_run(const Experiment& experiment, const HazardSpec& ha
     spread.advance();
     const double time = static_cast<double>(spread.step()) * hazard.step;
     result.z.emplace_back(spread.z().begin(), spread.z().end());
-    for (VertexIndex v = 0; v < start_levels.size(); ++v) {
-      if (spread.level(v) != result.changes[v].back().second) {
-        result.changes[v].emplace_back(time, spread.level(v));
-      }
+    for (const VertexIndex v : spread.changed()) {
+      result.changes[v].emplace_back(time, spread.level(v));
     }
   }
   result.draws = spread.draws();

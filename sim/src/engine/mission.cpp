@@ -116,7 +116,7 @@ std::string format_trace(const Experiment& experiment, const std::vector<TraceEn
   for (const TraceEntry& entry : trace) {
     const Event& event = entry.event;
     text += fmt::format("t={:9.3f}  #{:<4} {:<9} {:<6} {}\n", event.time, event.sequence, event_name(event.kind),
-                        experiment.graph().vertex(event.vertex).id, entry.detail);
+                        event.vertex == kNoVertex ? "-" : experiment.graph().vertex(event.vertex).id, entry.detail);
   }
   return text;
 }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <limits>
 
 namespace hazsim {
@@ -32,13 +33,23 @@ MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, c
                                MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
     : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
       cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
-      work_(workspace), trace_(trace), modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
+      dynamic_hazard_(!experiment.scenario().hazard.is_static()), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
       start_(mission_start(experiment, cell_, world, modality_name_, simulator_)) {
   initialise_beliefs();
   work_.events.clear();
   record_.final_vertex = world_.start;
   current_ = world_.start;
   work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
+  if (dynamic_hazard_) {
+    const std::size_t n = graph_.vertex_count();
+    work_.image.assign(world_.image.begin(), world_.image.end());
+    work_.version.assign(n, 0);
+    work_.seen_version.assign(n, 0);
+    work_.listed.assign(n, 0);
+    if (world_.hazard.groups() > 0) { // one hazard event is due at a time; each schedules the next
+      work_.events.schedule_hazard(world_.hazard.group_time(0), 0);
+    }
+  }
 }
 
 std::string MissionStepper::planner_description() const {
@@ -119,6 +130,7 @@ void MissionStepper::handle(const Event& event) {
   case EventKind::death: finish(event, MissionEnd::hazard); break;
   case EventKind::step_cap: finish(event, MissionEnd::step_cap); break;
   case EventKind::stranded: finish(event, MissionEnd::stranded); break;
+  case EventKind::hazard: change_hazard(event); break;
   }
 }
 
@@ -177,25 +189,46 @@ bool MissionStepper::senses() const {
 }
 
 void MissionStepper::observe_vertex(VertexIndex w) {
-  if (work_.observed[w]) {
+  // Observing a vertex that has not changed since the team last observed it would give the same
+  // image and the same words again, hence the same belief: it is skipped. Under the static hazard a
+  // vertex never changes, so each is observed once.
+  if (work_.observed[w] && (!dynamic_hazard_ || work_.seen_version[w] == work_.version[w])) {
     return;
   }
   work_.observed[w] = 1;
+  const std::uint32_t version = dynamic_hazard_ ? work_.version[w] : 0;
+  if (dynamic_hazard_) {
+    work_.seen_version[w] = version;
+  }
   last_observed_.push_back(w);
   ObservationDetail observation;
   if (senses()) {
-    // The words said about w are the same in every cell of this run.
-    RandomStream words(experiment_.scenario().seed, RandomPurpose::word_sampling, world_.run, w);
+    // The words said about w's image are the same in every cell of this run.
+    const std::uint64_t seed = experiment_.scenario().seed;
+    RandomStream words = version == 0 ? RandomStream(seed, RandomPurpose::word_sampling, world_.run, w)
+                                      : RandomStream(seed, RandomPurpose::hazard_words, world_.run, w, version);
     const double survival_before = work_.survival[w];
-    set_belief(w, model_.observe(cell_.modality, world_.image[w], words, work_.word_scratch,
-                                 trace_ ? &observation : nullptr));
+    set_belief(w, model_.observe(cell_.modality, shown(w), words, work_.word_scratch, trace_ ? &observation : nullptr));
     ++belief_revision_;
-    if (work_.survival[w] != survival_before) { // each vertex is observed once, so listed once
-      work_.changed.push_back(w);
+    if (work_.survival[w] != survival_before) {
+      note_changed(w);
     }
   }
   if (trace_) { // a vertex observed without a sensor is listed too: its flag turns 1, its belief stays
     observations_.push_back(TraceObservation{w, std::move(observation), work_.belief[w], work_.survival[w]});
+  }
+}
+
+std::uint32_t MissionStepper::shown(VertexIndex v) const {
+  return dynamic_hazard_ ? work_.image[v] : world_.image[v];
+}
+
+void MissionStepper::note_changed(VertexIndex v) {
+  if (!dynamic_hazard_) { // each vertex is observed once, so listed once
+    work_.changed.push_back(v);
+  } else if (!work_.listed[v]) {
+    work_.listed[v] = 1;
+    work_.changed.push_back(v);
   }
 }
 
@@ -226,6 +259,11 @@ void MissionStepper::replan(const Event& event) {
   // The changes since the last query are handed over; new ones collect from here on.
   std::swap(work_.changed, work_.queried_changed);
   work_.changed.clear();
+  if (dynamic_hazard_) {
+    for (const VertexIndex v : work_.queried_changed) {
+      work_.listed[v] = 0;
+    }
+  }
   pending_event_ = event;
   pending_query_.emplace(PlanningQuery{graph_,
                                        event.vertex,
@@ -306,20 +344,55 @@ void MissionStepper::arrive(const Event& event) {
 
 void MissionStepper::check_survival(const Event& event) {
   const std::uint32_t visit = work_.visits[event.vertex]++;
-  const int danger = danger_on_entry(experiment_, world_, event.vertex, visit);
+  const std::uint32_t shown_image = shown(event.vertex); // the image of the vertex as the team enters it
+  const int danger = danger_on_entry(experiment_, world_.run, event.vertex, visit, shown_image);
   last_danger_ = danger;
   const bool survives = danger <= cell_.tau;
   if (trace_) {
-    const PoolImage& image = model_.image(world_.image[event.vertex]);
+    const PoolImage& image = model_.image(shown_image);
     log(event, fmt::format("D={} {} τ={} (visit {}, image {}, p={})", danger, survives ? "≤" : ">", cell_.tau, visit,
                            experiment_.inputs().dataset->images()[image.dataset_index].img_path,
                            pmf_text(image.truth)))
-        ->danger = TraceDangerDraw{danger, visit, survives, world_.image[event.vertex]};
+        ->danger = TraceDangerDraw{danger, visit, survives, shown_image};
   }
   const EventKind next = !survives ? EventKind::death
                          : graph_.is_exit(event.vertex) ? EventKind::exit
                                                         : EventKind::observe;
   work_.events.schedule(event.time, next, event.vertex);
+}
+
+void MissionStepper::change_hazard(const Event& event) {
+  const bool knows_map = cell_.modality.knows_map();
+  std::array<std::string, kDangerLevels> now_at; // for the trace: the vertices now at each level
+  for (const HazardChange& change : world_.hazard.group(event.group)) {
+    const VertexIndex v = change.vertex;
+    work_.image[v] = change.image;
+    work_.version[v] = change.version;
+    if (knows_map) { // a modality that knows the map knows it as it is now
+      work_.seen_version[v] = change.version;
+      const double survival_before = work_.survival[v];
+      set_belief(v, model_.initial_belief(cell_.modality, change.image));
+      ++belief_revision_;
+      if (work_.survival[v] != survival_before) {
+        note_changed(v);
+      }
+    }
+    if (trace_) {
+      now_at[change.level - 1] += " " + graph_.vertex(v).id;
+    }
+  }
+  if (trace_) { // "now level 3: 37 44; level 5: 53"
+    std::string detail;
+    for (int level = 1; level <= kDangerLevels; ++level) {
+      if (!now_at[level - 1].empty()) {
+        detail += fmt::format("{}level {}:{}", detail.empty() ? "now " : "; ", level, now_at[level - 1]);
+      }
+    }
+    log(event, detail);
+  }
+  if (event.group + 1 < world_.hazard.groups()) {
+    work_.events.schedule_hazard(world_.hazard.group_time(event.group + 1), event.group + 1);
+  }
 }
 
 } // namespace hazsim

@@ -65,12 +65,13 @@ LinearSpreadDraws draw_linear_spread(const HazardSpec& spec, const UndirectedAdj
 }
 
 LinearSpread::LinearSpread(const UndirectedAdjacency& adjacency, LinearSpreadDraws draws)
-    : adjacency_(&adjacency), draws_(std::move(draws)), z_(draws_.initial), next_(z_.size()) {
+    : adjacency_(&adjacency), draws_(std::move(draws)), z_(draws_.initial), next_(z_.size()), levels_(z_.size()) {
   if (draws_.growth.size() != adjacency.vertex_count() || draws_.initial.size() != adjacency.vertex_count() ||
       draws_.spread.size() != adjacency.slot_count()) {
     throw std::invalid_argument("LinearSpread: draws of another map");
   }
   const auto negative = [](double x) { return x < 0; };
+  std::transform(z_.begin(), z_.end(), levels_.begin(), hazard_level);
   never_decreases_ = std::none_of(draws_.growth.begin(), draws_.growth.end(), negative) &&
                      std::none_of(draws_.spread.begin(), draws_.spread.end(), negative);
 }
@@ -86,11 +87,19 @@ void LinearSpread::advance() {
   }
   z_.swap(next_);
   ++step_;
+  changed_.clear();
+  for (VertexIndex v = 0; v < z_.size(); ++v) {
+    const int level = hazard_level(z_[v]);
+    if (level != levels_[v]) {
+      levels_[v] = level;
+      changed_.push_back(v);
+    }
+  }
 }
 
 bool LinearSpread::settled() const {
   return never_decreases_ &&
-         std::all_of(z_.begin(), z_.end(), [](double z) { return hazard_level(z) == kDangerLevels; });
+         std::all_of(levels_.begin(), levels_.end(), [](int level) { return level == kDangerLevels; });
 }
 
 } // namespace hazsim

@@ -91,6 +91,23 @@ json danger_json(const Experiment& experiment, const TraceDangerDraw* danger) {
           {"image", experiment.inputs().dataset->images()[image.dataset_index].img_path}};
 }
 
+// The evolving hazard the mission met: the model, and every change until the mission ended (the
+// `vertices` give each vertex's image at the start).
+json hazard_json(const Experiment& experiment, const World& world, double until) {
+  const HazardSpec& hazard = experiment.scenario().hazard;
+  const auto& dataset = *experiment.inputs().dataset;
+  json changes = json::array();
+  for (const HazardChange& change : world.hazard.changes) {
+    if (change.time > until) {
+      break;
+    }
+    const PoolImage& image = experiment.observations().image(change.image);
+    changes.push_back({{"time", change.time}, {"vertex", experiment.graph().vertex(change.vertex).id},
+                       {"level", change.level}, {"image", dataset.images()[image.dataset_index].img_path}});
+  }
+  return {{"model", kHazardModelWords.name(hazard.model)}, {"step", hazard.step}, {"changes", changes}};
+}
+
 json arc_json(const Graph& graph, const std::optional<ArcIndex>& arc) {
   if (!arc) {
     return nullptr;
@@ -154,9 +171,9 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
       path.push_back(graph.vertex(entry.event.vertex).id);
     }
     steps += entry.event.kind == EventKind::depart ? 1u : 0u;
+    const json vertex = entry.event.vertex == kNoVertex ? json(nullptr) : json(graph.vertex(entry.event.vertex).id);
     events.push_back({{"time", entry.event.time}, {"sequence", entry.event.sequence},
-                      {"event", event_name(entry.event.kind)}, {"vertex", graph.vertex(entry.event.vertex).id},
-                      {"detail", entry.detail}});
+                      {"event", event_name(entry.event.kind)}, {"vertex", vertex}, {"detail", entry.detail}});
     if (entry.danger || entry.event.kind == EventKind::observe) {
       since = since ? since : &entry;
       drawn = entry.danger ? &*entry.danger : drawn;
@@ -184,6 +201,9 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["events"] = events;
   document["decisions"] = decisions;
   document["last_entry"] = last_entry;
+  if (!experiment.scenario().hazard.is_static()) {
+    document["hazard"] = hazard_json(experiment, world, record.time);
+  }
   return document.dump(1) + "\n";
 }
 

@@ -210,6 +210,10 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
                             "times are arcs ÷ speed\n")
               : fmt::format("- lengths in metres, times in seconds at {} m/s; sensing range {} arcs, prior {}\n",
                             scenario.speed, scenario.sensing_range, scenario.prior.name());
+  if (!scenario.hazard.is_static()) {
+    text += fmt::format("- **the hazard evolves during each mission**: {} (docs/semantics.md §3.7)\n",
+                        hazard_description(scenario.hazard));
+  }
   text += fmt::format("- dataset: `{}`\n", experiment.inputs().dataset_file);
   if (experiment.inputs().language) {
     text += fmt::format("- language cache: `{}` ({})\n", experiment.inputs().language_file,
@@ -235,6 +239,9 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
 
 std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells) {
   std::string text = table_text(pivot_table(rows_by_tau(cells), experiment.scenario().taus));
+  if (!experiment.scenario().hazard.is_static()) {
+    text += "The hazard evolves during each mission: " + hazard_description(experiment.scenario().hazard) + ".\n";
+  }
   if (const std::string note = vision_source_note(experiment); !note.empty()) {
     text += note + "\n";
   }

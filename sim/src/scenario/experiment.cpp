@@ -17,14 +17,6 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
   if (!inputs_.dataset) {
     throw std::invalid_argument("Experiment: no dataset");
   }
-  // Said before any data is read, and before a sweep writes anything: no mission may run as if an
-  // evolving hazard were static.
-  if (!scenario_.hazard.is_static()) {
-    throw InputError(scenario_.file.string(), fmt::format("line {} (hazard.model)", scenario_.hazard.line),
-                     fmt::format("missions under an evolving hazard ('{}') are not simulated yet; `hazsim hazard` "
-                                 "prints the hazard of a run, and sweeps, runs and studies refuse it",
-                                 kHazardModelWords.name(scenario_.hazard.model)));
-  }
   if (scenario_needs_vision(scenario_) && !inputs_.vision) {
     throw std::invalid_argument("Experiment: the scenario needs the vision cache");
   }
@@ -40,6 +32,7 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
                         inputs_.tempering);
   check_modalities();
   build_cells();
+  resolve_hazard();
   if (scenario_.images == ImageDraw::fixed) {
     for (VertexIndex v = 0; v < graph().vertex_count(); ++v) {
       const auto& pool = pools_[scenario_.segment_of_vertex[v]];
@@ -90,6 +83,24 @@ void Experiment::resolve_pools() {
   for (const auto& pool : dataset_pools) {
     pool_dataset_images_.insert(pool_dataset_images_.end(), pool.begin(), pool.end());
   }
+  if (!scenario_.hazard.is_static()) {
+    // A vertex whose level changes shows an image of its new level: where its segment's pool has
+    // none, any test image of that level can appear, so the observation model must hold them.
+    std::array<bool, kDangerLevels> lacking{};
+    for (const auto& pool : dataset_pools) {
+      for (int level = 1; level <= kDangerLevels; ++level) {
+        lacking[level - 1] = lacking[level - 1] || std::none_of(pool.begin(), pool.end(), [&](std::uint32_t i) {
+                               return dataset.images()[i].mode == level;
+                             });
+      }
+    }
+    for (std::uint32_t i = 0; i < dataset.images().size(); ++i) {
+      const Image& image = dataset.images()[i];
+      if (image.split == Split::test && image.mode >= 1 && lacking[image.mode - 1]) {
+        pool_dataset_images_.push_back(i);
+      }
+    }
+  }
   std::sort(pool_dataset_images_.begin(), pool_dataset_images_.end());
   pool_dataset_images_.erase(std::unique(pool_dataset_images_.begin(), pool_dataset_images_.end()),
                              pool_dataset_images_.end());
@@ -102,6 +113,54 @@ void Experiment::resolve_pools() {
     }
     pools_.push_back(std::move(local));
   }
+}
+
+void Experiment::resolve_hazard() {
+  if (scenario_.hazard.is_static()) {
+    return;
+  }
+  const ObservationModel& model = *observations_;
+  // Every test image the model holds is either in a segment's pool or there for a level some pool lacks.
+  std::array<std::vector<std::uint32_t>, kDangerLevels> test_images_of_level;
+  for (std::uint32_t i = 0; i < model.image_count(); ++i) {
+    test_images_of_level[model.image(i).mode - 1].push_back(i);
+  }
+  for (const auto& pool : pools_) {
+    auto& levels = level_pools_.emplace_back();
+    for (std::uint32_t i : pool) {
+      levels[model.image(i).mode - 1].push_back(i);
+    }
+    for (int level = 1; level <= kDangerLevels; ++level) {
+      auto& own = levels[level - 1];
+      if (!own.empty()) {
+        continue;
+      }
+      if (test_images_of_level[level - 1].empty()) {
+        throw InputError(scenario_.file.string(), fmt::format("line {} (hazard.model)", scenario_.hazard.line),
+                         fmt::format("no test image of {} has ground truth {}, so a vertex whose hazard reaches "
+                                     "level {} could show no image",
+                                     inputs_.dataset_file, level, level));
+      }
+      own = test_images_of_level[level - 1];
+    }
+  }
+  double longest = 0;
+  for (ArcIndex a = 0; a < graph().arc_count(); ++a) {
+    longest = std::max(longest, graph().arc(a).length);
+  }
+  hazard_horizon_ = static_cast<double>(scenario_.step_cap) * longest / scenario_.speed;
+  // Each run's hazard is computed up to the horizon unless it settles first, which a negative draw
+  // can prevent: bound the work of one run.
+  constexpr double kMostHazardSteps = 1e5;
+  if (hazard_horizon_ / scenario_.hazard.step > kMostHazardSteps) {
+    throw InputError(scenario_.file.string(), fmt::format("line {} (hazard.step)", scenario_.hazard.step_line),
+                     fmt::format("a step of {:g} s needs {:.3g} hazard steps to reach the end of the longest mission "
+                                 "possible ({:g} s: step_cap {} times the longest arc's time); at most {:g} are "
+                                 "computed per run: set a larger step or a smaller step_cap",
+                                 scenario_.hazard.step, hazard_horizon_ / scenario_.hazard.step, hazard_horizon_,
+                                 scenario_.step_cap, kMostHazardSteps));
+  }
+  hazard_adjacency_ = UndirectedAdjacency(graph());
 }
 
 void Experiment::check_modalities() const {

@@ -80,6 +80,7 @@ void read_hazard(TomlTableReader& root, Scenario& scenario) {
   if (spec.model == HazardModel::linear_spread) {
     const toml::node& step = hazard.require("step");
     spec.step = hazard.number(step, "step");
+    spec.step_line = toml_line(step);
     if (!std::isfinite(spec.step) || spec.step <= 0) {
       hazard.fail(step, "step", "must be a positive number of seconds");
     }

@@ -30,6 +30,8 @@ enum class RandomPurpose : std::uint64_t {
   reliability_outcome = 13, //!< (draw, image): the realised survival of the reliability of ŝ
   hazard_growth = 14,     //!< (run, vertex): ξ_v, a vertex's growth rate in the linear-spread hazard
   hazard_spread = 15,     //!< (run, lower vertex, higher vertex): λ_uv, a link's spread coefficient
+  hazard_image = 16,      //!< (run, vertex, version): the image a vertex shows after its version-th level change
+  hazard_words = 17,      //!< (run, vertex, version ≥ 1): the keywords said about that image
   study_generator = 20,   //!< (scenario, draw): a study generator's hazards (seeded by the family's generator seed)
   user = 1000,            //!< first value free for extensions
 };

@@ -1,8 +1,9 @@
 #pragma once
 //! \file event_queue.hpp
-//! The discrete-event queue of a mission. Events are ordered by (time, sequence number): events at
-//! the same time happen in the order they were scheduled, so a mission is a deterministic sequence
-//! whatever the number of events due at one instant (and several teams could share one queue).
+//! The discrete-event queue of a mission. Events are ordered by time; at one instant a change of the
+//! hazard comes before the team's events, and otherwise events happen in the order they were
+//! scheduled (sequence number), so a mission is a deterministic sequence whatever the number of
+//! events due at one instant (and several teams could share one queue).
 
 #include "hazsim/core/enum_text.hpp"
 #include "hazsim/map/graph.hpp"
@@ -23,12 +24,14 @@ enum class EventKind : std::uint8_t {
   death,          //!< the danger exceeded τ
   step_cap,       //!< the mission walked the step cap without getting out
   stranded,       //!< the planner sees no way to an exit
+  hazard,         //!< the hazard changes: group `group` of the run's HazardTimeline (no `vertex`)
 };
 
 inline const EnumText<EventKind> kEventWords{
     {EventKind::observe, "observe"}, {EventKind::replan, "replan"},     {EventKind::depart, "depart"},
     {EventKind::arrive, "arrive"},   {EventKind::survival_check, "survival"}, {EventKind::exit, "exit"},
-    {EventKind::death, "death"},     {EventKind::step_cap, "step-cap"}, {EventKind::stranded, "stranded"}};
+    {EventKind::death, "death"},     {EventKind::step_cap, "step-cap"}, {EventKind::stranded, "stranded"},
+    {EventKind::hazard, "hazard"}};
 inline std::string_view event_name(EventKind kind) { return kEventWords.name(kind); }
 
 struct Event {
@@ -37,6 +40,7 @@ struct Event {
   EventKind kind = EventKind::observe;
   VertexIndex vertex = kNoVertex;
   ArcIndex arc = 0; //!< for depart and arrive
+  std::uint32_t group = 0; //!< for hazard
 };
 
 class EventQueue {
@@ -44,6 +48,8 @@ public:
   //! Empties the queue and restarts the sequence numbers.
   void clear();
   void schedule(double time, EventKind kind, VertexIndex vertex, ArcIndex arc = 0);
+  //! A hazard event: the changes of `group` happen at `time`.
+  void schedule_hazard(double time, std::uint32_t group);
   bool empty() const { return heap_.empty(); }
   //! Removes and returns the earliest event (ties: the first scheduled).
   Event next();

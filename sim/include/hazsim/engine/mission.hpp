@@ -2,7 +2,8 @@
 //! \file mission.hpp
 //! One mission: a team led by a planner from the run's start towards an exit, as a sequence of
 //! discrete events (event_queue.hpp). At the start and on every arrival the team observes the
-//! out-neighbours it has not observed yet, as its modality allows; the planner picks the next
+//! out-neighbours it has not observed yet (or, under an evolving hazard, that changed since it
+//! observed them), as its modality allows; the planner picks the next
 //! vertex; walking an arc takes length / speed; entering vertex j the team survives iff the danger
 //! drawn for that entry is ≤ τ. The mission ends at an exit (success), on a deadly draw, at the
 //! step cap, or when the planner sees no way out.
@@ -59,6 +60,11 @@ struct MissionWorkspace {
   std::vector<VertexIndex> in_range;      //!< the vertices it reaches
   std::vector<VertexIndex> changed;       //!< ŝ changed since the last planner query
   std::vector<VertexIndex> queried_changed; //!< what the current query reports as changed
+  // Under an evolving hazard only:
+  std::vector<std::uint32_t> image;        //!< the pool image each vertex shows now
+  std::vector<std::uint32_t> version;      //!< how many times each vertex has changed so far
+  std::vector<std::uint32_t> seen_version; //!< the version of each vertex when the team last observed it
+  std::vector<std::uint8_t> listed;        //!< 1 for the vertices in `changed` (a vertex may change twice)
   EventQueue events;
 };
 

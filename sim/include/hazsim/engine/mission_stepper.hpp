@@ -47,7 +47,8 @@ public:
   VertexIndex current() const { return current_; }
   //! The danger drawn on the last entry into a vertex (−1 before the first).
   int last_danger() const { return last_danger_; }
-  //! The vertices the last observation observed for the first time, in the order observed.
+  //! The vertices the last observation observed for the first time (or, under an evolving hazard,
+  //! again after they changed), in the order observed.
   const std::vector<VertexIndex>& last_observed() const { return last_observed_; }
 
   //! "planner 'label' (name)", for messages about the cell's planner.
@@ -72,6 +73,11 @@ private:
   void depart(const Event& event);
   void arrive(const Event& event);
   void check_survival(const Event& event);
+  void change_hazard(const Event& event);
+  //! The pool image vertex v shows now.
+  std::uint32_t shown(VertexIndex v) const;
+  //! Lists v among the vertices whose ŝ changed since the last query, once.
+  void note_changed(VertexIndex v);
 
   const Experiment& experiment_;
   const Graph& graph_;
@@ -79,6 +85,7 @@ private:
   const Cell& cell_;
   const PlannerSpec& spec_;
   const World& world_;
+  const bool dynamic_hazard_; // the world's images change during the mission
   MissionWorkspace& work_;
   std::vector<TraceEntry>* trace_;
   const std::string modality_name_; // what the planner's queries point to

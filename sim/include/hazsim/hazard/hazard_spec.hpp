@@ -43,8 +43,13 @@ struct HazardSpec {
   std::vector<LinearSpreadParameters> segment; //!< per scenario segment, resolved ([[hazard.segments]] or building)
   std::vector<std::string> segment_names;      //!< the segments that set their own, in the file's order
   int line = 0;                                //!< of the `model` key (else the [hazard] table; 0: absent)
+  int step_line = 0;                           //!< of the `step` key
 
   bool is_static() const { return model == HazardModel::static_hazard; }
 };
+
+//! One line for outputs: "linear-spread (smoke): a step every 6 s, growth ξ ~ N(0.3, 0.1²), spread
+//! λ ~ N(0.02, 0.005²); segments with their own: cafeteria", or "static" for the static hazard.
+std::string hazard_description(const HazardSpec& spec);
 
 } // namespace hazsim

@@ -45,7 +45,9 @@ public:
 
   std::uint64_t step() const { return step_; }
   std::span<const double> z() const { return z_; }
-  int level(VertexIndex v) const { return hazard_level(z_[v]); }
+  int level(VertexIndex v) const { return levels_[v]; }
+  //! The vertices whose level the last advance() changed, in increasing order.
+  std::span<const VertexIndex> changed() const { return changed_; }
   const LinearSpreadDraws& draws() const { return draws_; }
   //! z(t) → z(t + 1).
   void advance();
@@ -56,6 +58,8 @@ private:
   const UndirectedAdjacency* adjacency_;
   LinearSpreadDraws draws_;
   std::vector<double> z_, next_;
+  std::vector<int> levels_;
+  std::vector<VertexIndex> changed_;
   std::uint64_t step_ = 0;
   bool never_decreases_ = true;
 };

@@ -7,10 +7,12 @@
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/language/language_cache.hpp"
+#include "hazsim/map/undirected_adjacency.hpp"
 #include "hazsim/sensing/observation_model.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -62,6 +64,18 @@ public:
   //! With ImageDraw::fixed: each vertex's pool image for every run.
   std::span<const std::uint32_t> fixed_images() const { return fixed_images_; }
 
+  //! Under an evolving hazard (docs/semantics.md §3.7): the pool images of ground-truth `level`
+  //! (1..5) that a vertex of `segment` shows at that level — its segment's pool images of that
+  //! level, or, where the pool holds none, every test image of that level.
+  std::span<const std::uint32_t> level_pool(std::uint32_t segment, int level) const {
+    return level_pools_[segment][static_cast<std::size_t>(level - 1)];
+  }
+  //! Under an evolving hazard: the latest time a mission can still run (step_cap times the longest
+  //! arc's time), so each run's hazard is computed up to it and no further.
+  double hazard_horizon() const { return hazard_horizon_; }
+  //! Under an evolving hazard: the map's links, either way, along which the hazard spreads.
+  const UndirectedAdjacency& hazard_adjacency() const { return hazard_adjacency_; }
+
   //! True when the vision cache is the calibrated surrogate, not a real CNN's outputs.
   bool vision_is_surrogate() const { return inputs_.vision && inputs_.vision->is_surrogate(); }
   //! Where the vision estimates come from: "surrogate", "import", or "none" when no modality uses them.
@@ -69,6 +83,9 @@ public:
 
 private:
   void resolve_pools();
+  //! Every test image's pool index per level, for the levels some segment's pool lacks.
+  std::array<std::vector<std::uint32_t>, kDangerLevels> missing_levels() const;
+  void resolve_hazard();
   void check_modalities() const;
   void build_cells();
 
@@ -79,6 +96,9 @@ private:
   std::optional<ObservationModel> observations_;
   std::vector<Cell> cells_;
   std::vector<std::uint32_t> fixed_images_;
+  std::vector<std::array<std::vector<std::uint32_t>, kDangerLevels>> level_pools_;
+  double hazard_horizon_ = 0;
+  UndirectedAdjacency hazard_adjacency_;
 };
 
 

@@ -1,0 +1,47 @@
+#pragma once
+//! \file hazard_timeline.hpp
+//! One run's evolving hazard as the team meets it (docs/semantics.md §3.7): every level change of
+//! every vertex, with the image the vertex shows from then on, in time order. It is computed once
+//! per run, when the run's world is drawn, and every cell of the run meets the same one: run r is
+//! the same fire under every planner and modality.
+
+#include "hazsim/map/graph.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace hazsim {
+
+class Experiment;
+struct World;
+
+struct HazardChange {
+  double time = 0;
+  VertexIndex vertex = 0;
+  int level = 0;             //!< the vertex's level from `time` on
+  std::uint32_t image = 0;   //!< the pool image it shows from `time` on, of ground truth `level`
+  std::uint32_t version = 0; //!< 1 at the vertex's first change, 2 at its second, …
+};
+
+//! The changes, grouped by time: a group is every change at one hazard step.
+struct HazardTimeline {
+  std::vector<HazardChange> changes;      //!< by time, then by vertex
+  std::vector<std::uint32_t> group_begin; //!< where each group starts in `changes`
+
+  std::size_t groups() const { return group_begin.size(); }
+  std::span<const HazardChange> group(std::size_t k) const;
+  double group_time(std::size_t k) const { return changes[group_begin[k]].time; }
+  void clear() {
+    changes.clear();
+    group_begin.clear();
+  }
+};
+
+//! Computes world.hazard for world.run, after world.image is drawn, up to the experiment's
+//! hazard horizon. A vertex whose segment sets an `initial` level its drawn image does not show is
+//! given an image of that level at time 0 (world.image changes), so that what a vertex shows always
+//! has the ground truth of its hazard level. Nothing happens under the static hazard.
+void sample_hazard(const Experiment& experiment, World& world);
+
+} // namespace hazsim
