@@ -6,7 +6,9 @@ trace (`hazsim run --json`) against it: the same changes, each entry meeting the
 is iros22-spreading (the school, the authors' smoke defaults), without the planners that need the
 perception caches."""
 
+import heapq
 import json
+import math
 import os
 import subprocess
 import tempfile
@@ -104,6 +106,54 @@ class HazardCommand(unittest.TestCase):
                     if change["time"] <= time and change["vertex"] == vertex:
                         shown = change["image"]
                 self.assertEqual(danger["image"], shown, (run, time, vertex))
+
+    def test_ignition_times_are_the_earliest_arrivals_over_the_printed_delays(self):
+        # ignition-spread, recomputed from its JSON alone: Dijkstra over the links' delays from the
+        # vertices burning at 0 gives every vertex's ignition; the default stages (0 s → 3, 60 s → 4,
+        # 180 s → 5), never below the level at the start, give every change.
+        scenario = os.path.join(self.directory.name, "ignition.toml")
+        with open(scenario, "w", encoding="utf-8") as handle:
+            handle.write(SCENARIO.format(base=os.path.join(ROOT, "scenarios", "iros22.toml")) +
+                         '\n[hazard]\nmodel = "ignition-spread"\nignition_segment = "kitchen"\nrate = 0.05\n')
+        done = subprocess.run([HAZSIM, "hazard", scenario, "--runs", "0:5", "--json"], capture_output=True, text=True,
+                              env=self.environment)
+        self.assertEqual(done.returncode, 0, done.stderr)
+        stages = [(0.0, 3), (60.0, 4), (180.0, 5)]
+        for line in done.stdout.splitlines():
+            document = json.loads(line)
+            self.assertEqual(document["model"], "ignition-spread")
+            vertices = {v["id"]: v for v in document["vertices"]}
+            burning = [v for v, vertex in vertices.items() if vertex["ignition"] == 0]
+            self.assertEqual(len(burning), 1)
+            arrival = {v: math.inf for v in vertices}
+            queue = [(0.0, v) for v in burning]
+            for v in burning:
+                arrival[v] = 0.0
+            out = {}
+            for link in document["links"]:
+                out.setdefault(link["source"], []).append((link["target"], link["delay"]))
+            while queue:
+                time, v = heapq.heappop(queue)
+                if time > arrival[v]:
+                    continue
+                for u, delay in out.get(v, []):
+                    if time + delay < arrival[u]:
+                        arrival[u] = time + delay
+                        heapq.heappush(queue, (arrival[u], u))
+            for v, vertex in vertices.items():
+                if vertex["ignition"] is None:
+                    self.assertEqual(arrival[v], math.inf, v)
+                    self.assertEqual(len(vertex["changes"]), 1, v)
+                    continue
+                self.assertAlmostEqual(vertex["ignition"], arrival[v], delta=1e-9 * max(1.0, arrival[v]))
+                start = vertex["changes"][0][1]
+                expected, level = [], start
+                for since, stage in stages:
+                    now = max(start, stage)
+                    if vertex["ignition"] + since > 0 and now != level:
+                        expected.append([vertex["ignition"] + since, now])
+                    level = now
+                self.assertEqual(vertex["changes"][1:], expected, v)
 
     def test_a_static_scenario_says_so(self):
         static = os.path.join(self.directory.name, "static.toml")

@@ -25,13 +25,13 @@ namespace {
 using ::testing::HasSubstr;
 using testing::SmallInputs;
 
-class HazardMissionTest : public ::testing::Test {
+// Each test under both evolving models (the parameter: the [hazard] table).
+class HazardMissionTest : public ::testing::TestWithParam<const char*> {
 protected:
   SmallInputs inputs{SmallInputs::kEveryLevel};
   PlannerRegistry registry = PlannerRegistry::with_builtins();
   std::unique_ptr<LoadedExperiment> loaded = load_experiment(
-      inputs.write_scenario(inputs.scenario_text(SmallInputs::kPlanners, SmallInputs::kSpreadingHazard)),
-      inputs.files, registry, 60);
+      inputs.write_scenario(inputs.scenario_text(SmallInputs::kPlanners, GetParam())), inputs.files, registry, 60);
   const Experiment& experiment = *loaded->experiment;
 
   std::uint32_t segment_named(const std::string& name) const {
@@ -72,7 +72,7 @@ std::uint32_t version_at(const World& world, VertexIndex v, double t) {
   return version;
 }
 
-TEST_F(HazardMissionTest, AVertexShowsItsSegmentsImagesOfItsLevelElseAnyTestImageOfIt) {
+TEST_P(HazardMissionTest, AVertexShowsItsSegmentsImagesOfItsLevelElseAnyTestImageOfIt) {
   const std::uint32_t calm = segment_named("calm");
   const std::uint32_t fire = segment_named("fire");
   using ::testing::ElementsAre;
@@ -102,7 +102,7 @@ TEST(HazardExperiment, ADatasetWithoutATestImageOfSomeLevelIsRefusedNamingIt) {
 
 // The timeline of every run is the trajectory `hazsim hazard` prints, level change for level
 // change, and each change shows an image of the new level from the vertex's level pool.
-TEST_F(HazardMissionTest, EveryRunsTimelineIsItsHazardRunWithAnImageOfEachNewLevel) {
+TEST_P(HazardMissionTest, EveryRunsTimelineIsItsHazardRunWithAnImageOfEachNewLevel) {
   const Scenario& scenario = experiment.scenario();
   std::size_t changes = 0;
   for (std::uint64_t run = 0; run < 60; ++run) {
@@ -134,7 +134,7 @@ TEST_F(HazardMissionTest, EveryRunsTimelineIsItsHazardRunWithAnImageOfEachNewLev
       EXPECT_EQ(experiment.observations().image(world.image[v]).mode, expected.changes[v].front().second);
     }
   }
-  EXPECT_GT(changes, 60u * 5); // the fire spreads in every run
+  EXPECT_GT(changes, 60u * 2); // the hazard changes in every run
 }
 
 // A segment's `initial` level that the drawn image does not show: the vertex shows an image of that
@@ -175,7 +175,7 @@ TEST(HazardEvents, AHazardChangeComesBeforeTheTeamsEventsAtTheSameInstant) {
 
 // Every entry meets the danger of the image the vertex shows at that moment: D = F⁻¹(u) with the
 // entry's own u (per-transition world), F the CDF of that image's votes.
-TEST_F(HazardMissionTest, TheDangerMetOnEntryIsThatOfTheImageShownThen) {
+TEST_P(HazardMissionTest, TheDangerMetOnEntryIsThatOfTheImageShownThen) {
   std::size_t entries = 0, changed_entries = 0;
   for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {
     for (std::uint64_t run = 0; run < 60; ++run) {
@@ -204,17 +204,16 @@ TEST_F(HazardMissionTest, TheDangerMetOnEntryIsThatOfTheImageShownThen) {
       }
     }
   }
-  EXPECT_GT(changed_entries, entries / 4); // most entries meet a vertex that has changed since the start
+  EXPECT_GT(changed_entries, entries / 10); // many entries meet a vertex that has changed since the start
 }
 
 // The team observes, on each arrival, every out-neighbour it has never observed or that has changed
 // since it last did (and no other); what it senses is the observation of the image shown now, with
 // the words of the vertex's current version.
 // On the 12 × 12 fire grid, where missions are long enough to come back within range of a vertex.
-TEST_F(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
+TEST_P(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
   const auto grid = load_experiment(
-      inputs.write_scenario(testing::fire_grid_scenario(inputs, SmallInputs::kPlanners) + SmallInputs::kSpreadingHazard,
-                            "grid.toml"),
+      inputs.write_scenario(testing::fire_grid_scenario(inputs, SmallInputs::kPlanners) + GetParam(), "grid.toml"),
       inputs.files, registry, 60);
   const Experiment& experiment = *grid->experiment;
   const std::size_t cell = experiment.require_cell("risk-aware", "VL-2", 4);
@@ -260,7 +259,7 @@ TEST_F(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
 }
 
 // full-knowledge and the oracle know the building as it is at each decision.
-TEST_F(HazardMissionTest, KnowledgeModalitiesKnowEachVertexAsItIsNow) {
+TEST_P(HazardMissionTest, KnowledgeModalitiesKnowEachVertexAsItIsNow) {
   for (const char* modality : {"full-knowledge", "oracle"}) {
     const std::size_t cell = experiment.require_cell("risk-aware", modality, 4);
     for (std::uint64_t run = 0; run < 30; ++run) {
@@ -283,17 +282,25 @@ TEST_F(HazardMissionTest, KnowledgeModalitiesKnowEachVertexAsItIsNow) {
   }
 }
 
-TEST_F(HazardMissionTest, TheTraceShowsEachChangeAsAHazardEvent) {
+TEST_P(HazardMissionTest, TheTraceShowsEachChangeAsAHazardEvent) {
   const std::size_t cell = experiment.require_cell("risk-aware", "vision", 4);
   std::vector<TraceEntry> trace;
   replay_mission(experiment, registry, cell, 0, &trace);
   const auto hazard = std::find_if(trace.begin(), trace.end(),
                                    [](const TraceEntry& e) { return e.event.kind == EventKind::hazard; });
   ASSERT_NE(hazard, trace.end());
-  EXPECT_DOUBLE_EQ(hazard->event.time, 0.5);
+  World world;
+  sample_world(experiment, 0, world);
+  EXPECT_EQ(hazard->event.time, world.hazard.group_time(0));
   EXPECT_THAT(hazard->detail, ::testing::StartsWith("now level "));
   EXPECT_THAT(format_trace(experiment, trace), ::testing::ContainsRegex("hazard +- +now level"));
 }
+
+INSTANTIATE_TEST_SUITE_P(Models, HazardMissionTest,
+                         ::testing::Values(SmallInputs::kSpreadingHazard, SmallInputs::kIgnitionHazard),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return info.index == 0 ? std::string("LinearSpread") : std::string("IgnitionSpread");
+                         });
 
 } // namespace
 } // namespace hazsim

@@ -96,5 +96,67 @@ TEST_F(HazardSection, EveryBadValueIsOneLineNamingItsKey) {
               HasSubstr("hazard.segments[0].step"));
 }
 
+TEST_F(HazardSection, IgnitionSpreadReadsItsIgnitionsDelaysAndStages) {
+  const Scenario listed = read(R"(
+[hazard]
+model = "ignition-spread"
+ignitions = ["b", "d"]
+delay = "lognormal"
+delay_median = 40
+delay_sigma = 0.5
+stages = [[0, 2], [30, 4], [90.5, 5]]
+
+[[hazard.segments]]
+segment = "fire"
+delay_median = 10
+)");
+  const IgnitionSpreadSpec& ignition = listed.hazard.ignition;
+  EXPECT_EQ(listed.hazard.model, HazardModel::ignition_spread);
+  EXPECT_EQ(ignition.delay, SpreadDelay::lognormal);
+  EXPECT_EQ(ignition.ignitions, (std::vector<VertexIndex>{*listed.graph.find("b"), *listed.graph.find("d")}));
+  EXPECT_FALSE(ignition.ignition_segment);
+  EXPECT_EQ(ignition.stages, (std::vector<std::pair<double, int>>{{0, 2}, {30, 4}, {90.5, 5}}));
+  ASSERT_EQ(ignition.segment.size(), 2u);
+  EXPECT_EQ(ignition.segment[0].median, 40); // calm: the building's
+  EXPECT_EQ(ignition.segment[1].median, 10); // fire: its own median, the building's sigma
+  EXPECT_EQ(ignition.segment[1].sigma, 0.5);
+  EXPECT_THAT(resolved_scenario_json(listed),
+              HasSubstr("\"hazard\":{\"model\":\"ignition-spread\",\"delay\":\"lognormal\",\"ignitions\":[\"b\",\"d\"],"
+                        "\"stages\":[[0.0,2],[30.0,4],[90.5,5]],\"segments\":{\"calm\":{\"delay_median\":40.0,"
+                        "\"delay_sigma\":0.5},\"fire\":{\"delay_median\":10.0,\"delay_sigma\":0.5}}}"));
+
+  const Scenario drawn = read("\n[hazard]\nmodel = \"ignition-spread\"\nignition_segment = \"calm\"\nignition_count = 2\nrate = 0.1\n");
+  EXPECT_EQ(drawn.hazard.ignition.ignition_segment, 0u);
+  EXPECT_EQ(drawn.hazard.ignition.ignition_count, 2u);
+  EXPECT_EQ(drawn.hazard.ignition.delay, SpreadDelay::exponential);
+  EXPECT_EQ(drawn.hazard.ignition.stages, (std::vector<std::pair<double, int>>{{0, 3}, {60, 4}, {180, 5}}));
+  EXPECT_THAT(hazard_description(drawn.hazard),
+              HasSubstr("ignition-spread: 2 ignitions drawn per run in segment calm, exponential delays (rate 0.1 /s)"));
+}
+
+TEST_F(HazardSection, EveryBadIgnitionSpreadValueIsOneLineNamingItsKey) {
+  const std::string ignition = "\n[hazard]\nmodel = \"ignition-spread\"\n";
+  const std::string at_b = ignition + "ignitions = [\"b\"]\n";
+  EXPECT_THAT(error(ignition + "rate = 1\n"), HasSubstr("give either `ignitions`"));
+  EXPECT_THAT(error(at_b + "ignition_segment = \"calm\"\nrate = 1\n"), HasSubstr("not both"));
+  EXPECT_THAT(error(at_b), HasSubstr("hazard.rate"));
+  EXPECT_THAT(error(at_b + "rate = 0\n"), HasSubstr("(hazard.rate): must be a positive number"));
+  EXPECT_THAT(error(at_b + "delay = \"speed\"\nrate = 1\n"), HasSubstr("hazard.spread_speed"));
+  EXPECT_THAT(error(at_b + "delay = \"speed\"\nspread_speed = 1\nrate = 1\n"), HasSubstr("hazard.rate")); // not its key
+  EXPECT_THAT(error(at_b + "delay = \"gamma\"\nrate = 1\n"), HasSubstr("(hazard.delay)"));
+  EXPECT_THAT(error(ignition + "ignitions = [\"z\"]\nrate = 1\n"), HasSubstr("hazard.ignitions"));
+  EXPECT_THAT(error(ignition + "ignition_segment = \"cellar\"\nrate = 1\n"),
+              HasSubstr("(hazard.ignition_segment): no [[segments]] table is named 'cellar'"));
+  EXPECT_THAT(error(ignition + "ignition_segment = \"fire\"\nignition_count = 2\nrate = 1\n"),
+              HasSubstr("(hazard.ignition_count)")); // the fire segment has one vertex
+  EXPECT_THAT(error(at_b + "rate = 1\nstages = [[5, 3]]\n"), HasSubstr("the first stage starts at 0 s"));
+  EXPECT_THAT(error(at_b + "rate = 1\nstages = [[0, 3], [0, 4]]\n"), HasSubstr("the stages' times must increase"));
+  EXPECT_THAT(error(at_b + "rate = 1\nstages = [[0, 6]]\n"), HasSubstr("level 6 is outside 1..5"));
+  EXPECT_THAT(error(at_b + "rate = 1\nstages = [3]\n"), HasSubstr("each stage is [seconds since ignition, level]"));
+  EXPECT_THAT(error(at_b + "rate = 1\nstep = 5\n"), HasSubstr("hazard.step")); // linear-spread's keys are unknown
+  EXPECT_THAT(error(at_b + "rate = 1\n[[hazard.segments]]\nsegment = \"calm\"\ngrowth_mean = 1\n"),
+              HasSubstr("hazard.segments[0].growth_mean"));
+}
+
 } // namespace
 } // namespace hazsim

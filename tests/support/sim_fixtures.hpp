@@ -221,6 +221,16 @@ spread_mean = 0.3
 spread_sd = 0.1
 )";
 
+  //! Fire spreading between compartments from one vertex of the "fire" segment drawn per run,
+  //! a second per link on average, each burning vertex at level 5 two seconds after it ignites.
+  static constexpr const char* kIgnitionHazard = R"(
+[hazard]
+model = "ignition-spread"
+ignition_segment = "fire"
+rate = 1.0
+stages = [[0, 3], [1, 4], [2, 5]]
+)";
+
   static constexpr const char* kPlanners = R"(
 [[planners]]
 name = "risk-aware"

@@ -9,24 +9,13 @@
 
 namespace hazsim {
 
-HazardRun simulate_hazard_run(const Experiment& experiment, const HazardSpec& hazard, std::uint64_t run, double until,
-                              std::uint64_t max_steps) {
-  if (hazard.model != HazardModel::linear_spread) {
-    throw std::invalid_argument("simulate_hazard_run: only the linear-spread model evolves");
-  }
+namespace {
+
+void simulate_linear_spread(const Experiment& experiment, const HazardSpec& hazard, std::span<const int> start_levels,
+                            double until, std::uint64_t max_steps, HazardRun& result) {
   const Scenario& scenario = experiment.scenario();
-  World world;
-  sample_world(experiment, run, world);
-  std::vector<int> start_levels(scenario.graph.vertex_count());
-  for (VertexIndex v = 0; v < start_levels.size(); ++v) {
-    start_levels[v] = experiment.observations().image(world.image[v]).mode;
-  }
-  HazardRun result;
-  result.run = run;
-  result.adjacency = UndirectedAdjacency(scenario.graph);
-  LinearSpread spread(result.adjacency,
-                      draw_linear_spread(hazard, result.adjacency, scenario.segment_of_vertex, start_levels,
-                                         scenario.seed, run));
+  LinearSpread spread(result.adjacency, draw_linear_spread(hazard, result.adjacency, scenario.segment_of_vertex,
+                                                           start_levels, scenario.seed, result.run));
   result.changes.resize(start_levels.size());
   for (VertexIndex v = 0; v < start_levels.size(); ++v) {
     result.changes[v].emplace_back(0.0, spread.level(v));
@@ -42,43 +31,119 @@ HazardRun simulate_hazard_run(const Experiment& experiment, const HazardSpec& ha
     }
   }
   result.draws = spread.draws();
+}
+
+void simulate_ignition_spread(const Experiment& experiment, const HazardSpec& hazard, std::span<const int> start_levels,
+                              double until, HazardRun& result) {
+  const Scenario& scenario = experiment.scenario();
+  const IgnitionSpreadSpec& ignition = hazard.ignition;
+  const std::span<const VertexIndex> pool =
+      ignition.ignition_segment ? std::span<const VertexIndex>(scenario.segments[*ignition.ignition_segment].vertices)
+                                : std::span<const VertexIndex>();
+  result.ignition = draw_ignition_spread(hazard, scenario.graph, result.adjacency, scenario.segment_of_vertex, pool,
+                                         scenario.seed, result.run);
+  std::vector<int> levels(start_levels.begin(), start_levels.end());
+  const std::vector<LevelChange> changes = ignition_spread_changes(ignition, result.ignition, levels, until);
+  result.changes.resize(levels.size());
+  for (VertexIndex v = 0; v < levels.size(); ++v) {
+    result.changes[v].emplace_back(0.0, levels[v]);
+  }
+  for (const LevelChange& change : changes) {
+    result.changes[change.vertex].emplace_back(change.time, change.level);
+  }
+}
+
+} // namespace
+
+HazardRun simulate_hazard_run(const Experiment& experiment, const HazardSpec& hazard, std::uint64_t run, double until,
+                              std::uint64_t max_steps) {
+  if (hazard.is_static()) {
+    throw std::invalid_argument("simulate_hazard_run: the static hazard does not evolve");
+  }
+  const Scenario& scenario = experiment.scenario();
+  World world;
+  sample_world(experiment, run, world);
+  std::vector<int> start_levels(scenario.graph.vertex_count());
+  for (VertexIndex v = 0; v < start_levels.size(); ++v) {
+    start_levels[v] = experiment.observations().image(world.image[v]).mode;
+  }
+  HazardRun result;
+  result.run = run;
+  result.adjacency = UndirectedAdjacency(scenario.graph);
+  if (hazard.model == HazardModel::ignition_spread) {
+    simulate_ignition_spread(experiment, hazard, start_levels, until, result);
+  } else {
+    simulate_linear_spread(experiment, hazard, start_levels, until, max_steps, result);
+  }
   return result;
 }
 
 std::string hazard_run_json(const Experiment& experiment, const HazardSpec& hazard, const HazardRun& run) {
   using json = nlohmann::ordered_json;
   const Graph& graph = experiment.scenario().graph;
-  json document{{"model", kHazardModelWords.name(hazard.model)}, {"step", hazard.step}, {"run", run.run}};
+  const bool ignition = hazard.model == HazardModel::ignition_spread;
+  json document{{"model", kHazardModelWords.name(hazard.model)}};
+  if (!ignition) {
+    document["step"] = hazard.step;
+  }
+  document["run"] = run.run;
   json vertices = json::array();
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     json changes = json::array();
     for (const auto& [time, level] : run.changes[v]) {
       changes.push_back({time, level});
     }
-    vertices.push_back({{"id", graph.vertex(v).id}, {"growth", run.draws.growth[v]}, {"initial", run.draws.initial[v]},
-                        {"changes", changes}});
+    json vertex{{"id", graph.vertex(v).id}};
+    if (ignition) {
+      const double at = run.ignition.ignition[v];
+      vertex["ignition"] = at == kNeverIgnites ? json(nullptr) : json(at);
+    } else {
+      vertex["growth"] = run.draws.growth[v];
+      vertex["initial"] = run.draws.initial[v];
+    }
+    vertex["changes"] = changes;
+    vertices.push_back(std::move(vertex));
   }
   json links = json::array();
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     for (std::uint32_t slot = run.adjacency.first(v); slot < run.adjacency.first(v + 1); ++slot) {
-      if (run.adjacency.neighbour(slot) > v) {
-        links.push_back({{"source", graph.vertex(v).id}, {"target", graph.vertex(run.adjacency.neighbour(slot)).id},
-                         {"spread", run.draws.spread[slot]}});
+      const VertexIndex u = run.adjacency.neighbour(slot);
+      if (ignition) { // one entry per direction
+        links.push_back({{"source", graph.vertex(v).id}, {"target", graph.vertex(u).id}, {"delay", run.ignition.delay[slot]}});
+      } else if (u > v) {
+        links.push_back({{"source", graph.vertex(v).id}, {"target", graph.vertex(u).id}, {"spread", run.draws.spread[slot]}});
       }
     }
+  }
+  document["vertices"] = vertices;
+  document["links"] = links;
+  if (ignition) {
+    return document.dump();
   }
   json steps = json::array();
   for (std::size_t t = 0; t < run.z.size(); ++t) {
     steps.push_back({{"time", static_cast<double>(t) * hazard.step}, {"z", run.z[t]}});
   }
-  document["vertices"] = vertices;
-  document["links"] = links;
   document["steps"] = steps;
   return document.dump();
 }
 
 std::string hazard_run_text(const Experiment& experiment, const HazardSpec& hazard, const HazardRun& run) {
   const Graph& graph = experiment.scenario().graph;
+  if (hazard.model == HazardModel::ignition_spread) {
+    std::string text = fmt::format("hazard: {}; run {}\n", hazard_description(hazard), run.run);
+    text += fmt::format("{:<12} {:>10}  level changes [time s, level]\n", "vertex", "ignition s");
+    for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+      std::string changes;
+      for (const auto& [time, level] : run.changes[v]) {
+        changes += fmt::format(" [{:g}, {}]", time, level);
+      }
+      const double at = run.ignition.ignition[v];
+      text += fmt::format("{:<12} {:>10} {}\n", graph.vertex(v).id, at == kNeverIgnites ? "never" : fmt::format("{:.2f}", at),
+                          changes);
+    }
+    return text;
+  }
   std::string text = fmt::format("hazard: {}, a step every {:g} s; run {}, {} steps computed\n",
                                  kHazardModelWords.name(hazard.model), hazard.step, run.run, run.z.size() - 1);
   text += fmt::format("{:<12} {:>8} {:>8}  level changes [time s, level]\n", "vertex", "ξ", "z(0)");

@@ -2,6 +2,7 @@
 
 #include "hazsim/core/rng.hpp"
 #include "hazsim/engine/world.hpp"
+#include "hazsim/hazard/ignition_spread.hpp"
 #include "hazsim/hazard/linear_spread.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -25,6 +26,44 @@ std::span<const HazardChange> HazardTimeline::group(std::size_t k) const {
   return std::span<const HazardChange>(changes).subspan(group_begin[k], end - group_begin[k]);
 }
 
+namespace {
+
+// linear-spread: the changes step by step up to the horizon, or until the hazard settles. A
+// segment's `initial` level its vertex's image does not show is the vertex's level at time 0.
+std::vector<LevelChange> linear_spread_changes(const Experiment& experiment, std::uint64_t run, std::vector<int>& levels) {
+  const Scenario& scenario = experiment.scenario();
+  LinearSpread spread(experiment.hazard_adjacency(),
+                      draw_linear_spread(scenario.hazard, experiment.hazard_adjacency(), scenario.segment_of_vertex,
+                                         levels, scenario.seed, run));
+  for (VertexIndex v = 0; v < levels.size(); ++v) {
+    levels[v] = spread.level(v);
+  }
+  std::vector<LevelChange> changes;
+  const double step = scenario.hazard.step;
+  while (!spread.settled() && static_cast<double>(spread.step() + 1) * step <= experiment.hazard_horizon()) {
+    spread.advance();
+    for (const VertexIndex v : spread.changed()) {
+      changes.push_back(LevelChange{static_cast<double>(spread.step()) * step, v, spread.level(v)});
+    }
+  }
+  return changes;
+}
+
+// ignition-spread: the changes of the burning vertices up to the horizon; a vertex burning from
+// time 0 starts at its schedule's level.
+std::vector<LevelChange> ignition_changes(const Experiment& experiment, std::uint64_t run, std::vector<int>& levels) {
+  const Scenario& scenario = experiment.scenario();
+  const IgnitionSpreadSpec& ignition = scenario.hazard.ignition;
+  const std::span<const VertexIndex> pool =
+      ignition.ignition_segment ? std::span<const VertexIndex>(scenario.segments[*ignition.ignition_segment].vertices)
+                                : std::span<const VertexIndex>();
+  const IgnitionSpreadDraws draws = draw_ignition_spread(scenario.hazard, experiment.graph(), experiment.hazard_adjacency(),
+                                                         scenario.segment_of_vertex, pool, scenario.seed, run);
+  return ignition_spread_changes(ignition, draws, levels, experiment.hazard_horizon());
+}
+
+} // namespace
+
 void sample_hazard(const Experiment& experiment, World& world) {
   world.hazard.clear();
   const Scenario& scenario = experiment.scenario();
@@ -33,32 +72,28 @@ void sample_hazard(const Experiment& experiment, World& world) {
   }
   const ObservationModel& model = experiment.observations();
   const std::size_t n = experiment.graph().vertex_count();
-  std::vector<int> start_levels(n);
+  std::vector<int> levels(n);
   for (VertexIndex v = 0; v < n; ++v) {
-    start_levels[v] = model.image(world.image[v]).mode;
+    levels[v] = model.image(world.image[v]).mode;
   }
-  LinearSpread spread(experiment.hazard_adjacency(),
-                      draw_linear_spread(scenario.hazard, experiment.hazard_adjacency(), scenario.segment_of_vertex,
-                                         start_levels, scenario.seed, world.run));
+  const std::vector<int> start_levels = levels;
+  const std::vector<LevelChange> changes = scenario.hazard.model == HazardModel::ignition_spread
+                                               ? ignition_changes(experiment, world.run, levels)
+                                               : linear_spread_changes(experiment, world.run, levels);
   for (VertexIndex v = 0; v < n; ++v) {
-    if (spread.level(v) != start_levels[v]) { // a segment's `initial` the drawn image does not show
-      world.image[v] = draw_image(experiment, world.run, v, 0, spread.level(v));
+    if (levels[v] != start_levels[v]) { // a level at time 0 the drawn image does not show
+      world.image[v] = draw_image(experiment, world.run, v, 0, levels[v]);
     }
   }
   std::vector<std::uint32_t> versions(n, 0);
-  const double step = scenario.hazard.step;
-  while (!spread.settled() && static_cast<double>(spread.step() + 1) * step <= experiment.hazard_horizon()) {
-    spread.advance();
-    if (spread.changed().empty()) {
-      continue;
+  for (const LevelChange& change : changes) {
+    if (world.hazard.changes.empty() || world.hazard.changes.back().time != change.time) {
+      world.hazard.group_begin.push_back(static_cast<std::uint32_t>(world.hazard.changes.size()));
     }
-    const double time = static_cast<double>(spread.step()) * step;
-    world.hazard.group_begin.push_back(static_cast<std::uint32_t>(world.hazard.changes.size()));
-    for (const VertexIndex v : spread.changed()) {
-      const std::uint32_t version = ++versions[v];
-      world.hazard.changes.push_back(
-          HazardChange{time, v, spread.level(v), draw_image(experiment, world.run, v, version, spread.level(v)), version});
-    }
+    const std::uint32_t version = ++versions[change.vertex];
+    world.hazard.changes.push_back(HazardChange{change.time, change.vertex, change.level,
+                                                draw_image(experiment, world.run, change.vertex, version, change.level),
+                                                version});
   }
 }
 

@@ -152,7 +152,7 @@ void Experiment::resolve_hazard() {
   // Each run's hazard is computed up to the horizon unless it settles first, which a negative draw
   // can prevent: bound the work of one run.
   constexpr double kMostHazardSteps = 1e5;
-  if (hazard_horizon_ / scenario_.hazard.step > kMostHazardSteps) {
+  if (scenario_.hazard.model == HazardModel::linear_spread && hazard_horizon_ / scenario_.hazard.step > kMostHazardSteps) {
     throw InputError(scenario_.file.string(), fmt::format("line {} (hazard.step)", scenario_.hazard.step_line),
                      fmt::format("a step of {:g} s needs {:.3g} hazard steps to reach the end of the longest mission "
                                  "possible ({:g} s: step_cap {} times the longest arc's time); at most {:g} are "

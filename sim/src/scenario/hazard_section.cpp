@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -37,8 +38,35 @@ LinearSpreadParameters read_parameters(TomlTableReader& reader, LinearSpreadPara
   return parameters;
 }
 
-void read_segment_parameters(TomlTableReader& hazard, const Scenario& scenario, HazardSpec& spec) {
-  spec.segment.assign(scenario.segments.size(), spec.building);
+// The delay's parameters a part of the building may set: those of `delay` only (the others are
+// unknown keys). `fallback` is what a part inherits; with `required`, a missing key is an error.
+SpreadDelayParameters read_delay_parameters(TomlTableReader& reader, SpreadDelay delay, SpreadDelayParameters fallback,
+                                            bool required) {
+  const auto positive = [&](std::string_view key, double inherited) {
+    const toml::node* node = required ? &reader.require(key) : reader.get(key);
+    if (!node) {
+      return inherited;
+    }
+    const double value = reader.number(*node, key);
+    if (value <= 0) {
+      reader.fail(*node, key, "must be a positive number");
+    }
+    return value;
+  };
+  switch (delay) {
+  case SpreadDelay::exponential: fallback.rate = positive("rate", fallback.rate); break;
+  case SpreadDelay::lognormal:
+    fallback.median = positive("delay_median", fallback.median);
+    fallback.sigma = positive("delay_sigma", fallback.sigma);
+    break;
+  case SpreadDelay::speed: fallback.speed = positive("spread_speed", fallback.speed); break;
+  }
+  return fallback;
+}
+
+// The [[hazard.segments]] tables: each names a segment once; `read` reads its parameters.
+template <class Read> void read_segment_tables(TomlTableReader& hazard, const Scenario& scenario, HazardSpec& spec,
+                                               Read read) {
   const toml::node* node = hazard.get("segments");
   if (!node) {
     return;
@@ -57,10 +85,78 @@ void read_segment_parameters(TomlTableReader& hazard, const Scenario& scenario, 
     if (!named.insert(name).second) {
       reader.fail(name_node, "segment", fmt::format("segment '{}' has its hazard parameters set twice", name));
     }
-    spec.segment[index] = read_parameters(reader, spec.building);
+    read(reader, index);
     spec.segment_names.push_back(name);
     reader.finish();
   }
+}
+
+void read_segment_parameters(TomlTableReader& hazard, const Scenario& scenario, HazardSpec& spec) {
+  spec.segment.assign(scenario.segments.size(), spec.building);
+  read_segment_tables(hazard, scenario, spec, [&](TomlTableReader& reader, std::size_t index) {
+    spec.segment[index] = read_parameters(reader, spec.building);
+  });
+}
+
+// `stages = [[seconds, level], …]`: from 0 on, times increasing, levels 1..5.
+std::vector<std::pair<double, int>> read_stages(TomlTableReader& hazard, const toml::node& node) {
+  std::vector<std::pair<double, int>> stages;
+  for (const toml::node& entry : hazard.array(node, "stages")) {
+    const toml::array* pair = entry.as_array();
+    const auto* time = pair && pair->size() == 2 ? pair->get(0) : nullptr;
+    const auto* level = pair && pair->size() == 2 ? pair->get(1) : nullptr;
+    const std::optional<double> seconds = time ? time->value<double>() : std::nullopt;
+    const std::optional<std::int64_t> value = level && level->is_integer() ? level->value<std::int64_t>() : std::nullopt;
+    if (!seconds || !value || !std::isfinite(*seconds)) {
+      hazard.fail(entry, "stages", "each stage is [seconds since ignition, level], e.g. [60, 4]");
+    }
+    if (*value < 1 || *value > kDangerLevels) {
+      hazard.fail(entry, "stages", fmt::format("level {} is outside 1..5", *value));
+    }
+    if (stages.empty() ? *seconds != 0 : *seconds <= stages.back().first) {
+      hazard.fail(entry, "stages", stages.empty() ? "the first stage starts at 0 s, the moment of ignition"
+                                                  : "the stages' times must increase");
+    }
+    stages.emplace_back(*seconds, static_cast<int>(*value));
+  }
+  return stages;
+}
+
+void read_ignition_spread(TomlTableReader& hazard, const Scenario& scenario, HazardSpec& spec) {
+  IgnitionSpreadSpec& ignition = spec.ignition;
+  if (const toml::node* delay = hazard.get("delay")) {
+    ignition.delay = hazard.choice(*delay, "delay", kSpreadDelayWords);
+  }
+  ignition.building = read_delay_parameters(hazard, ignition.delay, {}, true);
+  if (const toml::node* stages = hazard.get("stages")) {
+    ignition.stages = read_stages(hazard, *stages);
+  }
+  const toml::node* listed = hazard.get("ignitions");
+  const toml::node* segment = hazard.get("ignition_segment");
+  if ((listed == nullptr) == (segment == nullptr)) {
+    hazard.fail_at(hazard.table_line(), listed ? "ignition_segment" : "ignitions",
+                   "give either `ignitions` (the vertex ids that burn from time 0) or `ignition_segment` (a segment "
+                   "whose `ignition_count` vertices, default 1, are drawn per run), not both nor neither");
+  }
+  if (listed) {
+    ignition.ignitions =
+        find_vertices(hazard, scenario.graph, *listed, "ignitions", read_vertex_ids(hazard, *listed, "ignitions"));
+  } else {
+    const std::string name = hazard.text(*segment, "ignition_segment");
+    const auto found = std::find_if(scenario.segments.begin(), scenario.segments.end(),
+                                    [&](const SegmentSpec& s) { return s.name == name; });
+    if (found == scenario.segments.end()) {
+      hazard.fail(*segment, "ignition_segment", fmt::format("no [[segments]] table is named '{}'", name));
+    }
+    ignition.ignition_segment = static_cast<std::uint32_t>(found - scenario.segments.begin());
+    ignition.ignition_segment_name = name;
+    ignition.ignition_count = static_cast<std::uint32_t>(
+        hazard.integer_or("ignition_count", 1, 1, static_cast<std::int64_t>(found->vertices.size())));
+  }
+  ignition.segment.assign(scenario.segments.size(), ignition.building);
+  read_segment_tables(hazard, scenario, spec, [&](TomlTableReader& reader, std::size_t index) {
+    ignition.segment[index] = read_delay_parameters(reader, ignition.delay, ignition.building, false);
+  });
 }
 
 } // namespace
@@ -89,6 +185,8 @@ void read_hazard(TomlTableReader& root, Scenario& scenario) {
     }
     spec.building = read_parameters(hazard, linear_spread_preset(spec.kind));
     read_segment_parameters(hazard, scenario, spec);
+  } else if (spec.model == HazardModel::ignition_spread) {
+    read_ignition_spread(hazard, scenario, spec);
   }
   hazard.finish(); // with model = "static", any other key is unknown
   scenario.hazard = std::move(spec);

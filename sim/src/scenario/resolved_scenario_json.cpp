@@ -19,8 +19,50 @@ nlohmann::ordered_json parameters_json(const LinearSpreadParameters& parameters)
   return json;
 }
 
+nlohmann::ordered_json delay_json(SpreadDelay delay, const SpreadDelayParameters& parameters) {
+  switch (delay) {
+  case SpreadDelay::exponential: return {{"rate", parameters.rate}};
+  case SpreadDelay::lognormal: return {{"delay_median", parameters.median}, {"delay_sigma", parameters.sigma}};
+  case SpreadDelay::speed: return {{"spread_speed", parameters.speed}};
+  }
+  return nullptr;
+}
+
+// ignition-spread as resolved: the delays of every segment, the ignitions, the growth schedule.
+nlohmann::ordered_json resolved_ignition_json(const Scenario& scenario) {
+  const IgnitionSpreadSpec& ignition = scenario.hazard.ignition;
+  nlohmann::ordered_json json{{"model", kHazardModelWords.name(scenario.hazard.model)},
+                              {"delay", kSpreadDelayWords.name(ignition.delay)}};
+  if (ignition.ignition_segment) {
+    json["ignition_segment"] = ignition.ignition_segment_name;
+    json["ignition_count"] = ignition.ignition_count;
+  } else {
+    nlohmann::ordered_json ids = nlohmann::ordered_json::array();
+    for (const VertexIndex v : ignition.ignitions) {
+      ids.push_back(scenario.graph.vertex(v).id);
+    }
+    json["ignitions"] = ids;
+  }
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const auto& [since, level] : ignition.stages) {
+    stages.push_back({since, level});
+  }
+  json["stages"] = stages;
+  nlohmann::ordered_json per_segment = nlohmann::ordered_json::object();
+  for (std::size_t s = 0; s < scenario.segments.size(); ++s) {
+    per_segment[scenario.segments[s].name] = delay_json(ignition.delay, ignition.segment[s]);
+  }
+  json["segments"] = per_segment;
+  return json;
+}
+
 // The hazard as resolved: the model, its step and the distributions of every segment.
-nlohmann::ordered_json resolved_hazard_json(const HazardSpec& hazard, const std::vector<SegmentSpec>& segments) {
+nlohmann::ordered_json resolved_hazard_json(const Scenario& scenario) {
+  if (scenario.hazard.model == HazardModel::ignition_spread) {
+    return resolved_ignition_json(scenario);
+  }
+  const HazardSpec& hazard = scenario.hazard;
+  const std::vector<SegmentSpec>& segments = scenario.segments;
   nlohmann::ordered_json json{{"model", kHazardModelWords.name(hazard.model)},
                               {"step", hazard.step},
                               {"kind", kHazardKindWords.name(hazard.kind)}};
@@ -78,7 +120,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["baseline"] = scenario.baseline;
   document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}};
   if (!scenario.hazard.is_static()) { // absent for the static model, so that its inputs stay as they were
-    document["hazard"] = resolved_hazard_json(scenario.hazard, scenario.segments);
+    document["hazard"] = resolved_hazard_json(scenario);
   }
   return document.dump();
 }

@@ -32,6 +32,8 @@ enum class RandomPurpose : std::uint64_t {
   hazard_spread = 15,     //!< (run, lower vertex, higher vertex): λ_uv, a link's spread coefficient
   hazard_image = 16,      //!< (run, vertex, version): the image a vertex shows after its version-th level change
   hazard_words = 17,      //!< (run, vertex, version ≥ 1): the keywords said about that image
+  hazard_delay = 18,      //!< (run, from, to): the ignition-spread delay from a burning vertex to a neighbour
+  hazard_ignition = 19,   //!< (run): the ignition vertices drawn from a segment
   study_generator = 20,   //!< (scenario, draw): a study generator's hazards (seeded by the family's generator seed)
   user = 1000,            //!< first value free for extensions
 };

@@ -39,9 +39,10 @@ struct HazardTimeline {
 };
 
 //! Computes world.hazard for world.run, after world.image is drawn, up to the experiment's
-//! hazard horizon. A vertex whose segment sets an `initial` level its drawn image does not show is
-//! given an image of that level at time 0 (world.image changes), so that what a vertex shows always
-//! has the ground truth of its hazard level. Nothing happens under the static hazard.
+//! hazard horizon. A vertex whose level at time 0 its drawn image does not show (a segment's
+//! `initial`, or an ignition burning from time 0) is given an image of that level at time 0
+//! (world.image changes), so that what a vertex shows always has the ground truth of its hazard
+//! level. Nothing happens under the static hazard.
 void sample_hazard(const Experiment& experiment, World& world);
 
 } // namespace hazsim

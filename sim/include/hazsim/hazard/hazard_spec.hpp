@@ -5,18 +5,25 @@
 //! a vertex's danger never changes during a mission. `linear-spread` is the hazard model of the
 //! seed paper's authors' school simulations (basfora/milp_sim, risk/classes/hazard.py): every
 //! vertex's hazard grows linearly at its own rate and spreads along the links to its neighbours.
+//! `ignition-spread` is the stochastic spread of fire between compartments (Ling & Williamson 1985;
+//! Platt, Elms & Buchanan 1994): a burning vertex ignites each neighbour after a random delay, and
+//! a burning vertex's level follows a growth schedule in the time since its ignition.
 
 #include "hazsim/core/enum_text.hpp"
+#include "hazsim/map/graph.hpp"
 
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
 namespace hazsim {
 
-enum class HazardModel { static_hazard, linear_spread };
+enum class HazardModel { static_hazard, linear_spread, ignition_spread };
 inline const EnumText<HazardModel> kHazardModelWords{{HazardModel::static_hazard, "static"},
-                                                     {HazardModel::linear_spread, "linear-spread"}};
+                                                     {HazardModel::linear_spread, "linear-spread"},
+                                                     {HazardModel::ignition_spread, "ignition-spread"}};
 
 //! The authors' two named parameter sets: the growth rate of smoke and of fire.
 enum class HazardKind { smoke, fire };
@@ -35,6 +42,35 @@ struct LinearSpreadParameters {
 //! The authors' defaults: smoke ξ ~ N(0.3, 0.1²), fire ξ ~ N(0.2, 0.05²), both λ ~ N(0.02, 0.005²).
 LinearSpreadParameters linear_spread_preset(HazardKind kind);
 
+//! How long a burning vertex takes to ignite a neighbour, along one direction of a link.
+enum class SpreadDelay { exponential, lognormal, speed };
+inline const EnumText<SpreadDelay> kSpreadDelayWords{
+    {SpreadDelay::exponential, "exponential"}, {SpreadDelay::lognormal, "lognormal"}, {SpreadDelay::speed, "speed"}};
+
+//! The delay's parameters in one part of the building; only those of the spec's SpreadDelay are set.
+struct SpreadDelayParameters {
+  double rate = 0;   //!< exponential: per second (mean delay 1 / rate)
+  double median = 0; //!< lognormal: ln delay ~ N(ln median, sigma²), seconds
+  double sigma = 0;
+  double speed = 0;  //!< speed: the delay is the link's length ÷ speed (m/s), no draw
+
+  //! The mean delay over a link of `length`: which of two parts spreads more slowly.
+  double mean_delay(SpreadDelay delay, double length) const;
+};
+
+//! The ignition-spread model's keys.
+struct IgnitionSpreadSpec {
+  SpreadDelay delay = SpreadDelay::exponential;
+  SpreadDelayParameters building;             //!< the [hazard] table's
+  std::vector<SpreadDelayParameters> segment; //!< per scenario segment, resolved
+  std::vector<VertexIndex> ignitions;         //!< listed: these ignite at time 0 in every run
+  std::optional<std::uint32_t> ignition_segment; //!< else: `ignition_count` of its vertices, drawn per run
+  std::string ignition_segment_name;
+  std::uint32_t ignition_count = 1;
+  //! (seconds since ignition, level) from 0 on, times increasing: a burning vertex's level.
+  std::vector<std::pair<double, int>> stages{{0.0, 3}, {60.0, 4}, {180.0, 5}};
+};
+
 struct HazardSpec {
   HazardModel model = HazardModel::static_hazard;
   double step = 0; //!< seconds (the scenario's time unit) between hazard steps t and t + 1
@@ -44,12 +80,22 @@ struct HazardSpec {
   std::vector<std::string> segment_names;      //!< the segments that set their own, in the file's order
   int line = 0;                                //!< of the `model` key (else the [hazard] table; 0: absent)
   int step_line = 0;                           //!< of the `step` key
+  IgnitionSpreadSpec ignition;                 //!< model = ignition-spread
 
   bool is_static() const { return model == HazardModel::static_hazard; }
 };
 
+//! One vertex's level change during a run: from `time` on, the vertex is at `level`.
+struct LevelChange {
+  double time = 0;
+  VertexIndex vertex = 0;
+  int level = 0;
+};
+
 //! One line for outputs: "linear-spread (smoke): a step every 6 s, growth ξ ~ N(0.3, 0.1²), spread
-//! λ ~ N(0.02, 0.005²); segments with their own: cafeteria", or "static" for the static hazard.
+//! λ ~ N(0.02, 0.005²); segments with their own parameters: cafeteria", "ignition-spread: 1
+//! ignition drawn per run in segment kitchen, exponential delays (rate 0.05 /s), stages [0 s: 3,
+//! 60 s: 4, 180 s: 5]", or "static" for the static hazard.
 std::string hazard_description(const HazardSpec& spec);
 
 } // namespace hazsim
