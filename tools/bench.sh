@@ -43,23 +43,26 @@ else
 fi
 
 echo
-echo "== An evolving hazard: iros22-spreading.toml (the authors' linear-spread smoke) against iros22.toml, the"
-echo "   same 64 cells × 1000 runs; target: ≥ 50 % of the static sweep's missions per second. CPU time (user +"
-echo "   system) of the whole command, the two interleaved, 7 rounds each, medians"
+echo "== Evolving hazards: iros22-spreading.toml (the authors' linear-spread smoke) and iros22-kitchen-fire.toml"
+echo "   (ignition-spread) against iros22.toml, the same 64 cells × 1000 runs; target: ≥ 50 % of the static sweep's"
+echo "   missions per second. CPU time (user + system) of the whole command, the three interleaved, 7 rounds each,"
+echo "   medians"
 if [ -f "$RESULTS/perception/language_cache.h5" ] && [ -f "$RESULTS/perception/vision_cache.h5" ]; then
   OUT=$(mktemp -d)
+  scenarios="iros22 iros22-spreading iros22-kitchen-fire"
   for run in 1 2 3 4 5 6 7; do
-    for scenario in iros22 iros22-spreading; do
+    for scenario in $scenarios; do
       rm -rf "$OUT/$scenario"
       /usr/bin/time -f '%U %S' -o "$OUT/time" "$BUILD/hazsim" sweep "scenarios/$scenario.toml" --out "$OUT/$scenario" \
         --quiet --threads 1 >/dev/null
       awk '{ print $1 + $2 }' "$OUT/time" >>"$OUT/$scenario.cpu"
     done
   done
-  for scenario in iros22 iros22-spreading; do sort -g "$OUT/$scenario.cpu" | sed -n 4p >"$OUT/$scenario.median"; done
-  awk -v s="$(cat "$OUT/iros22.median")" -v d="$(cat "$OUT/iros22-spreading.median")" 'BEGIN {
-    printf "   static %.3f CPU s (%.0f missions per CPU second), spreading %.3f CPU s (%.0f): %.0f %% of the static speed\n",
-           s, 64000 / s, d, 64000 / d, 100 * s / d }'
+  for scenario in $scenarios; do sort -g "$OUT/$scenario.cpu" | sed -n 4p >"$OUT/$scenario.median"; done
+  for scenario in iros22-spreading iros22-kitchen-fire; do
+    awk -v name="$scenario" -v s="$(cat "$OUT/iros22.median")" -v d="$(cat "$OUT/$scenario.median")" 'BEGIN {
+      printf "   %-20s %.3f CPU s against static %.3f: %.0f %% of the static missions per CPU second\n", name, d, s, 100 * s / d }'
+  done
   rm -rf "$OUT"
 else
   echo "   skipped: no perception caches in $RESULTS/perception (run make experiment first)"
