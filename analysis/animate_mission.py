@@ -9,7 +9,11 @@ helpers): the vertices coloured by the team's estimate ŝ at that moment on one 
 and an arrow to the vertex it chose; the vertices just observed on arriving there are outlined.
 The title names the step, the time, the danger drawn on entering the team's vertex and what was
 observed; the last frame shows the beliefs after the last arrival, the whole path and the outcome
-(exit, killed at X, step cap, stranded), with a cross where the team was killed.
+(exit, killed at X, step cap, stranded), with a cross where the team was killed. Under an evolving
+hazard (the trace's `hazard`), every frame also shows the building as it is at that moment: a halo
+behind each vertex at hazard level 2 or more, coloured by its level (the image's ground truth the
+vertex shows then, from `vertices[].mode` and the `hazard` changes up to the frame's time), and the
+title counts the vertices at level 5.
 
     /usr/bin/python3 analysis/animate_mission.py TRACE.json --out FILE.gif|FILE.mp4 [--fps N] [--dpi N]
 
@@ -74,11 +78,32 @@ def observed_text(observations):
     return f"observed now: {names}"
 
 
+HAZARD_COLOURS = {2: "#fde68a", 3: "#fdba74", 4: "#f87171", 5: "#991b1b"}  # levels 2..5 (1: no halo)
+
+
+def hazard_levels(trace, time):
+    """Every vertex's true level at `time` (a change at that time included), or None under the
+    static hazard."""
+    if "hazard" not in trace:
+        return None
+    levels = {vertex["id"]: vertex["mode"] for vertex in trace["vertices"]}
+    for change in trace["hazard"]["changes"]:  # in time order
+        if change["time"] > time:
+            break
+        levels[change["vertex"]] = change["level"]
+    return [levels[vertex["id"]] for vertex in trace["vertices"]]
+
+
+def hazard_text(levels):
+    return "" if levels is None else f"; hazard: {sum(level == 5 for level in levels)} vertices at level 5 now"
+
+
 def decision_frame(trace, index):
     """Frame of decision `index`: ŝ and flags as the trace has them, what the team just met."""
     decision = trace["decisions"][index]
     unit = trace.get("time_unit", "s")
     choice = "no way to an exit" if decision["arc"] is None else f"→ {decision['arc']['target']}"
+    levels = hazard_levels(trace, decision["time"])
     return {
         "kind": "decision",
         "step": decision["step"],
@@ -89,8 +114,10 @@ def decision_frame(trace, index):
         "chosen": decision["chosen"],
         "just_observed": [o["vertex"] for o in decision["observations"]],
         "killed": None,
+        "hazard": levels,
         "title": f"step {decision['step']}, t = {decision['time']:.1f} {unit}: at {decision['vertex']} {choice}\n"
-                 f"{danger_text(decision['danger'], trace['tau'])}; {observed_text(decision['observations'])}",
+                 f"{danger_text(decision['danger'], trace['tau'])}; {observed_text(decision['observations'])}"
+                 f"{hazard_text(levels)}",
     }
 
 
@@ -108,6 +135,7 @@ def outcome_frame(trace):
     danger = last["danger"] if last else final["danger"]
     outcome = END_WORDS.get(record["end"], record["end"] + " at {vertex}").format(vertex=record["final_vertex"])
     unit = trace.get("time_unit", "s")
+    levels = hazard_levels(trace, record["time"])
     return {
         "kind": "outcome",
         "step": record["steps"],
@@ -118,8 +146,9 @@ def outcome_frame(trace):
         "chosen": None,
         "just_observed": [o["vertex"] for o in observations],
         "killed": record["final_vertex"] if record["end"] == "hazard" else None,
+        "hazard": levels,
         "title": f"outcome after {record['steps']} arcs, t = {record['time']:.1f} {unit}: {outcome}\n"
-                 f"{danger_text(danger, trace['tau'])}; {observed_text(observations)}",
+                 f"{danger_text(danger, trace['tau'])}; {observed_text(observations)}{hazard_text(levels)}",
     }
 
 
@@ -136,6 +165,12 @@ def draw_frame(axis, data, frame):
     axis.clear()
     draw_panel(axis, data, frame | {"kind": "decision"}, VERTEX_SIZE)  # a ring where the team is, its choice
     where = dict(zip(data["ids"], zip(data["x"], data["y"])))
+    if frame.get("hazard") is not None:
+        for level, colour in HAZARD_COLOURS.items():
+            points = [where[v] for v, now in zip(data["ids"], frame["hazard"]) if now == level]
+            if points:
+                axis.scatter([p[0] for p in points], [p[1] for p in points], marker="o", s=VERTEX_SIZE * 4.5,
+                             color=colour, alpha=0.75, linewidths=0, zorder=0.5, gid=f"hazard-{level}")
     if frame["just_observed"]:
         points = [where[v] for v in frame["just_observed"]]
         axis.scatter([p[0] for p in points], [p[1] for p in points], marker="o", s=VERTEX_SIZE * 1.9,
@@ -145,8 +180,9 @@ def draw_frame(axis, data, frame):
     axis.set_title(frame["title"], fontsize=9)
 
 
-def animation_figure(data):
-    """The figure every frame is drawn on: the map's axes, a fixed colour bar, one legend."""
+def animation_figure(data, hazard=False):
+    """The figure every frame is drawn on: the map's axes, a fixed colour bar, one legend (with the
+    hazard's halos when `hazard`)."""
     figure = plt.figure(figsize=FIGURE_SIZE)
     axis = figure.add_axes((0.03, 0.16, 0.82, 0.68))
     colour_axis = figure.add_axes((0.88, 0.2, 0.025, 0.6))
@@ -155,6 +191,9 @@ def animation_figure(data):
     handles = legend_handles("where the team stands") + [
         Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor=OBSERVED_COLOUR,
                markersize=11, markeredgewidth=1.8, label="observed on this arrival")]
+    if hazard:
+        handles += [Line2D([], [], marker="o", linestyle="none", markerfacecolor=colour, markeredgewidth=0, alpha=0.75,
+                           markersize=12, label=f"hazard level {level} now") for level, colour in HAZARD_COLOURS.items()]
     figure.legend(handles=handles, loc="lower center", ncol=3, fontsize=7.5, frameon=False)
     figure.suptitle(data["title"], fontsize=9)
     return figure, axis
@@ -178,7 +217,7 @@ def write_animation(data, out, writer, dpi):
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     root, suffix = os.path.splitext(out)
     temporary = f"{root}.tmp{suffix}"
-    figure, axis = animation_figure(data)
+    figure, axis = animation_figure(data, hazard=data["frames"][0].get("hazard") is not None)
     try:
         with writer.saving(figure, temporary, dpi):
             for frame in data["frames"]:

@@ -1,7 +1,9 @@
 """analysis/animate_mission.py on real missions of the school (iros22 with the surrogate CNN),
 whose traces `hazsim run … --json` prints on stdout: one frame per decision and one for the
 outcome, each drawing that decision's ŝ, the vertices just observed and the danger drawn; the GIF
-has those frames at the size asked for; bad input is one line, exit status 2 and no file."""
+has those frames at the size asked for; bad input is one line, exit status 2 and no file. Under an
+evolving hazard (iros22-kitchen-fire), each frame shows the building as `hazsim hazard` says it is at
+that moment."""
 
 import json
 import os
@@ -162,6 +164,48 @@ class AnimateMission(unittest.TestCase):
         self.files_before = os.listdir(self.directory.name)
         self.refused(self.path("older.json"), self.path("x.gif"), "decisions[0] has no 'beliefs' (written by an older")
         self.refused(self.path("oldest.json"), self.path("x.gif"), "the trace has no 'last_entry'")
+
+
+class AnimateEvolvingHazard(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        scenario = os.path.join(cls.directory.name, "fire.toml")
+        with open(scenario, "w", encoding="utf-8") as handle:
+            handle.write(f'extends = "{os.path.join(ROOT, "scenarios", "iros22-kitchen-fire.toml")}"\n'
+                         '[[planners]]\nname = "shortest-path"\nmodalities = ["no-sensor"]\n')
+        environment = dict(os.environ, HAZSIM_RESULTS=cls.directory.name)
+        cls.runs = []
+        for number in (0, 1):
+            mission = run([HAZSIM, "run", scenario, "--planner", "shortest-path", "--modality", "no-sensor", "--tau", "4",
+                           "--run", str(number), "--json"], environment)
+            hazard = run([HAZSIM, "hazard", scenario, "--run", str(number), "--json"], environment)
+            if mission.returncode or hazard.returncode:
+                raise AssertionError(mission.stderr + hazard.stderr)
+            cls.runs.append((json.loads(mission.stdout), json.loads(hazard.stdout)))
+        cls.animate = analysis_module("animate_mission")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.directory.cleanup()
+
+    def test_each_frame_shows_the_hazard_of_its_moment(self):
+        for trace, hazard in self.runs:
+            changes = {vertex["id"]: vertex["changes"] for vertex in hazard["vertices"]}
+            data = self.animate.animation_data(trace)
+            figure, axis = self.animate.animation_figure(data, hazard=True)
+            times = [d["time"] for d in trace["decisions"]] + [trace["record"]["time"]]
+            for time, frame in zip(times, data["frames"]):
+                expected = [[level for at, level in changes[v] if at <= time][-1] for v in data["ids"]]
+                self.assertEqual(frame["hazard"], expected)
+                self.animate.draw_frame(axis, data, frame)
+                for level in (2, 3, 4, 5):
+                    halos = sorted(tuple(map(float, p)) for c in axis.collections if c.get_gid() == f"hazard-{level}"
+                                   for p in c.get_offsets())
+                    at_level = sorted((float(x), float(y)) for x, y, now in zip(data["x"], data["y"], expected)
+                                      if now == level)
+                    self.assertEqual(halos, at_level, (time, level))
+                self.assertIn(f"hazard: {expected.count(5)} vertices at level 5 now", axis.get_title())
 
 
 if __name__ == "__main__":
