@@ -1,6 +1,7 @@
 """hazsim.Env: a mission stepped by hand with Gymnasium's signatures. Stepped with the built-in
 risk-aware planner's choices, run r reproduces the sweep's record of run r exactly, in every cell
-tried; the observations are what the planner's queries say; a wrong action changes nothing."""
+tried, under the static hazard and an evolving one; the observations are what the planner's queries
+say; a wrong action changes nothing."""
 
 import os
 import subprocess
@@ -32,7 +33,7 @@ class SteppedMissions(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.directory = tempfile.TemporaryDirectory()
-        vision = os.path.join(cls.directory.name, "vision_cache.h5")
+        vision = cls.vision = os.path.join(cls.directory.name, "vision_cache.h5")
         made = subprocess.run([HAZSIM, "perceive", "vision", "--out", vision], capture_output=True, text=True)
         assert made.returncode == 0, made.stderr
         cls.scenario = hazsim.load_scenario(os.path.join(ROOT, "scenarios", "iros22.toml"),
@@ -41,16 +42,26 @@ class SteppedMissions(unittest.TestCase):
         cls.records = hazsim.sweep(cls.scenario, threads=2).records()
 
     def test_stepping_with_risk_aware_choices_reproduces_the_sweeps_records(self):
+        self.expect_stepped_as_swept(self.scenario, self.records)
+
+    def test_under_an_evolving_hazard_too(self):
+        # The kitchen fire spreading (ignition-spread): the stepped mission meets the same fire.
+        scenario = hazsim.load_scenario(os.path.join(ROOT, "scenarios", "iros22-kitchen-fire.toml"),
+                                        files={"vision_cache": self.vision}, runs=RUNS,
+                                        planners=[{"name": "risk-aware", "modalities": MODALITIES}])
+        self.expect_stepped_as_swept(scenario, hazsim.sweep(scenario, threads=2).records())
+
+    def expect_stepped_as_swept(self, scenario, records):
         fields = ["end", "success", "steps", "replans", "time", "path_length", "final_vertex"]
         compared = 0
         for modality in MODALITIES:
-            for tau in self.scenario.taus:
-                env = hazsim.Env(self.scenario, modality=modality, tau=tau)
+            for tau in scenario.taus:
+                env = hazsim.Env(scenario, modality=modality, tau=tau)
                 planner = hazsim.make_planner("risk-aware")
                 for run in range(RUNS):
                     (observation, reward, terminated, truncated, info), _ = play(env, planner, seed=run)
-                    swept = self.records[(self.records.modality == modality) & (self.records.tau == tau) &
-                                         (self.records.run == run)].iloc[0]
+                    swept = records[(records.modality == modality) & (records.tau == tau) &
+                                    (records.run == run)].iloc[0]
                     record = info["record"]
                     stepped = {"end": record["end"], "success": record["success"], "steps": record["steps"],
                                "replans": record["replans"], "time": record["time"],
@@ -61,8 +72,8 @@ class SteppedMissions(unittest.TestCase):
                     self.assertEqual(truncated, record["end"] == "step-cap")
                     self.assertEqual(terminated, record["end"] != "step-cap")
                     compared += 1
-        self.assertEqual(compared, len(MODALITIES) * len(self.scenario.taus) * RUNS)
-        self.assertGreater(self.records.success.sum(), 0)
+        self.assertEqual(compared, len(MODALITIES) * len(scenario.taus) * RUNS)
+        self.assertGreater(records.success.sum(), 0)
 
     def test_observations_are_what_the_query_says(self):
         env = hazsim.Env(self.scenario, modality="vision", tau=3, run=4)
