@@ -1,6 +1,7 @@
 // `hazsim hazard SCENARIO --run R [--runs A:B] [--json] [--until SECONDS]`: the evolving hazard of
-// runs of a scenario — its drawn parameters, every step's z and each vertex's level changes — so
-// that the model can be checked from the output alone (docs/semantics.md §2.6).
+// runs of a scenario — its drawn parameters (linear-spread: growth, spread and every step's z;
+// ignition-spread: ignition times and every link's delays) and each vertex's level changes — so
+// that the model can be checked from the output alone (docs/semantics.md §3.7).
 
 #include "commands.hpp"
 #include "experiment_options.hpp"
@@ -69,16 +70,17 @@ void run_hazard(const HazardOptions& options) {
 
 void add_hazard_command(CLI::App& app) {
   auto options = std::make_shared<HazardOptions>();
-  auto* command = app.add_subcommand("hazard", "Print the evolving hazard of a scenario's runs: the drawn parameters, "
-                                               "every step's z and each vertex's level changes");
+  auto* command = app.add_subcommand("hazard", "Print the evolving hazard of a scenario's runs: the drawn parameters "
+                                               "(linear-spread: every step's z; ignition-spread: ignition times, "
+                                               "delays) and each vertex's level changes");
   add_experiment_options(*command, options->experiment);
   command->add_option("--run", options->run, "the run (0-based)")->capture_default_str();
   command->add_option("--runs", options->runs, "A:B: runs A … B − 1, one document a line")->excludes("--run");
-  command->add_flag("--json", options->json, "JSON (keys: model, step, run, vertices, links, steps)");
-  command->add_option("--until", options->until, "seconds of hazard to compute (default: until every level is 5 for "
-                                                 "good)")
+  command->add_flag("--json", options->json, "JSON (keys: model, run, vertices, links; linear-spread also step, steps)");
+  command->add_option("--until", options->until, "seconds of hazard to compute (default: linear-spread until every "
+                                                 "level is 5 for good, ignition-spread every change)")
       ->check(CLI::PositiveNumber);
-  command->add_option("--max-steps", options->max_steps, "at most this many hazard steps")
+  command->add_option("--max-steps", options->max_steps, "linear-spread: at most this many hazard steps")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000}))
       ->capture_default_str();
   command->callback([options] { run_hazard(*options); });
