@@ -33,7 +33,8 @@ MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, c
                                MissionWorkspace& workspace, std::vector<TraceEntry>* trace)
     : experiment_(experiment), graph_(experiment.graph()), model_(experiment.observations()),
       cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
-      dynamic_hazard_(!experiment.scenario().hazard.is_static()), work_(workspace), trace_(trace), modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
+      dynamic_hazard_(!experiment.scenario().hazard.is_static()), work_(workspace), trace_(trace),
+      modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
       start_(mission_start(experiment, cell_, world, modality_name_, simulator_)) {
   initialise_beliefs();
   work_.events.clear();

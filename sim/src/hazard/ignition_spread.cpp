@@ -11,8 +11,12 @@
 namespace hazsim {
 namespace {
 
+// The length of the link joining v and u, an arc either way.
 double link_length(const Graph& graph, VertexIndex v, VertexIndex u) {
-  const std::optional<ArcIndex> arc = graph.find_arc(v, u) ? graph.find_arc(v, u) : graph.find_arc(u, v);
+  std::optional<ArcIndex> arc = graph.find_arc(v, u);
+  if (!arc) {
+    arc = graph.find_arc(u, v);
+  }
   return graph.arc(*arc).length;
 }
 
@@ -74,7 +78,8 @@ IgnitionSpreadDraws draw_ignition_spread(const HazardSpec& spec, const Graph& gr
   for (VertexIndex v = 0; v < n; ++v) {
     for (std::uint32_t slot = adjacency.first(v); slot < adjacency.first(v + 1); ++slot) {
       const VertexIndex u = adjacency.neighbour(slot);
-      const double length = link_length(graph, v, u);
+      // Only a spread speed needs the link's length (to find it, the arcs are searched).
+      const double length = ignition.delay == SpreadDelay::speed ? link_length(graph, v, u) : 0;
       const SpreadDelayParameters& p = delay_parameters(ignition, segment_of_vertex[v], segment_of_vertex[u], length);
       draws.delay[slot] = draw_delay(ignition.delay, p, length, RandomStream(seed, RandomPurpose::hazard_delay, run, v, u));
     }
