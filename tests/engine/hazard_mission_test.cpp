@@ -215,15 +215,15 @@ TEST_P(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
   const auto grid = load_experiment(
       inputs.write_scenario(testing::fire_grid_scenario(inputs, SmallInputs::kPlanners) + GetParam(), "grid.toml"),
       inputs.files, registry, 60);
-  const Experiment& experiment = *grid->experiment;
-  const std::size_t cell = experiment.require_cell("risk-aware", "VL-2", 4);
-  const Modality& modality = experiment.cells()[cell].modality;
+  const Experiment& on_grid = *grid->experiment;
+  const std::size_t cell = on_grid.require_cell("risk-aware", "VL-2", 4);
+  const Modality& modality = on_grid.cells()[cell].modality;
   std::size_t again = 0;
   for (std::uint64_t run = 0; run < 60; ++run) {
     World world;
-    sample_world(experiment, run, world);
+    sample_world(on_grid, run, world);
     std::vector<TraceEntry> trace;
-    replay_mission(experiment, registry, cell, run, &trace);
+    replay_mission(on_grid, registry, cell, run, &trace);
     std::map<VertexIndex, std::uint32_t> seen; // the version observed last
     for (const TraceEntry& entry : trace) {
       if (entry.event.kind != EventKind::observe) {
@@ -231,8 +231,8 @@ TEST_P(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
       }
       const double t = entry.event.time;
       std::vector<VertexIndex> expected;
-      for (const ArcIndex a : experiment.graph().out_arcs(entry.event.vertex)) {
-        const VertexIndex w = experiment.graph().arc(a).target;
+      for (const ArcIndex a : on_grid.graph().out_arcs(entry.event.vertex)) {
+        const VertexIndex w = on_grid.graph().arc(a).target;
         const auto found = seen.find(w);
         if (found == seen.end() || found->second != version_at(world, w, t)) {
           expected.push_back(w);
@@ -245,12 +245,12 @@ TEST_P(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
         const std::uint32_t version = version_at(world, observation.vertex, t);
         seen[observation.vertex] = version;
         RandomStream words = version == 0
-                                 ? RandomStream(experiment.scenario().seed, RandomPurpose::word_sampling, run, observation.vertex)
-                                 : RandomStream(experiment.scenario().seed, RandomPurpose::hazard_words, run,
+                                 ? RandomStream(on_grid.scenario().seed, RandomPurpose::word_sampling, run, observation.vertex)
+                                 : RandomStream(on_grid.scenario().seed, RandomPurpose::hazard_words, run,
                                                 observation.vertex, version);
         std::vector<std::uint32_t> scratch;
         EXPECT_EQ(observation.belief,
-                  experiment.observations().observe(modality, image_at(world, observation.vertex, t), words, scratch));
+                  on_grid.observations().observe(modality, image_at(world, observation.vertex, t), words, scratch));
       }
       EXPECT_EQ(observed, expected) << "run " << run << " at t = " << t;
     }
@@ -298,8 +298,8 @@ TEST_P(HazardMissionTest, TheTraceShowsEachChangeAsAHazardEvent) {
 
 INSTANTIATE_TEST_SUITE_P(Models, HazardMissionTest,
                          ::testing::Values(SmallInputs::kSpreadingHazard, SmallInputs::kIgnitionHazard),
-                         [](const ::testing::TestParamInfo<const char*>& info) {
-                           return info.index == 0 ? std::string("LinearSpread") : std::string("IgnitionSpread");
+                         [](const ::testing::TestParamInfo<const char*>& model) {
+                           return model.index == 0 ? std::string("LinearSpread") : std::string("IgnitionSpread");
                          });
 
 } // namespace

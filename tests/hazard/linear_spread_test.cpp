@@ -189,5 +189,28 @@ TEST(LinearSpread, HasSettledOnceEveryLevelIsFiveAndNothingCanDecrease) {
   EXPECT_FALSE(falling.settled());
 }
 
+// Spread coefficients at the bounds' extreme (λ = 10⁴ on every link of a 4-clique) would overflow z
+// to ±∞ within a hundred steps, and inf − inf is NaN, which no level can be: z saturates at ±10¹²
+// instead, and the levels stay defined.
+TEST(LinearSpread, ZSaturatesInsteadOfOverflowing) {
+  const Graph graph = graph_of(4, {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}});
+  const UndirectedAdjacency adjacency(graph);
+  LinearSpreadDraws draws;
+  draws.growth = {1e4, -1e4, 1e4, -1e4};
+  draws.initial = {1, 2, 3, 4};
+  draws.spread.assign(adjacency.slot_count(), 1e4);
+  set_spread(adjacency, draws, 0, 1, -1e4); // mixed signs: the sums would meet +∞ and −∞
+  LinearSpread spread(adjacency, draws);
+  for (int step = 0; step < 1000; ++step) {
+    spread.advance();
+    for (VertexIndex v = 0; v < 4; ++v) {
+      ASSERT_TRUE(std::isfinite(spread.z()[v])) << "step " << step << ", vertex " << v;
+      ASSERT_LE(std::abs(spread.z()[v]), kZLimit);
+      ASSERT_GE(spread.level(v), 1);
+      ASSERT_LE(spread.level(v), 5);
+    }
+  }
+}
+
 } // namespace
 } // namespace hazsim

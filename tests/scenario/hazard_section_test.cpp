@@ -82,7 +82,12 @@ TEST_F(HazardSection, EveryBadValueIsOneLineNamingItsKey) {
   EXPECT_THAT(error(linear), HasSubstr("step"));
   EXPECT_THAT(error(linear + "step = -1\n"), HasSubstr("(hazard.step): must be a positive number of seconds"));
   EXPECT_THAT(error(linear + "step = 10\nkind = \"gas\"\n"), HasSubstr("(hazard.kind)"));
-  EXPECT_THAT(error(linear + "step = 10\ngrowth_sd = -0.1\n"), HasSubstr("(hazard.growth_sd): must be ≥ 0"));
+  EXPECT_THAT(error(linear + "step = 10\ngrowth_sd = -0.1\n"),
+              HasSubstr("(hazard.growth_sd): must be between 0 and 1000"));
+  EXPECT_THAT(error(linear + "step = 10\nspread_sd = 1e121\n"), // the fuzzer's overflow (tests/fuzz/corpus)
+              HasSubstr("(hazard.spread_sd): must be between 0 and 1000"));
+  EXPECT_THAT(error(linear + "step = 10\ngrowth_mean = -1001\n"),
+              HasSubstr("(hazard.growth_mean): must be between -1000 and 1000"));
   EXPECT_THAT(error(linear + "step = 10\nspread_mean = nan\n"), HasSubstr("(hazard.spread_mean): must be finite"));
   EXPECT_THAT(error(linear + "step = 10\ninitial = 6\n"), HasSubstr("(hazard.initial)"));
   EXPECT_THAT(error(linear + "step = 10\nrate = 1\n"), HasSubstr("hazard.rate"));

@@ -83,7 +83,10 @@ void LinearSpread::advance() {
     for (std::uint32_t slot = adjacency_->first(v); slot < adjacency_->first(v + 1); ++slot) {
       spread += draws_.spread[slot] * z_[adjacency_->neighbour(slot)];
     }
-    next_[v] = draws_.growth[v] * t + draws_.initial[v] + spread;
+    // Saturated far beyond any level's boundary (a level is 5 from 4.5 on), so that a run of huge
+    // spread coefficients can never overflow to ±∞ and then NaN (inf − inf): the authors' Python
+    // would stop there, with round(inf) raising OverflowError.
+    next_[v] = std::clamp(draws_.growth[v] * t + draws_.initial[v] + spread, -kZLimit, kZLimit);
   }
   z_.swap(next_);
   ++step_;

@@ -13,25 +13,28 @@
 namespace hazsim::scenario_sections {
 namespace {
 
-double finite_number(TomlTableReader& reader, std::string_view key, double fallback, double low) {
+double bounded_number(TomlTableReader& reader, std::string_view key, double fallback, double low, double high) {
   const toml::node* node = reader.get(key);
   if (!node) {
     return fallback;
   }
   const double value = reader.number(*node, key); // refuses NaN and infinities itself
-  if (value < low) {
-    reader.fail(*node, key, "must be ≥ 0");
+  if (value < low || value > high) {
+    reader.fail(*node, key, fmt::format("must be between {:g} and {:g}", low, high));
   }
   return value;
 }
 
 // The keys a part of the building may set: the [hazard] table's, or one [[hazard.segments]] table's.
+// A level moves by at most 4 and a step's growth or spread of more than a few levels is no longer a
+// model of anything, so the distributions are bounded at ±1000 (sd ≤ 1000): with z saturated at
+// ±10¹² (linear_spread.hpp), no run can overflow.
 LinearSpreadParameters read_parameters(TomlTableReader& reader, LinearSpreadParameters parameters) {
-  constexpr double kAny = -std::numeric_limits<double>::infinity();
-  parameters.growth_mean = finite_number(reader, "growth_mean", parameters.growth_mean, kAny);
-  parameters.growth_sd = finite_number(reader, "growth_sd", parameters.growth_sd, 0);
-  parameters.spread_mean = finite_number(reader, "spread_mean", parameters.spread_mean, kAny);
-  parameters.spread_sd = finite_number(reader, "spread_sd", parameters.spread_sd, 0);
+  constexpr double kBound = 1000;
+  parameters.growth_mean = bounded_number(reader, "growth_mean", parameters.growth_mean, -kBound, kBound);
+  parameters.growth_sd = bounded_number(reader, "growth_sd", parameters.growth_sd, 0, kBound);
+  parameters.spread_mean = bounded_number(reader, "spread_mean", parameters.spread_mean, -kBound, kBound);
+  parameters.spread_sd = bounded_number(reader, "spread_sd", parameters.spread_sd, 0, kBound);
   if (reader.get("initial")) {
     parameters.initial = static_cast<int>(reader.integer("initial", 1, kDangerLevels));
   }

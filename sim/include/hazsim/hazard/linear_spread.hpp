@@ -6,7 +6,8 @@
 //!     z_v(t) = ξ_v·t + z_v(0) + Σ_u e_vu·λ_vu·z_u(t−1)
 //!
 //! over the neighbours u of v (a link either way: e_vu = 1), with z_u(t−1) the previous step's
-//! unrounded value, as in the authors' code. The level of v at step t is z_v(t) rounded half to
+//! unrounded value, as in the authors' code, saturated at ±kZLimit (far beyond any level's
+//! boundary; only a run that would overflow meets it). The level of v at step t is z_v(t) rounded half to
 //! even (Python's `round`, which the authors use) and saturated to 1..5. The draws come from
 //! counter-based streams keyed by (run, vertex) and (run, link), never by cell or thread, so run r
 //! has the same hazard under every planner and modality.
@@ -19,6 +20,10 @@
 #include <vector>
 
 namespace hazsim {
+
+//! |z| never exceeds this: the parameters' bounds (scenarios/README.md) keep every term of the
+//! recursion finite below it, so no run overflows.
+inline constexpr double kZLimit = 1e12;
 
 //! One run's parameters, drawn from the spec's distributions.
 struct LinearSpreadDraws {
