@@ -125,6 +125,19 @@ TEST(Dataset, RefusesASceneInTwoSplits) {
   }
 }
 
+// The long fuzz campaign's finding (hdf5_layout): two counts of 2³¹ − 1 overflowed an image's total.
+TEST(Dataset, RefusesAVoteCountNoAnnotatorsCouldGive) {
+  const auto image = make_image("M", "S", "a.png", Split::train, {2147483647, 2147483647, 0, 0, 0});
+  try {
+    Dataset::from_records({image}, {}, "", "x.h5");
+    FAIL() << "accepted";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("x.h5: image 0 ("));
+    EXPECT_THAT(error.what(), HasSubstr("): a vote count above 1000000 (votes count annotators)"));
+  }
+  EXPECT_NO_THROW(Dataset::from_records({make_image("M", "S", "a.png", Split::train, {1000000, 0, 0, 0, 0})}, {}, "", "x.h5"));
+}
+
 TEST(Dataset, RefusesBadValues) {
   auto image = make_image("M", "S", "a.png", Split::train, {15, 0, 0, 0, 0});
   image.mode = 6;

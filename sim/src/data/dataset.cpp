@@ -4,6 +4,8 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/h5.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -13,6 +15,9 @@ namespace hazsim {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The largest vote count of one level of one image that a dataset may hold.
+constexpr int kMostVotes = 1'000'000;
 
 // "image 7 (Movie/Scene/key)": the row, and where the image sits in the original pickle.
 std::string image_place(std::size_t index, const Image& image) {
@@ -26,6 +31,11 @@ void check_image(const Image& image, std::size_t index, std::string_view origin)
   }
   if (std::any_of(image.votes.begin(), image.votes.end(), [](int v) { return v < 0; })) {
     fail("negative vote count");
+  }
+  // Votes count annotators; the bound keeps every sum of an image's votes within an int (found by
+  // the long fuzz campaign: two counts of 2³¹ − 1 overflowed the total).
+  if (std::any_of(image.votes.begin(), image.votes.end(), [](int v) { return v > kMostVotes; })) {
+    fail(fmt::format("a vote count above {} (votes count annotators)", kMostVotes));
   }
   if (std::accumulate(image.votes.begin(), image.votes.end(), 0) <= 0) {
     fail("no votes");
