@@ -35,15 +35,9 @@ void simulate_linear_spread(const Experiment& experiment, const HazardSpec& haza
 
 void simulate_ignition_spread(const Experiment& experiment, const HazardSpec& hazard, std::span<const int> start_levels,
                               double until, HazardRun& result) {
-  const Scenario& scenario = experiment.scenario();
-  const IgnitionSpreadSpec& ignition = hazard.ignition;
-  const std::span<const VertexIndex> pool =
-      ignition.ignition_segment ? std::span<const VertexIndex>(scenario.segments[*ignition.ignition_segment].vertices)
-                                : std::span<const VertexIndex>();
-  result.ignition = draw_ignition_spread(hazard, scenario.graph, result.adjacency, scenario.segment_of_vertex, pool,
-                                         scenario.seed, result.run);
+  result.ignition = draw_run_ignition_spread(experiment.scenario(), hazard, result.adjacency, result.run);
   std::vector<int> levels(start_levels.begin(), start_levels.end());
-  const std::vector<LevelChange> changes = ignition_spread_changes(ignition, result.ignition, levels, until);
+  const std::vector<LevelChange> changes = ignition_spread_changes(hazard.ignition, result.ignition, levels, until);
   result.changes.resize(levels.size());
   for (VertexIndex v = 0; v < levels.size(); ++v) {
     result.changes[v].emplace_back(0.0, levels[v]);

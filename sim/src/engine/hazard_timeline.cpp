@@ -53,16 +53,21 @@ std::vector<LevelChange> linear_spread_changes(const Experiment& experiment, std
 // time 0 starts at its schedule's level.
 std::vector<LevelChange> ignition_changes(const Experiment& experiment, std::uint64_t run, std::vector<int>& levels) {
   const Scenario& scenario = experiment.scenario();
-  const IgnitionSpreadSpec& ignition = scenario.hazard.ignition;
-  const std::span<const VertexIndex> pool =
-      ignition.ignition_segment ? std::span<const VertexIndex>(scenario.segments[*ignition.ignition_segment].vertices)
-                                : std::span<const VertexIndex>();
-  const IgnitionSpreadDraws draws = draw_ignition_spread(scenario.hazard, experiment.graph(), experiment.hazard_adjacency(),
-                                                         scenario.segment_of_vertex, pool, scenario.seed, run);
-  return ignition_spread_changes(ignition, draws, levels, experiment.hazard_horizon());
+  const IgnitionSpreadDraws draws =
+      draw_run_ignition_spread(scenario, scenario.hazard, experiment.hazard_adjacency(), run);
+  return ignition_spread_changes(scenario.hazard.ignition, draws, levels, experiment.hazard_horizon());
 }
 
 } // namespace
+
+IgnitionSpreadDraws draw_run_ignition_spread(const Scenario& scenario, const HazardSpec& hazard,
+                                             const UndirectedAdjacency& adjacency, std::uint64_t run) {
+  const IgnitionSpreadSpec& ignition = hazard.ignition;
+  const std::span<const VertexIndex> pool =
+      ignition.ignition_segment ? std::span<const VertexIndex>(scenario.segments[*ignition.ignition_segment].vertices)
+                                : std::span<const VertexIndex>();
+  return draw_ignition_spread(hazard, scenario.graph, adjacency, scenario.segment_of_vertex, pool, scenario.seed, run);
+}
 
 void sample_hazard(const Experiment& experiment, World& world) {
   world.hazard.clear();

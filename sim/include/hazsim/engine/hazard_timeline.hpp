@@ -5,6 +5,7 @@
 //! per run, when the run's world is drawn, and every cell of the run meets the same one: run r is
 //! the same fire under every planner and modality.
 
+#include "hazsim/hazard/ignition_spread.hpp"
 #include "hazsim/map/graph.hpp"
 
 #include <cstdint>
@@ -14,6 +15,7 @@
 namespace hazsim {
 
 class Experiment;
+struct Scenario;
 struct World;
 
 struct HazardChange {
@@ -37,6 +39,12 @@ struct HazardTimeline {
     group_begin.clear();
   }
 };
+
+//! The ignition-spread draws of `run` under `hazard` on the scenario's map: the ignitions (from the
+//! ignition segment's vertices when they are drawn), the delays and the ignition times. Used by the
+//! timeline and by `hazsim hazard`, which loads the scenario under the static model.
+IgnitionSpreadDraws draw_run_ignition_spread(const Scenario& scenario, const HazardSpec& hazard,
+                                             const UndirectedAdjacency& adjacency, std::uint64_t run);
 
 //! Computes world.hazard for world.run, after world.image is drawn, up to the experiment's
 //! hazard horizon. A vertex whose level at time 0 its drawn image does not show (a segment's
