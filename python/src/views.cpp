@@ -105,7 +105,7 @@ struct RandomView : ViewOf<RandomStream> {};
 
 struct QueryView : ViewOf<const PlanningQuery> {
   // Copies made on first access.
-  mutable py::object beliefs, survival, observed, changed;
+  mutable py::object beliefs, survival, observed, changed, observed_at, closed, closed_arcs;
 };
 
 py::tuple vertex_tuple(std::span<const VertexIndex> vertices) {
@@ -228,7 +228,8 @@ void bind_start(py::module_& module) {
       .def_property_readonly("run", [](const StartView& s) { return s.get().run; })
       .def_property_readonly("sensing_range", [](const StartView& s) { return s.get().sensing_range; })
       .def_property_readonly("prior", [](const StartView& s) { return pmf_array(s.get().prior); })
-      .def_property_readonly("step_cap", [](const StartView& s) { return s.get().step_cap; });
+      .def_property_readonly("step_cap", [](const StartView& s) { return s.get().step_cap; })
+      .def_property_readonly("speed", [](const StartView& s) { return s.get().speed; });
 }
 
 void bind_query(py::module_& module) {
@@ -246,6 +247,32 @@ void bind_query(py::module_& module) {
       .def_property_readonly("arcs_left", [](const QueryView& q) { return q.get().arcs_left; })
       .def_property_readonly("belief_revision", [](const QueryView& q) { return q.get().belief_revision; })
       .def_property_readonly("all_changed", [](const QueryView& q) { return q.get().all_changed; })
+      .def_property_readonly("time", [](const QueryView& q) { return q.get().time; }, "seconds since the mission began")
+      .def_property_readonly("speed", [](const QueryView& q) { return q.get().speed; })
+      .def_property_readonly("closures_changed", [](const QueryView& q) { return q.get().closures_changed; },
+                             "a closure became known since the previous query")
+      .def_property_readonly(
+          "observed_at",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.observed_at, q,
+                                     [](const QueryView& v) { return py::object(frozen_copy(v.get().observed_at)); });
+          },
+          "when the team last observed each vertex (-inf: never): a read-only float64 array")
+      .def_property_readonly(
+          "closed",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.closed, q, [](const QueryView& v) { return observed_array(v.get().closed); });
+          },
+          "whether the team knows each vertex is closed: a read-only bool array (empty when nothing can close); "
+          "choosing one is an error")
+      .def_property_readonly(
+          "closed_arcs",
+          [](const QueryView& q) {
+            return cached<QueryView>(q.closed_arcs, q,
+                                     [](const QueryView& v) { return observed_array(v.get().closed_arcs); });
+          },
+          "whether the team knows each arc's link is closed, by arc index: a read-only bool array (empty when "
+          "nothing can close)")
       .def_property_readonly(
           "beliefs",
           [](const QueryView& q) {

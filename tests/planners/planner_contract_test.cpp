@@ -7,7 +7,10 @@
 //   - both hold too when the query gives an observed mask and an ObservationSimulator, which the
 //     planners that sample worlds (hindsight, pomcp) plan on;
 //   - a mission can follow its answers to an exit when all vertices are safe;
-//   - its declared parameters resolve to their defaults, and an unknown parameter is refused.
+//   - its declared parameters resolve to their defaults, and an unknown parameter is refused;
+//   - it never answers a vertex or an arc the query says is closed, and gives up only when the
+//     closures cut every way out (docs/semantics.md §3.8);
+//   - it keeps the first two clauses when the query carries time and a known evolving hazard.
 // A plug-in author can run the same checks on a plug-in by registering it in `contract_registry`.
 
 #include "hazsim/map/graph.hpp"
@@ -231,6 +234,129 @@ TEST_P(PlannerContract, LeadsToAnExitWhenEverythingIsSafe) {
       at = next;
     }
     EXPECT_TRUE(graph.is_exit(at)) << GetParam() << " walked " << step << " arcs without reaching an exit";
+  }
+}
+
+// Random closures on the random graphs: vertices (never the current one) and arcs the team knows
+// are closed. What is still reachable is searched here over the open arcs only.
+struct RandomClosures {
+  std::vector<std::uint8_t> vertex, arc;
+  RandomClosures(const Graph& graph, std::uint64_t seed, VertexIndex at) {
+    RandomStream random(seed, RandomPurpose::test, 3);
+    vertex.assign(graph.vertex_count(), 0);
+    arc.assign(graph.arc_count(), 0);
+    for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+      vertex[v] = v != at && random.below(5) == 0 ? 1 : 0;
+    }
+    for (ArcIndex a = 0; a < graph.arc_count(); ++a) {
+      arc[a] = random.below(5) == 0 ? 1 : 0;
+    }
+  }
+  bool exit_reachable(const Graph& graph, VertexIndex from) const {
+    std::vector<std::uint8_t> seen(graph.vertex_count(), 0);
+    std::vector<VertexIndex> queue{from};
+    seen[from] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      for (const ArcIndex a : graph.out_arcs(queue[head])) {
+        const VertexIndex w = graph.arc(a).target;
+        if (arc[a] || vertex[w] || seen[w]) {
+          continue;
+        }
+        if (graph.is_exit(w)) {
+          return true;
+        }
+        seen[w] = 1;
+        queue.push_back(w);
+      }
+    }
+    return false;
+  }
+};
+
+TEST_P(PlannerContract, NeverAnswersAKnownClosureAndGivesUpOnlyWhenClosuresCutEveryWay) {
+  static const FiveLevelsSimulator simulator;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const Graph graph = random_graph(seed);
+    const RandomBeliefs beliefs(graph, seed, 3);
+    const auto planner = make();
+    std::vector<std::uint8_t> observed(graph.vertex_count());
+    for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+      if (graph.is_exit(at)) {
+        continue;
+      }
+      for (VertexIndex v = 0; v < graph.vertex_count(); ++v) { // some unobserved: the samplers sample
+        observed[v] = (v + seed) % 2 == 0 || v == at ? 1 : 0;
+      }
+      const RandomClosures closures(graph, seed * 31 + at, at);
+      planner->begin_mission(MissionStart{graph, at, 3, graph.exits()});
+      RandomStream random(99, RandomPurpose::planner, seed, at);
+      PlanningQuery query{graph, at, beliefs.belief, beliefs.survival, 1, 3, graph.exits(), 0, random, {}, true,
+                          observed, "vision", seed, 1, DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2}, 4 * graph.vertex_count(),
+                          &simulator};
+      query.closed = closures.vertex;
+      query.closed_arcs = closures.arc;
+      query.closures_changed = true;
+      const VertexIndex next = planner->next_vertex(query);
+      if (next == kNoVertex) {
+        EXPECT_FALSE(closures.exit_reachable(graph, at)) << GetParam() << " gave up at " << at << " (seed " << seed << ")";
+        continue;
+      }
+      const std::optional<ArcIndex> arc = graph.find_arc(at, next);
+      ASSERT_TRUE(arc.has_value()) << GetParam() << " jumped " << at << " → " << next;
+      EXPECT_FALSE(closures.vertex[next]) << GetParam() << " entered closed vertex " << next << " (seed " << seed << ")";
+      EXPECT_FALSE(closures.arc[*arc]) << GetParam() << " took closed arc " << at << " → " << next << " (seed " << seed
+                                       << ")";
+    }
+  }
+}
+
+// A hazard model the team is told, and the time fields: a planner that forecasts (or ignores them)
+// still answers a neighbour, gives up only without a way out, and answers alike when asked twice.
+TEST_P(PlannerContract, KeepsTheContractUnderAKnownEvolvingHazard) {
+  HazardSpec linear;
+  linear.model = HazardModel::linear_spread;
+  linear.step = 2;
+  linear.segment.assign(1, linear_spread_preset(HazardKind::smoke));
+  HazardSpec ignition;
+  ignition.model = HazardModel::ignition_spread;
+  ignition.ignition.building.rate = 0.2;
+  ignition.ignition.segment.assign(1, ignition.ignition.building);
+  for (const HazardSpec* spec : {&linear, &ignition}) {
+    for (std::uint64_t seed = 0; seed < 100; ++seed) {
+      const Graph graph = random_graph(seed);
+      const RandomBeliefs beliefs(graph, seed, 3);
+      const std::vector<std::uint32_t> segment(graph.vertex_count(), 0);
+      const KnownHazard known{*spec, segment};
+      std::vector<double> observed_at(graph.vertex_count());
+      RandomStream times(seed, RandomPurpose::test, 4);
+      for (double& t : observed_at) {
+        t = times.below(4) == 0 ? kNeverObserved : 10 * times.uniform();
+      }
+      const auto fresh = make();
+      const auto used = make();
+      for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+        if (graph.is_exit(at)) {
+          continue;
+        }
+        const auto answer = [&](Planner& planner) {
+          MissionStart start{graph, at, 3, graph.exits()};
+          start.speed = 1.5;
+          start.hazard = &known;
+          planner.begin_mission(start);
+          RandomStream random(99, RandomPurpose::planner, seed, at);
+          PlanningQuery query{graph, at, beliefs.belief, beliefs.survival, 1, 3, graph.exits(), 0, random};
+          query.time = 12;
+          query.speed = 1.5;
+          query.observed_at = observed_at;
+          query.hazard = &known;
+          return planner.next_vertex(query);
+        };
+        const VertexIndex next = answer(*fresh);
+        expect_neighbour_or_no_way_out(GetParam(), graph, at, next, seed);
+        EXPECT_EQ(answer(*used), next) << GetParam() << " at " << at << " (seed " << seed << ")";
+        EXPECT_EQ(answer(*used), next) << GetParam() << " asked twice";
+      }
+    }
   }
 }
 

@@ -147,7 +147,7 @@ BlockMessage decode_block(std::span<const std::byte> bytes) {
   block.records.resize(records);
   for (MissionRecord& record : block.records) {
     const auto end = in.get<std::uint8_t>();
-    if (end > static_cast<std::uint8_t>(MissionEnd::stranded)) {
+    if (end > static_cast<std::uint8_t>(MissionEnd::trapped)) {
       throw std::runtime_error("a damaged block message between MPI ranks (mission end)");
     }
     record.end = static_cast<MissionEnd>(end);

@@ -22,6 +22,7 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
       total.hazard += record.end == MissionEnd::hazard ? 1 : 0;
       total.step_cap += record.end == MissionEnd::step_cap ? 1 : 0;
       total.stranded += record.end == MissionEnd::stranded ? 1 : 0;
+      total.trapped += record.end == MissionEnd::trapped ? 1 : 0;
       total.steps += record.steps;
       total.replans += record.replans;
       total.time += record.time;

@@ -6,16 +6,21 @@
 namespace hazsim {
 
 namespace {
-// A min-heap on (time, not a hazard event, sequence) through std::*_heap, which build max-heaps. The
-// hazard goes first at one instant so that what the team meets at time t is the hazard of time t,
-// whenever its own events were scheduled.
+// The rank of an event among those due at one instant: the hazard's levels, then closures (a level
+// threshold closes at the step that reaches it), then the team's events, so that what the team
+// meets at time t is the building of time t, whenever its own events were scheduled.
+int instant_rank(EventKind kind) {
+  return kind == EventKind::hazard ? 0 : kind == EventKind::closure ? 1 : 2;
+}
+
+// A min-heap on (time, instant rank, sequence) through std::*_heap, which build max-heaps.
 bool later(const Event& a, const Event& b) {
   if (a.time != b.time) {
     return a.time > b.time;
   }
-  const bool a_hazard = a.kind == EventKind::hazard;
-  if (a_hazard != (b.kind == EventKind::hazard)) {
-    return !a_hazard;
+  const int rank_a = instant_rank(a.kind), rank_b = instant_rank(b.kind);
+  if (rank_a != rank_b) {
+    return rank_a > rank_b;
   }
   return a.sequence > b.sequence;
 }
@@ -33,6 +38,11 @@ void EventQueue::schedule(double time, EventKind kind, VertexIndex vertex, ArcIn
 
 void EventQueue::schedule_hazard(double time, std::uint32_t group) {
   heap_.push_back(Event{time, sequence_++, EventKind::hazard, kNoVertex, 0, group});
+  std::push_heap(heap_.begin(), heap_.end(), later);
+}
+
+void EventQueue::schedule_closure(double time, std::uint32_t index) {
+  heap_.push_back(Event{time, sequence_++, EventKind::closure, kNoVertex, 0, index});
   std::push_heap(heap_.begin(), heap_.end(), later);
 }
 

@@ -6,8 +6,13 @@
 #include "hazsim/hazard/linear_spread.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
+#include <algorithm>
+#include <limits>
+
 namespace hazsim {
 namespace {
+
+constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // The image vertex v shows after its version-th change, at `level`.
 std::uint32_t draw_image(const Experiment& experiment, std::uint64_t run, VertexIndex v, std::uint32_t version,
@@ -69,10 +74,48 @@ IgnitionSpreadDraws draw_run_ignition_spread(const Scenario& scenario, const Haz
   return draw_ignition_spread(hazard, scenario.graph, adjacency, scenario.segment_of_vertex, pool, scenario.seed, run);
 }
 
+namespace {
+
+// When each closure of the scenario happens in this run: at its time, or at the first moment its
+// vertex (a link: either end) is at its threshold level or above — time 0 when it starts there.
+// `levels` are the levels at time 0; the timeline's changes follow them.
+void time_closures(const HazardSpec& hazard, const std::vector<int>& levels, HazardTimeline& timeline) {
+  const auto reaches = [&](VertexIndex v, int threshold) {
+    if (levels[v] >= threshold) {
+      return 0.0;
+    }
+    for (const HazardChange& change : timeline.changes) {
+      if (change.vertex == v && change.level >= threshold) {
+        return change.time;
+      }
+    }
+    return kNever;
+  };
+  for (std::uint32_t c = 0; c < hazard.closures.size(); ++c) {
+    const ClosureSpec& closure = hazard.closures[c];
+    double time = kNever;
+    if (closure.at) {
+      time = *closure.at;
+    } else {
+      time = reaches(closure.vertex, *closure.level);
+      if (closure.target == ClosureTarget::link) {
+        time = std::min(time, reaches(closure.other, *closure.level));
+      }
+    }
+    if (time != kNever) {
+      timeline.closures.push_back(ClosureEvent{time, c});
+    }
+  }
+  std::stable_sort(timeline.closures.begin(), timeline.closures.end(),
+                   [](const ClosureEvent& a, const ClosureEvent& b) { return a.time < b.time; });
+}
+
+} // namespace
+
 void sample_hazard(const Experiment& experiment, World& world) {
   world.hazard.clear();
   const Scenario& scenario = experiment.scenario();
-  if (scenario.hazard.is_static()) {
+  if (scenario.hazard.is_frozen()) {
     return;
   }
   const ObservationModel& model = experiment.observations();
@@ -80,6 +123,10 @@ void sample_hazard(const Experiment& experiment, World& world) {
   std::vector<int> levels(n);
   for (VertexIndex v = 0; v < n; ++v) {
     levels[v] = model.image(world.image[v]).mode;
+  }
+  if (scenario.hazard.is_static()) { // closures only: the levels stay those of the drawn images
+    time_closures(scenario.hazard, levels, world.hazard);
+    return;
   }
   const std::vector<int> start_levels = levels;
   const std::vector<LevelChange> changes = scenario.hazard.model == HazardModel::ignition_spread
@@ -100,6 +147,7 @@ void sample_hazard(const Experiment& experiment, World& world) {
                                                 draw_image(experiment, world.run, change.vertex, version, change.level),
                                                 version});
   }
+  time_closures(scenario.hazard, levels, world.hazard);
 }
 
 } // namespace hazsim

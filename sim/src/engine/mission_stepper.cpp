@@ -18,13 +18,30 @@ std::string pmf_text(const DangerPmf& pmf) {
 }
 
 MissionStart mission_start(const Experiment& experiment, const Cell& cell, const World& world,
-                           std::string_view modality_name, const ObservationSimulator& simulator) {
+                           std::string_view modality_name, const ObservationSimulator& simulator,
+                           const std::optional<KnownHazard>& known_hazard) {
   const Scenario& scenario = experiment.scenario();
   const Graph& graph = experiment.graph();
   return MissionStart{graph,         world.start,          cell.tau,
                       graph.exits(), modality_name,        world.run,
                       scenario.sensing_range, experiment.observations().fusion().prior, scenario.step_cap,
-                      &simulator};
+                      &simulator,    scenario.speed,       known_hazard ? &*known_hazard : nullptr};
+}
+
+// The model is told only when the scenario says so, and only when there is a model to tell.
+std::optional<KnownHazard> known_hazard(const Scenario& scenario) {
+  if (!scenario.hazard.known || scenario.hazard.is_static()) {
+    return std::nullopt;
+  }
+  return KnownHazard{scenario.hazard, scenario.segment_of_vertex};
+}
+
+// The oracle knows the run's future, when it has one.
+std::optional<MissionTrajectory> oracle_trajectory(const Experiment& experiment, const Cell& cell, const World& world) {
+  if (cell.modality.kind != ModalityKind::oracle || experiment.scenario().hazard.is_frozen()) {
+    return std::nullopt;
+  }
+  return std::optional<MissionTrajectory>(std::in_place, experiment, world, cell.tau);
 }
 
 } // namespace
@@ -35,7 +52,9 @@ MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, c
       cell_(experiment.cells()[cell]), spec_(experiment.scenario().planners[cell_.planner]), world_(world),
       dynamic_hazard_(!experiment.scenario().hazard.is_static()), work_(workspace), trace_(trace),
       modality_name_(cell_.modality.name()), simulator_(experiment, cell_.modality),
-      start_(mission_start(experiment, cell_, world, modality_name_, simulator_)) {
+      known_hazard_(known_hazard(experiment.scenario())), trajectory_(oracle_trajectory(experiment, cell_, world)),
+      start_(mission_start(experiment, cell_, world, modality_name_, simulator_, known_hazard_)),
+      closures_(experiment, world, workspace, cell_.modality.knows_map()) {
   initialise_beliefs();
   work_.events.clear();
   record_.final_vertex = world_.start;
@@ -50,6 +69,9 @@ MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, c
     if (world_.hazard.groups() > 0) { // one hazard event is due at a time; each schedules the next
       work_.events.schedule_hazard(world_.hazard.group_time(0), 0);
     }
+  }
+  if (!world_.hazard.closures.empty()) { // likewise one closure at a time
+    work_.events.schedule_closure(world_.hazard.closures.front().time, 0);
   }
 }
 
@@ -69,6 +91,7 @@ void MissionStepper::initialise_beliefs() {
   work_.belief.resize(n);
   work_.survival.resize(n);
   work_.observed.assign(n, cell_.modality.knows_map() ? 1 : 0);
+  work_.observed_at.assign(n, cell_.modality.knows_map() ? 0.0 : kNeverObserved);
   work_.visits.assign(n, 0);
   work_.changed.clear();
   if (cell_.modality.knows_map()) {
@@ -132,26 +155,33 @@ void MissionStepper::handle(const Event& event) {
   case EventKind::step_cap: finish(event, MissionEnd::step_cap); break;
   case EventKind::stranded: finish(event, MissionEnd::stranded); break;
   case EventKind::hazard: change_hazard(event); break;
+  case EventKind::closure: apply_closure(event); break;
+  case EventKind::trapped: finish(event, MissionEnd::trapped); break;
   }
 }
 
 void MissionStepper::observe(const Event& event) {
   last_observed_.clear();
+  closures_.observe_links_at(event.vertex);
   if (experiment_.scenario().sensing_range == 1) { // the paper's range: the out-neighbours, no search
     for (ArcIndex a : graph_.out_arcs(event.vertex)) {
-      observe_vertex(graph_.arc(a).target);
+      sense(graph_.arc(a).target, event.time);
     }
   } else {
     for (VertexIndex w : within_range(event.vertex)) {
-      observe_vertex(w);
+      sense(w, event.time);
     }
   }
+  const std::string closed = closures_.active() ? closures_.take_recent() : std::string();
   if (trace_) {
     std::string detail;
     if (senses()) { // without a sensor the text names no vertex: nothing was sensed
       for (const TraceObservation& observation : observations_) {
         detail += describe_observation(observation);
       }
+    }
+    if (!closed.empty()) { // seen without a sensor too: a shut door needs none
+      detail += "\n      sees closed: " + closed;
     }
     log(event, detail.empty() ? "nothing new" : detail)->observations = std::move(observations_);
     observations_.clear(); // moved from: valid but unspecified, and reused at the next arrival
@@ -183,6 +213,12 @@ const std::vector<VertexIndex>& MissionStepper::within_range(VertexIndex from) {
     }
     v = work_.in_range[head++];
   }
+}
+
+void MissionStepper::sense(VertexIndex w, double time) {
+  closures_.observe_vertex(w);
+  work_.observed_at[w] = time; // unchanged since it was last observed, or observed again below
+  observe_vertex(w);
 }
 
 bool MissionStepper::senses() const {
@@ -220,19 +256,6 @@ void MissionStepper::observe_vertex(VertexIndex w) {
   }
 }
 
-std::uint32_t MissionStepper::shown(VertexIndex v) const {
-  return dynamic_hazard_ ? work_.image[v] : world_.image[v];
-}
-
-void MissionStepper::note_changed(VertexIndex v) {
-  if (!dynamic_hazard_) { // each vertex is observed once, so listed once
-    work_.changed.push_back(v);
-  } else if (!work_.listed[v]) {
-    work_.listed[v] = 1;
-    work_.changed.push_back(v);
-  }
-}
-
 std::string MissionStepper::describe_observation(const TraceObservation& observation) const {
   std::string words;
   const auto& keywords = experiment_.inputs().dataset->keywords();
@@ -251,6 +274,11 @@ std::string MissionStepper::describe_observation(const TraceObservation& observa
 
 void MissionStepper::replan(const Event& event) {
   const Scenario& scenario = experiment_.scenario();
+  if (!closures_.exit_reachable_from(event.vertex)) {
+    work_.events.schedule(event.time, EventKind::trapped, event.vertex);
+    log(event, "every way to an exit has closed");
+    return;
+  }
   if (record_.steps >= scenario.step_cap) {
     work_.events.schedule(event.time, EventKind::step_cap, event.vertex);
     log(event, "step cap reached");
@@ -284,6 +312,16 @@ void MissionStepper::replan(const Event& event) {
                                        model_.fusion().prior,
                                        scenario.step_cap - record_.steps,
                                        &simulator_});
+  PlanningQuery& query = *pending_query_;
+  query.time = event.time;
+  query.speed = scenario.speed;
+  query.observed_at = work_.observed_at;
+  query.closed = closures_.known_vertices();
+  query.closed_arcs = closures_.known_arcs();
+  query.closures_changed = closures_.take_learnt() && queried_;
+  query.all_changed = query.all_changed || query.closures_changed; // a planner must look at every way again
+  query.hazard = start_.hazard;
+  query.trajectory = trajectory_ ? &*trajectory_ : nullptr;
   queried_ = true;
 }
 
@@ -303,6 +341,12 @@ void MissionStepper::choose(VertexIndex next, std::optional<DecisionExplanation>
                                                                   : fmt::format("index {}", next),
                                      graph_.vertex(event.vertex).id, world_.run, record_.steps,
                                      cell_.modality.name()));
+    }
+    if (closures_.knows_vertex_closed(next) || closures_.knows_arc_closed(*arc)) {
+      throw PlannerError(fmt::format("{} returned vertex '{}', which the team knows is closed{} (run {}, step {}, {})",
+                                     planner_description(), graph_.vertex(next).id,
+                                     closures_.knows_vertex_closed(next) ? "" : " (its link from the current vertex)",
+                                     world_.run, record_.steps, cell_.modality.name()));
     }
   }
   if (trace_) {
@@ -328,6 +372,12 @@ void MissionStepper::choose(VertexIndex next, std::optional<DecisionExplanation>
 
 void MissionStepper::depart(const Event& event) {
   const Arc& arc = graph_.arc(event.arc);
+  if (closures_.arc_shut(event.arc)) {
+    // The team observes its out-neighbours and its links on every arrival, and a closure at this
+    // instant comes before its events: it cannot set out through one it has not seen, and one it
+    // has seen is refused in choose().
+    throw std::logic_error("MissionStepper: the team set out through a closure it had not seen");
+  }
   ++record_.steps;
   log(event, trace_ ? fmt::format("→ {} ({:.2f} {})", graph_.vertex(arc.target).id, arc.length,
                                   length_unit(experiment_.scenario()))
@@ -338,6 +388,11 @@ void MissionStepper::depart(const Event& event) {
 
 void MissionStepper::arrive(const Event& event) {
   record_.path_length += graph_.arc(event.arc).length;
+  if (closures_.vertex_closed(event.vertex)) { // it closed while the team was on its way
+    turn_back(event);
+    return;
+  }
+  returning_ = false;
   current_ = event.vertex;
   log(event, "");
   work_.events.schedule(event.time, EventKind::survival_check, event.vertex);
@@ -360,40 +415,6 @@ void MissionStepper::check_survival(const Event& event) {
                          : graph_.is_exit(event.vertex) ? EventKind::exit
                                                         : EventKind::observe;
   work_.events.schedule(event.time, next, event.vertex);
-}
-
-void MissionStepper::change_hazard(const Event& event) {
-  const bool knows_map = cell_.modality.knows_map();
-  std::array<std::string, kDangerLevels> now_at; // for the trace: the vertices now at each level
-  for (const HazardChange& change : world_.hazard.group(event.group)) {
-    const VertexIndex v = change.vertex;
-    work_.image[v] = change.image;
-    work_.version[v] = change.version;
-    if (knows_map) { // a modality that knows the map knows it as it is now
-      work_.seen_version[v] = change.version;
-      const double survival_before = work_.survival[v];
-      set_belief(v, model_.initial_belief(cell_.modality, change.image));
-      ++belief_revision_;
-      if (work_.survival[v] != survival_before) {
-        note_changed(v);
-      }
-    }
-    if (trace_) {
-      now_at[change.level - 1] += " " + graph_.vertex(v).id;
-    }
-  }
-  if (trace_) { // "now level 3: 37 44; level 5: 53"
-    std::string detail;
-    for (int level = 1; level <= kDangerLevels; ++level) {
-      if (!now_at[level - 1].empty()) {
-        detail += fmt::format("{}level {}:{}", detail.empty() ? "now " : "; ", level, now_at[level - 1]);
-      }
-    }
-    log(event, detail);
-  }
-  if (event.group + 1 < world_.hazard.groups()) {
-    work_.events.schedule_hazard(world_.hazard.group_time(event.group + 1), event.group + 1);
-  }
 }
 
 } // namespace hazsim

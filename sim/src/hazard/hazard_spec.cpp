@@ -51,7 +51,14 @@ std::string ignition_description(const HazardSpec& spec) {
 
 } // namespace
 
-std::string hazard_description(const HazardSpec& spec) {
+std::string closure_description(const ClosureSpec& closure) {
+  const std::string when = closure.at ? fmt::format("at {:g} s", *closure.at) : fmt::format("at level {}", *closure.level);
+  return fmt::format("{} {}{}", closure.name, when, closure.told ? " (told)" : "");
+}
+
+namespace {
+
+std::string levels_description(const HazardSpec& spec) {
   if (spec.is_static()) {
     return "static";
   }
@@ -70,6 +77,23 @@ std::string hazard_description(const HazardSpec& spec) {
     text += fmt::format(", z(0) = {}", *p.initial);
   }
   return text + segments;
+}
+
+} // namespace
+
+std::string hazard_description(const HazardSpec& spec) {
+  std::string text = levels_description(spec);
+  if (spec.has_closures()) {
+    std::vector<std::string> closures;
+    for (const ClosureSpec& closure : spec.closures) {
+      closures.push_back(closure_description(closure));
+    }
+    text += fmt::format("; closures: {}", fmt::join(closures, ", "));
+  }
+  if (spec.known && !spec.is_static()) {
+    text += "; the team knows the model";
+  }
+  return text;
 }
 
 } // namespace hazsim

@@ -56,6 +56,9 @@ void TargetSearch::run(const Graph& graph, ArcCost&& arc_cost, std::span<const V
       const VertexIndex u = graph.arc(a).source;
       const double candidate = top.cost + arc_cost(a);
       const std::uint32_t candidate_arcs = top.arcs + 1;
+      if (candidate == kUnreachable) {
+        continue; // an arc that cannot be walked (a closure's infinite cost)
+      }
       if (better(candidate, candidate_arcs, cost_[u], arcs_[u])) {
         cost_[u] = candidate;
         arcs_[u] = candidate_arcs;
@@ -81,6 +84,9 @@ VertexIndex TargetSearch::best_successor(const Graph& graph, ArcCost&& arc_cost,
     }
     const double candidate = arc_cost(a) + cost_[w];
     const std::uint32_t candidate_arcs = arcs_[w] + 1;
+    if (candidate == kUnreachable) {
+      continue;
+    }
     if (better(candidate, candidate_arcs, best_cost, best_arcs)) {
       best = w;
       best_cost = candidate;

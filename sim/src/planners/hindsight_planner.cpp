@@ -61,13 +61,13 @@ VertexIndex HindsightPlanner::next_vertex(const PlanningQuery& query) {
     if (sampling) {
       sample_world(query, marginals);
     }
-    search_.run_vertex_costs(graph, weights_, query.exits);
+    search_.run(query, weights_);
     for (std::size_t i = 0; i < neighbours.size(); ++i) {
       const VertexIndex w = graph.arc(neighbours[i]).target;
-      if (search_.cost(w) != kUnreachable) {
-        const double survival = std::exp(-(weights_[w] + search_.cost(w)));
+      if (search_.search().cost(w) != kUnreachable && !known_shut(query, neighbours[i])) {
+        const double survival = std::exp(-(weights_[w] + search_.search().cost(w)));
         mean_survival_[i] += survival;
-        mean_arcs_[i] += 1.0 + search_.arcs(w);
+        mean_arcs_[i] += 1.0 + search_.search().arcs(w);
         world_survival_[static_cast<std::size_t>(world) * neighbours.size() + i] = survival;
       }
     }

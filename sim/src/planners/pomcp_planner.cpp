@@ -50,13 +50,20 @@ void PomcpPlanner::search_root_policy(const PlanningQuery& query) {
   weights_.resize(query.survival.size());
   std::transform(query.survival.begin(), query.survival.end(), weights_.begin(),
                  [this](double s) { return survival_weight(s, settings_.epsilon); });
-  search_.run_vertex_costs(query.graph, weights_, query.exits);
+  search_.run(query, weights_);
   successor_.assign(query.survival.size(), kUnset);
+  shut_.clear();
+  if (search_.around_closures()) {
+    shut_.resize(query.graph.arc_count());
+    for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
+      shut_[a] = known_shut(query, a) ? 1 : 0;
+    }
+  }
 }
 
 VertexIndex PomcpPlanner::successor(const Graph& graph, VertexIndex v) {
   if (successor_[v] == kUnset) {
-    successor_[v] = search_.best_successor_vertex_costs(graph, weights_, v);
+    successor_[v] = search_.best_successor(graph, weights_, v);
   }
   return successor_[v];
 }
@@ -66,7 +73,8 @@ VertexIndex PomcpPlanner::successor(const Graph& graph, VertexIndex v) {
 std::uint32_t PomcpPlanner::add_node(const Graph& graph, VertexIndex v) {
   targets_.clear();
   for (ArcIndex a : graph.out_arcs(v)) {
-    if (const VertexIndex w = graph.arc(a).target; search_.cost(w) != kUnreachable) {
+    if (const VertexIndex w = graph.arc(a).target;
+        search_.search().cost(w) != kUnreachable && (shut_.empty() || !shut_[a])) {
       targets_.push_back(w);
     }
   }
@@ -152,11 +160,11 @@ double PomcpPlanner::simulate(const PlanningQuery& query, std::uint32_t node, st
 
 // The root beliefs' safest way out of v, scored with the particle's survival.
 double PomcpPlanner::rollout(const PlanningQuery& query, VertexIndex v, std::uint64_t arcs) {
-  if (search_.cost(v) == kUnreachable || search_.arcs(v) > arcs) {
+  if (search_.search().cost(v) == kUnreachable || search_.search().arcs(v) > arcs) {
     return 0;
   }
   double value = 1;
-  for (std::uint32_t walked = search_.arcs(v); walked > 0; --walked) { // following successors ends at an exit
+  for (std::uint32_t walked = search_.search().arcs(v); walked > 0; --walked) { // following successors ends at an exit
     v = successor(query.graph, v);
     value *= entry_survival(query, v);
   }
@@ -262,7 +270,7 @@ VertexIndex PomcpPlanner::next_vertex(const PlanningQuery& query) {
                         std::find(query.observed.begin(), query.observed.end(), 0) != query.observed.end();
   if (!sampling) {
     forget(); // nothing to learn or nothing to sample it with: the risk-aware choice
-    return search_.best_successor_vertex_costs(graph, weights_, query.current);
+    return search_.best_successor(graph, weights_, query.current);
   }
   const bool reused = reuse_tree(query);
   kept_nodes_ = reused ? tree_.size() : 0;
@@ -283,7 +291,7 @@ VertexIndex PomcpPlanner::next_vertex(const PlanningQuery& query) {
   }
   // UCT's constant is the range of the values compared (Silver & Veness): survival probabilities
   // on the scale of the root's own, which the risk-aware estimate V̂ gives.
-  exploration_ = settings_.exploration * std::exp(-search_.cost(query.current));
+  exploration_ = settings_.exploration * std::exp(-search_.search().cost(query.current));
   const std::uint64_t told = settings_.depth > 0 ? static_cast<std::uint64_t>(settings_.depth) : 4 * n;
   const std::uint64_t arcs = query.arcs_left > 0 ? std::min<std::uint64_t>(told, query.arcs_left) : told;
   for (std::int64_t s = 0; s < settings_.simulations; ++s) {

@@ -131,6 +131,14 @@ std::uint64_t RiskAwarePlanner::search_expansions() const {
 }
 
 VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
+  around_closures_ = knows_closures(query);
+  if (around_closures_) {
+    entry_cost_.resize(query.survival.size());
+    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
+                   [this](double s) { return weight(s); });
+    around_.run(query, entry_cost_);
+    return around_.best_successor(query.graph, entry_cost_, query.current);
+  }
   if (mode_ == SearchMode::full) {
     search_fully(query);
     return search_.best_successor_vertex_costs(query.graph, entry_cost_, query.current);
@@ -149,7 +157,12 @@ std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery
   std::vector<DecisionCandidate> candidates;
   for (ArcIndex a : query.graph.out_arcs(query.current)) {
     const VertexIndex w = query.graph.arc(a).target;
-    if (mode_ == SearchMode::full) {
+    if (around_closures_) {
+      const TargetSearch& search = around_.search();
+      if (search.cost(w) != kUnreachable && !known_shut(query, a)) {
+        candidates.push_back({w, entry_cost_[w], search.cost(w), search.arcs(w) + 1, search.target(w)});
+      }
+    } else if (mode_ == SearchMode::full) {
       if (search_.cost(w) != kUnreachable) {
         candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
       }

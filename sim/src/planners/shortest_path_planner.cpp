@@ -1,5 +1,6 @@
 #include "hazsim/planners/shortest_path_planner.hpp"
 
+#include "hazsim/planners/closure_aware_search.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 
 #include <algorithm>
@@ -22,6 +23,15 @@ void ShortestPathPlanner::begin_mission(const MissionStart& start) {
 }
 
 VertexIndex ShortestPathPlanner::next_vertex(const PlanningQuery& query) {
+  around_closures_ = knows_closures(query);
+  if (around_closures_) { // the shortest way that is still open, as far as the team knows
+    open_arc_cost_.resize(arc_cost_.size());
+    for (ArcIndex a = 0; a < arc_cost_.size(); ++a) {
+      open_arc_cost_[a] = known_shut(query, a) ? kUnreachable : arc_cost_[a];
+    }
+    around_.run_arc_costs(query.graph, open_arc_cost_, query.exits);
+    return around_.best_successor_arc_costs(query.graph, open_arc_cost_, query.current);
+  }
   return search_.best_successor_arc_costs(query.graph, arc_cost_, query.current);
 }
 
@@ -29,8 +39,10 @@ std::optional<DecisionExplanation> ShortestPathPlanner::explain(const PlanningQu
   std::vector<DecisionCandidate> candidates;
   for (ArcIndex a : query.graph.out_arcs(query.current)) {
     const VertexIndex w = query.graph.arc(a).target;
-    if (search_.cost(w) != kUnreachable) {
-      candidates.push_back({w, arc_cost_[a], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+    const TargetSearch& search = around_closures_ ? around_ : search_;
+    const std::vector<double>& cost = around_closures_ ? open_arc_cost_ : arc_cost_;
+    if (search.cost(w) != kUnreachable && cost[a] != kUnreachable) {
+      candidates.push_back({w, cost[a], search.cost(w), search.arcs(w) + 1, search.target(w)});
     }
   }
   return explain_cheapest(std::move(candidates));

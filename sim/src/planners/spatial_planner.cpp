@@ -16,10 +16,14 @@ void SpatialPlanner::begin_mission(const MissionStart& start) {
 }
 
 PlanningQuery SpatialPlanner::stored_query(const PlanningQuery& query) const {
-  return PlanningQuery{query.graph,    query.current,  spread_,        survival_,           revision_,
-                       query.tau,      query.exits,    query.step,     query.random,        changed_,
-                       first_query_,   query.observed, query.modality, query.run,           query.sensing_range,
-                       query.prior,    query.arcs_left, query.observations};
+  // The query with the spread beliefs: every other field is the caller's.
+  PlanningQuery stored = query;
+  stored.beliefs = spread_;
+  stored.survival = survival_;
+  stored.belief_revision = revision_;
+  stored.changed = changed_;
+  stored.all_changed = first_query_ || query.closures_changed;
+  return stored;
 }
 
 PlanningQuery SpatialPlanner::spread_query(const PlanningQuery& query) {

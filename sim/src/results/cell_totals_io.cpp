@@ -22,7 +22,7 @@ std::vector<std::uint64_t> paired_column(std::span<const CellTotals> totals, std
 
 } // namespace
 
-void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals) {
+void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, bool with_trapped) {
   group.write("runs", column(totals, &CellTotals::runs));
   group.write("successes", column(totals, &CellTotals::successes));
   group.write("hazard", column(totals, &CellTotals::hazard));
@@ -36,6 +36,9 @@ void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals
   group.write("only_cell", paired_column(totals, &PairedCounts::only_cell));
   group.write("only_baseline", paired_column(totals, &PairedCounts::only_baseline));
   group.write("neither", paired_column(totals, &PairedCounts::neither));
+  if (with_trapped) {
+    group.write("trapped", column(totals, &CellTotals::trapped));
+  }
 }
 
 std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cells) {
@@ -51,6 +54,12 @@ std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cell
     totals[c] = CellTotals{runs[c],    successes[c], hazard[c],      step_cap[c],
                            stranded[c], steps[c],    replans[c],     time[c],
                            path_length[c], PairedCounts{both[c], only_cell[c], only_baseline[c], neither[c]}};
+  }
+  if (group.has("trapped")) {
+    const auto trapped = counts("trapped");
+    for (std::size_t c = 0; c < cells; ++c) {
+      totals[c].trapped = trapped[c];
+    }
   }
   return totals;
 }

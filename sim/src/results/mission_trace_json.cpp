@@ -105,7 +105,27 @@ json hazard_json(const Experiment& experiment, const World& world, double until)
     changes.push_back({{"time", change.time}, {"vertex", experiment.graph().vertex(change.vertex).id},
                        {"level", change.level}, {"image", dataset.images()[image.dataset_index].img_path}});
   }
-  return {{"model", kHazardModelWords.name(hazard.model)}, {"step", hazard.step}, {"changes", changes}};
+  json document{{"model", kHazardModelWords.name(hazard.model)}, {"step", hazard.step}, {"changes", changes}};
+  if (hazard.has_closures()) { // what closed up to the end of the mission, whether the team knew or not
+    const Graph& graph = experiment.graph();
+    json closures = json::array();
+    for (const ClosureEvent& event : world.hazard.closures) {
+      if (event.time > until) {
+        break;
+      }
+      const ClosureSpec& closure = hazard.closures[event.closure];
+      json item{{"time", event.time}, {"target", kClosureTargetWords.name(closure.target)}};
+      if (closure.target == ClosureTarget::link) {
+        item["link"] = {graph.vertex(closure.vertex).id, graph.vertex(closure.other).id};
+      } else {
+        item["vertex"] = graph.vertex(closure.vertex).id;
+      }
+      item["told"] = closure.told;
+      closures.push_back(item);
+    }
+    document["closures"] = closures;
+  }
+  return document;
 }
 
 json arc_json(const Graph& graph, const std::optional<ArcIndex>& arc) {
@@ -201,7 +221,7 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["events"] = events;
   document["decisions"] = decisions;
   document["last_entry"] = last_entry;
-  if (!experiment.scenario().hazard.is_static()) {
+  if (!experiment.scenario().hazard.is_frozen()) {
     document["hazard"] = hazard_json(experiment, world, record.time);
   }
   return document.dump(1) + "\n";

@@ -42,7 +42,8 @@ ResultsWriter::ResultsWriter(const fs::path& destination, const Experiment& expe
   runs.create_growable<std::uint32_t>("start", {}, chunk);
   runs.create_growable<std::uint8_t>("success", {cells}, chunk);
   runs.create_growable<std::uint8_t>("end", {cells}, chunk);
-  runs.set_attribute("end_names", "exit,hazard,step-cap,stranded");
+  runs.set_attribute("end_names", experiment.scenario().hazard.has_closures() ? "exit,hazard,step-cap,stranded,trapped"
+                                                                               : "exit,hazard,step-cap,stranded");
   runs.create_growable<std::uint32_t>("steps", {cells}, chunk);
   runs.create_growable<std::uint32_t>("replans", {cells}, chunk);
   runs.create_growable<double>("time", {cells}, chunk);
@@ -248,7 +249,7 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   group.write_strings("planner_name", planner_name);
   group.write_strings("modality", modality);
   group.write("tau", tau);
-  write_cell_totals(group, totals);
+  write_cell_totals(group, totals, experiment_.scenario().hazard.has_closures());
   group.write("rate", rate);
   group.write("ci_low", ci_low);
   group.write("ci_high", ci_high);

@@ -118,7 +118,7 @@ std::vector<MissionRecord> read_records(const h5::Node& group, std::uint64_t run
   const auto path_length = group.read_shaped<double>("path_length", shape);
   std::vector<MissionRecord> records(end.size());
   for (std::size_t i = 0; i < records.size(); ++i) {
-    if (end[i] > static_cast<std::uint8_t>(MissionEnd::stranded)) {
+    if (end[i] > static_cast<std::uint8_t>(MissionEnd::trapped)) {
       group.fail("end", fmt::format("element {}: {} is not a mission end", i, end[i]));
     }
     records[i] = MissionRecord{static_cast<MissionEnd>(end[i]), steps[i], replans[i], time[i], path_length[i],
@@ -316,7 +316,7 @@ void SweepJournal::write_block(const RunBlock& block) {
       root.set_attribute("runs", static_cast<std::int64_t>(block.runs));
       root.set_attribute("cells", static_cast<std::int64_t>(block.cells));
       root.set_attribute("inputs_key", header_.inputs_key);
-      write_cell_totals(root.create_group("totals"), block.totals);
+      write_cell_totals(root.create_group("totals"), block.totals, experiment_->scenario().hazard.has_closures());
       if (header_.records == RecordsMode::all) {
         write_records(root.create_group("runs"), *experiment_, block);
       }

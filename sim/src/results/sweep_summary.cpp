@@ -113,7 +113,7 @@ std::vector<SummaryRow> rows_by_tau(const std::vector<CellSummary>& cells) {
 }
 
 // summary.md's table for one τ: every cell of that τ with its paired comparison.
-ExportTable tau_table(const std::vector<const CellSummary*>& cells) {
+ExportTable tau_table(const std::vector<const CellSummary*>& cells, bool with_trapped) {
   const auto cell = [&cells](std::size_t row) -> const CellSummary& { return *cells[row]; };
   const auto compared = [cell](std::size_t row) { return cell(row).baseline.has_value(); };
   ExportTable table{"summary_tau", cells.size(), {}, {"planner", "modality"}};
@@ -147,6 +147,11 @@ ExportTable tau_table(const std::vector<const CellSummary*>& cells) {
           .titled("mean steps")
           .shown(fixed(1)),
   };
+  if (with_trapped) { // a scenario with closures: the missions every way out of had closed
+    table.columns.insert(table.columns.end() - 1, integer_column("trapped", [cell](std::size_t row) {
+                           return static_cast<std::int64_t>(cell(row).totals.trapped);
+                         }));
+  }
   return table;
 }
 
@@ -210,7 +215,7 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
                             "times are arcs ÷ speed\n")
               : fmt::format("- lengths in metres, times in seconds at {} m/s; sensing range {} arcs, prior {}\n",
                             scenario.speed, scenario.sensing_range, scenario.prior.name());
-  if (!scenario.hazard.is_static()) {
+  if (!scenario.hazard.is_frozen()) {
     text += fmt::format("- **the hazard evolves during each mission**: {} (docs/semantics.md §3.7)\n",
                         hazard_description(scenario.hazard));
   }
@@ -232,14 +237,14 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
         of_tau.push_back(&cell);
       }
     }
-    text += fmt::format("\n## τ = {}\n\n", tau) + table_markdown(tau_table(of_tau));
+    text += fmt::format("\n## τ = {}\n\n", tau) + table_markdown(tau_table(of_tau, scenario.hazard.has_closures()));
   }
   return text + "\n## Mean over τ\n\n" + table_markdown(means_table(rows_by_tau(cells)));
 }
 
 std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells) {
   std::string text = table_text(pivot_table(rows_by_tau(cells), experiment.scenario().taus));
-  if (!experiment.scenario().hazard.is_static()) {
+  if (!experiment.scenario().hazard.is_frozen()) {
     text += "The hazard evolves during each mission: " + hazard_description(experiment.scenario().hazard) + ".\n";
   }
   if (const std::string note = vision_source_note(experiment); !note.empty()) {

@@ -162,6 +162,78 @@ void read_ignition_spread(TomlTableReader& hazard, const Scenario& scenario, Haz
   });
 }
 
+// One vertex id at `key`, found in the map.
+VertexIndex read_one_vertex(TomlTableReader& reader, const Graph& graph, const toml::node& node, std::string_view key) {
+  const std::string id = reader.vertex_id(node, key);
+  return find_vertices(reader, graph, node, key, {id}).front();
+}
+
+// `[[hazard.closures]]`: what closes (exactly one of `vertex`, `exit`, `link`), when (exactly one of
+// `at` and `level`), and whether the team is told (`told`).
+ClosureSpec read_closure(TomlTableReader& reader, const Graph& graph) {
+  ClosureSpec closure;
+  closure.line = reader.table_line();
+  const toml::node* vertex = reader.get("vertex");
+  const toml::node* exit = reader.get("exit");
+  const toml::node* link = reader.get("link");
+  if ((vertex != nullptr) + (exit != nullptr) + (link != nullptr) != 1) {
+    reader.fail_at(closure.line, "vertex",
+                   "give exactly one of `vertex` (an id), `exit` (an exit's id) or `link` (a pair of ids)");
+  }
+  if (vertex) {
+    closure.vertex = read_one_vertex(reader, graph, *vertex, "vertex");
+    closure.name = "vertex " + graph.vertex(closure.vertex).id;
+  } else if (exit) {
+    closure.target = ClosureTarget::exit;
+    closure.vertex = read_one_vertex(reader, graph, *exit, "exit");
+    if (!graph.is_exit(closure.vertex)) {
+      reader.fail(*exit, "exit", fmt::format("vertex '{}' is not an exit", graph.vertex(closure.vertex).id));
+    }
+    closure.name = "exit " + graph.vertex(closure.vertex).id;
+  } else {
+    closure.target = ClosureTarget::link;
+    const toml::array& ends = reader.array(*link, "link");
+    if (ends.size() != 2) {
+      reader.fail(*link, "link", "a link is a pair of vertex ids, e.g. [\"16\", \"17\"]");
+    }
+    closure.vertex = read_one_vertex(reader, graph, *ends.get(0), "link");
+    closure.other = read_one_vertex(reader, graph, *ends.get(1), "link");
+    if (!graph.find_arc(closure.vertex, closure.other) && !graph.find_arc(closure.other, closure.vertex)) {
+      reader.fail(*link, "link", fmt::format("no link joins '{}' and '{}'", graph.vertex(closure.vertex).id,
+                                             graph.vertex(closure.other).id));
+    }
+    closure.name = fmt::format("link {}–{}", graph.vertex(closure.vertex).id, graph.vertex(closure.other).id);
+  }
+  const toml::node* at = reader.get("at");
+  const toml::node* level = reader.get("level");
+  if ((at == nullptr) == (level == nullptr)) {
+    reader.fail_at(closure.line, at ? "level" : "at",
+                   "give either `at` (the closing time in seconds) or `level` (the hazard level that closes it), "
+                   "not both nor neither");
+  }
+  if (at) {
+    closure.at = reader.number(*at, "at");
+    if (*closure.at < 0) {
+      reader.fail(*at, "at", "must be a time ≥ 0 seconds");
+    }
+  } else {
+    closure.level = static_cast<int>(reader.integer("level", 1, kDangerLevels));
+  }
+  if (const toml::node* told = reader.get("told")) {
+    closure.told = reader.flag(*told, "told");
+  }
+  reader.finish();
+  return closure;
+}
+
+void read_closures(TomlTableReader& hazard, const Scenario& scenario, HazardSpec& spec) {
+  if (const toml::node* node = hazard.get("closures")) {
+    for (TomlTableReader& reader : hazard.tables(*node, "closures")) {
+      spec.closures.push_back(read_closure(reader, scenario.graph));
+    }
+  }
+}
+
 } // namespace
 
 void read_hazard(TomlTableReader& root, Scenario& scenario) {
@@ -190,6 +262,10 @@ void read_hazard(TomlTableReader& root, Scenario& scenario) {
     read_segment_parameters(hazard, scenario, spec);
   } else if (spec.model == HazardModel::ignition_spread) {
     read_ignition_spread(hazard, scenario, spec);
+  }
+  read_closures(hazard, scenario, spec);
+  if (const toml::node* known = hazard.get("known")) {
+    spec.known = hazard.flag(*known, "known");
   }
   hazard.finish(); // with model = "static", any other key is unknown
   scenario.hazard = std::move(spec);

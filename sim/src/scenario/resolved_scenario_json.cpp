@@ -57,7 +57,10 @@ nlohmann::ordered_json resolved_ignition_json(const Scenario& scenario) {
 }
 
 // The hazard as resolved: the model, its step and the distributions of every segment.
-nlohmann::ordered_json resolved_hazard_json(const Scenario& scenario) {
+nlohmann::ordered_json resolved_levels_json(const Scenario& scenario) {
+  if (scenario.hazard.model == HazardModel::static_hazard) {
+    return {{"model", "static"}};
+  }
   if (scenario.hazard.model == HazardModel::ignition_spread) {
     return resolved_ignition_json(scenario);
   }
@@ -71,6 +74,36 @@ nlohmann::ordered_json resolved_hazard_json(const Scenario& scenario) {
     per_segment[segments[s].name] = parameters_json(hazard.segment[s]);
   }
   json["segments"] = per_segment;
+  return json;
+}
+
+// The model's keys, then the closures (the ids of what closes, `at` or `level`, `told`) and `known`.
+nlohmann::ordered_json resolved_hazard_json(const Scenario& scenario) {
+  nlohmann::ordered_json json = resolved_levels_json(scenario);
+  const Graph& graph = scenario.graph;
+  nlohmann::ordered_json closures = nlohmann::ordered_json::array();
+  for (const ClosureSpec& closure : scenario.hazard.closures) {
+    nlohmann::ordered_json entry;
+    if (closure.target == ClosureTarget::link) {
+      entry["link"] = {graph.vertex(closure.vertex).id, graph.vertex(closure.other).id};
+    } else {
+      entry[std::string(kClosureTargetWords.name(closure.target))] = graph.vertex(closure.vertex).id;
+    }
+    if (closure.at) {
+      entry["at"] = *closure.at;
+    } else {
+      entry["level"] = *closure.level;
+    }
+    entry["told"] = closure.told;
+    closures.push_back(entry);
+  }
+  // Written only when set, so that the inputs of a scenario without them stay as they were.
+  if (!closures.empty()) {
+    json["closures"] = closures;
+  }
+  if (scenario.hazard.known) {
+    json["known"] = true;
+  }
   return json;
 }
 
@@ -119,7 +152,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["planners"] = planners;
   document["baseline"] = scenario.baseline;
   document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}};
-  if (!scenario.hazard.is_static()) { // absent for the static model, so that its inputs stay as they were
+  if (!scenario.hazard.is_frozen()) { // absent for the static model, so that its inputs stay as they were
     document["hazard"] = resolved_hazard_json(scenario);
   }
   return document.dump();

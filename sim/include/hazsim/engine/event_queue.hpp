@@ -1,7 +1,7 @@
 #pragma once
 //! \file event_queue.hpp
 //! The discrete-event queue of a mission. Events are ordered by time; at one instant a change of the
-//! hazard comes before the team's events, and otherwise events happen in the order they were
+//! hazard comes first, then a closure, then the team's events, and otherwise events happen in the order they were
 //! scheduled (sequence number), so a mission is a deterministic sequence whatever the number of
 //! events due at one instant (and several teams could share one queue).
 
@@ -25,13 +25,15 @@ enum class EventKind : std::uint8_t {
   step_cap,       //!< the mission walked the step cap without getting out
   stranded,       //!< the planner sees no way to an exit
   hazard,         //!< the hazard changes: group `group` of the run's HazardTimeline (no `vertex`)
+  closure,        //!< closure `group` of the run's HazardTimeline takes effect (no `vertex`)
+  trapped,        //!< no exit can be reached any more: every way out has closed
 };
 
 inline const EnumText<EventKind> kEventWords{
     {EventKind::observe, "observe"}, {EventKind::replan, "replan"},     {EventKind::depart, "depart"},
     {EventKind::arrive, "arrive"},   {EventKind::survival_check, "survival"}, {EventKind::exit, "exit"},
     {EventKind::death, "death"},     {EventKind::step_cap, "step-cap"}, {EventKind::stranded, "stranded"},
-    {EventKind::hazard, "hazard"}};
+    {EventKind::hazard, "hazard"},   {EventKind::closure, "closure"},   {EventKind::trapped, "trapped"}};
 inline std::string_view event_name(EventKind kind) { return kEventWords.name(kind); }
 
 struct Event {
@@ -40,7 +42,7 @@ struct Event {
   EventKind kind = EventKind::observe;
   VertexIndex vertex = kNoVertex;
   ArcIndex arc = 0; //!< for depart and arrive
-  std::uint32_t group = 0; //!< for hazard
+  std::uint32_t group = 0; //!< for hazard and closure
 };
 
 class EventQueue {
@@ -50,6 +52,8 @@ public:
   void schedule(double time, EventKind kind, VertexIndex vertex, ArcIndex arc = 0);
   //! A hazard event: the changes of `group` happen at `time`.
   void schedule_hazard(double time, std::uint32_t group);
+  //! A closure event: closure `index` of the run's timeline takes effect at `time`.
+  void schedule_closure(double time, std::uint32_t index);
   bool empty() const { return heap_.empty(); }
   //! Removes and returns the earliest event (ties: the first scheduled).
   Event next();

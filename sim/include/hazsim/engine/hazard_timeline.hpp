@@ -26,10 +26,19 @@ struct HazardChange {
   std::uint32_t version = 0; //!< 1 at the vertex's first change, 2 at its second, …
 };
 
+//! A closure of the scenario (HazardSpec::closures[closure]) taking effect at `time`.
+struct ClosureEvent {
+  double time = 0;
+  std::uint32_t closure = 0;
+};
+
 //! The changes, grouped by time: a group is every change at one hazard step.
 struct HazardTimeline {
   std::vector<HazardChange> changes;      //!< by time, then by vertex
   std::vector<std::uint32_t> group_begin; //!< where each group starts in `changes`
+  //! The closures that happen in this run, by time then by their order in the file (a level
+  //! threshold its vertex never reaches closes nothing).
+  std::vector<ClosureEvent> closures;
 
   std::size_t groups() const { return group_begin.size(); }
   std::span<const HazardChange> group(std::size_t k) const;
@@ -37,6 +46,7 @@ struct HazardTimeline {
   void clear() {
     changes.clear();
     group_begin.clear();
+    closures.clear();
   }
 };
 
@@ -50,7 +60,8 @@ IgnitionSpreadDraws draw_run_ignition_spread(const Scenario& scenario, const Haz
 //! hazard horizon. A vertex whose level at time 0 its drawn image does not show (a segment's
 //! `initial`, or an ignition burning from time 0) is given an image of that level at time 0
 //! (world.image changes), so that what a vertex shows always has the ground truth of its hazard
-//! level. Nothing happens under the static hazard.
+//! level. The run's closures are timed from the same levels. Nothing happens under the static
+//! hazard without closures.
 void sample_hazard(const Experiment& experiment, World& world);
 
 } // namespace hazsim

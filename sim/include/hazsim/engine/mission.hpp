@@ -6,7 +6,7 @@
 //! observed them), as its modality allows; the planner picks the next
 //! vertex; walking an arc takes length / speed; entering vertex j the team survives iff the danger
 //! drawn for that entry is ≤ τ. The mission ends at an exit (success), on a deadly draw, at the
-//! step cap, or when the planner sees no way out.
+//! step cap, when the planner sees no way out, or trapped when every way out has closed.
 
 #include "hazsim/core/enum_text.hpp"
 #include "hazsim/engine/event_queue.hpp"
@@ -34,7 +34,8 @@ struct World;
 inline const EnumText<MissionEnd> kMissionEndWords{{MissionEnd::exit, "exit"},
                                                    {MissionEnd::hazard, "hazard"},
                                                    {MissionEnd::step_cap, "step-cap"},
-                                                   {MissionEnd::stranded, "stranded"}};
+                                                   {MissionEnd::stranded, "stranded"},
+                                                   {MissionEnd::trapped, "trapped"}};
 inline std::string_view mission_end_name(MissionEnd end) { return kMissionEndWords.name(end); }
 
 //! What a sweep records of every mission.
@@ -65,6 +66,12 @@ struct MissionWorkspace {
   std::vector<std::uint32_t> version;      //!< how many times each vertex has changed so far
   std::vector<std::uint32_t> seen_version; //!< the version of each vertex when the team last observed it
   std::vector<std::uint8_t> listed;        //!< 1 for the vertices in `changed` (a vertex may change twice)
+  std::vector<double> observed_at;         //!< when the team last observed each vertex
+  // With closures only (mission_closures.hpp):
+  std::vector<std::uint8_t> closed, closed_arcs;           //!< what has closed so far, per vertex and arc
+  std::vector<std::uint8_t> known_closed, known_closed_arcs; //!< what of it the team knows
+  std::vector<VertexIndex> reach;                          //!< a breadth-first search's queue
+  std::vector<std::uint8_t> reached;
   EventQueue events;
 };
 

@@ -7,7 +7,9 @@
 //! and the sweep's mission are the same computation, event for event and draw for draw.
 
 #include "hazsim/engine/mission.hpp"
+#include "hazsim/engine/mission_closures.hpp"
 #include "hazsim/engine/mission_observation_simulator.hpp"
+#include "hazsim/engine/mission_trajectory.hpp"
 
 #include <optional>
 #include <string>
@@ -74,6 +76,11 @@ private:
   void arrive(const Event& event);
   void check_survival(const Event& event);
   void change_hazard(const Event& event);
+  void apply_closure(const Event& event);
+  //! The team's sensing reaches w at `time`: it learns whether w is closed, and observes it.
+  void sense(VertexIndex w, double time);
+  //! The vertex the team walked to closed on its way (docs/semantics.md §3.8).
+  void turn_back(const Event& event);
   //! The pool image vertex v shows now.
   std::uint32_t shown(VertexIndex v) const;
   //! Lists v among the vertices whose ŝ changed since the last query, once.
@@ -90,7 +97,11 @@ private:
   std::vector<TraceEntry>* trace_;
   const std::string modality_name_; // what the planner's queries point to
   const MissionObservationSimulator simulator_;
+  const std::optional<KnownHazard> known_hazard_;      // when the scenario says the team knows the model
+  const std::optional<MissionTrajectory> trajectory_; // the oracle's, under a hazard that changes
   const MissionStart start_;
+  MissionClosures closures_;
+  bool returning_ = false; // the team is walking back from a vertex it found closed
   MissionRecord record_;
   VertexIndex current_ = 0;
   std::uint64_t belief_revision_ = 0;

@@ -71,6 +71,27 @@ struct IgnitionSpreadSpec {
   std::vector<std::pair<double, int>> stages{{0.0, 3}, {60.0, 4}, {180.0, 5}};
 };
 
+//! What a closure shuts: a vertex, an exit (a vertex that must be an exit), or a link (both ways).
+enum class ClosureTarget { vertex, exit, link };
+inline const EnumText<ClosureTarget> kClosureTargetWords{
+    {ClosureTarget::vertex, "vertex"}, {ClosureTarget::exit, "exit"}, {ClosureTarget::link, "link"}};
+
+//! One `[[hazard.closures]]` entry: from its closing time on, a closed vertex cannot be entered and
+//! a closed link cannot be set out on (docs/semantics.md §3.8).
+struct ClosureSpec {
+  ClosureTarget target = ClosureTarget::vertex;
+  VertexIndex vertex = kNoVertex; //!< the vertex or exit; a link's first end
+  VertexIndex other = kNoVertex;  //!< a link's second end
+  std::optional<double> at;       //!< closes at this time (seconds), or
+  std::optional<int> level;       //!< when its level (a link: either end's) first reaches this
+  bool told = false;              //!< the team learns of it when it closes, wherever it is
+  int line = 0;                   //!< of the entry in the scenario file
+  std::string name;               //!< for outputs: "exit 7", "vertex 16", "link 16–17"
+};
+
+//! "exit 7 at 120 s", "link 16–17 at level 4 (told)".
+std::string closure_description(const ClosureSpec& closure);
+
 struct HazardSpec {
   HazardModel model = HazardModel::static_hazard;
   double step = 0; //!< seconds (the scenario's time unit) between hazard steps t and t + 1
@@ -81,8 +102,15 @@ struct HazardSpec {
   int line = 0;                                //!< of the `model` key (else the [hazard] table; 0: absent)
   int step_line = 0;                           //!< of the `step` key
   IgnitionSpreadSpec ignition;                 //!< model = ignition-spread
+  std::vector<ClosureSpec> closures;           //!< `[[hazard.closures]]`, in the file's order
+  //! `known`: planners are told the model and its parameter distributions (never a run's draws).
+  bool known = false;
 
+  //! The levels never change (closures may still happen).
   bool is_static() const { return model == HazardModel::static_hazard; }
+  bool has_closures() const { return !closures.empty(); }
+  //! Nothing at all happens during a mission: today's model exactly.
+  bool is_frozen() const { return is_static() && !has_closures(); }
 };
 
 //! One vertex's level change during a run: from `time` on, the vertex is at `level`.
@@ -95,7 +123,8 @@ struct LevelChange {
 //! One line for outputs: "linear-spread (smoke): a step every 6 s, growth ξ ~ N(0.3, 0.1²), spread
 //! λ ~ N(0.02, 0.005²); segments with their own parameters: cafeteria", "ignition-spread: 1
 //! ignition drawn per run in segment kitchen, exponential delays (rate 0.05 /s), stages [0 s: 3,
-//! 60 s: 4, 180 s: 5]", or "static" for the static hazard.
+//! 60 s: 4, 180 s: 5]", or "static" for the static hazard; then its closures ("; closures: exit 7
+//! at 120 s") and whether the team knows the model.
 std::string hazard_description(const HazardSpec& spec);
 
 } // namespace hazsim

@@ -35,6 +35,8 @@
 //! streams, so the same on any thread count; the cost is O(samples · degree) per replan.
 
 #include "hazsim/map/path_search.hpp"
+#include "hazsim/planners/closure_aware_search.hpp"
+#include "hazsim/planners/closure_aware_search.hpp"
 #include "hazsim/planners/planner.hpp"
 #include "hazsim/planners/spatial_beliefs.hpp"
 #include "hazsim/planners/unknown_images.hpp"
@@ -89,7 +91,7 @@ private:
   std::vector<double> weights_;
   std::vector<double> mean_survival_; // per out-neighbour of the current vertex
   std::vector<double> mean_arcs_;
-  TargetSearch search_;
+  ClosureAwareSearch search_; // around the closures the team knows of
   std::optional<SpatialBeliefs> spatial_;
   std::uint64_t decisions_ = 0; // this mission's, for report_metrics
   std::uint64_t contested_ = 0;

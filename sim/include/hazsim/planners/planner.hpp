@@ -8,9 +8,11 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/core/rng.hpp"
+#include "hazsim/hazard/hazard_spec.hpp"
 #include "hazsim/planners/observation_simulator.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -18,6 +20,31 @@
 #include <vector>
 
 namespace hazsim {
+
+//! The observation time of a vertex the team has never observed (PlanningQuery::observed_at).
+inline constexpr double kNeverObserved = -std::numeric_limits<double>::infinity();
+
+//! The hazard model, when the scenario says the team knows it (`known = true` in `[hazard]`): its
+//! parameter distributions, never a run's draws (docs/semantics.md §3.9).
+struct KnownHazard {
+  const HazardSpec& spec;
+  //! Each vertex's scenario segment: the index into spec.segment and spec.ignition.segment.
+  std::span<const std::uint32_t> segment_of_vertex;
+};
+
+//! The whole future of the run's hazard, as an oracle knows it: what each vertex will be like at
+//! any time of the mission. Given to planners only under the oracle modality of a scenario whose
+//! hazard evolves or whose exits close (the headroom of forecasting).
+class HazardTrajectory {
+public:
+  virtual ~HazardTrajectory() = default;
+  //! ŝ of entering v at `time`: the survival under τ of the image v shows then.
+  virtual double survival(VertexIndex v, double time) const = 0;
+  //! When v closes (a vertex or exit closure), or +∞ if it never does in this run.
+  virtual double vertex_closes_at(VertexIndex v) const = 0;
+  //! When arc a's link closes, or +∞ if it never does in this run.
+  virtual double arc_closes_at(ArcIndex a) const = 0;
+};
 
 //! What a planner is told when a mission starts. The fields after `exits` describe the cell and
 //! run; a caller that does not know them (a replay, a test) leaves the defaults.
@@ -34,6 +61,8 @@ struct MissionStart {
   //! What the planner may simulate of the team's sensing (observation_simulator.hpp); valid for
   //! the mission; null when the caller has none.
   const ObservationSimulator* observations = nullptr;
+  double speed = 0;                     //!< the team's walking speed (length units per second; 0: not said)
+  const KnownHazard* hazard = nullptr;  //!< the hazard model when the team knows it, else null
 };
 
 //! Everything a planner may look at when it chooses the next vertex.
@@ -50,8 +79,9 @@ struct PlanningQuery {
   //! The vertices whose ŝ changed since the previous query of this mission, each once, in the
   //! order they were observed; empty when nothing changed. Meaningful only when !all_changed.
   std::span<const VertexIndex> changed = {};
-  //! Every vertex counts as changed: the first query of a mission, or a caller that does not track
-  //! changes (the default, so a planner that relies on `changed` stays correct for such callers).
+  //! Every vertex counts as changed: the first query of a mission, a query after a closure became
+  //! known, or a caller that does not track changes (the default, so a planner that relies on
+  //! `changed` stays correct for such callers).
   bool all_changed = true;
   //! 1 where the team has observed the vertex (every vertex under full-knowledge and oracle),
   //! else 0; empty when the caller does not say.
@@ -64,6 +94,23 @@ struct PlanningQuery {
   //! `step`); 0 with step_cap 0 in MissionStart means "not said".
   std::uint64_t arcs_left = 0;
   const ObservationSimulator* observations = nullptr; //!< as in MissionStart
+  // Time (docs/semantics.md §3.7–3.9); a caller that does not say leaves the defaults.
+  double time = 0;                      //!< seconds since the mission started
+  double speed = 0;                     //!< as in MissionStart
+  //! When the team last observed each vertex (kNeverObserved if it has not; 0 for every vertex under
+  //! full-knowledge and oracle at the start); empty when the caller does not say. Under an evolving
+  //! hazard a vertex may have changed since.
+  std::span<const double> observed_at = {};
+  //! 1 where the team knows the vertex is closed (it cannot be entered), per vertex; and per arc
+  //! (graph arc index), 1 where it knows the arc's link is closed. Empty when nothing is known closed.
+  //! Choosing a known-closed vertex or arc is a PlannerError.
+  std::span<const std::uint8_t> closed = {};
+  std::span<const std::uint8_t> closed_arcs = {};
+  //! A closure became known since the previous query (then `all_changed` is true as well).
+  bool closures_changed = false;
+  const KnownHazard* hazard = nullptr;  //!< as in MissionStart
+  //! The oracle's knowledge of the run's future; null for every other modality.
+  const HazardTrajectory* trajectory = nullptr;
 };
 
 //! How a mission ended (the values are those of results.h5).
@@ -72,6 +119,7 @@ enum class MissionEnd : std::uint8_t {
   hazard = 1,   //!< killed by the danger at the final vertex
   step_cap = 2, //!< walked the step cap without getting out (a looping planner)
   stranded = 3, //!< the planner saw no way to an exit
+  trapped = 4,  //!< every way to an exit had closed
 };
 
 //! What the planner is told when its mission has ended.

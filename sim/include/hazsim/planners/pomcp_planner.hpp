@@ -52,6 +52,7 @@
 //! the default 256 simulations, 0.97 ms with 512 (docs/semantics.md, the planners).
 
 #include "hazsim/map/path_search.hpp"
+#include "hazsim/planners/closure_aware_search.hpp"
 #include "hazsim/planners/planner.hpp"
 #include "hazsim/planners/pomcp_tree.hpp"
 #include "hazsim/planners/unknown_images.hpp"
@@ -109,7 +110,8 @@ private:
   Settings settings_;
   // The root policy of the current decision.
   std::vector<double> weights_;
-  TargetSearch search_;
+  ClosureAwareSearch search_; // around the closures the team knows of
+  std::vector<std::uint8_t> shut_; // per arc, 1 where the team knows it cannot walk it (empty: none)
   std::vector<VertexIndex> successor_; // memo of best successors; kUnset before first asked
   // The vertices within sensing range of each vertex, computed when first needed in a mission.
   std::vector<std::vector<VertexIndex>> range_;

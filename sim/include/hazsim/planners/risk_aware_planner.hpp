@@ -20,6 +20,7 @@
 #include "hazsim/map/graph_identity.hpp"
 #include "hazsim/map/incremental_target_search.hpp"
 #include "hazsim/map/path_search.hpp"
+#include "hazsim/planners/closure_aware_search.hpp"
 #include "hazsim/planners/planner.hpp"
 #include "hazsim/planners/planner_parameters.hpp"
 
@@ -75,6 +76,10 @@ private:
   SearchMode mode_;
   std::vector<double> entry_cost_; // full mode; the incremental search keeps its own
   TargetSearch search_;
+  // Once the team knows of a closure, every replan of the mission searches fully around them
+  // (closures are rare and permanent; the incremental search knows vertex costs only).
+  ClosureAwareSearch around_;
+  bool around_closures_ = false;
   // One incremental search per τ met on this map, each with the survival its weights were
   // computed from. A slot's first query is searched and checkpointed; every later mission at that
   // τ rolls the search back to the checkpoint and repairs only where its first beliefs differ from

@@ -36,6 +36,10 @@ private:
   PathMetric metric_;
   std::vector<double> arc_cost_;
   TargetSearch search_;
+  // Once the team knows of a closure: the search over the arcs still open, per replan.
+  TargetSearch around_;
+  std::vector<double> open_arc_cost_;
+  bool around_closures_ = false;
   const Graph* searched_graph_ = nullptr; // the costs ignore beliefs: one search per map suffices
   std::vector<VertexIndex> searched_exits_;
 };

@@ -1,0 +1,144 @@
+#include "hazsim/engine/mission_closures.hpp"
+
+#include "hazsim/engine/world.hpp"
+#include "hazsim/scenario/experiment.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace hazsim {
+
+MissionClosures::MissionClosures(const Experiment& experiment, const World& world, MissionWorkspace& workspace,
+                                 bool knows_map)
+    : graph_(experiment.graph()), spec_(experiment.scenario().hazard), world_(world), work_(workspace),
+      knows_map_(knows_map), active_(spec_.has_closures()) {
+  if (!active_) {
+    return;
+  }
+  work_.closed.assign(graph_.vertex_count(), 0);
+  work_.known_closed.assign(graph_.vertex_count(), 0);
+  work_.closed_arcs.assign(graph_.arc_count(), 0);
+  work_.known_closed_arcs.assign(graph_.arc_count(), 0);
+}
+
+bool MissionClosures::close(std::uint32_t index) {
+  const ClosureSpec& closure = spec_.closures[world_.hazard.closures[index].closure];
+  closed_since_search_ = true;
+  const bool learns = closure.told || knows_map_;
+  if (closure.target != ClosureTarget::link) {
+    work_.closed[closure.vertex] = 1;
+    if (learns) {
+      learn_vertex(closure.vertex);
+    }
+    return learns;
+  }
+  // A link closes both ways (an undirected map's two arcs; a directed map's one or two).
+  for (const auto& [from, to] : {std::pair{closure.vertex, closure.other}, std::pair{closure.other, closure.vertex}}) {
+    if (const std::optional<ArcIndex> arc = graph_.find_arc(from, to)) {
+      work_.closed_arcs[*arc] = 1;
+      if (learns) {
+        learn_arc(*arc);
+      }
+    }
+  }
+  return learns;
+}
+
+void MissionClosures::learn_vertex(VertexIndex v) {
+  if (!work_.known_closed[v]) {
+    work_.known_closed[v] = 1;
+    learnt_ = true;
+    recent_.push_back(graph_.vertex(v).id);
+  }
+}
+
+void MissionClosures::learn_arc(ArcIndex a) {
+  if (!work_.known_closed_arcs[a]) {
+    work_.known_closed_arcs[a] = 1;
+    learnt_ = true;
+    const Arc& arc = graph_.arc(a);
+    recent_.push_back(fmt::format("{}→{}", graph_.vertex(arc.source).id, graph_.vertex(arc.target).id));
+  }
+}
+
+void MissionClosures::observe_vertex(VertexIndex v) {
+  if (active_ && work_.closed[v]) {
+    learn_vertex(v);
+  }
+}
+
+void MissionClosures::observe_links_at(VertexIndex v) {
+  if (!active_) {
+    return;
+  }
+  for (const ArcIndex a : graph_.out_arcs(v)) {
+    if (work_.closed_arcs[a]) {
+      learn_arc(a);
+    }
+  }
+}
+
+void MissionClosures::find_shut(ArcIndex a) {
+  if (work_.closed_arcs[a]) {
+    learn_arc(a);
+  }
+  observe_vertex(graph_.arc(a).target);
+}
+
+bool MissionClosures::arc_shut(ArcIndex a) const {
+  return active_ && (work_.closed_arcs[a] || work_.closed[graph_.arc(a).target]);
+}
+
+bool MissionClosures::exit_reachable_from(VertexIndex v) {
+  if (!active_) {
+    return true;
+  }
+  if (!closed_since_search_ && searched_from_ == v) {
+    return reachable_;
+  }
+  // Breadth-first over what is open now; closures are permanent, so a "no" stays a "no".
+  work_.reached.assign(graph_.vertex_count(), 0);
+  work_.reach.assign(1, v);
+  work_.reached[v] = 1;
+  reachable_ = false;
+  for (std::size_t head = 0; head < work_.reach.size() && !reachable_; ++head) {
+    const VertexIndex u = work_.reach[head];
+    for (const ArcIndex a : graph_.out_arcs(u)) {
+      const VertexIndex w = graph_.arc(a).target;
+      if (work_.reached[w] || arc_shut(a)) {
+        continue;
+      }
+      if (graph_.is_exit(w)) {
+        reachable_ = true;
+        break;
+      }
+      work_.reached[w] = 1;
+      work_.reach.push_back(w);
+    }
+  }
+  closed_since_search_ = false;
+  searched_from_ = v;
+  return reachable_;
+}
+
+bool MissionClosures::take_learnt() {
+  const bool learnt = learnt_;
+  learnt_ = false;
+  return learnt;
+}
+
+std::string MissionClosures::take_recent() {
+  std::string text = fmt::format("{}", fmt::join(recent_, " "));
+  recent_.clear();
+  return text;
+}
+
+std::span<const std::uint8_t> MissionClosures::known_vertices() const {
+  return active_ ? std::span<const std::uint8_t>(work_.known_closed) : std::span<const std::uint8_t>();
+}
+
+std::span<const std::uint8_t> MissionClosures::known_arcs() const {
+  return active_ ? std::span<const std::uint8_t>(work_.known_closed_arcs) : std::span<const std::uint8_t>();
+}
+
+} // namespace hazsim
