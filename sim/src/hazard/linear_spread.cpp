@@ -12,6 +12,8 @@ namespace {
 
 double normal_draw(RandomStream stream, double mean, double sd) { return mean + sd * stream.normal(); }
 
+} // namespace
+
 const LinearSpreadParameters& link_parameters(const HazardSpec& spec, std::uint32_t a, std::uint32_t b) {
   const LinearSpreadParameters& first = spec.segment[a];
   const LinearSpreadParameters& second = spec.segment[b];
@@ -23,8 +25,6 @@ const LinearSpreadParameters& link_parameters(const HazardSpec& spec, std::uint3
   }
   return spec.segment[std::min(a, b)]; // a tie: the lower segment, whichever end is v
 }
-
-} // namespace
 
 int hazard_level(double z) {
   double rounded = std::round(z); // half away from zero …

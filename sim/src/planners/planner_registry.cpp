@@ -1,5 +1,6 @@
 #include "hazsim/planners/planner_registry.hpp"
 
+#include "hazsim/planners/forecast_planner.hpp"
 #include "hazsim/planners/hindsight_planner.hpp"
 #include "hazsim/planners/pomcp_planner.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
@@ -18,6 +19,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
   register_hindsight_planner(registry);
   register_spatial_planner(registry);
   register_pomcp_planner(registry);
+  register_forecast_planner(registry);
   return registry;
 }
 

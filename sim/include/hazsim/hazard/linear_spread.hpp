@@ -43,6 +43,10 @@ LinearSpreadDraws draw_linear_spread(const HazardSpec& spec, const UndirectedAdj
 //! A level 1..5 from z: rounded half to even, then saturated.
 int hazard_level(double z);
 
+//! The parameters a link between vertices of segments a and b draws its λ from: the segment that
+//! spreads less (the lower spread_mean; a tie: the lower segment index).
+const LinearSpreadParameters& link_parameters(const HazardSpec& spec, std::uint32_t a, std::uint32_t b);
+
 //! The trajectory z(0), z(1), …, one step at a time.
 class LinearSpread {
 public:
