@@ -71,6 +71,7 @@ sweep() {
 }
 sweep iros22
 sweep iros22-corridor-fire
+sweep iros22-spreading # the authors' smoke model, spreading while the team escapes
 
 # study FAMILY: every scenario and variant of scenarios/families/FAMILY.toml, continued or reused.
 COLUMNS=(iros22="$RESULTS/iros22" "corridor fire"="$RESULTS/iros22-corridor-fire")
@@ -84,6 +85,9 @@ study() {
 study school-segments
 study school-blobs
 study school-decision-points
+study school-fire-spread # time: a fire spreading from a random vertex at a random rate, and forecasting
+time_study=$("$PYTHON" analysis/time_study.py "$RESULTS/school-fire-spread" "${SURROGATE[@]}")
+FIGURES+=("$(tail -n 1 <<<"$time_study")   (school-fire-spread: perception and forecasting against the fire's speed; tables in $(head -n 1 <<<"$time_study"))")
 
 section "The planners' leaderboard, short: 5 scenarios per family, 50 runs each (make bench runs it whole)"
 "$HAZSIM" study scenarios/leaderboard.toml --runs 50 --count 5 --out "$RESULTS/leaderboard-short" --quiet
@@ -105,6 +109,7 @@ for figure in "${FIGURES[@]}"; do
 done
 echo "  $PERCEPTION/likelihoods.png   $PERCEPTION/fusion_vs_words.png   $PERCEPTION/reliability.png"
 echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table.md,reliability.csv}"
-echo "        $RESULTS/{iros22,iros22-corridor-fire}/summary.md   $RESULTS/school-*/study.md"
+echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading}/summary.md   $RESULTS/school-*/study.md"
+echo "        $RESULTS/school-fire-spread/time_study.md"
 echo "        $RESULTS/reproducing_the_paper.md   $RESULTS/leaderboard-short/leaderboard.md"
 echo "experiment done in $((SECONDS - STARTED)) s"

@@ -77,7 +77,7 @@ TEST_F(MpiSweep, ThreeRanksInBlocksOfSevenGiveTheBytesOfOneProcess) {
 // bytes, and a job killed at rank 2's second block resumes to them.
 TEST(MpiSweepUnderAnEvolvingHazard, RanksBlocksAndAResumeGiveTheBytesOfOneProcess) {
   const SmallInputs inputs{SmallInputs::kEveryLevel};
-  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kSpreadingHazard));
+  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kClosingHazard));
   const fs::path reference = inputs.dir / "reference";
   ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0);
   for (const auto& [ranks, block_runs] : std::vector<std::pair<int, std::string>>{{2, "50"}, {3, "50"}, {3, "7"}}) {

@@ -99,16 +99,19 @@ TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecord) {
   }
 }
 
-// The same under an evolving hazard: its timeline is drawn per run, so no thread or block sees
-// another's fire.
+// The same under an evolving hazard with closures, told to the forecast planner: its timeline and
+// closures are drawn per run, so no thread or block sees another's fire.
 TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecordUnderAnEvolvingHazard) {
   const SmallInputs every_level{SmallInputs::kEveryLevel};
-  std::string text = every_level.scenario_text(SmallInputs::kPlanners, SmallInputs::kSpreadingHazard);
+  std::string text = every_level.scenario_text(SmallInputs::kPlanners, SmallInputs::kClosingHazard);
   text.replace(text.find("start = \"s\""), std::string("start = \"s\"").size(), "start = [\"s\", \"a\", \"b\", \"d\"]");
   const auto loaded = load_experiment(every_level.write_scenario(text), every_level.files, registry, 300);
   const Experiment& experiment = *loaded->experiment;
   const RecordingSink one = sweep(experiment, 1);
   ASSERT_EQ(one.records.size(), 300u * experiment.cells().size());
+  EXPECT_TRUE(std::any_of(one.records.begin(), one.records.end(),
+                          [](const MissionRecord& r) { return r.end == MissionEnd::trapped; }))
+      << "the closures trap some missions";
   for (const RecordingSink& other : {sweep(experiment, 2, 7), sweep(experiment, 4, 300), sweep(experiment, 2, 1)}) {
     ASSERT_EQ(other.records.size(), one.records.size());
     for (std::size_t i = 0; i < one.records.size(); ++i) {

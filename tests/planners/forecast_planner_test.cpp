@@ -11,6 +11,7 @@
 
 #include "sim_fixtures.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,32 +91,44 @@ TEST(HazardForecast, LinearSpreadSurvivalIsTheClosedFormOfItsModelByMonteCarlo) 
   EXPECT_DOUBLE_EQ(forecast.survival(query, 0, 4.9), survival_probability(belief, 3));
 }
 
-TEST(HazardForecast, IgnitionSpreadWorkedByHand) {
+// The fire from a, on the path a – b – c with exponential delays of rate r: b ignites at
+// T_b ~ Exp(r), c at T_c ~ Erlang(2, r). The forecast samples 40,000 fires.
+TEST(HazardForecast, IgnitionSpreadFollowsTheSampledFiresConditionedOnWhatWasSeen) {
   const Graph graph = path_graph();
   HazardSpec spec;
   spec.model = HazardModel::ignition_spread;
   spec.ignition.delay = SpreadDelay::exponential;
   spec.ignition.building.rate = 0.05;
   spec.ignition.segment.assign(1, spec.ignition.building);
+  spec.ignition.ignitions = {0};
   spec.ignition.stages = {{0.0, 3}, {60.0, 4}, {180.0, 5}};
   const std::vector<std::uint32_t> segment(3, 0);
-  const HazardForecast forecast(KnownHazard{spec, segment}, graph);
+  HazardForecast forecast(KnownHazard{spec, segment}, graph);
+  constexpr int kFires = 40000;
+  forecast.sample_fires(17, kFires);
   // a burns (seen at level 3 at 0 s); b was seen calm (level 1) at 10 s; c never observed, prior.
   const DangerPmf burning{0, 0, 1, 0, 0}, calm{1, 0, 0, 0, 0}, prior{0.2, 0.2, 0.2, 0.2, 0.2};
   ForecastQuery q(graph, {burning, calm, prior}, {0.0, 10.0, kNeverObserved}, 2);
   const PlanningQuery query = q.query();
-  // b ignites by 40 s from a (burning for sure) or from c (burning with its prior's 0.6), each
-  // crossing with probability F = 1 − e^{−0.05·40}; burning is level 3 > τ = 2. c's neighbour b
-  // is burning with probability 0 (seen calm): no fire reaches c in one hop.
-  const double crosses = 1 - std::exp(-0.05 * 40.0);
-  EXPECT_NEAR(forecast.survival(query, 1, 40.0), (1 - crosses) * (1 - 0.6 * crosses), 1e-12);
-  EXPECT_NEAR(forecast.survival(query, 2, 40.0), 0.4, 1e-12); // its prior ŝ under τ = 2
-  // a itself: at level 3 since at least 0 s of burning, level 4 from 60 s of age on.
+  const double r = 0.05;
+  const auto close_to = [](double expected) {
+    return ::testing::DoubleNear(expected, 4 * std::sqrt(expected * (1 - expected) / kFires) + 1e-9);
+  };
+  // b, calm at 10 s, survives τ = 2 at 40 s unless it ignites in between: P(T_b > 40 | T_b > 10) = e^{−30r}.
+  EXPECT_THAT(forecast.survival(query, 1, 40.0), close_to(std::exp(-30 * r)));
+  // c, never seen: its prior's levels 1 and 2 survive unless it burns by then, P(T_c > 40) =
+  // e^{−40r}(1 + 40r); levels 3 to 5 never survive τ = 2.
+  EXPECT_THAT(forecast.survival(query, 2, 40.0), close_to(0.4 * std::exp(-40 * r) * (1 + 40 * r)));
+  // a itself: burning from 0 s, level 3 until 60 s, 4 from then on.
   q.tau = 3;
   q.survival = {1.0, 1.0, 0.6};
   const PlanningQuery at_three = q.query();
   EXPECT_EQ(forecast.survival(at_three, 0, 59.0), 1.0);
   EXPECT_EQ(forecast.survival(at_three, 0, 60.0), 0.0);
+  // Seen at level 3 at 100 s, a cannot have burnt since 0 s (it would show 4): no sample agrees,
+  // and the forecast falls back on every sample (level 4 at 110 s).
+  ForecastQuery late(graph, {burning, calm, prior}, {100.0, 10.0, kNeverObserved}, 3);
+  EXPECT_EQ(forecast.survival(late.query(), 0, 110.0), 0.0);
 }
 
 // The oracle's trajectory: at any time, the survival of the image the run's timeline shows then.

@@ -62,10 +62,11 @@ TEST(ResultsFile, BytesAreTheSameForEveryBlockSizeAndThreadCount) {
   expect_one_file(inputs, 600, {"", "1", "7", "50"});
 }
 
-// Under an evolving hazard (each run's fire drawn when its world is).
+// Under an evolving hazard with closures, told to the forecast planner (each run's fire and closing
+// times drawn when its world is).
 TEST(ResultsFile, BytesAreTheSameForEveryBlockSizeAndThreadCountUnderAnEvolvingHazard) {
   SmallInputs inputs{SmallInputs::kEveryLevel};
-  expect_one_file(inputs, 600, {"", "1", "7", "50"}, SmallInputs::kSpreadingHazard);
+  expect_one_file(inputs, 600, {"", "1", "7", "50"}, SmallInputs::kClosingHazard);
 }
 
 // 12,000 runs: 24 chunks, and the default blocks (600 runs) are larger than a chunk, so that one

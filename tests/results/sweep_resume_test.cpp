@@ -88,7 +88,7 @@ TEST_F(SweepResume, KilledAtEveryNamedPointResumesIdentically) {
 // identical to the unbroken sweep.
 TEST(SweepResumeUnderAnEvolvingHazard, KilledAndResumedIsTheUnbrokenSweep) {
   const SmallInputs inputs{SmallInputs::kEveryLevel};
-  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kSpreadingHazard));
+  const fs::path scenario = inputs.write_scenario(resume_scenario(inputs, 600, SmallInputs::kClosingHazard));
   const fs::path reference = inputs.dir / "reference";
   ASSERT_EQ(sweep(inputs, scenario, reference).exit_status, 0);
   for (const std::string point : {"block-committed:4", "block-temporary:9"}) {

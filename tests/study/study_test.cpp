@@ -17,7 +17,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 namespace hazsim {
@@ -76,7 +79,8 @@ std::string describe(const GeneratedHazards& hazards) {
 TEST_F(StudyTest, GeneratorsAreReproducibleWhateverTheCount) {
   for (const char* generator : {"kind = \"random-segments\"\nseed = 5\nintact_probability = 0.3",
                                 "kind = \"random-blobs\"\nseed = 5\nblobs = 1\nradius = 1",
-                                "kind = \"decision-point\"\nseed = 5\nradius = 0"}) {
+                                "kind = \"decision-point\"\nseed = 5\nradius = 0",
+                                "kind = \"fire-spread\"\nseed = 5"}) {
     const FamilySpec few = family(generator, 3), many = family(generator, 50);
     for (std::uint32_t index = 0; index < 3; ++index) {
       EXPECT_EQ(describe(hazards(few, index)), describe(hazards(many, index))) << generator;
@@ -115,6 +119,53 @@ TEST_F(StudyTest, ADecisionPointIsOnTheBaselinesRouteWithAWayRoundIt) {
   } catch (const InputError& error) {
     EXPECT_THAT(error.what(), HasSubstr("family.toml: line 6 (generator): scenario 0: no vertex on the baseline's route"));
   }
+}
+
+// On the diamond, s is the start and e the exit: the fire starts at a, b or d, each about as
+// often, at a rate log-uniform in [rate_low, rate_high]; the base's segments stay as they are.
+TEST_F(StudyTest, AFireSpreadScenarioIsTheBaseWithAFireFromAVertexNeitherExitNorStart) {
+  const FamilySpec f = family("kind = \"fire-spread\"\nseed = 3\nrate_low = 0.01\nrate_high = 0.16", 200);
+  const Scenario base_scenario = load_scenario(f.base, registry);
+  std::map<std::string, int> lit;
+  std::vector<double> log_rates;
+  for (std::uint32_t index = 0; index < 200; ++index) {
+    const GeneratedHazards h = hazards(f, index);
+    ASSERT_TRUE(h.hazard.has_value());
+    ASSERT_EQ(h.segments.size(), base_scenario.segments.size());
+    for (std::size_t k = 0; k < h.segments.size(); ++k) {
+      EXPECT_EQ(h.segments[k].vertices, base_scenario.segments[k].vertices);
+      EXPECT_EQ(h.segments[k].scenes, base_scenario.segments[k].scenes);
+    }
+    const toml::table& hazard = *h.hazard;
+    EXPECT_EQ(hazard["model"].value<std::string>(), "ignition-spread");
+    EXPECT_EQ(hazard["known"].value<bool>(), true);
+    const toml::array& ignitions = *hazard["ignitions"].as_array();
+    ASSERT_EQ(ignitions.size(), 1u);
+    ++lit[*ignitions.get(0)->value<std::string>()];
+    const double rate = *hazard["rate"].value<double>();
+    EXPECT_GE(rate, 0.01);
+    EXPECT_LE(rate, 0.16);
+    log_rates.push_back(std::log(rate / 0.01) / std::log(16.0));
+  }
+  EXPECT_EQ(lit.size(), 3u);
+  for (const char* id : {"a", "b", "d"}) {
+    EXPECT_GT(lit[id], 40) << id; // 200/3 each; 40 is more than 4 sd below
+  }
+  // Log-uniform: log(rate) uniform on its range, the mean of U(0, 1) within 4 sd of 1/2.
+  const double mean = std::accumulate(log_rates.begin(), log_rates.end(), 0.0) / 200.0;
+  EXPECT_NEAR(mean, 0.5, 4 * std::sqrt(1.0 / 12 / 200));
+  // A variant with spread_rate_scale is the same fire at a scaled rate, in a valid scenario file.
+  const std::string text = "base = \"base.toml\"\ncount = 2\nruns = 30\n[generator]\nkind = \"fire-spread\"\nseed = 3\n"
+                           "[[variants]]\nname = \"fast\"\nspread_rate_scale = 4.0\n";
+  const FamilySpec scaled = parse_family(text, inputs.write_scenario(text, "fire.toml"));
+  const GeneratedHazards h = hazards(scaled, 1);
+  const fs::path file = inputs.dir / "elsewhere" / "001-fast.toml";
+  fs::create_directories(file.parent_path());
+  testing::write_text(file, generated_scenario_text(scaled, read_text(scaled.base), base_scenario, h, 1, &scaled.variants[0]));
+  const Scenario scenario = load_scenario(file, registry);
+  EXPECT_EQ(scenario.hazard.model, HazardModel::ignition_spread);
+  EXPECT_TRUE(scenario.hazard.known);
+  EXPECT_DOUBLE_EQ(scenario.hazard.ignition.building.rate, 4.0 * *(*h.hazard)["rate"].value<double>());
 }
 
 TEST_F(StudyTest, AFamilysBaseMayExtendAnotherScenario) {
@@ -175,6 +226,13 @@ TEST_F(StudyTest, FamilyFileMistakesAreOneLineAtTheirKey) {
               HasSubstr("(variants[0].sensing_range): 0 is out of range"));
   EXPECT_THAT(error_of("kind = \"random-blobs\"\nseed = 1", "[[variants]]\nname = \"r\"\nruns = 3"),
               HasSubstr("(variants[0].runs): unknown key"));
+  EXPECT_THAT(error_of("kind = \"random-blobs\"\nseed = 1", "[[variants]]\nname = \"r\"\nspread_rate_scale = 2"),
+              HasSubstr("(variants[0].spread_rate_scale): only a fire-spread generator draws a spread rate to scale"));
+  EXPECT_THAT(error_of("kind = \"fire-spread\"\nseed = 1", "[[variants]]\nname = \"r\"\nspread_rate_scale = 0"),
+              HasSubstr("(variants[0].spread_rate_scale): must be a positive number"));
+  EXPECT_THAT(error_of("kind = \"fire-spread\"\nseed = 1\nrate_low = 0.1\nrate_high = 0.01", ""),
+              HasSubstr("(generator.rate_high): must be at least rate_low"));
+  EXPECT_THAT(error_of("kind = \"fire-spread\"\nseed = 1\nradius = 2", ""), HasSubstr("(generator.radius): unknown key"));
   const std::string text = "base = \"base.toml\"\ncount = 2\n[generator]\nkind = \"random-blobs\"\nseed = 1\n"
                            "hazard_scenes = [\"Train/Other_3\"]\n";
   (void)base();

@@ -231,6 +231,23 @@ rate = 1.0
 stages = [[0, 3], [1, 4], [2, 5]]
 )";
 
+  //! kSpreadingHazard told to the planners, with closures that depend on the run (a link at a level)
+  //! and on time alone (a vertex), and the forecast planner that uses both: for the identity tests.
+  static inline const std::string kClosingHazard = std::string(kSpreadingHazard) + R"(known = true
+
+[[hazard.closures]]
+link = ["a", "e"]
+level = 4
+
+[[hazard.closures]]
+vertex = "b"
+at = 1.5
+
+[[planners]]
+name = "forecast"
+modalities = ["vision", "oracle"]
+)";
+
   static constexpr const char* kPlanners = R"(
 [[planners]]
 name = "risk-aware"

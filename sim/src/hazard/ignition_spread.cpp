@@ -9,7 +9,10 @@
 #include <stdexcept>
 
 namespace hazsim {
-double joining_link_length(const Graph& graph, VertexIndex v, VertexIndex u) {
+namespace {
+
+// The length of the link joining v and u, an arc either way.
+double link_length(const Graph& graph, VertexIndex v, VertexIndex u) {
   std::optional<ArcIndex> arc = graph.find_arc(v, u);
   if (!arc) {
     arc = graph.find_arc(u, v);
@@ -29,8 +32,6 @@ const SpreadDelayParameters& delay_parameters(const IgnitionSpreadSpec& spec, st
   }
   return spec.segment[std::min(a, b)];
 }
-
-namespace {
 
 double draw_delay(SpreadDelay delay, const SpreadDelayParameters& p, double length, RandomStream stream) {
   switch (delay) {
@@ -78,7 +79,7 @@ IgnitionSpreadDraws draw_ignition_spread(const HazardSpec& spec, const Graph& gr
     for (std::uint32_t slot = adjacency.first(v); slot < adjacency.first(v + 1); ++slot) {
       const VertexIndex u = adjacency.neighbour(slot);
       // Only a spread speed needs the link's length (to find it, the arcs are searched).
-      const double length = ignition.delay == SpreadDelay::speed ? joining_link_length(graph, v, u) : 0;
+      const double length = ignition.delay == SpreadDelay::speed ? link_length(graph, v, u) : 0;
       const SpreadDelayParameters& p = delay_parameters(ignition, segment_of_vertex[v], segment_of_vertex[u], length);
       draws.delay[slot] = draw_delay(ignition.delay, p, length, RandomStream(seed, RandomPurpose::hazard_delay, run, v, u));
     }

@@ -8,17 +8,22 @@
 namespace hazsim {
 
 const ParameterSet<ForecastPlanner::Settings>& ForecastPlanner::parameters() {
-  static const ParameterSet<Settings> declared = ParameterSet<Settings>().number(kEpsilonParameter, &Settings::epsilon);
+  static const ParameterSet<Settings> declared =
+      ParameterSet<Settings>()
+          .number(kEpsilonParameter, &Settings::epsilon)
+          .integer("samples", &Settings::samples, ParameterRange::closed(1, 100000),
+                   "ignition-spread: fires drawn from the known model per mission, to forecast from");
   return declared;
 }
 
 ForecastPlanner::ForecastPlanner(const Settings& settings)
-    : epsilon_(settings.epsilon), risk_aware_(RiskAwarePlanner::Settings{settings.epsilon, SearchMode::incremental}) {
+    : epsilon_(settings.epsilon), samples_(static_cast<std::uint32_t>(settings.samples)), risk_aware_(RiskAwarePlanner::Settings{settings.epsilon, SearchMode::incremental}) {
   parameters().require(settings, "forecast");
 }
 
 void ForecastPlanner::begin_mission(const MissionStart& start) {
   risk_aware_.begin_mission(start);
+  sampled_ = false;
   if (start.hazard && (!forecast_ || !forecast_->made_for(*start.hazard, start.graph))) {
     forecast_.emplace(*start.hazard, start.graph);
   }
@@ -48,6 +53,10 @@ VertexIndex ForecastPlanner::next_vertex(const PlanningQuery& query) {
   forecasting_ = knows_future && query.speed > 0;
   if (!forecasting_) {
     return risk_aware_.next_vertex(query);
+  }
+  if (!query.trajectory && !sampled_) { // the mission's fires, from the planner's own stream
+    forecast_->sample_fires(query.random.next_u64(), samples_);
+    sampled_ = true;
   }
   return search_in_time(query);
 }

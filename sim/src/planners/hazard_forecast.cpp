@@ -35,20 +35,10 @@ int stage_level(const std::vector<std::pair<double, int>>& stages, double since)
   return level;
 }
 
-// The least time since ignition at which the schedule reaches level d or above (+∞ if it never does).
-double time_to_reach(const std::vector<std::pair<double, int>>& stages, int d) {
-  for (const auto& [time, stage] : stages) {
-    if (stage >= d) {
-      return time;
-    }
-  }
-  return std::numeric_limits<double>::infinity();
-}
-
 } // namespace
 
 HazardForecast::HazardForecast(const KnownHazard& hazard, const Graph& graph)
-    : spec_(&hazard.spec), graph_(&graph), adjacency_(graph) {
+    : spec_(&hazard.spec), graph_(&graph), segment_of_vertex_(hazard.segment_of_vertex), adjacency_(graph) {
   const HazardSpec& spec = hazard.spec;
   const std::span<const std::uint32_t> segment = hazard.segment_of_vertex;
   const std::size_t n = graph.vertex_count();
@@ -64,16 +54,26 @@ HazardForecast::HazardForecast(const KnownHazard& hazard, const Graph& graph)
       step_mean_[v] = mean;
       step_sd_[v] = own.growth_sd;
     }
-  } else if (spec.model == HazardModel::ignition_spread) {
-    slot_delay_.resize(adjacency_.slot_count());
-    slot_length_.resize(adjacency_.slot_count());
+  } else if (spec.model == HazardModel::ignition_spread && spec.ignition.ignition_segment) {
     for (VertexIndex v = 0; v < n; ++v) {
-      for (std::uint32_t slot = adjacency_.first(v); slot < adjacency_.first(v + 1); ++slot) {
-        const VertexIndex u = adjacency_.neighbour(slot);
-        slot_length_[slot] = joining_link_length(graph, v, u);
-        slot_delay_[slot] = delay_parameters(spec.ignition, segment[v], segment[u], slot_length_[slot]);
+      if (segment[v] == *spec.ignition.ignition_segment) {
+        ignition_pool_.push_back(v);
       }
     }
+  }
+}
+
+void HazardForecast::sample_fires(std::uint64_t seed, std::uint32_t samples) {
+  if (spec_->model != HazardModel::ignition_spread) {
+    return;
+  }
+  samples_ = samples;
+  const std::size_t n = graph_->vertex_count();
+  ignition_time_.resize(samples * n);
+  for (std::uint32_t m = 0; m < samples; ++m) { // sample m is "run" m of the planner's own seed
+    const IgnitionSpreadDraws fire =
+        draw_ignition_spread(*spec_, *graph_, adjacency_, segment_of_vertex_, ignition_pool_, seed, m);
+    std::copy(fire.ignition.begin(), fire.ignition.end(), ignition_time_.begin() + static_cast<std::ptrdiff_t>(m * n));
   }
 }
 
@@ -89,7 +89,8 @@ double HazardForecast::survival(const PlanningQuery& query, VertexIndex v, doubl
   }
   switch (spec_->model) {
   case HazardModel::linear_spread: return linear_spread_survival(query, v, observed, arrival);
-  case HazardModel::ignition_spread: return ignition_survival(query, v, observed, arrival);
+  case HazardModel::ignition_spread:
+    return samples_ > 0 ? ignition_survival(query, v, observed, arrival) : query.survival[v];
   case HazardModel::static_hazard: break;
   }
   return query.survival[v];
@@ -110,52 +111,31 @@ double HazardForecast::linear_spread_survival(const PlanningQuery& query, Vertex
   return survival;
 }
 
-double HazardForecast::delay_cdf(std::uint32_t slot, double elapsed) const {
-  if (elapsed <= 0) {
-    return 0;
-  }
-  const SpreadDelayParameters& p = slot_delay_[slot];
-  switch (spec_->ignition.delay) {
-  case SpreadDelay::exponential: return 1 - std::exp(-p.rate * elapsed);
-  case SpreadDelay::lognormal: return normal_cdf((std::log(elapsed) - std::log(p.median)) / p.sigma);
-  case SpreadDelay::speed: return elapsed >= slot_length_[slot] / p.speed ? 1.0 : 0.0;
-  }
-  return 0;
-}
-
 double HazardForecast::ignition_survival(const PlanningQuery& query, VertexIndex v, double observed,
                                          double arrival) const {
   const auto& stages = spec_->ignition.stages;
-  const int first_stage = stages.front().second;
-  const auto burning = [&](VertexIndex u) {
-    double p = 0;
-    for (int d = first_stage; d <= kDangerLevels; ++d) {
-      p += query.beliefs[u][d - 1];
-    }
-    return p;
-  };
-  // Not burning when observed: it ignites by the arrival if some burning neighbour's fire crosses.
-  double stays_unburnt = 1;
-  for (std::uint32_t slot = adjacency_.first(v); slot < adjacency_.first(v + 1); ++slot) {
-    const VertexIndex u = adjacency_.neighbour(slot);
-    const double seen = query.observed_at.empty() ? 0.0 : query.observed_at[u];
-    const double since = arrival - (seen == kNeverObserved ? 0.0 : seen);
-    stays_unburnt *= 1 - burning(u) * delay_cdf(slot, since);
-  }
-  const double elapsed = arrival - observed;
+  const std::size_t n = graph_->vertex_count();
   double survival = 0;
   for (int d = 1; d <= kDangerLevels; ++d) {
     const double belief = query.beliefs[v][d - 1];
     if (belief == 0) {
       continue;
     }
-    if (d >= first_stage) { // burning: on along the schedule from the earliest moment it shows d
-      const int level = std::max(d, stage_level(stages, time_to_reach(stages, d) + elapsed));
-      survival += level <= query.tau ? belief : 0.0;
-    } else {
-      const int ignited = std::max(d, first_stage);
-      survival += belief * (d <= query.tau ? stays_unburnt : 0.0) + belief * (1 - stays_unburnt) * (ignited <= query.tau ? 1.0 : 0.0);
+    // The fires that agree with seeing d at t_obs: v not yet burning, or burning no longer than the
+    // stages take to pass d. When none does, every fire counts (the observation is not the model's).
+    std::uint32_t agreeing = 0, surviving = 0, all_surviving = 0;
+    for (std::uint32_t m = 0; m < samples_; ++m) {
+      const double ignited = ignition_time_[m * n + v];
+      const int level = ignited <= arrival ? std::max(d, stage_level(stages, arrival - ignited)) : d;
+      const bool survives = level <= query.tau;
+      all_surviving += survives ? 1 : 0;
+      if (ignited > observed || stage_level(stages, observed - ignited) <= d) {
+        ++agreeing;
+        surviving += survives ? 1 : 0;
+      }
     }
+    survival += belief * (agreeing > 0 ? static_cast<double>(surviving) / agreeing
+                                       : static_cast<double>(all_surviving) / samples_);
   }
   return survival;
 }

@@ -51,16 +51,39 @@ std::vector<std::string> scene_list(TomlTableReader& reader, std::string_view ke
   return scenes;
 }
 
+// A rate per second: positive and finite.
+double positive_rate(TomlTableReader& reader, std::string_view key, double fallback) {
+  const toml::node* node = reader.get(key);
+  if (!node) {
+    return fallback;
+  }
+  const double value = reader.number(*node, key);
+  if (value <= 0) {
+    reader.fail(*node, key, "must be a positive rate (per second)");
+  }
+  return value;
+}
+
+void read_fire_spread(TomlTableReader& reader, GeneratorSpec& generator) {
+  generator.ignitions = static_cast<std::uint32_t>(reader.integer_or("ignitions", generator.ignitions, 1, 1000));
+  generator.rate_low = positive_rate(reader, "rate_low", generator.rate_low);
+  generator.rate_high = positive_rate(reader, "rate_high", generator.rate_high);
+  if (generator.rate_high < generator.rate_low) {
+    reader.fail_at(generator.line, "rate_high", "must be at least rate_low");
+  }
+  if (const toml::node* known = reader.get("known")) {
+    generator.known = reader.flag(*known, "known");
+  }
+}
+
 GeneratorSpec read_generator(TomlTableReader& root) {
   const toml::node& node = root.require("generator");
   TomlTableReader reader(root.subtable(node, "generator"), "generator", root.file());
   GeneratorSpec generator;
   generator.line = reader.table_line();
   const std::string kind =
-      reader.choice(reader.require("kind"), "kind", {"random-segments", "random-blobs", "decision-point"});
-  generator.kind = kind == "random-segments" ? GeneratorKind::random_segments
-                   : kind == "random-blobs"  ? GeneratorKind::random_blobs
-                                             : GeneratorKind::decision_point;
+      reader.choice(reader.require("kind"), "kind", kGeneratorKindWords.words());
+  generator.kind = *kGeneratorKindWords.parse(kind);
   generator.seed = static_cast<std::uint64_t>(reader.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
   generator.intact_scene = reader.text_or("intact_scene", "");
   generator.hazard_scenes = scene_list(reader, "hazard_scenes");
@@ -78,12 +101,13 @@ GeneratorSpec read_generator(TomlTableReader& root) {
   case GeneratorKind::decision_point:
     generator.radius = static_cast<std::uint32_t>(reader.integer_or("radius", generator.radius, 0, 1000));
     break;
+  case GeneratorKind::fire_spread: read_fire_spread(reader, generator); break;
   }
   reader.finish();
   return generator;
 }
 
-std::vector<VariantSpec> read_variants(TomlTableReader& root) {
+std::vector<VariantSpec> read_variants(TomlTableReader& root, const GeneratorSpec& generator) {
   std::vector<VariantSpec> variants;
   const toml::node* node = root.get("variants");
   if (!node) {
@@ -105,9 +129,19 @@ std::vector<VariantSpec> read_variants(TomlTableReader& root) {
         variant.overrides.insert_or_assign(key.name, *value);
       }
     }
+    if (const toml::node* scale = reader.get("spread_rate_scale")) {
+      if (generator.kind != GeneratorKind::fire_spread) {
+        reader.fail(*scale, "spread_rate_scale", "only a fire-spread generator draws a spread rate to scale");
+      }
+      variant.spread_rate_scale = reader.number(*scale, "spread_rate_scale");
+      if (*variant.spread_rate_scale <= 0) {
+        reader.fail(*scale, "spread_rate_scale", "must be a positive number");
+      }
+    }
     reader.finish();
-    if (variant.overrides.empty()) {
-      reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}", fmt::join(overridable, ", ")));
+    if (variant.overrides.empty() && !variant.spread_rate_scale) {
+      reader.fail_at(variant.line, "", fmt::format("a variant overrides at least one of {}{}", fmt::join(overridable, ", "),
+                                                   generator.kind == GeneratorKind::fire_spread ? ", spread_rate_scale" : ""));
     }
     variants.push_back(std::move(variant));
   }
@@ -128,7 +162,7 @@ FamilySpec parse_family(const std::string& text, const fs::path& file) {
     family.runs = static_cast<std::uint64_t>(reader.integer(*runs, "runs", 1, 1'000'000'000'000));
   }
   family.generator = read_generator(reader);
-  family.variants = read_variants(reader);
+  family.variants = read_variants(reader, family.generator);
   if (const toml::node* planners = reader.get("planners")) {
     // Checked where they are used: in every generated scenario, against the registry.
     family.planners = reader.array(*planners, "planners");

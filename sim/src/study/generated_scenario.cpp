@@ -10,16 +10,15 @@
 namespace hazsim {
 namespace fs = std::filesystem;
 
-namespace {
-
-// A vertex id as the map writes it: integers stay integers.
-void push_id(toml::array& ids, const Vertex& vertex) {
+void push_vertex_id(toml::array& ids, const Vertex& vertex) {
   if (vertex.integer_id) {
     ids.push_back(std::stoll(vertex.id));
   } else {
     ids.push_back(vertex.id);
   }
 }
+
+namespace {
 
 // The generated file lives elsewhere than the base: a relative map path is made absolute
 // ("@data/…" is already independent of where the scenario is).
@@ -48,7 +47,7 @@ toml::array segments_of(const GeneratedHazards& hazards, const Graph& graph) {
     } else {
       toml::array ids;
       for (VertexIndex v : segment.vertices) {
-        push_id(ids, graph.vertex(v));
+        push_vertex_id(ids, graph.vertex(v));
       }
       table.insert("vertices", std::move(ids));
     }
@@ -79,9 +78,16 @@ std::string generated_scenario_text(const FamilySpec& family, const std::string&
                                                    hazards.summary));
   anchor_map_paths(root, base.file);
   root.insert_or_assign("segments", segments_of(hazards, base.graph));
+  if (hazards.hazard) { // the generated hazard replaces the base's
+    toml::table hazard = *hazards.hazard;
+    if (variant && variant->spread_rate_scale) {
+      hazard.insert_or_assign("rate", *hazard["rate"].value<double>() * *variant->spread_rate_scale);
+    }
+    root.insert_or_assign("hazard", std::move(hazard));
+  }
   if (hazards.start) {
     toml::array start;
-    push_id(start, base.graph.vertex(*hazards.start));
+    push_vertex_id(start, base.graph.vertex(*hazards.start));
     root.insert_or_assign("start", std::move(start));
   }
   if (family.runs) {

@@ -1,6 +1,6 @@
 #pragma once
 //! \file generators.hpp
-//! The three generators of scenario_generator.hpp, one per file (private to the study module).
+//! The four generators of scenario_generator.hpp, one per file (private to the study module).
 
 #include "hazsim/core/rng.hpp"
 #include "hazsim/study/scenario_generator.hpp"
@@ -14,6 +14,11 @@ GeneratedHazards random_blobs(const ResolvedGenerator& generator, const Scenario
 //! InputError (naming `family_file` and the generator's line) when no decision point exists.
 GeneratedHazards decision_point(const ResolvedGenerator& generator, const Scenario& base, std::uint32_t index,
                                 const std::string& family_file);
+
+//! InputError (naming `family_file` and the generator's line) when fewer vertices than ignitions
+//! are neither exit nor start.
+GeneratedHazards fire_spread(const ResolvedGenerator& generator, const Scenario& base, std::uint32_t index,
+                             const std::string& family_file);
 
 //! The stream of draw `draw` of scenario `index`.
 inline RandomStream generator_stream(const ResolvedGenerator& generator, std::uint32_t index, std::uint64_t draw,

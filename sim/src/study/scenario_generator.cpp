@@ -68,6 +68,7 @@ GeneratedHazards generate_hazards(const ResolvedGenerator& generator, const Scen
   case GeneratorKind::random_segments: return generators::random_segments(generator, base, index);
   case GeneratorKind::random_blobs: return generators::random_blobs(generator, base, index);
   case GeneratorKind::decision_point: return generators::decision_point(generator, base, index, family_file);
+  case GeneratorKind::fire_spread: return generators::fire_spread(generator, base, index, family_file);
   }
   throw std::logic_error("generate_hazards: unknown generator");
 }

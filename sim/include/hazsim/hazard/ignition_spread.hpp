@@ -34,14 +34,6 @@ struct IgnitionSpreadDraws {
 //! to a neighbour u takes the parameters of their segment, or across two segments those of the one
 //! that spreads more slowly over that link (the larger mean delay; a tie: the lower segment), as a
 //! boundary is as tight as its tighter side.
-//! The length of the link joining v and u (an arc either way; one must exist).
-double joining_link_length(const Graph& graph, VertexIndex v, VertexIndex u);
-
-//! The delay parameters of a link of `length` between vertices of segments a and b: the slower
-//! side's (the larger mean delay; a tie: the lower segment index).
-const SpreadDelayParameters& delay_parameters(const IgnitionSpreadSpec& spec, std::uint32_t a, std::uint32_t b,
-                                              double length);
-
 IgnitionSpreadDraws draw_ignition_spread(const HazardSpec& spec, const Graph& graph, const UndirectedAdjacency& adjacency,
                                          std::span<const std::uint32_t> segment_of_vertex,
                                          std::span<const VertexIndex> ignition_pool, std::uint64_t seed,

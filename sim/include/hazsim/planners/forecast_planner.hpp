@@ -17,6 +17,7 @@
 #include "hazsim/planners/planner_parameters.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -28,6 +29,7 @@ class ForecastPlanner final : public Planner {
 public:
   struct Settings {
     double epsilon = RiskAwarePlanner::kDefaultEpsilon;
+    std::int64_t samples = 64; //!< ignition-spread: fires drawn from the model per mission
   };
   static const ParameterSet<Settings>& parameters();
   explicit ForecastPlanner(const Settings& settings);
@@ -45,7 +47,9 @@ private:
   VertexIndex search_in_time(const PlanningQuery& query);
 
   double epsilon_;
+  std::uint32_t samples_;
   RiskAwarePlanner risk_aware_; // when there is nothing to forecast
+  bool sampled_ = false;        // this mission's fires are drawn
   bool forecasting_ = false;    // the last answer came from the time-dependent search
   std::optional<HazardForecast> forecast_;
   struct Label {

@@ -11,11 +11,13 @@
 //!   once per run, so its sd scales with k). A belief b_v(d) is read as z uniform over the level's
 //!   rounding interval [d − ½, d + ½), so P(level ≤ τ at arrival) = Σ_d b_v(d)·P(d + U + Δz < τ + ½)
 //!   with U ~ U(−½, ½): a closed form in Φ (∫Φ = xΦ + φ).
-//! - ignition-spread (Ling & Williamson 1985): a level at or above the first stage's means burning.
-//!   A burning vertex seen at level d has burnt at least as long as the stages take to reach d, and
-//!   follows the stages on from there; one that is not burning ignites by the arrival with
-//!   probability 1 − Π_u (1 − P(u burning)·F_uv(arrival − t_obs(u))), F the link's delay CDF
-//!   (one hop: fire further away is not counted), and is then at the first stage's level.
+//! - ignition-spread (Ling & Williamson 1985): the known model is sampled forward — `samples` fires
+//!   drawn from its distributions (its ignitions, listed or drawn from their segment, and its
+//!   delays), with the planner's own random numbers, never the run's — giving each vertex's
+//!   ignition time T in each sample. A belief b_v(d) about the level at t_obs keeps the samples it
+//!   does not contradict (v not burning at t_obs, or burning no longer than the stages take to pass
+//!   d), and the level at arrival is max(d, stage(arrival − T)) where T ≤ arrival, else d. Only v's
+//!   own observation conditions its forecast (a marginal forecast, not a filter over all of them).
 //!
 //! A vertex never observed is taken as its belief (the prior) at time 0. The static model forecasts
 //! nothing: the prediction is ŝ itself.
@@ -23,6 +25,7 @@
 #include "hazsim/map/undirected_adjacency.hpp"
 #include "hazsim/planners/planner.hpp"
 
+#include <cstdint>
 #include <vector>
 
 namespace hazsim {
@@ -31,6 +34,10 @@ class HazardForecast {
 public:
   //! Prepares the per-vertex rates of `hazard` on `graph`.
   HazardForecast(const KnownHazard& hazard, const Graph& graph);
+
+  //! ignition-spread: draws `samples` fires from the model with the stream keyed by `seed` (a
+  //! planner draws it from its own stream, once per mission); nothing for the other models.
+  void sample_fires(std::uint64_t seed, std::uint32_t samples);
 
   //! The predicted survival under the query's τ of entering v at `arrival` (seconds).
   double survival(const PlanningQuery& query, VertexIndex v, double arrival) const;
@@ -41,16 +48,16 @@ public:
 private:
   double linear_spread_survival(const PlanningQuery& query, VertexIndex v, double observed, double arrival) const;
   double ignition_survival(const PlanningQuery& query, VertexIndex v, double observed, double arrival) const;
-  //! P(the delay from a neighbour ≤ `elapsed`) along neighbour slot `slot` of the adjacency.
-  double delay_cdf(std::uint32_t slot, double elapsed) const;
 
   const HazardSpec* spec_;
   const Graph* graph_;
+  std::span<const std::uint32_t> segment_of_vertex_;
   UndirectedAdjacency adjacency_;
   std::vector<double> step_mean_; // linear-spread: m_v
   std::vector<double> step_sd_;   // linear-spread: σ_v
-  std::vector<SpreadDelayParameters> slot_delay_; // ignition-spread: per neighbour slot
-  std::vector<double> slot_length_;
+  std::vector<VertexIndex> ignition_pool_; // ignition-spread: the ignition segment's vertices
+  std::uint32_t samples_ = 0;
+  std::vector<double> ignition_time_;      // [sample][vertex]
 };
 
 } // namespace hazsim

@@ -37,12 +37,14 @@ enum class GeneratorKind {
   random_segments, //!< each of the base's segments gets a random test scene, or stays intact
   random_blobs,    //!< n hazard blobs of radius r arcs at random centres, each vertex hit with probability q
   decision_point,  //!< one hazard on the baseline's route, with an intact way round it
+  fire_spread,     //!< the base's scenes, and a fire spreading from random ignitions at a random rate
 };
 
 //! "random-segments", "random-blobs", "decision-point".
 inline const EnumText<GeneratorKind> kGeneratorKindWords{{GeneratorKind::random_segments, "random-segments"},
                                                          {GeneratorKind::random_blobs, "random-blobs"},
-                                                         {GeneratorKind::decision_point, "decision-point"}};
+                                                         {GeneratorKind::decision_point, "decision-point"},
+                                                         {GeneratorKind::fire_spread, "fire-spread"}};
 inline std::string_view generator_kind_name(GeneratorKind kind) { return kGeneratorKindWords.name(kind); }
 
 //! How the family's scenarios are drawn. Scenes are test-set "movie/scene" ids.
@@ -61,6 +63,11 @@ struct GeneratorSpec {
   double hazard_probability = 0.8; //!< q: a vertex inside a blob is damaged
   // random-blobs and decision-point
   std::uint32_t radius = 1; //!< arcs from a blob's centre (links taken both ways)
+  // fire-spread: ignition-spread (docs/semantics.md §3.7) with exponential delays
+  std::uint32_t ignitions = 1;     //!< vertices burning from time 0, drawn among those neither exit nor start
+  double rate_low = 1.0 / 240;     //!< the rate (per second) is log-uniform on [rate_low, rate_high]
+  double rate_high = 1.0 / 15;
+  bool known = true;               //!< the scenarios' `known`: planners are told the model
   int line = 0;
 };
 
@@ -68,6 +75,9 @@ struct GeneratorSpec {
 struct VariantSpec {
   std::string name;
   toml::table overrides;
+  //! `spread_rate_scale` (fire-spread only): the generated spread rate is multiplied by it, so the
+  //! variants of a scenario are the same fire, faster or slower.
+  std::optional<double> spread_rate_scale;
   int line = 0;
 };
 

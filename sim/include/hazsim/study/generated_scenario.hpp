@@ -13,6 +13,9 @@
 
 namespace hazsim {
 
+//! Appends a vertex's id as the map writes it: integers stay integers.
+void push_vertex_id(toml::array& ids, const Vertex& vertex);
+
 //! "000", "001", …: the scenario's number in file names, padded to the family's count.
 std::string scenario_number(std::uint32_t index, std::uint32_t count);
 

@@ -18,6 +18,11 @@
 //!                    them); a centre drawn on that route (start excluded) such that an exit stays
 //!                    reachable from the start without entering the ball of `radius` arcs around it;
 //!                    that ball gets one hazard scene, everything else is intact
+//!   fire-spread      the base's own segments and scenes; `ignitions` vertices drawn without
+//!                    replacement among those neither exit nor start burn from time 0, and the fire
+//!                    spreads between compartments (ignition-spread, exponential delays) at a rate
+//!                    drawn log-uniformly on [rate_low, rate_high]; the planners know the model
+//!                    when `known` (default)
 
 #include "hazsim/data/dataset.hpp"
 #include "hazsim/scenario/scenario.hpp"
@@ -42,6 +47,7 @@ struct GeneratedSegment {
 struct GeneratedHazards {
   std::vector<GeneratedSegment> segments;
   std::optional<VertexIndex> start; //!< replaces the base's starts (decision-point)
+  std::optional<toml::table> hazard; //!< replaces the base's `[hazard]` (fire-spread)
   std::string summary;              //!< one line saying what was drawn
 };
 
