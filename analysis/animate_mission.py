@@ -9,10 +9,12 @@ helpers): the vertices coloured by the team's estimate ŝ at that moment on one 
 and an arrow to the vertex it chose; the vertices just observed on arriving there are outlined.
 The title names the step, the time, the danger drawn on entering the team's vertex and what was
 observed; the last frame shows the beliefs after the last arrival, the whole path and the outcome
-(exit, killed at X, step cap, stranded), with a cross where the team was killed. Under an evolving
+(exit, killed at X, step cap, stranded, trapped), with a cross where the team was killed. Under an evolving
 hazard (the trace's `hazard`), every frame also shows the building as it is at that moment: a halo
 behind each vertex at hazard level 2 or more, coloured by its level (the image's ground truth the
-vertex shows then, from `vertices[].mode` and the `hazard` changes up to the frame's time), and the
+vertex shows then, from `vertices[].mode` and the `hazard` changes up to the frame's time), what
+has closed by then (a black square on a closed vertex or exit, a dashed black line on a closed
+link, from the `hazard` closures), and the
 title counts the vertices at level 5.
 
     /usr/bin/python3 analysis/animate_mission.py TRACE.json --out FILE.gif|FILE.mp4 [--fps N] [--dpi N]
@@ -43,7 +45,8 @@ VERTEX_SIZE = 110
 OBSERVED_COLOUR = "black"  # apart from the path's blue, the choice's magenta and the colour map
 DECISION_KEYS = ("beliefs", "arc", "observations", "danger")
 END_WORDS = {"exit": "escaped at {vertex}", "hazard": "killed at {vertex}", "step-cap": "step cap reached at {vertex}",
-             "stranded": "stranded at {vertex}: no way to an exit"}
+             "stranded": "stranded at {vertex}: no way to an exit",
+             "trapped": "trapped at {vertex}: every way out has closed"}
 
 
 def read_animation_trace(path):
@@ -94,6 +97,20 @@ def hazard_levels(trace, time):
     return [levels[vertex["id"]] for vertex in trace["vertices"]]
 
 
+def closed_at(trace, time):
+    """What has closed by `time` (docs/semantics.md §3.8): (vertex ids, links as id pairs); empty
+    without closures."""
+    vertices, links = [], []
+    for closure in trace.get("hazard", {}).get("closures", []):  # in time order
+        if closure["time"] > time:
+            break
+        if "link" in closure:
+            links.append(tuple(closure["link"]))
+        else:
+            vertices.append(closure["vertex"])
+    return vertices, links
+
+
 def hazard_text(levels):
     return "" if levels is None else f"; hazard: {sum(level == 5 for level in levels)} vertices at level 5 now"
 
@@ -115,6 +132,7 @@ def decision_frame(trace, index):
         "just_observed": [o["vertex"] for o in decision["observations"]],
         "killed": None,
         "hazard": levels,
+        "closed": closed_at(trace, decision["time"]),
         "title": f"step {decision['step']}, t = {decision['time']:.1f} {unit}: at {decision['vertex']} {choice}\n"
                  f"{danger_text(decision['danger'], trace['tau'])}; {observed_text(decision['observations'])}"
                  f"{hazard_text(levels)}",
@@ -147,6 +165,7 @@ def outcome_frame(trace):
         "just_observed": [o["vertex"] for o in observations],
         "killed": record["final_vertex"] if record["end"] == "hazard" else None,
         "hazard": levels,
+        "closed": closed_at(trace, record["time"]),
         "title": f"outcome after {record['steps']} arcs, t = {record['time']:.1f} {unit}: {outcome}\n"
                  f"{danger_text(danger, trace['tau'])}; {observed_text(observations)}{hazard_text(levels)}",
     }
@@ -171,6 +190,14 @@ def draw_frame(axis, data, frame):
             if points:
                 axis.scatter([p[0] for p in points], [p[1] for p in points], marker="o", s=VERTEX_SIZE * 4.5,
                              color=colour, alpha=0.75, linewidths=0, zorder=0.5, gid=f"hazard-{level}")
+    closed_vertices, closed_links = frame.get("closed", ([], []))
+    for a, b in closed_links:  # a closed link: a thick dashed black line over it
+        axis.plot([where[a][0], where[b][0]], [where[a][1], where[b][1]], color="black", linestyle="--",
+                  linewidth=2.5, zorder=4.5, gid="closed-link")
+    if closed_vertices:  # a closed vertex or exit: a black square over it
+        points = [where[v] for v in closed_vertices]
+        axis.scatter([p[0] for p in points], [p[1] for p in points], marker="s", s=VERTEX_SIZE * 0.9,
+                     facecolors="none", edgecolors="black", linewidths=2.2, zorder=5.6, gid="closed-vertex")
     if frame["just_observed"]:
         points = [where[v] for v in frame["just_observed"]]
         axis.scatter([p[0] for p in points], [p[1] for p in points], marker="o", s=VERTEX_SIZE * 1.9,
@@ -180,9 +207,9 @@ def draw_frame(axis, data, frame):
     axis.set_title(frame["title"], fontsize=9)
 
 
-def animation_figure(data, hazard=False):
+def animation_figure(data, hazard=False, closures=False):
     """The figure every frame is drawn on: the map's axes, a fixed colour bar, one legend (with the
-    hazard's halos when `hazard`)."""
+    hazard's halos when `hazard`, and the closures' marks when `closures`)."""
     figure = plt.figure(figsize=FIGURE_SIZE)
     axis = figure.add_axes((0.03, 0.16, 0.82, 0.68))
     colour_axis = figure.add_axes((0.88, 0.2, 0.025, 0.6))
@@ -194,6 +221,10 @@ def animation_figure(data, hazard=False):
     if hazard:
         handles += [Line2D([], [], marker="o", linestyle="none", markerfacecolor=colour, markeredgewidth=0, alpha=0.75,
                            markersize=12, label=f"hazard level {level} now") for level, colour in HAZARD_COLOURS.items()]
+    if closures:
+        handles += [Line2D([], [], marker="s", linestyle="none", markerfacecolor="none", markeredgecolor="black",
+                           markersize=9, markeredgewidth=2, label="closed (vertex or exit)"),
+                    Line2D([], [], color="black", linestyle="--", linewidth=2.5, label="closed link")]
     figure.legend(handles=handles, loc="lower center", ncol=3, fontsize=7.5, frameon=False)
     figure.suptitle(data["title"], fontsize=9)
     return figure, axis
@@ -217,7 +248,8 @@ def write_animation(data, out, writer, dpi):
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     root, suffix = os.path.splitext(out)
     temporary = f"{root}.tmp{suffix}"
-    figure, axis = animation_figure(data, hazard=data["frames"][0].get("hazard") is not None)
+    figure, axis = animation_figure(data, hazard=data["frames"][0].get("hazard") is not None,
+                                    closures=any(frame["closed"] != ([], []) for frame in data["frames"]))
     try:
         with writer.saving(figure, temporary, dpi):
             for frame in data["frames"]:

@@ -208,5 +208,45 @@ class AnimateEvolvingHazard(unittest.TestCase):
                 self.assertIn(f"hazard: {expected.count(5)} vertices at level 5 now", axis.get_title())
 
 
+class AnimateClosures(unittest.TestCase):
+    """A kitchen fire whose exit 54 closes at 20 s and whose link 40–53 closes at 10 s: each frame
+    marks what has closed by its time, and nothing else."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.directory = tempfile.TemporaryDirectory()
+        scenario = os.path.join(cls.directory.name, "closing.toml")
+        with open(scenario, "w", encoding="utf-8") as handle:
+            handle.write(f'extends = "{os.path.join(ROOT, "scenarios", "iros22-kitchen-fire.toml")}"\n'
+                         '[[planners]]\nname = "shortest-path"\nmodalities = ["no-sensor"]\n'
+                         '[[hazard.closures]]\nexit = 54\nat = 20\n[[hazard.closures]]\nlink = [40, 53]\nat = 10\n')
+        mission = run([HAZSIM, "run", scenario, "--planner", "shortest-path", "--modality", "no-sensor", "--tau", "4",
+                       "--run", "0", "--json"], dict(os.environ, HAZSIM_RESULTS=cls.directory.name))
+        if mission.returncode:
+            raise AssertionError(mission.stderr)
+        cls.trace = json.loads(mission.stdout)
+        cls.animate = analysis_module("animate_mission")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.directory.cleanup()
+
+    def test_each_frame_marks_what_has_closed_by_its_time(self):
+        data = self.animate.animation_data(self.trace)
+        figure, axis = self.animate.animation_figure(data, hazard=True, closures=True)
+        where = dict(zip(data["ids"], zip(data["x"], data["y"])))
+        times = [d["time"] for d in self.trace["decisions"]] + [self.trace["record"]["time"]]
+        self.assertGreater(times[-1], 20, "the mission outlasts both closures")
+        for time, frame in zip(times, data["frames"]):
+            vertices = ["54"] if time >= 20 else []
+            links = [("40", "53")] if time >= 10 else []
+            self.assertEqual(frame["closed"], (vertices, links), time)
+            self.animate.draw_frame(axis, data, frame)
+            squares = [tuple(map(float, p)) for c in axis.collections if c.get_gid() == "closed-vertex"
+                       for p in c.get_offsets()]
+            self.assertEqual(squares, [tuple(map(float, where[v])) for v in vertices])
+            self.assertEqual(len([line for line in axis.lines if line.get_gid() == "closed-link"]), len(links))
+
+
 if __name__ == "__main__":
     unittest.main()

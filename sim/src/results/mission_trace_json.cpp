@@ -106,6 +106,9 @@ json hazard_json(const Experiment& experiment, const World& world, double until)
                        {"level", change.level}, {"image", dataset.images()[image.dataset_index].img_path}});
   }
   json document{{"model", kHazardModelWords.name(hazard.model)}, {"step", hazard.step}, {"changes", changes}};
+  if (hazard.known) { // the planners were told the model (docs/semantics.md §3.9)
+    document["known"] = true;
+  }
   if (hazard.has_closures()) { // what closed up to the end of the mission, whether the team knew or not
     const Graph& graph = experiment.graph();
     json closures = json::array();
