@@ -32,7 +32,7 @@ ORDER = [
     ["language", "vision", "planners"],
     ["sensing", "tables"],
     ["scenario"],
-    ["engine"],
+    ["engine", "solve"],
     ["results", "distributed"],
     ["study"],
     ["session"],

@@ -21,6 +21,7 @@ void add_sweep_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 //! `hazsim hazard`: a scenario's evolving hazard, run by run.
 void add_hazard_command(CLI::App& app);
+void add_solve_command(CLI::App& app);
 //! `hazsim study`: every scenario of a scenario family swept, and the study's tables.
 void add_study_command(CLI::App& app);
 //! `hazsim fit spatial`: the spatial planners' coupling fitted on generated families.

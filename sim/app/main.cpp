@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   hazsim::cli::add_sweep_command(app);
   hazsim::cli::add_run_command(app);
   hazsim::cli::add_hazard_command(app);
+  hazsim::cli::add_solve_command(app);
   hazsim::cli::add_study_command(app);
   hazsim::cli::add_fit_command(app);
   hazsim::cli::add_claims_command(app);
