@@ -47,9 +47,13 @@ Dataset synthetic_dataset() {
        image("Fire", "Hall_2", "test/fire/2.png", Split::test, {0, 0, 3, 4, 8}),
        image("Train", "Other_3", "train/other/3.png", Split::train, {1, 2, 9, 2, 1}),
        image("Blind", "Dark_4", "test/blind/4.png", Split::test, {0, 5, 10, 0, 0}),
-       image("Mute", "Quiet_5", "test/mute/5.png", Split::test, {0, 0, 0, 5, 10})},
+       image("Mute", "Quiet_5", "test/mute/5.png", Split::test, {0, 0, 0, 5, 10}),
+       // Levels 2 and 4, so that the test split holds every level and an evolving hazard is not
+       // refused (a vertex whose level changes must find an image of its new level).
+       image("Smoke", "Stairs_6", "test/smoke/6.png", Split::test, {0, 10, 3, 2, 0}),
+       image("Smoke", "Stairs_6", "test/smoke/7.png", Split::test, {0, 1, 2, 10, 2})},
       {{0, "calm", 1}, {0, "quiet", 1}, {1, "dust", 2}, {1, "calm", 1}, {2, "fire", 5}, {2, "smoke", 4},
-       {3, "boxes", 3}, {4, "dark", 2}, {4, "night", 3}, {5, "loud noise", 4}},
+       {3, "boxes", 3}, {4, "dark", 2}, {4, "night", 3}, {5, "loud noise", 4}, {6, "haze", 2}, {7, "smoke", 4}},
       "fuzz", "fuzz dataset");
 }
 
@@ -85,7 +89,7 @@ LanguageCache synthetic_language(const Dataset& dataset) {
 
 VisionCache synthetic_vision() {
   VisionCache cache;
-  for (const std::int8_t prediction : std::array<std::int8_t, 6>{1, 2, 5, 3, 0, 4}) {
+  for (const std::int8_t prediction : std::array<std::int8_t, 8>{1, 2, 5, 3, 0, 4, 2, 4}) {
     cache.prediction.push_back(prediction);
     cache.confidence.push_back(prediction == 0 ? DangerPmf{} : one_hot(prediction));
   }
@@ -150,14 +154,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     perception.vision_file = "vision.h5";
     if (!scenario.hazard.is_static()) {
       // As `hazsim hazard` does: the evolving hazard over the scenario loaded with the static model.
-      const HazardSpec hazard = scenario.hazard;
-      scenario.hazard.model = HazardModel::static_hazard;
-      const Experiment experiment(std::move(scenario), perception);
-      const HazardRun run = simulate_hazard_run(experiment, hazard, 0, 1e9, kMaxSteps);
-      (void)hazard_run_json(experiment, hazard, run);
-      (void)hazard_run_text(experiment, hazard, run);
-      return;
+      Scenario as_static = scenario;
+      as_static.hazard = HazardSpec{};
+      const Experiment experiment(std::move(as_static), perception);
+      const HazardRun run = simulate_hazard_run(experiment, scenario.hazard, 0, 1e9, kMaxSteps);
+      (void)hazard_run_json(experiment, scenario.hazard, run);
+      (void)hazard_run_text(experiment, scenario.hazard, run);
     }
+    // Then the missions themselves, under whatever hazard and closures the scenario says.
     const Experiment experiment(std::move(scenario), perception);
     simulate(experiment, inputs.registry);
   });
