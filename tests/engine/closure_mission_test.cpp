@@ -9,6 +9,7 @@
 #include "hazsim/engine/world.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 
+#include "exit_reachability.hpp"
 #include "sim_fixtures.hpp"
 
 #include <gmock/gmock.h>
@@ -178,23 +179,8 @@ std::vector<double> expected_closure_times(const Experiment& experiment, const W
 // What is open at time t: whether some exit is reachable from v.
 bool exit_reachable(const Graph& graph, VertexIndex from, const std::vector<double>& vertex_closes,
                     const std::vector<double>& arc_closes, double t) {
-  std::vector<std::uint8_t> seen(graph.vertex_count(), 0);
-  std::vector<VertexIndex> queue{from};
-  seen[from] = 1;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    for (const ArcIndex a : graph.out_arcs(queue[head])) {
-      const VertexIndex w = graph.arc(a).target;
-      if (seen[w] || arc_closes[a] <= t || vertex_closes[w] <= t) {
-        continue;
-      }
-      if (graph.is_exit(w)) {
-        return true;
-      }
-      seen[w] = 1;
-      queue.push_back(w);
-    }
-  }
-  return false;
+  return testing::exit_reachable_along(
+      graph, from, [&](ArcIndex a) { return arc_closes[a] > t && vertex_closes[graph.arc(a).target] > t; });
 }
 
 // The property of the issue: over 10⁴ runs of a fire that spreads from a random vertex, closures

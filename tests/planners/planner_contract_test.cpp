@@ -16,6 +16,8 @@
 #include "hazsim/map/graph.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 
+#include "exit_reachability.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -253,23 +255,7 @@ struct RandomClosures {
     }
   }
   bool exit_reachable(const Graph& graph, VertexIndex from) const {
-    std::vector<std::uint8_t> seen(graph.vertex_count(), 0);
-    std::vector<VertexIndex> queue{from};
-    seen[from] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      for (const ArcIndex a : graph.out_arcs(queue[head])) {
-        const VertexIndex w = graph.arc(a).target;
-        if (arc[a] || vertex[w] || seen[w]) {
-          continue;
-        }
-        if (graph.is_exit(w)) {
-          return true;
-        }
-        seen[w] = 1;
-        queue.push_back(w);
-      }
-    }
-    return false;
+    return testing::exit_reachable_along(graph, from, [&](ArcIndex a) { return !arc[a] && !vertex[graph.arc(a).target]; });
   }
 };
 
