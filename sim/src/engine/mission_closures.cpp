@@ -32,23 +32,31 @@ bool MissionClosures::close(std::uint32_t index) {
     }
     return learns;
   }
-  // A link closes both ways (an undirected map's two arcs; a directed map's one or two).
-  for (const auto& [from, to] : {std::pair{closure.vertex, closure.other}, std::pair{closure.other, closure.vertex}}) {
-    if (const std::optional<ArcIndex> arc = graph_.find_arc(from, to)) {
-      work_.closed_arcs[*arc] = 1;
-      if (learns) {
-        learn_arc(*arc);
-      }
+  for (const ArcIndex arc : link_arcs(graph_, closure)) {
+    work_.closed_arcs[arc] = 1;
+    if (learns) {
+      learn_arc(arc);
     }
   }
   return learns;
+}
+
+std::vector<ArcIndex> link_arcs(const Graph& graph, const ClosureSpec& closure) {
+  // A link closes both ways: an undirected map's two arcs, a directed map's one or two.
+  std::vector<ArcIndex> arcs;
+  for (const auto& [from, to] : {std::pair{closure.vertex, closure.other}, std::pair{closure.other, closure.vertex}}) {
+    if (const std::optional<ArcIndex> arc = graph.find_arc(from, to)) {
+      arcs.push_back(*arc);
+    }
+  }
+  return arcs;
 }
 
 void MissionClosures::learn_vertex(VertexIndex v) {
   if (!work_.known_closed[v]) {
     work_.known_closed[v] = 1;
     learnt_ = true;
-    recent_.push_back(graph_.vertex(v).id);
+    recent_.push_back(graph_.vertex(v).id); // rare: each vertex is learnt closed once
   }
 }
 
@@ -127,11 +135,7 @@ bool MissionClosures::take_learnt() {
   return learnt;
 }
 
-std::string MissionClosures::take_recent() {
-  std::string text = fmt::format("{}", fmt::join(recent_, " "));
-  recent_.clear();
-  return text;
-}
+std::string MissionClosures::recent_text() const { return fmt::format("{}", fmt::join(recent_, " ")); }
 
 std::span<const std::uint8_t> MissionClosures::known_vertices() const {
   return active_ ? std::span<const std::uint8_t>(work_.known_closed) : std::span<const std::uint8_t>();

@@ -162,6 +162,7 @@ void MissionStepper::handle(const Event& event) {
 
 void MissionStepper::observe(const Event& event) {
   last_observed_.clear();
+  closures_.forget_recent();
   closures_.observe_links_at(event.vertex);
   if (experiment_.scenario().sensing_range == 1) { // the paper's range: the out-neighbours, no search
     for (ArcIndex a : graph_.out_arcs(event.vertex)) {
@@ -172,8 +173,8 @@ void MissionStepper::observe(const Event& event) {
       sense(w, event.time);
     }
   }
-  const std::string closed = closures_.active() ? closures_.take_recent() : std::string();
   if (trace_) {
+    const std::string closed = closures_.recent_text();
     std::string detail;
     if (senses()) { // without a sensor the text names no vertex: nothing was sensed
       for (const TraceObservation& observation : observations_) {

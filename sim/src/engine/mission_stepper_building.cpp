@@ -32,7 +32,6 @@ void MissionStepper::note_changed(VertexIndex v) {
 void MissionStepper::turn_back(const Event& event) {
   const Arc& arc = graph_.arc(event.arc);
   closures_.find_shut(event.arc);
-  closures_.take_recent();
   const std::optional<ArcIndex> back = graph_.find_arc(arc.target, arc.source);
   if (returning_ || !back || closures_.vertex_closed(arc.source)) {
     log(event, trace_ ? fmt::format("finds {} closed and cannot go back", graph_.vertex(arc.target).id) : "");
@@ -84,7 +83,6 @@ void MissionStepper::change_hazard(const Event& event) {
 
 void MissionStepper::apply_closure(const Event& event) {
   const bool learnt = closures_.close(event.group);
-  closures_.take_recent();
   log(event, trace_ ? fmt::format("{} closes{}",
                                   experiment_.scenario().hazard.closures[world_.hazard.closures[event.group].closure].name,
                                   learnt ? "; the team knows" : "")

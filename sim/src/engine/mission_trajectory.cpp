@@ -1,5 +1,6 @@
 #include "hazsim/engine/mission_trajectory.hpp"
 
+#include "hazsim/engine/mission_closures.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -39,10 +40,8 @@ MissionTrajectory::MissionTrajectory(const Experiment& experiment, const World& 
       vertex_closes_[closure.vertex] = std::min(vertex_closes_[closure.vertex], event.time);
       continue;
     }
-    for (const auto& [from, to] : {std::pair{closure.vertex, closure.other}, std::pair{closure.other, closure.vertex}}) {
-      if (const std::optional<ArcIndex> arc = graph.find_arc(from, to)) {
-        arc_closes_[*arc] = std::min(arc_closes_[*arc], event.time);
-      }
+    for (const ArcIndex arc : link_arcs(graph, closure)) {
+      arc_closes_[arc] = std::min(arc_closes_[arc], event.time);
     }
   }
 }

@@ -52,13 +52,7 @@ void PomcpPlanner::search_root_policy(const PlanningQuery& query) {
                  [this](double s) { return survival_weight(s, settings_.epsilon); });
   search_.run(query, weights_);
   successor_.assign(query.survival.size(), kUnset);
-  shut_.clear();
-  if (search_.around_closures()) {
-    shut_.resize(query.graph.arc_count());
-    for (ArcIndex a = 0; a < query.graph.arc_count(); ++a) {
-      shut_[a] = known_shut(query, a) ? 1 : 0;
-    }
-  }
+
 }
 
 VertexIndex PomcpPlanner::successor(const Graph& graph, VertexIndex v) {
@@ -68,13 +62,14 @@ VertexIndex PomcpPlanner::successor(const Graph& graph, VertexIndex v) {
   return successor_[v];
 }
 
-// A node's actions: the out-arcs whose targets reach an exit (every weight is finite, so this is
-// a property of the map alone), in increasing target order.
+// A node's actions: the out-arcs whose targets reach an exit, and that the team does not know are
+// shut (without known closures every weight is finite, so this is a property of the map alone), in
+// increasing target order.
 std::uint32_t PomcpPlanner::add_node(const Graph& graph, VertexIndex v) {
   targets_.clear();
   for (ArcIndex a : graph.out_arcs(v)) {
     if (const VertexIndex w = graph.arc(a).target;
-        search_.search().cost(w) != kUnreachable && (shut_.empty() || !shut_[a])) {
+        search_.search().cost(w) != kUnreachable && search_.arc_cost(graph, weights_, a) != kUnreachable) {
       targets_.push_back(w);
     }
   }

@@ -32,6 +32,11 @@ double survival_weight(double survival, double epsilon) { return -std::log(std::
 
 double RiskAwarePlanner::weight(double survival) const { return survival_weight(survival, epsilon_); }
 
+void RiskAwarePlanner::fill_entry_costs(std::span<const double> survival) {
+  entry_cost_.resize(survival.size());
+  std::transform(survival.begin(), survival.end(), entry_cost_.begin(), [this](double s) { return weight(s); });
+}
+
 void RiskAwarePlanner::begin_mission(const MissionStart& start) {
   (void)start;
   searched_ = false;
@@ -40,9 +45,7 @@ void RiskAwarePlanner::begin_mission(const MissionStart& start) {
 void RiskAwarePlanner::search_fully(const PlanningQuery& query) {
   // Beliefs change only when the team observes something new; until then the last search holds.
   if (!searched_ || query.belief_revision != searched_revision_) {
-    entry_cost_.resize(query.survival.size());
-    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
-                   [this](double s) { return weight(s); });
+    fill_entry_costs(query.survival);
     search_.run_vertex_costs(query.graph, entry_cost_, query.exits);
     searched_revision_ = query.belief_revision;
     searched_ = true;
@@ -73,9 +76,7 @@ RiskAwarePlanner::SearchSlot& RiskAwarePlanner::slot_for(const PlanningQuery& qu
 // A slot's first query: every weight, and a search that settles lazily from the exits.
 void RiskAwarePlanner::start_slot(SearchSlot& slot, const PlanningQuery& query) {
   slot.weighed_survival.assign(query.survival.begin(), query.survival.end());
-  entry_cost_.resize(query.survival.size());
-  std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
-                 [this](double s) { return weight(s); });
+  fill_entry_costs(query.survival);
   slot.search.reset(query.graph, entry_cost_, query.exits);
   slot.checkpoint_survival.clear();
 }
@@ -133,9 +134,7 @@ std::uint64_t RiskAwarePlanner::search_expansions() const {
 VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
   around_closures_ = knows_closures(query);
   if (around_closures_) {
-    entry_cost_.resize(query.survival.size());
-    std::transform(query.survival.begin(), query.survival.end(), entry_cost_.begin(),
-                   [this](double s) { return weight(s); });
+    fill_entry_costs(query.survival);
     around_.run(query, entry_cost_);
     return around_.best_successor(query.graph, entry_cost_, query.current);
   }

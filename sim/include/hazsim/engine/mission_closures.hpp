@@ -17,6 +17,9 @@ namespace hazsim {
 class Experiment;
 struct World;
 
+//! The arcs a link closure shuts (both directions, those the map has); none for a vertex or exit.
+std::vector<ArcIndex> link_arcs(const Graph& graph, const ClosureSpec& closure);
+
 class MissionClosures {
 public:
   //! Opens everything (when the scenario has closures; otherwise nothing is kept and every
@@ -47,8 +50,10 @@ public:
 
   //! The team learnt of a closure since the last take_learnt(); resets the flag.
   bool take_learnt();
-  //! "exit 54, link 1–2": what the team learnt of since the last call (for traces); resets the list.
-  std::string take_recent();
+  //! Starts the list of what the team learns of from here on (for the trace of one observation).
+  void forget_recent() { recent_.clear(); }
+  //! "54 1→2": what the team learnt of since forget_recent(), vertex ids and arcs.
+  std::string recent_text() const;
 
   //! What the planner's query shows: empty spans when the scenario has no closures.
   std::span<const std::uint8_t> known_vertices() const;

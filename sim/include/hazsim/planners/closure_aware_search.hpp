@@ -27,8 +27,6 @@ public:
   //! The cost of walking arc a in the last run (+∞ when it is known shut).
   double arc_cost(const Graph& graph, std::span<const double> entry_cost, ArcIndex a) const;
   const TargetSearch& search() const { return search_; }
-  //! The last run went around known closures.
-  bool around_closures() const { return around_closures_; }
 
 private:
   TargetSearch search_;

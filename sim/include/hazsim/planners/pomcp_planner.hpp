@@ -110,8 +110,7 @@ private:
   Settings settings_;
   // The root policy of the current decision.
   std::vector<double> weights_;
-  ClosureAwareSearch search_; // around the closures the team knows of
-  std::vector<std::uint8_t> shut_; // per arc, 1 where the team knows it cannot walk it (empty: none)
+  ClosureAwareSearch search_; // around the closures the team knows of (a known-shut arc costs +∞)
   std::vector<VertexIndex> successor_; // memo of best successors; kUnset before first asked
   // The vertices within sensing range of each vertex, computed when first needed in a mission.
   std::vector<std::vector<VertexIndex>> range_;

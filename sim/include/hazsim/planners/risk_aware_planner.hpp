@@ -102,6 +102,8 @@ private:
   bool same_map_as_searched(const PlanningQuery& query) const;
   SearchSlot& slot_for(const PlanningQuery& query);
   void start_slot(SearchSlot& slot, const PlanningQuery& query);
+  //! entry_cost_ = the weight of every survival.
+  void fill_entry_costs(std::span<const double> survival);
   void reweigh(SearchSlot& slot, VertexIndex v, double survival);
   void reweigh_all(SearchSlot& slot, std::span<const double> before, std::span<const double> survival);
   std::uint64_t searched_revision_ = 0;
