@@ -1,6 +1,7 @@
 #include "hazsim/engine/mission_closures.hpp"
 
 #include "hazsim/engine/world.hpp"
+#include "hazsim/map/hop_distances.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
 #include <fmt/format.h>
@@ -104,26 +105,8 @@ bool MissionClosures::exit_reachable_from(VertexIndex v) {
   if (!closed_since_search_ && searched_from_ == v) {
     return reachable_;
   }
-  // Breadth-first over what is open now; closures are permanent, so a "no" stays a "no".
-  work_.reached.assign(graph_.vertex_count(), 0);
-  work_.reach.assign(1, v);
-  work_.reached[v] = 1;
-  reachable_ = false;
-  for (std::size_t head = 0; head < work_.reach.size() && !reachable_; ++head) {
-    const VertexIndex u = work_.reach[head];
-    for (const ArcIndex a : graph_.out_arcs(u)) {
-      const VertexIndex w = graph_.arc(a).target;
-      if (work_.reached[w] || arc_shut(a)) {
-        continue;
-      }
-      if (graph_.is_exit(w)) {
-        reachable_ = true;
-        break;
-      }
-      work_.reached[w] = 1;
-      work_.reach.push_back(w);
-    }
-  }
+  // Over what is open now; closures are permanent, so a "no" stays a "no".
+  reachable_ = exit_reachable_along(graph_, v, [this](ArcIndex a) { return !arc_shut(a); });
   closed_since_search_ = false;
   searched_from_ = v;
   return reachable_;

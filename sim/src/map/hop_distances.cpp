@@ -33,21 +33,27 @@ std::vector<std::uint32_t> hop_distances(const Graph& graph, VertexIndex from, s
 }
 
 bool exit_reachable_avoiding(const Graph& graph, VertexIndex start, const std::vector<bool>& blocked) {
+  return (graph.is_exit(start) && !blocked[start]) ||
+         exit_reachable_along(graph, start, [&](ArcIndex a) { return !blocked[graph.arc(a).target]; });
+}
+
+bool exit_reachable_along(const Graph& graph, VertexIndex start, const std::function<bool(ArcIndex)>& open) {
   std::vector<bool> seen(graph.vertex_count(), false);
   std::deque<VertexIndex> queue{start};
   seen[start] = true;
   while (!queue.empty()) {
     const VertexIndex v = queue.front();
     queue.pop_front();
-    if (graph.is_exit(v) && !blocked[v]) {
-      return true;
-    }
     for (ArcIndex a : graph.out_arcs(v)) {
       const VertexIndex w = graph.arc(a).target;
-      if (!seen[w] && !blocked[w]) {
-        seen[w] = true;
-        queue.push_back(w);
+      if (seen[w] || !open(a)) {
+        continue;
       }
+      if (graph.is_exit(w)) {
+        return true;
+      }
+      seen[w] = true;
+      queue.push_back(w);
     }
   }
   return false;

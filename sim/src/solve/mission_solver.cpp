@@ -1,6 +1,7 @@
 #include "hazsim/solve/mission_solver.hpp"
 
 #include "hazsim/fusion/fusion.hpp"
+#include "hazsim/map/hop_distances.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
 #include <fmt/format.h>
@@ -112,24 +113,13 @@ private:
     return total > 0 ? survive / total : 0.0;
   }
 
-  // The vertices an arrival at v observes for the first time: within the sensing range, not v.
+  // The vertices an arrival at v may observe: within the sensing range along arcs, not v.
   std::vector<VertexIndex> within_range(VertexIndex from) const {
-    std::vector<std::uint32_t> hops(graph_.vertex_count(), UINT32_MAX);
+    const std::vector<std::uint32_t> hops = hop_distances(graph_, from, scenario_.sensing_range, false);
     std::vector<VertexIndex> found;
-    hops[from] = 0;
-    std::vector<VertexIndex> queue{from};
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const VertexIndex u = queue[head];
-      if (hops[u] == scenario_.sensing_range) {
-        continue;
-      }
-      for (const ArcIndex a : graph_.out_arcs(u)) {
-        const VertexIndex w = graph_.arc(a).target;
-        if (hops[w] == UINT32_MAX) {
-          hops[w] = hops[u] + 1;
-          queue.push_back(w);
-          found.push_back(w);
-        }
+    for (VertexIndex w = 0; w < hops.size(); ++w) {
+      if (w != from && hops[w] != kFarAway) {
+        found.push_back(w);
       }
     }
     return found;

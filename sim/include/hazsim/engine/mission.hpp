@@ -70,8 +70,6 @@ struct MissionWorkspace {
   // With closures only (mission_closures.hpp):
   std::vector<std::uint8_t> closed, closed_arcs;           //!< what has closed so far, per vertex and arc
   std::vector<std::uint8_t> known_closed, known_closed_arcs; //!< what of it the team knows
-  std::vector<VertexIndex> reach;                          //!< a breadth-first search's queue
-  std::vector<std::uint8_t> reached;
   EventQueue events;
 };
 

@@ -6,6 +6,7 @@
 #include "hazsim/map/graph.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -22,5 +23,9 @@ std::vector<std::uint32_t> hop_distances(const Graph& graph, VertexIndex from, s
 //! Whether some exit can be reached from `start` along arcs without entering a `blocked` vertex
 //! (the start itself may be blocked).
 bool exit_reachable_avoiding(const Graph& graph, VertexIndex start, const std::vector<bool>& blocked);
+
+//! Whether some exit other than `start` can be entered from it along the arcs a with open(a) (the
+//! arcs a team may still walk: those of closed links and into closed vertices are not open).
+bool exit_reachable_along(const Graph& graph, VertexIndex start, const std::function<bool(ArcIndex)>& open);
 
 } // namespace hazsim
