@@ -32,6 +32,7 @@ set(HAZSIM_PLANNER_API_HEADERS
   hazsim/core/enum_text.hpp
   hazsim/core/error.hpp
   hazsim/core/rng.hpp
+  hazsim/fusion/belief_outcome.hpp
   hazsim/hazard/hazard_spec.hpp
   hazsim/map/graph.hpp
   hazsim/map/path_search.hpp

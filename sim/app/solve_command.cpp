@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -34,10 +35,15 @@ void run_solve(const SolveCommandOptions& options) {
   }
   const auto session = open_session(options.experiment);
   const Experiment& experiment = session->experiment();
-  if (modality->kind == ModalityKind::vision && !experiment.observations().has_vision()) {
-    throw UsageError(fmt::format("--modality {}: no planner of the scenario senses with vision, so no vision cache "
-                                 "was read; give a planner that modality",
-                                 modality->name()));
+  // A scenario's modalities are checked against the data when it loads (each pool image's vision
+  // estimate and words); one no planner uses was not, and its caches may not have been read.
+  const auto& planners = experiment.scenario().planners;
+  if (std::none_of(planners.begin(), planners.end(), [&](const PlannerSpec& planner) {
+        return std::find(planner.modalities.begin(), planner.modalities.end(), *modality) != planner.modalities.end();
+      })) {
+    throw UsageError(fmt::format("--modality {}: no planner of the scenario senses with {}, so the data were not "
+                                 "checked for it; give a planner that modality",
+                                 modality->name(), modality->name()));
   }
   const auto started = std::chrono::steady_clock::now();
   SolveResult result;
@@ -84,7 +90,7 @@ void add_solve_command(CLI::App& app) {
   auto* command = app.add_subcommand("solve", "The exact optimal success of a mission under the scenario's own model "
                                               "(dynamic programming over information states): the planning limit");
   add_experiment_options(*command, options->experiment);
-  command->add_option("--modality", options->modality, "no-sensor, vision, full-knowledge or oracle")->required();
+  command->add_option("--modality", options->modality, "a modality of the scenario's planners: no-sensor, vision, L-k, VL-k, VLt-k, full-knowledge or oracle")->required();
   command->add_option("--tau", options->tau, "tolerated danger τ")->required()->check(CLI::Range(1, 5));
   command->add_option("--max-states", options->max_states, "refuse beyond this many information states")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}))

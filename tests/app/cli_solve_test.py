@@ -96,7 +96,7 @@ class SolveCommand(unittest.TestCase):
 
     def test_refusals_are_one_line_with_status_2(self):
         for arguments, message in (
-                (("--modality", "VL-2", "--tau", "3"), "modality VL-2 is not solved yet"),
+                (("--modality", "VL-7", "--tau", "3"), "no planner of the scenario senses with VL-7"),
                 (("--modality", "oracle", "--tau", "3", "--max-states", "10"), "joint image assignments, more than 10"),
                 (("--modality", "no-sensor", "--tau", "3", "--max-states", "10"), "more than 10 information states"),
                 (("--modality", "sonar", "--tau", "3"), "unknown modality 'sonar'")):

@@ -239,7 +239,7 @@ class ExamplePlanner(unittest.TestCase):
     def test_without_the_plugin_the_planner_is_unknown(self):
         result = run([self.hazsim, "sweep", self.scenario(), "--out", self.directory.name])
         self.assertEqual(result.returncode, 2)
-        self.assertTrue(re.search(r"unknown planner 'greedy' \(known: forecast, hindsight, pomcp, risk-aware, shortest-path, spatial\)", result.stderr),
+        self.assertTrue(re.search(r"unknown planner 'greedy' \(known: forecast, hindsight, optimal, pomcp, risk-aware, shortest-path, spatial\)", result.stderr),
                         result.stderr)
 
     def test_a_plugin_declares_and_reports_per_run_metrics(self):

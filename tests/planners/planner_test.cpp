@@ -168,7 +168,7 @@ TEST(ShortestPath, IgnoresDangerAndCountsHopsOrLength) {
 
 TEST(Registry, MakesBuiltinsAndChecksParameters) {
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
-  EXPECT_EQ(registry.names(), (std::vector<std::string>{"forecast", "hindsight", "pomcp", "risk-aware", "shortest-path", "spatial"}));
+  EXPECT_EQ(registry.names(), (std::vector<std::string>{"forecast", "hindsight", "optimal", "pomcp", "risk-aware", "shortest-path", "spatial"}));
   PlannerParameters parameters;
   parameters.set("epsilon", 1e-3);
   EXPECT_TRUE(registry.create("risk-aware", parameters));

@@ -130,7 +130,7 @@ TEST_F(ScenarioTest, ATypoNamesTheNearestKnownName) {
   EXPECT_THAT(error(with("seed = 7", "seeed = 7")), HasSubstr("(seed): missing key 'seed'; is 'seeed' (line 2) a typo of it?"));
   // Planner names, planner parameters, the keys every planner table has, and modalities.
   text = inputs.scenario_text("\n[[planners]]\nname = \"riskaware\"\nmodalities = [\"vision\"]\n");
-  EXPECT_THAT(error(text), HasSubstr("unknown planner 'riskaware' (known: forecast, hindsight, pomcp, risk-aware, shortest-path, "
+  EXPECT_THAT(error(text), HasSubstr("unknown planner 'riskaware' (known: forecast, hindsight, optimal, pomcp, risk-aware, shortest-path, "
                                      "spatial); did you mean 'risk-aware'?"));
   text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilom = 1e-3\nmodalities = [\"vision\"]\n");
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "epsilom") + " (planners[0].epsilom): unknown parameter of planner "
@@ -272,7 +272,7 @@ TEST_F(ScenarioTest, LanguageNeedsAUsableWordOfEveryPoolImage) {
 
 TEST_F(ScenarioTest, PlannersByNameWithCheckedParameters) {
   std::string text = inputs.scenario_text("\n[[planners]]\nname = \"a-star\"\nmodalities = [\"vision\"]\n");
-  EXPECT_THAT(error(text), HasSubstr("(planners[0].name): unknown planner 'a-star' (known: forecast, hindsight, pomcp, risk-aware, shortest-path, spatial)"));
+  EXPECT_THAT(error(text), HasSubstr("(planners[0].name): unknown planner 'a-star' (known: forecast, hindsight, optimal, pomcp, risk-aware, shortest-path, spatial)"));
   text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilon = 2.0\nmodalities = [\"vision\"]\n");
   EXPECT_THAT(error(text), HasSubstr(line_of(text, "epsilon") + " (planners[0].epsilon): must lie in (0, 1)"));
   text = inputs.scenario_text("\n[[planners]]\nname = \"risk-aware\"\nepsilon = [1]\nmodalities = [\"vision\"]\n");

@@ -24,7 +24,6 @@
 namespace hazsim {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::SmallInputs;
 
 // The diamond of sim_fixtures.hpp (s → a → e, s → b → e, a dead end s → d), or a 6-vertex ladder
@@ -62,7 +61,7 @@ scenes = ["Calm/Room_1", "Fire/Hall_2"]
 
 [[planners]]
 name = "risk-aware"
-modalities = ["no-sensor", "vision", "full-knowledge", "oracle"]
+modalities = ["no-sensor", "vision", "L-1", "VL-1", "VL-2", "full-knowledge", "oracle"]
 
 [[planners]]
 name = "shortest-path"
@@ -72,9 +71,11 @@ modalities = ["no-sensor"]
                      ladder ? R"(["s", "x", "y"])" : R"(["s", "d"])");
 }
 
-// One world: per vertex, its image and, under the static world, whether its one draw is survivable.
+// One world: per vertex, its image, what its observation shows (a code of y_V and the sorted
+// predictions of the words said) and, under the static world, whether its one draw is survivable.
 struct World {
   std::vector<std::uint32_t> image;
+  std::vector<int> shown;
   std::vector<std::uint8_t> survivable;
   double probability = 0;
 };
@@ -85,19 +86,23 @@ public:
       : experiment_(experiment), graph_(experiment.graph()), modality_(modality), tau_(tau),
         static_world_(experiment.scenario().world == WorldModel::static_world) {
     const std::size_t n = graph_.vertex_count();
-    std::vector<World> partial{World{{}, {}, 1.0}};
+    std::vector<World> partial{World{{}, {}, {}, 1.0}};
     for (VertexIndex v = 0; v < n; ++v) {
       const auto pool = experiment.pool(experiment.scenario().segment_of_vertex[v]);
       std::vector<World> grown;
       for (const World& world : partial) {
         for (const std::uint32_t image : pool) {
           const double s = survival(image);
-          for (const int survivable : static_world_ ? std::vector<int>{1, 0} : std::vector<int>{1}) {
-            World next = world;
-            next.image.push_back(image);
-            next.survivable.push_back(static_cast<std::uint8_t>(survivable));
-            next.probability *= (static_world_ ? (survivable ? s : 1 - s) : 1.0) / static_cast<double>(pool.size());
-            grown.push_back(std::move(next));
+          for (const auto& [shown, p_shown] : observations(image)) {
+            for (const int survivable : static_world_ ? std::vector<int>{1, 0} : std::vector<int>{1}) {
+              World next = world;
+              next.image.push_back(image);
+              next.shown.push_back(shown);
+              next.survivable.push_back(static_cast<std::uint8_t>(survivable));
+              next.probability *= p_shown * (static_world_ ? (survivable ? s : 1 - s) : 1.0) /
+                                  static_cast<double>(pool.size());
+              grown.push_back(std::move(next));
+            }
           }
         }
       }
@@ -126,11 +131,52 @@ private:
   double survival(std::uint32_t image) const {
     return survival_probability(experiment_.observations().image(image).truth, tau_);
   }
-  int revealed(std::uint32_t image) const {
+  // What observing the image may show, with its probability, by enumerating every k-subset of
+  // its usable words (read from the dataset and the language cache, not from the observation
+  // model): y_V × 1000 + the words' sorted predictions as decimal digits.
+  std::map<int, double> observations(std::uint32_t image) const {
     const PoolImage& pool_image = experiment_.observations().image(image);
-    return modality_.kind == ModalityKind::vision ? pool_image.vision
-           : modality_.kind == ModalityKind::full_knowledge ? pool_image.mode
-                                                            : 0;
+    if (modality_.kind == ModalityKind::full_knowledge) {
+      return {{pool_image.mode, 1.0}};
+    }
+    const int vision = modality_.uses_vision() ? pool_image.vision * 1000 : 0;
+    if (!modality_.uses_language()) {
+      return {{vision, 1.0}};
+    }
+    const LanguageCache& language = *experiment_.inputs().language;
+    const KeywordTuple* first = experiment_.inputs().dataset->keywords().data();
+    std::vector<int> predictions;
+    for (const KeywordTuple& tuple : experiment_.inputs().dataset->keywords_of(pool_image.dataset_index)) {
+      if (language.usable(static_cast<std::size_t>(&tuple - first))) {
+        predictions.push_back(language.prediction[static_cast<std::size_t>(&tuple - first)]);
+      }
+    }
+    std::map<int, double> shown;
+    std::size_t subsets = 0;
+    std::vector<int> said;
+    const std::function<void(std::size_t)> choose = [&](std::size_t from) {
+      if (said.size() == static_cast<std::size_t>(modality_.words)) {
+        std::vector<int> sorted = said;
+        std::sort(sorted.begin(), sorted.end());
+        int code = 0;
+        for (const int p : sorted) {
+          code = code * 10 + p;
+        }
+        shown[vision + code] += 1;
+        ++subsets;
+        return;
+      }
+      for (std::size_t i = from; i < predictions.size(); ++i) {
+        said.push_back(predictions[i]);
+        choose(i + 1);
+        said.pop_back();
+      }
+    };
+    choose(0);
+    for (auto& [code, count] : shown) {
+      count /= static_cast<double>(subsets);
+    }
+    return shown;
   }
   std::vector<VertexIndex> all_vertices() const {
     std::vector<VertexIndex> all(graph_.vertex_count());
@@ -161,7 +207,7 @@ private:
     for (std::size_t i = 0; i < worlds_.size(); ++i) {
       std::vector<int> seen;
       for (const VertexIndex w : fresh) {
-        seen.push_back(revealed(worlds_[i].image[w]));
+        seen.push_back(worlds_[i].shown[w]);
       }
       auto found = groups.find(seen);
       if (found == groups.end()) {
@@ -246,9 +292,17 @@ TEST_F(MissionSolverTest, EqualsTheBestOfEveryPolicyByBruteForceOnTinyMaps) {
     {
       const auto loaded = load(ladder, world, ladder ? 5 : 4);
       const Experiment& experiment = *loaded->experiment;
-      for (const char* name : {"no-sensor", "vision", "full-knowledge"}) {
+      for (const char* name : {"no-sensor", "vision", "full-knowledge", "L-1", "VL-1"}) {
+        if ((ladder || std::string_view(world) == "static") && std::string_view(name).find('L') != std::string_view::npos) {
+          continue; // the worlds with words are too many for the brute force beyond the per-transition diamond
+        }
         const Modality modality = *parse_modality(name);
         for (int tau = 1; tau <= 4; ++tau) {
+          // VL-1's brute force takes 13–23 s per τ: τ = 1 only (L-1, 1 s, at every τ; VL-2 is
+          // checked against a sweep below).
+          if (modality.words > 0 && modality.uses_vision() && tau != 1) {
+            continue;
+          }
           const SolveResult solved = solve_mission(experiment, modality, tau);
           BruteForce brute(experiment, modality, tau);
           const double expected = brute.value(experiment.scenario().starts.front());
@@ -260,7 +314,7 @@ TEST_F(MissionSolverTest, EqualsTheBestOfEveryPolicyByBruteForceOnTinyMaps) {
       }
     }
   }
-  EXPECT_EQ(compared, 36u);
+  EXPECT_EQ(compared, 36u + 4u + 1u);
 }
 
 // Every simple path from s to an exit in every world: the oracle knows the world, so its best is
@@ -332,22 +386,12 @@ TEST_F(MissionSolverTest, NoPlannerBeatsTheLimitInASweep) {
     EXPECT_LE(rate, limit + 3 * se) << experiment.cell_name(cell) << ": " << rate << " above the limit " << limit;
     ++checked;
   }
-  EXPECT_EQ(checked, 4u * 5u);
+  EXPECT_EQ(checked, 4u * 8u);
 }
 
 TEST_F(MissionSolverTest, RefusesWhatItDoesNotModelAndBeyondItsStateLimit) {
   const auto loaded = load(true, "per-transition", 24);
   const Experiment& experiment = *loaded->experiment;
-  EXPECT_THROW(
-      {
-        try {
-          solve_mission(experiment, *parse_modality("VL-2"), 2);
-        } catch (const SolverLimitError& error) {
-          EXPECT_THAT(error.what(), HasSubstr("modality VL-2 is not solved yet"));
-          throw;
-        }
-      },
-      SolverLimitError);
   EXPECT_THROW(solve_mission(experiment, *parse_modality("vision"), 2, SolveOptions{3}), SolverLimitError);
   EXPECT_THROW(solve_mission(experiment, *parse_modality("oracle"), 2, SolveOptions{2}), SolverLimitError);
 }

@@ -54,4 +54,8 @@ DangerPmf MissionObservationSimulator::observe(std::uint32_t image, RandomStream
   return model_.observe(modality_, image, words, word_scratch_);
 }
 
+std::vector<BeliefOutcome> MissionObservationSimulator::outcomes(std::uint32_t image) const {
+  return model_.outcomes(modality_, image);
+}
+
 } // namespace hazsim

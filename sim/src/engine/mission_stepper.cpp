@@ -25,7 +25,8 @@ MissionStart mission_start(const Experiment& experiment, const Cell& cell, const
   return MissionStart{graph,         world.start,          cell.tau,
                       graph.exits(), modality_name,        world.run,
                       scenario.sensing_range, experiment.observations().fusion().prior, scenario.step_cap,
-                      &simulator,    scenario.speed,       known_hazard ? &*known_hazard : nullptr};
+                      &simulator,    scenario.speed,       known_hazard ? &*known_hazard : nullptr,
+                      scenario.world == WorldModel::static_world};
 }
 
 // The model is told only when the scenario says so, and only when there is a model to tell.
@@ -125,6 +126,10 @@ TraceEntry* MissionStepper::log(const Event& event, std::string detail) {
 std::string MissionStepper::describe_candidates(const DecisionExplanation& explanation) const {
   std::string text = "\n      candidates:";
   for (const DecisionCandidate& c : explanation.candidates) {
+    if (c.value) { // an exact value, not a path
+      text += fmt::format(" {} value={:.6g} (w={:.6g});", graph_.vertex(c.vertex).id, *c.value, c.entry_weight);
+      continue;
+    }
     text += fmt::format(" {} w={:.6g} to-exit={:.6g}/{} arcs via {};", graph_.vertex(c.vertex).id, c.entry_weight,
                         c.cost_to_exit, c.arcs, graph_.vertex(c.exit).id);
   }
@@ -132,7 +137,8 @@ std::string MissionStepper::describe_candidates(const DecisionExplanation& expla
     return text + " none reaches an exit";
   }
   return text + fmt::format(" → {} ({})", graph_.vertex(explanation.chosen).id,
-                            explanation.tie ? "a tie, settled by " + explanation.settled_by : "the cheapest");
+                            explanation.tie ? "a tie, settled by " + explanation.settled_by
+                                              : explanation.settled_by == "value" ? "the best value" : "the cheapest");
 }
 
 void MissionStepper::finish(const Event& event, MissionEnd end) {

@@ -2,6 +2,7 @@
 
 #include "hazsim/planners/forecast_planner.hpp"
 #include "hazsim/planners/hindsight_planner.hpp"
+#include "hazsim/planners/optimal_planner.hpp"
 #include "hazsim/planners/pomcp_planner.hpp"
 #include "hazsim/planners/risk_aware_planner.hpp"
 #include "hazsim/planners/shortest_path_planner.hpp"
@@ -20,6 +21,7 @@ PlannerRegistry PlannerRegistry::with_builtins() {
   register_spatial_planner(registry);
   register_pomcp_planner(registry);
   register_forecast_planner(registry);
+  register_optimal_planner(registry);
   return registry;
 }
 

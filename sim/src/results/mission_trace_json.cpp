@@ -151,6 +151,13 @@ json decision_json(const Graph& graph, const TraceEntry& entry, const TraceDecis
   if (const auto& explanation = decision.explanation) {
     json candidates = json::array();
     for (const DecisionCandidate& candidate : explanation->candidates) {
+      if (candidate.value) { // an exact planner's value: no path behind it
+        candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id},
+                              {"entry_weight", candidate.entry_weight},
+                              {"cost_to_exit", candidate.cost_to_exit},
+                              {"value", *candidate.value}});
+        continue;
+      }
       candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id}, {"entry_weight", candidate.entry_weight},
                             {"cost_to_exit", candidate.cost_to_exit}, {"arcs", candidate.arcs},
                             {"exit", graph.vertex(candidate.exit).id}});

@@ -28,6 +28,7 @@ public:
   const DangerPmf& truth(std::uint32_t image) const override;
   int sample_danger(std::uint32_t image, RandomStream& random) const override;
   DangerPmf observe(std::uint32_t image, RandomStream& words) const override;
+  std::vector<BeliefOutcome> outcomes(std::uint32_t image) const override;
 
 private:
   const Experiment& experiment_;

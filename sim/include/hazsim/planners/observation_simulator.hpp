@@ -9,10 +9,12 @@
 
 #include "hazsim/core/danger.hpp"
 #include "hazsim/core/rng.hpp"
+#include "hazsim/fusion/belief_outcome.hpp"
 #include "hazsim/map/graph.hpp"
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace hazsim {
 
@@ -40,6 +42,10 @@ public:
   //! cell's modality, its words drawn from `words` (no-sensor: the prior; full-knowledge and the
   //! oracle: what they are told).
   virtual DangerPmf observe(std::uint32_t image, RandomStream& words) const = 0;
+  //! Every belief observe() may return for `image`, each once, with its probability (the exact
+  //! distribution over the words a human may say; one outcome when no words are said). The
+  //! beliefs equal observe()'s up to the last bits (the words are fused in another order).
+  virtual std::vector<BeliefOutcome> outcomes(std::uint32_t image) const = 0;
 };
 
 } // namespace hazsim

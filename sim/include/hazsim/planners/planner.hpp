@@ -63,6 +63,9 @@ struct MissionStart {
   const ObservationSimulator* observations = nullptr;
   double speed = 0;                     //!< the team's walking speed (length units per second; 0: not said)
   const KnownHazard* hazard = nullptr;  //!< the hazard model when the team knows it, else null
+  //! The static world: each vertex's danger is drawn once per run, so re-entering a vertex the
+  //! team survived is safe; false: a fresh draw at every entry (the scenario key `world`).
+  bool danger_drawn_once = false;
 };
 
 //! Everything a planner may look at when it chooses the next vertex.
@@ -137,6 +140,10 @@ struct DecisionCandidate {
   double cost_to_exit = 0;   //!< the least cost from it to an exit
   std::uint32_t arcs = 0;    //!< arcs of that path, the step to it included
   VertexIndex exit = kNoVertex; //!< the exit that path ends at
+  //! For a planner that solves exactly (`optimal`): the optimal success through this candidate,
+  //! given everything known; then entry_weight = −log P(survive entering it), cost_to_exit =
+  //! −log of the success after it, and `arcs` and `exit` are not said (0, kNoVertex).
+  std::optional<double> value;
 };
 
 //! Why a planner chose what it chose, for traces (planners that search the cheapest path to an

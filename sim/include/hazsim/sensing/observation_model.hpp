@@ -11,6 +11,7 @@
 
 #include "hazsim/core/danger.hpp"
 #include "hazsim/data/dataset.hpp"
+#include "hazsim/fusion/belief_outcome.hpp"
 #include "hazsim/fusion/fusion.hpp"
 #include "hazsim/fusion/tempering.hpp"
 #include "hazsim/map/graph.hpp"
@@ -59,6 +60,14 @@ public:
   //! `words`, so L-k's words are the first k of L-m's for m > k and VL-k says L-k's words.
   DangerPmf observe(const Modality& modality, std::uint32_t pool_image, RandomStream& words,
                     std::vector<std::uint32_t>& scratch, ObservationDetail* detail = nullptr) const;
+
+  //! Every belief observe() may return for `pool_image`, each once, with its probability: vision's
+  //! one (y_V is fixed per image); with words, one per multiset of the k words' predictions y_L,
+  //! whose probability is the multivariate hypergeometric of drawing k of the image's words
+  //! without replacement (the order of the words does not change the fused belief). For no-sensor,
+  //! full-knowledge and the oracle: the one initial_belief(). Beliefs are fused in the order of the
+  //! predictions' levels, so they may differ from observe()'s in the last bits.
+  std::vector<BeliefOutcome> outcomes(const Modality& modality, std::uint32_t pool_image) const;
 
   //! The belief the modality starts from at a vertex: the uniform prior, or for full-knowledge
   //! δ(mode) and for the oracle p_j.

@@ -3,27 +3,22 @@
 //! The planning limit (docs/semantics.md §4, "The planning limit"): the exact maximal success probability of a mission
 //! under the scenario's own generative model, by dynamic programming over information states.
 //!
-//! The model solved is the scenario's: each vertex's image drawn uniformly and independently from
-//! its segment's pool (`images = per-run`); observing a vertex reveals what the modality reveals of
-//! its image (no-sensor nothing, vision its y_V, full-knowledge its ground truth D̃ from the start,
-//! the oracle the image itself from the start); entering a vertex showing image I survives with
-//! s(I) = P(D ≤ τ), a fresh draw at every entry (`per-transition`) or one draw per run (`static`);
-//! the sensing range and the step cap as in a mission. Because the images are independent, the
-//! team's knowledge factorises per vertex: what it observed there, and how many entries it has
-//! survived there — surviving is evidence about the image, so a second entry survives with
-//! E[s²]/E[s] over the images still possible, not E[s]. The value of an information state is
-//! the maximum over the next vertex of P(survive entering it) × the value after it (1 at an exit),
-//! an expectation over what the arrival's observations reveal; memoised on (vertex, arcs walked,
-//! knowledge), so the answer is exact, with no sampling. The oracle's value is the expectation over
-//! every joint image assignment of the safest path's survival (with every image known, re-entering
-//! never helps and the safest path is optimal).
+//! The model solved is the scenario's (planners/information_model.hpp, built from the mission's
+//! own ObservationSimulator): each vertex's image drawn uniformly and independently from its
+//! segment's pool (`images = per-run`); observing a vertex shows the belief the modality forms of
+//! its image (vision: from y_V; words: from the multiset of the k words' y_L, drawn without
+//! replacement); full-knowledge knows every vertex's D̃ from the start; entering a vertex showing
+//! image I survives with s(I) = P(D ≤ τ), a fresh draw at every entry (`per-transition`) or one
+//! draw per run (`static`); the sensing range and the step cap as in a mission. The dynamic
+//! programme is planners/information_state_solver.hpp, the one the `optimal` planner follows. The
+//! oracle's value is the expectation over every joint image assignment of the safest walk's
+//! survival (with every image known, re-entering never helps and the safest path is optimal).
 
 #include "hazsim/map/graph.hpp"
+#include "hazsim/planners/information_state_solver.hpp"
 #include "hazsim/sensing/modality.hpp"
 
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 namespace hazsim {
@@ -47,12 +42,9 @@ struct SolveResult {
   std::uint64_t states = 0;       //!< information states memoised (oracle: image assignments enumerated)
 };
 
-//! The map, modality or image pools are too large for SolveOptions::max_states, or the scenario
-//! asks for what the solver does not model (an evolving hazard, closures, fixed images, words).
-class SolverLimitError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
+//! solve_mission throws SolverLimitError (information_state_solver.hpp) when the map, modality or
+//! image pools are too large for SolveOptions::max_states, or the scenario asks for what the
+//! solver does not model (an evolving hazard, closures, fixed images).
 
 //! The exact optimal success of `modality` at τ in `experiment`'s scenario.
 SolveResult solve_mission(const Experiment& experiment, const Modality& modality, int tau,

@@ -1,0 +1,82 @@
+#include "hazsim/planners/information_model.hpp"
+
+#include "hazsim/fusion/fusion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace hazsim {
+namespace {
+
+// Beliefs fused in another order differ in the last bits only; anything closer than this is one.
+constexpr double kSameBelief = 1e-9;
+
+bool same_belief(const DangerPmf& a, const DangerPmf& b) {
+  for (std::size_t d = 0; d < a.size(); ++d) {
+    if (std::abs(a[d] - b[d]) > kSameBelief) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::uint16_t intern(std::vector<DangerPmf>& beliefs, const DangerPmf& belief) {
+  for (std::size_t id = 0; id < beliefs.size(); ++id) {
+    if (same_belief(beliefs[id], belief)) {
+      return static_cast<std::uint16_t>(id);
+    }
+  }
+  if (beliefs.size() == UINT16_MAX) {
+    throw std::length_error("a pool's observations may give more than 65,535 distinct beliefs");
+  }
+  beliefs.push_back(belief);
+  return static_cast<std::uint16_t>(beliefs.size() - 1);
+}
+
+PoolModel pool_model(std::span<const std::uint32_t> images, const ObservationSimulator& simulator, int tau) {
+  PoolModel pool;
+  // Classes keyed by what tells images apart: survival, then the outcome distribution.
+  std::map<std::pair<double, std::vector<std::pair<std::uint16_t, double>>>, double> counted;
+  for (const std::uint32_t image : images) {
+    std::map<std::uint16_t, double> outcomes; // merged when two word multisets fuse to one belief
+    for (const BeliefOutcome& outcome : simulator.outcomes(image)) {
+      outcomes[intern(pool.beliefs, outcome.belief)] += outcome.probability;
+    }
+    counted[{survival_probability(simulator.truth(image), tau), {outcomes.begin(), outcomes.end()}}] += 1;
+  }
+  for (auto& [key, count] : counted) {
+    pool.classes.push_back(ImageClass{key.first, count, key.second});
+  }
+  return pool;
+}
+
+} // namespace
+
+InformationModel::InformationModel(const Graph& graph, const ObservationSimulator& simulator,
+                                   const InformationSettings& settings)
+    : graph_(graph), settings_(settings), pool_of_vertex_(graph.vertex_count()) {
+  std::map<std::vector<std::uint32_t>, std::uint32_t> pool_index;
+  for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+    const std::span<const std::uint32_t> images = simulator.pool(v);
+    std::vector<std::uint32_t> key(images.begin(), images.end());
+    const auto [found, inserted] = pool_index.try_emplace(std::move(key), static_cast<std::uint32_t>(pools_.size()));
+    if (inserted) {
+      pools_.push_back(pool_model(images, simulator, settings.tau));
+    }
+    pool_of_vertex_[v] = found->second;
+  }
+}
+
+std::optional<std::uint16_t> InformationModel::outcome_of(VertexIndex v, const DangerPmf& belief) const {
+  const std::vector<DangerPmf>& beliefs = pool_of(v).beliefs;
+  for (std::size_t id = 0; id < beliefs.size(); ++id) {
+    if (same_belief(beliefs[id], belief)) {
+      return static_cast<std::uint16_t>(id);
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace hazsim
