@@ -1,8 +1,8 @@
 #pragma once
 //! \file planner_registry.hpp
 //! Planners by name: each registered with a one-line description, its declared parameters
-//! (planner_parameters.hpp) and a factory. Built-ins: `risk-aware`, `shortest-path`, `hindsight`
-//! and `pomcp`; plug-ins add their own through the C entry point `hazsim_register_planners`
+//! (planner_parameters.hpp) and a factory. Built-ins: `risk-aware`, `shortest-path`, `hindsight`,
+//! `spatial`, `pomcp`, `forecast` and `optimal`; plug-ins add their own through the C entry point `hazsim_register_planners`
 //! (plugin.hpp).
 
 #include "hazsim/planners/planner.hpp"
