@@ -49,6 +49,36 @@ PoolModel pool_model(std::span<const std::uint32_t> images, const ObservationSim
   for (auto& [key, count] : counted) {
     pool.classes.push_back(ImageClass{key.first, count, key.second});
   }
+  // Each outcome's posterior over the distinct survival values (the classes are sorted by
+  // survival, so equal values are adjacent), normalised and interned.
+  std::vector<std::vector<double>> posteriors;
+  for (std::size_t outcome = 0; outcome < pool.beliefs.size(); ++outcome) {
+    std::vector<double> posterior;
+    double total = 0;
+    for (std::size_t c = 0; c < pool.classes.size(); ++c) {
+      double mass = 0;
+      for (const auto& [id, p] : pool.classes[c].outcomes) {
+        mass += id == outcome ? p * pool.classes[c].count : 0;
+      }
+      if (c == 0 || pool.classes[c].survival != pool.classes[c - 1].survival) {
+        posterior.push_back(0);
+      }
+      posterior.back() += mass;
+      total += mass;
+    }
+    for (double& p : posterior) {
+      p /= total;
+    }
+    std::size_t id = 0;
+    while (id < posteriors.size() && !std::equal(posterior.begin(), posterior.end(), posteriors[id].begin(),
+                                                 [](double a, double b) { return std::abs(a - b) <= 1e-12; })) {
+      ++id;
+    }
+    if (id == posteriors.size()) {
+      posteriors.push_back(std::move(posterior));
+    }
+    pool.survival_class.push_back(static_cast<std::uint16_t>(id));
+  }
   return pool;
 }
 

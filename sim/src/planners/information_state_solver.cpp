@@ -134,17 +134,22 @@ InformationStateSolver::Value InformationStateSolver::observe(const std::vector<
   if (model_.pool_of(w).uninformative() || !relevant(w, at, steps)) {
     return observe(fresh, i + 1, at, steps);
   }
-  std::map<std::uint16_t, double> shown; // P(outcome), given the entries survived at w so far
+  // P(what is shown), given the entries survived at w so far, per survival class of outcomes
+  // (each stands for its class: only the posterior over survival values matters from now on).
+  const PoolModel& pool = model_.pool_of(w);
+  std::map<std::uint16_t, std::pair<double, std::uint16_t>> shown; // class → (P, an outcome of it)
   double total = 0;
-  for (const ImageClass& c : model_.pool_of(w).classes) {
+  for (const ImageClass& c : pool.classes) {
     const double p = weight(c, knowledge_[w]);
     for (const auto& [outcome, q] : c.outcomes) {
-      shown[outcome] += p * q;
+      auto& [mass, representative] = shown.try_emplace(pool.survival_class[outcome], 0.0, outcome).first->second;
+      mass += p * q;
     }
     total += p;
   }
   Value value;
-  for (const auto& [outcome, p] : shown) {
+  for (const auto& [survival_class, shown_as] : shown) {
+    const auto& [p, outcome] = shown_as;
     if (p == 0) {
       continue;
     }
@@ -190,7 +195,11 @@ std::string InformationStateSolver::key(VertexIndex at, std::uint64_t steps) con
     if (!relevant(w, at, steps)) {
       continue; // left as zeros: what is known of w cannot matter any more
     }
-    std::memcpy(packed.data() + offset, &knowledge_[w].observed, sizeof knowledge_[w].observed);
+    // An observed vertex is keyed by the survival class of what it showed (1 + its id).
+    const std::uint16_t observed = knowledge_[w].observed;
+    const std::uint16_t shown =
+        observed == 0 ? 0 : static_cast<std::uint16_t>(1 + model_.pool_of(w).survival_class[observed - 1]);
+    std::memcpy(packed.data() + offset, &shown, sizeof shown);
     packed[offset + 2] = static_cast<char>(survived_key(w));
   }
   return packed;
@@ -208,6 +217,62 @@ InformationStateSolver::Value InformationStateSolver::value_after_entering(Verte
   const Value after = arrive(w, steps + 1);
   knowledge_[w] = before;
   return after;
+}
+
+// Whether every vertex whose observation could still matter (relevant, informative) is observed:
+// then nothing the team learns from here on is news, but for its own survival.
+bool InformationStateSolver::nothing_left_to_observe(VertexIndex at, std::uint64_t steps) const {
+  for (VertexIndex w = 0; w < graph_.vertex_count(); ++w) {
+    if (knowledge_[w].observed == 0 && !model_.pool_of(w).uninformative() && relevant(w, at, steps)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The value when nothing is left to observe: the best walk to an exit within the arcs left, each
+// entry surviving with its posterior survival now. The optimum is a simple path, so this is exact:
+// a walk that re-enters a vertex multiplies in one more factor ≤ 1 (its entries' joint survival
+// E[s^(n+m)]/E[s^n] falls with m), and nothing it could observe on the way is news. Backwards
+// over the arcs left, as (success, expected arcs) with best_candidate's rule; `best_[v]` is the
+// value of standing at v with r arcs left.
+InformationStateSolver::Value InformationStateSolver::safest_walk(VertexIndex at, std::uint64_t steps) {
+  const std::size_t n = graph_.vertex_count();
+  most_.resize(n);
+  for (VertexIndex v = 0; v < n; ++v) {
+    most_[v] = survive_entering(v);
+  }
+  const std::uint64_t left = model_.settings().step_cap - steps;
+  walk_.assign(n, Value{});
+  for (const VertexIndex exit : graph_.exits()) {
+    walk_[exit] = Value{1.0, 0.0};
+  }
+  next_walk_ = walk_;
+  for (std::uint64_t r = 1; r <= left; ++r) {
+    for (VertexIndex v = 0; v < n; ++v) {
+      if (graph_.is_exit(v)) {
+        continue;
+      }
+      double most = 0; // the best success through a neighbour, then the fewest arcs among those
+      for (const ArcIndex a : graph_.out_arcs(v)) {
+        const VertexIndex u = graph_.arc(a).target;
+        most = std::max(most, most_[u] * walk_[u].success);
+      }
+      Value best{most, 0.0};
+      bool chosen = false;
+      for (const ArcIndex a : graph_.out_arcs(v)) {
+        const VertexIndex u = graph_.arc(a).target;
+        const double arcs = 1 + most_[u] * walk_[u].arcs;
+        if (most_[u] > 0 && most_[u] * walk_[u].success >= most - kSameValue && (!chosen || arcs < best.arcs)) {
+          best.arcs = arcs;
+          chosen = true;
+        }
+      }
+      next_walk_[v] = best;
+    }
+    std::swap(walk_, next_walk_);
+  }
+  return graph_.is_exit(at) ? Value{1.0, 0.0} : walk_[at];
 }
 
 // Entering w from a state after `steps` arcs: survive it, then go on optimally (one arc, and the
@@ -238,26 +303,75 @@ InformationStateSolver::Value InformationStateSolver::decide(VertexIndex at, std
                                        "or the modality's observations are too many to solve exactly",
                                        max_states_));
   }
-  std::vector<std::pair<double, VertexIndex>> ways;
-  for (const ArcIndex a : graph_.out_arcs(at)) {
-    const VertexIndex w = graph_.arc(a).target;
-    ways.emplace_back(survive_entering(w), w);
+  if (nothing_left_to_observe(at, steps)) {
+    const Value value = safest_walk(at, steps);
+    memo_.emplace(std::move(state), value);
+    return value;
   }
-  // Likeliest first, out-arc order among equals (a stable sort): best_candidate's order.
-  std::stable_sort(ways.begin(), ways.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<CandidateValue> explored;
-  double best = 0;
-  for (const auto& [survive, w] : ways) {
-    if (survive == 0 || survive < best - kSameValue) {
-      break;
-    }
-    explored.push_back(candidate(w, steps));
-    best = std::max(best, explored.back().value);
-  }
-  const std::size_t chosen = best_candidate(explored);
-  const Value value = chosen == explored.size() ? Value{} : Value{explored[chosen].value, explored[chosen].arcs};
+  Best best;
+  on_path_.assign(graph_.vertex_count(), 0);
+  on_path_[at] = 1;
+  walk_quietly(at, steps, 0, 1.0, 0.0, best);
+  const Value value{best.success, best.arcs};
   memo_.emplace(std::move(state), value);
   return value;
+}
+
+// Whether arriving at w after `steps` arcs observes something that matters.
+bool InformationStateSolver::observes_news(VertexIndex w, std::uint64_t steps) const {
+  for (const VertexIndex v : range_[w]) {
+    if (knowledge_[v].observed == 0 && !model_.pool_of(v).uninformative() && relevant(v, w, steps)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Between two arrivals that observe news, an optimal policy walks a simple path: a loop on the
+// way observes nothing, so skipping it loses no information, saves arcs and survives at least as
+// well in every world (each entry skipped is a factor ≤ 1). From `at` the decision is therefore
+// the best simple path through quiet vertices (whose arrival observes nothing that matters) that
+// ends at an exit or at an arrival with news, where the programme goes on. The path so far has
+// `arcs` arcs (from the decision's vertex, walked after `steps`), survives with `alive`, and is
+// expected to walk `expected_arcs`; `on_path_` marks its vertices, which it may not re-enter.
+void InformationStateSolver::walk_quietly(VertexIndex u, std::uint64_t steps, std::uint64_t arcs, double alive,
+                                          double expected_arcs, Best& best) {
+  const std::uint64_t now = steps + arcs + 1; // arcs walked on arriving at the next vertex
+  if (now > model_.settings().step_cap) {
+    return;
+  }
+  std::vector<std::pair<double, VertexIndex>> ways; // likeliest first, out-arc order among equals
+  for (const ArcIndex a : graph_.out_arcs(u)) {
+    const VertexIndex w = graph_.arc(a).target;
+    if (!on_path_[w]) {
+      ways.emplace_back(alive * survive_entering(w), w);
+    }
+  }
+  std::stable_sort(ways.begin(), ways.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [through, w] : ways) {
+    if (through == 0 || through < best.success - kSameValue) {
+      break; // the value through w is at most `through`
+    }
+    const double walked = expected_arcs + alive; // the arc into w is walked if alive before it
+    const VertexKnowledge before = knowledge_[w];
+    if (before.survived == UINT8_MAX) {
+      throw SolverLimitError("a vertex entered more than 255 times: lower the step cap");
+    }
+    knowledge_[w].survived = model_.settings().danger_drawn_once ? 1 : static_cast<std::uint8_t>(before.survived + 1);
+    if (graph_.is_exit(w)) {
+      best.offer(through, walked);
+    } else if (observes_news(w, now)) {
+      const std::vector<std::uint8_t> path = on_path_; // the decisions below walk paths of their own
+      const Value after = arrive(w, now);
+      on_path_ = path;
+      best.offer(through * after.success, walked + through * after.arcs);
+    } else {
+      on_path_[w] = 1;
+      walk_quietly(w, steps, arcs + 1, through, walked, best);
+      on_path_[w] = 0;
+    }
+    knowledge_[w] = before;
+  }
 }
 
 std::vector<CandidateValue> InformationStateSolver::candidates(VertexIndex at, std::uint64_t steps,

@@ -40,8 +40,20 @@ struct ImageClass {
 struct PoolModel {
   std::vector<ImageClass> classes;
   std::vector<DangerPmf> beliefs;
-  //! Whether every image shows the same one outcome: then observing says nothing.
-  bool uninformative() const { return beliefs.size() <= 1; }
+  //! Per outcome id: which outcomes leave the same posterior over the pool's survival values
+  //! (equal ids). A vertex is observed once, and afterwards only the survival of entering it
+  //! matters, so outcomes with one such id are one state: told apart, they would only multiply
+  //! the states (every outcome of a pool that survives alike is one, for instance).
+  std::vector<std::uint16_t> survival_class;
+  //! Whether every outcome leaves the same posterior: then observing changes nothing that matters.
+  bool uninformative() const {
+    for (const std::uint16_t id : survival_class) {
+      if (id != 0) {
+        return false;
+      }
+    }
+    return true;
+  }
 };
 
 class InformationModel {

@@ -7,12 +7,16 @@
 //! survives with E[s²]/E[s] over the classes still possible, not E[s]. A state's value is the
 //! best, over the next vertex, of P(survive entering it) × the value after it (1 at an exit): an
 //! expectation over what the arrival's observations show. Values are memoised on (vertex, arcs
-//! walked, knowledge) with two exact reductions: a vertex that no walk can still enter on its way
-//! to an exit within the step cap is left out of the key (and not observed), and an entry count
-//! that cannot change any posterior is not told apart.
+//! walked, knowledge), with exact reductions (docs/semantics.md §4): a vertex that no walk can
+//! still enter on its way to an exit within the step cap is left out of the key (and not
+//! observed); outcomes that leave the same posterior over survival values are one; an entry count
+//! that cannot change any posterior is not told apart; between two arrivals that observe news the
+//! policy walks simple paths (a loop observes nothing and only costs survival); and once nothing
+//! is left to observe the value is the safest walk's, in closed form.
 
 #include "hazsim/planners/information_model.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -80,6 +84,24 @@ private:
   Value decide(VertexIndex at, std::uint64_t steps);
   Value value_after_entering(VertexIndex w, std::uint64_t steps);
   CandidateValue candidate(VertexIndex w, std::uint64_t steps);
+  bool nothing_left_to_observe(VertexIndex at, std::uint64_t steps) const;
+  bool observes_news(VertexIndex w, std::uint64_t steps) const;
+  // The best (success, expected arcs) offered so far, under best_candidate's rule.
+  struct Best {
+    double success = 0;
+    double arcs = 0;
+    bool any = false;
+    void offer(double value, double expected_arcs) {
+      if (!any || value > success + 1e-12 || (value >= success - 1e-12 && expected_arcs < arcs)) {
+        arcs = expected_arcs;
+      }
+      success = any ? std::max(success, value) : value;
+      any = true;
+    }
+  };
+  void walk_quietly(VertexIndex u, std::uint64_t steps, std::uint64_t arcs, double alive, double expected_arcs,
+                    Best& best);
+  Value safest_walk(VertexIndex at, std::uint64_t steps);
 
   const InformationModel& model_;
   const Graph& graph_;
@@ -88,6 +110,9 @@ private:
   std::vector<std::vector<std::uint32_t>> hops_;        // arcs from u to w
   std::vector<std::uint32_t> to_exit_;                  // arcs from w to the nearest exit
   std::vector<VertexKnowledge> knowledge_;
+  std::vector<double> most_;                      // safest_walk's survivals
+  std::vector<Value> walk_, next_walk_;           // safest_walk's
+  std::vector<std::uint8_t> on_path_;             // walk_quietly's path
   std::unordered_map<std::string, Value> memo_;
 };
 
