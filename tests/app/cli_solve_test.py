@@ -97,7 +97,7 @@ class SolveCommand(unittest.TestCase):
     def test_refusals_are_one_line_with_status_2(self):
         for arguments, message in (
                 (("--modality", "VL-7", "--tau", "3"), "no planner of the scenario senses with VL-7"),
-                (("--modality", "oracle", "--tau", "3", "--max-states", "10"), "joint image assignments, more than 10"),
+                (("--modality", "oracle", "--tau", "3", "--max-states", "10"), "more than 10 partial image assignments"),
                 (("--modality", "full-knowledge", "--tau", "3", "--max-states", "1"), "more than 1 information states"),
                 (("--modality", "sonar", "--tau", "3"), "unknown modality 'sonar'")):
             done = self.hazsim("solve", self.scenario, *arguments)

@@ -1,6 +1,7 @@
 #include "hazsim/solve/mission_solver.hpp"
 
 #include "hazsim/engine/mission_observation_simulator.hpp"
+#include "hazsim/map/hop_distances.hpp"
 #include "hazsim/planners/information_model.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -19,15 +20,17 @@ InformationSettings settings_of(const Experiment& experiment, const Modality& mo
 }
 
 // The oracle knows every image: the expectation, over every joint assignment of survival values,
-// of the safest path's survival within the step cap (a simple path suffices: s ≤ 1).
+// of the safest path's survival within the step cap (a simple path suffices: s ≤ 1). The
+// assignments are enumerated vertex by vertex, nearest the start first, and a partial assignment
+// whose safest walk is the same with every vertex still open at its lowest and at its highest
+// survival has that value whatever the rest is: it is not split further (exact: the value is
+// monotone in each survival).
 class OracleSolver {
 public:
   OracleSolver(const InformationModel& model, const SolveOptions& options)
-      : graph_(model.graph()), step_cap_(model.settings().step_cap) {
-    // Per vertex: its distinct survival values and their probabilities.
-    double assignments = 1;
+      : graph_(model.graph()), step_cap_(model.settings().step_cap), max_states_(options.max_states) {
     for (VertexIndex v = 0; v < graph_.vertex_count(); ++v) {
-      std::map<double, double> counted;
+      std::map<double, double> counted; // survival → its probability, lowest first
       double total = 0;
       for (const ImageClass& c : model.pool_of(v).classes) {
         counted[c.survival] += c.count;
@@ -37,41 +40,55 @@ public:
       for (const auto& [survival, count] : counted) {
         values.emplace_back(survival, count / total);
       }
-      assignments *= static_cast<double>(values.size());
     }
-    if (assignments > static_cast<double>(options.max_states)) {
-      throw SolverLimitError(fmt::format("the oracle's value needs {:.3g} joint image assignments, more than {} "
-                                         "(--max-states)",
-                                         assignments, options.max_states));
-    }
-    assignments_ = static_cast<std::uint64_t>(assignments);
   }
 
   double value_from(VertexIndex start) {
     if (graph_.is_exit(start)) {
       return 1.0;
     }
-    std::vector<std::size_t> choice(graph_.vertex_count(), 0);
-    std::vector<double> survival(graph_.vertex_count());
-    double expected = 0;
-    while (true) {
-      double p = 1;
-      for (VertexIndex v = 0; v < choice.size(); ++v) {
-        survival[v] = values_[v][choice[v]].first;
-        p *= values_[v][choice[v]].second;
-      }
-      expected += p * safest(start, survival);
-      std::size_t v = 0; // the next assignment, as an odometer
-      while (v < choice.size() && ++choice[v] == values_[v].size()) {
-        choice[v++] = 0;
-      }
-      if (v == choice.size()) {
-        return expected;
+    const std::vector<std::uint32_t> hops = hop_distances(graph_, start, kFarAway - 1, false);
+    open_.clear();
+    for (VertexIndex v = 0; v < graph_.vertex_count(); ++v) {
+      if (values_[v].size() > 1 && hops[v] != kFarAway) {
+        open_.push_back(v);
       }
     }
+    std::stable_sort(open_.begin(), open_.end(), [&](VertexIndex a, VertexIndex b) { return hops[a] < hops[b]; });
+    low_.resize(graph_.vertex_count());
+    high_.resize(graph_.vertex_count());
+    for (VertexIndex v = 0; v < graph_.vertex_count(); ++v) {
+      low_[v] = values_[v].front().first;
+      high_[v] = values_[v].back().first;
+    }
+    return split(start, 0);
   }
 
   std::uint64_t states() const { return assignments_; }
+
+private:
+  // The expected safest survival given the survivals of open_[0 … i − 1] (in low_ and high_).
+  double split(VertexIndex start, std::size_t i) {
+    if (++assignments_ > max_states_) {
+      throw SolverLimitError(fmt::format("the oracle's value needs more than {} partial image assignments "
+                                         "(--max-states)",
+                                         max_states_));
+    }
+    const double lowest = safest(start, low_);
+    if (i == open_.size() || safest(start, high_) <= lowest) {
+      return lowest;
+    }
+    const VertexIndex v = open_[i];
+    double expected = 0;
+    for (const auto& [survival, p] : values_[v]) {
+      low_[v] = high_[v] = survival;
+      expected += p * split(start, i + 1);
+    }
+    low_[v] = values_[v].front().first;
+    high_[v] = values_[v].back().first;
+    return expected;
+  }
+
 
 private:
   // The largest product of survivals over the vertices entered by a walk of at most step_cap arcs
@@ -103,7 +120,10 @@ private:
 
   const Graph& graph_;
   const std::uint64_t step_cap_;
+  const std::uint64_t max_states_;
   std::vector<std::vector<std::pair<double, double>>> values_; // per vertex: (survival, probability)
+  std::vector<VertexIndex> open_;  // the vertices of several survivals, in the order they are split
+  std::vector<double> low_, high_; // each vertex's survival, or its range while open
   std::uint64_t assignments_ = 0;
 };
 
