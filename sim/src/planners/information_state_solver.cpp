@@ -209,11 +209,7 @@ InformationStateSolver::Value InformationStateSolver::value_after_entering(Verte
   if (graph_.is_exit(w)) {
     return Value{1.0, 0.0};
   }
-  const VertexKnowledge before = knowledge_[w];
-  if (before.survived == UINT8_MAX) {
-    throw SolverLimitError("a vertex entered more than 255 times: lower the step cap");
-  }
-  knowledge_[w].survived = model_.settings().danger_drawn_once ? 1 : static_cast<std::uint8_t>(before.survived + 1);
+  const VertexKnowledge before = count_entry(w);
   const Value after = arrive(w, steps + 1);
   knowledge_[w] = before;
   return after;
@@ -273,6 +269,17 @@ InformationStateSolver::Value InformationStateSolver::safest_walk(VertexIndex at
     std::swap(walk_, next_walk_);
   }
   return graph_.is_exit(at) ? Value{1.0, 0.0} : walk_[at];
+}
+
+// Counts a survived entry into w (under the static world: that its one draw was survived), and
+// returns what was known of w before, for the caller to restore.
+VertexKnowledge InformationStateSolver::count_entry(VertexIndex w) {
+  const VertexKnowledge before = knowledge_[w];
+  if (before.survived == UINT8_MAX) {
+    throw SolverLimitError("a vertex entered more than 255 times: lower the step cap");
+  }
+  knowledge_[w].survived = model_.settings().danger_drawn_once ? 1 : static_cast<std::uint8_t>(before.survived + 1);
+  return before;
 }
 
 // Entering w from a state after `steps` arcs: survive it, then go on optimally (one arc, and the
@@ -353,11 +360,7 @@ void InformationStateSolver::walk_quietly(VertexIndex u, std::uint64_t steps, st
       break; // the value through w is at most `through`
     }
     const double walked = expected_arcs + alive; // the arc into w is walked if alive before it
-    const VertexKnowledge before = knowledge_[w];
-    if (before.survived == UINT8_MAX) {
-      throw SolverLimitError("a vertex entered more than 255 times: lower the step cap");
-    }
-    knowledge_[w].survived = model_.settings().danger_drawn_once ? 1 : static_cast<std::uint8_t>(before.survived + 1);
+    const VertexKnowledge before = count_entry(w);
     if (graph_.is_exit(w)) {
       best.offer(through, walked);
     } else if (observes_news(w, now)) {

@@ -83,6 +83,7 @@ private:
   std::uint8_t survived_key(VertexIndex w) const;
   Value decide(VertexIndex at, std::uint64_t steps);
   Value value_after_entering(VertexIndex w, std::uint64_t steps);
+  VertexKnowledge count_entry(VertexIndex w);
   CandidateValue candidate(VertexIndex w, std::uint64_t steps);
   bool nothing_left_to_observe(VertexIndex at, std::uint64_t steps) const;
   bool observes_news(VertexIndex w, std::uint64_t steps) const;
