@@ -25,6 +25,7 @@ struct SolveCommandOptions {
   std::string modality;
   int tau = 0;
   std::uint64_t max_states = SolveOptions{}.max_states;
+  std::string model = "scenario";
   bool json = false;
 };
 
@@ -48,7 +49,8 @@ void run_solve(const SolveCommandOptions& options) {
   const auto started = std::chrono::steady_clock::now();
   SolveResult result;
   try {
-    result = solve_mission(experiment, *modality, options.tau, SolveOptions{options.max_states});
+    result = solve_mission(experiment, *modality, options.tau,
+                           SolveOptions{options.max_states, *kSolvedModelWords.parse(options.model)});
   } catch (const SolverLimitError& error) {
     throw UsageError(fmt::format("{}: cannot solve {} at τ = {}: {}", experiment.scenario().file.string(),
                                  modality->name(), options.tau, error.what()));
@@ -63,6 +65,7 @@ void run_solve(const SolveCommandOptions& options) {
     const nlohmann::ordered_json document{{"scenario", experiment.scenario().name},
                                           {"modality", modality->name()},
                                           {"tau", options.tau},
+                                          {"model", options.model},
                                           {"success", result.success},
                                           {"starts", starts},
                                           {"states", result.states},
@@ -71,8 +74,9 @@ void run_solve(const SolveCommandOptions& options) {
     fmt::print("{}\n", document.dump());
     return;
   }
-  fmt::print("{} {} τ={}: optimal success {:.6f} (mean over {} start{})\n", experiment.scenario().name,
-             modality->name(), options.tau, result.success, result.starts.size(),
+  fmt::print("{} {} τ={}: optimal success {:.6f} in the {} model (mean over {} start{})\n",
+             experiment.scenario().name, modality->name(), options.tau, result.success,
+             options.model == "beliefs" ? "team's belief" : "scenario's", result.starts.size(),
              result.starts.size() == 1 ? "" : "s");
   for (const StartValue& start : result.starts) {
     fmt::print("  from {}: {:.6f}\n", graph.vertex(start.start).id, start.success);
@@ -92,6 +96,12 @@ void add_solve_command(CLI::App& app) {
   add_experiment_options(*command, options->experiment);
   command->add_option("--modality", options->modality, "a modality of the scenario's planners: no-sensor, vision, L-k, VL-k, VLt-k, full-knowledge or oracle")->required();
   command->add_option("--tau", options->tau, "tolerated danger τ")->required()->check(CLI::Range(1, 5));
+  command->add_option("--model", options->model,
+                      "scenario: the scenario's own model (each image from its pool); beliefs: the team's belief "
+                      "model (each level from the prior, estimates from the fusion's likelihoods), the problem the "
+                      "paper's heuristic approximates")
+      ->check(CLI::IsMember({"scenario", "beliefs"}))
+      ->capture_default_str();
   command->add_option("--max-states", options->max_states, "refuse beyond this many information states")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}))
       ->capture_default_str();

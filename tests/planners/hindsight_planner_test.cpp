@@ -39,6 +39,7 @@ public:
   int sample_danger(std::uint32_t, RandomStream&) const override { return 1; }
   DangerPmf observe(std::uint32_t image, RandomStream&) const override { return truths_[image]; }
   std::vector<BeliefOutcome> outcomes(std::uint32_t image) const override { return {{truths_[image], 1.0}}; }
+  std::vector<BeliefOutcome> belief_model_outcomes(int) const override { return {{DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2}, 1.0}}; }
 
 private:
   std::vector<std::uint32_t> mixed_{1, 2};

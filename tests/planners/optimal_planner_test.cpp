@@ -161,6 +161,28 @@ modalities = ["no-sensor", "vision", "L-1", "oracle"]
   }
 }
 
+// With model = "beliefs" it plans in the team's belief model: every belief a mission forms is one
+// of that model's outcomes (else the sweep would fail), and with no sensor it is the fewest arcs.
+TEST_F(OptimalPlannerTest, FollowsTheBeliefModelInMissions) {
+  const auto loaded = load(400, R"(
+[[planners]]
+name = "optimal"
+model = "beliefs"
+modalities = ["no-sensor", "vision", "L-1", "VL-1"]
+
+[[planners]]
+name = "shortest-path"
+modalities = ["no-sensor"]
+)");
+  const Experiment& experiment = *loaded->experiment;
+  const SweepOutcome outcome = run_sweep(experiment, registry);
+  const std::size_t cells = experiment.cells().size();
+  EXPECT_EQ(outcome.totals[0].successes, outcome.totals[cells - 2].successes); // no-sensor τ = 2 = shortest path
+  for (std::uint64_t run = 0; run < 50; ++run) {
+    EXPECT_EQ(replay_mission(experiment, registry, 0, run).steps, replay_mission(experiment, registry, cells - 2, run).steps);
+  }
+}
+
 TEST_F(OptimalPlannerTest, RefusesBeyondItsStateLimitAndWithoutItsModel) {
   const auto loaded = load(10, R"(
 [[planners]]

@@ -64,6 +64,17 @@ modalities = ["no-sensor", "vision", "L-1", "VL-2", "L-3"]
     }
   }
   EXPECT_EQ(checked, 5 * model.image_count());
+  // The belief model's outcomes are a distribution at every level, and include every belief a
+  // mission forms (checked on missions in optimal_planner_test.cpp).
+  for (const char* name : {"vision", "L-1", "VL-2", "L-3"}) {
+    for (int level = 1; level <= kDangerLevels; ++level) {
+      double total = 0;
+      for (const BeliefOutcome& outcome : model.belief_model_outcomes(*parse_modality(name), level)) {
+        total += outcome.probability;
+      }
+      EXPECT_NEAR(total, 1.0, 1e-9) << name << ", level " << level;
+    }
+  }
 }
 
 } // namespace

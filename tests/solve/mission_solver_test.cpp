@@ -389,6 +389,25 @@ TEST_F(MissionSolverTest, NoPlannerBeatsTheLimitInASweep) {
   EXPECT_EQ(checked, 4u * 8u);
 }
 
+// The team's belief model: without a sensor every vertex survives with Σ_{d≤τ} p(d) and nothing
+// is learnt, so the optimum is that to the power of the fewest arcs to an exit (2 on the diamond);
+// sensing never lowers it; full-knowledge and the oracle are not beliefs.
+TEST_F(MissionSolverTest, TheBeliefModelsOptimumWithoutSensingIsTheShortestPathsProduct) {
+  const auto loaded = load(false, "per-transition", 6);
+  const Experiment& experiment = *loaded->experiment;
+  const SolveOptions beliefs{2'000'000, SolvedModel::beliefs};
+  for (int tau = 1; tau <= 4; ++tau) {
+    const double survive = tau / 5.0; // the uniform prior
+    const double blind = solve_mission(experiment, *parse_modality("no-sensor"), tau, beliefs).success;
+    EXPECT_NEAR(blind, survive * survive, 1e-12) << "τ = " << tau;
+    for (const char* name : {"vision", "L-1", "VL-1"}) {
+      EXPECT_GE(solve_mission(experiment, *parse_modality(name), tau, beliefs).success, blind - 1e-12) << name;
+    }
+  }
+  EXPECT_THROW(solve_mission(experiment, *parse_modality("oracle"), 2, beliefs), SolverLimitError);
+  EXPECT_THROW(solve_mission(experiment, *parse_modality("full-knowledge"), 2, beliefs), SolverLimitError);
+}
+
 TEST_F(MissionSolverTest, RefusesWhatItDoesNotModelAndBeyondItsStateLimit) {
   const auto loaded = load(true, "per-transition", 24);
   const Experiment& experiment = *loaded->experiment;

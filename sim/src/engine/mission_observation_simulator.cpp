@@ -58,4 +58,11 @@ std::vector<BeliefOutcome> MissionObservationSimulator::outcomes(std::uint32_t i
   return model_.outcomes(modality_, image);
 }
 
+std::vector<BeliefOutcome> MissionObservationSimulator::belief_model_outcomes(int level) const {
+  if (modality_.kind == ModalityKind::no_sensor) {
+    return {BeliefOutcome{model_.fusion().prior, 1.0}};
+  }
+  return model_.belief_model_outcomes(modality_, level);
+}
+
 } // namespace hazsim

@@ -35,22 +35,9 @@ std::uint16_t intern(std::vector<DangerPmf>& beliefs, const DangerPmf& belief) {
   return static_cast<std::uint16_t>(beliefs.size() - 1);
 }
 
-PoolModel pool_model(std::span<const std::uint32_t> images, const ObservationSimulator& simulator, int tau) {
-  PoolModel pool;
-  // Classes keyed by what tells images apart: survival, then the outcome distribution.
-  std::map<std::pair<double, std::vector<std::pair<std::uint16_t, double>>>, double> counted;
-  for (const std::uint32_t image : images) {
-    std::map<std::uint16_t, double> outcomes; // merged when two word multisets fuse to one belief
-    for (const BeliefOutcome& outcome : simulator.outcomes(image)) {
-      outcomes[intern(pool.beliefs, outcome.belief)] += outcome.probability;
-    }
-    counted[{survival_probability(simulator.truth(image), tau), {outcomes.begin(), outcomes.end()}}] += 1;
-  }
-  for (auto& [key, count] : counted) {
-    pool.classes.push_back(ImageClass{key.first, count, key.second});
-  }
-  // Each outcome's posterior over the distinct survival values (the classes are sorted by
-  // survival, so equal values are adjacent), normalised and interned.
+// Each outcome's posterior over the pool's distinct survival values (the classes are sorted by
+// survival, so equal values are adjacent), normalised and interned: equal ids, one state.
+void assign_survival_classes(PoolModel& pool) {
   std::vector<std::vector<double>> posteriors;
   for (std::size_t outcome = 0; outcome < pool.beliefs.size(); ++outcome) {
     std::vector<double> posterior;
@@ -79,6 +66,23 @@ PoolModel pool_model(std::span<const std::uint32_t> images, const ObservationSim
     }
     pool.survival_class.push_back(static_cast<std::uint16_t>(id));
   }
+}
+
+PoolModel pool_model(std::span<const std::uint32_t> images, const ObservationSimulator& simulator, int tau) {
+  PoolModel pool;
+  // Classes keyed by what tells images apart: survival, then the outcome distribution.
+  std::map<std::pair<double, std::vector<std::pair<std::uint16_t, double>>>, double> counted;
+  for (const std::uint32_t image : images) {
+    std::map<std::uint16_t, double> outcomes; // merged when two word multisets fuse to one belief
+    for (const BeliefOutcome& outcome : simulator.outcomes(image)) {
+      outcomes[intern(pool.beliefs, outcome.belief)] += outcome.probability;
+    }
+    counted[{survival_probability(simulator.truth(image), tau), {outcomes.begin(), outcomes.end()}}] += 1;
+  }
+  for (auto& [key, count] : counted) {
+    pool.classes.push_back(ImageClass{key.first, count, key.second});
+  }
+  assign_survival_classes(pool);
   return pool;
 }
 
@@ -97,6 +101,37 @@ InformationModel::InformationModel(const Graph& graph, const ObservationSimulato
     }
     pool_of_vertex_[v] = found->second;
   }
+}
+
+InformationModel::InformationModel(const Graph& graph, const InformationSettings& settings)
+    : graph_(graph), settings_(settings), pool_of_vertex_(graph.vertex_count(), 0) {}
+
+InformationModel InformationModel::beliefs(const Graph& graph, const ObservationSimulator& simulator,
+                                           const DangerPmf& prior, const InformationSettings& settings) {
+  if (settings.knows_map) {
+    throw std::invalid_argument("the belief model is for modalities that observe");
+  }
+  InformationModel model(graph, settings);
+  PoolModel pool; // one for every vertex: the level is the hidden "image"
+  for (int level = 1; level <= kDangerLevels; ++level) {
+    const double p = prior[static_cast<std::size_t>(level - 1)];
+    if (p == 0) {
+      continue;
+    }
+    std::map<std::uint16_t, double> outcomes;
+    for (const BeliefOutcome& outcome : simulator.belief_model_outcomes(level)) {
+      if (outcome.probability > 0) {
+        outcomes[intern(pool.beliefs, outcome.belief)] += outcome.probability;
+      }
+    }
+    pool.classes.push_back(ImageClass{level <= settings.tau ? 1.0 : 0.0, p, {outcomes.begin(), outcomes.end()}});
+  }
+  // Classes sorted by survival, as pool_model's are (the survival classes rely on it).
+  std::stable_sort(pool.classes.begin(), pool.classes.end(),
+                   [](const ImageClass& a, const ImageClass& b) { return a.survival < b.survival; });
+  assign_survival_classes(pool);
+  model.pools_.push_back(std::move(pool));
+  return model;
 }
 
 std::optional<std::uint16_t> InformationModel::outcome_of(VertexIndex v, const DangerPmf& belief) const {

@@ -13,14 +13,15 @@ const ParameterSet<OptimalPlanner::Settings>& OptimalPlanner::parameters() {
   static const ParameterSet<Settings> declared =
       ParameterSet<Settings>()
           .choice("model", &Settings::model, kSolvedModelWords,
-                  "the model whose optimum it follows: the scenario's own (each vertex's image from its segment's pool)")
+                  "the model whose optimum it follows: the scenario's own (each vertex's image from its segment's "
+                  "pool) or the team's beliefs (each level from the prior, estimates from the fusion's likelihoods)")
           .integer("max_states", &Settings::max_states, ParameterRange::closed(1, 1'000'000'000),
                    "the most information states it may solve; beyond them the mission fails, naming the limit");
   return declared;
 }
 
 OptimalPlanner::OptimalPlanner(const Settings& settings)
-    : max_states_(static_cast<std::uint64_t>(settings.max_states)) {
+    : model_kind_(settings.model), max_states_(static_cast<std::uint64_t>(settings.max_states)) {
   parameters().require(settings, "optimal");
 }
 
@@ -45,6 +46,9 @@ OptimalPlanner::Problem OptimalPlanner::problem_of(const MissionStart& start) co
 
 void OptimalPlanner::begin_mission(const MissionStart& start) {
   oracle_ = start.modality == "oracle";
+  if (model_kind_ == SolvedModel::beliefs && start.modality == "full-knowledge") {
+    throw PlannerError("optimal: model = \"beliefs\" is for modalities that observe, not full-knowledge");
+  }
   last_.clear();
   if (oracle_) {
     risk_aware_.begin_mission(start);
@@ -59,7 +63,10 @@ void OptimalPlanner::begin_mission(const MissionStart& start) {
   if (found != solved_.end()) {
     current_ = &*found;
   } else { // a new cell: solve afresh
-    auto model = std::make_unique<InformationModel>(start.graph, *start.observations, problem.settings);
+    auto model = model_kind_ == SolvedModel::beliefs
+                     ? std::make_unique<InformationModel>(
+                           InformationModel::beliefs(start.graph, *start.observations, start.prior, problem.settings))
+                     : std::make_unique<InformationModel>(start.graph, *start.observations, problem.settings);
     auto solver = std::make_unique<InformationStateSolver>(*model, max_states_);
     current_ = &solved_.emplace_back(Solved{std::move(problem), std::move(model), std::move(solver)});
   }

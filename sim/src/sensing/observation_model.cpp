@@ -9,9 +9,11 @@ ObservationModel::ObservationModel(const Dataset& dataset, const LanguageCache* 
       start_(fusion), prior_(start_.pmf()) {
   // The floored logs of both likelihoods are taken here, once, not at every observation.
   if (vision) {
+    vision_likelihood_ = vision->likelihood.mean;
     vision_logs_ = FloorLogLikelihood(vision->likelihood.mean, fusion.likelihood_floor);
   }
   if (language) {
+    language_likelihood_ = language->likelihood.mean;
     language_logs_ = FloorLogLikelihood(language->likelihood.mean, fusion.likelihood_floor);
   }
   const KeywordTuple* first_keyword = dataset.keywords().data();

@@ -78,4 +78,68 @@ std::vector<BeliefOutcome> ObservationModel::outcomes(const Modality& modality, 
   return found;
 }
 
+std::vector<BeliefOutcome> ObservationModel::belief_model_outcomes(const Modality& modality, int level) const {
+  if (level < 1 || level > kDangerLevels) {
+    throw std::invalid_argument("ObservationModel::belief_model_outcomes: a level outside 1..5");
+  }
+  if (modality.knows_map()) {
+    throw std::logic_error("ObservationModel::belief_model_outcomes: full-knowledge and the oracle observe nothing");
+  }
+  if (modality.tempered() && !tempering_) {
+    throw std::logic_error("ObservationModel: VLt-k needs the tempering exponents");
+  }
+  // (posterior so far, probability so far) for every y_V the model may show, then every multiset.
+  std::vector<std::pair<DangerPosterior, double>> seen{{start_, 1.0}};
+  if (modality.uses_vision()) {
+    std::vector<std::pair<DangerPosterior, double>> each;
+    for (int y = 1; y <= kDangerLevels; ++y) {
+      DangerPosterior posterior = start_;
+      posterior.observe_logs(vision_logs_.row(y));
+      each.emplace_back(posterior, vision_likelihood_(y, level));
+    }
+    seen = std::move(each);
+  }
+  if (!modality.uses_language()) {
+    std::vector<BeliefOutcome> found;
+    for (const auto& [posterior, p] : seen) {
+      found.push_back(BeliefOutcome{posterior.pmf(), p});
+    }
+    return found;
+  }
+  const double exponent = modality.tempered() ? tempering_->alpha_for(modality.words) : 1.0;
+  const auto words = static_cast<std::uint32_t>(modality.words);
+  std::vector<BeliefOutcome> found;
+  std::array<std::uint32_t, kDangerLevels> drawn{};
+  // Every multiset of k predictions, level by level: multinomial probability, words fused by level.
+  const std::function<void(std::size_t, std::uint32_t)> split = [&](std::size_t d, std::uint32_t left) {
+    if (d + 1 == kDangerLevels) {
+      drawn[d] = left;
+      double log_p = std::lgamma(words + 1.0);
+      for (std::size_t e = 0; e < kDangerLevels; ++e) {
+        const double l = language_likelihood_(static_cast<int>(e) + 1, level);
+        if (drawn[e] > 0 && l == 0) {
+          return; // impossible under the model
+        }
+        log_p += drawn[e] > 0 ? drawn[e] * std::log(l) - std::lgamma(drawn[e] + 1.0) : 0.0;
+      }
+      for (const auto& [posterior_so_far, p] : seen) {
+        DangerPosterior posterior = posterior_so_far;
+        for (std::size_t e = 0; e < kDangerLevels; ++e) {
+          for (std::uint32_t n = 0; n < drawn[e]; ++n) {
+            posterior.observe_logs(language_logs_.row(static_cast<int>(e) + 1), exponent);
+          }
+        }
+        found.push_back(BeliefOutcome{posterior.pmf(), p * std::exp(log_p)});
+      }
+      return;
+    }
+    for (std::uint32_t n = 0; n <= left; ++n) {
+      drawn[d] = n;
+      split(d + 1, left - n);
+    }
+  };
+  split(0, words);
+  return found;
+}
+
 } // namespace hazsim

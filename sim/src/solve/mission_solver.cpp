@@ -142,7 +142,16 @@ void require_solvable(const Experiment& experiment) {
 SolveResult solve_mission(const Experiment& experiment, const Modality& modality, int tau, const SolveOptions& options) {
   require_solvable(experiment);
   const MissionObservationSimulator simulator(experiment, modality);
-  const InformationModel model(experiment.graph(), simulator, settings_of(experiment, modality, tau));
+  const InformationSettings settings = settings_of(experiment, modality, tau);
+  if (options.model == SolvedModel::beliefs && modality.knows_map()) {
+    throw SolverLimitError(fmt::format("the belief model is the team's beliefs about what it observes; {} observes "
+                                       "nothing (use --model scenario)",
+                                       modality.name()));
+  }
+  const InformationModel model =
+      options.model == SolvedModel::beliefs
+          ? InformationModel::beliefs(experiment.graph(), simulator, experiment.observations().fusion().prior, settings)
+          : InformationModel(experiment.graph(), simulator, settings);
   SolveResult result;
   const auto solve_each = [&](auto& solver) {
     for (const VertexIndex start : experiment.scenario().starts) {

@@ -29,6 +29,7 @@ public:
   int sample_danger(std::uint32_t image, RandomStream& random) const override;
   DangerPmf observe(std::uint32_t image, RandomStream& words) const override;
   std::vector<BeliefOutcome> outcomes(std::uint32_t image) const override;
+  std::vector<BeliefOutcome> belief_model_outcomes(int level) const override;
 
 private:
   const Experiment& experiment_;

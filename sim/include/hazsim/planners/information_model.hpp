@@ -9,6 +9,7 @@
 //! team knows of a vertex is one small number: which belief it observed there.
 
 #include "hazsim/core/danger.hpp"
+#include "hazsim/core/enum_text.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/planners/observation_simulator.hpp"
 
@@ -18,6 +19,13 @@
 #include <vector>
 
 namespace hazsim {
+
+//! Which model an exact planner plans in: the scenario's own (each vertex's image from its pool),
+//! or the team's belief model (each vertex's level from the prior, estimates from the fusion's
+//! likelihoods).
+enum class SolvedModel { scenario, beliefs };
+inline const EnumText<SolvedModel> kSolvedModelWords{{SolvedModel::scenario, "scenario"},
+                                                     {SolvedModel::beliefs, "beliefs"}};
 
 //! What the model needs beyond the pools: the planning problem's rules.
 struct InformationSettings {
@@ -62,6 +70,13 @@ public:
   //! one PoolModel). Throws std::length_error when a pool has more than 65,535 distinct outcomes.
   InformationModel(const Graph& graph, const ObservationSimulator& simulator, const InformationSettings& settings);
 
+  //! The team's own belief model instead (docs/semantics.md §4): every vertex's danger level drawn
+  //! from `prior`, its observations from the likelihoods the fusion uses
+  //! (ObservationSimulator::belief_model_outcomes), and entering it survived exactly when the
+  //! level is at most τ. Knows-the-map settings are refused (std::invalid_argument).
+  static InformationModel beliefs(const Graph& graph, const ObservationSimulator& simulator, const DangerPmf& prior,
+                                  const InformationSettings& settings);
+
   const Graph& graph() const { return graph_; }
   const InformationSettings& settings() const { return settings_; }
   const PoolModel& pool_of(VertexIndex v) const { return pools_[pool_of_vertex_[v]]; }
@@ -69,6 +84,7 @@ public:
   std::optional<std::uint16_t> outcome_of(VertexIndex v, const DangerPmf& belief) const;
 
 private:
+  InformationModel(const Graph& graph, const InformationSettings& settings);
   const Graph& graph_;
   InformationSettings settings_;
   std::vector<std::uint32_t> pool_of_vertex_;

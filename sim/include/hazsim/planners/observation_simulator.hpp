@@ -46,6 +46,10 @@ public:
   //! distribution over the words a human may say; one outcome when no words are said). The
   //! beliefs equal observe()'s up to the last bits (the words are fused in another order).
   virtual std::vector<BeliefOutcome> outcomes(std::uint32_t image) const = 0;
+  //! The same in the team's own belief model: the beliefs an observation of a vertex of danger
+  //! level `level` (1 … 5) may give when its estimates follow the likelihoods the fusion uses (one
+  //! outcome, the prior, without a sensor).
+  virtual std::vector<BeliefOutcome> belief_model_outcomes(int level) const = 0;
 };
 
 } // namespace hazsim

@@ -9,9 +9,9 @@
 //! of a cell, so only the first mission of each cell pays for solving. Under the oracle the
 //! safest path is optimal (every image is known, re-entering never helps), and `optimal` is the
 //! risk-aware planner decision for decision. It plans in the static model: under an evolving
-//! hazard or with closures it is not optimal.
+//! hazard or with closures it is not optimal. With `model = "beliefs"` it follows the optimum of
+//! the team's own belief model instead (InformationModel::beliefs).
 
-#include "hazsim/core/enum_text.hpp"
 #include "hazsim/planners/information_model.hpp"
 #include "hazsim/planners/information_state_solver.hpp"
 #include "hazsim/planners/planner.hpp"
@@ -28,9 +28,6 @@ namespace hazsim {
 
 class PlannerRegistry;
 
-//! The model whose optimum `optimal` follows: the scenario's generative model.
-enum class SolvedModel { scenario };
-inline const EnumText<SolvedModel> kSolvedModelWords{{SolvedModel::scenario, "scenario"}};
 
 class OptimalPlanner final : public Planner {
 public:
@@ -58,6 +55,7 @@ private:
   Problem problem_of(const MissionStart& start) const;
   std::vector<VertexKnowledge> knowledge_of(const PlanningQuery& query) const;
 
+  SolvedModel model_kind_;
   std::uint64_t max_states_;
   bool oracle_ = false;
   RiskAwarePlanner risk_aware_; // the oracle's optimum

@@ -69,6 +69,13 @@ public:
   //! predictions' levels, so they may differ from observe()'s in the last bits.
   std::vector<BeliefOutcome> outcomes(const Modality& modality, std::uint32_t pool_image) const;
 
+  //! The same in the team's own belief model (docs/semantics.md §4, "The planning limit"): a
+  //! vertex of danger level `level` (1 … 5) shows y_V with probability l_V(y_V | level) and each
+  //! of k words a y_L with probability l_L(y_L | level), independently (the likelihoods the fusion
+  //! multiplies, before their floor); one outcome per (y_V, multiset of y_L), with the belief
+  //! fused from it.
+  std::vector<BeliefOutcome> belief_model_outcomes(const Modality& modality, int level) const;
+
   //! The belief the modality starts from at a vertex: the uniform prior, or for full-knowledge
   //! δ(mode) and for the oracle p_j.
   DangerPmf initial_belief(const Modality& modality, std::uint32_t pool_image) const;
@@ -82,6 +89,7 @@ private:
   std::vector<PoolImage> images_;
   std::vector<std::int8_t> word_prediction_;
   std::vector<std::uint32_t> word_keyword_;
+  LikelihoodMatrix vision_likelihood_, language_likelihood_; // l_V and l_L, for the belief model
   FloorLogLikelihood vision_logs_;   // log max(l_V, floor), taken once
   FloorLogLikelihood language_logs_; // log max(l_L, floor)
   bool has_vision_ = false;

@@ -29,6 +29,8 @@ struct SolveOptions {
   //! The most information states (or, for the oracle, joint image assignments) the solver may
   //! visit; beyond it, solve_mission throws a SolverLimitError saying how far it got.
   std::uint64_t max_states = 2'000'000;
+  //! The scenario's own model, or the team's belief model (information_model.hpp).
+  SolvedModel model = SolvedModel::scenario;
 };
 
 struct StartValue {
