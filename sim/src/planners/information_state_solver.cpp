@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
-#include <numeric>
 
 namespace hazsim {
 namespace {
@@ -100,14 +99,25 @@ bool InformationStateSolver::relevant(VertexIndex w, VertexIndex at, std::uint64
          static_cast<std::uint64_t>(hops_[at][w]) + to_exit_[w] <= left;
 }
 
+// Whether observing w (from `at`, after `steps` arcs) would be news: not yet observed, from a pool
+// whose outcomes tell survival apart, and still relevant. Anything else changes nothing that
+// matters, and is not branched on.
+bool InformationStateSolver::news(VertexIndex w, VertexIndex at, std::uint64_t steps) const {
+  return knowledge_[w].observed == 0 && !model_.pool_of(w).uninformative() && relevant(w, at, steps);
+}
+
 double InformationStateSolver::value_from(VertexIndex start) {
   if (graph_.is_exit(start)) {
     return 1.0;
   }
   std::fill(knowledge_.begin(), knowledge_.end(), VertexKnowledge{});
   if (model_.settings().knows_map) { // every vertex is known from the start
-    std::vector<VertexIndex> all(graph_.vertex_count());
-    std::iota(all.begin(), all.end(), VertexIndex{0});
+    std::vector<VertexIndex> all;
+    for (VertexIndex w = 0; w < graph_.vertex_count(); ++w) {
+      if (news(w, start, 0)) {
+        all.push_back(w);
+      }
+    }
     return observe(all, 0, start, 0).success;
   }
   return arrive(start, 0).success;
@@ -116,24 +126,21 @@ double InformationStateSolver::value_from(VertexIndex start) {
 InformationStateSolver::Value InformationStateSolver::arrive(VertexIndex v, std::uint64_t steps) {
   std::vector<VertexIndex> fresh;
   for (const VertexIndex w : range_[v]) {
-    // What an uninformative pool or an irrelevant vertex shows changes nothing: not branched on.
-    if (knowledge_[w].observed == 0 && !model_.pool_of(w).uninformative() && relevant(w, v, steps)) {
+    if (news(w, v, steps)) {
       fresh.push_back(w);
     }
   }
   return observe(fresh, 0, v, steps);
 }
 
-// The expectation over what observing fresh[i…] shows (independent vertices, one at a time).
+// The expectation over what observing fresh[i…] shows (independent vertices, one at a time; each
+// of them news).
 InformationStateSolver::Value InformationStateSolver::observe(const std::vector<VertexIndex>& fresh, std::size_t i,
                                                               VertexIndex at, std::uint64_t steps) {
   if (i == fresh.size()) {
     return decide(at, steps);
   }
   const VertexIndex w = fresh[i];
-  if (model_.pool_of(w).uninformative() || !relevant(w, at, steps)) {
-    return observe(fresh, i + 1, at, steps);
-  }
   // P(what is shown), given the entries survived at w so far, per survival class of outcomes
   // (each stands for its class: only the posterior over survival values matters from now on).
   const PoolModel& pool = model_.pool_of(w);
@@ -219,7 +226,7 @@ InformationStateSolver::Value InformationStateSolver::value_after_entering(Verte
 // then nothing the team learns from here on is news, but for its own survival.
 bool InformationStateSolver::nothing_left_to_observe(VertexIndex at, std::uint64_t steps) const {
   for (VertexIndex w = 0; w < graph_.vertex_count(); ++w) {
-    if (knowledge_[w].observed == 0 && !model_.pool_of(w).uninformative() && relevant(w, at, steps)) {
+    if (news(w, at, steps)) {
       return false;
     }
   }
@@ -249,21 +256,14 @@ InformationStateSolver::Value InformationStateSolver::safest_walk(VertexIndex at
       if (graph_.is_exit(v)) {
         continue;
       }
-      double most = 0; // the best success through a neighbour, then the fewest arcs among those
+      Offers& through = neighbours_; // each neighbour, then best_candidate's rule (kept: no allocation)
+      through.ways.clear();
+      through.most = 0;
       for (const ArcIndex a : graph_.out_arcs(v)) {
         const VertexIndex u = graph_.arc(a).target;
-        most = std::max(most, most_[u] * walk_[u].success);
+        through.add(u, most_[u], most_[u] * walk_[u].success, 1 + most_[u] * walk_[u].arcs);
       }
-      Value best{most, 0.0};
-      bool chosen = false;
-      for (const ArcIndex a : graph_.out_arcs(v)) {
-        const VertexIndex u = graph_.arc(a).target;
-        const double arcs = 1 + most_[u] * walk_[u].arcs;
-        if (most_[u] > 0 && most_[u] * walk_[u].success >= most - kSameValue && (!chosen || arcs < best.arcs)) {
-          best.arcs = arcs;
-          chosen = true;
-        }
-      }
+      const Value best = through.best();
       next_walk_[v] = best;
     }
     std::swap(walk_, next_walk_);
@@ -315,19 +315,33 @@ InformationStateSolver::Value InformationStateSolver::decide(VertexIndex at, std
     memo_.emplace(std::move(state), value);
     return value;
   }
-  Best best;
+  Offers offers;
   on_path_.assign(graph_.vertex_count(), 0);
   on_path_[at] = 1;
-  walk_quietly(at, steps, 0, 1.0, 0.0, best);
-  const Value value{best.success, best.arcs};
+  walk_quietly(at, steps, 0, 1.0, 0.0, offers);
+  const Value value = offers.best();
   memo_.emplace(std::move(state), value);
   return value;
+}
+
+void InformationStateSolver::Offers::add(VertexIndex w, double survive, double value, double expected_arcs) {
+  ways.push_back(CandidateValue{w, survive, value, expected_arcs});
+  if (survive > 0) {
+    most = std::max(most, value);
+  }
+}
+
+// The highest value offered (exactly: the memo must hold the maximum), with the expected arcs of
+// the way best_candidate takes.
+InformationStateSolver::Value InformationStateSolver::Offers::best() const {
+  const std::size_t chosen = best_candidate(ways);
+  return chosen == ways.size() ? Value{} : Value{most, ways[chosen].arcs};
 }
 
 // Whether arriving at w after `steps` arcs observes something that matters.
 bool InformationStateSolver::observes_news(VertexIndex w, std::uint64_t steps) const {
   for (const VertexIndex v : range_[w]) {
-    if (knowledge_[v].observed == 0 && !model_.pool_of(v).uninformative() && relevant(v, w, steps)) {
+    if (news(v, w, steps)) {
       return true;
     }
   }
@@ -342,7 +356,7 @@ bool InformationStateSolver::observes_news(VertexIndex w, std::uint64_t steps) c
 // `arcs` arcs (from the decision's vertex, walked after `steps`), survives with `alive`, and is
 // expected to walk `expected_arcs`; `on_path_` marks its vertices, which it may not re-enter.
 void InformationStateSolver::walk_quietly(VertexIndex u, std::uint64_t steps, std::uint64_t arcs, double alive,
-                                          double expected_arcs, Best& best) {
+                                          double expected_arcs, Offers& offers) {
   const std::uint64_t now = steps + arcs + 1; // arcs walked on arriving at the next vertex
   if (now > model_.settings().step_cap) {
     return;
@@ -356,21 +370,21 @@ void InformationStateSolver::walk_quietly(VertexIndex u, std::uint64_t steps, st
   }
   std::stable_sort(ways.begin(), ways.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   for (const auto& [through, w] : ways) {
-    if (through == 0 || through < best.success - kSameValue) {
+    if (through == 0 || through < offers.most - kSameValue) {
       break; // the value through w is at most `through`
     }
     const double walked = expected_arcs + alive; // the arc into w is walked if alive before it
     const VertexKnowledge before = count_entry(w);
     if (graph_.is_exit(w)) {
-      best.offer(through, walked);
+      offers.add(w, through, through, walked);
     } else if (observes_news(w, now)) {
       const std::vector<std::uint8_t> path = on_path_; // the decisions below walk paths of their own
       const Value after = arrive(w, now);
       on_path_ = path;
-      best.offer(through * after.success, walked + through * after.arcs);
+      offers.add(w, through, through * after.success, walked + through * after.arcs);
     } else {
       on_path_[w] = 1;
-      walk_quietly(w, steps, arcs + 1, through, walked, best);
+      walk_quietly(w, steps, arcs + 1, through, walked, offers);
       on_path_[w] = 0;
     }
     knowledge_[w] = before;

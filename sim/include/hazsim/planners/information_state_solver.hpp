@@ -77,6 +77,7 @@ private:
   double weight(const ImageClass& c, const VertexKnowledge& k) const;
   double survive_entering(VertexIndex v) const;
   bool relevant(VertexIndex w, VertexIndex at, std::uint64_t steps) const;
+  bool news(VertexIndex w, VertexIndex at, std::uint64_t steps) const;
   Value arrive(VertexIndex v, std::uint64_t steps);
   Value observe(const std::vector<VertexIndex>& fresh, std::size_t i, VertexIndex at, std::uint64_t steps);
   std::string key(VertexIndex at, std::uint64_t steps) const;
@@ -87,21 +88,15 @@ private:
   CandidateValue candidate(VertexIndex w, std::uint64_t steps);
   bool nothing_left_to_observe(VertexIndex at, std::uint64_t steps) const;
   bool observes_news(VertexIndex w, std::uint64_t steps) const;
-  // The best (success, expected arcs) offered so far, under best_candidate's rule.
-  struct Best {
-    double success = 0;
-    double arcs = 0;
-    bool any = false;
-    void offer(double value, double expected_arcs) {
-      if (!any || value > success + 1e-12 || (value >= success - 1e-12 && expected_arcs < arcs)) {
-        arcs = expected_arcs;
-      }
-      success = any ? std::max(success, value) : value;
-      any = true;
-    }
+  // The ways a decision may take, as they are found: the best of them by best_candidate's rule.
+  struct Offers {
+    std::vector<CandidateValue> ways;
+    double most = 0; // the highest value of a survivable way so far (what a way must beat)
+    void add(VertexIndex w, double survive, double value, double expected_arcs);
+    Value best() const;
   };
   void walk_quietly(VertexIndex u, std::uint64_t steps, std::uint64_t arcs, double alive, double expected_arcs,
-                    Best& best);
+                    Offers& offers);
   Value safest_walk(VertexIndex at, std::uint64_t steps);
 
   const InformationModel& model_;
@@ -114,6 +109,7 @@ private:
   std::vector<double> most_;                      // safest_walk's survivals
   std::vector<Value> walk_, next_walk_;           // safest_walk's
   std::vector<std::uint8_t> on_path_;             // walk_quietly's path
+  Offers neighbours_;                             // safest_walk's, per vertex and arc left
   std::unordered_map<std::string, Value> memo_;
 };
 
