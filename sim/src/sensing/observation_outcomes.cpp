@@ -15,6 +15,47 @@ double log_choose(std::uint32_t n, std::uint32_t k) {
   return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0);
 }
 
+using WordSplit = std::array<std::uint32_t, kDangerLevels>; // how many words are predicted as each level
+
+// Every way to split `words` words over the five predicted levels, at most most[d] at level d,
+// level by level and fewest first (the order the outcomes are listed in).
+void for_each_split(std::uint32_t words, const WordSplit& most, const std::function<void(const WordSplit&)>& each) {
+  WordSplit drawn{};
+  const std::function<void(std::size_t, std::uint32_t)> split = [&](std::size_t level, std::uint32_t left) {
+    if (level + 1 == kDangerLevels) {
+      if (left <= most[level]) {
+        drawn[level] = left;
+        each(drawn);
+      }
+      return;
+    }
+    for (std::uint32_t n = 0; n <= std::min(left, most[level]); ++n) {
+      drawn[level] = n;
+      split(level + 1, left - n);
+    }
+  };
+  split(0, words);
+}
+
+// `posterior` with the words of a split fused, level by level.
+DangerPosterior with_words(DangerPosterior posterior, const FloorLogLikelihood& logs, const WordSplit& drawn,
+                           double exponent) {
+  for (std::size_t d = 0; d < kDangerLevels; ++d) {
+    for (std::uint32_t n = 0; n < drawn[d]; ++n) {
+      posterior.observe_logs(logs.row(static_cast<int>(d) + 1), exponent);
+    }
+  }
+  return posterior;
+}
+
+// VLt-k raises each word's likelihood to α_k; the other modalities to 1.
+double words_exponent(const Modality& modality, const FusionTempering* tempering) {
+  if (modality.tempered() && !tempering) {
+    throw std::logic_error("ObservationModel: VLt-k needs the tempering exponents");
+  }
+  return modality.tempered() ? tempering->alpha_for(modality.words) : 1.0;
+}
+
 } // namespace
 
 std::vector<BeliefOutcome> ObservationModel::outcomes(const Modality& modality, std::uint32_t pool_image) const {
@@ -29,10 +70,7 @@ std::vector<BeliefOutcome> ObservationModel::outcomes(const Modality& modality, 
   if (!modality.uses_language()) {
     return {BeliefOutcome{seen.pmf(), 1.0}};
   }
-  if (modality.tempered() && !tempering_) {
-    throw std::logic_error("ObservationModel: VLt-k needs the tempering exponents");
-  }
-  const double exponent = modality.tempered() ? tempering_->alpha_for(modality.words) : 1.0;
+  const double exponent = words_exponent(modality, tempering_);
   // How many of the image's words are predicted as each level: the words drawn are a uniform
   // k-subset, so only how many of each prediction they hold matters.
   std::array<std::uint32_t, kDangerLevels> available{};
@@ -50,31 +88,13 @@ std::vector<BeliefOutcome> ObservationModel::outcomes(const Modality& modality, 
   }
   const double log_subsets = log_choose(total, words);
   std::vector<BeliefOutcome> found;
-  std::array<std::uint32_t, kDangerLevels> drawn{};
-  // Every way to split k words over the five predictions, level by level.
-  const std::function<void(std::size_t, std::uint32_t)> split = [&](std::size_t level, std::uint32_t left) {
-    if (level + 1 == kDangerLevels) {
-      if (left > available[level]) {
-        return;
-      }
-      drawn[level] = left;
-      double log_ways = -log_subsets;
-      DangerPosterior posterior = seen;
-      for (std::size_t d = 0; d < kDangerLevels; ++d) {
-        log_ways += log_choose(available[d], drawn[d]);
-        for (std::uint32_t n = 0; n < drawn[d]; ++n) {
-          posterior.observe_logs(language_logs_.row(static_cast<int>(d) + 1), exponent);
-        }
-      }
-      found.push_back(BeliefOutcome{posterior.pmf(), std::exp(log_ways)});
-      return;
+  for_each_split(words, available, [&](const WordSplit& drawn) {
+    double log_ways = -log_subsets;
+    for (std::size_t d = 0; d < kDangerLevels; ++d) {
+      log_ways += log_choose(available[d], drawn[d]);
     }
-    for (std::uint32_t n = 0; n <= std::min(left, available[level]); ++n) {
-      drawn[level] = n;
-      split(level + 1, left - n);
-    }
-  };
-  split(0, words);
+    found.push_back(BeliefOutcome{with_words(seen, language_logs_, drawn, exponent).pmf(), std::exp(log_ways)});
+  });
   return found;
 }
 
@@ -85,9 +105,7 @@ std::vector<BeliefOutcome> ObservationModel::belief_model_outcomes(const Modalit
   if (modality.knows_map()) {
     throw std::logic_error("ObservationModel::belief_model_outcomes: full-knowledge and the oracle observe nothing");
   }
-  if (modality.tempered() && !tempering_) {
-    throw std::logic_error("ObservationModel: VLt-k needs the tempering exponents");
-  }
+  const double exponent = words_exponent(modality, tempering_);
   // (posterior so far, probability so far) for every y_V the model may show, then every multiset.
   std::vector<std::pair<DangerPosterior, double>> seen{{start_, 1.0}};
   if (modality.uses_vision()) {
@@ -106,39 +124,24 @@ std::vector<BeliefOutcome> ObservationModel::belief_model_outcomes(const Modalit
     }
     return found;
   }
-  const double exponent = modality.tempered() ? tempering_->alpha_for(modality.words) : 1.0;
   const auto words = static_cast<std::uint32_t>(modality.words);
   std::vector<BeliefOutcome> found;
-  std::array<std::uint32_t, kDangerLevels> drawn{};
-  // Every multiset of k predictions, level by level: multinomial probability, words fused by level.
-  const std::function<void(std::size_t, std::uint32_t)> split = [&](std::size_t d, std::uint32_t left) {
-    if (d + 1 == kDangerLevels) {
-      drawn[d] = left;
-      double log_p = std::lgamma(words + 1.0);
-      for (std::size_t e = 0; e < kDangerLevels; ++e) {
-        const double l = language_likelihood_(static_cast<int>(e) + 1, level);
-        if (drawn[e] > 0 && l == 0) {
-          return; // impossible under the model
-        }
-        log_p += drawn[e] > 0 ? drawn[e] * std::log(l) - std::lgamma(drawn[e] + 1.0) : 0.0;
+  // Every multiset of k predictions: its multinomial probability, and the words fused by level.
+  WordSplit any{};
+  any.fill(words);
+  for_each_split(words, any, [&](const WordSplit& drawn) {
+    double log_p = std::lgamma(words + 1.0);
+    for (std::size_t e = 0; e < kDangerLevels; ++e) {
+      const double l = language_likelihood_(static_cast<int>(e) + 1, level);
+      if (drawn[e] > 0 && l == 0) {
+        return; // impossible under the model
       }
-      for (const auto& [posterior_so_far, p] : seen) {
-        DangerPosterior posterior = posterior_so_far;
-        for (std::size_t e = 0; e < kDangerLevels; ++e) {
-          for (std::uint32_t n = 0; n < drawn[e]; ++n) {
-            posterior.observe_logs(language_logs_.row(static_cast<int>(e) + 1), exponent);
-          }
-        }
-        found.push_back(BeliefOutcome{posterior.pmf(), p * std::exp(log_p)});
-      }
-      return;
+      log_p += drawn[e] > 0 ? drawn[e] * std::log(l) - std::lgamma(drawn[e] + 1.0) : 0.0;
     }
-    for (std::uint32_t n = 0; n <= left; ++n) {
-      drawn[d] = n;
-      split(d + 1, left - n);
+    for (const auto& [posterior, p] : seen) {
+      found.push_back(BeliefOutcome{with_words(posterior, language_logs_, drawn, exponent).pmf(), p * std::exp(log_p)});
     }
-  };
-  split(0, words);
+  });
   return found;
 }
 
