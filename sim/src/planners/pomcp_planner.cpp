@@ -37,6 +37,7 @@ PomcpPlanner::PomcpPlanner(const Settings& settings) : settings_(settings) { par
 void PomcpPlanner::begin_mission(const MissionStart& start) {
   (void)start;
   forget();
+  predicted_.reset();
   range_known_.clear(); // another mission may be on another map
 }
 
@@ -265,6 +266,9 @@ VertexIndex PomcpPlanner::next_vertex(const PlanningQuery& query) {
                         std::find(query.observed.begin(), query.observed.end(), 0) != query.observed.end();
   if (!sampling) {
     forget(); // nothing to learn or nothing to sample it with: the risk-aware choice
+    if (!predicted_) {
+      predicted_ = std::exp(-search_.search().cost(query.current));
+    }
     return search_.best_successor(graph, weights_, query.current);
   }
   const bool reused = reuse_tree(query);
@@ -298,9 +302,18 @@ VertexIndex PomcpPlanner::next_vertex(const PlanningQuery& query) {
     (void)simulate(query, 0, arcs);
   }
   const VertexIndex chosen = choose(successor(graph, query.current));
+  if (!predicted_) {
+    double best = 0;
+    for (const auto& action : tree_.node(0).actions) {
+      best = std::max(best, action.mean());
+    }
+    predicted_ = best;
+  }
   remember(query, chosen);
   return chosen;
 }
+
+void PomcpPlanner::report_metrics(std::span<double> values) const { values[0] = predicted_.value_or(0.0); }
 
 const ParameterSet<PomcpPlanner::Settings>& PomcpPlanner::parameters() {
   static const ParameterSet<Settings> declared =
@@ -324,9 +337,14 @@ const ParameterSet<PomcpPlanner::Settings>& PomcpPlanner::parameters() {
 
 void register_pomcp_planner(PlannerRegistry& registry) {
   registry.add("pomcp", "Monte Carlo tree search over beliefs (POMCP): UCT on simulated worlds and observations",
-               PomcpPlanner::parameters().specs(), [](const PlannerParameters& parameters) {
+               PomcpPlanner::parameters().specs(),
+               [](const PlannerParameters& parameters) {
                  return std::make_unique<PomcpPlanner>(PomcpPlanner::parameters().settings(parameters));
-               });
+               },
+               {},
+               {{"predicted_success", "the success its first decision expected in its own model: the root's best "
+                                      "mean value over its simulations (the risk-aware estimate where it did not "
+                                      "search; 0 when the start had no way out)"}});
 }
 
 } // namespace hazsim

@@ -60,6 +60,8 @@
 #include "hazsim/planners/planner_parameters.hpp"
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -85,6 +87,9 @@ public:
 
   void begin_mission(const MissionStart& start) override;
   VertexIndex next_vertex(const PlanningQuery& query) override;
+  //! predicted_success: the success its first decision expected, in its own model (the root's
+  //! best mean; the risk-aware estimate where it did not search).
+  void report_metrics(std::span<double> values) const override;
 
   //! The tree after the last decision (node 0 its root; empty after a risk-aware answer).
   const PomcpTree& tree() const { return tree_; }
@@ -124,6 +129,7 @@ private:
   std::vector<std::uint32_t> seen_stamp_;
   std::vector<VertexIndex> targets_; // scratch of add_node
   double exploration_ = 0; // UCT's constant in this decision
+  std::optional<double> predicted_; // the mission's first decision's expected success
   PomcpTree tree_;
   // What the last decision was made on, to carry its tree over.
   bool have_tree_ = false;
