@@ -130,6 +130,10 @@ void run(const StudyCommandOptions& options) {
         fmt::print(stderr, "leaderboard: {} {}/{}: {}\n", set, position + 1, members, member.summary);
       }
     };
+    run.solving = [](const std::string& set, std::size_t members) {
+      fmt::print(stderr, "leaderboard: {}: solving the planning limit of its {} scenarios (or reusing it)\n", set,
+                 members);
+    };
   }
   const StudyFileOutcome outcome = [&] {
     const StopOnSignals stop_on_signals;

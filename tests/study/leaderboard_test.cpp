@@ -5,6 +5,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/text_file.hpp"
+#include "hazsim/solve/mission_solver.hpp"
 #include "hazsim/study/leaderboard_report.hpp"
 
 #include "sim_fixtures.hpp"
@@ -132,13 +133,121 @@ TEST_F(LeaderboardTest, ASecondRunReusesEverySweepAndGivesTheSameRows) {
   }
 }
 
+// A directory set of two diamonds (one with a segment of two scenes, where observing pays) that
+// solves the planning limit: the optimum of every cell, the regret and the achievable share.
+class LeaderboardLimitTest : public LeaderboardTest {
+protected:
+  LeaderboardSpec limit_spec(std::uint64_t max_states) {
+    std::filesystem::create_directories(inputs.dir / "small");
+    std::string fixed = inputs.scenario_text();
+    fixed.replace(fixed.find("diamond.json"), 12, "../diamond.json");
+    inputs.write_scenario(fixed, "small/a-fixed.toml");
+    std::string mixed = fixed;
+    mixed.replace(mixed.find("vertices = [\"s\", \"a\", \"d\", \"e\"]"), 31, "vertices = [\"s\", \"d\", \"e\"]");
+    mixed.replace(mixed.find("vertices = [\"b\"]"), 16, "vertices = [\"a\", \"b\"]");
+    mixed.replace(mixed.find("scenes = [\"Fire/Hall_2\"]"), 24, "scenes = [\"Calm/Room_1\", \"Fire/Hall_2\"]");
+    inputs.write_scenario(mixed, "small/b-mixed.toml");
+    const std::string text = fmt::format(R"(name = "limit-board"
+runs = 60
+taus = [2, 4]
+modalities = ["no-sensor", "vision", "oracle"]
+timing_runs = 2
+
+[[sets]]
+name = "small"
+directory = "small"
+solve_max_states = {}
+
+[[planners]]
+name = "shortest-path"
+modalities = ["no-sensor"]
+
+[[planners]]
+name = "risk-aware"
+)",
+                                         max_states);
+    return parse_leaderboard(text, inputs.write_scenario(text, "limit-board.toml"));
+  }
+};
+
+TEST_F(LeaderboardLimitTest, RowsGiveTheExactOptimumTheRegretAndTheAchievableShare) {
+  const LeaderboardOutcome outcome = run(limit_spec(100000));
+  // The optima the rows use are hazsim solve's, scenario by scenario.
+  for (const std::string modality : {"no-sensor", "vision", "oracle"}) {
+    for (int tau : {2, 4}) {
+      double sum = 0;
+      for (const std::string number : {"000", "001"}) {
+        const auto loaded = load_experiment(inputs.dir / "out" / "sets" / "small" / "scenarios" / (number + ".toml"),
+                                            inputs.files, registry, 0, RecordsMode::none);
+        sum += solve_mission(*loaded->experiment, *parse_modality(modality), tau).success;
+      }
+      const LeaderboardRow& r = row(outcome, "small", "risk-aware", modality, tau);
+      ASSERT_TRUE(r.limit && r.limit->optimal_rate && r.limit->regret) << modality << " " << tau;
+      EXPECT_EQ(r.limit->solved, 2u);
+      EXPECT_NEAR(*r.limit->optimal_rate, sum / 2, 1e-12);
+      // Every scenario solved: the regret is the optimum minus the planner's pooled rate.
+      EXPECT_NEAR(r.limit->regret->mean, *r.limit->optimal_rate - r.rate, 1e-12);
+    }
+  }
+  for (const LeaderboardRow& r : outcome.rows) {
+    ASSERT_TRUE(r.limit && r.limit->regret);
+    // No planner does better than the optimum beyond its own interval.
+    EXPECT_GE(r.limit->regret->interval.high, 0.0) << r.planner << " " << r.modality << " " << r.tau;
+  }
+  // The achievable share: (optimal − risk-aware) / (risk-aware with oracle − risk-aware), same runs.
+  const LeaderboardRow& vision = row(outcome, "small", "risk-aware", "vision", 0);
+  const LeaderboardRow& oracle = row(outcome, "small", "risk-aware", "oracle", 0);
+  if (oracle.rate - vision.rate > 1e-12) {
+    ASSERT_TRUE(vision.limit->achievable_share);
+    EXPECT_NEAR(vision.limit->achievable_share->mean, (*vision.limit->optimal_rate - vision.rate) / (oracle.rate - vision.rate),
+                1e-12);
+  }
+  EXPECT_FALSE(oracle.limit->achievable_share); // no headroom between the oracle and itself
+  const std::string csv = read_file(outcome.csv);
+  EXPECT_THAT(csv, HasSubstr(",optimal_rate,regret,regret_ci_low,regret_ci_high,achievable_share,achievable_ci_low,"
+                             "achievable_ci_high,limit_solved,limit_members"));
+  EXPECT_THAT(read_file(outcome.markdown), HasSubstr("**The planning limit.**"));
+  const std::string cells = read_file(inputs.dir / "out" / "sets" / "small" / "limit.csv");
+  EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 1 + 2 * 3 * 2); // scenarios × modalities × τ
+}
+
+TEST_F(LeaderboardLimitTest, ASecondRunReusesTheSolvedLimit) {
+  const LeaderboardSpec board = limit_spec(100000);
+  run(board);
+  const std::string first = read_file(inputs.dir / "out" / "sets" / "small" / "limit.csv");
+  run(board);
+  // The solving times are measured afresh when a cell is solved again; the same bytes mean reuse.
+  EXPECT_EQ(read_file(inputs.dir / "out" / "sets" / "small" / "limit.csv"), first);
+}
+
+TEST_F(LeaderboardLimitTest, CellsBeyondTheStateLimitAreLeftOutAndSaySo) {
+  const LeaderboardOutcome outcome = run(limit_spec(1));
+  const LeaderboardRow& vision = row(outcome, "small", "risk-aware", "vision", 0);
+  ASSERT_TRUE(vision.limit);
+  EXPECT_LT(vision.limit->solved, 2u); // the mixed diamond needs more than one information state
+  EXPECT_EQ(vision.limit->members, 2u);
+  EXPECT_THAT(read_file(inputs.dir / "out" / "sets" / "small" / "limit.csv"), HasSubstr("information states"));
+}
+
+TEST(ShippedLeaderboard, ReadsAndMeasuresTheSmallSetAgainstItsLimit) {
+  const LeaderboardSpec spec =
+      load_leaderboard(std::filesystem::path(HAZSIM_TEST_SOURCE_DIR) / ".." / "scenarios" / "leaderboard.toml");
+  const auto small = std::find_if(spec.sets.begin(), spec.sets.end(), [](const LeaderboardSet& set) { return set.name == "small"; });
+  ASSERT_NE(small, spec.sets.end());
+  EXPECT_TRUE(small->solve_max_states);
+  EXPECT_TRUE(std::filesystem::is_directory(small->directory));
+  EXPECT_THAT(spec.modalities_of(*small), ::testing::Contains("oracle")); // the achievable share needs it
+}
+
 TEST_F(LeaderboardTest, RefusesBadFilesNamingThePlace) {
   const auto error_of = [&](const std::string& text) {
     return testing::input_error_message([&] { parse_leaderboard(text, inputs.dir / "bad.toml"); });
   };
   EXPECT_THAT(error_of("modalities = [\"vision\"]\n[[sets]]\nname = \"a\"\nscenario = \"x.toml\"\nfamily = \"y.toml\"\n"
                        "[[planners]]\nname = \"risk-aware\"\n"),
-              HasSubstr("either a `scenario` or a `family`"));
+              HasSubstr("one of a `scenario`, a `family` or a `directory`"));
+  EXPECT_THAT(error_of("modalities = [\"vision\"]\n[[sets]]\nname = \"a\"\ndirectory = \"nowhere\"\n"),
+              HasSubstr("is not a directory"));
   EXPECT_THAT(error_of("modalities = [\"sonar\"]\n[[sets]]\nname = \"a\"\nscenario = \"x.toml\"\n"),
               HasSubstr("unknown modality 'sonar'"));
   EXPECT_THAT(error_of("modalities = [\"vision\"]\nrunz = 3\n[[sets]]\nname = \"a\"\nscenario = \"x.toml\"\n"

@@ -17,6 +17,7 @@ LeaderboardRun run_leaderboard_file(LeaderboardSpec spec, const PlannerRegistry&
   run.runs = options.runs;
   run.count = options.count;
   run.starting = options.starting;
+  run.solving = options.solving;
   LeaderboardOutcome outcome = run_leaderboard(spec, registry, run);
   return {std::move(spec), std::move(outcome)};
 }

@@ -12,8 +12,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -21,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The keys every scenario of the leaderboard gets, whatever its file says.
-toml::table scenario_overrides(const LeaderboardSpec& spec, std::uint64_t runs) {
+toml::table scenario_overrides(const LeaderboardSpec& spec, const LeaderboardSet& set, std::uint64_t runs) {
   toml::table overrides;
   overrides.insert("runs", static_cast<std::int64_t>(runs));
   toml::array taus;
@@ -29,9 +31,28 @@ toml::table scenario_overrides(const LeaderboardSpec& spec, std::uint64_t runs) 
     taus.push_back(tau);
   }
   overrides.insert("taus", std::move(taus));
-  overrides.insert("planners", spec.planners);
+  overrides.insert("planners", spec.planners_of(set));
   overrides.insert("baseline", spec.baseline);
   return overrides;
+}
+
+// The scenario files of a set that is a scenario or a directory, in order (a directory's by name).
+std::vector<fs::path> set_scenario_files(const LeaderboardSet& set, std::optional<std::uint32_t> count) {
+  if (!set.scenario.empty()) {
+    return {set.scenario};
+  }
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(set.directory)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".toml") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    throw InputError(fmt::format("leaderboard set '{}': {} holds no scenario (*.toml)", set.name, set.directory.string()));
+  }
+  files.resize(std::min<std::size_t>(files.size(), count.value_or(files.size())));
+  return files;
 }
 
 std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const LeaderboardSet& set,
@@ -41,21 +62,32 @@ std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const 
   if (!set.family.empty()) {
     FamilySpec family = load_family(set.family);
     family.variants.clear(); // the leaderboard compares planners on each family's base variant
-    family.overrides = scenario_overrides(spec, runs); // runs and planners too, after the family's own
+    family.overrides = scenario_overrides(spec, set, runs); // runs and planners too, after the family's own
     family.count = std::min({family.count, set.count.value_or(family.count), options.count.value_or(family.count)});
     return write_study_scenarios(family, registry, options.files, directory);
   }
-  StudyMember member{0, "000", "base", set.scenario.filename().string(), {}, {}};
-  member.scenario_file = directory / "scenarios" / "000.toml";
-  member.directory = directory / "sweeps" / "000";
-  const std::string header =
-      fmt::format("# Written by `hazsim study {}` from {}: its runs, taus, planners and baseline replaced by the\n"
-                  "# leaderboard's. Rewritten by every run of the leaderboard: edit those files, not this one.\n",
-                  spec.file.filename().string(), set.scenario.string());
-  write_file_atomically(member.scenario_file,
-                        scenario_text_with_overrides(read_scenario_source(set.scenario).text, set.scenario,
-                                                     scenario_overrides(spec, runs), header));
-  return {member};
+  std::optional<std::uint32_t> count = set.count;
+  if (options.count) {
+    count = std::min(count.value_or(*options.count), *options.count);
+  }
+  const std::vector<fs::path> sources = set_scenario_files(set, count);
+  std::vector<StudyMember> members;
+  for (std::uint32_t i = 0; i < sources.size(); ++i) {
+    const fs::path& source = sources[i];
+    const std::string number = scenario_number(i, static_cast<std::uint32_t>(sources.size()));
+    StudyMember member{i, number, "base", source.filename().string(), {}, {}};
+    member.scenario_file = directory / "scenarios" / (number + ".toml");
+    member.directory = directory / "sweeps" / number;
+    const std::string header =
+        fmt::format("# Written by `hazsim study {}` from {}: its runs, taus, planners and baseline replaced by the\n"
+                    "# leaderboard's. Rewritten by every run of the leaderboard: edit those files, not this one.\n",
+                    spec.file.filename().string(), source.string());
+    write_file_atomically(member.scenario_file,
+                          scenario_text_with_overrides(read_scenario_source(source).text, source,
+                                                       scenario_overrides(spec, set, runs), header));
+    members.push_back(std::move(member));
+  }
+  return members;
 }
 
 // A cell's pooled runs across a set's scenarios: success[member][run].
@@ -156,8 +188,65 @@ CurveCells curve_cells(const LeaderboardSpec& spec, const std::string& set, cons
   return curve;
 }
 
+// A row against the planning limit, over the τ numbers `ts` (one for a τ row, all for the mean
+// row) and the members solved at each of them: run by run, the optimum minus the planner, and for
+// the achievable share the optimum and the reference's oracle each minus the reference.
+std::optional<LimitComparison> limit_comparison(const LeaderboardSpec& spec, const CurveCells& curve,
+                                                const std::vector<MemberLimit>* limits, const std::string& modality,
+                                                const std::vector<std::size_t>& ts) {
+  if (limits == nullptr) {
+    return std::nullopt;
+  }
+  LimitComparison comparison;
+  comparison.members = static_cast<std::uint32_t>(limits->size());
+  std::vector<double> regret, reached, headroom;
+  double optimum_sum = 0;
+  const double count = static_cast<double>(ts.size());
+  for (std::size_t m = 0; m < limits->size(); ++m) {
+    std::vector<double> optima;
+    for (std::size_t t : ts) {
+      if (const auto optimum = (*limits)[m].optimum(modality, spec.taus[t])) {
+        optima.push_back(*optimum);
+      }
+    }
+    if (optima.size() != ts.size()) {
+      continue; // refused at one of the τ
+    }
+    ++comparison.solved;
+    for (std::size_t i = 0; i < ts.size(); ++i) {
+      optimum_sum += optima[i] / count;
+    }
+    for (std::size_t run = 0; run < curve.cells.front().success[m]->size(); ++run) {
+      double d = 0, r = 0, h = 0;
+      for (std::size_t i = 0; i < ts.size(); ++i) {
+        const std::size_t t = ts[i];
+        const double planner = (*curve.cells[t].success[m])[run];
+        d += optima[i] - planner;
+        if (curve.comparable) {
+          const double reference = (*curve.references[t].success[m])[run];
+          r += optima[i] - reference;
+          h += static_cast<double>((*curve.oracles[t].success[m])[run]) - reference;
+        }
+      }
+      regret.push_back(d / count);
+      reached.push_back(r / count);
+      headroom.push_back(h / count);
+    }
+  }
+  if (comparison.solved == 0) {
+    return comparison;
+  }
+  comparison.optimal_rate = optimum_sum / comparison.solved;
+  comparison.regret = mean_with_interval(regret);
+  if (curve.comparable && mean_with_interval(headroom).mean > 1e-12) {
+    comparison.achievable_share = ratio_of_means(reached, headroom);
+  }
+  return comparison;
+}
+
 // The row of τ number t.
-LeaderboardRow tau_row(const LeaderboardSpec& spec, const CurveCells& curve, std::size_t t, const DecisionTiming& timed) {
+LeaderboardRow tau_row(const LeaderboardSpec& spec, const CurveCells& curve, std::size_t t, const DecisionTiming& timed,
+                       const std::vector<MemberLimit>* limits, const std::string& modality) {
   LeaderboardRow row;
   row.tau = spec.taus[t];
   row.runs = curve.cells[t].runs();
@@ -175,11 +264,13 @@ LeaderboardRow tau_row(const LeaderboardSpec& spec, const CurveCells& curve, std
   }
   row.us_per_decision = timed.microseconds_per_decision();
   row.timed_decisions = timed.decisions;
+  row.limit = limit_comparison(spec, curve, limits, modality, {t});
   return row;
 }
 
 // The row of the mean over τ: each run's differences averaged over τ.
-LeaderboardRow mean_row(const LeaderboardSpec& spec, const CurveCells& curve, const std::vector<DecisionTiming>& timed) {
+LeaderboardRow mean_row(const LeaderboardSpec& spec, const CurveCells& curve, const std::vector<DecisionTiming>& timed,
+                        const std::vector<MemberLimit>* limits, const std::string& modality) {
   const double taus = static_cast<double>(spec.taus.size());
   double rate_sum = 0, reference_sum = 0, oracle_sum = 0;
   DecisionTiming total;
@@ -216,13 +307,17 @@ LeaderboardRow mean_row(const LeaderboardSpec& spec, const CurveCells& curve, co
   }
   mean.us_per_decision = total.microseconds_per_decision();
   mean.timed_decisions = total.decisions;
+  std::vector<std::size_t> every_tau(spec.taus.size());
+  std::iota(every_tau.begin(), every_tau.end(), std::size_t{0});
+  mean.limit = limit_comparison(spec, curve, limits, modality, every_tau);
   return mean;
 }
 
 // The rows of one set: every (planner, modality) of its first scenario's cells, per τ and mean.
 std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::string& set,
                                      const std::vector<SweepOutcomes>& members,
-                                     const std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>& timing) {
+                                     const std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>& timing,
+                                     const std::vector<MemberLimit>* limits) {
   std::vector<std::pair<std::string, std::string>> pairs;
   for (const SweepCellOutcome& cell : members.front().cells) {
     const std::pair<std::string, std::string> key{cell.planner, cell.modality};
@@ -243,7 +338,8 @@ std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::str
     const CurveCells curve = curve_cells(spec, set, members, planner, modality, baseline_modality);
     const auto& timed = timing.at({planner, modality});
     for (std::size_t t = 0; t <= spec.taus.size(); ++t) {
-      LeaderboardRow row = t < spec.taus.size() ? tau_row(spec, curve, t, timed[t]) : mean_row(spec, curve, timed);
+      LeaderboardRow row = t < spec.taus.size() ? tau_row(spec, curve, t, timed[t], limits, modality)
+                                                : mean_row(spec, curve, timed, limits, modality);
       row.planner = planner;
       row.modality = modality;
       row.scenario_set = set;
@@ -282,6 +378,7 @@ LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerReg
   }
   write_file_atomically(options.directory / "leaderboard.toml", spec.text); // what was run
   std::vector<std::pair<std::vector<StudyMember>, std::vector<SweepOutcomes>>> sets;
+  std::vector<std::optional<std::vector<MemberLimit>>> limits;
   for (const LeaderboardSet& set : spec.sets) {
     const fs::path directory = options.directory / "sets" / set.name;
     std::vector<StudyMember> members = write_set_scenarios(spec, set, registry, options, directory);
@@ -306,12 +403,22 @@ LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerReg
     if (outcome.vision_source.empty()) {
       outcome.vision_source = outcomes.front().vision_source;
     }
+    if (set.solve_max_states) {
+      if (options.solving) {
+        options.solving(set.name, members.size());
+      }
+      limits.push_back(solve_set_limit(members, spec.modalities_of(set), spec.taus, *set.solve_max_states,
+                                       directory / "limit", options.files, registry));
+    } else {
+      limits.emplace_back();
+    }
     sets.emplace_back(std::move(members), std::move(outcomes));
   }
   // Timed after every sweep, one cell at a time on this thread, so the sweeps' threads do not compete.
   for (std::size_t s = 0; s < spec.sets.size(); ++s) {
     const auto timing = time_set(spec, sets[s].first.front(), registry, options);
-    const std::vector<LeaderboardRow> rows = set_rows(spec, spec.sets[s].name, sets[s].second, timing);
+    const std::vector<LeaderboardRow> rows =
+        set_rows(spec, spec.sets[s].name, sets[s].second, timing, limits[s] ? &*limits[s] : nullptr);
     outcome.rows.insert(outcome.rows.end(), rows.begin(), rows.end());
   }
   outcome.csv = options.directory / "leaderboard.csv";

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+
 namespace hazsim {
 namespace {
 
@@ -14,6 +16,75 @@ std::string tau_text(int tau) { return tau == 0 ? "mean" : std::to_string(tau); 
 
 std::string points(double difference, double low, double high) {
   return fmt::format("{:+.1f} [{:+.1f}, {:+.1f}]", 100 * difference, 100 * low, 100 * high);
+}
+
+// The text columns made for people (gain, vs reference, gap, optimal, regret, achievable): not data.
+bool is_for_people_only(const std::string& name) {
+  return name == "gain" || name == "versus_reference" || name == "gap" || name == "optimal" || name == "regret_text" ||
+         name == "achievable";
+}
+
+// The planning limit's columns: for machines always (empty where the set solves none), for people
+// only when a row has them.
+void append_limit_columns(ExportTable& table, const std::vector<const LeaderboardRow*>& rows) {
+  const auto limit_of = [&rows](std::size_t r) -> const std::optional<LimitComparison>& { return rows[r]->limit; };
+  const auto estimate = [limit_of](std::optional<MeanEstimate> LimitComparison::*field, int part) {
+    return [limit_of, field, part](std::size_t r) -> std::optional<double> {
+      const auto& limit = limit_of(r);
+      if (!limit || !((*limit).*field)) {
+        return std::nullopt;
+      }
+      const MeanEstimate& e = *((*limit).*field);
+      return part == 0 ? e.mean : part < 0 ? e.interval.low : e.interval.high;
+    };
+  };
+  const auto count = [limit_of](std::uint32_t LimitComparison::*field) {
+    return [limit_of, field](std::size_t r) -> std::optional<std::int64_t> {
+      const auto& limit = limit_of(r);
+      return limit ? std::optional<std::int64_t>((*limit).*field) : std::nullopt;
+    };
+  };
+  const bool shown = std::any_of(rows.begin(), rows.end(), [](const LeaderboardRow* row) { return row->limit.has_value(); });
+  std::vector<ExportColumn> columns{
+      optional_real_column("optimal_rate", [limit_of](std::size_t r) -> std::optional<double> {
+        const auto& limit = limit_of(r);
+        return limit ? limit->optimal_rate : std::nullopt;
+      }).for_machines_only(),
+      optional_real_column("regret", estimate(&LimitComparison::regret, 0)).for_machines_only(),
+      optional_real_column("regret_ci_low", estimate(&LimitComparison::regret, -1)).for_machines_only(),
+      optional_real_column("regret_ci_high", estimate(&LimitComparison::regret, 1)).for_machines_only(),
+      optional_real_column("achievable_share", estimate(&LimitComparison::achievable_share, 0)).for_machines_only(),
+      optional_real_column("achievable_ci_low", estimate(&LimitComparison::achievable_share, -1)).for_machines_only(),
+      optional_real_column("achievable_ci_high", estimate(&LimitComparison::achievable_share, 1)).for_machines_only(),
+      optional_integer_column("limit_solved", count(&LimitComparison::solved)).for_machines_only(),
+      optional_integer_column("limit_members", count(&LimitComparison::members)).for_machines_only(),
+  };
+  if (shown) {
+    columns.push_back(text_column("optimal", [limit_of](std::size_t r) {
+      const auto& limit = limit_of(r);
+      if (!limit || !limit->optimal_rate) {
+        return limit ? fmt::format("– (0/{})", limit->members) : std::string("–");
+      }
+      return fmt::format("{:.1f} % ({}/{})", 100 * *limit->optimal_rate, limit->solved, limit->members);
+    }).titled("optimal (solved)"));
+    columns.push_back(text_column("regret_text", [limit_of](std::size_t r) {
+      const auto& limit = limit_of(r);
+      return limit && limit->regret ? points(limit->regret->mean, limit->regret->interval.low, limit->regret->interval.high)
+                                    : std::string("–");
+    }).titled("regret"));
+    columns.push_back(text_column("achievable", [limit_of](std::size_t r) {
+      const auto& limit = limit_of(r);
+      if (!limit || !limit->achievable_share) {
+        return std::string("–");
+      }
+      const MeanEstimate& share = *limit->achievable_share;
+      return fmt::format("{:.0f} % [{:.0f}, {:.0f}]", 100 * share.mean, 100 * share.interval.low,
+                         100 * share.interval.high);
+    }).titled("achievable"));
+  }
+  for (ExportColumn& column : columns) {
+    table.columns.push_back(std::move(column));
+  }
 }
 
 } // namespace
@@ -70,13 +141,14 @@ ExportTable leaderboard_table(const std::vector<const LeaderboardRow*>& rows, co
       optional_real_column("gap_ci_low", gap_bound(&Interval::low)).for_machines_only(),
       optional_real_column("gap_ci_high", gap_bound(&Interval::high)).for_machines_only(),
   };
+  append_limit_columns(table, rows);
   // The text columns made for people (gain, vs reference, gap) are not data: CSV and SQLite keep
   // the numbers they are made of.
   for (ExportColumn& column : table.columns) {
     if (column.name == "scenario_set") {
       column.for_people = with_set;
     }
-    if (column.name == "gain" || column.name == "versus_reference" || column.name == "gap") {
+    if (is_for_people_only(column.name)) {
       column.type = ExportType::real; // right-aligned
     }
   }
@@ -87,9 +159,7 @@ namespace {
 
 // The columns of leaderboard.csv: the table without the columns made for people.
 ExportTable machine_columns(ExportTable table) {
-  std::erase_if(table.columns, [](const ExportColumn& c) {
-    return c.name == "gain" || c.name == "versus_reference" || c.name == "gap";
-  });
+  std::erase_if(table.columns, [](const ExportColumn& c) { return is_for_people_only(c.name); });
   return table;
 }
 
@@ -142,6 +212,18 @@ void write_leaderboard_markdown(const LeaderboardSpec& spec, const LeaderboardOu
     }
     text += table_markdown(leaderboard_table(means, spec.reference));
     text += "\n";
+    if (std::any_of(means.begin(), means.end(), [](const LeaderboardRow* row) { return row->limit.has_value(); })) {
+      text += fmt::format(
+          "**The planning limit.** **optimal** is the exact optimal success with the row's modality (`hazsim solve`: "
+          "dynamic programming over the information states of the scenario's own model, no sampling), the mean over "
+          "the scenarios it solved at every τ within the set's state limit (in brackets: solved of all); **regret** "
+          "is that optimum minus the planner's success on the same scenarios, run by run, in points with its 95 % "
+          "interval (the optimum is exact, so the interval is the planner's sampling error); **achievable** = "
+          "(optimal − {0}) / ({0} with oracle − {0}) on the same scenarios and runs: the share of the oracle's "
+          "headroom that any planner with this information can reach. The states and time of every cell, and "
+          "the reason for each refusal: sets/{1}/limit.csv.\n\n",
+          spec.reference, set);
+    }
   }
   text += "Per τ: leaderboard.csv. Each scenario's sweep: sets/<set>/sweeps/<NNN>/results.h5.\n";
   write_file_atomically(file, text);

@@ -21,6 +21,20 @@ fs::path relative_to(const fs::path& file, const std::string& text) {
   return path.is_absolute() ? path : file.parent_path() / path;
 }
 
+std::vector<std::string> read_modalities(TomlTableReader& reader, const toml::node& node, const std::string& key) {
+  const toml::array& list = reader.array(node, key);
+  std::vector<std::string> modalities;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string item = indexed_key(key, i);
+    std::string text = reader.text(list[i], item);
+    if (!parse_modality(text)) {
+      reader.fail(list[i], item, unknown_modality_message(text));
+    }
+    modalities.push_back(std::move(text));
+  }
+  return modalities;
+}
+
 std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
   std::vector<LeaderboardSet> sets;
   std::set<std::string> names;
@@ -30,36 +44,35 @@ std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
     set.name = unique_plain_name(reader, names, "set", "it names a directory");
     const toml::node* scenario = reader.get("scenario");
     const toml::node* family = reader.get("family");
-    if ((scenario == nullptr) == (family == nullptr)) {
-      reader.fail_at(set.line, "", "a set names either a `scenario` or a `family`, not both nor neither");
+    const toml::node* directory = reader.get("directory");
+    if ((scenario != nullptr) + (family != nullptr) + (directory != nullptr) != 1) {
+      reader.fail_at(set.line, "", "a set names one of a `scenario`, a `family` or a `directory` of scenarios");
     }
     if (scenario) {
       set.scenario = relative_to(root.file(), reader.text(*scenario, "scenario"));
     } else {
-      set.family = relative_to(root.file(), reader.text(*family, "family"));
+      if (family) {
+        set.family = relative_to(root.file(), reader.text(*family, "family"));
+      } else {
+        set.directory = relative_to(root.file(), reader.text(*directory, "directory"));
+        if (!fs::is_directory(set.directory)) {
+          reader.fail(*directory, "directory", fmt::format("'{}' is not a directory", set.directory.string()));
+        }
+      }
       if (const toml::node* count = reader.get("count")) {
         set.count = static_cast<std::uint32_t>(reader.integer(*count, "count", 1, kMaxFamilyScenarios));
       }
+    }
+    if (const toml::node* modalities = reader.get("modalities")) {
+      set.modalities = read_modalities(reader, *modalities, "modalities");
+    }
+    if (const toml::node* states = reader.get("solve_max_states")) {
+      set.solve_max_states = static_cast<std::uint64_t>(reader.integer(*states, "solve_max_states", 1, 1'000'000'000));
     }
     reader.finish();
     sets.push_back(std::move(set));
   }
   return sets;
-}
-
-std::vector<std::string> read_modalities(TomlTableReader& root) {
-  const toml::node& node = root.require("modalities");
-  const toml::array& list = root.array(node, "modalities");
-  std::vector<std::string> modalities;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string key = indexed_key("modalities", i);
-    std::string text = root.text(list[i], key);
-    if (!parse_modality(text)) {
-      root.fail(list[i], key, unknown_modality_message(text));
-    }
-    modalities.push_back(std::move(text));
-  }
-  return modalities;
 }
 
 } // namespace
@@ -79,7 +92,7 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file)
       spec.taus.push_back(static_cast<int>(reader.integer(list[i], indexed_key("taus", i), 1, kDangerLevels)));
     }
   }
-  spec.modalities = read_modalities(reader);
+  spec.modalities = read_modalities(reader, reader.require("modalities"), "modalities");
   spec.baseline = reader.text_or("baseline", spec.baseline);
   spec.reference = reader.text_or("reference", spec.reference);
   spec.timing_runs = static_cast<std::uint64_t>(reader.integer_or("timing_runs", 20, 0, 1'000'000));
@@ -99,13 +112,6 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file)
       reader.fail(list[i], indexed_key("planners", i), "a planner needs a string `name` (and a string `label`, if any)");
     }
     labels.insert(std::string(label ? label->as_string()->get() : name->as_string()->get()));
-    if (!planner.contains("modalities")) {
-      toml::array modalities;
-      for (const std::string& modality : spec.modalities) {
-        modalities.push_back(modality);
-      }
-      planner.insert("modalities", std::move(modalities));
-    }
     spec.planners.push_back(std::move(planner)); // checked against the registry in every scenario
   }
   for (const auto& [key, label] : {std::pair{"baseline", spec.baseline}, std::pair{"reference", spec.reference}}) {
@@ -119,5 +125,25 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file)
 }
 
 LeaderboardSpec load_leaderboard(const fs::path& file) { return parse_leaderboard(read_file(file), file); }
+
+const std::vector<std::string>& LeaderboardSpec::modalities_of(const LeaderboardSet& set) const {
+  return set.modalities.empty() ? modalities : set.modalities;
+}
+
+toml::array LeaderboardSpec::planners_of(const LeaderboardSet& set) const {
+  toml::array tables;
+  for (const toml::node& node : planners) {
+    toml::table planner = *node.as_table();
+    if (!planner.contains("modalities")) {
+      toml::array list;
+      for (const std::string& modality : modalities_of(set)) {
+        list.push_back(modality);
+      }
+      planner.insert("modalities", std::move(list));
+    }
+    tables.push_back(std::move(planner));
+  }
+  return tables;
+}
 
 } // namespace hazsim

@@ -23,6 +23,7 @@ struct StudyFileOptions : StudySweepOptions {
   std::optional<std::uint32_t> count; //!< at most this many scenarios per family of a leaderboard (likewise)
   //! Before each sweep: the set ("" in a family study), the member, its position and the count.
   std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
+  std::function<void(const std::string& set, std::size_t members)> solving; //!< a leaderboard set's limit, before
 };
 
 struct FamilyRun {

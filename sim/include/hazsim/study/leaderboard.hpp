@@ -1,7 +1,8 @@
 #pragma once
 //! \file leaderboard.hpp
 //! A leaderboard (`hazsim study scenarios/leaderboard.toml`): every planner of the file × every
-//! modality × τ, on several scenario sets — single scenarios and the base variant of families —
+//! modality × τ, on several scenario sets — single scenarios, the base variant of families and
+//! directories of scenarios —
 //! with the same runs (common random numbers: run r is the same world for every planner), so each
 //! planner is compared with the baseline and with the reference (risk-aware) and the oracle run by
 //! run. Each scenario is swept as a study member (study.hpp): crash-safe, resumed, reused.
@@ -21,6 +22,11 @@
 //! name = "school-blobs"
 //! family = "families/school-blobs.toml"
 //! count = 10                           # optional: its first scenarios only
+//! [[sets]]
+//! name = "small"
+//! directory = "small"                  # every *.toml in it, by name (count as for a family)
+//! modalities = ["no-sensor", "vision", "oracle"]   # optional: the set's, instead of the file's
+//! solve_max_states = 2000000           # optional: the planning limit (leaderboard_limit.hpp)
 //! [[planners]]                         # as a scenario's [[planners]]; modalities optional
 //! name = "risk-aware"
 //! ```
@@ -30,6 +36,7 @@
 #include "hazsim/core/stats.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
+#include "hazsim/study/leaderboard_limit.hpp"
 #include "hazsim/study/study.hpp"
 
 #include <toml++/toml.h>
@@ -44,12 +51,18 @@
 
 namespace hazsim {
 
-//! One scenario set: a scenario file, or the base variant of a family (optionally its first `count`).
+//! One scenario set: a scenario file, the base variant of a family, or every scenario file of a
+//! directory (a family or a directory optionally only its first `count`).
 struct LeaderboardSet {
   std::string name;
-  std::filesystem::path scenario; //!< resolved; empty for a family
-  std::filesystem::path family;   //!< resolved; empty for a scenario
+  std::filesystem::path scenario;  //!< resolved; exactly one of the three is not empty
+  std::filesystem::path family;
+  std::filesystem::path directory;
   std::optional<std::uint32_t> count;
+  std::vector<std::string> modalities; //!< empty: the leaderboard's
+  //! The exact optimum of every member × modality × τ within this many information states, and
+  //! every planner's regret against it (leaderboard_limit.hpp); none: no limit is solved.
+  std::optional<std::uint64_t> solve_max_states;
   int line = 0;
 };
 
@@ -61,7 +74,12 @@ struct LeaderboardSpec : StudyFileHeader {
   std::string reference = "risk-aware";
   std::uint64_t timing_runs = 20;
   std::vector<LeaderboardSet> sets;
-  toml::array planners; //!< every table with its `modalities` (the leaderboard's where it had none)
+  toml::array planners; //!< as the file gives them
+
+  //! The set's modalities, or the leaderboard's.
+  const std::vector<std::string>& modalities_of(const LeaderboardSet& set) const;
+  //! The planners as a set's scenarios get them: with the set's modalities where they name none.
+  toml::array planners_of(const LeaderboardSet& set) const;
 };
 
 //! Whether a TOML text is a leaderboard rather than a family: it has `[[sets]]`.
@@ -84,12 +102,16 @@ struct LeaderboardRow {
   std::optional<Interval> gap_interval;
   double us_per_decision = 0;       //!< measured (timing_runs missions per cell on the set's first scenario)
   std::uint64_t timed_decisions = 0;
+  //! Against the planning limit, on a set that solves it, over the members whose optimum is within
+  //! the set's state limit (at this τ; mean row: at every τ).
+  std::optional<LimitComparison> limit;
 };
 
 struct LeaderboardOptions : StudySweepOptions {
   std::optional<std::uint64_t> runs;  //!< replaces the file's (a short leaderboard)
   std::optional<std::uint32_t> count; //!< at most this many scenarios of each family
   std::function<void(const std::string& set, const StudyMember&, std::size_t position, std::size_t members)> starting;
+  std::function<void(const std::string& set, std::size_t members)> solving; //!< before a set's limit is solved
 };
 
 struct LeaderboardOutcome {
