@@ -24,7 +24,12 @@ TEST(CliData, VersionNamesRevisionAndBuildOptions) {
   EXPECT_THAT(result.standard_output, StartsWith("hazsim 0."));
   EXPECT_THAT(result.standard_output, HasSubstr("git revision: "));
   EXPECT_THAT(result.standard_output, HasSubstr("OpenMP: on"));
+  // What the build has, not a fixed word: the tests are built with the library's MPI setting.
+#ifdef HAZSIM_HAVE_MPI
+  EXPECT_THAT(result.standard_output, HasSubstr("MPI: on"));
+#else
   EXPECT_THAT(result.standard_output, HasSubstr("MPI: off"));
+#endif
 }
 
 TEST(CliData, InfoJsonHasThePublishedCounts) {

@@ -19,7 +19,11 @@ const BuildInfo& build_info() {
 #else
       false,
 #endif
+#ifdef HAZSIM_HAVE_MPI // defined for the whole library when the build found MPI (sim/CMakeLists.txt)
+      true};
+#else
       false};
+#endif
   return info;
 }
 
@@ -33,9 +37,9 @@ int available_threads() {
 
 std::string version_text() {
   const BuildInfo& info = build_info();
-  return fmt::format("hazsim {}\ngit revision: {}\nbuild: {}, {}\nOpenMP: {} ({} threads)\nMPI: off\n",
+  return fmt::format("hazsim {}\ngit revision: {}\nbuild: {}, {}\nOpenMP: {} ({} threads)\nMPI: {}\n",
                      info.version, info.git_revision, info.build_type, info.compiler,
-                     info.openmp ? "on" : "off", available_threads());
+                     info.openmp ? "on" : "off", available_threads(), info.mpi ? "on" : "off");
 }
 
 } // namespace hazsim

@@ -13,7 +13,7 @@ struct BuildInfo {
   std::string_view build_type;   //!< CMake build type
   std::string_view compiler;     //!< compiler id and version
   bool openmp = false;           //!< built with OpenMP threads
-  bool mpi = false;              //!< hazsim does not use MPI
+  bool mpi = false;              //!< built with MPI (`hazsim sweep` under mpirun)
 };
 
 const BuildInfo& build_info();
