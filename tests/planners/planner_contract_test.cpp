@@ -10,9 +10,12 @@
 //   - its declared parameters resolve to their defaults, and an unknown parameter is refused;
 //   - it never answers a vertex or an arc the query says is closed, and gives up only when the
 //     closures cut every way out (docs/semantics.md §3.8);
-//   - it keeps the first two clauses when the query carries time and a known evolving hazard.
+//   - it keeps the first two clauses when the query carries time and a known evolving hazard;
+//   - it keeps the first three on queries a mission can pose, beliefs its observations can give
+//     (the one clause `optimal`, which plans in the scenario's model, is held to besides these).
 // A plug-in author can run the same checks on a plug-in by registering it in `contract_registry`.
 
+#include "hazsim/fusion/fusion.hpp"
 #include "hazsim/map/graph.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 
@@ -231,6 +234,67 @@ TEST_P(PlannerContract, KeepsTheContractWhenItCanSimulateSensing) {
       EXPECT_EQ(ask_with_sensing(*used, graph, beliefs, at, seed, 3), next) << GetParam() << " asked twice";
     }
   }
+}
+
+// The first three clauses again, on queries a mission under FiveLevelsSimulator can pose, so that
+// a planner of the scenario's model (`optimal`) is held to them too: at the start, the team has
+// observed the start and its out-neighbours (sensing range 1), each showing its image's truth,
+// and believes the prior elsewhere; the mission says its modality, simulator and step cap. On
+// the random graphs of at most 7 vertices, which every planner solves at its defaults.
+TEST_P(PlannerContract, KeepsTheContractOnQueriesAMissionCanPose) {
+  static const FiveLevelsSimulator simulator;
+  const DangerPmf prior{0.2, 0.2, 0.2, 0.2, 0.2};
+  const int tau = 3;
+  std::size_t checked = 0;
+  for (std::uint64_t seed = 0; seed < 200; ++seed) {
+    const Graph graph = random_graph(seed);
+    if (graph.vertex_count() > 7) {
+      continue;
+    }
+    RandomStream images(seed, RandomPurpose::test, 5);
+    std::vector<std::uint32_t> image(graph.vertex_count());
+    for (std::uint32_t& i : image) {
+      i = static_cast<std::uint32_t>(images.below(kDangerLevels));
+    }
+    const auto fresh = make();
+    const auto used = make();
+    for (VertexIndex at = 0; at < graph.vertex_count(); ++at) {
+      if (graph.is_exit(at)) {
+        continue;
+      }
+      std::vector<std::uint8_t> observed(graph.vertex_count(), 0);
+      observed[at] = 1;
+      for (const ArcIndex a : graph.out_arcs(at)) {
+        observed[graph.arc(a).target] = 1;
+      }
+      std::vector<DangerPmf> belief(graph.vertex_count(), prior);
+      std::vector<double> survival(graph.vertex_count());
+      for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+        if (observed[v]) {
+          belief[v] = simulator.truth(image[v]);
+        }
+        survival[v] = survival_probability(belief[v], tau);
+      }
+      const auto answer = [&](Planner& planner, bool begin) {
+        if (begin) {
+          MissionStart start{graph, at, tau, graph.exits(), "vision", seed, 1, prior, 4 * graph.vertex_count(),
+                             &simulator};
+          planner.begin_mission(start);
+        }
+        RandomStream random(99, RandomPurpose::planner, seed, at);
+        const PlanningQuery query{graph, at, belief, survival, 1, tau, graph.exits(), 0, random, {}, true, observed,
+                                  "vision", seed, 1, prior, 4 * graph.vertex_count(), &simulator};
+        return planner.next_vertex(query);
+      };
+      const VertexIndex next = answer(*fresh, true);
+      expect_neighbour_or_no_way_out(GetParam(), graph, at, next, seed);
+      EXPECT_EQ(answer(*fresh, false), next) << GetParam() << " asked twice at " << at << " (seed " << seed << ")";
+      EXPECT_EQ(answer(*used, true), next) << GetParam() << " after another mission, at " << at << " (seed " << seed
+                                           << ")";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100u); // the filter leaves enough graphs to mean something
 }
 
 TEST_P(PlannerContract, LeadsToAnExitWhenEverythingIsSafe) {

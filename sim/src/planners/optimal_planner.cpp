@@ -70,13 +70,19 @@ void OptimalPlanner::begin_mission(const MissionStart& start) {
     auto solver = std::make_unique<InformationStateSolver>(*model, max_states_);
     current_ = &solved_.emplace_back(Solved{std::move(problem), std::move(model), std::move(solver)});
   }
-  entries_.assign(start.graph.vertex_count(), 0);
+  answers_.clear();
 }
 
 // What the team knows, from the query: the outcome it observed at each vertex (the belief
-// matched to the model's outcomes) and its own entries.
+// matched to the model's outcomes) and its own entries, the answers of the steps before the query's.
 std::vector<VertexKnowledge> OptimalPlanner::knowledge_of(const PlanningQuery& query) const {
   std::vector<VertexKnowledge> knowledge(query.graph.vertex_count());
+  std::vector<std::uint32_t> entries(query.graph.vertex_count(), 0);
+  for (std::size_t step = 0; step < std::min<std::uint64_t>(answers_.size(), query.step); ++step) {
+    if (answers_[step] != kNoVertex) {
+      ++entries[answers_[step]];
+    }
+  }
   for (VertexIndex v = 0; v < knowledge.size(); ++v) {
     const bool observed = query.observed.empty() ? current_->problem.settings.knows_map : query.observed[v] != 0;
     if (observed && !current_->model->pool_of(v).uninformative()) {
@@ -89,10 +95,28 @@ std::vector<VertexKnowledge> OptimalPlanner::knowledge_of(const PlanningQuery& q
       knowledge[v].observed = static_cast<std::uint16_t>(*outcome + 1);
     }
     const std::uint32_t cap = current_->problem.settings.danger_drawn_once ? 1 : UINT8_MAX;
-    knowledge[v].survived = static_cast<std::uint8_t>(std::min(entries_[v], cap));
+    knowledge[v].survived = static_cast<std::uint8_t>(std::min(entries[v], cap));
   }
   return knowledge;
 }
+
+namespace {
+
+// The candidate it takes: the best (best_candidate). Where every way on is certain death, the
+// value is 0 whatever it does, and it walks the one of fewest expected arcs rather than give up
+// while a way exists, as every built-in does (the planner contract).
+std::size_t chosen_candidate(std::span<const CandidateValue> candidates) {
+  const std::size_t best = best_candidate(candidates);
+  if (best != candidates.size() || candidates.empty()) {
+    return best;
+  }
+  return static_cast<std::size_t>(
+      std::min_element(candidates.begin(), candidates.end(),
+                       [](const CandidateValue& a, const CandidateValue& b) { return a.arcs < b.arcs; }) -
+      candidates.begin());
+}
+
+} // namespace
 
 VertexIndex OptimalPlanner::next_vertex(const PlanningQuery& query) {
   if (oracle_) {
@@ -103,11 +127,10 @@ VertexIndex OptimalPlanner::next_vertex(const PlanningQuery& query) {
   } catch (const SolverLimitError& error) {
     throw PlannerError(fmt::format("optimal: {}", error.what()));
   }
-  const std::size_t best = best_candidate(last_);
-  last_chosen_ = best == last_.size() ? kNoVertex : last_[best].vertex;
-  if (last_chosen_ != kNoVertex) {
-    ++entries_[last_chosen_];
-  }
+  const std::size_t chosen = chosen_candidate(last_);
+  last_chosen_ = chosen == last_.size() ? kNoVertex : last_[chosen].vertex;
+  answers_.resize(query.step, kNoVertex); // steps it was not asked at entered nothing it knows of
+  answers_.push_back(last_chosen_);
   return last_chosen_;
 }
 
@@ -129,7 +152,10 @@ std::optional<DecisionExplanation> OptimalPlanner::explain(const PlanningQuery& 
   }
   explanation.chosen = last_chosen_;
   explanation.tie = at_best > 1;
-  explanation.settled_by = last_chosen_ == kNoVertex ? "none" : explanation.tie ? "expected arcs" : "value";
+  explanation.settled_by = last_chosen_ == kNoVertex     ? "none"
+                           : best == last_.size()        ? "certain death everywhere: fewest arcs"
+                           : explanation.tie             ? "expected arcs"
+                                                         : "value";
   return explanation;
 }
 

@@ -67,7 +67,9 @@ private:
   };
   std::vector<Solved> solved_;
   Solved* current_ = nullptr; // this mission's
-  std::vector<std::uint32_t> entries_; // this mission's entries into each vertex
+  // Its answers at this mission's steps 0, 1, …: a query at step s follows the answers of the
+  // steps before it (the team entered each), so asking again at a step replaces that step's answer.
+  std::vector<VertexIndex> answers_;
   std::vector<CandidateValue> last_;   // the last decision's candidates, for explain()
   VertexIndex last_chosen_ = kNoVertex;
 };
