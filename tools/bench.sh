@@ -96,9 +96,10 @@ echo
 tools/grid_bench.sh
 
 echo
-echo "== The planners' leaderboard, whole: every planner × modality × τ on iros22, the corridor fire and both"
-echo "   families' base variants, 200 runs per scenario (hazsim study scenarios/leaderboard.toml; about an"
-echo "   hour on 2 cores; finished sweeps are reused by a second run)"
+echo "== The planners' leaderboard, whole: every planner × modality × τ on iros22, the corridor fire, three"
+echo "   families' base variants and the 23 small maps against their exact planning limit, 200 runs per"
+echo "   scenario (hazsim study scenarios/leaderboard.toml; over an hour on 2 cores, of which about 15"
+echo "   minutes solve the limit; finished sweeps and solved limits are reused by a second run)"
 "$BUILD/hazsim" study scenarios/leaderboard.toml --out "$RESULTS/leaderboard" --quiet
 /usr/bin/python3 analysis/plot_leaderboard.py "$RESULTS/leaderboard"
 

@@ -6,7 +6,8 @@
 #      1000 runs per cell, with Fig. 8 and one mission on the map;
 #   3. the scenario families at 1000 runs per cell (school-segments and school-blobs pre-registered,
 #      school-decision-points designed after measuring iros22), with their plots;
-#   4. the planners' leaderboard, short (5 scenarios per family, 50 runs; make bench runs it whole);
+#   4. the planners' leaderboard, short (5 scenarios per family and of the small maps, 50 runs; make
+#      bench runs it whole);
 #   5. a planner written in Python, swept beside the built-ins from the Python module;
 #   6. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
 # Every cache, table and sweep whose inputs key is unchanged is reused (sweeps and studies with
@@ -89,7 +90,7 @@ study school-fire-spread # time: a fire spreading from a random vertex at a rand
 time_study=$("$PYTHON" analysis/time_study.py "$RESULTS/school-fire-spread" "${SURROGATE[@]}")
 FIGURES+=("$(tail -n 1 <<<"$time_study")   (school-fire-spread: perception and forecasting against the fire's speed; tables in $(head -n 1 <<<"$time_study"))")
 
-section "The planners' leaderboard, short: 5 scenarios per family, 50 runs each (make bench runs it whole)"
+section "The planners' leaderboard, short: 5 scenarios per family and of the small maps, 50 runs each (make bench runs it whole)"
 "$HAZSIM" study scenarios/leaderboard.toml --runs 50 --count 5 --out "$RESULTS/leaderboard-short" --quiet
 FIGURES+=("$("$PYTHON" analysis/plot_leaderboard.py "$RESULTS/leaderboard-short" "${SURROGATE[@]}")   (planners: gain against decision time, short leaderboard)")
 
