@@ -25,7 +25,7 @@ namespace {
 using namespace hazsim;
 
 Scenario school_scenario() {
-  const auto file = paths::source_directory() / "scenarios" / "iros22.toml";
+  const auto file = paths::home_directory() / "scenarios" / "iros22.toml";
   return load_scenario(file, PlannerRegistry::with_builtins());
 }
 

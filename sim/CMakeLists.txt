@@ -62,7 +62,6 @@ endif()
 # above it (folds, models, binary problems).
 target_compile_definitions(libhazsim PRIVATE
   EIGEN_DONT_PARALLELIZE
-  HAZSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAZSIM_VERSION="${PROJECT_VERSION}"
   HAZSIM_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   HAZSIM_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
@@ -108,3 +107,9 @@ foreach(directory LIBDIR INCLUDEDIR)
 endforeach()
 configure_file(${PROJECT_SOURCE_DIR}/cmake/hazsim.pc.in ${CMAKE_CURRENT_BINARY_DIR}/hazsim.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hazsim.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# hazsim's own files, which the installed library finds in <prefix>/share/hazsim (core/paths.hpp):
+# the scenarios, the analysis scripts, the docs and the dataset importer.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/analysis ${PROJECT_SOURCE_DIR}/docs
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/hazsim PATTERN "__pycache__" EXCLUDE)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/import_dataset.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hazsim/tools)

@@ -79,7 +79,7 @@ BenchMap bench_map(const ReplanBenchOptions& options) {
   }
   if (options.school) {
     // The paper's 54-vertex school and its starts, as scenarios/iros22.toml makes them.
-    Scenario iros22 = load_scenario(paths::source_directory() / "scenarios" / "iros22.toml",
+    Scenario iros22 = load_scenario(paths::home_directory() / "scenarios" / "iros22.toml",
                                     PlannerRegistry::with_builtins());
     std::vector<std::string> starts;
     for (VertexIndex v : iros22.starts) starts.push_back(iros22.graph.vertex(v).id);

@@ -85,7 +85,8 @@ TEST(CliPerceiveTempering, TheFusionTableGainsVltRowsOnlyFromAFittingFile) {
   const ProcessResult tempered =
       world.run({"perceive", "fusion", "--table", "--repeats", "5", "--max-words", "8", "--out", (world.dir / "b").string()});
   ASSERT_EQ(tempered.exit_status, 0) << tempered.standard_error;
-  EXPECT_THAT(tempered.standard_output, HasSubstr("α from " + (world.perception() / "fusion_tempering.h5").string()));
+  // The file as provenance records it, the same in every checkout (core/paths.hpp, portable).
+  EXPECT_THAT(tempered.standard_output, HasSubstr("α from <results>/perception/fusion_tempering.h5"));
   const std::string csv = read_file(world.dir / "b" / "fusion_table.csv");
   EXPECT_EQ(testing::line_count(csv), 1 + 2 + 8 + 4);
   EXPECT_TRUE(csv.starts_with(plain_csv)); // the other rows are unchanged

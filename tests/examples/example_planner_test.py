@@ -58,7 +58,21 @@ extern "C" void hazsim_register_planners(hazsim::PlannerRegistry& registry) {
 """
 
 
+def installed_environment(base):
+    """An install knows no checkout (core/paths.hpp): it finds the data through $HAZSIM_DATA or the
+    set-up's clones in the cache, and keeps its results in its own share/hazsim. Tell it where the
+    build's hazsim finds the data and keeps the perception caches, unless the caller already did."""
+    environment = dict(base)
+    if not environment.get("HAZSIM_DATA"):
+        located = subprocess.run([os.path.join(BUILD, "hazsim"), "data", "locate"], capture_output=True, text=True)
+        if located.returncode == 0:
+            environment["HAZSIM_DATA"] = located.stdout.split("\t")[0].strip()
+    environment.setdefault("HAZSIM_RESULTS", os.path.join(ROOT, "results"))
+    return environment
+
+
 def run(command, **kwargs):
+    kwargs["env"] = installed_environment(kwargs.get("env", os.environ))
     return subprocess.run(command, capture_output=True, text=True, **kwargs)
 
 

@@ -2,11 +2,13 @@
 
 #include "hazsim/core/error.hpp"
 
-#include <cstdlib>
+#include <fmt/format.h>
 
-#ifndef HAZSIM_SOURCE_DIR
-#error "HAZSIM_SOURCE_DIR must be defined by the build"
-#endif
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <utility>
+#include <vector>
 
 namespace hazsim::paths {
 namespace fs = std::filesystem;
@@ -27,7 +29,57 @@ bool holds_data(const fs::path& directory) {
 }
 } // namespace
 
-fs::path source_directory() { return fs::path(HAZSIM_SOURCE_DIR); }
+namespace {
+
+// A directory laid out as hazsim's own files: a checkout, or an install's share/hazsim.
+bool holds_hazsim(const fs::path& directory) {
+  std::error_code error;
+  return fs::is_regular_file(directory / "scenarios" / "iros22.toml", error) &&
+         fs::is_regular_file(directory / "tools" / "import_dataset.py", error);
+}
+
+fs::path library_file() {
+  Dl_info info{};
+  // Any function of this library: its own file, wherever the library was copied or installed.
+  if (dladdr(reinterpret_cast<const void*>(&library_file), &info) == 0 || info.dli_fname == nullptr) {
+    return {};
+  }
+  std::error_code error;
+  const fs::path file = fs::weakly_canonical(fs::path(info.dli_fname), error);
+  return error ? fs::path(info.dli_fname) : file;
+}
+
+std::optional<Home> find_home() {
+  const fs::path library = library_file();
+  for (fs::path directory = library.parent_path(); !directory.empty(); directory = directory.parent_path()) {
+    if (holds_hazsim(directory)) {
+      return Home{directory, false};
+    }
+    if (holds_hazsim(directory / "share" / "hazsim")) {
+      return Home{directory / "share" / "hazsim", true};
+    }
+    if (directory == directory.root_path()) {
+      break;
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+const std::optional<Home>& home() {
+  static const std::optional<Home> found = find_home(); // where the library is does not change
+  return found;
+}
+
+fs::path home_directory() {
+  if (!home()) {
+    throw InputError(library_file().string(), "",
+                     "hazsim finds neither the checkout it was built in nor an install's share/hazsim above its "
+                     "library (they hold scenarios/iros22.toml and tools/import_dataset.py)");
+  }
+  return home()->directory;
+}
 
 fs::path dataset_pickle(const fs::path& data_root) {
   return data_root / "hazard_dataset" / "DatasetLanguageInformation.p";
@@ -60,8 +112,8 @@ std::optional<DataRoot> locate_data() {
     }
     return DataRoot{*explicit_root, "$HAZSIM_DATA"};
   }
-  const fs::path shared = source_directory().parent_path() / "shared" / "data";
-  if (holds_data(shared)) {
+  const fs::path shared = home() && !home()->installed ? home()->directory.parent_path() / "shared" / "data" : fs::path();
+  if (!shared.empty() && holds_data(shared)) {
     return DataRoot{fs::weakly_canonical(shared), "../shared/data"};
   }
   if (holds_data(upstream_data_root())) {
@@ -81,9 +133,12 @@ fs::path results_directory() {
   if (auto explicit_results = environment("HAZSIM_RESULTS")) {
     return *explicit_results;
   }
-  // Beside the sources, not in the working directory: the caches are found (and reused) whichever
-  // directory a command is started from.
-  return source_directory() / "results";
+  // Beside hazsim's own files, not in the working directory: the caches are found (and reused)
+  // whichever directory a command is started from, and a copy of a checkout has its own.
+  if (home()) {
+    return home()->directory / "results";
+  }
+  return fs::current_path() / "results";
 }
 
 fs::path perception_directory() { return results_directory() / "perception"; }
@@ -97,6 +152,38 @@ fs::path dataset_file(const std::string& explicit_path) {
 
 fs::path embedding_store(const std::string& explicit_path) {
   return explicit_path.empty() ? default_embedding_store() : fs::path(explicit_path);
+}
+
+std::string portable(const fs::path& file) {
+  if (!file.is_absolute()) {
+    return file.string(); // as given: a relative path is the same in every checkout
+  }
+  std::error_code error;
+  const fs::path absolute = fs::weakly_canonical(file, error);
+  if (error) {
+    return file.string();
+  }
+  std::vector<std::pair<std::string, fs::path>> roots{{"<results>", results_directory()}, {"<cache>", cache_directory()}};
+  try {
+    if (const auto data = locate_data()) {
+      roots.emplace_back("@data", data->directory); // as a scenario names a data file
+    }
+  } catch (const InputError&) { // an unusable $HAZSIM_DATA roots nothing here
+  }
+  if (home()) {
+    roots.emplace_back("<hazsim>", home()->directory);
+  }
+  for (const auto& [label, root] : roots) {
+    const fs::path canonical_root = fs::weakly_canonical(root, error);
+    if (error) {
+      continue;
+    }
+    const fs::path relative = absolute.lexically_relative(canonical_root);
+    if (!relative.empty() && *relative.begin() != "..") {
+      return (fs::path(label) / relative).string();
+    }
+  }
+  return file.string();
 }
 
 } // namespace hazsim::paths

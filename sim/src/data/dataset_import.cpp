@@ -149,7 +149,7 @@ ImportOutcome import_dataset(const fs::path& pickle, const fs::path& output, boo
     return ImportOutcome::up_to_date;
   }
   const char* python = std::getenv("HAZSIM_PYTHON");
-  const fs::path script = paths::source_directory() / "tools" / "import_dataset.py";
+  const fs::path script = paths::home_directory() / "tools" / "import_dataset.py";
   const ProcessResult result =
       run_process({python && *python ? python : "python3", script.string(), pickle.string()});
   if (result.exit_status != 0) {

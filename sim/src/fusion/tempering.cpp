@@ -1,5 +1,6 @@
 #include "hazsim/fusion/tempering.hpp"
 
+#include "hazsim/core/paths.hpp"
 #include "hazsim/fusion/fusion_settings_io.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/atomic_file.hpp"
@@ -143,7 +144,7 @@ FusionTempering FusionTempering::load(const std::filesystem::path& path) {
 }
 
 void describe_tempering(CacheSources& sources, const FusionTempering& tempering, const std::filesystem::path& file) {
-  sources.tempering_file = file.string();
+  sources.tempering_file = paths::portable(file);
   sources.tempering_inputs_key = tempering.provenance.inputs_key;
   sources.tempering_note.clear();
 }

@@ -1,5 +1,6 @@
 #include "hazsim/language/language_cache.hpp"
 
+#include "hazsim/core/paths.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/perception/pmf_table_io.hpp"
 
@@ -115,7 +116,7 @@ LanguageCache LanguageCache::load(const fs::path& path, std::size_t keyword_coun
 }
 
 void describe_language_cache(CacheSources& sources, const LanguageCache& cache, const std::filesystem::path& file) {
-  sources.language_cache = file.string();
+  sources.language_cache = paths::portable(file);
   sources.language_model = cache.model;
   sources.language_trained_on = cache.trained_on;
   sources.language_truth = cache.likelihood.truth;

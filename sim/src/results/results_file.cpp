@@ -1,5 +1,6 @@
 #include "hazsim/results/results_file.hpp"
 
+#include "hazsim/core/paths.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/results/cell_totals_io.hpp"
 #include "hazsim/io/provenance.hpp"
@@ -63,7 +64,7 @@ void ResultsWriter::write_metadata() const {
                                     std::string(build_info().git_revision), sweep_inputs_key(experiment_)});
   root.set_attribute("hazsim_version", std::string(build_info().version));
   root.set_attribute("scenario_name", scenario.name);
-  root.set_attribute("scenario_file", scenario.file.string());
+  root.set_attribute("scenario_file", paths::portable(scenario.file));
   root.set_attribute("scenario_sha256", sha256_bytes(scenario.text));
   root.set_attribute("scenario_text", scenario.text);
   root.set_attribute("scenario_resolved", resolved_scenario_json(scenario));
@@ -79,7 +80,7 @@ void ResultsWriter::write_metadata() const {
   }
   root.set_attribute("length_unit", length_unit(scenario));
   root.set_attribute("time_unit", time_unit(scenario));
-  root.set_attribute("dataset_file", inputs.dataset_file);
+  root.set_attribute("dataset_file", paths::portable(inputs.dataset_file));
   CacheSources sources; // only the caches the cells need were read
   if (inputs.vision) {
     describe_vision_cache(sources, *inputs.vision, inputs.vision_file);

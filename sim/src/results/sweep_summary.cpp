@@ -1,5 +1,6 @@
 #include "hazsim/results/sweep_summary.hpp"
 
+#include "hazsim/core/paths.hpp"
 #include "hazsim/io/table_csv.hpp"
 #include "hazsim/io/table_text.hpp"
 
@@ -207,7 +208,7 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
   if (!scenario.description.empty()) {
     text += scenario.description + "\n\n";
   }
-  text += fmt::format("- scenario: `{}`; map: {}\n", scenario.file.string(), scenario.map_source);
+  text += fmt::format("- scenario: `{}`; map: {}\n", paths::portable(scenario.file), scenario.map_source);
   text += fmt::format("- {} runs per cell, seed {}, world {}, images {}, step cap {}\n", scenario.runs, scenario.seed,
                       world_model_name(scenario.world), image_draw_name(scenario.images), scenario.step_cap);
   text += scenario.graph.lengths_are_arcs()
@@ -219,13 +220,13 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
     text += fmt::format("- **the hazard evolves during each mission**: {} (docs/semantics.md §3.7)\n",
                         hazard_description(scenario.hazard));
   }
-  text += fmt::format("- dataset: `{}`\n", experiment.inputs().dataset_file);
+  text += fmt::format("- dataset: `{}`\n", paths::portable(experiment.inputs().dataset_file));
   if (experiment.inputs().language) {
-    text += fmt::format("- language cache: `{}` ({})\n", experiment.inputs().language_file,
+    text += fmt::format("- language cache: `{}` ({})\n", paths::portable(experiment.inputs().language_file),
                         experiment.inputs().language->model);
   }
   if (experiment.inputs().vision) {
-    text += fmt::format("- vision cache: `{}`\n", experiment.inputs().vision_file);
+    text += fmt::format("- vision cache: `{}`\n", paths::portable(experiment.inputs().vision_file));
     text += fmt::format("\n**{}**\n", vision_source_note(experiment));
   }
   text += "\nSuccess rates in %, with 95 % Wilson intervals. Δ is the paired difference with the baseline "

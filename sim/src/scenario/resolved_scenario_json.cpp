@@ -1,6 +1,8 @@
 // The resolved scenario as JSON: what results.h5 records and what a sweep's inputs key hashes.
 
 #include "hazsim/scenario/scenario.hpp"
+
+#include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/scenario_keys.hpp"
 
 #include "hazsim/core/hash.hpp"
@@ -122,7 +124,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   json document;
   document["name"] = scenario.name;
   document["description"] = scenario.description;
-  document["file"] = scenario.file.string();
+  document["file"] = paths::portable(scenario.file); // the same in every checkout
   document["sha256"] = sha256_bytes(scenario.text);
   for (const ScenarioKey& key : scenario_keys()) { // every value the file sets (scenario_keys.hpp)
     document[std::string(key.name)] = key.resolved(scenario);

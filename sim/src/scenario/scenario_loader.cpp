@@ -38,10 +38,10 @@ ResolvedMap read_referenced_map(const MapReference& reference) {
                                                       : resolve_path(reference.edges, reference.edges_scenario_file,
                                                                      reference.edges_place);
   ResolvedMap resolved{read_map(map_file, edges_file), ""};
-  resolved.source = fmt::format("{} (sha256 {})", map_file.string(), sha256_file(map_file));
+  resolved.source = fmt::format("{} (sha256 {})", paths::portable(map_file), sha256_file(map_file));
   if (map_form(map_file) == MapForm::authors) {
     const fs::path edges = edges_file.empty() ? authors_edges_file(map_file) : edges_file;
-    resolved.source += fmt::format(", {} (sha256 {})", edges.string(), sha256_file(edges));
+    resolved.source += fmt::format(", {} (sha256 {})", paths::portable(edges), sha256_file(edges));
   }
   return resolved;
 }

@@ -1,5 +1,6 @@
 #include "hazsim/vision/vision_perception.hpp"
 
+#include "hazsim/core/paths.hpp"
 #include "hazsim/perception/cross_validation.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/text_file.hpp"
@@ -216,7 +217,7 @@ std::string vision_source_label(const VisionCache& cache) {
 }
 
 void describe_vision_cache(CacheSources& sources, const VisionCache& cache, const std::filesystem::path& file) {
-  sources.vision_cache = file.string();
+  sources.vision_cache = paths::portable(file);
   sources.vision_source = cache.source;
   sources.vision_label = vision_source_label(cache);
   sources.vision_detail = cache.source_detail;

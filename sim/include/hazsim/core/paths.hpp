@@ -15,8 +15,8 @@ struct DataRoot {
   std::string source; //!< "$HAZSIM_DATA", "../shared/data" or "upstream clones in the cache"
 };
 
-//! The data directory, searched in this order: `$HAZSIM_DATA`; `../shared/data` beside the source
-//! tree (development and CI machines); the upstream clones the set-up makes in the cache.
+//! The data directory, searched in this order: `$HAZSIM_DATA`; `../shared/data` beside the checkout
+//! (development and CI machines); the upstream clones the set-up makes in the cache.
 //! Returns nothing when no candidate holds the data; throws InputError when `$HAZSIM_DATA` is set
 //! but does not hold it (an explicit choice is never silently replaced).
 std::optional<DataRoot> locate_data();
@@ -27,8 +27,16 @@ std::filesystem::path cache_directory();
 //! Where the set-up clones the upstream repositories and links them as a data root.
 std::filesystem::path upstream_data_root();
 
-//! The source tree hazsim was built from (for tools/ scripts and ../shared/data).
-std::filesystem::path source_directory();
+//! Where this hazsim's own files are: the checkout it was built in, or an install's
+//! `<prefix>/share/hazsim`, found at run time above the library's own file (so a copied or moved
+//! checkout or install finds its own; no path is compiled in). Nothing when neither is there.
+struct Home {
+  std::filesystem::path directory;
+  bool installed = false; //!< share/hazsim of an install, not a checkout
+};
+const std::optional<Home>& home();
+//! home()'s directory (scenarios/, tools/, analysis/); InputError naming the library when none.
+std::filesystem::path home_directory();
 
 //! Files inside a data root.
 std::filesystem::path dataset_pickle(const std::filesystem::path& data_root);
@@ -40,7 +48,8 @@ std::filesystem::path default_embedding_store();    //!< GloVe 6B-100d as a hazs
 std::filesystem::path default_embedding_source();   //!< the JSON unpacked from the npm package
 
 //! Where commands write their outputs and keep their caches: `$HAZSIM_RESULTS`, else `results` in
-//! the source tree (source_directory()), whatever the working directory.
+//! hazsim's home (home(): the checkout, or share/hazsim of an install), whatever the working
+//! directory; `results` in the working directory when there is no home.
 std::filesystem::path results_directory();
 //! `<results>/perception`: the perception caches, tables and plots.
 std::filesystem::path perception_directory();
@@ -53,5 +62,10 @@ std::filesystem::path default_fusion_tempering();
 std::filesystem::path dataset_file(const std::string& explicit_path);
 //! The embedding store to use: `explicit_path` if given, else the default in the cache.
 std::filesystem::path embedding_store(const std::string& explicit_path);
+
+//! `file` as results and provenance record it, the same in every checkout: below the results
+//! directory, the cache, the data root or hazsim's home, as `<results>/…`, `<cache>/…`, `@data/…`
+//! (the scenarios' own syntax for a data file) or `<hazsim>/…`; any other path as given.
+std::string portable(const std::filesystem::path& file);
 
 } // namespace hazsim::paths
