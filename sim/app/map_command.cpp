@@ -38,6 +38,7 @@ void add_map_choice(CLI::App& command, MapChoice& choice) {
 struct LoadedMap {
   Graph graph;
   std::string name;
+  std::string note = {}; //!< a line after the text statistics, when the map needs one
 };
 
 LoadedMap load_map(const MapChoice& choice) {
@@ -53,7 +54,10 @@ LoadedMap load_map(const MapChoice& choice) {
     const auto directory = paths::school_graph_directory(root->directory);
     return {read_authors_graph(directory / "School_Image_VGraph_original.txt",
                                directory / "School_Image_EGraph_original.txt"),
-            "school (authors' graph)"};
+            "school (authors' graph)",
+            "the authors' graph marks no exit; the paper's scenario names two, vertex 1 and a vertex 54 it adds "
+            "beside 46: "
+            "`hazsim map info --scenario scenarios/iros22.toml`"};
   }
   if (!choice.scenario.empty()) {
     Scenario scenario = load_scenario(choice.scenario, PlannerRegistry::with_builtins());
@@ -94,6 +98,9 @@ void add_info(CLI::App& map) {
       fmt::print("{}", graph_stats_json(stats, loaded.graph));
     } else {
       fmt::print("map {}\n{}", loaded.name, graph_stats_text(stats, loaded.graph));
+      if (!loaded.note.empty()) {
+        fmt::print("note: {}\n", loaded.note);
+      }
     }
   });
 }

@@ -45,6 +45,8 @@ TEST(CliMap, InfoOfTheSchool) {
   EXPECT_THAT(text.standard_output, HasSubstr("components          1\n"));
   EXPECT_THAT(text.standard_output, HasSubstr("degree              1 – 4\n"));
   EXPECT_THAT(text.standard_output, HasSubstr("diameter            24 arcs"));
+  // No exits in the authors' graph, and where the paper's comes from.
+  EXPECT_THAT(text.standard_output, HasSubstr("exits               0 (none)\nnote: the authors' graph marks no exit"));
   const ProcessResult json = run_hazsim({"map", "info", "--school", "--json"});
   const auto stats = nlohmann::json::parse(json.standard_output);
   EXPECT_EQ(stats["vertices"], 53);
@@ -245,6 +247,23 @@ TEST(CliSweep, ScenarioErrorsAreOneLineAndLeaveNoOutput) {
   arguments[9] = "40";
   arguments[5] = "VL-2";
   expect_one_line_error(run_hazsim(arguments), "--run 40 is outside the scenario's runs 0..39");
+}
+
+TEST(CliSweep, AFailingPlannerLeavesNoOutputDirectory) {
+  SmallInputs inputs;
+  // optimal in the team's belief model refuses full-knowledge at its first mission: a PlannerError.
+  const std::string planners = std::string(SmallInputs::kPlanners) +
+                               "\n[[planners]]\nname = \"optimal\"\nmodel = \"beliefs\"\nmodalities = [\"full-knowledge\"]\n";
+  const fs::path out = inputs.dir / "new" / "out";
+  const ProcessResult failed = sweep(inputs, inputs.write_scenario(inputs.scenario_text(planners)), out);
+  EXPECT_NE(failed.exit_status, 0) << failed.standard_error;
+  EXPECT_THAT(failed.standard_error, HasSubstr("is for modalities that observe"));
+  EXPECT_FALSE(fs::exists(out)); // nothing saved, nothing left
+  // A directory that was there before stays, as it was.
+  fs::create_directories(out);
+  (void)sweep(inputs, inputs.dir / "small.toml", out);
+  EXPECT_TRUE(fs::is_directory(out));
+  EXPECT_TRUE(fs::is_empty(out));
 }
 
 } // namespace

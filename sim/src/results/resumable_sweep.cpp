@@ -142,6 +142,7 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
       options.not_reusing(*refusal);
     }
   }
+  const bool directory_was_there = fs::exists(options.directory);
   SweepJournal journal = open_journal(options, experiment);
   ResumableSweepOutcome outcome;
   outcome.journal = SweepJournal::directory_of(options.directory);
@@ -169,6 +170,10 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
     // blocks are kept (a full disk, say, can be freed and the sweep resumed).
     if (journal.runs_done() == 0) {
       journal.remove();
+      std::error_code ignored; // the output directory too, if this sweep made it and left it empty
+      if (!directory_was_there && fs::is_empty(options.directory, ignored)) {
+        fs::remove(options.directory, ignored);
+      }
     }
     throw;
   }
