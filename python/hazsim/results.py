@@ -10,6 +10,13 @@ import pandas
 from . import _hazsim
 
 
+def read_csv(path) -> pandas.DataFrame:
+    """A CSV file hazsim wrote, its reals exactly as written: hazsim writes the shortest text that
+    reads back as the same double, and pandas' default parser is not correctly rounded (one value
+    in seven came back one unit in the last place off), so its numbers would differ from h5py's."""
+    return pandas.read_csv(path, keep_default_na=False, float_precision="round_trip")
+
+
 class Results:
     """A finished sweep's results: `path` is its results.h5, `directory` where it lies."""
 
@@ -27,7 +34,7 @@ class Results:
         or made from results.h5 itself when there is none)."""
         csv = self.directory / "summary.csv"
         if csv.is_file():
-            return pandas.read_csv(csv, keep_default_na=False)
+            return read_csv(csv)
         return pandas.DataFrame(_hazsim._read_summary(str(self.path)))
 
     def records(self) -> pandas.DataFrame:

@@ -9,6 +9,7 @@ import pandas
 
 from . import _hazsim
 from .results import Results
+from .results import read_csv as _read_csv
 
 
 def load_scenario(path, files: Optional[dict] = None, **overrides) -> _hazsim.Scenario:
@@ -85,15 +86,15 @@ class Study:
 
     def table(self) -> pandas.DataFrame:
         """study.csv (a study) or leaderboard.csv (a leaderboard)."""
-        return pandas.read_csv(self._outcome["study_csv" if self.kind == "study" else "csv"], keep_default_na=False)
+        return _read_csv(self._outcome["study_csv" if self.kind == "study" else "csv"])
 
     def gains(self) -> pandas.DataFrame:
         """study_gains.csv."""
-        return pandas.read_csv(self._outcome["gains_csv"], keep_default_na=False)
+        return _read_csv(self._outcome["gains_csv"])
 
     def claims(self) -> pandas.DataFrame:
         """study_claims.csv."""
-        return pandas.read_csv(self._outcome["claims_csv"], keep_default_na=False)
+        return _read_csv(self._outcome["claims_csv"])
 
     def sweeps(self) -> list:
         """The Results of every scenario × variant, in the study's order."""

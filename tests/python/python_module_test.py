@@ -189,7 +189,9 @@ class PythonModule(unittest.TestCase):
         self.assertEqual(list(alone.columns), list(summary.columns))
         self.assertTrue(alone[["planner", "modality", "tau", "runs", "successes"]].equals(
             summary[["planner", "modality", "tau", "runs", "successes"]]))
-        self.assertTrue(np.allclose(alone.rate, summary.rate, atol=5e-7, rtol=0))
+        # The reals too, exactly: the CSV's shortest texts read back as the file's doubles.
+        for column in ["rate", "ci_low", "ci_high"]:
+            self.assertEqual(list(alone[column]), list(summary[column]), column)
 
     def test_parameters_are_declared_and_checked_like_the_cpp_planners(self):
         info = hazsim.planner_info("test-checking")
