@@ -29,12 +29,12 @@ from ._hazsim import (  # noqa: F401 (re-exported)
     planner_names,
 )
 from .planning import Parameter, Planner, register_planner  # noqa: F401
-from .results import Results, open_results  # noqa: F401
+from .results import Results, open_results, read_csv  # noqa: F401
 from .running import Study, load_scenario, scenario_text, study, sweep  # noqa: F401
 
 __all__ = [
     "NO_VERTEX", "Env", "Graph", "InputError", "MissionStart", "Parameter", "Planner", "PlannerError",
     "PlannerHandle", "Query", "RandomStream", "Results", "Scenario", "Study", "UsageError", "load_plugin",
-    "load_scenario", "make_planner", "open_results", "planner_info", "planner_names", "register_planner",
-    "scenario_text", "study", "sweep",
+    "load_scenario", "make_planner", "open_results", "planner_info", "planner_names", "read_csv",
+    "register_planner", "scenario_text", "study", "sweep",
 ]
