@@ -37,6 +37,7 @@ from matplotlib import animation  # noqa: E402
 from matplotlib.cm import ScalarMappable  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
+from hazsim_files import description  # noqa: E402
 from plot_map import (COLOURS, NORM, TraceError, draw_killed, draw_panel, legend_handles,  # noqa: E402
                       map_layout, read_trace)
 
@@ -272,7 +273,7 @@ def positive(text):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("trace", help="JSON written by hazsim run --json")
     parser.add_argument("--out", required=True, help="the animation to write: FILE.gif or FILE.mp4")
     parser.add_argument("--fps", type=positive, default=2, help="frames per second (default 2)")

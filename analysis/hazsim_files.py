@@ -42,9 +42,15 @@ def text_attribute(handle, name, default=""):
 REPOSITORY = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+def description(doc):
+    """A script's --help description: the first paragraph of its docstring, whole (its lines
+    joined), not its first line."""
+    return " ".join(doc.strip().split("\n\n")[0].split())
+
+
 def results_directory():
-    """`$HAZSIM_RESULTS`, else `results` in the repository, whatever the working directory
-    (paths.hpp's rule: hazsim's default is `results` in the source tree it was built from)."""
+    """`$HAZSIM_RESULTS`, else `results` in the repository (or an install's share/hazsim),
+    whatever the working directory: core/paths.hpp's rule, results in hazsim's home."""
     return os.environ.get("HAZSIM_RESULTS") or os.path.join(REPOSITORY, "results")
 
 

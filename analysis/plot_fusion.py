@@ -17,7 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
+from hazsim_files import description, open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 PANELS = [("top-1 accuracy (%)", 0, 100.0), ("RMSE (levels)", 1, 1.0), ("off-by-1 accuracy (%)", 2, 100.0)]
 
@@ -106,7 +106,7 @@ def draw_fusion(data):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("--table", default=os.path.join(perception_directory(), "fusion_table.h5"))
     parser.add_argument("--out", default=os.path.join(perception_directory(), "fusion_vs_words.png"))
     arguments = parser.parse_args()

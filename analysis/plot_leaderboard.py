@@ -19,7 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hazsim_files import LayoutError, run, save_figure  # noqa: E402
+from hazsim_files import LayoutError, description, run, save_figure  # noqa: E402
 
 COLUMNS = ["planner", "modality", "scenario_set", "tau", "rate", "gain_vs_baseline", "gain_ci_low",
            "gain_ci_high", "gap_closed", "us_per_decision"]
@@ -79,7 +79,7 @@ def draw_leaderboard(sets, title):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("directory", help="a leaderboard's output directory (holding leaderboard.csv)")
     parser.add_argument("--out", help="PNG to write (default: DIRECTORY/leaderboard.png)")
     parser.add_argument("--surrogate", action="store_true", help="say that vision came from the surrogate CNN")

@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
+from hazsim_files import description, open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 LEVELS = np.arange(1, 6)
 
@@ -82,7 +82,7 @@ def draw_likelihoods(data):
 
 def main():
     directory = perception_directory()
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("--vision", default=os.path.join(directory, "vision_cache.h5"))
     parser.add_argument("--language", default=os.path.join(directory, "language_cache.h5"))
     parser.add_argument("--out", default=os.path.join(directory, "likelihoods.png"))

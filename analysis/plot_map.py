@@ -29,7 +29,7 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
-from hazsim_files import save_figure  # noqa: E402
+from hazsim_files import description, save_figure  # noqa: E402
 
 DECISION_PANELS = 6
 COLOURS = plt.cm.RdYlGn  # red: likely death, green: likely survival
@@ -312,7 +312,7 @@ def draw_map(data):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("trace", help="JSON written by hazsim run --json")
     parser.add_argument("--step", type=int, help="show only the decision taken after this many arcs")
     parser.add_argument("--out", help="PNG to write (default: the trace's name with .png)")

@@ -21,7 +21,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
+from hazsim_files import description, open_layout, perception_directory, run, save_figure, text_attribute  # noqa: E402
 
 
 def read_reliability(path):
@@ -118,7 +118,7 @@ def draw_reliability(figure_data):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("--reliability", default=os.path.join(perception_directory(), "reliability.h5"))
     parser.add_argument("--out", default=os.path.join(perception_directory(), "reliability.png"))
     arguments = parser.parse_args()

@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import LayoutError, run, save_figure  # noqa: E402
+from hazsim_files import LayoutError, description, run, save_figure  # noqa: E402
 
 COLUMNS = ["scenario", "variant", "planner", "modality", "tau", "gain"]
 HEADROOM_MODALITIES = ("vision", "VL-10", "VLt-10")
@@ -100,7 +100,7 @@ def draw_study(data, title):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("study", help="a study's directory (holding study.csv)")
     parser.add_argument("--out", help="PNG (default: STUDY/study_gains.png)")
     parser.add_argument("--surrogate", action="store_true", help="say in the title that vision is a surrogate")

@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import open_layout, run, save_figure, text_attribute  # noqa: E402
+from hazsim_files import description, open_layout, run, save_figure, text_attribute  # noqa: E402
 
 MAX_CURVES_PER_PANEL = 8
 DODGE_SPAN = 0.36  # τ units between the leftmost and the rightmost curve around one τ
@@ -278,7 +278,7 @@ def draw_success_rate(data):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("results", help="results.h5 of a sweep")
     parser.add_argument("--out", help="PNG to write (default: success_rate.png beside the results)")
     arguments = parser.parse_args()

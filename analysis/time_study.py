@@ -24,7 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from hazsim_files import LayoutError, run, save_figure  # noqa: E402
+from hazsim_files import LayoutError, description, run, save_figure  # noqa: E402
 
 COLUMNS = ["scenario", "variant", "planner", "modality", "tau", "rate", "gain"]
 # Mean link times (1 / rate, seconds) that split the fires into bands: a link burns through
@@ -200,7 +200,7 @@ def figure_of(cells, rates, title):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("study", help="a fire-spread study's directory (holding study.csv and scenarios/)")
     parser.add_argument("--surrogate", action="store_true", help="say that vision is a surrogate")
     arguments = parser.parse_args()

@@ -617,5 +617,21 @@ class ForeignFiles(PlotTest):
         self.assert_png(os.path.join(perception, "fusion_vs_words.png"))
 
 
+class HelpTest(unittest.TestCase):
+    def test_every_script_describes_itself_with_its_docstring_s_whole_first_paragraph(self):
+        scripts = sorted(name for name in os.listdir(ANALYSIS) if name.endswith(".py") and name != "hazsim_files.py")
+        self.assertGreater(len(scripts), 5)
+        for script in scripts:
+            with open(os.path.join(ANALYSIS, script), encoding="utf-8") as handle:
+                source = handle.read()
+            if "argparse" not in source:
+                continue
+            module = analysis_module(script[:-3])
+            paragraph = " ".join(module.__doc__.strip().split("\n\n")[0].split())
+            shown = subprocess.run([sys.executable, os.path.join(ANALYSIS, script), "--help"], capture_output=True,
+                                   text=True, check=True).stdout
+            self.assertIn(paragraph, " ".join(shown.split()), script)  # argparse rewraps; the words stay
+
+
 if __name__ == "__main__":
     unittest.main()
