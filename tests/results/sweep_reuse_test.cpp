@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 #include <regex>
 
 namespace hazsim {
@@ -147,6 +150,31 @@ TEST_F(SweepReuse, AnInterruptedSweepIsNeverReusedNorOverwritten) {
   ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
   EXPECT_FALSE(SweepJournal::exists(out));
   expect_reused(sweep({"--reuse"}));
+}
+
+TEST_F(SweepReuse, ARunningSweepIsNotCalledInterrupted) {
+  ASSERT_EQ(sweep({"--restart"}, {"HAZSIM_TEST_KILL_AT=results-committed:0"}).exit_status, 128 + SIGKILL);
+  ASSERT_TRUE(SweepJournal::exists(out));
+  {
+    // This process holds the journal's lock as a running sweep does (a hook, no timing).
+    const int held = ::open(SweepJournal::directory_of(out).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    ASSERT_GE(held, 0);
+    ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+    for (const std::vector<std::string>& options : {std::vector<std::string>{}, {"--resume"}, {"--restart"}}) {
+      const ProcessResult refused = sweep(options);
+      testing::expect_one_line_error(refused, "another hazsim sweep is writing to this directory now");
+      EXPECT_THAT(refused.standard_error, Not(HasSubstr("interrupted sweep of"))) << options.size();
+    }
+    {
+      const ProcessResult refused = sweep({"--reuse"});
+      EXPECT_THAT(refused.standard_error, HasSubstr("not reusing " + out.string() + ": a sweep is running in it"));
+      EXPECT_THAT(refused.standard_error, HasSubstr("another hazsim sweep is writing to this directory now"));
+    }
+    EXPECT_TRUE(SweepJournal::exists(out)); // --restart discarded nothing of the running sweep
+    ::close(held);
+  }
+  // Released, it is an interrupted sweep again.
+  EXPECT_THAT(sweep().standard_error, HasSubstr("continue it with --resume"));
 }
 
 TEST_F(SweepReuse, AnUnreadableResultsFileIsSimulatedAgain) {

@@ -18,6 +18,10 @@ namespace {
 
 SweepJournal resume_journal(const ResumableSweepOptions& options, const Experiment& experiment) {
   const fs::path& directory = options.directory;
+  if (SweepJournal::in_use(directory)) {
+    throw UsageError(fmt::format("{}: another hazsim sweep is writing to this directory now; it is not interrupted",
+                                 directory.string()));
+  }
   if (!SweepJournal::exists(directory)) {
     const bool complete = fs::exists(directory / "results.h5");
     throw UsageError(fmt::format("nothing to resume in {}: it holds no interrupted sweep{}", directory.string(),
@@ -39,6 +43,11 @@ SweepJournal open_journal(const ResumableSweepOptions& options, const Experiment
     return resume_journal(options, experiment);
   }
   if (SweepJournal::exists(directory)) {
+    if (SweepJournal::in_use(directory)) { // not interrupted: running, and neither resumable nor discardable
+      throw UsageError(fmt::format("{}: another hazsim sweep is writing to this directory now; wait for it, or give "
+                                   "another --out",
+                                   directory.string()));
+    }
     if (options.policy != JournalPolicy::restart) {
       const JournalHeader found = SweepJournal::read_header(directory);
       throw UsageError(fmt::format("{} holds an interrupted sweep of '{}' ({} runs): continue it with --resume, or "
@@ -60,7 +69,7 @@ std::optional<std::string> reuse_refusal(const Experiment& experiment, const fs:
     return "it holds no results.h5";
   }
   if (SweepJournal::exists(directory)) {
-    return "it holds an interrupted sweep";
+    return SweepJournal::in_use(directory) ? "a sweep is running in it" : "it holds an interrupted sweep";
   }
   FinishedResults found;
   try {

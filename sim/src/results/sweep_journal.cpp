@@ -219,6 +219,16 @@ SweepJournal::~SweepJournal() {
   }
 }
 
+bool SweepJournal::in_use(const fs::path& out) {
+  const int fd = ::open(directory_of(out).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    return false;
+  }
+  const bool held = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd); // releases the lock if this took it
+  return held;
+}
+
 // One sweep at a time per journal: a second one would interleave block files.
 void SweepJournal::lock() {
   lock_fd_ = ::open(directory_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

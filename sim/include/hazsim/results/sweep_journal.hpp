@@ -59,6 +59,8 @@ public:
   static std::filesystem::path directory_of(const std::filesystem::path& out);
   //! Whether `out` holds a journal (an interrupted sweep).
   static bool exists(const std::filesystem::path& out);
+  //! Whether a running sweep holds the journal's lock now (then it is not interrupted).
+  static bool in_use(const std::filesystem::path& out);
   //! Starts a journal in `out` (which must not hold one).
   static SweepJournal create(const std::filesystem::path& out, const JournalHeader& header,
                              const Experiment& experiment);
