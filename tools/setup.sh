@@ -25,6 +25,7 @@ PACKAGES=(
   librandom123-dev libtomlplusplus-dev libboost-dev nlohmann-json3-dev libsvm-dev liblinear-dev libssl-dev
   libsqlite3-dev libopenmpi-dev openmpi-bin universal-ctags
   python3 python3-h5py python3-matplotlib python3-pil python3-numpy python3-pandas python3-dev pybind11-dev python3-pybind11
+  python3-venv python3-pip
 )
 
 # Only for `make test-sanitize` and `make fuzz`: clang's sanitizer runtimes and libFuzzer, and LLVM's
