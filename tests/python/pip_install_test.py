@@ -34,7 +34,8 @@ class PipInstall(unittest.TestCase):
         cls.venv = os.path.join(cls.directory.name, "venv")
         # Debian's numpy and pandas are the package's dependencies: a venv that sees them.
         subprocess.run([sys.executable, "-m", "venv", "--system-site-packages", cls.venv], check=True)
-        environment = dict(os.environ, HAZSIM_BUILD_DIR=os.path.dirname(CLI))  # the built tree, not a second build
+        # The built tree, packed as it is: no second build, and no build while other tests run.
+        environment = dict(os.environ, HAZSIM_BUILD_DIR=os.path.dirname(CLI), HAZSIM_WHEEL_AS_BUILT="1")
         environment.pop("PYTHONPATH", None)
         cls.installed = subprocess.run([os.path.join(cls.venv, "bin", "python"), "-m", "pip", "install", "--no-index",
                                         ROOT], capture_output=True, text=True, env=environment, cwd=cls.directory.name)

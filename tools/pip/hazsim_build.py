@@ -12,7 +12,9 @@ installed library finds them (core/paths.hpp) and the CLI and the module find th
 run paths, `$ORIGIN/../lib` and `$ORIGIN/../../..`). The plug-in API's headers and CMake package
 are not in the wheel: build planners against `cmake --install`.
 
-Set HAZSIM_BUILD_DIR to build in another directory."""
+Set HAZSIM_BUILD_DIR to build in another directory, and HAZSIM_WHEEL_AS_BUILT=1 to pack that
+directory as it is, without building (the tests do: a build while the suite runs could relink the
+library under the other tests)."""
 
 import base64
 import hashlib
@@ -57,7 +59,9 @@ def build_and_stage(staging):
     if not os.path.exists(os.path.join(build, "CMakeCache.txt")):
         run(["cmake", "-S", ROOT, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DHAZSIM_BUILD_TESTS=OFF",
              "-DHAZSIM_BUILD_BENCHMARKS=OFF", f"-DHAZSIM_PYTHON={sys.executable}"])
-    run(["cmake", "--build", build, "--target", "hazsim_cli", "hazsim_python", "--parallel", str(os.cpu_count() or 1)])
+    if os.environ.get("HAZSIM_WHEEL_AS_BUILT") != "1":
+        run(["cmake", "--build", build, "--target", "hazsim_cli", "hazsim_python", "--parallel",
+             str(os.cpu_count() or 1)])
     # Only what the wheel takes is installed: the library, the CLI, the module, share/hazsim.
     run(["cmake", "--install", build, "--prefix", staging])
 
