@@ -229,6 +229,24 @@ TEST_F(LeaderboardLimitTest, CellsBeyondTheStateLimitAreLeftOutAndSaySo) {
   EXPECT_THAT(read_file(inputs.dir / "out" / "sets" / "small" / "limit.csv"), HasSubstr("information states"));
 }
 
+TEST_F(LeaderboardTest, ALeaderboardExtendsAnotherAndAddsPlanners) {
+  const LeaderboardSpec base = spec();
+  std::filesystem::create_directories(inputs.dir / "mine");
+  const auto child = inputs.write_scenario("extends = \"../board.toml\"\nruns = 12\n"
+                                           "[[add_planners]]\nname = \"hindsight\"\nsamples = 4\n",
+                                           "mine/my-board.toml");
+  EXPECT_TRUE(is_leaderboard_file(child));
+  const LeaderboardSpec mine = load_leaderboard(child);
+  EXPECT_EQ(mine.name, "my-board"); // its own name, not the base's
+  EXPECT_EQ(mine.runs, 12u);
+  EXPECT_EQ(mine.planners.size(), base.planners.size() + 1);
+  ASSERT_EQ(mine.sets.size(), base.sets.size());
+  // Relative to the base file, which wrote them.
+  EXPECT_EQ(mine.sets[0].scenario, base.sets[0].scenario.lexically_normal());
+  EXPECT_EQ(mine.sets[1].family, base.sets[1].family.lexically_normal());
+  EXPECT_THAT(mine.text, HasSubstr("extends")); // what ran names the chain
+}
+
 TEST(ShippedLeaderboard, ReadsAndMeasuresTheSmallSetAgainstItsLimit) {
   const LeaderboardSpec spec =
       load_leaderboard(std::filesystem::path(HAZSIM_TEST_SOURCE_DIR) / ".." / "scenarios" / "leaderboard.toml");

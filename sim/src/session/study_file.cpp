@@ -52,16 +52,15 @@ std::filesystem::path StudyFileOutcome::kept() const {
 
 StudyFileOutcome run_study_file(const std::filesystem::path& file, const PlannerRegistry& registry,
                                 const StudyFileOptions& options) {
-  const std::string text = read_file(file);
-  if (is_leaderboard(parse_toml(text, file))) {
-    LeaderboardSpec spec = parse_leaderboard(text, file);
+  if (is_leaderboard_file(file)) {
+    LeaderboardSpec spec = load_leaderboard(file);
     const std::filesystem::path directory = directory_for(options, spec.name);
     return {run_leaderboard_file(std::move(spec), registry, options, directory), directory};
   }
   if (options.runs || options.count) {
     throw UsageError("runs and count apply to leaderboards, not to a family file (which sets its own)");
   }
-  FamilySpec family = parse_family(text, file);
+  FamilySpec family = parse_family(read_file(file), file);
   const std::filesystem::path directory = directory_for(options, family.name);
   return {run_family_file(std::move(family), registry, options, directory), directory};
 }

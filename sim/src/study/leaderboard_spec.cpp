@@ -4,6 +4,7 @@
 
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
+#include "hazsim/scenario/scenario_source.hpp"
 #include "hazsim/sensing/modality.hpp"
 
 #include <fmt/format.h>
@@ -16,9 +17,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path relative_to(const fs::path& file, const std::string& text) {
+// A set's path, relative to the file that wrote it: a set inherited through `extends` keeps its
+// base file's directory (toml++ keeps each node's file through the merge).
+fs::path relative_to(const toml::node& node, const fs::path& file, const std::string& text) {
   const fs::path path(text);
-  return path.is_absolute() ? path : file.parent_path() / path;
+  if (path.is_absolute()) {
+    return path;
+  }
+  const fs::path origin = node.source().path ? fs::path(*node.source().path) : file;
+  return (origin.parent_path() / path).lexically_normal();
 }
 
 std::vector<std::string> read_modalities(TomlTableReader& reader, const toml::node& node, const std::string& key) {
@@ -49,12 +56,12 @@ std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
       reader.fail_at(set.line, "", "a set names one of a `scenario`, a `family` or a `directory` of scenarios");
     }
     if (scenario) {
-      set.scenario = relative_to(root.file(), reader.text(*scenario, "scenario"));
+      set.scenario = relative_to(*scenario, root.file(), reader.text(*scenario, "scenario"));
     } else {
       if (family) {
-        set.family = relative_to(root.file(), reader.text(*family, "family"));
+        set.family = relative_to(*family, root.file(), reader.text(*family, "family"));
       } else {
-        set.directory = relative_to(root.file(), reader.text(*directory, "directory"));
+        set.directory = relative_to(*directory, root.file(), reader.text(*directory, "directory"));
         if (!fs::is_directory(set.directory)) {
           reader.fail(*directory, "directory", fmt::format("'{}' is not a directory", set.directory.string()));
         }
@@ -80,7 +87,10 @@ std::vector<LeaderboardSet> read_sets(TomlTableReader& root) {
 bool is_leaderboard(const toml::table& root) { return root.contains("sets"); }
 
 LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file) {
-  const toml::table root = parse_toml(text, file);
+  return parse_leaderboard_table(parse_toml(text, file), file, text);
+}
+
+LeaderboardSpec parse_leaderboard_table(const toml::table& root, const fs::path& file, const std::string& text) {
   TomlTableReader reader(root, "", file);
   LeaderboardSpec spec;
   static_cast<StudyFileHeader&>(spec) = read_study_file_header(reader, file, text);
@@ -124,7 +134,12 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const fs::path& file)
   return spec;
 }
 
-LeaderboardSpec load_leaderboard(const fs::path& file) { return parse_leaderboard(read_file(file), file); }
+LeaderboardSpec load_leaderboard(const fs::path& file) {
+  const ScenarioSource source = read_scenario_source(file); // its extends resolved, as a scenario's
+  return parse_leaderboard_table(source.table, file, source.text);
+}
+
+bool is_leaderboard_file(const fs::path& file) { return is_leaderboard(read_scenario_source(file).table); }
 
 const std::vector<std::string>& LeaderboardSpec::modalities_of(const LeaderboardSet& set) const {
   return set.modalities.empty() ? modalities : set.modalities;
