@@ -3,13 +3,17 @@ scenarios of a family, and how that compares with what knowing the truth would g
 
 Reads only a study's `study.csv` (written by `hazsim study`, columns in docs/data-formats.md). Each
 scenario's gain is its mean over τ of the paired difference with the baseline. Top row, one panel
-per variant: box plots of those gains per modality of the risk-aware planner (box: quartiles,
-whiskers: 1.5 IQR, points: every scenario). Bottom row: each scenario's gain against its oracle
-headroom (the oracle's gain), for vision, VL-10 and VLt-10, with the diagonal where a modality would
-capture all of it. A surrogate vision source is named in the title (the study's vision source is
-not in study.csv: pass --surrogate, as `make experiment` does from the study's results).
+per variant: box plots of those gains per modality of a planner (`--planner`, default risk-aware;
+`--planner all`: every planner but the baseline, boxes named planner/modality) (box: quartiles,
+whiskers: 1.5 IQR, points: every scenario). With `--reference PLANNER[/MODALITY]` each gain is the
+planner's minus that planner's, scenario by scenario and τ by τ (the same modality when none is
+named): "mine − risk-aware". Bottom row: each scenario's gain against its oracle headroom (the
+planner's oracle gain, minus the reference's gain when there is one), for vision, VL-10 and
+VLt-10, with the diagonal where a modality would capture all of it. A surrogate vision source is
+named in the title (the study's vision source is not in study.csv: pass --surrogate, as `make
+experiment` does from the study's results).
 
-    /usr/bin/python3 analysis/plot_study.py STUDY_DIR [--out PNG] [--surrogate]
+    /usr/bin/python3 analysis/plot_study.py STUDY_DIR_OR_CSV [--planner P] [--reference R[/M]] [--out PNG] [--surrogate]
 """
 
 import argparse
@@ -39,33 +43,66 @@ def read_study(path):
     return rows
 
 
-def study_figure_data(rows, planner="risk-aware"):
-    """Per variant: each modality's gains (one per scenario, mean over τ, in points) and each
-    scenario's oracle headroom, in the order the study lists them."""
-    sums = defaultdict(lambda: [0.0, 0])  # (variant, modality, scenario) -> [sum of gains, τ count]
-    variants, modalities = [], []
+def mean_gains(rows):
+    """(variant, planner, modality, scenario) -> {τ: gain in points}, in the study's order."""
+    gains = defaultdict(dict)
     for row in rows:
-        if row["planner"] != planner or row["gain"] == "":
-            continue
-        key = (row["variant"], row["modality"], row["scenario"])
-        sums[key][0] += 100 * float(row["gain"])
-        sums[key][1] += 1
-        if row["variant"] not in variants:
-            variants.append(row["variant"])
-        if row["modality"] not in modalities:
-            modalities.append(row["modality"])
-    data = {"planner": planner, "variants": []}
+        if row["gain"] != "":
+            gains[(row["variant"], row["planner"], row["modality"], row["scenario"])][row["tau"]] = 100 * float(row["gain"])
+    return gains
+
+
+def study_figure_data(rows, planner="risk-aware", reference=None):
+    """Per variant: each modality's gains (one per scenario, mean over τ, in points; with a
+    reference (planner, modality or None), minus the reference's, τ by τ) and each scenario's
+    oracle headroom, in the order the study lists them. `planner` "all": every planner with gains,
+    keyed planner/modality."""
+    gains_of = mean_gains(rows)
+    planners = [planner] if planner != "all" else list(dict.fromkeys(p for (_, p, _, _) in gains_of))
+    variants = list(dict.fromkeys(v for (v, _, _, _) in gains_of))
+    data = {"planner": planner, "reference": reference, "variants": []}
+
+    def against(variant, mine, modality, scenario):
+        """The mean over τ of mine − the reference (or mine alone), or None where either is missing."""
+        own = gains_of.get((variant, mine, modality, scenario))
+        if not own:
+            return None
+        if reference is None:
+            return float(np.mean(list(own.values())))
+        theirs = gains_of.get((variant, reference[0], reference[1] or modality, scenario), {})
+        differences = [own[tau] - theirs[tau] for tau in own if tau in theirs]
+        return float(np.mean(differences)) if differences else None
+
     for variant in variants:
-        scenarios = sorted({s for (v, _, s) in sums if v == variant})
-        gains = {}
-        for modality in modalities:
-            values = [sums[(variant, modality, s)][0] / sums[(variant, modality, s)][1]
-                      for s in scenarios if (variant, modality, s) in sums]
-            if values:
-                gains[modality] = np.array(values)
-        headroom = gains.get("oracle", np.zeros(len(scenarios)))
-        data["variants"].append({"name": variant, "scenarios": scenarios, "gains": gains, "headroom": headroom})
+        scenarios = sorted({s for (v, _, _, s) in gains_of if v == variant})
+        gains, headroom_of = {}, {}
+        for mine in planners:
+            modalities = list(dict.fromkeys(m for (v, p, m, _) in gains_of if v == variant and p == mine))
+            for modality in modalities:
+                if reference is not None and (mine, modality) == (reference[0], reference[1] or modality):
+                    continue  # a planner minus itself
+                values = [against(variant, mine, modality, s) for s in scenarios]
+                if any(value is not None for value in values):
+                    key = modality if len(planners) == 1 else f"{mine}/{modality}"
+                    gains[key] = np.array([value for value in values if value is not None])
+                    oracle = [against(variant, mine, "oracle", s) if reference is None else
+                              _headroom(gains_of, variant, mine, reference, modality, s) for s in scenarios]
+                    headroom_of[key] = np.array([value if value is not None else 0.0 for value in oracle])
+        first = next(iter(headroom_of.values()), np.zeros(len(scenarios)))
+        headroom = headroom_of.get("oracle", first if reference is None else np.zeros(len(scenarios)))
+        data["variants"].append({"name": variant, "scenarios": scenarios, "gains": gains, "headroom": headroom,
+                                 "headroom_of": headroom_of})
     return data
+
+
+def _headroom(gains_of, variant, mine, reference, modality, scenario):
+    """The planner's oracle gain minus the reference's gain (its modality, or this one), mean over τ."""
+    oracle = gains_of.get((variant, mine, "oracle", scenario))
+    theirs = gains_of.get((variant, reference[0], reference[1] or modality, scenario))
+    if not oracle or not theirs:
+        return None
+    differences = [oracle[tau] - theirs[tau] for tau in oracle if tau in theirs]
+    return float(np.mean(differences)) if differences else None
 
 
 def draw_study(data, title):
@@ -82,16 +119,20 @@ def draw_study(data, title):
             box_axis.scatter(position + jitter, values, s=8, color="tab:blue", alpha=0.6, zorder=3, label=name)
         box_axis.axhline(0, color="black", linewidth=0.8)
         box_axis.set_title(f"variant {variant['name']}: gain per scenario ({len(variant['scenarios'])})", fontsize=10)
-        box_axis.set_ylabel("gain over shortest-path (points, mean over τ)")
+        box_axis.set_ylabel(data.get("ylabel", "gain over shortest-path (points, mean over τ)"))
         box_axis.tick_params(axis="x", labelrotation=45)
-        headroom = variant["headroom"]
-        top = max(float(np.max(headroom)) if len(headroom) else 1.0, 1.0)
+        shown = [name for name in variant["gains"] if name.split("/")[-1] in HEADROOM_MODALITIES]
+        tops = [float(np.max(variant["headroom_of"][name])) for name in shown if len(variant["headroom_of"][name])]
+        top = max(tops + [1.0])
         scatter_axis.plot([0, top], [0, top], color="grey", linestyle=":", linewidth=0.8)
-        for name, colour in zip(HEADROOM_MODALITIES, ("tab:blue", "tab:red", "tab:green")):
-            if name in variant["gains"]:
-                scatter_axis.scatter(headroom, variant["gains"][name], s=14, color=colour, label=name, alpha=0.8)
+        colours = plt.get_cmap("tab10")
+        for index, name in enumerate(shown):
+            values = variant["gains"][name]
+            if len(values) == len(variant["headroom_of"][name]):
+                scatter_axis.scatter(variant["headroom_of"][name], values, s=14, color=colours(index % 10), label=name,
+                                     alpha=0.8)
         scatter_axis.axhline(0, color="black", linewidth=0.8)
-        scatter_axis.set_xlabel("oracle headroom (the oracle's gain, points)")
+        scatter_axis.set_xlabel(data.get("xlabel", "oracle headroom (the oracle's gain, points)"))
         scatter_axis.set_ylabel("gain (points)")
         scatter_axis.legend(fontsize=8, loc="upper left")
         scatter_axis.grid(alpha=0.3)
@@ -101,16 +142,38 @@ def draw_study(data, title):
 
 def main():
     parser = argparse.ArgumentParser(description=description(__doc__))
-    parser.add_argument("study", help="a study's directory (holding study.csv)")
-    parser.add_argument("--out", help="PNG (default: STUDY/study_gains.png)")
+    parser.add_argument("study", help="a study's directory (holding study.csv), or its study.csv")
+    parser.add_argument("--planner", default="risk-aware", help="the planner label whose gains are drawn, or 'all'")
+    parser.add_argument("--reference", help="PLANNER or PLANNER/MODALITY: draw each gain minus this one's")
+    parser.add_argument("--out", help="PNG (default: beside study.csv, study_gains.png)")
     parser.add_argument("--surrogate", action="store_true", help="say in the title that vision is a surrogate")
     arguments = parser.parse_args()
-    rows = read_study(os.path.join(arguments.study, "study.csv"))
-    data = study_figure_data(rows)
-    name = os.path.basename(os.path.normpath(arguments.study))
+    csv_file = arguments.study if arguments.study.endswith(".csv") else os.path.join(arguments.study, "study.csv")
+    rows = read_study(csv_file)
+    reference = None
+    if arguments.reference:
+        name, _, modality = arguments.reference.partition("/")
+        reference = (name, modality or None)
+        if not any(row["planner"] == name and (not modality or row["modality"] == modality) for row in rows):
+            raise LayoutError(f"{csv_file}: no planner/modality {arguments.reference} to refer to")
+    if arguments.planner != "all" and not any(row["planner"] == arguments.planner for row in rows):
+        raise LayoutError(f"{csv_file}: no planner '{arguments.planner}' (its planners: "
+                          f"{', '.join(dict.fromkeys(row['planner'] for row in rows))})")
+    data = study_figure_data(rows, arguments.planner, reference)
+    if not any(variant["gains"] for variant in data["variants"]):
+        who = "no planner" if arguments.planner == "all" else arguments.planner
+        raise LayoutError(f"{csv_file}: nothing to draw: {who} has gains here other than the reference's own")
+    name = os.path.basename(os.path.dirname(os.path.abspath(csv_file)))
     surrogate = " — vision from a SURROGATE CNN" if arguments.surrogate else ""
-    figure = draw_study(data, f"Study {name}: risk-aware's gain over the shortest-path baseline{surrogate}")
-    out = arguments.out or os.path.join(arguments.study, "study_gains.png")
+    who = "every planner" if arguments.planner == "all" else arguments.planner
+    if reference:  # what the axes show changes with it
+        data["ylabel"] = f"gain over {arguments.reference} (points, mean over τ)"
+        data["xlabel"] = f"oracle headroom over {arguments.reference} (points)"
+        title = f"Study {name}: {who} − {arguments.reference}, paired scenario by scenario{surrogate}"
+    else:
+        title = f"Study {name}: {who}'s gain over the shortest-path baseline{surrogate}"
+    figure = draw_study(data, title)
+    out = arguments.out or os.path.join(os.path.dirname(os.path.abspath(csv_file)), "study_gains.png")
     save_figure(figure, out, dpi=100)
     print(out)
 

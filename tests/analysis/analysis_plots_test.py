@@ -527,6 +527,30 @@ class StudyPlot(PlotTest):
         np.testing.assert_allclose(dots["vision"], [2.0, 6.0])
         self.assertEqual([t.get_text() for t in boxes.get_xticklabels()], ["vision", "VL-10", "oracle"])
 
+    def test_gains_against_a_reference_are_paired_scenario_by_scenario_and_tau_by_tau(self):
+        write_study_csv(self.path("study.csv"))
+        plot = analysis_module("plot_study")
+        rows = plot.read_study(self.path("study.csv"))
+        data = plot.study_figure_data(rows, "risk-aware", ("risk-aware", "vision"))
+        base = data["variants"][0]
+        self.assertNotIn("vision", base["gains"])  # not itself
+        np.testing.assert_allclose(base["gains"]["VL-10"], [13.0, -7.0])  # (10 − 1, 20 − 3), (0 − 5, −2 − 7)
+        np.testing.assert_allclose(base["headroom_of"]["VL-10"], [38.0, 14.0])  # oracle − vision
+        same_modality = plot.study_figure_data(rows, "risk-aware", ("risk-aware", None))
+        self.assertEqual(same_modality["variants"][0]["gains"], {})  # each modality against itself: nothing
+        everyone = plot.study_figure_data(rows, "all")
+        np.testing.assert_allclose(everyone["variants"][0]["gains"]["vision"], [2.0, 6.0])
+        result = run_script("plot_study.py", self.path("study.csv"), "--reference", "risk-aware/vision",
+                            "--out", self.path("r.png"))
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assert_png(self.path("r.png"))
+        missing = run_script("plot_study.py", self.directory.name, "--reference", "pomcp/vision")
+        self.assertEqual(missing.returncode, 2)
+        self.assertIn("no planner/modality pomcp/vision", missing.stderr)
+        unknown = run_script("plot_study.py", self.directory.name, "--planner", "pomcp")
+        self.assertEqual(unknown.returncode, 2)
+        self.assertIn("its planners: shortest-path, risk-aware", unknown.stderr)
+
     def test_a_file_that_is_not_a_study_is_refused(self):
         with open(self.path("study.csv"), "w", encoding="utf-8") as handle:
             handle.write("a,b\n1,2\n")
