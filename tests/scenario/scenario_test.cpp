@@ -205,7 +205,9 @@ TEST_F(ScenarioTest, MapAdditionsAreChecked) {
   text = with("file = \"diamond.json\"", "file = \"diamond.json\"\n\n[[map.vertices]]\nid = \"q\"\nx = nan\ny = 0.0\n");
   EXPECT_THAT(error(text), HasSubstr("(map.vertices[0].x): must be finite"));
   text = with("file = \"diamond.json\"", "file = \"missing.json\"");
-  EXPECT_THAT(error(text), HasSubstr("missing.json: cannot open"));
+  // The scenario's key, not only the file: where the mistake is.
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "file = \"missing.json\"") +
+                                     " (map.file): the map file 'missing.json' is not there (looked for "));
   testing::write_text(inputs.dir / "bad.json", R"({"nodes": [{"id": 1}], "links": [{"source": 1, "target": 1}]})");
   EXPECT_THAT(error(with("file = \"diamond.json\"", "file = \"bad.json\"")), HasSubstr("bad.json: links[0]: self-loop"));
 }

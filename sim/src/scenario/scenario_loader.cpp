@@ -37,6 +37,19 @@ ResolvedMap read_referenced_map(const MapReference& reference) {
   const fs::path edges_file = reference.edges.empty() ? fs::path()
                                                       : resolve_path(reference.edges, reference.edges_scenario_file,
                                                                      reference.edges_place);
+  // A file that is not there is the scenario's mistake: named at its key, with where it was looked for.
+  const auto require = [](const fs::path& file, const std::string& written, const fs::path& scenario,
+                          const std::string& place) {
+    std::error_code error;
+    if (!fs::is_regular_file(file, error)) {
+      throw InputError(scenario.string(), place,
+                       fmt::format("the map file '{}' is not there (looked for {})", written, file.string()));
+    }
+  };
+  require(map_file, reference.file, reference.scenario_file, reference.file_place);
+  if (!edges_file.empty()) {
+    require(edges_file, reference.edges, reference.edges_scenario_file, reference.edges_place);
+  }
   ResolvedMap resolved{read_map(map_file, edges_file), ""};
   resolved.source = fmt::format("{} (sha256 {})", paths::portable(map_file), sha256_file(map_file));
   if (map_form(map_file) == MapForm::authors) {
