@@ -48,7 +48,8 @@ def mean_gains(rows):
     gains = defaultdict(dict)
     for row in rows:
         if row["gain"] != "":
-            gains[(row["variant"], row["planner"], row["modality"], row["scenario"])][row["tau"]] = 100 * float(row["gain"])
+            key = (row["variant"], row["planner"], row["modality"], row["scenario"])
+            gains[key][row["tau"]] = 100 * float(row["gain"])
     return gains
 
 

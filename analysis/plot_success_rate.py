@@ -8,9 +8,12 @@ for the gain panel. Around each τ the curves are spread sideways so that their 
 hide each other; a curve's markers, line and bars move together. With more than 8 curves the figure
 is cut into facets, a column of (rate, gain) panels per planner, each holding at most 7 of that
 planner's curves plus the baseline for reference. The title names the scenario, the runs per point
-and a surrogate vision source.
+and a surrogate vision source. `--reference PLANNER[/MODALITY]` compares every cell with that
+planner's cell at the same τ (and the same modality when none is named) instead of the baseline:
+the run-by-run paired difference from `runs/success` with its normal 95 % interval ("mine −
+risk-aware"; it needs the runs' records). `--planner P` draws P's curves and the reference's only.
 
-    /usr/bin/python3 analysis/plot_success_rate.py RESULTS.h5 [--out PNG]
+    /usr/bin/python3 analysis/plot_success_rate.py RESULTS.h5 [--planner P] [--reference R[/M]] [--out PNG]
 """
 
 import argparse
@@ -23,7 +26,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from hazsim_files import description, open_layout, run, save_figure, text_attribute  # noqa: E402
+from hazsim_files import LayoutError, description, open_layout, run, save_figure, text_attribute  # noqa: E402
 
 MAX_CURVES_PER_PANEL = 8
 DODGE_SPAN = 0.36  # τ units between the leftmost and the rightmost curve around one τ
@@ -68,6 +71,53 @@ def read_cells(path):
         table["runs"] = int(results.attrs["runs"])
         table["surrogate"] = int(results.attrs["vision_is_surrogate"]) == 1
     return table
+
+
+def against_reference(path, table, reference):
+    """The table with every cell compared with `reference` = (planner, modality or None) at its τ:
+    `baseline` the reference cell, `difference` and its interval the paired run-by-run difference."""
+    planner, modality = reference
+    with open_layout(path, "hazsim-results", 2) as results:
+        if "runs" not in results or "success" not in results["runs"]:
+            raise LayoutError(f"{path}: --reference needs the runs' records (a sweep with records = \"all\")")
+        success = results["runs"]["success"][...].astype(float)  # [run, cell]
+    index = {(p, m, int(t)): i for i, (p, m, t) in enumerate(zip(table["planner"], table["modality"], table["tau"]))}
+    if not any(p == planner and (modality is None or m == modality) for (p, m, _) in index):
+        raise LayoutError(f"{path}: no cell of {planner}{'/' + modality if modality else ''} to compare with")
+    compared = dict(table, reference=True)
+    size = len(table["planner"])
+    compared["baseline"] = np.full(size, -1)
+    for name in ("difference", "difference_low", "difference_high"):
+        compared[name] = np.zeros(size)
+    for cell, (p, m, t) in enumerate(zip(table["planner"], table["modality"], table["tau"])):
+        other = index.get((planner, modality or m, int(t)))
+        if other is None or other == cell:
+            continue
+        differences = success[:, cell] - success[:, other]
+        mean = float(np.mean(differences))
+        half = 1.96 * float(np.std(differences, ddof=1)) / math.sqrt(len(differences)) if len(differences) > 1 else 0
+        compared["baseline"][cell] = other
+        compared["difference"][cell] = mean
+        compared["difference_low"][cell] = mean - half
+        compared["difference_high"][cell] = mean + half
+    return compared
+
+
+def keep_planner(table, planner):
+    """Only `planner`'s cells and the cells they are compared with."""
+    kept = [i for i, p in enumerate(table["planner"]) if p == planner]
+    kept += [int(table["baseline"][i]) for i in kept if table["baseline"][i] >= 0]
+    kept = sorted(set(kept))
+    if not any(table["planner"][i] == planner for i in kept):
+        raise LayoutError(f"no planner '{planner}' (its planners: {', '.join(dict.fromkeys(table['planner']))})")
+    renumber = {old: new for new, old in enumerate(kept)}
+    filtered = dict(table)
+    for name in ("planner", "modality"):
+        filtered[name] = [table[name][i] for i in kept]
+    for name in ("tau", "rate", "low", "high", "difference", "difference_low", "difference_high"):
+        filtered[name] = np.asarray(table[name])[kept]
+    filtered["baseline"] = np.array([renumber.get(int(table["baseline"][i]), -1) for i in kept])
+    return filtered
 
 
 def curves(table):
@@ -178,8 +228,8 @@ def curve_data(table, key, indices, offset, has_baseline):
 def figure_title(table, baselines):
     title = f"{table['scenario']}: mission success rate against τ, {table['runs']} runs per point"
     if baselines:
-        title += (f"\nrate with its 95 % Wilson interval; gain = paired difference with the {baselines[0][0]}"
-                  "\nbaseline at the same τ (same runs), with its 95 % paired interval")
+        title += (f"\nrate with its 95 % Wilson interval; gain = paired difference with {baselines[0][0]}"
+                  "\nat the same τ (same runs), with its 95 % paired interval")
     else:
         title += "\nrate with its 95 % Wilson interval"
     if table["surrogate"]:
@@ -209,6 +259,8 @@ def success_rate_figure_data(table):
             curve = curve_data(table, key, indices_of[key], float(offset), bool(baselines))
             curve["is_baseline"] = is_baseline
             curve["label"] = curve_label(key, is_baseline, planners_in_facet, modalities_of_planner)
+            if table.get("reference"):  # compared with --reference, not with the scenario's baseline
+                curve["label"] = curve["label"].replace("(baseline)", "(reference)")
             rank = planners.index(key[0]) if key[0] in planners else 0
             curve["style"] = curve_style(key[1], is_baseline, rank, positions.get(key, 0.0))
             facet["curves"].append(curve)
@@ -280,9 +332,16 @@ def draw_success_rate(data):
 def main():
     parser = argparse.ArgumentParser(description=description(__doc__))
     parser.add_argument("results", help="results.h5 of a sweep")
+    parser.add_argument("--planner", help="draw only this planner's curves (and those they are compared with)")
+    parser.add_argument("--reference", help="PLANNER or PLANNER/MODALITY: gains against it instead of the baseline")
     parser.add_argument("--out", help="PNG to write (default: success_rate.png beside the results)")
     arguments = parser.parse_args()
     table = read_cells(arguments.results)
+    if arguments.reference:
+        name, _, modality = arguments.reference.partition("/")
+        table = against_reference(arguments.results, table, (name, modality or None))
+    if arguments.planner:
+        table = keep_planner(table, arguments.planner)
     out = arguments.out or os.path.join(os.path.dirname(os.path.abspath(arguments.results)), "success_rate.png")
     figure = draw_success_rate(success_rate_figure_data(table))
     save_figure(figure, out, dpi=130)

@@ -286,6 +286,36 @@ class SuccessRatePlot(PlotTest):
         for curve, container in zip(data["facets"][0]["curves"], rate_axis.containers):
             np.testing.assert_array_equal(errorbar_data(container)[0], curve["x"])  # drawn from the data function
 
+    def test_a_reference_gives_run_by_run_paired_differences_with_it(self):
+        expected = write_results(self.path("results.h5"), FOUR_CURVES)
+        cells = expected["cells"]
+        success = np.random.default_rng(9).integers(0, 2, size=(40, len(cells))).astype(np.uint8)
+        with h5py.File(self.path("results.h5"), "a") as f:
+            f.create_group("runs")["success"] = success
+        plot = analysis_module("plot_success_rate")
+        table = plot.against_reference(self.path("results.h5"), plot.read_cells(self.path("results.h5")),
+                                       ("risk-aware", "vision"))
+        for c, (planner, modality, tau) in enumerate(cells):
+            reference = next(i for i, cell in enumerate(cells) if cell == ("risk-aware", "vision", tau))
+            if c == reference:
+                self.assertEqual(table["baseline"][c], -1)  # not compared with itself
+                continue
+            self.assertEqual(table["baseline"][c], reference)
+            differences = success[:, c].astype(float) - success[:, reference]
+            self.assertAlmostEqual(table["difference"][c], differences.mean(), places=12)
+            half = 1.96 * differences.std(ddof=1) / np.sqrt(len(differences))
+            self.assertAlmostEqual(table["difference_high"][c] - table["difference"][c], half, places=12)
+        data = plot.success_rate_figure_data(plot.keep_planner(table, "shortest-path"))
+        labels = [curve["label"] for facet in data["facets"] for curve in facet["curves"]]
+        self.assertEqual(labels, ["risk-aware (reference)", "no-sensor"])
+        drawn = run_script("plot_success_rate.py", self.path("results.h5"), "--reference", "risk-aware/vision",
+                           "--planner", "shortest-path", "--out", self.path("r.png"))
+        self.assertEqual(drawn.returncode, 0, drawn.stderr)
+        self.assert_png(self.path("r.png"))
+        missing = run_script("plot_success_rate.py", self.path("results.h5"), "--reference", "pomcp")
+        self.assertEqual(missing.returncode, 2)
+        self.assertIn("no cell of pomcp to compare with", missing.stderr)
+
     def test_one_legend_entry_per_curve(self):
         figure, _, _ = self.figure(FOUR_CURVES)
         (rate_axis,) = axes_by_gid(figure, "rate:")
