@@ -4,7 +4,9 @@
 //
 // An episode is a run of one cell (modality, τ): the observations, beliefs and danger draws depend
 // on the run, the modality and τ only, never on who chooses. reset(seed=k) plays run k (the seed
-// picks the world, as the run index does in a sweep); reset() replays the environment's run.
+// picks the world, as the run index does in a sweep; any k, not only the scenario's runs); reset()
+// plays the environment's run the first time and the next run after that, so a loop of resets
+// without a seed meets a fresh world each episode, from a stream its first seed fixes.
 
 #include "scenarios.hpp"
 #include "views.hpp"
@@ -49,15 +51,17 @@ public:
   MissionEnv(std::shared_ptr<ScenarioHandle> scenario, const std::string& modality, int tau, std::uint64_t run,
              const std::optional<std::string>& planner)
       : scenario_(std::move(scenario)), cell_(find_env_cell(scenario_->experiment(), modality, tau, planner)),
-        run_(checked_run(run)) {}
+        run_(run) {}
 
   py::tuple reset(const py::object& self, const std::optional<std::uint64_t>& seed, const py::object& options) {
     if (seed) {
-      run_ = checked_run(*seed);
+      run_ = *seed;
+    } else if (!options.is_none() && options.contains("run")) {
+      run_ = options["run"].cast<std::uint64_t>();
+    } else if (episodes_ > 0) {
+      ++run_; // the next episode's world: the stream's next run
     }
-    if (!options.is_none() && options.contains("run")) {
-      run_ = checked_run(options["run"].cast<std::uint64_t>());
-    }
+    ++episodes_;
     end_leases();
     stepper_.reset();
     sample_world(experiment(), run_, world_);
@@ -115,8 +119,6 @@ private:
     return *stepper_;
   }
 
-  std::uint64_t checked_run(std::uint64_t run) const { return require_run(experiment(), run); }
-
   VertexIndex checked_action(const py::object& action) const {
     if (action.is_none()) {
       return kNoVertex;
@@ -170,6 +172,7 @@ private:
   std::shared_ptr<ScenarioHandle> scenario_;
   std::size_t cell_;
   std::uint64_t run_;
+  std::uint64_t episodes_ = 0; // resets so far: the first without a seed plays run_ itself
   World world_;
   MissionWorkspace workspace_;
   std::unique_ptr<MissionStepper> stepper_;
@@ -191,7 +194,8 @@ void bind_env(py::module_& module) {
              return self.cast<MissionEnv&>().reset(self, seed, options);
            },
            py::kw_only(), py::arg("seed") = py::none(), py::arg("options") = py::none(),
-           "starts the mission of run `seed` (default: the environment's run): (observation, info)")
+           "starts the mission of run `seed` (any run, not only the scenario's; without a seed: the environment's "
+           "run at the first reset, the next run at every later one): (observation, info)")
       .def("step",
            [](const py::object& self, const py::object& action) { return self.cast<MissionEnv&>().step(self, action); },
            py::arg("action"),

@@ -115,13 +115,34 @@ class SteppedMissions(unittest.TestCase):
         self.assertEqual((reward, terminated, truncated, info["end"]), (0.0, True, False, "stranded"))
         with self.assertRaisesRegex(RuntimeError, "ended"):
             env.step(0)
-        again, _ = env.reset()
+        again, info = env.reset(seed=2)
+        self.assertEqual(info["run"], 2)
         self.assertEqual(first["current"], again["current"])  # the same run, the same world
         self.assertTrue(np.array_equal(first["beliefs"], again["beliefs"]))
-        with self.assertRaises(IndexError):
-            env.reset(seed=RUNS)
         with self.assertRaisesRegex(ValueError, "no cell with modality 'VL-10'"):
             hazsim.Env(self.scenario, modality="VL-10", tau=2)
+
+
+class EpisodeStream(unittest.TestCase):
+    """reset() without a seed is a fresh world each episode (a training loop must not replay one),
+    from a stream the first seed fixes; any seed is a world, not only the scenario's runs."""
+
+    def test_resets_without_a_seed_walk_the_runs_from_the_first_seed(self):
+        scenario = hazsim.load_scenario(os.path.join(ROOT, "scenarios", "iros22.toml"), runs=RUNS)
+        env = hazsim.Env(scenario, modality="vision", tau=3, run=4)
+        runs = [env.reset()[1]["run"] for _ in range(3)]
+        self.assertEqual(runs, [4, 5, 6])
+        self.assertEqual(env.reset(seed=10)[1]["run"], 10)
+        self.assertEqual(env.reset()[1]["run"], 11)
+        worlds = set()
+        for _ in range(6):
+            observation, _ = env.reset()
+            worlds.add(observation["beliefs"].tobytes())
+        self.assertGreater(len(worlds), 1)  # different worlds, not one replayed
+        beyond, info = env.reset(seed=RUNS + 1000)  # beyond the scenario's runs: still a world
+        self.assertEqual(info["run"], RUNS + 1000)
+        with self.assertRaises(TypeError):
+            env.reset(seed=-1)
 
 
 if __name__ == "__main__":
