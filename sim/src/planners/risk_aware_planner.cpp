@@ -159,14 +159,16 @@ std::optional<DecisionExplanation> RiskAwarePlanner::explain(const PlanningQuery
     if (around_closures_) {
       const TargetSearch& search = around_.search();
       if (search.cost(w) != kUnreachable && !known_shut(query, a)) {
-        candidates.push_back({w, entry_cost_[w], search.cost(w), search.arcs(w) + 1, search.target(w)});
+        candidates.push_back({w, entry_cost_[w], search.cost(w), search.arcs(w) + 1, search.target(w), std::nullopt});
       }
     } else if (mode_ == SearchMode::full) {
       if (search_.cost(w) != kUnreachable) {
-        candidates.push_back({w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w)});
+        candidates.push_back(
+            {w, entry_cost_[w], search_.cost(w), search_.arcs(w) + 1, search_.target(w), std::nullopt});
       }
     } else if (IncrementalTargetSearch& search = slot_->search; search.cost(w) != kUnreachable) {
-      candidates.push_back({w, search.entry_cost(w), search.cost(w), search.arcs(w) + 1, search.target(w)});
+      candidates.push_back(
+          {w, search.entry_cost(w), search.cost(w), search.arcs(w) + 1, search.target(w), std::nullopt});
     }
   }
   return explain_cheapest(std::move(candidates));

@@ -42,7 +42,7 @@ std::optional<DecisionExplanation> ShortestPathPlanner::explain(const PlanningQu
     const TargetSearch& search = around_closures_ ? around_ : search_;
     const std::vector<double>& cost = around_closures_ ? open_arc_cost_ : arc_cost_;
     if (search.cost(w) != kUnreachable && cost[a] != kUnreachable) {
-      candidates.push_back({w, cost[a], search.cost(w), search.arcs(w) + 1, search.target(w)});
+      candidates.push_back({w, cost[a], search.cost(w), search.arcs(w) + 1, search.target(w), std::nullopt});
     }
   }
   return explain_cheapest(std::move(candidates));
