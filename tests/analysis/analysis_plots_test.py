@@ -621,6 +621,26 @@ class LeaderboardPlot(PlotTest):
         self.assertIn((0.5, 7.0), drawn)
         self.assertIn((0.5, 0.0), drawn)  # the baseline (0 µs, gain 0) at the smallest time measured
 
+    def test_against_the_leaderboards_reference_and_for_one_planner(self):
+        write_leaderboard_csv(self.path("leaderboard.csv"))
+        plot = analysis_module("plot_leaderboard")
+        rows = plot.read_leaderboard(self.path("leaderboard.csv"))
+        for row in rows:  # distinct numbers in the reference columns
+            if row["tau"] == "mean" and row["planner"] == "hindsight":
+                row.update(gain_vs_reference="0.02", reference_ci_low="0.01", reference_ci_high="0.04")
+        sets = plot.leaderboard_figure_data(rows, "reference", "hindsight")
+        self.assertEqual({entry[0] for entries in sets.values() for entry in entries}, {"hindsight"})
+        np.testing.assert_allclose(sets["iros22"][0][2:5], [2.0, 1.0, 4.0])
+        with open(self.path("leaderboard.toml"), "w", encoding="utf-8") as handle:
+            handle.write('reference = "risk-aware"\n')
+        drawn = run_script("plot_leaderboard.py", self.directory.name, "--reference", "risk-aware", "--planner",
+                           "hindsight", "--out", self.path("r.png"))
+        self.assertEqual(drawn.returncode, 0, drawn.stderr)
+        self.assert_png(self.path("r.png"))
+        other = run_script("plot_leaderboard.py", self.directory.name, "--reference", "spatial")
+        self.assertEqual(other.returncode, 2)
+        self.assertIn("against its baseline and 'risk-aware' only, not 'spatial'", other.stderr)
+
     def test_the_png_is_written_and_a_foreign_file_is_refused(self):
         write_leaderboard_csv(self.path("leaderboard.csv"))
         result = run_script("plot_leaderboard.py", self.directory.name, "--surrogate")
