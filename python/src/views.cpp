@@ -102,6 +102,7 @@ struct GraphView : ViewOf<const Graph> {
 
 struct StartView : ViewOf<const MissionStart> {};
 struct RandomView : ViewOf<RandomStream> {};
+struct ObservationsView : ViewOf<const ObservationSimulator> {};
 
 struct QueryView : ViewOf<const PlanningQuery> {
   // Copies made on first access.
@@ -217,6 +218,74 @@ void bind_random(py::module_& module) {
       .def("next_u64", [](const RandomView& r) { return r.get().next_u64(); }, "64 random bits");
 }
 
+// What the mission lets a planner simulate of its sensing (ObservationSimulator), or None when the
+// caller gives none: the same object a C++ planner gets, valid as long as the query or start is.
+py::object observations_view(const ObservationSimulator* simulator, std::shared_ptr<const Lease> lease,
+                             py::object owner) {
+  if (simulator == nullptr) {
+    return py::none();
+  }
+  return make_view<ObservationsView>(*simulator, std::move(lease), std::move(owner));
+}
+
+std::uint32_t checked_image(const ObservationsView& o, std::uint32_t image) {
+  if (image >= o.get().image_count()) {
+    throw py::index_error("image " + std::to_string(image) + " is outside 0.." +
+                          std::to_string(o.get().image_count() - 1));
+  }
+  return image;
+}
+
+py::list outcome_list(const std::vector<BeliefOutcome>& outcomes) {
+  py::list list;
+  for (const BeliefOutcome& outcome : outcomes) {
+    list.append(py::make_tuple(pmf_array(outcome.belief), outcome.probability));
+  }
+  return list;
+}
+
+void bind_observations(py::module_& module) {
+  py::class_<ObservationsView>(module, "Observations",
+                               "What a planner may simulate of the team's sensing (the C++ ObservationSimulator): "
+                               "which images a vertex may show, the danger an image deals, the belief the cell's "
+                               "modality forms on observing it; never the images the run drew")
+      .def_property_readonly("image_count", [](const ObservationsView& o) { return o.get().image_count(); })
+      .def("pool", [](const ObservationsView& o, VertexIndex v) {
+             const auto pool = o.get().pool(v);
+             return py::tuple(py::cast(std::vector<std::uint32_t>(pool.begin(), pool.end())));
+           }, py::arg("vertex"), "the images vertex may show: its segment's pool")
+      .def("sample_image", [](const ObservationsView& o, VertexIndex v, const RandomView& r) {
+             return o.get().sample_image(v, r.get());
+           }, py::arg("vertex"), py::arg("random"), "an image for vertex as a run draws one")
+      .def("sample_image_from_prior", [](const ObservationsView& o, const RandomView& r) {
+             return o.get().sample_image_from_prior(r.get());
+           }, py::arg("random"), "an image knowing only the prior")
+      .def("sample_image_of_level", [](const ObservationsView& o, int level, const RandomView& r) {
+             if (level < 1 || level > kDangerLevels) {
+               throw py::value_error("level must lie in 1..5");
+             }
+             return o.get().sample_image_of_level(level, r.get());
+           }, py::arg("level"), py::arg("random"), "an image of that ground-truth level")
+      .def("truth", [](const ObservationsView& o, std::uint32_t image) {
+             return pmf_array(o.get().truth(checked_image(o, image)));
+           }, py::arg("image"), "the image's true danger PMF")
+      .def("sample_danger", [](const ObservationsView& o, std::uint32_t image, const RandomView& r) {
+             return o.get().sample_danger(checked_image(o, image), r.get());
+           }, py::arg("image"), py::arg("random"), "a danger level drawn as entering a vertex showing it draws one")
+      .def("observe", [](const ObservationsView& o, std::uint32_t image, const RandomView& r) {
+             return pmf_array(o.get().observe(checked_image(o, image), r.get()));
+           }, py::arg("image"), py::arg("random"), "the belief the team would hold after observing it")
+      .def("outcomes", [](const ObservationsView& o, std::uint32_t image) {
+             return outcome_list(o.get().outcomes(checked_image(o, image)));
+           }, py::arg("image"), "every belief observe() may give for the image, with its probability: [(belief, p)]")
+      .def("belief_model_outcomes", [](const ObservationsView& o, int level) {
+             if (level < 1 || level > kDangerLevels) {
+               throw py::value_error("level must lie in 1..5");
+             }
+             return outcome_list(o.get().belief_model_outcomes(level));
+           }, py::arg("level"), "the same in the team's belief model, for a vertex of that level");
+}
+
 void bind_start(py::module_& module) {
   py::class_<StartView>(module, "MissionStart", "What a planner is told when a mission starts (begin_mission)")
       .def_property_readonly("graph",
@@ -229,7 +298,10 @@ void bind_start(py::module_& module) {
       .def_property_readonly("sensing_range", [](const StartView& s) { return s.get().sensing_range; })
       .def_property_readonly("prior", [](const StartView& s) { return pmf_array(s.get().prior); })
       .def_property_readonly("step_cap", [](const StartView& s) { return s.get().step_cap; })
-      .def_property_readonly("speed", [](const StartView& s) { return s.get().speed; });
+      .def_property_readonly("speed", [](const StartView& s) { return s.get().speed; })
+      .def_property_readonly("observations",
+                             [](const StartView& s) { return observations_view(s.get().observations, s.lease, s.owner); },
+                             "what the planner may simulate of the sensing (hazsim.Observations), or None");
 }
 
 void bind_query(py::module_& module) {
@@ -302,6 +374,9 @@ void bind_query(py::module_& module) {
           "the vertices whose ŝ changed since the previous query (meaningful when not all_changed)")
       .def_property_readonly("random",
                              [](const QueryView& q) { return make_view<RandomView>(q.get().random, q.lease, q.owner); })
+      .def_property_readonly("observations",
+                             [](const QueryView& q) { return observations_view(q.get().observations, q.lease, q.owner); },
+                             "what the planner may simulate of the sensing (hazsim.Observations), or None")
       .def("__repr__", [](const QueryView& q) {
         const PlanningQuery& query = q.get();
         return "<hazsim.Query: vertex " + std::to_string(query.current) + ", step " + std::to_string(query.step) +
@@ -365,6 +440,7 @@ const PlanningQuery& query_of(py::handle view) {
 void bind_views(py::module_& module) {
   bind_graph(module);
   bind_random(module);
+  bind_observations(module);
   bind_start(module);
   bind_query(module);
 }

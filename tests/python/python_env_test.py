@@ -108,6 +108,52 @@ class SteppedMissions(unittest.TestCase):
         with self.assertRaisesRegex(RuntimeError, "valid only during"):
             kept.beliefs  # noqa: B018 (the access is the test)
 
+    def test_resets_without_a_seed_walk_the_runs_from_the_first_seed(self):
+        """reset() without a seed is a fresh world each episode (a training loop must not replay one),
+        from a stream the first seed fixes; any seed is a world, not only the scenario's runs."""
+        env = hazsim.Env(self.scenario, modality="vision", tau=3, run=4)
+        runs = [env.reset()[1]["run"] for _ in range(3)]
+        self.assertEqual(runs, [4, 5, 6])
+        self.assertEqual(env.reset(seed=10)[1]["run"], 10)
+        self.assertEqual(env.reset()[1]["run"], 11)
+        worlds = set()
+        for _ in range(6):
+            observation, _ = env.reset()
+            worlds.add(observation["beliefs"].tobytes())
+        self.assertGreater(len(worlds), 1)  # different worlds, not one replayed
+        _, info = env.reset(seed=RUNS + 1000)  # beyond the scenario's runs: still a world
+        self.assertEqual(info["run"], RUNS + 1000)
+        with self.assertRaises(TypeError):
+            env.reset(seed=-1)
+
+    def test_the_query_lets_a_python_planner_simulate_sensing(self):
+        env = hazsim.Env(self.scenario, modality="vision", tau=3, run=1)
+        _, info = env.reset()
+        query = info["query"]
+        simulator = query.observations
+        self.assertIsNotNone(simulator)
+        self.assertIsNotNone(env.start.observations)
+        self.assertGreater(simulator.image_count, 0)
+        pool = simulator.pool(query.current)
+        self.assertGreater(len(pool), 0)
+        for image in pool:
+            truth = simulator.truth(image)
+            self.assertAlmostEqual(float(truth.sum()), 1.0, places=12)
+            outcomes = simulator.outcomes(image)
+            self.assertAlmostEqual(sum(p for _, p in outcomes), 1.0, places=12)
+            seen = simulator.observe(image, query.random)  # one of the beliefs its outcomes list
+            self.assertTrue(any(np.allclose(seen, belief, atol=1e-9) for belief, _ in outcomes))
+            self.assertIn(simulator.sample_danger(image, query.random), range(1, 6))
+        self.assertIn(simulator.sample_image(query.current, query.random), pool)
+        self.assertEqual(len(simulator.belief_model_outcomes(3)), len(simulator.belief_model_outcomes(3)))
+        with self.assertRaises(IndexError):
+            simulator.truth(simulator.image_count)
+        with self.assertRaises(ValueError):
+            simulator.belief_model_outcomes(6)
+        env.step(info["actions"][0])
+        with self.assertRaisesRegex(RuntimeError, "valid only during"):
+            simulator.image_count  # noqa: B018 (the access is the test): the query's lease has ended
+
     def test_giving_up_strands_the_mission_and_reset_plays_it_again(self):
         env = hazsim.Env(self.scenario, modality="oracle", tau=4, run=2)
         first, _ = env.reset()
@@ -121,28 +167,6 @@ class SteppedMissions(unittest.TestCase):
         self.assertTrue(np.array_equal(first["beliefs"], again["beliefs"]))
         with self.assertRaisesRegex(ValueError, "no cell with modality 'VL-10'"):
             hazsim.Env(self.scenario, modality="VL-10", tau=2)
-
-
-class EpisodeStream(unittest.TestCase):
-    """reset() without a seed is a fresh world each episode (a training loop must not replay one),
-    from a stream the first seed fixes; any seed is a world, not only the scenario's runs."""
-
-    def test_resets_without_a_seed_walk_the_runs_from_the_first_seed(self):
-        scenario = hazsim.load_scenario(os.path.join(ROOT, "scenarios", "iros22.toml"), runs=RUNS)
-        env = hazsim.Env(scenario, modality="vision", tau=3, run=4)
-        runs = [env.reset()[1]["run"] for _ in range(3)]
-        self.assertEqual(runs, [4, 5, 6])
-        self.assertEqual(env.reset(seed=10)[1]["run"], 10)
-        self.assertEqual(env.reset()[1]["run"], 11)
-        worlds = set()
-        for _ in range(6):
-            observation, _ = env.reset()
-            worlds.add(observation["beliefs"].tobytes())
-        self.assertGreater(len(worlds), 1)  # different worlds, not one replayed
-        beyond, info = env.reset(seed=RUNS + 1000)  # beyond the scenario's runs: still a world
-        self.assertEqual(info["run"], RUNS + 1000)
-        with self.assertRaises(TypeError):
-            env.reset(seed=-1)
 
 
 if __name__ == "__main__":
