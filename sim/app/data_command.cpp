@@ -40,10 +40,8 @@ void add_locate(CLI::App& data) {
     auto root = paths::locate_data();
     if (!root) {
       // Each place searched, as locate_data searches them (an install has no checkout beside it).
-      const auto& home = paths::home();
-      const std::string beside = home && !home->installed
-                                     ? (home->directory.parent_path() / "shared" / "data").string()
-                                     : std::string("no ../shared/data: not a checkout");
+      const auto shared = paths::shared_data_beside_checkout();
+      const std::string beside = shared ? shared->string() : std::string("no ../shared/data: not a checkout");
       fmt::print(stderr, "hazsim: no data directory found ($HAZSIM_DATA unset, {}, {})\n", beside,
                  paths::upstream_data_root().string());
       std::exit(kExitNoData);

@@ -81,6 +81,13 @@ fs::path home_directory() {
   return home()->directory;
 }
 
+std::optional<fs::path> shared_data_beside_checkout() {
+  if (!home() || home()->installed) {
+    return std::nullopt;
+  }
+  return home()->directory.parent_path() / "shared" / "data";
+}
+
 fs::path dataset_pickle(const fs::path& data_root) {
   return data_root / "hazard_dataset" / "DatasetLanguageInformation.p";
 }
@@ -112,9 +119,9 @@ std::optional<DataRoot> locate_data() {
     }
     return DataRoot{*explicit_root, "$HAZSIM_DATA"};
   }
-  const fs::path shared = home() && !home()->installed ? home()->directory.parent_path() / "shared" / "data" : fs::path();
-  if (!shared.empty() && holds_data(shared)) {
-    return DataRoot{fs::weakly_canonical(shared), "../shared/data"};
+  const std::optional<fs::path> shared = shared_data_beside_checkout();
+  if (shared && holds_data(*shared)) {
+    return DataRoot{fs::weakly_canonical(*shared), "../shared/data"};
   }
   if (holds_data(upstream_data_root())) {
     return DataRoot{upstream_data_root(),

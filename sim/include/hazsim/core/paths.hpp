@@ -37,6 +37,9 @@ struct Home {
 const std::optional<Home>& home();
 //! home()'s directory (scenarios/, tools/, analysis/); InputError naming the library when none.
 std::filesystem::path home_directory();
+//! `../shared/data` beside the checkout, the second place locate_data() searches; nothing for an
+//! install or without a home.
+std::optional<std::filesystem::path> shared_data_beside_checkout();
 
 //! Files inside a data root.
 std::filesystem::path dataset_pickle(const std::filesystem::path& data_root);
