@@ -18,10 +18,6 @@ namespace {
 
 SweepJournal resume_journal(const ResumableSweepOptions& options, const Experiment& experiment) {
   const fs::path& directory = options.directory;
-  if (SweepJournal::in_use(directory)) {
-    throw UsageError(fmt::format("{}: another hazsim sweep is writing to this directory now; it is not interrupted",
-                                 directory.string()));
-  }
   if (!SweepJournal::exists(directory)) {
     const bool complete = fs::exists(directory / "results.h5");
     throw UsageError(fmt::format("nothing to resume in {}: it holds no interrupted sweep{}", directory.string(),
@@ -39,15 +35,16 @@ SweepJournal resume_journal(const ResumableSweepOptions& options, const Experime
 // The journal to write to: a new one, or (with resume) the interrupted sweep's, once checked.
 SweepJournal open_journal(const ResumableSweepOptions& options, const Experiment& experiment) {
   const fs::path& directory = options.directory;
+  // A journal that a sweep is writing now is not interrupted: neither resumable nor discardable.
+  if (SweepJournal::in_use(directory)) {
+    throw UsageError(fmt::format("{}: another hazsim sweep is writing to this directory now; wait for it, or give "
+                                 "another --out",
+                                 directory.string()));
+  }
   if (options.policy == JournalPolicy::resume) {
     return resume_journal(options, experiment);
   }
   if (SweepJournal::exists(directory)) {
-    if (SweepJournal::in_use(directory)) { // not interrupted: running, and neither resumable nor discardable
-      throw UsageError(fmt::format("{}: another hazsim sweep is writing to this directory now; wait for it, or give "
-                                   "another --out",
-                                   directory.string()));
-    }
     if (options.policy != JournalPolicy::restart) {
       const JournalHeader found = SweepJournal::read_header(directory);
       throw UsageError(fmt::format("{} holds an interrupted sweep of '{}' ({} runs): continue it with --resume, or "
