@@ -235,8 +235,9 @@ TEST_F(LeaderboardTest, ALeaderboardExtendsAnotherAndAddsPlanners) {
   const auto child = inputs.write_scenario("extends = \"../board.toml\"\nruns = 12\n"
                                            "[[add_planners]]\nname = \"hindsight\"\nsamples = 4\n",
                                            "mine/my-board.toml");
-  EXPECT_TRUE(is_leaderboard_file(child));
-  const LeaderboardSpec mine = load_leaderboard(child);
+  const std::optional<LeaderboardSpec> found = load_leaderboard_if_one(child);
+  ASSERT_TRUE(found); // a leaderboard through its extends alone
+  const LeaderboardSpec& mine = *found;
   EXPECT_EQ(mine.name, "my-board"); // its own name, not the base's
   EXPECT_EQ(mine.runs, 12u);
   EXPECT_EQ(mine.planners.size(), base.planners.size() + 1);

@@ -52,10 +52,9 @@ std::filesystem::path StudyFileOutcome::kept() const {
 
 StudyFileOutcome run_study_file(const std::filesystem::path& file, const PlannerRegistry& registry,
                                 const StudyFileOptions& options) {
-  if (is_leaderboard_file(file)) {
-    LeaderboardSpec spec = load_leaderboard(file);
-    const std::filesystem::path directory = directory_for(options, spec.name);
-    return {run_leaderboard_file(std::move(spec), registry, options, directory), directory};
+  if (std::optional<LeaderboardSpec> spec = load_leaderboard_if_one(file)) {
+    const std::filesystem::path directory = directory_for(options, spec->name);
+    return {run_leaderboard_file(std::move(*spec), registry, options, directory), directory};
   }
   if (options.runs || options.count) {
     throw UsageError("runs and count apply to leaderboards, not to a family file (which sets its own)");

@@ -139,7 +139,13 @@ LeaderboardSpec load_leaderboard(const fs::path& file) {
   return parse_leaderboard_table(source.table, file, source.text);
 }
 
-bool is_leaderboard_file(const fs::path& file) { return is_leaderboard(read_scenario_source(file).table); }
+std::optional<LeaderboardSpec> load_leaderboard_if_one(const fs::path& file) {
+  const ScenarioSource source = read_scenario_source(file); // read and resolved once
+  if (!is_leaderboard(source.table)) {
+    return std::nullopt;
+  }
+  return parse_leaderboard_table(source.table, file, source.text);
+}
 
 const std::vector<std::string>& LeaderboardSpec::modalities_of(const LeaderboardSet& set) const {
   return set.modalities.empty() ? modalities : set.modalities;

@@ -85,8 +85,6 @@ struct LeaderboardSpec : StudyFileHeader {
 //! Whether a TOML text is a leaderboard rather than a family: it has `[[sets]]`.
 bool is_leaderboard(const toml::table& root);
 
-//! Whether a file is a leaderboard, its `extends` resolved (a file that extends one is one).
-bool is_leaderboard_file(const std::filesystem::path& file);
 
 //! Reads and checks a leaderboard (planners are checked against the registry in each scenario).
 //! A file may `extends = "other.toml"` another, as a scenario does (scenario_source.hpp): its keys
@@ -97,6 +95,9 @@ LeaderboardSpec parse_leaderboard(const std::string& text, const std::filesystem
 LeaderboardSpec parse_leaderboard_table(const toml::table& root, const std::filesystem::path& file,
                                         const std::string& text);
 LeaderboardSpec load_leaderboard(const std::filesystem::path& file);
+//! The leaderboard `file` is, its `extends` resolved (a file that extends one is one), or nothing
+//! when it is not one (a family file).
+std::optional<LeaderboardSpec> load_leaderboard_if_one(const std::filesystem::path& file);
 
 //! One row of leaderboard.csv: a planner label × modality × τ on one set (tau 0: the mean over τ).
 struct LeaderboardRow {
