@@ -13,18 +13,21 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 
 namespace hazsim {
 namespace fs = std::filesystem;
 
+const LimitCell* MemberLimit::cell(std::string_view modality, int tau) const {
+  const auto found = std::find_if(cells.begin(), cells.end(),
+                                  [&](const LimitCell& c) { return c.modality == modality && c.tau == tau; });
+  return found == cells.end() ? nullptr : &*found;
+}
+
 std::optional<double> MemberLimit::optimum(std::string_view modality, int tau) const {
-  for (const LimitCell& cell : cells) {
-    if (cell.modality == modality && cell.tau == tau) {
-      return cell.success;
-    }
-  }
-  return std::nullopt;
+  const LimitCell* found = cell(modality, tau);
+  return found ? found->success : std::nullopt;
 }
 
 namespace {
@@ -87,8 +90,7 @@ std::optional<MemberLimit> cached(const fs::path& file, const std::string& input
 bool covers(const MemberLimit& limit, const std::vector<std::string>& modalities, const std::vector<int>& taus) {
   for (const std::string& modality : modalities) {
     for (int tau : taus) {
-      if (std::none_of(limit.cells.begin(), limit.cells.end(),
-                       [&](const LimitCell& c) { return c.modality == modality && c.tau == tau; })) {
+      if (limit.cell(modality, tau) == nullptr) {
         return false;
       }
     }

@@ -36,6 +36,8 @@ struct LimitCell {
 
 struct MemberLimit {
   std::vector<LimitCell> cells;
+  //! The cell of modality at τ, solved or refused; null when it was not asked for.
+  const LimitCell* cell(std::string_view modality, int tau) const;
   //! The optimum of modality at τ, if solved.
   std::optional<double> optimum(std::string_view modality, int tau) const;
 };
