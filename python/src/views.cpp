@@ -236,6 +236,13 @@ std::uint32_t checked_image(const ObservationsView& o, std::uint32_t image) {
   return image;
 }
 
+int checked_level(int level) {
+  if (level < 1 || level > kDangerLevels) {
+    throw py::value_error("level must lie in 1..5");
+  }
+  return level;
+}
+
 py::list outcome_list(const std::vector<BeliefOutcome>& outcomes) {
   py::list list;
   for (const BeliefOutcome& outcome : outcomes) {
@@ -261,10 +268,7 @@ void bind_observations(py::module_& module) {
              return o.get().sample_image_from_prior(r.get());
            }, py::arg("random"), "an image knowing only the prior")
       .def("sample_image_of_level", [](const ObservationsView& o, int level, const RandomView& r) {
-             if (level < 1 || level > kDangerLevels) {
-               throw py::value_error("level must lie in 1..5");
-             }
-             return o.get().sample_image_of_level(level, r.get());
+             return o.get().sample_image_of_level(checked_level(level), r.get());
            }, py::arg("level"), py::arg("random"), "an image of that ground-truth level")
       .def("truth", [](const ObservationsView& o, std::uint32_t image) {
              return pmf_array(o.get().truth(checked_image(o, image)));
@@ -279,10 +283,7 @@ void bind_observations(py::module_& module) {
              return outcome_list(o.get().outcomes(checked_image(o, image)));
            }, py::arg("image"), "every belief observe() may give for the image, with its probability: [(belief, p)]")
       .def("belief_model_outcomes", [](const ObservationsView& o, int level) {
-             if (level < 1 || level > kDangerLevels) {
-               throw py::value_error("level must lie in 1..5");
-             }
-             return outcome_list(o.get().belief_model_outcomes(level));
+             return outcome_list(o.get().belief_model_outcomes(checked_level(level)));
            }, py::arg("level"), "the same in the team's belief model, for a vertex of that level");
 }
 
