@@ -63,14 +63,15 @@ def study_figure_data(rows, planner="risk-aware", reference=None):
     variants = list(dict.fromkeys(v for (v, _, _, _) in gains_of))
     data = {"planner": planner, "reference": reference, "variants": []}
 
-    def against(variant, mine, modality, scenario):
-        """The mean over τ of mine − the reference (or mine alone), or None where either is missing."""
+    def against(variant, mine, modality, scenario, their_modality):
+        """The mean over τ of mine − the reference at `their_modality` (unless the reference names
+        its own), or mine alone without a reference; None where either is missing."""
         own = gains_of.get((variant, mine, modality, scenario))
         if not own:
             return None
         if reference is None:
             return float(np.mean(list(own.values())))
-        theirs = gains_of.get((variant, reference[0], reference[1] or modality, scenario), {})
+        theirs = gains_of.get((variant, reference[0], reference[1] or their_modality, scenario), {})
         differences = [own[tau] - theirs[tau] for tau in own if tau in theirs]
         return float(np.mean(differences)) if differences else None
 
@@ -82,28 +83,18 @@ def study_figure_data(rows, planner="risk-aware", reference=None):
             for modality in modalities:
                 if reference is not None and (mine, modality) == (reference[0], reference[1] or modality):
                     continue  # a planner minus itself
-                values = [against(variant, mine, modality, s) for s in scenarios]
+                values = [against(variant, mine, modality, s, modality) for s in scenarios]
                 if any(value is not None for value in values):
                     key = modality if len(planners) == 1 else f"{mine}/{modality}"
                     gains[key] = np.array([value for value in values if value is not None])
-                    oracle = [against(variant, mine, "oracle", s) if reference is None else
-                              _headroom(gains_of, variant, mine, reference, modality, s) for s in scenarios]
+                    # The headroom: the planner's oracle gain, minus the reference's gain at this modality.
+                    oracle = [against(variant, mine, "oracle", s, modality) for s in scenarios]
                     headroom_of[key] = np.array([value if value is not None else 0.0 for value in oracle])
         first = next(iter(headroom_of.values()), np.zeros(len(scenarios)))
         headroom = headroom_of.get("oracle", first if reference is None else np.zeros(len(scenarios)))
         data["variants"].append({"name": variant, "scenarios": scenarios, "gains": gains, "headroom": headroom,
                                  "headroom_of": headroom_of})
     return data
-
-
-def _headroom(gains_of, variant, mine, reference, modality, scenario):
-    """The planner's oracle gain minus the reference's gain (its modality, or this one), mean over τ."""
-    oracle = gains_of.get((variant, mine, "oracle", scenario))
-    theirs = gains_of.get((variant, reference[0], reference[1] or modality, scenario))
-    if not oracle or not theirs:
-        return None
-    differences = [oracle[tau] - theirs[tau] for tau in oracle if tau in theirs]
-    return float(np.mean(differences)) if differences else None
 
 
 def draw_study(data, title):
