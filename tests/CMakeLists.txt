@@ -30,9 +30,10 @@ gtest_discover_tests(hazsim_tests TEST_FILTER "${HAZSIM_SIGNAL_TESTS}" DISCOVERY
                      PROPERTIES TIMEOUT 300 LABELS signals)
 
 file(GLOB_RECURSE HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
-# python_*_test.py test the Python module, which a sanitizer build does not have (python/CMakeLists.txt).
+# The tests in tests/python/ need the Python module (and the pip wheel is built from it), which a
+# sanitizer build does not have (python/CMakeLists.txt).
 if(NOT TARGET hazsim_python)
-  list(FILTER HAZSIM_PYTHON_TESTS EXCLUDE REGEX "/python_[^/]*_test\\.py$")
+  list(FILTER HAZSIM_PYTHON_TESTS EXCLUDE REGEX "/tests/python/[^/]*_test\\.py$")
 endif()
 foreach(test_file ${HAZSIM_PYTHON_TESTS})
   get_filename_component(test_name ${test_file} NAME_WE)
