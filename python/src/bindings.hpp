@@ -14,6 +14,7 @@ void bind_planners(py::module_& module);  // planners.cpp: register_planner, mak
 void bind_scenarios(py::module_& module); // scenarios.cpp: Scenario, load_scenario, replay
 void bind_sweeps(py::module_& module);    // sweeps.cpp: sweep, study
 void bind_results(py::module_& module);   // results.cpp: a results.h5 read as columns
-void bind_env(py::module_& module);       // env.cpp: Env, a mission stepped by hand
+void bind_env(py::module_& module);        // env.cpp: the C++ half of Env, a mission stepped by hand
+void bind_vector_env(py::module_& module); // vector_env.cpp: the C++ half of VectorEnv, n missions at once
 
 } // namespace hazsim::python

@@ -1,7 +1,7 @@
-"""hazsim.Env: a mission stepped by hand with Gymnasium's signatures. Stepped with the built-in
-risk-aware planner's choices, run r reproduces the sweep's record of run r exactly, in every cell
-tried, under the static hazard and an evolving one; the observations are what the planner's queries
-say; a wrong action changes nothing."""
+"""hazsim.Env: a mission stepped by hand. Stepped with the built-in risk-aware planner's choices,
+run r reproduces the sweep's record of run r exactly, in every cell tried, under the static hazard
+and an evolving one; the observations are what the planner's queries say; a wrong action is refused
+and changes nothing. (python_gym_rules_test.py checks Gymnasium's rules.)"""
 
 import os
 import subprocess
@@ -24,7 +24,7 @@ def play(env, planner, seed=None):
     planner.begin_mission(env.start)
     outputs, steps = (observation, 0.0, info.get("record") is not None, False, info), 0
     while not (outputs[2] or outputs[3]):
-        outputs = env.step(planner.next_vertex(outputs[4]["query"]))
+        outputs = env.step(planner.next_vertex(env.query))
         steps += 1
     return outputs, steps
 
@@ -80,15 +80,18 @@ class SteppedMissions(unittest.TestCase):
         observation, info = env.reset()
         seen = np.zeros(len(observation["observed"]), dtype=bool)
         while True:
-            query = info["query"]
+            query = env.query
             self.assertEqual(observation["current"], query.current)
             self.assertTrue(np.array_equal(observation["beliefs"], query.beliefs))
             self.assertTrue(np.array_equal(observation["survival"], query.survival))
-            self.assertTrue(np.array_equal(observation["observed"], query.observed))
-            newly = np.flatnonzero(observation["observed"] & ~seen)
-            self.assertEqual(sorted(observation["just_observed"]), list(newly))
-            seen = observation["observed"].copy()
+            self.assertTrue(np.array_equal(observation["observed"].astype(bool), query.observed))
+            newly = np.flatnonzero(observation["observed"].astype(bool) & ~seen)
+            self.assertEqual(list(np.flatnonzero(observation["just_observed"])), list(newly))
+            seen = observation["observed"].astype(bool)
             self.assertEqual(info["actions"], query.graph.out_neighbours(query.current))
+            self.assertEqual(list(np.flatnonzero(info["action_mask"])), info["actions"])
+            self.assertEqual(info["action_ids"], [query.graph.id(v) for v in info["actions"]])
+            self.assertEqual(info["current_id"], query.graph.id(query.current))
             observation, reward, terminated, truncated, info = env.step(info["actions"][0])
             if terminated or truncated:
                 break
@@ -100,10 +103,19 @@ class SteppedMissions(unittest.TestCase):
     def test_a_wrong_action_is_refused_and_changes_nothing(self):
         env = hazsim.Env(self.scenario, modality="no-sensor", tau=2, run=1)
         observation, info = env.reset()
-        with self.assertRaisesRegex(ValueError, "not an out-neighbour"):
-            env.step(observation["current"])
-        kept = info["query"]
+        kept = env.query
+        refused = env.step(observation["current"])
+        self.assertIn("is not an action at vertex", refused[4]["refused"])
+        self.assertIn(f"'{info['current_id']}'", refused[4]["refused"])  # named by id as well as index
+        self.assertEqual(refused[1:4], (0.0, False, False))
+        self.assertTrue(all(np.array_equal(refused[0][key], observation[key]) for key in observation))
         self.assertEqual(kept.current, observation["current"])  # still the pending decision
+        strict = hazsim.Env(self.scenario, modality="no-sensor", tau=2, run=1, illegal_actions="raise")
+        strict.reset()
+        with self.assertRaisesRegex(ValueError, "is not an action at vertex"):
+            strict.step(observation["current"])
+        with self.assertRaisesRegex(TypeError, "an action is a vertex index"):
+            strict.step("north")
         env.step(info["actions"][0])
         with self.assertRaisesRegex(RuntimeError, "valid only during"):
             kept.beliefs  # noqa: B018 (the access is the test)
@@ -129,7 +141,7 @@ class SteppedMissions(unittest.TestCase):
     def test_the_query_lets_a_python_planner_simulate_sensing(self):
         env = hazsim.Env(self.scenario, modality="vision", tau=3, run=1)
         _, info = env.reset()
-        query = info["query"]
+        query = env.query
         simulator = query.observations
         self.assertIsNotNone(simulator)
         self.assertIsNotNone(env.start.observations)
