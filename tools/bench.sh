@@ -115,6 +115,9 @@ fi
 echo "== A planner written in Python against the same planner in C++ (bench/python_planner_bench.py)"
 PYTHONPATH="$BUILD/python" /usr/bin/python3 bench/python_planner_bench.py
 
+echo "== hazsim.VectorEnv(n) against n hazsim.Env: steps per CPU second (bench/python_vector_env_bench.py)"
+PYTHONPATH="$BUILD/python" /usr/bin/python3 bench/python_vector_env_bench.py
+
 echo "== Language perception on the real data: Table II, the 9-fold likelihood, the cache build, and one"
 echo "   SVM-rbf fit per libsvm kernel cache size (MB); one run each, wall seconds, $(nproc) cores"
 # Each part's output is shown as it comes and kept for the comparison (a `tee /dev/stderr` would
