@@ -131,7 +131,7 @@ std::string MissionStepper::describe_candidates(const DecisionExplanation& expla
       continue;
     }
     text += fmt::format(" {} w={:.6g} to-exit={:.6g}/{} arcs via {};", graph_.vertex(c.vertex).id, c.entry_weight,
-                        c.cost_to_exit, c.arcs, graph_.vertex(c.exit).id);
+                        c.cost_to_exit, c.arcs, c.exit == kNoVertex ? std::string("—") : graph_.vertex(c.exit).id);
   }
   if (explanation.chosen == kNoVertex) {
     return text + " none reaches an exit";
@@ -139,6 +139,21 @@ std::string MissionStepper::describe_candidates(const DecisionExplanation& expla
   return text + fmt::format(" → {} ({})", graph_.vertex(explanation.chosen).id,
                             explanation.tie ? "a tie, settled by " + explanation.settled_by
                                               : explanation.settled_by == "value" ? "the best value" : "the cheapest");
+}
+
+void MissionStepper::check_explanation(const DecisionExplanation& explanation) const {
+  // A plug-in's or a Python planner's explanation names vertices by index: each must be one.
+  const auto check = [&](VertexIndex v, bool may_be_none, const char* what) {
+    if (v >= graph_.vertex_count() && !(may_be_none && v == kNoVertex)) {
+      throw PlannerError(fmt::format("{} explained its decision with {} index {}, which is not a vertex (run {}, step {})",
+                                     planner_description(), what, v, world_.run, record_.steps));
+    }
+  };
+  for (const DecisionCandidate& candidate : explanation.candidates) {
+    check(candidate.vertex, false, "candidate");
+    check(candidate.exit, true, "exit");
+  }
+  check(explanation.chosen, true, "chosen vertex");
 }
 
 void MissionStepper::finish(const Event& event, MissionEnd end) {
@@ -355,6 +370,9 @@ void MissionStepper::choose(VertexIndex next, std::optional<DecisionExplanation>
                                      closures_.knows_vertex_closed(next) ? "" : " (its link from the current vertex)",
                                      world_.run, record_.steps, cell_.modality.name()));
     }
+  }
+  if (explanation) {
+    check_explanation(*explanation);
   }
   if (trace_) {
     // The beliefs are copied because the team's later observations overwrite them in place.

@@ -160,7 +160,7 @@ json decision_json(const Graph& graph, const TraceEntry& entry, const TraceDecis
       }
       candidates.push_back({{"vertex", graph.vertex(candidate.vertex).id}, {"entry_weight", candidate.entry_weight},
                             {"cost_to_exit", candidate.cost_to_exit}, {"arcs", candidate.arcs},
-                            {"exit", graph.vertex(candidate.exit).id}});
+                            {"exit", candidate.exit == kNoVertex ? json(nullptr) : json(graph.vertex(candidate.exit).id)}});
     }
     item["candidates"] = candidates;
     item["tie"] = explanation->tie;

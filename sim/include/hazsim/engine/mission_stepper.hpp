@@ -62,6 +62,8 @@ private:
   //! Appends an entry to the trace and returns it for its structured data; nullptr when not tracing.
   TraceEntry* log(const Event& event, std::string detail);
   std::string describe_candidates(const DecisionExplanation& explanation) const;
+  //! A PlannerError when the explanation names an index that is not a vertex.
+  void check_explanation(const DecisionExplanation& explanation) const;
   void handle(const Event& event);
   void finish(const Event& event, MissionEnd end);
   void observe(const Event& event);
