@@ -12,7 +12,8 @@ endif()
 
 # The module is for the Python the tests use (Debian's, which has numpy and pandas).
 set(Python3_EXECUTABLE ${HAZSIM_PYTHON})
-find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+# Development.Embed: the Python host (below) links libpython; the module itself does not.
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
@@ -43,3 +44,13 @@ set(HAZSIM_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CA
     "Where `cmake --install` puts the Python package, relative to the prefix")
 install(TARGETS hazsim_python LIBRARY DESTINATION ${HAZSIM_PYTHON_INSTALL_DIR}/hazsim)
 install(FILES ${HAZSIM_PYTHON_SOURCES} DESTINATION ${HAZSIM_PYTHON_INSTALL_DIR}/hazsim)
+
+# The Python host (python/host/): the command line loads it for `--python FILE.py`
+# (session/python_planners.hpp) from the package's directory, where it is built and installed.
+add_library(hazsim_python_host MODULE ${CMAKE_CURRENT_SOURCE_DIR}/host/python_host.cpp)
+target_link_libraries(hazsim_python_host PRIVATE libhazsim hazsim_warnings pybind11::embed)
+set_target_properties(hazsim_python_host PROPERTIES OUTPUT_NAME hazsim_python_host PREFIX "lib"
+                      LIBRARY_OUTPUT_DIRECTORY ${HAZSIM_PYTHON_PACKAGE_DIR} INSTALL_RPATH "$ORIGIN/../../..")
+target_compile_options(hazsim_python_host PRIVATE -Wno-shadow)
+add_dependencies(hazsim_python hazsim_python_host)
+install(TARGETS hazsim_python_host LIBRARY DESTINATION ${HAZSIM_PYTHON_INSTALL_DIR}/hazsim)

@@ -11,12 +11,15 @@
 
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/planners/planner_parameters.hpp"
+#include "hazsim/core/error.hpp"
 #include "hazsim/session/planner_session.hpp"
+#include "hazsim/session/python_planners.hpp"
 
 #include <pybind11/stl.h>
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -32,7 +35,11 @@ PlannerSession& planner_session() {
   return *session;
 }
 
-PlannerRegistry& mutable_registry() { return planner_session().registry(); }
+// The registry hazsim.register_planner writes into: the module's own, or, while a file of planners
+// runs for another registry (the command line's, through its Python host), that one.
+PlannerRegistry* served_registry = nullptr;
+
+PlannerRegistry& mutable_registry() { return served_registry ? *served_registry : planner_session().registry(); }
 
 int sweeps_in_progress = 0; // guarded by the GIL
 
@@ -92,16 +99,51 @@ VertexIndex vertex_answer(const py::object& answer) {
   return static_cast<VertexIndex>(value);
 }
 
+// explain(query)'s answer: {"candidates": [{"vertex", "entry_weight", "cost_to_exit", "arcs", "exit",
+// "value"}, ...]} with optional "chosen", "tie" and "settled_by"; without "chosen" the choice is
+// explained as the cheapest candidate (explain_cheapest, the rule of the built-in planners).
+DecisionExplanation explanation_of(const py::handle answer) {
+  if (!py::isinstance<py::dict>(answer) || !answer.contains("candidates")) {
+    throw std::runtime_error("explain returned " + py::repr(answer).cast<std::string>() +
+                             ", not None or a dict with 'candidates'");
+  }
+  const auto field = [](const py::handle table, const char* key, auto fallback) {
+    return table.contains(key) ? table[key].cast<decltype(fallback)>() : fallback;
+  };
+  std::vector<DecisionCandidate> candidates;
+  for (const py::handle entry : answer["candidates"]) {
+    DecisionCandidate candidate;
+    candidate.vertex = entry["vertex"].cast<VertexIndex>();
+    candidate.entry_weight = field(entry, "entry_weight", 0.0);
+    candidate.cost_to_exit = field(entry, "cost_to_exit", 0.0);
+    candidate.arcs = field(entry, "arcs", std::uint32_t{0});
+    candidate.exit = field(entry, "exit", kNoVertex);
+    if (entry.contains("value")) {
+      candidate.value = entry["value"].cast<double>();
+    }
+    candidates.push_back(candidate);
+  }
+  if (!answer.contains("chosen")) {
+    return explain_cheapest(std::move(candidates));
+  }
+  DecisionExplanation explanation;
+  explanation.candidates = std::move(candidates);
+  explanation.chosen = answer["chosen"].is_none() ? kNoVertex : answer["chosen"].cast<VertexIndex>();
+  explanation.tie = field(answer, "tie", false);
+  explanation.settled_by = field(answer, "settled_by", std::string("cost"));
+  return explanation;
+}
+
 class PythonPlanner final : public Planner {
 public:
   PythonPlanner(py::object instance, std::size_t metric_count)
       : instance_(std::move(instance)), next_vertex_(instance_.attr("next_vertex")),
         begin_(method_or_null("begin_mission")), end_(method_or_null("end_mission")),
-        report_(method_or_null("report_metrics")), metric_count_(metric_count) {}
+        report_(method_or_null("report_metrics")), explain_(method_or_null("explain")), metric_count_(metric_count) {}
   ~PythonPlanner() override {
     py::gil_scoped_acquire gil; // the last references to Python objects go with the GIL held
     instance_ = py::object();
-    next_vertex_ = begin_ = end_ = report_ = py::object();
+    next_vertex_ = begin_ = end_ = report_ = explain_ = py::object();
   }
 
   void begin_mission(const MissionStart& start) override {
@@ -117,6 +159,17 @@ public:
     return with_python([&] {
       const LeaseScope lease(std::make_shared<Lease>("this query"));
       return vertex_answer(next_vertex_(query_view(query, lease.lease())));
+    });
+  }
+
+  std::optional<DecisionExplanation> explain(const PlanningQuery& query) const override {
+    if (!explain_) {
+      return std::nullopt;
+    }
+    return with_python([&]() -> std::optional<DecisionExplanation> {
+      const LeaseScope lease(std::make_shared<Lease>("this query"));
+      const py::object answer = explain_(query_view(query, lease.lease()));
+      return answer.is_none() ? std::nullopt : std::optional<DecisionExplanation>(explanation_of(answer));
     });
   }
 
@@ -149,7 +202,7 @@ private:
     return py::hasattr(instance_, name) ? py::object(instance_.attr(name)) : py::object();
   }
 
-  py::object instance_, next_vertex_, begin_, end_, report_;
+  py::object instance_, next_vertex_, begin_, end_, report_, explain_;
   std::size_t metric_count_;
 };
 
@@ -269,14 +322,42 @@ py::dict planner_description(const PlannerInfo& info) {
                   py::arg("parameters") = parameters, py::arg("metrics") = metrics);
 }
 
+// Runs a Python file of planners here, in the interpreter that imported the module.
+void run_in_this_interpreter(PlannerRegistry& registry, const char* file) {
+  py::gil_scoped_acquire gil;
+  PlannerRegistry* const previous = served_registry;
+  served_registry = &registry;
+  try {
+    py::module_::import("runpy").attr("run_path")(file, py::arg("run_name") = "__hazsim_planners__");
+  } catch (py::error_already_set& error) {
+    served_registry = previous;
+    throw InputError(file, "", python_error_text(error));
+  }
+  served_registry = previous;
+}
+
 } // namespace
 
 const PlannerRegistry& planner_registry() { return mutable_registry(); }
+
+void load_python_planner_file(const std::string& file) {
+  require_no_sweep("a scenario's `python` key", "load the scenario");
+  use_python_runner(&run_in_this_interpreter);
+  planner_session().load_python(file);
+}
 
 RegistryInUse::RegistryInUse() { ++sweeps_in_progress; }
 RegistryInUse::~RegistryInUse() { --sweeps_in_progress; }
 
 void bind_planners(py::module_& module) {
+  module.def(
+      "_run_planner_file",
+      [](const std::string& file, const py::capsule& registry) {
+        require_no_sweep("_run_planner_file", "load Python planner files");
+        run_in_this_interpreter(*registry.get_pointer<PlannerRegistry>(), file.c_str());
+      },
+      py::arg("file"), py::arg("registry"),
+      "(the command line's Python host) runs a file of planners, registering them into `registry`");
   module.def("_register_planner", &register_planner, py::arg("name"), py::arg("factory"), py::arg("parameters"),
              py::arg("description"), py::arg("metrics"));
   module.def("planner_names", [] { return planner_registry().names(); }, "the registered planners, sorted");

@@ -7,10 +7,16 @@
 
 #include "hazsim/planners/planner_registry.hpp"
 
+#include <string>
+
 namespace hazsim::python {
 
 //! The module's registry (built-ins first).
 const PlannerRegistry& planner_registry();
+
+//! Runs a Python file of planners (a scenario's `python` key) in this interpreter, into the
+//! module's registry; a file already run is not run again.
+void load_python_planner_file(const std::string& file);
 
 //! While alive, planners may be made from the registry on other threads, so it must not change:
 //! hazsim.register_planner refuses meanwhile. Made and destroyed with the GIL held.

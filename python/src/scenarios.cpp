@@ -10,6 +10,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/results/mission_trace_json.hpp"
+#include "hazsim/scenario/scenario_keys.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/scenario/scenario_source.hpp"
 #include "hazsim/study/generated_scenario.hpp"
@@ -119,6 +120,12 @@ std::shared_ptr<ScenarioHandle> load(const std::filesystem::path& file, const py
   auto handle = std::make_shared<ScenarioHandle>();
   handle->file = file;
   handle->files = experiment_files(files);
+  // Its own Python planners first (the key `python`), which its [[planners]] may name.
+  const ScenarioSource source = overrides.empty() ? read_scenario_source(file)
+                                                  : scenario_source(scenario_text(file, overrides), file);
+  for (const std::string& planners : scenario_python_files(source)) {
+    load_python_planner_file(planners);
+  }
   Scenario scenario = [&] {
     if (overrides.empty()) { // the file as the CLI reads it, its `extends` chain included
       return load_scenario(file, planner_registry());

@@ -1,5 +1,7 @@
 #include "views.hpp"
 
+#include "hazsim/map/path_search.hpp"
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -181,6 +183,36 @@ void bind_graph(py::module_& module) {
              return vertex.has_position ? py::make_tuple(vertex.x, vertex.y) : py::object(py::none());
            },
            "(x, y) in metres, or None when the map gives no position")
+      .def("cheapest_to_exits",
+           [](const GraphView& g, const std::vector<double>& entry_cost,
+              const std::optional<std::vector<VertexIndex>>& exits) {
+             const Graph& graph = g.get();
+             if (entry_cost.size() != graph.vertex_count()) {
+               throw py::value_error("cheapest_to_exits: one entry cost per vertex (" +
+                                     std::to_string(graph.vertex_count()) + "), not " +
+                                     std::to_string(entry_cost.size()));
+             }
+             if (std::any_of(entry_cost.begin(), entry_cost.end(), [](double c) { return !(c >= 0); })) {
+               throw py::value_error("cheapest_to_exits: entry costs are ≥ 0 (no NaN)");
+             }
+             const std::vector<VertexIndex> targets = exits ? *exits : graph.exits();
+             for (VertexIndex v : targets) {
+               g.vertex(v);
+             }
+             TargetSearch search; // the built-in planners' own search (map/path_search.hpp)
+             search.run_vertex_costs(graph, entry_cost, targets);
+             py::array_t<double> cost(static_cast<py::ssize_t>(graph.vertex_count()));
+             py::array_t<std::uint32_t> arcs(static_cast<py::ssize_t>(graph.vertex_count()));
+             for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+               cost.mutable_data()[v] = search.cost(v);
+               arcs.mutable_data()[v] = search.arcs(v);
+             }
+             return py::make_tuple(frozen(cost), frozen(arcs));
+           },
+           py::arg("entry_cost"), py::arg("exits") = py::none(),
+           "(cost, arcs): per vertex, the least total entry cost of a way to an exit (of `exits`, default the "
+           "map's; entering w costs entry_cost[w], the exit's own included, the start's not; inf where none is "
+           "reachable) and its arcs (ties: fewest arcs), by the search the built-in planners use")
       .def("arcs",
            [](const GraphView& g) {
              const Graph& graph = g.get();

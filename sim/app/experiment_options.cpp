@@ -18,15 +18,21 @@ void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
                      "vision cache (default: <results>/perception/vision_cache.h5)");
   command.add_option("--tempering", options.files.tempering,
                      "exponents of tempered fusion for VLt-k (default: results/perception/fusion_tempering.h5)");
-  command.add_option("--plugin", options.plugins, "a planner plug-in library to load (repeatable)");
+  add_planner_source_options(command, options.planners);
   add_threads_option(command, options.threads);
+}
+
+void add_planner_source_options(CLI::App& command, PlannerSources& sources) {
+  command.add_option("--plugin", sources.plugins, "a planner plug-in library to load (repeatable)");
+  command.add_option("--python", sources.python,
+                     "a Python file whose hazsim.register_planner calls add planners (repeatable; docs/python.md)");
 }
 
 std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override,
                                              std::optional<RecordsMode> records_override) {
   auto command = std::unique_ptr<CommandSession>(new CommandSession{ScopedThreadCount(threads_asked(options.threads)), nullptr});
   command->session =
-      open_experiment_session(options.scenario, options.files, options.plugins, runs_override, records_override);
+      open_experiment_session(options.scenario, options.files, options.planners, runs_override, records_override);
   return command;
 }
 

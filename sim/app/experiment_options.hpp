@@ -1,5 +1,5 @@
 #pragma once
-// Options shared by `hazsim sweep` and `hazsim run`: input files, plug-ins and threads.
+// Options shared by `hazsim sweep` and `hazsim run`: input files, plug-ins and Python planners, threads.
 
 #include "hazsim/session/experiment_session.hpp"
 #include "hazsim/session/thread_count.hpp"
@@ -16,11 +16,13 @@ namespace hazsim::cli {
 struct ExperimentOptions {
   std::string scenario;
   ExperimentFiles files;
-  std::vector<std::string> plugins;
+  PlannerSources planners;
   int threads = 0; //!< 0: OpenMP's own
 };
 
 void add_experiment_options(CLI::App& command, ExperimentOptions& options);
+//! `--plugin LIB` and `--python FILE.py`, of every command that makes planners.
+void add_planner_source_options(CLI::App& command, PlannerSources& sources);
 //! The option `--threads`, of any command that simulates.
 void add_threads_option(CLI::App& command, int& threads);
 //! What `--threads N` asks for (nothing for 0).

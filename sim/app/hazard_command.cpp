@@ -43,7 +43,7 @@ std::pair<std::uint64_t, std::uint64_t> parse_runs(const std::string& text, std:
 }
 
 void run_hazard(const HazardOptions& options) {
-  PlannerSession planners(options.experiment.plugins);
+  PlannerSession planners(options.experiment.planners);
   Scenario scenario = load_scenario(options.experiment.scenario, planners.registry());
   const HazardSpec hazard = scenario.hazard;
   if (hazard.is_static()) {

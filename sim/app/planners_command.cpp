@@ -2,9 +2,10 @@
 // declared parameters, as a scenario's `[[planners]]` table may set them, and its per-run metrics.
 
 #include "commands.hpp"
+#include "experiment_options.hpp"
 
 #include "hazsim/planners/planner_registry.hpp"
-#include "hazsim/planners/plugin.hpp"
+#include "hazsim/session/planner_session.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,7 +17,7 @@ namespace hazsim::cli {
 namespace {
 
 struct PlannersOptions {
-  std::vector<std::string> plugins;
+  PlannerSources sources;
   bool json = false;
 };
 
@@ -72,16 +73,11 @@ void add_planners_command(CLI::App& app) {
   auto options = std::make_shared<PlannersOptions>();
   auto* command = app.add_subcommand("planners", "List the registered planners, their parameters (name = default, "
                                                  "type, allowed values: what it does) and per-run metrics");
-  command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
+  add_planner_source_options(*command, options->sources);
   command->add_flag("--json", options->json, "print one JSON array instead");
   command->callback([options] {
-    // The libraries are declared first so that they outlive the registry: its factories' code
-    // is theirs (a plug-in that dlclose unloads crashed when the registry was destroyed after it).
-    std::vector<std::unique_ptr<PluginLibrary>> plugins;
-    PlannerRegistry registry = PlannerRegistry::with_builtins();
-    for (const std::string& plugin : options->plugins) {
-      plugins.push_back(std::make_unique<PluginLibrary>(plugin, registry));
-    }
+    const PlannerSession session(options->sources);
+    const PlannerRegistry& registry = session.registry();
     if (options->json) {
       fmt::print("{}\n", planners_json(registry).dump(1));
     } else {

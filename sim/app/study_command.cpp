@@ -32,7 +32,7 @@ struct StudyCommandOptions {
   std::string family;
   std::string output;
   ExperimentFiles files;
-  std::vector<std::string> plugins;
+  PlannerSources planners;
   int threads = 0;
   std::uint64_t runs = 0;  // leaderboards: replaces the file's runs
   std::uint32_t count = 0; // leaderboards: at most this many scenarios per family
@@ -100,7 +100,7 @@ void print_study(const StudyOutcome& outcome) {
 
 void run(const StudyCommandOptions& options) {
   const ScopedThreadCount threads(threads_asked(options.threads));
-  const PlannerSession planners(options.plugins);
+  const PlannerSession planners(options.planners);
   if (quiet_rank()) {
     serve(options, planners.registry());
     return;
@@ -165,7 +165,7 @@ void add_study_command(CLI::App& app) {
                       "vision cache (default: results/perception/vision_cache.h5)");
   command->add_option("--tempering", options->files.tempering,
                       "exponents of tempered fusion for VLt-k (default: results/perception/fusion_tempering.h5)");
-  command->add_option("--plugin", options->plugins, "a planner plug-in library to load (repeatable)");
+  add_planner_source_options(*command, options->planners);
   add_threads_option(*command, options->threads);
   command->add_option("--runs", options->runs, "leaderboards: runs per scenario, replacing the file's (a short version)")
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));

@@ -195,6 +195,37 @@ class ExamplePlanner(unittest.TestCase):
         risk_aware = {row.split(",")[2]: row.split(",")[4] for row in rows if row.startswith("risk-aware,oracle,")}
         self.assertEqual(oracle, risk_aware)
 
+    def test_the_python_port_of_the_lookahead_gives_the_c_plus_plus_records(self):
+        """examples/python/lookahead_planner.py, loaded by the installed hazsim with --python, beside
+        the C++ plug-in: the same records in every cell, vision (whose simulated observations both
+        draw from the query's stream) included."""
+        vision = os.path.join(self.directory.name, "vision_cache.h5")
+        self.check([self.hazsim, "perceive", "vision", "--out", vision])
+        with open(self.scenario(), encoding="utf-8") as handle:
+            text = handle.read().replace('["no-sensor", "oracle"]', '["no-sensor", "vision", "oracle"]')
+        text = text.replace('name = "greedy"', 'name = "lookahead"').replace("slack = 0 ", "samples = 4 ")
+        text += '\n[[add_planners]]\nname = "lookahead-py"\nmodalities = ["no-sensor", "vision", "oracle"]\nsamples = 4\n'
+        path = os.path.join(self.directory.name, "school-lookahead-py.toml")
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        out = os.path.join(self.directory.name, "out-lookahead-py")
+        plugin = os.path.join(self.lookahead_build, "liblookahead_planner.so")
+        port = os.path.join(ROOT, "examples", "python", "lookahead_planner.py")
+        self.check([self.hazsim, "sweep", path, "--plugin", plugin, "--python", port, "--vision-cache", vision,
+                    "--out", out, "--quiet"])
+        records = os.path.join(self.directory.name, "lookahead-records.csv")
+        self.check([self.hazsim, "export", os.path.join(out, "results.h5"), "--format", "csv", "--out", records])
+        with open(records, encoding="utf-8") as handle:
+            rows = [row.split(",") for row in handle.read().splitlines()]
+        header, rows = rows[0], rows[1:]
+        planner = header.index("planner")
+        kept = [i for i, name in enumerate(header) if name not in ("planner", "planner_name", "cell")]
+        by_planner = {}
+        for row in rows:
+            by_planner.setdefault(row[planner], []).append([row[i] for i in kept])
+        self.assertEqual(len(by_planner["lookahead-py"]), 3 * 4 * 60)
+        self.assertEqual(by_planner["lookahead"], by_planner["lookahead-py"])
+
     def test_the_installed_python_module_sweeps_with_the_plugin_as_the_cli_does(self):
         packages = os.path.join(self.prefix, "lib", "python3", "dist-packages")
         if not os.path.isdir(os.path.join(packages, "hazsim")):

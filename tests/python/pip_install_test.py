@@ -64,6 +64,20 @@ class PipInstall(unittest.TestCase):
                         "tools/import_dataset.py"]:
             self.assertTrue(os.path.isfile(os.path.join(self.venv, "share", "hazsim", shipped)), shipped)
 
+    def test_the_installed_cli_runs_python_planners_with_the_installed_package(self):
+        self.assertEqual(self.installed.returncode, 0, self.installed.stderr[-3000:])
+        planners = os.path.join(self.directory.name, "venv_planners.py")
+        with open(planners, "w", encoding="utf-8") as handle:
+            handle.write("import hazsim\n"
+                         "class Stay(hazsim.Planner):\n"
+                         "    def next_vertex(self, query):\n"
+                         "        return hazsim.NO_VERTEX\n"
+                         "hazsim.register_planner('venv-gives-up', Stay, description=hazsim.__file__)\n")
+        listed = self.run_in_venv([os.path.join(self.venv, "bin", "hazsim"), "planners", "--python", planners])
+        self.assertEqual(listed.returncode, 0, listed.stderr)
+        self.assertIn("venv-gives-up", listed.stdout)
+        self.assertIn(os.path.join(self.venv, "lib"), listed.stdout)  # the venv's package, not the checkout's
+
     def test_a_sweep_of_the_installed_module_is_the_checkouts_cli_sweep_byte_for_byte(self):
         self.assertEqual(self.installed.returncode, 0, self.installed.stderr[-3000:])
         scenario = os.path.join(self.directory.name, "pip-check.toml")

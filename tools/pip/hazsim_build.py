@@ -5,7 +5,7 @@ checkout's configured `build/` when there is one, else configuring `build-pip/`)
 into a staging prefix and packs that into a wheel by hand (the wheel format is a zip with three
 metadata files; PEP 427).
 
-In the wheel: the package `hazsim/` (its Python files and `_hazsim*.so`), the CLI as a script
+In the wheel: the package `hazsim/` (its Python files, `_hazsim*.so` and the CLI's Python host), the CLI as a script
 (`<venv>/bin/hazsim`), and as data `lib/libhazsim.so.0` and `share/hazsim/` (the scenarios, the
 analysis scripts, the docs, the dataset importer), which land in the venv's prefix, where the
 installed library finds them (core/paths.hpp) and the CLI and the module find the library (their
@@ -84,7 +84,8 @@ def wheel_files(staging):
     if package is None:
         raise RuntimeError(f"{staging}: the install holds no hazsim/_hazsim*.so (was the Python module built?)")
     for name in sorted(os.listdir(package)):
-        if name.endswith(".py") or name.startswith("_hazsim"):
+        # The module, and the Python host the CLI loads for --python (session/python_planners.hpp).
+        if name.endswith(".py") or name.startswith("_hazsim") or name == "libhazsim_python_host.so":
             files.append((f"hazsim/{name}", os.path.join(package, name)))
     files.append((f"{data}/scripts/hazsim", os.path.join(staging, "bin", "hazsim")))
     # The build tree's library, byte for byte (the install rewrites its run path): its SHA-256 is

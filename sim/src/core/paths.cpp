@@ -72,6 +72,8 @@ const std::optional<Home>& home() {
   return found;
 }
 
+fs::path library_directory() { return library_file().parent_path(); }
+
 fs::path home_directory() {
   if (!home()) {
     throw InputError(library_file().string(), "",

@@ -127,7 +127,9 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["file"] = paths::portable(scenario.file); // the same in every checkout
   document["sha256"] = sha256_bytes(scenario.text);
   for (const ScenarioKey& key : scenario_keys()) { // every value the file sets (scenario_keys.hpp)
-    document[std::string(key.name)] = key.resolved(scenario);
+    if (nlohmann::ordered_json value = key.resolved(scenario); !value.is_null()) { // null: only in the text
+      document[std::string(key.name)] = std::move(value);
+    }
   }
   document["map"] = scenario.map_source;
   document["vertices"] = graph.vertex_count();

@@ -11,6 +11,19 @@
 namespace hazsim {
 namespace {
 
+// The files named in `python`, each relative to the directory of the file that names it (an
+// extended scenario's keys keep their own file).
+std::vector<std::string> read_python_files(const TomlTableReader& reader, const toml::node& node) {
+  std::vector<std::string> files;
+  for (const toml::node& entry : reader.array(node, "python")) {
+    const std::filesystem::path file = reader.text(entry, "python");
+    files.push_back((file.is_absolute() ? file : std::filesystem::path(reader.file_of(entry)).parent_path() / file)
+                        .lexically_normal()
+                        .string());
+  }
+  return files;
+}
+
 constexpr std::int64_t kMaxRuns = 1'000'000'000'000; // 10¹²: far beyond any sweep, far below overflow
 
 std::vector<int> read_taus(const TomlTableReader& reader, const toml::node& node) {
@@ -67,7 +80,7 @@ template <class Enum> nlohmann::ordered_json word(const EnumText<Enum>& words, E
   return std::string(words.name(value));
 }
 
-const std::array<ScenarioKey, 10> kKeys{{
+const std::array<ScenarioKey, 11> kKeys{{
     {"seed", true, false, false, true,
      [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
        s.seed = static_cast<std::uint64_t>(r.integer(*n, "seed", 0, std::numeric_limits<std::int64_t>::max()));
@@ -95,6 +108,16 @@ const std::array<ScenarioKey, 10> kKeys{{
        }
      },
      [](const Scenario& s) { return word(kImageDrawWords, s.images); }},
+    {"python", false, false, false, false,
+     [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
+       if (n) {
+         s.python_files = read_python_files(r, *n);
+       }
+     },
+     // Not in the resolved scenario (null): the files' paths differ between checkouts, the key is in
+     // the scenario's text (whose SHA-256 is), and what the files define is the planners' names and
+     // parameters, recorded with the planners.
+     [](const Scenario&) { return nlohmann::ordered_json(nullptr); }},
     {"step_cap", false, false, true, false,
      [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
        // By default four times the vertices: enough for any sensible route, a bound on any loop.
@@ -138,6 +161,12 @@ const std::array<ScenarioKey, 10> kKeys{{
 } // namespace
 
 std::span<const ScenarioKey> scenario_keys() { return kKeys; }
+
+std::vector<std::string> scenario_python_files(const ScenarioSource& source) {
+  const TomlTableReader reader(source.table, "", source.file);
+  const toml::node* node = source.table.get("python");
+  return node ? read_python_files(reader, *node) : std::vector<std::string>{};
+}
 
 const ScenarioKey* find_scenario_key(std::string_view name) {
   const auto found = std::find_if(kKeys.begin(), kKeys.end(), [&](const ScenarioKey& key) { return key.name == name; });

@@ -1,15 +1,30 @@
 #include "hazsim/session/planner_session.hpp"
 
+#include "hazsim/session/python_planners.hpp"
+
 namespace hazsim {
 
-PlannerSession::PlannerSession(const std::vector<std::string>& plugin_files) {
-  for (const std::string& file : plugin_files) {
+PlannerSession::PlannerSession(const PlannerSources& sources) {
+  for (const std::string& file : sources.plugins) {
     load_plugin(file);
+  }
+  for (const std::string& file : sources.python) {
+    load_python(file);
   }
 }
 
 void PlannerSession::load_plugin(const std::string& file) {
   plugins_.push_back(std::make_unique<PluginLibrary>(file, registry_));
+}
+
+void PlannerSession::load_python(const std::string& file) {
+  std::error_code error;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
+  if (python_files_.contains(error ? std::filesystem::path(file) : canonical)) {
+    return;
+  }
+  load_python_planners(file, registry_);
+  python_files_.insert(error ? std::filesystem::path(file) : canonical);
 }
 
 } // namespace hazsim

@@ -35,6 +35,9 @@ struct Home {
   bool installed = false; //!< share/hazsim of an install, not a checkout
 };
 const std::optional<Home>& home();
+//! The directory of libhazsim itself (build/, or an install's lib/): where hazsim looks for the
+//! parts built beside it, such as the Python host (session/python_planners.hpp).
+std::filesystem::path library_directory();
 //! home()'s directory (scenarios/, tools/, analysis/); InputError naming the library when none.
 std::filesystem::path home_directory();
 //! `../shared/data` beside the checkout, the second place locate_data() searches; nothing for an

@@ -113,6 +113,9 @@ struct Scenario {
   std::vector<std::uint32_t> segment_of_vertex;
   std::vector<PlannerSpec> planners;
   std::string baseline;       //!< the label of the planner every cell is compared with ("" = none)
+  //! `python = ["planners.py", …]`: Python files of planners, each relative to the file naming it,
+  //! run before the planners are read (session/python_planners.hpp); as absolute paths.
+  std::vector<std::string> python_files;
   FusionSettings fusion;       //!< its prior is set from `prior` when the experiment is made
   HazardSpec hazard;           //!< `[hazard]`: static unless the file says otherwise
 };

@@ -19,16 +19,16 @@ struct ExperimentSession {
   PlannerSession planners;
   std::unique_ptr<LoadedExperiment> loaded;
 
-  explicit ExperimentSession(const std::vector<std::string>& plugin_files) : planners(plugin_files) {}
+  explicit ExperimentSession(const PlannerSources& sources) : planners(sources) {}
   const Experiment& experiment() const { return *loaded->experiment; }
   const PlannerRegistry& registry() const { return planners.registry(); }
 };
 
-//! Loads the plug-ins, then the scenario with its data (load_experiment: `runs_override` > 0 and
+//! Loads the plug-ins and Python planners, then the scenario with its data (load_experiment: `runs_override` > 0 and
 //! `records_override` replace the scenario's).
 std::unique_ptr<ExperimentSession> open_experiment_session(const std::filesystem::path& scenario,
                                                            const ExperimentFiles& files,
-                                                           const std::vector<std::string>& plugin_files,
+                                                           const PlannerSources& planners,
                                                            std::uint64_t runs_override = 0,
                                                            std::optional<RecordsMode> records_override = std::nullopt);
 
