@@ -16,10 +16,15 @@ namespace {
 std::vector<std::string> read_python_files(const TomlTableReader& reader, const toml::node& node) {
   std::vector<std::string> files;
   for (const toml::node& entry : reader.array(node, "python")) {
-    const std::filesystem::path file = reader.text(entry, "python");
-    files.push_back((file.is_absolute() ? file : std::filesystem::path(reader.file_of(entry)).parent_path() / file)
-                        .lexically_normal()
-                        .string());
+    const std::filesystem::path written = reader.text(entry, "python");
+    const std::filesystem::path file =
+        (written.is_absolute() ? written : std::filesystem::path(reader.file_of(entry)).parent_path() / written)
+            .lexically_normal();
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error)) {
+      reader.fail(entry, "python", fmt::format("no such Python file of planners: {}", file.string()));
+    }
+    files.push_back(file.string());
   }
   return files;
 }
