@@ -9,7 +9,8 @@
 #   4. the planners' leaderboard, short (5 scenarios per family and of the small maps, 50 runs; make
 #      bench runs it whole);
 #   5. a planner written in Python, swept beside the built-ins from the Python module;
-#   6. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests.
+#   6. "Reproducing the paper": each claim, the paper's figure and ours, from paired tests;
+#   7. results/report.html: the paper's experiment on one self-contained page (hazsim report).
 # Every cache, table and sweep whose inputs key is unchanged is reused (sweeps and studies with
 # --reuse / automatically), so a second run with nothing changed prints and redraws the plots only.
 # HAZSIM_VISION_IMPORT=preds.csv uses a real CNN's outputs instead of the surrogate CNN.
@@ -103,6 +104,9 @@ FIGURES+=("$(sed -n 's/^plot: //p' <<<"$python_example")   (a Python planner aga
 section "Reproducing the paper (hazsim claims; the README explains each row)"
 "$HAZSIM" claims "${COLUMNS[@]}" --out "$RESULTS/reproducing_the_paper.md"
 
+section "One page for the paper's experiment: hazsim report $RESULTS/iros22 --out $RESULTS/report.html"
+report=$("$HAZSIM" report "$RESULTS/iros22" --out "$RESULTS/report.html")
+
 echo
 echo "figures:"
 for figure in "${FIGURES[@]}"; do
@@ -113,4 +117,5 @@ echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table
 echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading}/summary.md   $RESULTS/school-*/study.md"
 echo "        $RESULTS/school-fire-spread/time_study.md"
 echo "        $RESULTS/reproducing_the_paper.md   $RESULTS/leaderboard-short/leaderboard.md"
+echo "report: $report   (the paper's experiment on one self-contained page: open it in a browser)"
 echo "experiment done in $((SECONDS - STARTED)) s"

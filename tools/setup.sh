@@ -26,6 +26,9 @@ PACKAGES=(
   libsqlite3-dev libopenmpi-dev openmpi-bin universal-ctags
   python3 python3-h5py python3-matplotlib python3-pil python3-numpy python3-pandas python3-dev pybind11-dev python3-pybind11
   python3-venv python3-pip
+  python3-markdown                                   # hazsim report: the tables of summary.md in the page
+  chromium-headless-shell                            # the report's test opens it in a real browser
+  jupyter-nbconvert python3-nbconvert python3-ipykernel  # the tests execute examples/notebooks/
 )
 
 # Only for `make test-sanitize` and `make fuzz`: clang's sanitizer runtimes and libFuzzer, and LLVM's

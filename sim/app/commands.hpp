@@ -30,6 +30,8 @@ void add_fit_command(CLI::App& app);
 void add_claims_command(CLI::App& app);
 //! `hazsim export`: a finished sweep's records and summary as CSV files or an SQLite database.
 void add_export_command(CLI::App& app);
+//! `hazsim report`: one self-contained HTML page for a sweep, a study or a leaderboard.
+void add_report_command(CLI::App& app);
 //! `hazsim planners`: the registered planners and their declared parameters.
 void add_planners_command(CLI::App& app);
 //! `hazsim bench replan`: full against incremental search on replans recorded from missions.

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   hazsim::cli::add_fit_command(app);
   hazsim::cli::add_claims_command(app);
   hazsim::cli::add_export_command(app);
+  hazsim::cli::add_report_command(app);
   hazsim::cli::add_planners_command(app);
   hazsim::cli::add_bench_command(app);
 
