@@ -27,7 +27,7 @@ from ._hazsim import (  # noqa: F401 (re-exported)
     planner_info,
     planner_names,
 )
-from .environment import ESCAPE_VERSION, Env  # noqa: F401
+from .environment import ESCAPE_VERSION, Env, home  # noqa: F401
 from .planning import Parameter, Planner, register_planner  # noqa: F401
 from .registration import ESCAPE_ID, EnvSpec, make, register_envs  # noqa: F401
 from .results import Results, open_results, read_csv  # noqa: F401
@@ -37,6 +37,6 @@ from .vector import VectorEnv  # noqa: F401
 __all__ = [
     "ESCAPE_ID", "ESCAPE_VERSION", "NO_VERTEX", "Env", "EnvSpec", "Graph", "InputError", "MissionStart", "Parameter",
     "Planner", "PlannerError", "PlannerHandle", "Query", "RandomStream", "Results", "Scenario", "Study", "UsageError",
-    "VectorEnv", "load_plugin", "load_scenario", "make", "make_planner", "open_results", "planner_info",
+    "VectorEnv", "home", "load_plugin", "load_scenario", "make", "make_planner", "open_results", "planner_info",
     "planner_names", "read_csv", "register_envs", "register_planner", "scenario_text", "study", "sweep",
 ]

@@ -18,9 +18,14 @@ from .spaces import GYMNASIUM, Discrete, gymnasium, mission_observation_space
 ESCAPE_VERSION = 0  # hazsim/Escape-v<N>: bumped by any change that can change an episode (tests/python)
 
 
+def home() -> Path:
+    """hazsim's home: the checkout, or share/hazsim of an install (its scenarios/, analysis/, docs/)."""
+    return Path(_hazsim._home_directory())
+
+
 def paper_scenario() -> Path:
-    """The paper's scenario, scenarios/iros22.toml in hazsim's home (the checkout or share/hazsim)."""
-    return Path(_hazsim._home_directory()) / "scenarios" / "iros22.toml"
+    """The paper's scenario, scenarios/iros22.toml in hazsim's home."""
+    return home() / "scenarios" / "iros22.toml"
 
 
 def mission_scenario(scenario, files: Optional[dict]):
