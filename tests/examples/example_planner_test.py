@@ -199,6 +199,8 @@ class ExamplePlanner(unittest.TestCase):
         """examples/python/lookahead_planner.py, loaded by the installed hazsim with --python, beside
         the C++ plug-in: the same records in every cell, vision (whose simulated observations both
         draw from the query's stream) included."""
+        if not os.path.isdir(os.path.join(self.prefix, "lib", "python3", "dist-packages", "hazsim")):
+            self.skipTest("this build has no Python module (a sanitizer build)")
         vision = os.path.join(self.directory.name, "vision_cache.h5")
         self.check([self.hazsim, "perceive", "vision", "--out", vision])
         with open(self.scenario(), encoding="utf-8") as handle:

@@ -1,6 +1,6 @@
 """examples/notebooks/first-study.ipynb, executed as a user would with Debian's
 `jupyter nbconvert --execute`: every cell runs without an error, the sweep's table is shown, and
-the paired plot is drawn."""
+the paired plot is drawn. (In tests/python/: it needs the Python module, which a sanitizer build lacks.)"""
 
 import os
 import subprocess
