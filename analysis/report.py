@@ -2,8 +2,8 @@
 tables, its figures, the paper's claims checked on it, one animated mission and the provenance.
 Every image is inside the page (PNG and GIF as data URIs) and nothing is fetched, so the page
 works opened from disk, mailed or archived. The figures are drawn by the analysis scripts
-themselves, so the page shows what they show; the mission is replayed by `hazsim run` and checked
-against the sweep's own record of that run.
+themselves, so the page shows what they show; the mission is replayed by `hazsim run RESULTS.h5` (the scenario
+the results recorded) and checked against the sweep's own record of that run.
 
 The mission shown: the cell of the highest success rate among the cells compared with a baseline
 (else among all cells), ties to the first; its first successful run, else run 0. For a study or a
@@ -167,7 +167,6 @@ def mission_section(results, hazsim, loaders, workspace):
         planner = handle["cells/planner"][cell].decode()
         modality = handle["cells/modality"][cell].decode()
         tau = int(handle["cells/tau"][cell])
-        scenario = resolved_path(text_attribute(handle, "scenario_file"))
         caches = [(option, resolved_path(text_attribute(handle, attribute)))
                   for option, attribute in (("--vision-cache", "vision_cache"), ("--language-cache", "language_cache"),
                                             ("--tempering", "tempering_file"))
@@ -176,10 +175,9 @@ def mission_section(results, hazsim, loaders, workspace):
         if "runs/steps" in handle and handle["runs/steps"].shape[0] > run_index:
             recorded = (int(handle["runs/steps"][run_index, cell]), bool(handle["runs/success"][run_index, cell]))
     what = f"{planner} / {modality} / τ = {tau}, run {run_index}"
-    if scenario is None or not os.path.isfile(scenario):
-        return note(f"No mission shown: the sweep's scenario file ({scenario}) is not on this machine.")
     trace = os.path.join(workspace, "mission.json")
-    command = [hazsim, "run", scenario, "--planner", planner, "--modality", modality, "--tau", str(tau), "--run",
+    # The results stand for the scenario they recorded: the very scenario swept, overrides included.
+    command = [hazsim, "run", results, "--planner", planner, "--modality", modality, "--tau", str(tau), "--run",
                str(run_index), "--json", trace, *loaders]
     for option, path in caches:
         if path is not None:

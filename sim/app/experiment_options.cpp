@@ -10,7 +10,9 @@ void add_threads_option(CLI::App& command, int& threads) {
 std::optional<int> threads_asked(int threads) { return threads > 0 ? std::optional<int>(threads) : std::nullopt; }
 
 void add_experiment_options(CLI::App& command, ExperimentOptions& options) {
-  command.add_option("scenario", options.scenario, "scenario TOML file")->required();
+  command.add_option("scenario", options.scenario,
+                     "scenario TOML file, or a sweep's results.h5 (or its directory): the scenario it recorded")
+      ->required();
   command.add_option("--dataset", options.files.dataset, "dataset file (default: dataset.h5 in the cache)");
   command.add_option("--language-cache", options.files.language_cache,
                      "language cache (default: <results>/perception/language_cache.h5)");

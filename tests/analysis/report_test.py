@@ -180,6 +180,33 @@ class ReportInABrowser(unittest.TestCase):
         self.assertNotEqual(console_lines(stderr), [])
         self.assertIn('data-images-loaded="1/2"', dom)
 
+    def test_run_replays_the_recorded_scenario_of_a_results_file(self):
+        """`hazsim run RESULTS` replays the scenario the results recorded, not what its file says now."""
+        import h5py
+
+        with h5py.File(os.path.join(self.sweep, "results.h5"), "r") as handle:
+            cells = [(p.decode(), m.decode(), int(t)) for p, m, t in
+                     zip(handle["cells/planner"][:], handle["cells/modality"][:], handle["cells/tau"][:])]
+            cell = cells.index(("risk-aware", "oracle", 3))
+            steps = [int(handle["runs/steps"][run, cell]) for run in range(30)]
+        scenario = self.path("sweep.toml")
+        with open(scenario, encoding="utf-8") as handle:
+            text = handle.read()
+        try:
+            with open(scenario, "w", encoding="utf-8") as handle:  # the file now says another seed
+                handle.write(text.replace("runs = 30", "runs = 30\nseed = 99"))
+            replayed, from_file = [], []
+            for run in range(30):
+                for source, into in ((self.sweep, replayed), (scenario, from_file)):
+                    line = hazsim("run", source, "--planner", "risk-aware", "--modality", "oracle", "--tau", "3",
+                                  "--run", str(run))
+                    into.append(int(re.search(r"after (\d+) steps", line).group(1)))
+        finally:
+            with open(scenario, "w", encoding="utf-8") as handle:
+                handle.write(text)
+        self.assertEqual(replayed, steps)
+        self.assertNotEqual(from_file, steps)  # the file alone would have replayed another world
+
     def test_bad_directories_are_one_line(self):
         for directory, message in ((self.path("nowhere"), "no such directory"),
                                    (self.directory.name, "neither a sweep")):

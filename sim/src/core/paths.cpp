@@ -195,4 +195,26 @@ std::string portable(const fs::path& file) {
   return file.string();
 }
 
+fs::path resolve_portable(const std::string& portable_path) {
+  const auto below = [&](std::string_view label) -> std::optional<std::string> {
+    const std::string prefix = std::string(label) + "/";
+    return portable_path.starts_with(prefix) ? std::optional(portable_path.substr(prefix.size())) : std::nullopt;
+  };
+  if (const auto rest = below("<results>")) {
+    return results_directory() / *rest;
+  }
+  if (const auto rest = below("<cache>")) {
+    return cache_directory() / *rest;
+  }
+  if (const auto rest = below("<hazsim>"); rest && home()) {
+    return home()->directory / *rest;
+  }
+  if (const auto rest = below("@data")) {
+    if (const auto data = locate_data()) {
+      return data->directory / *rest;
+    }
+  }
+  return portable_path;
+}
+
 } // namespace hazsim::paths

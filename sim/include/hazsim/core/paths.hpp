@@ -73,5 +73,8 @@ std::filesystem::path embedding_store(const std::string& explicit_path);
 //! directory, the cache, the data root or hazsim's home, as `<results>/…`, `<cache>/…`, `@data/…`
 //! (the scenarios' own syntax for a data file) or `<hazsim>/…`; any other path as given.
 std::string portable(const std::filesystem::path& file);
+//! The file a portable path names on this machine (its inverse): `<results>/…`, `<cache>/…`,
+//! `@data/…` (when the data is found) and `<hazsim>/…` below their roots; any other path as given.
+std::filesystem::path resolve_portable(const std::string& portable_path);
 
 } // namespace hazsim::paths

@@ -24,7 +24,8 @@ struct ExperimentSession {
   const PlannerRegistry& registry() const { return planners.registry(); }
 };
 
-//! Loads the plug-ins and Python planners, then the scenario with its data (load_experiment: `runs_override` > 0 and
+//! Loads the plug-ins and Python planners, then the scenario (a scenario file, or a sweep's
+//! results.h5 or its directory: the scenario it recorded, session/recorded_scenario.hpp) with its data (load_experiment: `runs_override` > 0 and
 //! `records_override` replace the scenario's).
 std::unique_ptr<ExperimentSession> open_experiment_session(const std::filesystem::path& scenario,
                                                            const ExperimentFiles& files,
