@@ -25,9 +25,18 @@ add_dependencies(hazsim_tests hazsim_cli)
 # until-fail:20), to show that none of them passes or fails by chance.
 set(HAZSIM_SIGNAL_TESTS
     "SweepResume*:Mpi*:WriteBehindSink.*:BlockSchedulerTest.*:SweepReuse.AnInterruptedSweepIsNeverReusedNorOverwritten:ResultsFile.*")
-gtest_discover_tests(hazsim_tests TEST_FILTER "-${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# A hung test is stopped after 5 minutes; instrumented code runs 10–20 times slower (the exact
+# solver's brute-force check takes 19 s in Release and over 300 s under ASan+UBSan), so a
+# sanitizer build allows four times as long. No test asserts a duration either way.
+if(HAZSIM_SANITIZE STREQUAL "")
+  set(HAZSIM_TEST_TIMEOUT 300)
+else()
+  set(HAZSIM_TEST_TIMEOUT 1200)
+endif()
+gtest_discover_tests(hazsim_tests TEST_FILTER "-${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60
+                     PROPERTIES TIMEOUT ${HAZSIM_TEST_TIMEOUT})
 gtest_discover_tests(hazsim_tests TEST_FILTER "${HAZSIM_SIGNAL_TESTS}" DISCOVERY_TIMEOUT 60
-                     PROPERTIES TIMEOUT 300 LABELS signals)
+                     PROPERTIES TIMEOUT ${HAZSIM_TEST_TIMEOUT} LABELS signals)
 
 file(GLOB_RECURSE HAZSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.py)
 # The tests in tests/python/ need the Python module (and the pip wheel is built from it), which a
@@ -41,7 +50,7 @@ foreach(test_file ${HAZSIM_PYTHON_TESTS})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python.${test_name} PROPERTIES
     ENVIRONMENT "HAZSIM_CLI=$<TARGET_FILE:hazsim_cli>;PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python"
-    TIMEOUT 300)
+    TIMEOUT ${HAZSIM_TEST_TIMEOUT})
 endforeach()
 # The regression sweep builds the real language cache the first time (about a minute, longer while
 # other tests share the cores). Tests inherit ctest's environment, so HAZSIM_UPDATE_REFERENCE=1
