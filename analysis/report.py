@@ -6,7 +6,8 @@ themselves, so the page shows what they show; the mission is replayed by `hazsim
 the results recorded) and checked against the sweep's own record of that run.
 
 The mission shown: the cell of the highest success rate among the cells compared with a baseline
-(else among all cells), ties to the first; its first successful run, else run 0. For a study or a
+whose team senses (not oracle or full-knowledge, told the dangers), else among the compared cells,
+else among all, ties to the first; its first successful run, else run 0. For a study or a
 leaderboard, in its first member sweep.
 
     /usr/bin/python3 analysis/report.py DIR [--out FILE] [--hazsim PATH] [--python FILE ...] [--plugin LIB ...]
@@ -151,7 +152,9 @@ def shown_mission(handle):
     """(cell, run) of the mission shown (the module docstring's rule)."""
     rates = handle["cells/rate"][:]
     compared = handle["cells/baseline"][:] >= 0
-    candidates = np.flatnonzero(compared) if compared.any() else np.arange(len(rates))
+    told = np.isin([m.decode() for m in handle["cells/modality"][:]], ["oracle", "full-knowledge"])
+    candidates = next(c for c in (np.flatnonzero(compared & ~told), np.flatnonzero(compared), np.arange(len(rates)))
+                      if c.size)
     cell = int(candidates[np.argmax(rates[candidates])])
     run_index = 0
     if "runs/success" in handle and handle["runs/success"].shape[0] > 0:
