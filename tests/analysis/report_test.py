@@ -32,9 +32,10 @@ def hazsim(*arguments):
 
 def browse(page, *flags):
     """(stdout, stderr) of headless Chromium on the page opened from disk, after its scripts ran."""
-    done = subprocess.run([CHROMIUM, "--no-sandbox", "--disable-gpu", "--hide-scrollbars", "--enable-logging=stderr",
-                           "--v=0", "--virtual-time-budget=5000", f"--window-size={WINDOW[0]},{WINDOW[1]}", *flags,
-                           "file://" + os.path.abspath(page)], capture_output=True, text=True, timeout=120)
+    # --disable-dev-shm-usage: a container's small /dev/shm would otherwise crash the renderer.
+    done = subprocess.run([CHROMIUM, "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage", "--hide-scrollbars",
+                           "--enable-logging=stderr", "--v=0", "--virtual-time-budget=5000",
+                           f"--window-size={WINDOW[0]},{WINDOW[1]}", *flags, "file://" + os.path.abspath(page)], capture_output=True, text=True, timeout=120)
     if done.returncode != 0:
         raise AssertionError(f"chromium failed on {page}:\n{done.stderr[-2000:]}")
     return done.stdout, done.stderr
