@@ -8,7 +8,6 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/engine/hazard_run.hpp"
-#include "hazsim/scenario/scenario_loader.hpp"
 
 #include <fmt/format.h>
 
@@ -44,7 +43,7 @@ std::pair<std::uint64_t, std::uint64_t> parse_runs(const std::string& text, std:
 
 void run_hazard(const HazardOptions& options) {
   PlannerSession planners(options.experiment.planners);
-  Scenario scenario = load_scenario(options.experiment.scenario, planners.registry());
+  Scenario scenario = read_command_scenario(options.experiment.scenario, planners);
   const HazardSpec hazard = scenario.hazard;
   if (hazard.is_static()) {
     fmt::print("hazard: static — the danger of every vertex stays as it is drawn for the whole mission\n");

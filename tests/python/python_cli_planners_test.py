@@ -130,6 +130,16 @@ class PythonPlannersOnTheCommandLine(unittest.TestCase):
         from_python = hazsim.sweep(keyed).records()  # the file ran once, in setUpClass
         self.assertTrue(from_python.equals(swept))
 
+    def test_hazard_reads_the_scenario_as_sweep_and_run_do(self):
+        # The key `python` runs its file for `hazsim hazard` too, and a sweep's results name their scenario.
+        keyed_sweep = self.path("keyed-for-hazard")
+        swept = hazsim_cli("sweep", self.keyed, "--out", keyed_sweep, "--quiet")
+        self.assertEqual(swept.returncode, 0, swept.stderr)
+        for source in (self.keyed, keyed_sweep):
+            result = hazsim_cli("hazard", source)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("hazard: static", result.stdout)
+
     def test_mpirun_ranks_run_the_python_planners(self):
         if not has_mpi():
             self.skipTest("an MPI build and mpirun are needed")

@@ -31,17 +31,18 @@ fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, 
 std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file, const ExperimentFiles& files,
                                                   const PlannerRegistry& registry, std::uint64_t runs_override,
                                                   std::optional<RecordsMode> records_override) {
-  Scenario scenario = load_scenario(scenario_file, registry);
+  return load_experiment(load_scenario(scenario_file, registry), files, runs_override, records_override);
+}
+
+std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files,
+                                                  std::uint64_t runs_override,
+                                                  std::optional<RecordsMode> records_override) {
   if (runs_override > 0) {
     scenario.runs = runs_override;
   }
   if (records_override) {
     scenario.records = *records_override;
   }
-  return load_experiment(std::move(scenario), files);
-}
-
-std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files) {
   auto loaded = std::make_unique<LoadedExperiment>();
   PerceptionInputs inputs;
   const fs::path dataset_file = paths::dataset_file(files.dataset);

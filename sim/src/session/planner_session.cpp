@@ -19,12 +19,14 @@ void PlannerSession::load_plugin(const std::string& file) {
 
 void PlannerSession::load_python(const std::string& file) {
   std::error_code error;
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
-  if (python_files_.contains(error ? std::filesystem::path(file) : canonical)) {
-    return;
+  std::filesystem::path key = std::filesystem::weakly_canonical(file, error); // one file by any path
+  if (error) {
+    key = file;
   }
-  load_python_planners(file, registry_);
-  python_files_.insert(error ? std::filesystem::path(file) : canonical);
+  if (!python_files_.contains(key)) {
+    load_python_planners(file, registry_);
+    python_files_.insert(std::move(key));
+  }
 }
 
 } // namespace hazsim

@@ -41,7 +41,10 @@ std::unique_ptr<LoadedExperiment> load_experiment(const std::filesystem::path& s
                                                   std::uint64_t runs_override = 0,
                                                   std::optional<RecordsMode> records_override = std::nullopt);
 
-//! The same for a scenario already read (hazsim's Python module reads scenarios with overrides).
-std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files);
+//! The same for a scenario already read (hazsim's Python module reads scenarios with overrides;
+//! a session may read a sweep's recorded scenario).
+std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files,
+                                                  std::uint64_t runs_override = 0,
+                                                  std::optional<RecordsMode> records_override = std::nullopt);
 
 } // namespace hazsim

@@ -24,6 +24,11 @@ struct ExperimentSession {
   const PlannerRegistry& registry() const { return planners.registry(); }
 };
 
+//! The scenario a command names — a scenario file, or a sweep's results.h5 or its directory (the
+//! scenario it recorded, session/recorded_scenario.hpp) — read after running the Python planner
+//! files it names (its key `python`) into `planners`, whose registry its [[planners]] are read against.
+Scenario read_command_scenario(const std::filesystem::path& scenario, PlannerSession& planners);
+
 //! Loads the plug-ins and Python planners, then the scenario (a scenario file, or a sweep's
 //! results.h5 or its directory: the scenario it recorded, session/recorded_scenario.hpp) with its data (load_experiment: `runs_override` > 0 and
 //! `records_override` replace the scenario's).
