@@ -39,29 +39,19 @@ public:
     if (!slot.query()) {
       throw std::runtime_error("the mission has ended; call reset() for another");
     }
-    if (action != static_cast<std::int64_t>(kNoVertex)) {
-      const std::vector<VertexIndex> allowed = slot.actions();
-      if (action < 0 || std::find(allowed.begin(), allowed.end(), static_cast<VertexIndex>(action)) == allowed.end()) {
-        return refusal(action, allowed);
-      }
+    if (!slot.allows(action)) {
+      return refusal(action, slot.actions());
     }
-    slot_.choose(action == static_cast<std::int64_t>(kNoVertex) ? kNoVertex : static_cast<VertexIndex>(action));
+    slot_.choose(action);
     step_lease_->end();
     step_lease_ = std::make_shared<Lease>("this query");
     return std::nullopt;
   }
 
   py::dict observation() const {
-    const std::size_t vertices = experiment().graph().vertex_count();
-    const auto v = static_cast<py::ssize_t>(vertices);
-    py::array_t<std::int64_t> current(std::vector<py::ssize_t>{}), step(std::vector<py::ssize_t>{});
-    py::array_t<double> beliefs({v, static_cast<py::ssize_t>(kDangerLevels)}), survival(v);
-    py::array_t<std::int8_t> observed(v), just_observed(v);
-    started().write_observation({current.mutable_data(), step.mutable_data(), beliefs.mutable_data(),
-                                 survival.mutable_data(), observed.mutable_data(), just_observed.mutable_data()});
-    return py::dict(py::arg("current") = current, py::arg("step") = step, py::arg("beliefs") = beliefs,
-                    py::arg("survival") = survival, py::arg("observed") = observed,
-                    py::arg("just_observed") = just_observed);
+    ObservationArrays arrays(experiment().graph().vertex_count());
+    started().write_observation(arrays.mission(0));
+    return arrays.dict();
   }
 
   py::array_t<std::int8_t> action_mask() const {

@@ -6,6 +6,38 @@
 #include <cstring>
 
 namespace hazsim::python {
+namespace {
+
+// `shape` with the batch's leading axis, when there is one.
+std::vector<py::ssize_t> batched(std::optional<std::size_t> batch, std::initializer_list<std::size_t> shape) {
+  std::vector<py::ssize_t> dimensions;
+  if (batch) {
+    dimensions.push_back(static_cast<py::ssize_t>(*batch));
+  }
+  for (std::size_t extent : shape) {
+    dimensions.push_back(static_cast<py::ssize_t>(extent));
+  }
+  return dimensions;
+}
+
+} // namespace
+
+ObservationArrays::ObservationArrays(std::size_t vertices, std::optional<std::size_t> batch)
+    : vertices_(vertices), current_(batched(batch, {})), step_(batched(batch, {})),
+      beliefs_(batched(batch, {vertices, kDangerLevels})), survival_(batched(batch, {vertices})),
+      observed_(batched(batch, {vertices})), just_observed_(batched(batch, {vertices})) {}
+
+ObservationBuffers ObservationArrays::mission(std::size_t i) {
+  return {current_.mutable_data() + i, step_.mutable_data() + i, beliefs_.mutable_data() + i * vertices_ * kDangerLevels,
+          survival_.mutable_data() + i * vertices_, observed_.mutable_data() + i * vertices_,
+          just_observed_.mutable_data() + i * vertices_};
+}
+
+py::dict ObservationArrays::dict() const {
+  return py::dict(py::arg("current") = current_, py::arg("step") = step_, py::arg("beliefs") = beliefs_,
+                  py::arg("survival") = survival_, py::arg("observed") = observed_,
+                  py::arg("just_observed") = just_observed_);
+}
 
 void MissionSlot::start(const Experiment& experiment, std::size_t cell, std::uint64_t run) {
   query_ = nullptr;
@@ -39,8 +71,16 @@ void MissionSlot::write_action_mask(std::int8_t* mask) const {
   }
 }
 
-void MissionSlot::choose(VertexIndex next) {
-  stepper_->choose(next);
+bool MissionSlot::allows(std::int64_t action) const {
+  if (action == static_cast<std::int64_t>(kNoVertex)) {
+    return true;
+  }
+  const std::vector<VertexIndex> allowed = actions();
+  return action >= 0 && std::find(allowed.begin(), allowed.end(), static_cast<VertexIndex>(action)) != allowed.end();
+}
+
+void MissionSlot::choose(std::int64_t action) {
+  stepper_->choose(static_cast<VertexIndex>(action)); // kNoVertex included: it is a VertexIndex value
   query_ = stepper_->next_decision();
 }
 

@@ -3,12 +3,17 @@
 // MissionStepper and the pending question. hazsim.Env steps one, hazsim.VectorEnv n side by side;
 // both write what the team knows straight into numpy buffers through ObservationBuffers.
 
+#include "bindings.hpp"
+
 #include "hazsim/engine/mission_stepper.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
+#include <pybind11/numpy.h>
+
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace hazsim::python {
@@ -22,6 +27,22 @@ struct ObservationBuffers {
   double* survival;
   std::int8_t* observed;
   std::int8_t* just_observed;
+};
+
+//! The numpy arrays of an observation (the keys of hazsim.Env's observation space): of one mission,
+//! or, with `batch`, of that many missions along a leading axis (hazsim.VectorEnv's).
+class ObservationArrays {
+public:
+  ObservationArrays(std::size_t vertices, std::optional<std::size_t> batch = std::nullopt);
+  //! Where mission i's observation goes (i = 0 without a batch).
+  ObservationBuffers mission(std::size_t i);
+  py::dict dict() const;
+
+private:
+  std::size_t vertices_;
+  py::array_t<std::int64_t> current_, step_;
+  py::array_t<double> beliefs_, survival_;
+  py::array_t<std::int8_t> observed_, just_observed_;
 };
 
 class MissionSlot {
@@ -40,8 +61,10 @@ public:
   std::vector<VertexIndex> actions() const;
   //! 1 at every action, 0 elsewhere (V flags).
   void write_action_mask(std::int8_t* mask) const;
-  //! Walks to `next` (an action, or kNoVertex: give up) and runs to the next decision.
-  void choose(VertexIndex next);
+  //! Whether `action`, as Python gives it, may be chosen now: an action, or kNoVertex (give up).
+  bool allows(std::int64_t action) const;
+  //! Walks to `action` (one that allows() accepts) and runs to the next decision.
+  void choose(std::int64_t action);
   void write_observation(const ObservationBuffers& out) const;
 
 private:

@@ -39,7 +39,7 @@ public:
     for (std::size_t i = 0; i < slots_.size(); ++i) {
       batch.write(i, slots_[i], vertices_);
     }
-    return py::make_tuple(batch.observation(), batch.info());
+    return py::make_tuple(batch.observations.dict(), batch.info());
   }
 
   //! One step of every mission: (observation, reward, terminated, truncated, info). A mission that
@@ -48,7 +48,7 @@ public:
     if (actions.ndim() != 1 || static_cast<std::size_t>(actions.shape(0)) != slots_.size()) {
       throw py::value_error("step: one action per mission, a 1-d array of num_envs integers");
     }
-    if (!slots_.front().started()) {
+    if (!started()) {
       throw std::runtime_error("step() before reset()");
     }
     Batch batch(slots_.size(), vertices_);
@@ -57,9 +57,8 @@ public:
       MissionSlot& slot = slots_[i];
       if (slot.finished()) {
         slot.start(experiment(), cell_, slot.run() + slots_.size());
-      } else if (allows(slot, action[i])) {
-        slot.choose(action[i] == static_cast<std::int64_t>(kNoVertex) ? kNoVertex
-                                                                      : static_cast<VertexIndex>(action[i]));
+      } else if (slot.allows(action[i])) {
+        slot.choose(action[i]);
         if (slot.finished()) {
           const MissionEnd end = slot.stepper().record().end;
           batch.reward.mutable_data()[i] = end == MissionEnd::exit ? 1.0 : 0.0;
@@ -71,10 +70,18 @@ public:
       }
       batch.write(i, slot, vertices_);
     }
-    return py::make_tuple(batch.observation(), batch.reward, batch.terminated, batch.truncated, batch.info());
+    return py::make_tuple(batch.observations.dict(), batch.reward, batch.terminated, batch.truncated, batch.info());
   }
 
   std::size_t count() const { return slots_.size(); }
+  bool started() const { return slots_.front().started(); }
+  std::vector<std::uint64_t> runs() const {
+    std::vector<std::uint64_t> runs;
+    for (const MissionSlot& slot : slots_) {
+      runs.push_back(slot.run());
+    }
+    return runs;
+  }
   std::size_t vertex_count() const { return vertices_; }
   std::uint64_t step_cap() const { return experiment().scenario().step_cap; }
   py::dict cell() const { return cell_dict(experiment(), cell_); }
@@ -83,13 +90,7 @@ private:
   // Every array of one step's outputs, written mission by mission.
   struct Batch {
     Batch(std::size_t n, std::size_t vertices)
-        : current(static_cast<py::ssize_t>(n)), step(static_cast<py::ssize_t>(n)),
-          beliefs({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices),
-                   static_cast<py::ssize_t>(kDangerLevels)}),
-          survival({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices)}),
-          observed({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices)}),
-          just_observed({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices)}),
-          action_mask({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices)}),
+        : observations(vertices, n), action_mask({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(vertices)}),
           run(static_cast<py::ssize_t>(n)), danger(static_cast<py::ssize_t>(n)), reward(static_cast<py::ssize_t>(n)),
           terminated(static_cast<py::ssize_t>(n)), truncated(static_cast<py::ssize_t>(n)),
           refused(static_cast<py::ssize_t>(n)) {
@@ -100,40 +101,23 @@ private:
     }
 
     void write(std::size_t i, const MissionSlot& slot, std::size_t vertices) {
-      slot.write_observation({current.mutable_data() + i, step.mutable_data() + i,
-                              beliefs.mutable_data() + i * vertices * kDangerLevels,
-                              survival.mutable_data() + i * vertices, observed.mutable_data() + i * vertices,
-                              just_observed.mutable_data() + i * vertices});
+      slot.write_observation(observations.mission(i));
       slot.write_action_mask(action_mask.mutable_data() + i * vertices);
       run.mutable_data()[i] = static_cast<std::int64_t>(slot.run());
       danger.mutable_data()[i] = slot.stepper().last_danger();
     }
 
-    py::dict observation() const {
-      return py::dict(py::arg("current") = current, py::arg("step") = step, py::arg("beliefs") = beliefs,
-                      py::arg("survival") = survival, py::arg("observed") = observed,
-                      py::arg("just_observed") = just_observed);
-    }
     py::dict info() const {
       return py::dict(py::arg("run") = run, py::arg("action_mask") = action_mask, py::arg("danger") = danger,
                       py::arg("refused") = refused);
     }
 
-    py::array_t<std::int64_t> current, step;
-    py::array_t<double> beliefs, survival;
-    py::array_t<std::int8_t> observed, just_observed, action_mask;
+    ObservationArrays observations;
+    py::array_t<std::int8_t> action_mask;
     py::array_t<std::int64_t> run, danger;
     py::array_t<double> reward;
     py::array_t<bool> terminated, truncated, refused;
   };
-
-  static bool allows(const MissionSlot& slot, std::int64_t action) {
-    if (action == static_cast<std::int64_t>(kNoVertex)) {
-      return true;
-    }
-    const std::vector<VertexIndex> allowed = slot.actions();
-    return action >= 0 && std::find(allowed.begin(), allowed.end(), static_cast<VertexIndex>(action)) != allowed.end();
-  }
 
   const Experiment& experiment() const { return scenario_->experiment(); }
 
@@ -153,6 +137,8 @@ void bind_vector_env(py::module_& module) {
       .def("reset", &VectorMissions::reset, py::arg("runs"))
       .def("step", &VectorMissions::step, py::arg("actions"))
       .def_property_readonly("count", &VectorMissions::count)
+      .def_property_readonly("started", &VectorMissions::started, "whether reset() has started the missions")
+      .def_property_readonly("runs", &VectorMissions::runs, "each mission's run now")
       .def_property_readonly("vertex_count", &VectorMissions::vertex_count)
       .def_property_readonly("step_cap", &VectorMissions::step_cap)
       .def_property_readonly("cell", &VectorMissions::cell);
