@@ -13,7 +13,7 @@ from typing import Optional
 import numpy as np
 
 from . import _hazsim
-from .spaces import GYMNASIUM, Discrete, gymnasium, mission_observation_space
+from .spaces import GYMNASIUM, Discrete, gymnasium, mission_observation_space, seeded_generator
 
 ESCAPE_VERSION = 0  # hazsim/Escape-v<N>: bumped by any change that can change an episode (tests/python)
 
@@ -105,9 +105,7 @@ class Env(_Base):
             return self
 
         def _seed_np_random(self, seed):
-            sequence = np.random.SeedSequence(seed)
-            self._np_random = np.random.Generator(np.random.PCG64(sequence))
-            self._np_random_seed = seed if seed is not None else int(sequence.entropy)
+            self._np_random, self._np_random_seed = seeded_generator(seed)
 
         def __enter__(self):
             return self
@@ -219,9 +217,10 @@ class Env(_Base):
         return observation
 
     def _info(self, observation: dict) -> dict:
-        actions = self._mission.actions()
+        mask = self._mission.action_mask()
+        actions = np.flatnonzero(mask).tolist()  # the mask's actions, in increasing index
         current = int(observation["current"])
-        info = {"run": self._mission.run, "actions": actions, "action_mask": self._mission.action_mask(),
+        info = {"run": self._mission.run, "actions": actions, "action_mask": mask,
                 "current_id": self.vertex_ids[current], "action_ids": [self.vertex_ids[v] for v in actions],
                 "danger": self._mission.danger}
         if self._mission.finished:

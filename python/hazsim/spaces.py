@@ -7,6 +7,14 @@ from typing import Mapping, Optional, Sequence
 
 import numpy as np
 
+
+def seeded_generator(seed: Optional[int] = None):
+    """numpy's PCG64 seeded from SeedSequence(seed), as Gymnasium seeds its generators: (the
+    generator, the seed — or, without one, the entropy drawn from the operating system)."""
+    sequence = np.random.SeedSequence(seed)
+    return np.random.Generator(np.random.PCG64(sequence)), (seed if seed is not None else int(sequence.entropy))
+
+
 try:  # pragma: no cover (which branch runs depends on the machine)
     import gymnasium
     from gymnasium.spaces import Box, Dict, Discrete, MultiBinary, MultiDiscrete, Space
@@ -38,10 +46,9 @@ except ImportError:
             return self._np_random
 
         def seed(self, seed: Optional[int] = None) -> list:
-            """Seeds the sampler (numpy's PCG64 from SeedSequence(seed), as Gymnasium does)."""
-            sequence = np.random.SeedSequence(seed)
-            self._np_random = np.random.Generator(np.random.PCG64(sequence))
-            return [seed if seed is not None else int(sequence.entropy)]
+            """Seeds the sampler (seeded_generator, as Gymnasium does)."""
+            self._np_random, used = seeded_generator(seed)
+            return [used]
 
         def contains(self, x) -> bool:
             raise NotImplementedError

@@ -13,7 +13,7 @@ import numpy as np
 
 from . import _hazsim
 from .environment import checked_seed, mission_scenario
-from .spaces import GYMNASIUM, Discrete, MultiDiscrete, gymnasium, mission_observation_space
+from .spaces import GYMNASIUM, Discrete, MultiDiscrete, gymnasium, mission_observation_space, seeded_generator
 
 _Base = gymnasium.vector.VectorEnv if GYMNASIUM else object
 
@@ -37,7 +37,6 @@ class VectorEnv(_Base):
         self.observation_space = mission_observation_space(vertices, step_cap, batch=self.num_envs)
         self.action_space = MultiDiscrete([vertices] * self.num_envs)
         self._first_run = checked_seed(run)
-        self._runs = None  # each mission's current run, after a reset
         self._np_random = None
         self._np_random_seed = None
         self.closed = False
@@ -49,28 +48,22 @@ class VectorEnv(_Base):
             raise ValueError(f"reset: unknown option(s) {', '.join(sorted(options))} (VectorEnv takes none)")
         if seed is not None:
             seed = checked_seed(seed)
-            self._np_random = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed)))
-            self._np_random_seed = seed
+            self._np_random, self._np_random_seed = seeded_generator(seed)
             runs = [seed + i for i in range(self.num_envs)]
-        elif self._runs is None:
+        elif not self._missions.started:
             runs = [self._first_run + i for i in range(self.num_envs)]
         else:
-            runs = [run + self.num_envs for run in self._runs]
-        self._runs = runs
+            runs = [run + self.num_envs for run in self._missions.runs]
         return self._missions.reset(runs)
 
     def step(self, actions):
         """One step of every mission: (observation, reward, terminated, truncated, info), batched."""
-        outputs = self._missions.step(np.asarray(actions, dtype=np.int64))
-        self._runs = outputs[4]["run"].tolist()
-        return outputs
+        return self._missions.step(np.asarray(actions, dtype=np.int64))
 
     @property
     def np_random(self) -> np.random.Generator:
         if self._np_random is None:
-            sequence = np.random.SeedSequence()
-            self._np_random = np.random.Generator(np.random.PCG64(sequence))
-            self._np_random_seed = int(sequence.entropy)
+            self._np_random, self._np_random_seed = seeded_generator()
         return self._np_random
 
     @property
