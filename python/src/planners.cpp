@@ -325,15 +325,19 @@ py::dict planner_description(const PlannerInfo& info) {
 // Runs a Python file of planners here, in the interpreter that imported the module.
 void run_in_this_interpreter(PlannerRegistry& registry, const char* file) {
   py::gil_scoped_acquire gil;
-  PlannerRegistry* const previous = served_registry;
-  served_registry = &registry;
+  // Serves `registry` while the file runs, and the previous one again however the run ends.
+  struct Serving {
+    PlannerRegistry* const previous;
+    explicit Serving(PlannerRegistry& registry) : previous(served_registry) { served_registry = &registry; }
+    ~Serving() { served_registry = previous; }
+    Serving(const Serving&) = delete;
+    Serving& operator=(const Serving&) = delete;
+  } serving(registry);
   try {
     py::module_::import("runpy").attr("run_path")(file, py::arg("run_name") = "__hazsim_planners__");
   } catch (py::error_already_set& error) {
-    served_registry = previous;
     throw InputError(file, "", python_error_text(error));
   }
-  served_registry = previous;
 }
 
 } // namespace
