@@ -29,8 +29,7 @@ struct PaperSweep {
 
   PaperSweep() {
     try {
-      loaded = load_experiment(paths::home_directory() / "scenarios" / "iros22.toml", ExperimentFiles{}, registry, 0,
-                               std::nullopt);
+      loaded = load_experiment(paths::home_directory() / "scenarios" / "iros22.toml", ExperimentFiles{}, registry, {});
       block = simulate_block(*loaded->experiment, registry, 0, kBlockRuns);
     } catch (const std::exception& failure) {
       error = failure.what();

@@ -30,11 +30,9 @@ void add_planner_source_options(CLI::App& command, PlannerSources& sources) {
                      "a Python file whose hazsim.register_planner calls add planners (repeatable; docs/python.md)");
 }
 
-std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override,
-                                             std::optional<RecordsMode> records_override) {
+std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, const ScenarioOverrides& overrides) {
   auto command = std::unique_ptr<CommandSession>(new CommandSession{ScopedThreadCount(threads_asked(options.threads)), nullptr});
-  command->session =
-      open_experiment_session(options.scenario, options.files, options.planners, runs_override, records_override);
+  command->session = open_experiment_session(options.scenario, options.files, options.planners, overrides);
   return command;
 }
 

@@ -36,7 +36,6 @@ struct CommandSession {
   const PlannerRegistry& registry() const { return session->registry(); }
 };
 
-std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, std::uint64_t runs_override = 0,
-                                             std::optional<RecordsMode> records_override = std::nullopt);
+std::unique_ptr<CommandSession> open_session(const ExperimentOptions& options, const ScenarioOverrides& overrides = {});
 
 } // namespace hazsim::cli

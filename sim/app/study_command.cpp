@@ -68,7 +68,7 @@ void serve(const StudyCommandOptions& options, const PlannerRegistry& registry) 
   serve_rank_zero([&](const std::filesystem::path& scenario_file) {
     if (!loaded || loaded_file != scenario_file) {
       loaded.reset();
-      loaded = load_experiment(scenario_file, options.files, registry, 0, RecordsMode::all);
+      loaded = load_experiment(scenario_file, options.files, registry, {.records = RecordsMode::all});
       loaded_file = scenario_file;
     }
     return ResolvedSweep{*loaded->experiment, registry};

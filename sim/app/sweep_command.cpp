@@ -34,6 +34,7 @@ struct SweepCommandOptions {
   std::uint64_t runs = 0;
   std::uint64_t block_runs = 0;
   std::string records; //!< "" = the scenario's
+  std::optional<std::string> baseline;
   bool resume = false;
   bool restart = false;
   bool reuse = false;
@@ -110,12 +111,12 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
 // A rank other than 0 of an MPI job: it loads the experiment from the same command line while rank
 // 0 does, and simulates what rank 0 sends until the job ends. A failure to load is rank 0's to
 // report: it is the answer to the first block this rank is sent.
-void serve(const SweepCommandOptions& options, std::optional<RecordsMode> records) {
+void serve(const SweepCommandOptions& options, const ScenarioOverrides& overrides) {
   const StopOnSignals stop_on_signals;
   std::unique_ptr<CommandSession> session;
   std::exception_ptr load_failure;
   try {
-    session = open_session(options.experiment, options.runs, records);
+    session = open_session(options.experiment, overrides);
   } catch (...) {
     load_failure = std::current_exception();
   }
@@ -128,14 +129,15 @@ void serve(const SweepCommandOptions& options, std::optional<RecordsMode> record
 }
 
 void run(const SweepCommandOptions& options) {
-  const std::optional<RecordsMode> records =
-      options.records.empty() ? std::nullopt : parse_records_mode(options.records);
+  const ScenarioOverrides overrides{
+      options.runs, options.records.empty() ? std::nullopt : std::optional(parse_records_mode(options.records)),
+      options.baseline};
   if (quiet_rank()) {
-    serve(options, records);
+    serve(options, overrides);
     return;
   }
   const std::unique_ptr<SweepRunner> across_ranks = job_sweep_runner();
-  const auto session = open_session(options.experiment, options.runs, records);
+  const auto session = open_session(options.experiment, overrides);
   const Experiment& experiment = session->experiment();
   ResumableSweepOptions sweep;
   sweep.directory = options.output.empty() ? paths::results_directory() / experiment.scenario().name
@@ -193,6 +195,9 @@ void add_sweep_command(CLI::App& app) {
   add_experiment_options(*command, options->experiment);
   command->add_option("--out", options->output, "output directory (default: <results>/<scenario name>)");
   command->add_option("--runs", options->runs, "override the scenario's number of runs")->check(CLI::PositiveNumber);
+  command->add_option("--baseline", options->baseline,
+                      "compare every cell with this one instead of the scenario's key baseline: LABEL (its first "
+                      "modality) or LABEL/MODALITY, \"\" for none");
   command->add_option("--block-runs", options->block_runs, "runs per block written (default: about 1/20 of the runs)")
       ->check(CLI::PositiveNumber);
   command->add_option("--records", options->records,

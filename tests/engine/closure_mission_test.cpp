@@ -40,7 +40,7 @@ std::size_t cell_of(const Experiment& experiment, const std::string& planner, co
 
 std::unique_ptr<LoadedExperiment> load(const SmallInputs& inputs, const std::string& text,
                                        const PlannerRegistry& registry) {
-  return load_experiment(inputs.write_scenario(text), inputs.files, registry, 60);
+  return load_experiment(inputs.write_scenario(text), inputs.files, registry, {.runs = 60});
 }
 
 // The diamond (sim_fixtures.hpp) with one closure: `what` (e.g. `exit = "e"`) at `at` seconds.

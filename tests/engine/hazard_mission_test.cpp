@@ -31,7 +31,7 @@ protected:
   SmallInputs inputs{SmallInputs::kEveryLevel};
   PlannerRegistry registry = PlannerRegistry::with_builtins();
   std::unique_ptr<LoadedExperiment> loaded = load_experiment(
-      inputs.write_scenario(inputs.scenario_text(SmallInputs::kPlanners, GetParam())), inputs.files, registry, 60);
+      inputs.write_scenario(inputs.scenario_text(SmallInputs::kPlanners, GetParam())), inputs.files, registry, {.runs = 60});
   const Experiment& experiment = *loaded->experiment;
 
   std::uint32_t segment_named(const std::string& name) const {
@@ -214,7 +214,7 @@ TEST_P(HazardMissionTest, TheDangerMetOnEntryIsThatOfTheImageShownThen) {
 TEST_P(HazardMissionTest, AVertexThatChangedSinceItWasObservedIsObservedAgain) {
   const auto grid = load_experiment(
       inputs.write_scenario(testing::fire_grid_scenario(inputs, SmallInputs::kPlanners) + GetParam(), "grid.toml"),
-      inputs.files, registry, 60);
+      inputs.files, registry, {.runs = 60});
   const Experiment& on_grid = *grid->experiment;
   const std::size_t cell = on_grid.require_cell("risk-aware", "VL-2", 4);
   const Modality& modality = on_grid.cells()[cell].modality;

@@ -53,7 +53,7 @@ protected:
   std::unique_ptr<LoadedExperiment> load(const std::string& starts = "start = \"s\"") {
     std::string text = inputs.scenario_text();
     text.replace(text.find("start = \"s\""), std::string("start = \"s\"").size(), starts);
-    return load_experiment(inputs.write_scenario(text), inputs.files, registry, 300);
+    return load_experiment(inputs.write_scenario(text), inputs.files, registry, {.runs = 300});
   }
 
   RecordingSink sweep(const Experiment& experiment, int threads, std::uint64_t block_runs = 0) {
@@ -105,7 +105,7 @@ TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyRecordUnderAnEvolvingHazard) {
   const SmallInputs every_level{SmallInputs::kEveryLevel};
   std::string text = every_level.scenario_text(SmallInputs::kPlanners, SmallInputs::kClosingHazard);
   text.replace(text.find("start = \"s\""), std::string("start = \"s\"").size(), "start = [\"s\", \"a\", \"b\", \"d\"]");
-  const auto loaded = load_experiment(every_level.write_scenario(text), every_level.files, registry, 300);
+  const auto loaded = load_experiment(every_level.write_scenario(text), every_level.files, registry, {.runs = 300});
   const Experiment& experiment = *loaded->experiment;
   const RecordingSink one = sweep(experiment, 1);
   ASSERT_EQ(one.records.size(), 300u * experiment.cells().size());
@@ -135,7 +135,7 @@ TEST_F(SweepTest, ThreadsAndBlocksDoNotChangeAnyMetric) {
       inputs.write_scenario(inputs.scenario_text(std::string(SmallInputs::kPlanners) + testing::kMeteredPlanner +
                                                  "\n[[planners]]\nname = \"hindsight\"\nsamples = 3\nunknown = "
                                                  "\"pools\"\nmodalities = [\"VL-2\"]\n")),
-      inputs.files, registry, 300);
+      inputs.files, registry, {.runs = 300});
   const Experiment& experiment = *loaded->experiment;
   const MetricRow row = MetricRow::of(experiment);
   ASSERT_EQ(row.width(), 4 * 3 + 2 * 2u); // metered: 2 modalities × 2 τ × 3; hindsight: 2 τ × 2
@@ -299,7 +299,7 @@ TEST_F(SweepTest, AFailureStopsAtTheSameBlockWithTheSameErrorOnAnyThreads) {
                [](const PlannerParameters&) { return std::make_unique<SometimesFailingPlanner>(); });
   const auto loaded = load_experiment(
       inputs.write_scenario(inputs.scenario_text("[[planners]]\nname = \"sometimes-failing\"\nmodalities = [\"no-sensor\"]\n")),
-      inputs.files, registry, 300);
+      inputs.files, registry, {.runs = 300});
   const Experiment& experiment = *loaded->experiment;
   std::uint64_t failing = 0; // the lowest run that fails
   for (bool failed = false; !failed; failing += failed ? 0 : 1) {

@@ -137,7 +137,7 @@ TEST(MissionTrajectory, IsTheRunsTimeline) {
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
   for (const char* hazard : {SmallInputs::kSpreadingHazard, SmallInputs::kIgnitionHazard}) {
     const auto loaded = load_experiment(inputs.write_scenario(inputs.scenario_text(SmallInputs::kPlanners, hazard)),
-                                        inputs.files, registry, 60);
+                                        inputs.files, registry, {.runs = 60});
     const Experiment& experiment = *loaded->experiment;
     std::size_t changes = 0;
     for (std::uint64_t run = 0; run < 20; ++run) {
@@ -177,7 +177,7 @@ modalities = ["no-sensor", "vision", "VL-2", "oracle"]
 )";
   for (const std::string& hazard : {std::string(), std::string(SmallInputs::kSpreadingHazard)}) {
     const auto loaded = load_experiment(inputs.write_scenario(inputs.scenario_text(planners, hazard)), inputs.files,
-                                        registry, 60);
+                                        registry, {.runs = 60});
     // Under the oracle of an evolving hazard forecast knows the future: compared without it.
     const std::size_t compared = hazard.empty()
                                      ? expect_second_planner_as_first(*loaded->experiment, registry)
@@ -204,7 +204,7 @@ modalities = ["vision", "VL-2", "oracle"]
 )";
   const auto loaded = load_experiment(
       inputs.write_scenario(inputs.scenario_text(planners, std::string(SmallInputs::kSpreadingHazard) + "known = true\n")),
-      inputs.files, registry, 60);
+      inputs.files, registry, {.runs = 60});
   const Experiment& experiment = *loaded->experiment;
   const std::size_t half = experiment.cells().size() / 2;
   std::size_t differ = 0;

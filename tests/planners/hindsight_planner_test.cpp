@@ -102,7 +102,7 @@ protected:
 
   std::unique_ptr<LoadedExperiment> load(const std::string& planners, std::uint64_t runs) const {
     return load_experiment(inputs.write_scenario(testing::fire_grid_scenario(inputs, planners)), inputs.files,
-                           registry, runs);
+                           registry, {.runs = runs});
   }
 };
 

@@ -165,7 +165,7 @@ name = "pomcp"
 simulations = 64
 modalities = ["vision", "VL-2", "oracle"]
 )")),
-      inputs.files, registry, 30);
+      inputs.files, registry, {.runs = 30});
   const Experiment& experiment = *loaded->experiment;
   std::size_t half = experiment.cells().size() / 2; // the pomcp cells follow the risk-aware ones
 };

@@ -59,7 +59,7 @@ void expect_same_missions(const std::string& planners, std::size_t expected_cell
   const testing::SmallInputs inputs;
   const PlannerRegistry registry = PlannerRegistry::with_builtins();
   const auto loaded = load_experiment(inputs.write_scenario(testing::fire_grid_scenario(inputs, planners)),
-                                      inputs.files, registry, 40);
+                                      inputs.files, registry, {.runs = 40});
   EXPECT_EQ(testing::expect_second_planner_as_first(*loaded->experiment, registry), expected_cells);
 }
 

@@ -34,7 +34,7 @@ protected:
   PlannerRegistry registry = testing::builtins_and_metered();
 
   std::unique_ptr<LoadedExperiment> load(const std::string& planners, std::uint64_t runs = 100) {
-    return load_experiment(inputs.write_scenario(inputs.scenario_text(planners)), inputs.files, registry, runs);
+    return load_experiment(inputs.write_scenario(inputs.scenario_text(planners)), inputs.files, registry, {.runs = runs});
   }
 
   // The sweep's results.h5, written in blocks of 30 runs.
@@ -91,7 +91,7 @@ TEST_F(MetricColumns, PlannersWithoutMetricsWriteNoMetricsGroup) {
 TEST_F(MetricColumns, WithoutRecordsThereAreNone) {
   const auto loaded =
       load_experiment(inputs.write_scenario(inputs.scenario_text(testing::kMeteredPlanner, "records = \"none\"")),
-                      inputs.files, registry, 50);
+                      inputs.files, registry, {.runs = 50});
   const fs::path file = write_results(*loaded->experiment, "none");
   EXPECT_FALSE(h5::Node::open_file(file).has("runs"));
   EXPECT_THAT(input_error_message([&] { read_metric_column(file, 0, "calls"); }), HasSubstr("holds no runs (records \"none\")"));
@@ -159,8 +159,8 @@ TEST_F(MetricColumns, AJournalBlockWithoutTheColumnsIsAnInputError) {
   unmetered.add("metered", "the same walk, registered without metrics", {},
                 [](const PlannerParameters&) { return std::make_unique<testing::MeteredPlanner>(); });
   const fs::path scenario = inputs.write_scenario(inputs.scenario_text(testing::kMeteredPlanner));
-  const auto without = load_experiment(scenario, inputs.files, unmetered, 20);
-  const auto with = load_experiment(scenario, inputs.files, registry, 20);
+  const auto without = load_experiment(scenario, inputs.files, unmetered, {.runs = 20});
+  const auto with = load_experiment(scenario, inputs.files, registry, {.runs = 20});
   const fs::path out = inputs.dir / "journal";
   {
     SweepJournal journal = SweepJournal::create(out, journal_header(*without->experiment, 10), *without->experiment);

@@ -58,7 +58,7 @@ protected:
   // A sweep as `hazsim sweep` makes it: results.h5, summary.csv and summary.md in `out`.
   fs::path sweep(RecordsMode records = RecordsMode::all) {
     const auto loaded = load_experiment(inputs.write_scenario(inputs.scenario_text(kPlanners)), inputs.files,
-                                        registry, kRuns, records);
+                                        registry, {.runs = kRuns, .records = records});
     ResumableSweepOptions options;
     options.directory = inputs.dir / "out";
     return run_resumable_sweep(*loaded->experiment, registry, options).results;

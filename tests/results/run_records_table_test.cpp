@@ -37,7 +37,7 @@ protected:
   fs::path sweep(const std::string& planners, std::optional<RecordsMode> records = std::nullopt,
                  const std::string& text = "") {
     const auto loaded = load_experiment(inputs.write_scenario(text.empty() ? inputs.scenario_text(planners) : text),
-                                        inputs.files, registry, 25, records);
+                                        inputs.files, registry, {.runs = 25, .records = records});
     const fs::path file = inputs.dir / "out" / "results.h5";
     ResultsWriter writer(file, *loaded->experiment);
     SweepOptions options;

@@ -85,6 +85,38 @@ TEST_F(ScenarioTest, ResolvesCellsSegmentsAndDefaults) {
   EXPECT_THAT(resolved_scenario_json(scenario), HasSubstr(R"("world":"per-transition")"));
 }
 
+TEST_F(ScenarioTest, TheBaselineMayBeAnyPlannerAndModality) {
+  // Cells: risk-aware's six modalities × τ ∈ {2, 4}, then shortest-path's (12, 13).
+  const auto vision = load(inputs.scenario_text(SmallInputs::kPlanners, "baseline = \"risk-aware/vision\""));
+  EXPECT_EQ(vision->experiment->cell_name(2), "risk-aware/vision/τ=2");
+  EXPECT_EQ(vision->experiment->baseline_cell(0), std::optional<std::size_t>(2));
+  EXPECT_EQ(vision->experiment->baseline_cell(13), std::optional<std::size_t>(3));
+  EXPECT_EQ(vision->experiment->baseline_cell(2), std::nullopt);
+  // A label alone is its planner's first modality, as before.
+  const auto label = load(inputs.scenario_text(SmallInputs::kPlanners, "baseline = \"risk-aware\""));
+  EXPECT_EQ(label->experiment->baseline_cell(3), std::optional<std::size_t>(1));
+
+  std::string text = inputs.scenario_text(SmallInputs::kPlanners, "baseline = \"risk-aware/VL-10\"");
+  EXPECT_THAT(error(text), HasSubstr(line_of(text, "baseline = ") + " (baseline): planner 'risk-aware' runs no "
+                                     "modality 'VL-10' (it runs no-sensor, vision, L-2, VL-2, full-knowledge, oracle)"));
+  text = inputs.scenario_text(SmallInputs::kPlanners, "baseline = \"a-star/vision\"");
+  EXPECT_THAT(error(text), HasSubstr("(baseline): no planner is labelled 'a-star' (give LABEL or LABEL/MODALITY)"));
+
+  // A command's --baseline: checked the same way, as a usage error naming the option.
+  Scenario scenario = load_scenario(inputs.write_scenario(inputs.scenario_text()), registry);
+  override_baseline(scenario, "shortest-path/no-sensor", "--baseline");
+  EXPECT_EQ(scenario.baseline, "shortest-path/no-sensor");
+  try {
+    override_baseline(scenario, "shortest-path/vision", "--baseline");
+    FAIL();
+  } catch (const UsageError& failure) {
+    EXPECT_STREQ(failure.what(), "--baseline shortest-path/vision: planner 'shortest-path' runs no modality 'vision' "
+                                 "(it runs no-sensor)");
+  }
+  override_baseline(scenario, "", "--baseline");
+  EXPECT_EQ(load_experiment(std::move(scenario), inputs.files)->experiment->baseline_cell(0), std::nullopt);
+}
+
 TEST_F(ScenarioTest, RemainingVerticesAndExitsOverride) {
   const std::string text = with(R"(vertices = ["s", "a", "d", "e"])", R"(vertices = "remaining")",
                                 with("start = \"s\"", "start = [\"s\", \"a\"]\nexits = [\"e\", \"d\"]"));

@@ -178,7 +178,7 @@ TEST_F(LeaderboardLimitTest, RowsGiveTheExactOptimumTheRegretAndTheAchievableSha
       double sum = 0;
       for (const std::string number : {"000", "001"}) {
         const auto loaded = load_experiment(inputs.dir / "out" / "sets" / "small" / "scenarios" / (number + ".toml"),
-                                            inputs.files, registry, 0, RecordsMode::none);
+                                            inputs.files, registry, {.records = RecordsMode::none});
         sum += solve_mission(*loaded->experiment, *parse_modality(modality), tau).success;
       }
       const LeaderboardRow& r = row(outcome, "small", "risk-aware", modality, tau);

@@ -1,6 +1,7 @@
 #include "hazsim/results/sweep_summary.hpp"
 
 #include "hazsim/core/paths.hpp"
+#include "hazsim/scenario/baseline.hpp"
 #include "hazsim/io/table_csv.hpp"
 #include "hazsim/io/table_text.hpp"
 
@@ -200,6 +201,18 @@ ExportTable pivot_table(const std::vector<SummaryRow>& rows, const std::vector<i
   return table;
 }
 
+// Which cell Δ is taken against, and how.
+std::string baseline_sentence(const Experiment& experiment) {
+  const std::string& baseline = experiment.scenario().baseline;
+  if (baseline.empty()) {
+    return "The scenario names no baseline (`baseline = \"\"`), so no cell has a paired difference.";
+  }
+  const auto reference = resolve_baseline(experiment.scenario().planners, baseline).reference;
+  return fmt::format("Δ is the paired difference with the baseline, {}/{} at the same τ (same runs, same worlds), in "
+                     "percentage points, p the exact McNemar p-value.",
+                     reference->label, reference->modality);
+}
+
 } // namespace
 
 std::string summary_markdown(const Experiment& experiment, const std::vector<CellSummary>& cells) {
@@ -229,8 +242,7 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
     text += fmt::format("- vision cache: `{}`\n", paths::portable(experiment.inputs().vision_file));
     text += fmt::format("\n**{}**\n", vision_source_note(experiment));
   }
-  text += "\nSuccess rates in %, with 95 % Wilson intervals. Δ is the paired difference with the baseline "
-          "(same runs, same worlds) in percentage points, p the exact McNemar p-value.\n";
+  text += "\nSuccess rates in %, with 95 % Wilson intervals. " + baseline_sentence(experiment) + "\n";
   for (int tau : scenario.taus) {
     std::vector<const CellSummary*> of_tau;
     for (const CellSummary& cell : cells) {

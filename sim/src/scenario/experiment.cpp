@@ -32,6 +32,10 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
                         inputs_.tempering);
   check_modalities();
   build_cells();
+  if (!scenario_.baseline.empty()) {
+    // Checked when the scenario was read (or by override_baseline), so it resolves here.
+    baseline_ = resolve_baseline(scenario_.planners, scenario_.baseline).reference;
+  }
   resolve_hazard();
   if (scenario_.images == ImageDraw::fixed) {
     for (VertexIndex v = 0; v < graph().vertex_count(); ++v) {
@@ -274,15 +278,14 @@ std::size_t Experiment::require_cell(std::string_view planner, std::string_view 
 }
 
 std::optional<std::size_t> Experiment::baseline_cell(std::size_t cell) const {
-  if (scenario_.baseline.empty()) {
+  if (!baseline_) {
     return std::nullopt;
   }
   const Cell& c = cells_[cell];
   for (std::size_t b = 0; b < cells_.size(); ++b) {
     const Cell& candidate = cells_[b];
-    const PlannerSpec& planner = scenario_.planners[candidate.planner];
-    if (planner.label == scenario_.baseline && candidate.modality == planner.modalities.front() &&
-        candidate.tau == c.tau) {
+    if (scenario_.planners[candidate.planner].label == baseline_->label &&
+        candidate.modality.name() == baseline_->modality && candidate.tau == c.tau) {
       return b == cell ? std::nullopt : std::optional<std::size_t>(b);
     }
   }

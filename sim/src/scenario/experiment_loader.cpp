@@ -1,4 +1,6 @@
 #include "hazsim/scenario/experiment_loader.hpp"
+
+#include "hazsim/scenario/baseline.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 
 #include "hazsim/core/error.hpp"
@@ -29,19 +31,20 @@ fs::path cache_file(const std::string& explicit_path, const fs::path& fallback, 
 } // namespace
 
 std::unique_ptr<LoadedExperiment> load_experiment(const fs::path& scenario_file, const ExperimentFiles& files,
-                                                  const PlannerRegistry& registry, std::uint64_t runs_override,
-                                                  std::optional<RecordsMode> records_override) {
-  return load_experiment(load_scenario(scenario_file, registry), files, runs_override, records_override);
+                                                  const PlannerRegistry& registry, const ScenarioOverrides& overrides) {
+  return load_experiment(load_scenario(scenario_file, registry), files, overrides);
 }
 
 std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files,
-                                                  std::uint64_t runs_override,
-                                                  std::optional<RecordsMode> records_override) {
-  if (runs_override > 0) {
-    scenario.runs = runs_override;
+                                                  const ScenarioOverrides& overrides) {
+  if (overrides.runs > 0) {
+    scenario.runs = overrides.runs;
   }
-  if (records_override) {
-    scenario.records = *records_override;
+  if (overrides.records) {
+    scenario.records = *overrides.records;
+  }
+  if (overrides.baseline) {
+    override_baseline(scenario, *overrides.baseline, "--baseline");
   }
   auto loaded = std::make_unique<LoadedExperiment>();
   PerceptionInputs inputs;

@@ -5,6 +5,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/nearest_name.hpp"
+#include "hazsim/scenario/baseline.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -113,8 +114,11 @@ void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scena
   };
   if (const toml::node* baseline = root.get("baseline")) {
     scenario.baseline = root.text(*baseline, "baseline");
-    if (!scenario.baseline.empty() && !labelled(scenario.baseline)) {
-      root.fail(*baseline, "baseline", "no planner is labelled '" + scenario.baseline + "'");
+    if (!scenario.baseline.empty()) {
+      if (const ResolvedBaseline resolved = resolve_baseline(scenario.planners, scenario.baseline);
+          !resolved.reference) {
+        root.fail(*baseline, "baseline", resolved.problem);
+      }
     }
   } else if (labelled("shortest-path")) {
     scenario.baseline = "shortest-path";

@@ -19,11 +19,9 @@ Scenario read_command_scenario(const std::filesystem::path& scenario, PlannerSes
 std::unique_ptr<ExperimentSession> open_experiment_session(const std::filesystem::path& scenario,
                                                            const ExperimentFiles& files,
                                                            const PlannerSources& planners,
-                                                           std::uint64_t runs_override,
-                                                           std::optional<RecordsMode> records_override) {
+                                                           const ScenarioOverrides& overrides) {
   auto session = std::make_unique<ExperimentSession>(planners);
-  session->loaded = load_experiment(read_command_scenario(scenario, session->planners), files, runs_override,
-                                    records_override);
+  session->loaded = load_experiment(read_command_scenario(scenario, session->planners), files, overrides);
   return session;
 }
 

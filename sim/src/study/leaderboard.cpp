@@ -353,7 +353,7 @@ std::vector<LeaderboardRow> set_rows(const LeaderboardSpec& spec, const std::str
 std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>>
 time_set(const LeaderboardSpec& spec, const StudyMember& first, const PlannerRegistry& registry,
          const LeaderboardOptions& options) {
-  const auto loaded = load_experiment(first.scenario_file, options.files, registry, 0, RecordsMode::none);
+  const auto loaded = load_experiment(first.scenario_file, options.files, registry, {.records = RecordsMode::none});
   const Experiment& experiment = *loaded->experiment;
   std::map<std::pair<std::string, std::string>, std::vector<DecisionTiming>> timing;
   for (std::size_t cell = 0; cell < experiment.cells().size(); ++cell) {

@@ -132,7 +132,7 @@ std::vector<MemberLimit> solve_set_limit(const std::vector<StudyMember>& members
                                          const ExperimentFiles& files, const PlannerRegistry& registry) {
   std::vector<MemberLimit> limits;
   for (const StudyMember& member : members) {
-    const auto loaded = load_experiment(member.scenario_file, files, registry, 0, RecordsMode::none);
+    const auto loaded = load_experiment(member.scenario_file, files, registry, {.records = RecordsMode::none});
     const Experiment& experiment = *loaded->experiment;
     const std::string inputs_key = sweep_inputs_key(experiment);
     const fs::path file = directory / (member.number + ".json");

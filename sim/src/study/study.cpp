@@ -55,7 +55,7 @@ std::vector<StudyMember> write_study_scenarios(const FamilySpec& family, const P
 
 std::optional<SweepOutcomes> sweep_study_member(const StudyMember& member, const PlannerRegistry& registry,
                                                 const StudyOptions& options, bool& reused) {
-  const auto loaded = load_experiment(member.scenario_file, options.files, registry, 0, RecordsMode::all);
+  const auto loaded = load_experiment(member.scenario_file, options.files, registry, {.records = RecordsMode::all});
   ResumableSweepOptions sweep;
   sweep.directory = member.directory;
   sweep.policy = resumable(member.directory, *loaded->experiment) ? JournalPolicy::resume : JournalPolicy::restart;

@@ -9,6 +9,7 @@
 #include "hazsim/language/language_cache.hpp"
 #include "hazsim/map/undirected_adjacency.hpp"
 #include "hazsim/sensing/observation_model.hpp"
+#include "hazsim/scenario/baseline.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
@@ -55,8 +56,8 @@ public:
   std::optional<std::size_t> find_cell(std::string_view planner, std::string_view modality, int tau) const;
   //! The same, or a UsageError that names a few of the cells there are.
   std::size_t require_cell(std::string_view planner, std::string_view modality, int tau) const;
-  //! The baseline cell with the same τ (the baseline planner's first modality), if there is a
-  //! baseline and `cell` is not it.
+  //! The baseline cell with the same τ (scenario/baseline.hpp: the planner and modality the key
+  //! `baseline` names), if there is a baseline and `cell` is not it.
   std::optional<std::size_t> baseline_cell(std::size_t cell) const;
 
   //! Pool images (ObservationModel indices) of a segment.
@@ -95,6 +96,7 @@ private:
   std::vector<std::uint32_t> pool_dataset_images_;
   std::optional<ObservationModel> observations_;
   std::vector<Cell> cells_;
+  std::optional<BaselineReference> baseline_;
   std::vector<std::uint32_t> fixed_images_;
   std::vector<std::array<std::vector<std::uint32_t>, kDangerLevels>> level_pools_;
   double hazard_horizon_ = 0;

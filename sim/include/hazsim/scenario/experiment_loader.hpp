@@ -34,17 +34,23 @@ struct LoadedExperiment {
   std::optional<Experiment> experiment;
 };
 
-//! Loads and resolves a scenario file. `runs_override` > 0 replaces the scenario's run count,
-//! `records_override` its `records` key (both before the experiment, and so its inputs key, is made).
+//! What a command's options replace in a scenario, before the experiment (and so its inputs key)
+//! is made.
+struct ScenarioOverrides {
+  std::uint64_t runs = 0;               //!< > 0: the run count
+  // Initialised explicitly, so that a designated initializer may leave them out (GCC 12 warns otherwise).
+  std::optional<RecordsMode> records = std::nullopt;   //!< the key `records`
+  std::optional<std::string> baseline = std::nullopt;  //!< the key `baseline` ("" for none; checked, scenario/baseline.hpp)
+};
+
+//! Loads and resolves a scenario file with `overrides` applied.
 std::unique_ptr<LoadedExperiment> load_experiment(const std::filesystem::path& scenario_file,
                                                   const ExperimentFiles& files, const PlannerRegistry& registry,
-                                                  std::uint64_t runs_override = 0,
-                                                  std::optional<RecordsMode> records_override = std::nullopt);
+                                                  const ScenarioOverrides& overrides = {});
 
 //! The same for a scenario already read (hazsim's Python module reads scenarios with overrides;
 //! a session may read a sweep's recorded scenario).
 std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const ExperimentFiles& files,
-                                                  std::uint64_t runs_override = 0,
-                                                  std::optional<RecordsMode> records_override = std::nullopt);
+                                                  const ScenarioOverrides& overrides = {});
 
 } // namespace hazsim

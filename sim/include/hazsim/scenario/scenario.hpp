@@ -112,7 +112,8 @@ struct Scenario {
   std::vector<SegmentSpec> segments;
   std::vector<std::uint32_t> segment_of_vertex;
   std::vector<PlannerSpec> planners;
-  std::string baseline;       //!< the label of the planner every cell is compared with ("" = none)
+  //! What every cell is compared with: "LABEL" or "LABEL/MODALITY" ("" = none; scenario/baseline.hpp).
+  std::string baseline;
   //! `python = ["planners.py", …]`: Python files of planners, each relative to the file naming it,
   //! run before the planners are read (session/python_planners.hpp); as absolute paths.
   std::vector<std::string> python_files;

@@ -30,12 +30,11 @@ struct ExperimentSession {
 Scenario read_command_scenario(const std::filesystem::path& scenario, PlannerSession& planners);
 
 //! Loads the plug-ins and Python planners, then the scenario (a scenario file, or a sweep's
-//! results.h5 or its directory: the scenario it recorded, session/recorded_scenario.hpp) with its data (load_experiment: `runs_override` > 0 and
-//! `records_override` replace the scenario's).
+//! results.h5 or its directory: the scenario it recorded, session/recorded_scenario.hpp) with its
+//! data and the command's `overrides` (load_experiment).
 std::unique_ptr<ExperimentSession> open_experiment_session(const std::filesystem::path& scenario,
                                                            const ExperimentFiles& files,
                                                            const PlannerSources& planners,
-                                                           std::uint64_t runs_override = 0,
-                                                           std::optional<RecordsMode> records_override = std::nullopt);
+                                                           const ScenarioOverrides& overrides = {});
 
 } // namespace hazsim
