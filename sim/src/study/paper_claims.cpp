@@ -126,12 +126,22 @@ std::array<ClaimTally, 4> tally_claims(const std::vector<const SweepOutcomes*>& 
   return tallies;
 }
 
-std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality) {
+std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality,
+                                const std::optional<BaselineReference>& reference) {
   double total = 0;
   std::size_t count = 0;
-  for (const SweepCellOutcome& cell : sweep.cells) {
-    if (cell.planner == planner && cell.modality == modality && cell.baseline) {
-      total += cell.gain.difference;
+  for (std::size_t c = 0; c < sweep.cells.size(); ++c) {
+    const SweepCellOutcome& cell = sweep.cells[c];
+    if (cell.planner != planner || cell.modality != modality) {
+      continue;
+    }
+    if (!reference) {
+      if (cell.baseline) {
+        total += cell.gain.difference;
+        ++count;
+      }
+    } else if (const auto other = sweep.find(reference->label, reference->modality, cell.tau); other && *other != c) {
+      total += sweep.compare(c, *other).difference;
       ++count;
     }
   }

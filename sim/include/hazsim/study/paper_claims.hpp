@@ -13,9 +13,11 @@
 //!   full-knowledge-below-vl10   VL-10 above full-knowledge (the paper: "sometimes")
 //! and the headline, VL-10's mean gain over the shortest-path baseline (the paper: +19 points).
 
+#include "hazsim/scenario/baseline.hpp"
 #include "hazsim/study/sweep_outcomes.hpp"
 
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -52,7 +54,10 @@ struct ClaimTally {
 std::array<ClaimTally, 4> tally_claims(const std::vector<const SweepOutcomes*>& sweeps,
                                        std::string_view planner = "risk-aware");
 
-//! The mean over τ of a modality's gain over the baseline in one sweep (nullopt without its cells).
-std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality);
+//! The mean over τ of a modality's gain in one sweep (nullopt without its cells): over the sweep's
+//! own baseline, or with `reference` (a planner label and modality) over that cell at each τ,
+//! paired run by run.
+std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality,
+                                const std::optional<BaselineReference>& reference = std::nullopt);
 
 } // namespace hazsim
