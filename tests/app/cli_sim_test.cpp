@@ -117,7 +117,7 @@ TEST(CliSweep, WritesResultsAndSummaries) {
   EXPECT_THAT(result.standard_output, HasSubstr("missions/s"));
   EXPECT_THAT(result.standard_error, HasSubstr("sweep: 40/40 runs (100%)")); // not a terminal: plain lines
   const std::string csv = read_file(out / "summary.csv");
-  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source\n"));
+  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high,cs_low,cs_high,vision_source\n"));
   EXPECT_EQ(testing::line_count(csv), 1 + 14); // header, 14 cells
   EXPECT_THAT(csv, HasSubstr(",surrogate\n"));  // every row names the surrogate
   EXPECT_THAT(read_file(out / "summary.md"), HasSubstr("## τ = 4"));

@@ -6,6 +6,7 @@
 #include "hazsim/io/h5.hpp"
 #include "hazsim/engine/mission.hpp"
 #include "hazsim/results/results_file.hpp"
+#include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 
@@ -218,6 +219,10 @@ TEST_F(SweepTest, TotalsAndStatisticsAgreeWithTheRecords) {
     EXPECT_EQ(outcome.totals[c].successes, successes);
     EXPECT_EQ(outcome.totals[c].runs, 300u);
     EXPECT_EQ(summaries[c].interval.low, wilson_interval(successes, 300).low);
+    // The anytime-valid interval: from the same counts, and the wider of the two.
+    EXPECT_EQ(summaries[c].sequence.high, rate_confidence_sequence(successes, 300).high);
+    EXPECT_LE(summaries[c].sequence.low, summaries[c].interval.low);
+    EXPECT_GE(summaries[c].sequence.high, summaries[c].interval.high);
     if (summaries[c].baseline) {
       const PairedCounts& paired = outcome.totals[c].versus_baseline;
       EXPECT_EQ(paired.total(), 300u);
@@ -227,7 +232,7 @@ TEST_F(SweepTest, TotalsAndStatisticsAgreeWithTheRecords) {
     }
   }
   const std::string csv = summary_csv(experiment, summaries);
-  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source\n"
+  EXPECT_THAT(csv, StartsWith("planner,modality,tau,runs,successes,rate,ci_low,ci_high,cs_low,cs_high,vision_source\n"
                               "risk-aware,no-sensor,2,300,"));
   EXPECT_THAT(csv, HasSubstr(",surrogate\n")); // the synthetic vision cache says it is a surrogate
   EXPECT_THAT(summary_markdown(experiment, summaries), HasSubstr("SURROGATE"));

@@ -168,7 +168,7 @@ class ExamplePlanner(unittest.TestCase):
 
     def test_the_installed_hazsim_runs_the_plugged_in_planner(self):
         rows = self.summary(self.plugin)
-        self.assertEqual(rows[0], "planner,modality,tau,runs,successes,rate,ci_low,ci_high,vision_source")
+        self.assertEqual(rows[0], "planner,modality,tau,runs,successes,rate,ci_low,ci_high,cs_low,cs_high,vision_source")
         greedy = [row for row in rows if row.startswith("greedy,")]
         self.assertEqual(len(greedy), 8)  # two modalities × four τ
         self.assertTrue(all(row.split(",")[3] == "60" for row in greedy))

@@ -196,18 +196,19 @@ TEST_F(ResultsExportTest, SummaryIsTheSweepsSummaryCsvInBothFormats) {
   for (std::size_t c = 0; c < kCells; ++c) {
     const auto& want = expected[1 + c];
     const std::vector<std::string> database_row{texts[c][0], texts[c][1], texts[c][2], texts[c][3], texts[c][4],
-                                                "", "", "", texts[c][5]};
+                                                "", "", "", "", "", texts[c][5]};
     for (const auto& row : {exported[1 + c], database_row}) {
-      for (std::size_t k : {0, 1, 2, 3, 4, 8}) {
+      for (std::size_t k : {0, 1, 2, 3, 4, 10}) {
         EXPECT_EQ(row[k], want[k]) << "cell " << c << ", column " << expected[0][k];
       }
     }
     // summary.csv and the export are one table: every bit of every rate.
-    for (std::size_t k : {5, 6, 7}) {
+    for (std::size_t k : {5, 6, 7, 8, 9}) {
       EXPECT_EQ(exported[1 + c][k], want[k]) << "cell " << c;
     }
   }
-  for (const auto& [k, column] : {std::pair{5, "rate"}, std::pair{6, "ci_low"}, std::pair{7, "ci_high"}}) {
+  for (const auto& [k, column] : {std::pair{5, "rate"}, std::pair{6, "ci_low"}, std::pair{7, "ci_high"},
+                                  std::pair{8, "cs_low"}, std::pair{9, "cs_high"}}) {
     const std::vector<double> values = testing::query_doubles(database, fmt::format("SELECT {} FROM summary ORDER BY rowid", column));
     ASSERT_EQ(values.size(), kCells);
     for (std::size_t c = 0; c < kCells; ++c) {

@@ -21,6 +21,7 @@ CellSummary summarise_cell(std::string planner, std::string modality, int tau, c
   const std::uint64_t runs = totals.runs;
   summary.rate = runs ? static_cast<double>(totals.successes) / static_cast<double>(runs) : 0.0;
   summary.interval = wilson_interval(totals.successes, runs);
+  summary.sequence = rate_confidence_sequence(totals.successes, runs);
   summary.baseline = baseline;
   if (baseline) {
     summary.versus_baseline = compare_paired(totals.versus_baseline);
@@ -62,6 +63,8 @@ ExportTable summary_table(const std::vector<CellSummary>& cells, const std::stri
       real_column("rate", [&cells](std::size_t row) { return cells[row].rate; }).shown(percent(1)).titled("success %"),
       real_column("ci_low", [&cells](std::size_t row) { return cells[row].interval.low; }).shown(percent(1)),
       real_column("ci_high", [&cells](std::size_t row) { return cells[row].interval.high; }).shown(percent(1)),
+      real_column("cs_low", [&cells](std::size_t row) { return cells[row].sequence.low; }).shown(percent(1)),
+      real_column("cs_high", [&cells](std::size_t row) { return cells[row].sequence.high; }).shown(percent(1)),
       text_column("vision_source", [vision_source](std::size_t) { return vision_source; }),
   };
   return table;

@@ -5,6 +5,7 @@
 //! vision cache is named in every one of them.
 
 #include "hazsim/scenario/experiment.hpp"
+#include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/core/stats.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/io/table.hpp"
@@ -23,6 +24,7 @@ struct CellSummary {
   CellTotals totals;
   double rate = 0;
   Interval interval;                   //!< 95 % Wilson
+  Interval sequence;                   //!< the anytime-valid 95 % interval (core/confidence_sequence.hpp)
   std::optional<std::size_t> baseline; //!< the baseline cell with the same τ
   PairedComparison versus_baseline;    //!< meaningful when baseline is set
 };
@@ -35,7 +37,7 @@ CellSummary summarise_cell(std::string planner, std::string modality, int tau, c
 std::vector<CellSummary> summarise_cells(const Experiment& experiment, const SweepOutcome& outcome);
 
 //! The table `summary`, one row per cell (planner, modality, tau, runs, successes, rate, ci_low,
-//! ci_high, vision_source): declared once, it is summary.csv (table_csv: every number exact, as
+//! ci_high, cs_low, cs_high, vision_source): declared once, it is summary.csv (table_csv: every number exact, as
 //! `hazsim export` writes it too) and the `summary` table of an export. The last column names the
 //! vision source on every row ("surrogate", "import" or "none"), so that no copy of a cell hides
 //! that its estimates came from the surrogate.
