@@ -100,7 +100,10 @@ void print_study(const StudyOutcome& outcome) {
 
 void run(const StudyCommandOptions& options) {
   const ScopedThreadCount threads(threads_asked(options.threads));
-  const PlannerSession planners(options.planners);
+  PlannerSession planners(options.planners);
+  for (const std::filesystem::path& scenario : study_base_scenarios(options.family)) {
+    load_scenario_python(scenario, planners);
+  }
   if (quiet_rank()) {
     serve(options, planners.registry());
     return;

@@ -206,6 +206,15 @@ class PythonPlannersOnTheCommandLine(unittest.TestCase):
         self.assertEqual(len(cli_sweeps), len(api.sweeps()))
         for name, results in zip(cli_sweeps, api.sweeps()):
             self.assertTrue(hazsim.open_results(os.path.join(cli, "sweeps", name)).records().equals(results.records()))
+        # A base scenario whose key `python` names the file needs no --python: the study runs it.
+        keyed_base = self.write("study-keyed-base.toml", f'extends = "{base}"\npython = ["{self.planners}"]\n')
+        keyed_family = self.write("keyed-family.toml", open(family, encoding="utf-8").read().replace(base, keyed_base))
+        keyed = self.path("study-keyed")
+        result = hazsim_cli("study", keyed_family, "--out", keyed, "--quiet")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        for name in cli_sweeps:
+            self.assertTrue(hazsim.open_results(os.path.join(keyed, "sweeps", name)).records().equals(
+                hazsim.open_results(os.path.join(cli, "sweeps", name)).records()))
 
     def test_planners_lists_the_python_planner(self):
         result = hazsim_cli("planners", "--python", self.planners)

@@ -7,12 +7,24 @@
 
 namespace hazsim {
 
-Scenario read_command_scenario(const std::filesystem::path& scenario, PlannerSession& planners) {
-  const ScenarioSource source = names_results(scenario) ? recorded_scenario_source(scenario)
-                                                        : read_scenario_source(scenario);
+namespace {
+
+void load_python_files(const ScenarioSource& source, PlannerSession& planners) {
   for (const std::string& file : scenario_python_files(source)) {
     planners.load_python(file);
   }
+}
+
+} // namespace
+
+void load_scenario_python(const std::filesystem::path& scenario, PlannerSession& planners) {
+  load_python_files(read_scenario_source(scenario), planners);
+}
+
+Scenario read_command_scenario(const std::filesystem::path& scenario, PlannerSession& planners) {
+  const ScenarioSource source = names_results(scenario) ? recorded_scenario_source(scenario)
+                                                        : read_scenario_source(scenario);
+  load_python_files(source, planners);
   return parse_scenario(source, planners.registry(), read_referenced_map);
 }
 

@@ -5,6 +5,8 @@
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
 
+#include <algorithm>
+
 namespace hazsim {
 
 namespace {
@@ -48,6 +50,30 @@ bool StudyFileOutcome::interrupted() const {
 
 std::filesystem::path StudyFileOutcome::kept() const {
   return directory / (std::holds_alternative<FamilyRun>(run) ? "sweeps" : "sets");
+}
+
+std::vector<std::filesystem::path> study_base_scenarios(const std::filesystem::path& file) {
+  const std::optional<LeaderboardSpec> spec = load_leaderboard_if_one(file);
+  if (!spec) {
+    return {parse_family(read_file(file), file).base};
+  }
+  std::vector<std::filesystem::path> scenarios;
+  for (const LeaderboardSet& set : spec->sets) {
+    if (!set.scenario.empty()) {
+      scenarios.push_back(set.scenario);
+    } else if (!set.family.empty()) {
+      scenarios.push_back(load_family(set.family).base);
+    } else {
+      for (const auto& entry : std::filesystem::directory_iterator(set.directory)) {
+        if (entry.is_regular_file() && entry.path().extension() == ".toml") {
+          scenarios.push_back(entry.path());
+        }
+      }
+    }
+  }
+  std::sort(scenarios.begin(), scenarios.end());
+  scenarios.erase(std::unique(scenarios.begin(), scenarios.end()), scenarios.end());
+  return scenarios;
 }
 
 StudyFileOutcome run_study_file(const std::filesystem::path& file, const PlannerRegistry& registry,

@@ -24,6 +24,9 @@ struct ExperimentSession {
   const PlannerRegistry& registry() const { return planners.registry(); }
 };
 
+//! Runs the Python planner files a scenario file names (its key `python`) into `planners`.
+void load_scenario_python(const std::filesystem::path& scenario, PlannerSession& planners);
+
 //! The scenario a command names — a scenario file, or a sweep's results.h5 or its directory (the
 //! scenario it recorded, session/recorded_scenario.hpp) — read after running the Python planner
 //! files it names (its key `python`) into `planners`, whose registry its [[planners]] are read against.

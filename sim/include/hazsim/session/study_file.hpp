@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace hazsim {
 
@@ -43,6 +44,11 @@ struct StudyFileOutcome {
   //! Where an interrupted run kept its finished sweeps (`sweeps/` of a family, `sets/` of a leaderboard).
   std::filesystem::path kept() const;
 };
+
+//! The scenarios a study file's members are made from: a family's base; every set's scenario, its
+//! family's base or the scenarios of its directory, for a leaderboard. A front end runs the Python
+//! files they name (their key `python`) before the study, so that their planners are known.
+std::vector<std::filesystem::path> study_base_scenarios(const std::filesystem::path& file);
 
 //! Reads `file` and runs the family's study or the leaderboard. UsageError for `runs` or `count`
 //! with a family; InputError for a file that is neither.
