@@ -331,11 +331,13 @@ def draw_success_rate(data):
 
 def main():
     parser = argparse.ArgumentParser(description=description(__doc__))
-    parser.add_argument("results", help="results.h5 of a sweep")
+    parser.add_argument("results", help="results.h5 of a sweep, or the sweep's directory")
     parser.add_argument("--planner", help="draw only this planner's curves (and those they are compared with)")
     parser.add_argument("--reference", help="PLANNER or PLANNER/MODALITY: gains against it instead of the baseline")
     parser.add_argument("--out", help="PNG to write (default: success_rate.png beside the results)")
     arguments = parser.parse_args()
+    if os.path.isdir(arguments.results):  # a sweep's directory, as hazsim claims and report take it
+        arguments.results = os.path.join(arguments.results, "results.h5")
     table = read_cells(arguments.results)
     if arguments.reference:
         name, _, modality = arguments.reference.partition("/")

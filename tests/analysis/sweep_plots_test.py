@@ -127,12 +127,13 @@ class SweepPlots(unittest.TestCase):
             self.assertEqual(legend_texts(gain_axis), MODALITIES + ["shortest-path (baseline)"])
             self.assertEqual(len(rate_axis.containers), 5)
             self.assertEqual(len(gain_axis.containers), 4)
-        png = self.path("many.png")
-        result = run([PYTHON, os.path.join(ROOT, "analysis", "plot_success_rate.py"),
-                      os.path.join(self.path("many"), "results.h5"), "--out", png])
-        self.assertEqual(result.returncode, 0, result.stderr)
-        with open(png, "rb") as handle:
-            self.assertEqual(handle.read(8), b"\x89PNG\r\n\x1a\n")
+        for name, results in (("many.png", os.path.join(self.path("many"), "results.h5")),
+                              ("many-directory.png", self.path("many"))):  # the file, or the sweep's directory
+            png = self.path(name)
+            result = run([PYTHON, os.path.join(ROOT, "analysis", "plot_success_rate.py"), results, "--out", png])
+            self.assertEqual(result.returncode, 0, result.stderr)
+            with open(png, "rb") as handle:
+                self.assertEqual(handle.read(8), b"\x89PNG\r\n\x1a\n")
 
     def test_the_map_colours_each_decision_by_the_trace_s_estimates(self):
         trace = self.plot_map.read_trace(self.traces["vision"])
