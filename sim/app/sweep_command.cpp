@@ -35,6 +35,8 @@ struct SweepCommandOptions {
   std::uint64_t block_runs = 0;
   std::string records; //!< "" = the scenario's
   std::optional<std::string> baseline;
+  std::optional<double> precision;
+  std::optional<std::uint64_t> max_runs;
   bool resume = false;
   bool restart = false;
   bool reuse = false;
@@ -85,6 +87,13 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
                result.results.string(), sweep_inputs_key(experiment).substr(0, 12));
   }
   fmt::print("{}", summary_text(experiment, result.cells));
+  if (const std::optional<double> target = experiment.scenario().precision) {
+    const PrecisionSavings savings = precision_savings(experiment.scenario(), result.cells);
+    fmt::print("precision ±{}: {} missions, against {} for the fixed design of the same worst-case half-width "
+               "({} runs per cell): {:.2f}×\n",
+               *target, savings.missions, savings.fixed_missions, savings.fixed_runs_per_cell,
+               static_cast<double>(savings.missions) / static_cast<double>(std::max<std::uint64_t>(savings.fixed_missions, 1)));
+  }
   fmt::print("results: {}\nsummary: {}\n         {}\n", result.results.string(), result.summary_csv.string(),
              result.summary_md.string());
   if (result.reused) {
@@ -99,9 +108,13 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
   const std::string workers = outcome.ranks > 1 ? fmt::format("{} MPI ranks ({} threads in all)", outcome.ranks,
                                                                 outcome.threads)
                                                   : fmt::format("{} threads", outcome.threads);
-  fmt::print("simulated {} missions ({} cells × {} runs{}) in {:.3f} s on {}: {} missions/s, "
+  const std::optional<double> precision = experiment.scenario().precision;
+  // With a precision target the cells took different runs (summary.md says which).
+  const std::string shape = precision ? fmt::format("{} cells to ±{}", cells, *precision)
+                                      : fmt::format("{} cells × {} runs", cells, simulated / std::max<std::size_t>(cells, 1));
+  fmt::print("simulated {} missions ({}{}) in {:.3f} s on {}: {} missions/s, "
              "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB{}\n",
-             simulated, cells, (simulated / std::max<std::size_t>(cells, 1)),
+             simulated, shape,
              result.resumed_at > 0 ? fmt::format(", resumed at run {}", result.resumed_at) : std::string(),
              outcome.seconds, workers, rate_text,
              outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
@@ -131,7 +144,7 @@ void serve(const SweepCommandOptions& options, const ScenarioOverrides& override
 void run(const SweepCommandOptions& options) {
   const ScenarioOverrides overrides{
       options.runs, options.records.empty() ? std::nullopt : std::optional(parse_records_mode(options.records)),
-      options.baseline};
+      options.precision, options.max_runs, options.baseline};
   if (quiet_rank()) {
     serve(options, overrides);
     return;
@@ -195,6 +208,11 @@ void add_sweep_command(CLI::App& app) {
   add_experiment_options(*command, options->experiment);
   command->add_option("--out", options->output, "output directory (default: <results>/<scenario name>)");
   command->add_option("--runs", options->runs, "override the scenario's number of runs")->check(CLI::PositiveNumber);
+  command->add_option("--precision", options->precision,
+                      "stop each cell once its anytime-valid 95 % interval is within this of its rate on each side "
+                      "(e.g. 0.02; docs/semantics.md §6.1)");
+  command->add_option("--max-runs", options->max_runs, "cap a precision target's runs per cell")
+      ->check(CLI::PositiveNumber);
   command->add_option("--baseline", options->baseline,
                       "compare every cell with this one instead of the scenario's key baseline: LABEL (its first "
                       "modality) or LABEL/MODALITY, \"\" for none");

@@ -26,6 +26,7 @@ BlockMessage sample_block() {
     block.records.push_back(MissionRecord{static_cast<MissionEnd>(i % 4), i, 2 * i, 0.1 * i + 1e-300,
                                           std::numeric_limits<double>::max() / (i + 1), 4'000'000'000u - i});
   }
+  block.records.back() = MissionRecord{kRunSkipped}; // a run a precision sweep's cell skipped
   block.starts = {5, 4'294'967'295u};
   block.metrics = {-0.0, 1.0 / 3.0, 7.5};
   return message;
@@ -54,6 +55,10 @@ TEST(BlockMessages, TasksAndFailuresRoundTrip) {
   EXPECT_EQ(got.inputs_key, task.inputs_key);
   EXPECT_EQ(got.range.first_run, 150u);
   EXPECT_EQ(got.range.runs, 50u);
+  EXPECT_TRUE(got.range.running.empty()); // every cell
+  // With a precision target the task says which cells the block runs.
+  const TaskMessage masked{3, "s.toml", std::string(64, 'a'), BlockRange{150, 50, {1, 0, 0, 1}}};
+  EXPECT_EQ(decode_task(encode(masked)).range.running, (std::vector<std::uint8_t>{1, 0, 0, 1}));
   const FailureMessage failure{3, 150, FailureKind::planner, "planner 'x' answered vertex 9"};
   const FailureMessage back = decode_failure(encode(failure));
   EXPECT_EQ(back.first_run, 150u);

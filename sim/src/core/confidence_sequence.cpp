@@ -104,4 +104,42 @@ bool difference_excludes_zero(const PairedCounts& counts, double alpha) {
   return log_mixture_probability({t.a, t.b, t.tie}) - profile_log_likelihood(t, 0.0) >= std::log(1 / alpha);
 }
 
+double sequence_half_width(std::uint64_t successes, std::uint64_t n, double alpha) {
+  const Interval interval = rate_confidence_sequence(successes, n, alpha);
+  const double rate = n ? static_cast<double>(successes) / static_cast<double>(n) : 0.5;
+  return std::max(rate - interval.low, interval.high - rate);
+}
+
+namespace {
+
+// The least even n in [2, 2⁴⁰] whose half-width at rate ½ is at most `target` (both widths fall
+// as n grows).
+template <typename HalfWidth> std::uint64_t fewest_even_runs(HalfWidth half_width, double target) {
+  std::uint64_t low = 1, high = std::uint64_t{1} << 39; // in pairs of runs
+  while (low < high) {
+    const std::uint64_t middle = low + (high - low) / 2;
+    if (half_width(2 * middle) <= target) {
+      high = middle;
+    } else {
+      low = middle + 1;
+    }
+  }
+  return 2 * low;
+}
+
+} // namespace
+
+std::uint64_t sequence_runs_for(double half_width, double alpha) {
+  return fewest_even_runs([alpha](std::uint64_t n) { return sequence_half_width(n / 2, n, alpha); }, half_width);
+}
+
+std::uint64_t fixed_runs_for(double half_width, double z) {
+  return fewest_even_runs(
+      [z](std::uint64_t n) {
+        const Interval interval = wilson_interval(n / 2, n, z);
+        return std::max(0.5 - interval.low, interval.high - 0.5);
+      },
+      half_width);
+}
+
 } // namespace hazsim

@@ -92,6 +92,10 @@ std::vector<std::byte> encode(const TaskMessage& message) {
   out.put_string(message.inputs_key);
   out.put(message.range.first_run);
   out.put(message.range.runs);
+  out.put(static_cast<std::uint64_t>(message.range.running.size()));
+  for (const std::uint8_t running : message.range.running) {
+    out.put(running);
+  }
   return out.take();
 }
 
@@ -103,6 +107,14 @@ TaskMessage decode_task(std::span<const std::byte> bytes) {
   message.inputs_key = in.get_string();
   message.range.first_run = in.get<std::uint64_t>();
   message.range.runs = in.get<std::uint64_t>();
+  const auto cells = in.get<std::uint64_t>();
+  if (cells > bytes.size()) {
+    throw std::runtime_error("a damaged task message between MPI ranks (cell count)");
+  }
+  message.range.running.resize(cells);
+  for (std::uint8_t& running : message.range.running) {
+    running = in.get<std::uint8_t>();
+  }
   in.finish();
   return message;
 }
@@ -147,7 +159,7 @@ BlockMessage decode_block(std::span<const std::byte> bytes) {
   block.records.resize(records);
   for (MissionRecord& record : block.records) {
     const auto end = in.get<std::uint8_t>();
-    if (end > static_cast<std::uint8_t>(MissionEnd::trapped)) {
+    if (!is_end_code(end)) {
       throw std::runtime_error("a damaged block message between MPI ranks (mission end)");
     }
     record.end = static_cast<MissionEnd>(end);

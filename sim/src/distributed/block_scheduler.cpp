@@ -1,5 +1,7 @@
 #include "hazsim/distributed/block_scheduler.hpp"
 
+#include "hazsim/engine/cell_stopping.hpp"
+
 #include "hazsim/engine/block_totals.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -22,7 +24,9 @@ BlockScheduler::BlockScheduler(const Experiment& experiment, const SweepOptions&
     : experiment_(experiment), options_(options), first_run_(options.first_run),
       end_run_(end_run_of(experiment, options)), block_runs_(sweep_block_runs(end_run_, options.block_runs)),
       blocks_(end_run_ > first_run_ ? (end_run_ - first_run_ + block_runs_ - 1) / block_runs_ : 0),
-      window_(std::max<std::uint64_t>(window, 1)), hand_off_mode_(hand_off), runs_done_(options.first_run) {
+      // With a precision target a block's cells depend on the totals of every block before it, so
+      // the next block goes out only once the one before it is handed off.
+      window_(experiment.scenario().precision ? 1 : std::max<std::uint64_t>(window, 1)), hand_off_mode_(hand_off), runs_done_(options.first_run) {
   const std::size_t cells = experiment.cells().size();
   if (options.first_run > end_run_ || (options.first_run > 0 && options.initial_totals.size() != cells)) {
     throw std::logic_error("BlockScheduler: a resumed sweep needs first_run ≤ runs and the totals of every cell");
@@ -47,7 +51,9 @@ std::optional<BlockRange> BlockScheduler::take(bool wait) {
       const std::uint64_t first = first_run_ + next_block_ * block_runs_;
       ++next_block_;
       ++out_;
-      return BlockRange{first, std::min(block_runs_, end_run_ - first)};
+      return BlockRange{first, std::min(block_runs_, end_run_ - first),
+                        experiment_.scenario().precision ? cells_still_running(experiment_, totals_)
+                                                         : std::vector<std::uint8_t>{}};
     }
     if (!wait) {
       return std::nullopt;
@@ -187,7 +193,8 @@ void BlockScheduler::hand_off(const OwnedRunBlock& block) {
     options_.sink->write_block(view);
   }
   runs_done_ = block.first_run + block.runs;
-  missions_simulated_ += block.runs * block.cells;
+  missions_simulated_ += static_cast<std::uint64_t>(std::count_if(
+      block.records.begin(), block.records.end(), [](const MissionRecord& record) { return !record.skipped(); }));
   if (options_.progress) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     options_.progress(SweepProgress{runs_done_, end_run_, seconds});

@@ -22,7 +22,8 @@ public:
 
 std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment, const PlannerRegistry& registry,
                                                    std::uint64_t first_run, std::uint64_t runs,
-                                                   const std::atomic<bool>* abandon) {
+                                                   const std::atomic<bool>* abandon,
+                                                   std::span<const std::uint8_t> running) {
   KeepBlock keep;
   SweepOptions options;
   options.first_run = first_run;
@@ -31,6 +32,7 @@ std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment,
   options.initial_totals.resize(experiment.cells().size());
   options.sink = &keep;
   options.abandon_requested = abandon;
+  options.running.assign(running.begin(), running.end());
   if (run_sweep(experiment, registry, options).interrupted) {
     return std::nullopt;
   }
@@ -41,8 +43,8 @@ std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment,
 }
 
 OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
-                             std::uint64_t runs) {
-  return *simulate_block_unless(experiment, registry, first_run, runs, nullptr);
+                             std::uint64_t runs, std::span<const std::uint8_t> running) {
+  return *simulate_block_unless(experiment, registry, first_run, runs, nullptr, running);
 }
 
 } // namespace hazsim

@@ -43,7 +43,7 @@ void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& exper
   while (const std::optional<BlockRange> range = scheduler.take(true)) {
     try {
       std::optional<OwnedRunBlock> block =
-          simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested);
+          simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested, range->running);
       if (block) {
         scheduler.deliver(std::move(*block));
       } else {
@@ -239,7 +239,8 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
                                      task.scenario_file, key.substr(0, 12), task.inputs_key.substr(0, 12)));
       }
       std::optional<OwnedRunBlock> simulated =
-          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs, stop_requested);
+          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs, stop_requested,
+                                task.range.running);
       if (!simulated) { // a stop: answered at once, for mpirun gives the ranks a second to exit
         job.send(0, MessageTag::dropped, encode(DroppedMessage{task.sweep, task.range.first_run}));
         pass_on_stop();

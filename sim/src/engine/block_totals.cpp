@@ -16,6 +16,9 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
     const MissionRecord* row = block.records.data() + r * cells;
     for (std::size_t c = 0; c < cells; ++c) {
       const MissionRecord& record = row[c];
+      if (record.skipped()) { // a precision sweep's cell that had met its target: not a run of it
+        continue;
+      }
       CellTotals& total = totals[c];
       ++total.runs;
       total.successes += record.success() ? 1 : 0;
@@ -27,7 +30,7 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
       total.replans += record.replans;
       total.time += record.time;
       total.path_length += record.path_length;
-      if (baseline[c]) {
+      if (baseline[c] && !row[*baseline[c]].skipped()) {
         total.versus_baseline.add(record.success(), row[*baseline[c]].success());
       }
     }

@@ -1,6 +1,7 @@
 #include "hazsim/engine/sweep.hpp"
 
 #include "hazsim/engine/block_totals.hpp"
+#include "hazsim/engine/cell_stopping.hpp"
 #include "hazsim/engine/metric_row.hpp"
 #include "hazsim/engine/world.hpp"
 #include "hazsim/planners/planner_registry.hpp"
@@ -81,6 +82,7 @@ public:
       buffer.metrics.resize(block_runs_ * metric_row_.width());
     }
     outcome_.totals = options.initial_totals.empty() ? std::vector<CellTotals>(cells_) : options.initial_totals;
+    running_ = options.running.empty() ? cells_still_running(experiment, outcome_.totals) : options.running;
     outcome_.runs_done = options.first_run;
     outcome_.threads = thread_count();
   }
@@ -131,8 +133,10 @@ private:
         break;
       }
       const std::uint64_t block = block_of(run);
-      // Its buffer is free once the block two before it is handed off.
-      if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) + kBuffers > block; })) {
+      // Its buffer is free once the block two before it is handed off. With a precision target
+      // the block also waits for the one before it, whose totals decide which cells it runs.
+      const std::uint64_t ahead = stopping_ ? 1 : kBuffers;
+      if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) + ahead > block; })) {
         break;
       }
       BlockBuffer& buffer = buffers_[block % kBuffers];
@@ -190,8 +194,13 @@ private:
       buffer.starts[offset] = state.world.start;
       double* metrics = buffer.metrics.data() + offset * metric_row_.width();
       for (std::size_t c = 0; c < cells_; ++c) {
-        Planner& planner = *state.planners[experiment_.cells()[c].planner];
         const std::span<double> cell_metrics(metrics + metric_row_.offset[c], metric_row_.count(c));
+        if (!running_[c]) { // the cell met its precision target: the run is skipped, not simulated
+          buffer.records[offset * cells_ + c] = MissionRecord{kRunSkipped};
+          std::fill(cell_metrics.begin(), cell_metrics.end(), std::numeric_limits<double>::quiet_NaN());
+          continue;
+        }
+        Planner& planner = *state.planners[experiment_.cells()[c].planner];
         buffer.records[offset * cells_ + c] =
             simulate_mission(experiment_, c, state.world, planner, state.workspace, nullptr, cell_metrics);
       }
@@ -233,7 +242,10 @@ private:
         options_.sink->write_block(block);
       }
       outcome_.runs_done = first + count;
-      outcome_.missions_simulated += count * cells_;
+      outcome_.missions_simulated += count * static_cast<std::uint64_t>(std::count(running_.begin(), running_.end(), 1));
+      if (stopping_) { // for the next block, which no thread starts before this one is handed off
+        running_ = cells_still_running(experiment_, outcome_.totals);
+      }
       if (options_.progress) {
         options_.progress(SweepProgress{first + count, runs_, elapsed()});
       }
@@ -269,6 +281,8 @@ private:
   const std::uint64_t block_runs_;
   const MetricRow metric_row_;
   const bool fault_points_ = fault_points_requested(); // read once: a run is too short to read the environment
+  const bool stopping_ = experiment_.scenario().precision.has_value(); // cells may stop (cell_stopping.hpp)
+  std::vector<std::uint8_t> running_; // the cells the block being simulated runs; written between blocks
   SweepOutcome outcome_; // written by the thread handing a block off, one at a time
   std::array<BlockBuffer, kBuffers> buffers_;
   std::atomic<std::uint64_t> next_run_;

@@ -108,8 +108,8 @@ RunRecordsTable read_run_records(const fs::path& results) {
   table.final_vertex = cell_major<std::uint32_t>(runs, "final_vertex", run_count, cells);
   table.time = cell_major<double>(runs, "time", run_count, cells);
   table.path_length = cell_major<double>(runs, "path_length", run_count, cells);
-  check_rows(runs, "end", table.end, table.runs, [](std::uint8_t end, std::size_t) { return end > 3; },
-             "not an end code 0..3");
+  check_rows(runs, "end", table.end, table.runs, [](std::uint8_t end, std::size_t) { return !is_end_code(end); },
+             "not an end code (0..4, or 255 for a run the cell skipped)");
   check_rows(runs, "success", table.success, table.runs,
              [&](std::uint8_t success, std::size_t i) { return success != (table.end[i] == 0 ? 1 : 0); },
              "the success flag disagrees with the end code (success is end = exit)");

@@ -118,7 +118,7 @@ std::vector<MissionRecord> read_records(const h5::Node& group, std::uint64_t run
   const auto path_length = group.read_shaped<double>("path_length", shape);
   std::vector<MissionRecord> records(end.size());
   for (std::size_t i = 0; i < records.size(); ++i) {
-    if (end[i] > static_cast<std::uint8_t>(MissionEnd::trapped)) {
+    if (!is_end_code(end[i])) {
       group.fail("end", fmt::format("element {}: {} is not a mission end", i, end[i]));
     }
     records[i] = MissionRecord{static_cast<MissionEnd>(end[i]), steps[i], replans[i], time[i], path_length[i],

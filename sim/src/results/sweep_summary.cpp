@@ -1,5 +1,6 @@
 #include "hazsim/results/sweep_summary.hpp"
 
+#include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/scenario/baseline.hpp"
 #include "hazsim/io/table_csv.hpp"
@@ -204,6 +205,39 @@ ExportTable pivot_table(const std::vector<SummaryRow>& rows, const std::vector<i
   return table;
 }
 
+} // namespace
+
+PrecisionSavings precision_savings(const Scenario& scenario, const std::vector<CellSummary>& cells) {
+  PrecisionSavings savings;
+  for (const CellSummary& cell : cells) {
+    savings.missions += cell.totals.runs;
+  }
+  if (scenario.precision) {
+    savings.fixed_runs_per_cell = fixed_runs_for(*scenario.precision);
+    savings.fixed_missions = savings.fixed_runs_per_cell * cells.size();
+  }
+  return savings;
+}
+
+namespace {
+
+// What a precision target did: the runs each cell took, against the fixed design.
+std::string precision_lines(const Scenario& scenario, const std::vector<CellSummary>& cells) {
+  std::uint64_t fewest = scenario.runs, most = 0;
+  for (const CellSummary& cell : cells) {
+    fewest = std::min(fewest, cell.totals.runs);
+    most = std::max(most, cell.totals.runs);
+  }
+  const PrecisionSavings savings = precision_savings(scenario, cells);
+  return fmt::format("- **precision target ±{}**: each cell ran until its anytime-valid 95 % interval (§6.1 of "
+                     "docs/semantics.md) was within {} of its rate on each side, at most {} runs; the cells took "
+                     "{} to {} runs, {} missions in all, against {} for the fixed design of the same worst-case "
+                     "half-width ({} runs per cell, Wilson interval, looked at once) — {:.2f}× its missions\n",
+                     *scenario.precision, *scenario.precision, scenario.runs, fewest, most, savings.missions,
+                     savings.fixed_missions, savings.fixed_runs_per_cell,
+                     static_cast<double>(savings.missions) / static_cast<double>(savings.fixed_missions));
+}
+
 // Which cell Δ is taken against, and how.
 std::string baseline_sentence(const Experiment& experiment) {
   const std::string& baseline = experiment.scenario().baseline;
@@ -225,7 +259,8 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
     text += scenario.description + "\n\n";
   }
   text += fmt::format("- scenario: `{}`; map: {}\n", paths::portable(scenario.file), scenario.map_source);
-  text += fmt::format("- {} runs per cell, seed {}, world {}, images {}, step cap {}\n", scenario.runs, scenario.seed,
+  text += scenario.precision ? precision_lines(scenario, cells) + "- " : fmt::format("- {} runs per cell, ", scenario.runs);
+  text += fmt::format("seed {}, world {}, images {}, step cap {}\n", scenario.seed,
                       world_model_name(scenario.world), image_draw_name(scenario.images), scenario.step_cap);
   text += scenario.graph.lengths_are_arcs()
               ? std::string("- the map has no lengths (no coordinates, no link lengths): lengths count arcs, and "

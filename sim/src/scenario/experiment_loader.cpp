@@ -46,6 +46,22 @@ std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const Exper
   if (overrides.baseline) {
     override_baseline(scenario, *overrides.baseline, "--baseline");
   }
+  if (overrides.precision) {
+    if (!(*overrides.precision > 0 && *overrides.precision < 0.5)) {
+      throw UsageError(fmt::format("--precision {}: a half-width must lie in (0, 0.5), e.g. 0.02", *overrides.precision));
+    }
+    scenario.precision = overrides.precision;
+  }
+  if (overrides.max_runs) {
+    if (!scenario.precision) {
+      throw UsageError("--max-runs caps a precision target's runs: give --precision too (or use --runs)");
+    }
+    scenario.max_runs = overrides.max_runs;
+  }
+  if (scenario.precision && overrides.runs > 0) {
+    throw UsageError("--runs with a precision target: the runs are the target's; cap them with --max-runs");
+  }
+  apply_precision_target(scenario);
   auto loaded = std::make_unique<LoadedExperiment>();
   PerceptionInputs inputs;
   const fs::path dataset_file = paths::dataset_file(files.dataset);

@@ -1,5 +1,6 @@
 #include "hazsim/scenario/scenario.hpp"
 
+#include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/io/toml_table_reader.hpp"
@@ -117,6 +118,12 @@ bool scenario_needs_language(const Scenario& scenario) {
     return std::any_of(planner.modalities.begin(), planner.modalities.end(),
                        [](const Modality& modality) { return modality.uses_language(); });
   });
+}
+
+void apply_precision_target(Scenario& scenario) {
+  if (scenario.precision) {
+    scenario.runs = scenario.max_runs.value_or(sequence_runs_for(*scenario.precision));
+  }
 }
 
 } // namespace hazsim

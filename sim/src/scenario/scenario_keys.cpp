@@ -85,7 +85,7 @@ template <class Enum> nlohmann::ordered_json word(const EnumText<Enum>& words, E
   return std::string(words.name(value));
 }
 
-const std::array<ScenarioKey, 11> kKeys{{
+const std::array<ScenarioKey, 13> kKeys{{
     {"seed", true, false, false, true,
      [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
        s.seed = static_cast<std::uint64_t>(r.integer(*n, "seed", 0, std::numeric_limits<std::int64_t>::max()));
@@ -96,6 +96,27 @@ const std::array<ScenarioKey, 11> kKeys{{
        s.runs = static_cast<std::uint64_t>(r.integer(*n, "runs", 1, kMaxRuns));
      },
      [](const Scenario& s) { return nlohmann::ordered_json(s.runs); }},
+    {"precision", false, false, false, false,
+     [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
+       if (n) {
+         const double h = r.number(*n, "precision");
+         if (!(h > 0 && h < 0.5)) {
+           r.fail(*n, "precision", "a half-width must lie in (0, 0.5), e.g. 0.02");
+         }
+         s.precision = h;
+       }
+     },
+     [](const Scenario& s) { return s.precision ? nlohmann::ordered_json(*s.precision) : nlohmann::ordered_json(); }},
+    {"max_runs", false, false, false, false,
+     [](const TomlTableReader& r, const toml::node* n, Scenario& s) {
+       if (n) {
+         if (!s.precision) {
+           r.fail(*n, "max_runs", "caps a precision target's runs: give precision too (or set runs)");
+         }
+         s.max_runs = static_cast<std::uint64_t>(r.integer(*n, "max_runs", 1, kMaxRuns));
+       }
+     },
+     [](const Scenario& s) { return s.max_runs ? nlohmann::ordered_json(*s.max_runs) : nlohmann::ordered_json(); }},
     {"taus", true, false, false, false,
      [](const TomlTableReader& r, const toml::node* n, Scenario& s) { s.taus = read_taus(r, *n); },
      [](const Scenario& s) { return nlohmann::ordered_json(s.taus); }},

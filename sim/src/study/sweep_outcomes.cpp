@@ -18,7 +18,10 @@ std::optional<std::size_t> SweepOutcomes::find(std::string_view planner, std::st
 
 PairedComparison SweepOutcomes::compare(std::size_t a, std::size_t b) const {
   PairedCounts counts;
-  for (std::size_t r = 0; r < success[a].size(); ++r) {
+  // A cell's runs are a prefix of the sweep's (a precision target may stop it early): the pairs
+  // are the runs both cells simulated.
+  const std::uint64_t both = std::min(cells[a].runs, cells[b].runs);
+  for (std::size_t r = 0; r < both; ++r) {
     counts.add(success[a][r] != 0, success[b][r] != 0);
   }
   return compare_paired(counts);

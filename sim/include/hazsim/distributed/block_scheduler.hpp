@@ -29,6 +29,9 @@ namespace hazsim {
 struct BlockRange {
   std::uint64_t first_run = 0;
   std::uint64_t runs = 0;
+  //! The cells it simulates, with a precision target (cell_stopping.hpp, from the totals of every
+  //! block before it); empty: every cell.
+  std::vector<std::uint8_t> running = {};
 };
 
 //! Who hands the blocks off. By the delivering thread: deliver() returns once every block it made

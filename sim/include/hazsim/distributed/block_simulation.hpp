@@ -10,20 +10,23 @@
 #include <atomic>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace hazsim {
 
 class Experiment;
 class PlannerRegistry;
 
-//! Runs first_run .. first_run + runs − 1 of every cell, with no totals (OwnedRunBlock::totals
+//! Runs first_run .. first_run + runs − 1 of every cell (of the `running` ones, with a precision
+//! target: BlockRange::running), with no totals (OwnedRunBlock::totals
 //! empty). A failure in a mission is rethrown, the lowest run's (as run_sweep does).
 OwnedRunBlock simulate_block(const Experiment& experiment, const PlannerRegistry& registry, std::uint64_t first_run,
-                             std::uint64_t runs);
+                             std::uint64_t runs, std::span<const std::uint8_t> running = {});
 //! The same, given up (nothing) as soon as `abandon` reads true (never when null): between runs,
 //! so within one run's time — how a rank answers a stop while mpirun waits for it to exit.
 std::optional<OwnedRunBlock> simulate_block_unless(const Experiment& experiment, const PlannerRegistry& registry,
                                                    std::uint64_t first_run, std::uint64_t runs,
-                                                   const std::atomic<bool>* abandon);
+                                                   const std::atomic<bool>* abandon,
+                                                   std::span<const std::uint8_t> running = {});
 
 } // namespace hazsim

@@ -31,12 +31,22 @@ struct World;
 
 // MissionEnd, how a mission ended, is in planners/planner.hpp (planners are told it).
 
+//! The record of a run a cell did not simulate: a precision sweep's cell that had already met its
+//! target (docs/semantics.md §6.4). Not a way a mission ends — no planner is ever told it — so it
+//! is not a MissionEnd enumerator; results store it as end code 255.
+inline constexpr MissionEnd kRunSkipped = static_cast<MissionEnd>(255);
+
 inline const EnumText<MissionEnd> kMissionEndWords{{MissionEnd::exit, "exit"},
                                                    {MissionEnd::hazard, "hazard"},
                                                    {MissionEnd::step_cap, "step-cap"},
                                                    {MissionEnd::stranded, "stranded"},
-                                                   {MissionEnd::trapped, "trapped"}};
+                                                   {MissionEnd::trapped, "trapped"},
+                                                   {kRunSkipped, "skipped"}};
 inline std::string_view mission_end_name(MissionEnd end) { return kMissionEndWords.name(end); }
+//! Whether a stored end code is one: a MissionEnd, or kRunSkipped.
+inline bool is_end_code(std::uint8_t code) {
+  return code <= static_cast<std::uint8_t>(MissionEnd::trapped) || code == static_cast<std::uint8_t>(kRunSkipped);
+}
 
 //! What a sweep records of every mission.
 struct MissionRecord {
@@ -47,6 +57,7 @@ struct MissionRecord {
   double path_length = 0;         //!< metres walked
   VertexIndex final_vertex = 0;   //!< the exit, the deadly vertex, or where it stopped
   bool success() const { return end == MissionEnd::exit; }
+  bool skipped() const { return end == kRunSkipped; }
   bool operator==(const MissionRecord&) const = default;
 };
 

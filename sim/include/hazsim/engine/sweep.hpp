@@ -82,6 +82,9 @@ struct SweepOptions {
   //! progress (every block handed off before is whole), and the outcome says it was interrupted.
   //! For a rank of an MPI job, which must answer a stop within the second mpirun gives it.
   const std::atomic<bool>* abandon_requested = nullptr;
+  //! The cells the first block simulates (empty: cell_stopping.hpp decides from `initial_totals`):
+  //! a rank of an MPI job is told them with its block, whose totals before it it does not have.
+  std::vector<std::uint8_t> running = {};
 };
 
 struct SweepOutcome {

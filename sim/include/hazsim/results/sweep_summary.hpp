@@ -51,6 +51,15 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
 //! A compact table for the terminal: one row per planner/modality, one column per τ.
 std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells);
 
+//! What a precision target cost: the missions the cells took, against the fixed design that gives
+//! the same worst-case half-width (fixed_runs_for: Wilson at rate ½) in every cell.
+struct PrecisionSavings {
+  std::uint64_t missions = 0;
+  std::uint64_t fixed_runs_per_cell = 0; //!< 0 without a precision target
+  std::uint64_t fixed_missions = 0;
+};
+PrecisionSavings precision_savings(const Scenario& scenario, const std::vector<CellSummary>& cells);
+
 //! One sentence naming where the vision estimates came from ("" when no cell uses vision).
 std::string vision_source_note(const Experiment& experiment);
 

@@ -40,6 +40,8 @@ struct ScenarioOverrides {
   std::uint64_t runs = 0;               //!< > 0: the run count
   // Initialised explicitly, so that a designated initializer may leave them out (GCC 12 warns otherwise).
   std::optional<RecordsMode> records = std::nullopt;   //!< the key `records`
+  std::optional<double> precision = std::nullopt;      //!< the key `precision`
+  std::optional<std::uint64_t> max_runs = std::nullopt; //!< the key `max_runs` (with a precision target)
   std::optional<std::string> baseline = std::nullopt;  //!< the key `baseline` ("" for none; checked, scenario/baseline.hpp)
 };
 

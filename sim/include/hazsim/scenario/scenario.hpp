@@ -99,6 +99,11 @@ struct Scenario {
   std::uint64_t step_cap = 0; //!< arcs walked before a mission is stopped (default 4·|V|)
   double speed = 1.0;         //!< metres per second: arc time = length / speed
   RecordsMode records = RecordsMode::all; //!< what `hazsim sweep` writes besides the cells
+  //! `precision = H`: every cell stops once its anytime-valid interval is within H of its rate on
+  //! each side (docs/semantics.md §6.4); `runs` is then `max_runs`, by default the runs after which
+  //! every cell is that precise whatever its rate (apply_precision_target).
+  std::optional<double> precision;
+  std::optional<std::uint64_t> max_runs;
   //! On arrival (and at the start) the team observes every not-yet-observed vertex within this
   //! many arcs: 1, the paper's, is the out-neighbours.
   std::uint32_t sensing_range = 1;
@@ -120,6 +125,9 @@ struct Scenario {
   FusionSettings fusion;       //!< its prior is set from `prior` when the experiment is made
   HazardSpec hazard;           //!< `[hazard]`: static unless the file says otherwise
 };
+
+//! With a precision target, `runs` becomes the run cap: `max_runs`, or sequence_runs_for(precision).
+void apply_precision_target(Scenario& scenario);
 
 //! The largest sensing range a scenario may give (arcs); any range at least a map's hop diameter
 //! observes everything reachable.

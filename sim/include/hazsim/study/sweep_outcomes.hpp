@@ -40,7 +40,7 @@ struct SweepOutcomes {
 
   //! The cell of planner label, modality and τ, if any.
   std::optional<std::size_t> find(std::string_view planner, std::string_view modality, int tau) const;
-  //! Cell a against cell b over the same runs: their paired difference and exact McNemar p.
+  //! Cell a against cell b over the runs both simulated: their paired difference and exact McNemar p.
   PairedComparison compare(std::size_t a, std::size_t b) const;
   //! The τ values, in the sweep's order.
   std::vector<int> taus() const;
