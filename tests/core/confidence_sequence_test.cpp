@@ -53,6 +53,22 @@ TEST(ConfidenceSequenceTest, IsWiderThanTheFixedSampleIntervalAndShrinksWithTheR
   }
 }
 
+TEST(ConfidenceSequenceTest, AfterTheRunsForATargetEverySuccessCountMeetsIt) {
+  for (const double target : {0.1, 0.05}) {
+    const std::uint64_t n = sequence_runs_for(target);
+    double widest = 0, widest_before = 0;
+    for (std::uint64_t k = 0; k <= n; ++k) { // every count, by brute force
+      widest = std::max(widest, sequence_half_width(k, n));
+    }
+    for (std::uint64_t k = 0; k <= n - 2; ++k) {
+      widest_before = std::max(widest_before, sequence_half_width(k, n - 2));
+    }
+    EXPECT_LE(widest, target) << n;
+    EXPECT_GT(widest_before, target) << n; // and not fewer
+    EXPECT_GT(n, fixed_runs_for(target));   // the fixed design needs fewer runs
+  }
+}
+
 // The profile likelihood of a difference by brute force: the best q on a fine grid of s.
 double brute_profile(double a, double b, double tie, double delta) {
   double best = -INFINITY;

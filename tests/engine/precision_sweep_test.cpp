@@ -90,7 +90,8 @@ TEST_F(PrecisionSweepTest, EveryCellStopsAtABlockEndOnceItsIntervalIsWithinTheTa
     for (std::uint64_t r = 0; r < cap; ++r) {
       EXPECT_EQ(swept.records[r * cells + c].skipped(), r >= total.runs) << experiment.cell_name(c) << " run " << r;
     }
-    if (total.runs == cap) {
+    if (total.runs == cap) { // the cap is where every count meets the target
+      EXPECT_LE(sequence_half_width(total.successes, total.runs), kTarget) << experiment.cell_name(c);
       continue;
     }
     ++stopped_early;

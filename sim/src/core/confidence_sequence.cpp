@@ -129,8 +129,30 @@ template <typename HalfWidth> std::uint64_t fewest_even_runs(HalfWidth half_widt
 
 } // namespace
 
+// The widest half-width over every success count of n runs. Not at n/2 exactly: the far side of
+// a rate a little off ½ reaches further (at n = 9,762, 0.020006 at rate 0.487 against 0.019998 at
+// ½). It rises from k = 0 to its peak and is symmetric in k ↔ n − k, so a ternary search over
+// [0, n/2] finds the peak, and a look at its neighbours covers a plateau of a few counts.
+double widest_half_width(std::uint64_t n, double alpha) {
+  const auto width = [&](std::uint64_t k) { return sequence_half_width(k, n, alpha); };
+  std::uint64_t low = 0, high = n / 2;
+  while (high - low > 2) {
+    const std::uint64_t a = low + (high - low) / 3, b = high - (high - low) / 3;
+    if (width(a) < width(b)) {
+      low = a + 1;
+    } else {
+      high = b;
+    }
+  }
+  double widest = 0;
+  for (std::uint64_t k = low >= 4 ? low - 4 : 0; k <= std::min(high + 4, n); ++k) {
+    widest = std::max(widest, width(k));
+  }
+  return widest;
+}
+
 std::uint64_t sequence_runs_for(double half_width, double alpha) {
-  return fewest_even_runs([alpha](std::uint64_t n) { return sequence_half_width(n / 2, n, alpha); }, half_width);
+  return fewest_even_runs([alpha](std::uint64_t n) { return widest_half_width(n, alpha); }, half_width);
 }
 
 std::uint64_t fixed_runs_for(double half_width, double z) {

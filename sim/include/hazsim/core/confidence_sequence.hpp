@@ -42,8 +42,8 @@ bool difference_excludes_zero(const PairedCounts& counts, double alpha = kSequen
 //! The larger distance from the observed rate to an end of its anytime-valid interval.
 double sequence_half_width(std::uint64_t successes, std::uint64_t n, double alpha = kSequenceAlpha);
 
-//! The fewest runs after which every cell's anytime-valid half-width is at most `half_width`
-//! whatever its rate (the widest is at rate ½, an even run count): the run cap of a precision target.
+//! The fewest (even) runs after which a cell's anytime-valid half-width is at most `half_width`
+//! whatever its successes (the widest is near rate ½): the run cap of a precision target.
 std::uint64_t sequence_runs_for(double half_width, double alpha = kSequenceAlpha);
 
 //! The same for the Wilson interval of a run count fixed in advance: the fixed design that gives
