@@ -210,7 +210,7 @@ void add_sweep_command(CLI::App& app) {
   command->add_option("--runs", options->runs, "override the scenario's number of runs")->check(CLI::PositiveNumber);
   command->add_option("--precision", options->precision,
                       "stop each cell once its anytime-valid 95 % interval is within this of its rate on each side "
-                      "(e.g. 0.02; docs/semantics.md §6.1)");
+                      "(e.g. 0.02; docs/semantics.md §6.4)");
   command->add_option("--max-runs", options->max_runs, "cap a precision target's runs per cell")
       ->check(CLI::PositiveNumber);
   command->add_option("--baseline", options->baseline,

@@ -1,7 +1,7 @@
 #pragma once
 //! \file confidence_sequence.hpp
 //! Anytime-valid 95 % intervals for a sweep that looks at its results as they come in
-//! (docs/semantics.md §6.4). A confidence sequence (C_n) covers the true value at *every* n at
+//! (docs/semantics.md §6.1). A confidence sequence (C_n) covers the true value at *every* n at
 //! once with probability ≥ 1 − α, so a sweep may check it after every block and stop whenever it
 //! likes without breaking the guarantee; a fixed-n interval checked that way does not.
 //!
