@@ -59,16 +59,11 @@ std::vector<std::filesystem::path> study_base_scenarios(const std::filesystem::p
   }
   std::vector<std::filesystem::path> scenarios;
   for (const LeaderboardSet& set : spec->sets) {
-    if (!set.scenario.empty()) {
-      scenarios.push_back(set.scenario);
-    } else if (!set.family.empty()) {
+    if (!set.family.empty()) {
       scenarios.push_back(load_family(set.family).base);
     } else {
-      for (const auto& entry : std::filesystem::directory_iterator(set.directory)) {
-        if (entry.is_regular_file() && entry.path().extension() == ".toml") {
-          scenarios.push_back(entry.path());
-        }
-      }
+      const std::vector<std::filesystem::path> files = set_scenario_files(set, set.count);
+      scenarios.insert(scenarios.end(), files.begin(), files.end());
     }
   }
   std::sort(scenarios.begin(), scenarios.end());

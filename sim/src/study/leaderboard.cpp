@@ -36,25 +36,6 @@ toml::table scenario_overrides(const LeaderboardSpec& spec, const LeaderboardSet
   return overrides;
 }
 
-// The scenario files of a set that is a scenario or a directory, in order (a directory's by name).
-std::vector<fs::path> set_scenario_files(const LeaderboardSet& set, std::optional<std::uint32_t> count) {
-  if (!set.scenario.empty()) {
-    return {set.scenario};
-  }
-  std::vector<fs::path> files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(set.directory)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".toml") {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) {
-    throw InputError(fmt::format("leaderboard set '{}': {} holds no scenario (*.toml)", set.name, set.directory.string()));
-  }
-  files.resize(std::min<std::size_t>(files.size(), count.value_or(files.size())));
-  return files;
-}
-
 std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const LeaderboardSet& set,
                                              const PlannerRegistry& registry, const LeaderboardOptions& options,
                                              const fs::path& directory) {
@@ -369,6 +350,25 @@ time_set(const LeaderboardSpec& spec, const StudyMember& first, const PlannerReg
 }
 
 } // namespace
+
+std::vector<fs::path> set_scenario_files(const LeaderboardSet& set, std::optional<std::uint32_t> count) {
+  if (!set.scenario.empty()) {
+    return {set.scenario};
+  }
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(set.directory)) {
+    if (entry.is_regular_file() && entry.path().extension() == ".toml") {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) {
+    throw InputError(fmt::format("leaderboard set '{}': {} holds no scenario (*.toml)", set.name, set.directory.string()));
+  }
+  files.resize(std::min<std::size_t>(files.size(), count.value_or(files.size())));
+  return files;
+}
+
 
 LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerRegistry& registry,
                                    const LeaderboardOptions& options) {

@@ -99,6 +99,10 @@ LeaderboardSpec load_leaderboard(const std::filesystem::path& file);
 //! when it is not one (a family file).
 std::optional<LeaderboardSpec> load_leaderboard_if_one(const std::filesystem::path& file);
 
+//! The scenario files of a set that is a scenario or a directory, in order (a directory's by name,
+//! at most `count`); InputError for a directory without one. Empty for a family's set.
+std::vector<std::filesystem::path> set_scenario_files(const LeaderboardSet& set, std::optional<std::uint32_t> count);
+
 //! One row of leaderboard.csv: a planner label × modality × τ on one set (tau 0: the mean over τ).
 struct LeaderboardRow {
   std::string planner, modality, scenario_set;
