@@ -12,6 +12,9 @@
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/core/resource_usage.hpp"
+#include "hazsim/engine/cell_stopping.hpp"
+#include "hazsim/io/table_text.hpp"
+#include "hazsim/results/comparison_summary.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/results/sweep_summary.hpp"
 
@@ -37,6 +40,7 @@ struct SweepCommandOptions {
   std::optional<std::string> baseline;
   std::optional<double> precision;
   std::optional<std::uint64_t> max_runs;
+  std::vector<std::string> comparisons; //!< --compare, repeated; empty: the scenario's key `compare`
   bool resume = false;
   bool restart = false;
   bool reuse = false;
@@ -87,15 +91,25 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
                result.results.string(), sweep_inputs_key(experiment).substr(0, 12));
   }
   fmt::print("{}", summary_text(experiment, result.cells));
-  if (const std::optional<double> target = experiment.scenario().precision) {
+  const std::vector<ComparisonSummary> comparisons = summarise_comparisons(experiment, result.cells);
+  if (!comparisons.empty()) {
+    fmt::print("{}", table_text(comparisons_table(comparisons, experiment.scenario().precision)));
+  }
+  if (cells_may_stop(experiment)) {
     const PrecisionSavings savings = precision_savings(experiment.scenario(), result.cells);
-    fmt::print("precision ±{}: {} missions, against {} for the fixed design of the same worst-case half-width "
-               "({} runs per cell): {:.2f}×\n",
-               *target, savings.missions, savings.fixed_missions, savings.fixed_runs_per_cell,
+    const std::optional<double> target = experiment.scenario().precision;
+    fmt::print("{}: {} missions, against {} for {} ({} runs per cell): {:.2f}×\n",
+               target ? fmt::format("precision ±{}", *target) : std::string("sequential comparisons"),
+               savings.missions, savings.fixed_missions,
+               target ? "the fixed design of the same worst-case half-width" : "every cell running every run",
+               savings.fixed_runs_per_cell,
                static_cast<double>(savings.missions) / static_cast<double>(std::max<std::uint64_t>(savings.fixed_missions, 1)));
   }
   fmt::print("results: {}\nsummary: {}\n         {}\n", result.results.string(), result.summary_csv.string(),
              result.summary_md.string());
+  if (!result.comparisons_csv.empty()) {
+    fmt::print("         {}\n", result.comparisons_csv.string());
+  }
   if (result.reused) {
     return;
   }
@@ -109,9 +123,11 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
                                                                 outcome.threads)
                                                   : fmt::format("{} threads", outcome.threads);
   const std::optional<double> precision = experiment.scenario().precision;
-  // With a precision target the cells took different runs (summary.md says which).
+  // With a precision target or comparisons the cells took different runs (summary.md says which).
   const std::string shape = precision ? fmt::format("{} cells to ±{}", cells, *precision)
-                                      : fmt::format("{} cells × {} runs", cells, simulated / std::max<std::size_t>(cells, 1));
+                            : cells_may_stop(experiment)
+                                ? fmt::format("{} cells, comparisons decided sequentially", cells)
+                                : fmt::format("{} cells × {} runs", cells, simulated / std::max<std::size_t>(cells, 1));
   fmt::print("simulated {} missions ({}{}) in {:.3f} s on {}: {} missions/s, "
              "{:.2f} µs per replan (whole mission time / planner calls), peak memory {:.1f} MiB{}\n",
              simulated, shape,
@@ -144,7 +160,8 @@ void serve(const SweepCommandOptions& options, const ScenarioOverrides& override
 void run(const SweepCommandOptions& options) {
   const ScenarioOverrides overrides{
       options.runs, options.records.empty() ? std::nullopt : std::optional(parse_records_mode(options.records)),
-      options.precision, options.max_runs, options.baseline};
+      options.precision, options.max_runs, options.baseline,
+      options.comparisons.empty() ? std::nullopt : std::optional(options.comparisons)};
   if (quiet_rank()) {
     serve(options, overrides);
     return;
@@ -216,6 +233,12 @@ void add_sweep_command(CLI::App& app) {
   command->add_option("--baseline", options->baseline,
                       "compare every cell with this one instead of the scenario's key baseline: LABEL (its first "
                       "modality) or LABEL/MODALITY, \"\" for none");
+  command->add_option("--compare", options->comparisons,
+                      "decide this paired comparison sequentially, stopping its cells once the anytime-valid "
+                      "interval of the difference excludes 0 (or is within --precision): A=B with A and B each "
+                      "LABEL or LABEL/MODALITY, compared at every τ, or \"baseline\" for every cell against the "
+                      "baseline; repeatable; replaces the scenario's key compare (docs/semantics.md §6.5)")
+      ->allow_extra_args(false);
   command->add_option("--block-runs", options->block_runs, "runs per block written (default: about 1/20 of the runs)")
       ->check(CLI::PositiveNumber);
   command->add_option("--records", options->records,

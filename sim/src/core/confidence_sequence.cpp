@@ -110,6 +110,15 @@ double sequence_half_width(std::uint64_t successes, std::uint64_t n, double alph
   return std::max(rate - interval.low, interval.high - rate);
 }
 
+double difference_half_width(const PairedCounts& counts, double alpha) {
+  if (counts.total() == 0) {
+    return 1;
+  }
+  const Interval interval = difference_confidence_sequence(counts, alpha);
+  const double difference = compare_paired(counts).difference;
+  return std::max(difference - interval.low, interval.high - difference);
+}
+
 namespace {
 
 // The least even n in [2, 2⁴⁰] whose half-width at rate ½ is at most `target` (both widths fall

@@ -24,9 +24,9 @@ BlockScheduler::BlockScheduler(const Experiment& experiment, const SweepOptions&
     : experiment_(experiment), options_(options), first_run_(options.first_run),
       end_run_(end_run_of(experiment, options)), block_runs_(sweep_block_runs(end_run_, options.block_runs)),
       blocks_(end_run_ > first_run_ ? (end_run_ - first_run_ + block_runs_ - 1) / block_runs_ : 0),
-      // With a precision target a block's cells depend on the totals of every block before it, so
+      // When cells may stop (a precision target, comparisons), a block's cells depend on the totals of every block before it, so
       // the next block goes out only once the one before it is handed off.
-      window_(experiment.scenario().precision ? 1 : std::max<std::uint64_t>(window, 1)), hand_off_mode_(hand_off), runs_done_(options.first_run) {
+      window_(cells_may_stop(experiment) ? 1 : std::max<std::uint64_t>(window, 1)), hand_off_mode_(hand_off), runs_done_(options.first_run) {
   const std::size_t cells = experiment.cells().size();
   if (options.first_run > end_run_ || (options.first_run > 0 && options.initial_totals.size() != cells)) {
     throw std::logic_error("BlockScheduler: a resumed sweep needs first_run ≤ runs and the totals of every cell");
@@ -52,7 +52,7 @@ std::optional<BlockRange> BlockScheduler::take(bool wait) {
       ++next_block_;
       ++out_;
       return BlockRange{first, std::min(block_runs_, end_run_ - first),
-                        experiment_.scenario().precision ? cells_still_running(experiment_, totals_)
+                        cells_may_stop(experiment_) ? cells_still_running(experiment_, totals_)
                                                          : std::vector<std::uint8_t>{}};
     }
     if (!wait) {

@@ -8,9 +8,10 @@ namespace hazsim {
 
 void add_block_totals(const Experiment& experiment, const RunBlock& block, std::vector<CellTotals>& totals) {
   const std::size_t cells = block.cells;
-  std::vector<std::optional<std::size_t>> baseline(cells);
+  std::vector<std::optional<std::size_t>> baseline(cells), compared(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     baseline[c] = experiment.baseline_cell(c);
+    compared[c] = experiment.compared_cell(c);
   }
   for (std::uint64_t r = 0; r < block.runs; ++r) {
     const MissionRecord* row = block.records.data() + r * cells;
@@ -32,6 +33,9 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
       total.path_length += record.path_length;
       if (baseline[c] && !row[*baseline[c]].skipped()) {
         total.versus_baseline.add(record.success(), row[*baseline[c]].success());
+      }
+      if (compared[c] && !row[*compared[c]].skipped()) {
+        total.versus_compared.add(record.success(), row[*compared[c]].success());
       }
     }
   }

@@ -133,7 +133,7 @@ private:
         break;
       }
       const std::uint64_t block = block_of(run);
-      // Its buffer is free once the block two before it is handed off. With a precision target
+      // Its buffer is free once the block two before it is handed off. When cells may stop
       // the block also waits for the one before it, whose totals decide which cells it runs.
       const std::uint64_t ahead = stopping_ ? 1 : kBuffers;
       if (!wait_for([&] { return handed_off_.load(std::memory_order_acquire) + ahead > block; })) {
@@ -195,7 +195,7 @@ private:
       double* metrics = buffer.metrics.data() + offset * metric_row_.width();
       for (std::size_t c = 0; c < cells_; ++c) {
         const std::span<double> cell_metrics(metrics + metric_row_.offset[c], metric_row_.count(c));
-        if (!running_[c]) { // the cell met its precision target: the run is skipped, not simulated
+        if (!running_[c]) { // the cell met its targets: the run is skipped, not simulated
           buffer.records[offset * cells_ + c] = MissionRecord{kRunSkipped};
           std::fill(cell_metrics.begin(), cell_metrics.end(), std::numeric_limits<double>::quiet_NaN());
           continue;
@@ -281,7 +281,7 @@ private:
   const std::uint64_t block_runs_;
   const MetricRow metric_row_;
   const bool fault_points_ = fault_points_requested(); // read once: a run is too short to read the environment
-  const bool stopping_ = experiment_.scenario().precision.has_value(); // cells may stop (cell_stopping.hpp)
+  const bool stopping_ = cells_may_stop(experiment_); // cells may stop (cell_stopping.hpp)
   std::vector<std::uint8_t> running_; // the cells the block being simulated runs; written between blocks
   SweepOutcome outcome_; // written by the thread handing a block off, one at a time
   std::array<BlockBuffer, kBuffers> buffers_;

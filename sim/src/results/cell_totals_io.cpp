@@ -1,5 +1,11 @@
 #include "hazsim/results/cell_totals_io.hpp"
 
+#include "hazsim/scenario/experiment.hpp"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
 namespace hazsim {
 namespace {
 
@@ -12,17 +18,32 @@ std::vector<Field> column(std::span<const CellTotals> totals, Field CellTotals::
   return values;
 }
 
-std::vector<std::uint64_t> paired_column(std::span<const CellTotals> totals, std::uint64_t PairedCounts::*field) {
+std::vector<std::uint64_t> paired_column(std::span<const CellTotals> totals, PairedCounts CellTotals::*pair,
+                                         std::uint64_t PairedCounts::*field) {
   std::vector<std::uint64_t> values;
   for (const CellTotals& total : totals) {
-    values.push_back(total.versus_baseline.*field);
+    values.push_back(total.*pair.*field);
   }
   return values;
 }
 
+// The compared counts' datasets: the other cell is not a baseline, so its count is "only_other".
+constexpr std::array<std::pair<const char*, std::uint64_t PairedCounts::*>, 4> kComparedFields{{
+    {"compared_both", &PairedCounts::both},
+    {"compared_only_cell", &PairedCounts::only_cell},
+    {"compared_only_other", &PairedCounts::only_baseline},
+    {"compared_neither", &PairedCounts::neither},
+}};
+
 } // namespace
 
-void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, bool with_trapped) {
+CellTotalsFields CellTotalsFields::of(const Experiment& experiment) {
+  const bool compared = std::any_of(experiment.comparisons().begin(), experiment.comparisons().end(),
+                                    [](const CellComparison& comparison) { return !comparison.with_baseline; });
+  return {experiment.scenario().hazard.has_closures(), compared};
+}
+
+void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, CellTotalsFields fields) {
   group.write("runs", column(totals, &CellTotals::runs));
   group.write("successes", column(totals, &CellTotals::successes));
   group.write("hazard", column(totals, &CellTotals::hazard));
@@ -32,12 +53,17 @@ void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals
   group.write("replans", column(totals, &CellTotals::replans));
   group.write("time", column(totals, &CellTotals::time));
   group.write("path_length", column(totals, &CellTotals::path_length));
-  group.write("both", paired_column(totals, &PairedCounts::both));
-  group.write("only_cell", paired_column(totals, &PairedCounts::only_cell));
-  group.write("only_baseline", paired_column(totals, &PairedCounts::only_baseline));
-  group.write("neither", paired_column(totals, &PairedCounts::neither));
-  if (with_trapped) {
+  group.write("both", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::both));
+  group.write("only_cell", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::only_cell));
+  group.write("only_baseline", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::only_baseline));
+  group.write("neither", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::neither));
+  if (fields.trapped) {
     group.write("trapped", column(totals, &CellTotals::trapped));
+  }
+  if (fields.compared) {
+    for (const auto& [name, field] : kComparedFields) {
+      group.write(name, paired_column(totals, &CellTotals::versus_compared, field));
+    }
   }
 }
 
@@ -51,14 +77,30 @@ std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cell
   const auto time = sums("time"), path_length = sums("path_length");
   std::vector<CellTotals> totals(cells);
   for (std::size_t c = 0; c < cells; ++c) {
-    totals[c] = CellTotals{runs[c],    successes[c], hazard[c],      step_cap[c],
-                           stranded[c], steps[c],    replans[c],     time[c],
-                           path_length[c], PairedCounts{both[c], only_cell[c], only_baseline[c], neither[c]}};
+    CellTotals& total = totals[c];
+    total.runs = runs[c];
+    total.successes = successes[c];
+    total.hazard = hazard[c];
+    total.step_cap = step_cap[c];
+    total.stranded = stranded[c];
+    total.steps = steps[c];
+    total.replans = replans[c];
+    total.time = time[c];
+    total.path_length = path_length[c];
+    total.versus_baseline = PairedCounts{both[c], only_cell[c], only_baseline[c], neither[c]};
   }
   if (group.has("trapped")) {
     const auto trapped = counts("trapped");
     for (std::size_t c = 0; c < cells; ++c) {
       totals[c].trapped = trapped[c];
+    }
+  }
+  if (group.has(kComparedFields.front().first)) {
+    for (const auto& [name, field] : kComparedFields) {
+      const auto values = counts(name);
+      for (std::size_t c = 0; c < cells; ++c) {
+        totals[c].versus_compared.*field = values[c];
+      }
     }
   }
   return totals;

@@ -250,7 +250,7 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
   group.write_strings("planner_name", planner_name);
   group.write_strings("modality", modality);
   group.write("tau", tau);
-  write_cell_totals(group, totals, experiment_.scenario().hazard.has_closures());
+  write_cell_totals(group, totals, CellTotalsFields::of(experiment_));
   group.write("rate", rate);
   group.write("ci_low", ci_low);
   group.write("ci_high", ci_high);

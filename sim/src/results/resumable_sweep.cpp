@@ -1,5 +1,7 @@
 #include "hazsim/results/resumable_sweep.hpp"
 
+#include "hazsim/results/comparison_summary.hpp"
+
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/fault_injection.hpp"
 #include "hazsim/engine/block_totals.hpp"
@@ -121,6 +123,13 @@ ResumableSweepOutcome reused_outcome(const Experiment& experiment, const Resumab
   if (!fs::exists(outcome.summary_md)) {
     write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
   }
+  if (!experiment.comparisons().empty()) {
+    outcome.comparisons_csv = options.directory / "comparisons.csv";
+    if (!fs::exists(outcome.comparisons_csv)) {
+      write_file_atomically(outcome.comparisons_csv,
+                            comparisons_csv(experiment, summarise_comparisons(experiment, outcome.cells)));
+    }
+  }
   return outcome;
 }
 
@@ -132,6 +141,11 @@ void write_results(const Experiment& experiment, const SweepJournal& journal, Re
   writer.finish(outcome.cells);
   write_file_atomically(outcome.summary_csv, summary_csv(experiment, outcome.cells));
   write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
+  if (!experiment.comparisons().empty()) {
+    outcome.comparisons_csv = outcome.results.parent_path() / "comparisons.csv";
+    write_file_atomically(outcome.comparisons_csv,
+                          comparisons_csv(experiment, summarise_comparisons(experiment, outcome.cells)));
+  }
 }
 
 } // namespace

@@ -326,7 +326,7 @@ void SweepJournal::write_block(const RunBlock& block) {
       root.set_attribute("runs", static_cast<std::int64_t>(block.runs));
       root.set_attribute("cells", static_cast<std::int64_t>(block.cells));
       root.set_attribute("inputs_key", header_.inputs_key);
-      write_cell_totals(root.create_group("totals"), block.totals, experiment_->scenario().hazard.has_closures());
+      write_cell_totals(root.create_group("totals"), block.totals, CellTotalsFields::of(*experiment_));
       if (header_.records == RecordsMode::all) {
         write_records(root.create_group("runs"), *experiment_, block);
       }

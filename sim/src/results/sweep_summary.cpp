@@ -2,6 +2,8 @@
 
 #include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/core/paths.hpp"
+#include "hazsim/engine/cell_stopping.hpp"
+#include "hazsim/results/comparison_summary.hpp"
 #include "hazsim/scenario/baseline.hpp"
 #include "hazsim/io/table_csv.hpp"
 #include "hazsim/io/table_text.hpp"
@@ -214,28 +216,39 @@ PrecisionSavings precision_savings(const Scenario& scenario, const std::vector<C
   }
   if (scenario.precision) {
     savings.fixed_runs_per_cell = fixed_runs_for(*scenario.precision);
-    savings.fixed_missions = savings.fixed_runs_per_cell * cells.size();
+  } else if (!scenario.comparisons.empty()) { // only the comparisons stop cells: the fixed design is the cap
+    savings.fixed_runs_per_cell = scenario.runs;
   }
+  savings.fixed_missions = savings.fixed_runs_per_cell * cells.size();
   return savings;
 }
 
 namespace {
 
-// What a precision target did: the runs each cell took, against the fixed design.
-std::string precision_lines(const Scenario& scenario, const std::vector<CellSummary>& cells) {
+// What a precision target or comparisons did: the runs each cell took, against the fixed design.
+std::string stopping_lines(const Scenario& scenario, const std::vector<CellSummary>& cells) {
   std::uint64_t fewest = scenario.runs, most = 0;
   for (const CellSummary& cell : cells) {
     fewest = std::min(fewest, cell.totals.runs);
     most = std::max(most, cell.totals.runs);
   }
   const PrecisionSavings savings = precision_savings(scenario, cells);
+  const double ratio = static_cast<double>(savings.missions) / static_cast<double>(savings.fixed_missions);
+  if (!scenario.precision) {
+    return fmt::format("- **sequential comparisons**: the cells of a comparison ran until it was decided (see "
+                       "Comparisons), every other cell all {} runs; the cells took {} to {} runs, {} missions in all, "
+                       "against {} had every cell run them all — {:.2f}× its missions\n",
+                       scenario.runs, fewest, most, savings.missions, savings.fixed_missions, ratio);
+  }
+  const std::string compared = scenario.comparisons.empty()
+                                   ? std::string()
+                                   : " and, for a cell in a comparison, until each of its comparisons was decided";
   return fmt::format("- **precision target ±{}**: each cell ran until its anytime-valid 95 % interval (§6.1 of "
-                     "docs/semantics.md) was within {} of its rate on each side, at most {} runs; the cells took "
+                     "docs/semantics.md) was within {} of its rate on each side{}, at most {} runs; the cells took "
                      "{} to {} runs, {} missions in all, against {} for the fixed design of the same worst-case "
                      "half-width ({} runs per cell, Wilson interval, looked at once) — {:.2f}× its missions\n",
-                     *scenario.precision, *scenario.precision, scenario.runs, fewest, most, savings.missions,
-                     savings.fixed_missions, savings.fixed_runs_per_cell,
-                     static_cast<double>(savings.missions) / static_cast<double>(savings.fixed_missions));
+                     *scenario.precision, *scenario.precision, compared, scenario.runs, fewest, most, savings.missions,
+                     savings.fixed_missions, savings.fixed_runs_per_cell, ratio);
 }
 
 // Which cell Δ is taken against, and how.
@@ -244,10 +257,10 @@ std::string baseline_sentence(const Experiment& experiment) {
   if (baseline.empty()) {
     return "The scenario names no baseline (`baseline = \"\"`), so no cell has a paired difference.";
   }
-  const auto reference = resolve_baseline(experiment.scenario().planners, baseline).reference;
-  return fmt::format("Δ is the paired difference with the baseline, {}/{} at the same τ (same runs, same worlds), in "
+  const auto reference = resolve_cell_reference(experiment.scenario().planners, baseline).reference;
+  return fmt::format("Δ is the paired difference with the baseline, {} at the same τ (same runs, same worlds), in "
                      "percentage points, p the exact McNemar p-value.",
-                     reference->label, reference->modality);
+                     reference->name());
 }
 
 } // namespace
@@ -259,7 +272,8 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
     text += scenario.description + "\n\n";
   }
   text += fmt::format("- scenario: `{}`; map: {}\n", paths::portable(scenario.file), scenario.map_source);
-  text += scenario.precision ? precision_lines(scenario, cells) + "- " : fmt::format("- {} runs per cell, ", scenario.runs);
+  text += cells_may_stop(experiment) ? stopping_lines(scenario, cells) + "- "
+                                      : fmt::format("- {} runs per cell, ", scenario.runs);
   text += fmt::format("seed {}, world {}, images {}, step cap {}\n", scenario.seed,
                       world_model_name(scenario.world), image_draw_name(scenario.images), scenario.step_cap);
   text += scenario.graph.lengths_are_arcs()
@@ -290,7 +304,8 @@ std::string summary_markdown(const Experiment& experiment, const std::vector<Cel
     }
     text += fmt::format("\n## τ = {}\n\n", tau) + table_markdown(tau_table(of_tau, scenario.hazard.has_closures()));
   }
-  return text + "\n## Mean over τ\n\n" + table_markdown(means_table(rows_by_tau(cells)));
+  text += "\n## Mean over τ\n\n" + table_markdown(means_table(rows_by_tau(cells)));
+  return text + comparisons_markdown(experiment, summarise_comparisons(experiment, cells));
 }
 
 std::string summary_text(const Experiment& experiment, const std::vector<CellSummary>& cells) {

@@ -3,43 +3,12 @@
 #include "hazsim/core/error.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-
-#include <algorithm>
 
 namespace hazsim {
 
-ResolvedBaseline resolve_baseline(const std::vector<PlannerSpec>& planners, std::string_view text) {
-  const auto labelled = [&](std::string_view label) {
-    return std::find_if(planners.begin(), planners.end(), [&](const PlannerSpec& p) { return p.label == label; });
-  };
-  // A label may itself hold a '/': the whole text is a label first, then LABEL/MODALITY.
-  if (const auto planner = labelled(text); planner != planners.end()) {
-    return {BaselineReference{planner->label, planner->modalities.front().name()}, ""};
-  }
-  const std::size_t slash = text.rfind('/');
-  if (slash == std::string_view::npos) {
-    return {std::nullopt, fmt::format("no planner is labelled '{}'", text)};
-  }
-  const std::string_view label = text.substr(0, slash), modality = text.substr(slash + 1);
-  const auto planner = labelled(label);
-  if (planner == planners.end()) {
-    return {std::nullopt, fmt::format("no planner is labelled '{}' (give LABEL or LABEL/MODALITY)", label)};
-  }
-  std::vector<std::string> names;
-  for (const Modality& m : planner->modalities) {
-    if (m.name() == modality) {
-      return {BaselineReference{planner->label, m.name()}, ""};
-    }
-    names.push_back(m.name());
-  }
-  return {std::nullopt, fmt::format("planner '{}' runs no modality '{}' (it runs {})", label, modality,
-                                    fmt::join(names, ", "))};
-}
-
 void override_baseline(Scenario& scenario, const std::string& text, std::string_view option) {
   if (!text.empty()) {
-    if (const ResolvedBaseline resolved = resolve_baseline(scenario.planners, text); !resolved.reference) {
+    if (const ResolvedCellReference resolved = resolve_cell_reference(scenario.planners, text); !resolved.reference) {
       throw UsageError(fmt::format("{} {}: {}", option, text, resolved.problem));
     }
   }

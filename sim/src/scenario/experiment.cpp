@@ -34,8 +34,9 @@ Experiment::Experiment(Scenario scenario, const PerceptionInputs& inputs)
   build_cells();
   if (!scenario_.baseline.empty()) {
     // Checked when the scenario was read (or by override_baseline), so it resolves here.
-    baseline_ = resolve_baseline(scenario_.planners, scenario_.baseline).reference;
+    baseline_ = resolve_cell_reference(scenario_.planners, scenario_.baseline).reference;
   }
+  build_comparisons();
   resolve_hazard();
   if (scenario_.images == ImageDraw::fixed) {
     for (VertexIndex v = 0; v < graph().vertex_count(); ++v) {
@@ -290,6 +291,31 @@ std::optional<std::size_t> Experiment::baseline_cell(std::size_t cell) const {
     }
   }
   return std::nullopt;
+}
+
+void Experiment::build_comparisons() {
+  compared_.assign(cells_.size(), std::nullopt);
+  // Checked when the scenario was read (or by override_comparisons), so each entry resolves here.
+  for (const std::string& text : scenario_.comparisons) {
+    const ResolvedComparison entry = resolve_comparison(scenario_.planners, text);
+    for (const int tau : scenario_.taus) {
+      for (std::size_t c = 0; c < cells_.size(); ++c) {
+        if (cells_[c].tau != tau) {
+          continue;
+        }
+        if (entry.with_baseline()) {
+          if (const std::optional<std::size_t> baseline = baseline_cell(c)) {
+            comparisons_.push_back({c, *baseline, true});
+          }
+        } else if (scenario_.planners[cells_[c].planner].label == entry.cell->label &&
+                   cells_[c].modality.name() == entry.cell->modality) {
+          const std::size_t against = *find_cell(entry.against->label, entry.against->modality, tau);
+          comparisons_.push_back({c, against, false});
+          compared_[c] = against;
+        }
+      }
+    }
+  }
 }
 
 } // namespace hazsim

@@ -1,12 +1,15 @@
 #include "hazsim/scenario/experiment_loader.hpp"
 
 #include "hazsim/scenario/baseline.hpp"
+#include "hazsim/scenario/comparisons.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 
 namespace hazsim {
 namespace fs = std::filesystem;
@@ -45,6 +48,16 @@ std::unique_ptr<LoadedExperiment> load_experiment(Scenario scenario, const Exper
   }
   if (overrides.baseline) {
     override_baseline(scenario, *overrides.baseline, "--baseline");
+  }
+  if (overrides.comparisons) {
+    override_comparisons(scenario, *overrides.comparisons, "--compare");
+  }
+  const bool with_baseline = std::find(scenario.comparisons.begin(), scenario.comparisons.end(),
+                                       kCompareWithBaseline) != scenario.comparisons.end();
+  if (with_baseline && scenario.baseline.empty()) {
+    throw UsageError(fmt::format("{}: compare \"baseline\" compares every cell with the baseline, and no baseline "
+                                 "is named (baseline = \"\" or --baseline \"\")",
+                                 paths::portable(scenario.file)));
   }
   if (overrides.precision) {
     if (!(*overrides.precision > 0 && *overrides.precision < 0.5)) {

@@ -6,6 +6,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/nearest_name.hpp"
 #include "hazsim/scenario/baseline.hpp"
+#include "hazsim/scenario/comparisons.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -115,13 +116,24 @@ void read_planners(TomlTableReader& root, const PlannerRegistry& registry, Scena
   if (const toml::node* baseline = root.get("baseline")) {
     scenario.baseline = root.text(*baseline, "baseline");
     if (!scenario.baseline.empty()) {
-      if (const ResolvedBaseline resolved = resolve_baseline(scenario.planners, scenario.baseline);
+      if (const ResolvedCellReference resolved = resolve_cell_reference(scenario.planners, scenario.baseline);
           !resolved.reference) {
         root.fail(*baseline, "baseline", resolved.problem);
       }
     }
   } else if (labelled("shortest-path")) {
     scenario.baseline = "shortest-path";
+  }
+  if (const toml::node* compare = root.get("compare")) {
+    const toml::array& entries = root.array(*compare, "compare");
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      scenario.comparisons.push_back(root.text(entries[i], indexed_key("compare", i)));
+    }
+    std::size_t index = 0;
+    if (const std::string problem = comparisons_problem(scenario.planners, scenario.comparisons, index);
+        !problem.empty()) {
+      root.fail(entries[index], indexed_key("compare", index), problem);
+    }
   }
 }
 

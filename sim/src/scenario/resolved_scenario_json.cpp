@@ -155,6 +155,9 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   }
   document["planners"] = planners;
   document["baseline"] = scenario.baseline;
+  if (!scenario.comparisons.empty()) { // absent without comparisons, so that other inputs stay as they were
+    document["compare"] = scenario.comparisons;
+  }
   document["fusion"] = {{"likelihood_floor", scenario.fusion.likelihood_floor}};
   if (!scenario.hazard.is_frozen()) { // absent for the static model, so that its inputs stay as they were
     document["hazard"] = resolved_hazard_json(scenario);

@@ -127,7 +127,7 @@ std::array<ClaimTally, 4> tally_claims(const std::vector<const SweepOutcomes*>& 
 }
 
 std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality,
-                                const std::optional<BaselineReference>& reference) {
+                                const std::optional<CellReference>& reference) {
   double total = 0;
   std::size_t count = 0;
   for (std::size_t c = 0; c < sweep.cells.size(); ++c) {

@@ -85,12 +85,12 @@ std::string claim_cell(const ReproductionColumn& column, const ClaimsSubject& su
 
 // What the gains are taken over, in words.
 std::string reference_name(const ClaimsSubject& subject) {
-  return subject.reference ? subject.reference->label + "/" + subject.reference->modality : "shortest-path";
+  return subject.reference ? subject.reference->name() : "shortest-path";
 }
 
 } // namespace
 
-BaselineReference ClaimsSubject::parse_reference(const std::string& text, std::string_view option) {
+CellReference ClaimsSubject::parse_reference(const std::string& text, std::string_view option) {
   const std::size_t slash = text.rfind('/');
   if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) {
     throw UsageError(fmt::format("{} {}: give the reference as LABEL/MODALITY, e.g. shortest-path/no-sensor", option,

@@ -42,6 +42,10 @@ bool difference_excludes_zero(const PairedCounts& counts, double alpha = kSequen
 //! The larger distance from the observed rate to an end of its anytime-valid interval.
 double sequence_half_width(std::uint64_t successes, std::uint64_t n, double alpha = kSequenceAlpha);
 
+//! The same for a paired difference: the larger distance from the observed difference to an end
+//! of difference_confidence_sequence (1 before any run).
+double difference_half_width(const PairedCounts& counts, double alpha = kSequenceAlpha);
+
 //! The fewest (even) runs after which a cell's anytime-valid half-width is at most `half_width`
 //! whatever its successes (the widest is near rate ½): the run cap of a precision target.
 std::uint64_t sequence_runs_for(double half_width, double alpha = kSequenceAlpha);

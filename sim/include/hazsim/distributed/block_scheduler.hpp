@@ -29,7 +29,7 @@ namespace hazsim {
 struct BlockRange {
   std::uint64_t first_run = 0;
   std::uint64_t runs = 0;
-  //! The cells it simulates, with a precision target (cell_stopping.hpp, from the totals of every
+  //! The cells it simulates, when cells may stop (cell_stopping.hpp, from the totals of every
   //! block before it); empty: every cell.
   std::vector<std::uint8_t> running = {};
 };

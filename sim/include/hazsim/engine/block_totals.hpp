@@ -13,7 +13,7 @@
 namespace hazsim {
 
 //! Adds every run of `block` to `totals` (one per cell), the paired counts against each cell's
-//! baseline (Experiment::baseline_cell) included.
+//! baseline (Experiment::baseline_cell) and compared cell (Experiment::compared_cell) included.
 void add_block_totals(const Experiment& experiment, const RunBlock& block, std::vector<CellTotals>& totals);
 
 //! Sets outcome.missions and outcome.replans from outcome.totals (every cell's runs and replans).

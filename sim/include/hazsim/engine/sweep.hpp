@@ -36,6 +36,7 @@ struct CellTotals {
   double path_length = 0;    //!< summed over runs, in run order
   PairedCounts versus_baseline; //!< against Experiment::baseline_cell (all zero without one)
   std::uint64_t trapped = 0;    //!< every way out had closed (only a scenario with closures)
+  PairedCounts versus_compared; //!< against Experiment::compared_cell (all zero without one)
 };
 
 //! A block of consecutive runs: records[(run − first_run) · cells + cell].

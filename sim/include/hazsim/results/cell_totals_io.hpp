@@ -2,7 +2,9 @@
 //! \file cell_totals_io.hpp
 //! The per-cell totals of a sweep as one uint64 or float64 dataset per field, [cells] each, with one
 //! set of names — runs, successes, hazard, step_cap, stranded, steps, replans, time, path_length,
-//! both, only_cell, only_baseline, neither, and `trapped` for a scenario with closures — in the
+//! both, only_cell, only_baseline, neither, `trapped` for a scenario with closures, and
+//! compared_both, compared_only_cell, compared_only_other, compared_neither for one with "A=B"
+//! comparisons — in the
 //! journal's block files (`totals/`) and in results.h5 (`cells/`). The one writer and reader of
 //! those fields.
 
@@ -14,10 +16,21 @@
 
 namespace hazsim {
 
-//! Writes every field of `totals` into `group`; `trapped` only `with_trapped` (a scenario with
-//! closures), so that the files of every other scenario stay as they were.
-void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, bool with_trapped);
-//! Reads them back; each dataset must hold exactly `cells` values (`trapped`, when absent, is 0).
+class Experiment;
+
+//! Which of the optional fields an experiment's totals are written with: `trapped` only for a
+//! scenario with closures and the compared counts only for one with "A=B" comparisons, so that
+//! the files of every other scenario stay as they were.
+struct CellTotalsFields {
+  bool trapped = false;
+  bool compared = false;
+  static CellTotalsFields of(const Experiment& experiment);
+};
+
+//! Writes every field of `totals` into `group`.
+void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, CellTotalsFields fields);
+//! Reads them back; each dataset must hold exactly `cells` values (an optional field, when
+//! absent, is 0).
 std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cells);
 
 } // namespace hazsim

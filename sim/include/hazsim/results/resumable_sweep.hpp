@@ -62,6 +62,7 @@ struct ResumableSweepOutcome {
   bool interrupted() const { return sweep.interrupted; }
   std::filesystem::path journal;  //!< `<directory>/sweep.journal`: kept when interrupted
   std::filesystem::path results, summary_csv, summary_md; //!< set when complete
+  std::filesystem::path comparisons_csv; //!< set when complete and the scenario has comparisons
 };
 
 //! Runs (or continues) the sweep of `experiment` in `options.directory`. Refusals — nothing to

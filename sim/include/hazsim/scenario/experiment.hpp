@@ -10,6 +10,7 @@
 #include "hazsim/map/undirected_adjacency.hpp"
 #include "hazsim/sensing/observation_model.hpp"
 #include "hazsim/scenario/baseline.hpp"
+#include "hazsim/scenario/comparisons.hpp"
 #include "hazsim/scenario/scenario.hpp"
 #include "hazsim/vision/vision_cache.hpp"
 
@@ -38,6 +39,15 @@ struct PerceptionInputs {
   std::string dataset_file, language_file, vision_file, tempering_file;
 };
 
+//! One paired comparison of two cells at the same τ that a sweep decides (scenario/comparisons.hpp).
+struct CellComparison {
+  std::size_t cell = 0;
+  std::size_t against = 0;
+  //! Against the cell's baseline (its counts are CellTotals::versus_baseline), or an "A=B" entry's
+  //! (CellTotals::versus_compared).
+  bool with_baseline = false;
+};
+
 class Experiment {
 public:
   //! Resolves `scenario`; InputError (with the scenario's line) when it does not fit the data.
@@ -59,6 +69,10 @@ public:
   //! The baseline cell with the same τ (scenario/baseline.hpp: the planner and modality the key
   //! `baseline` names), if there is a baseline and `cell` is not it.
   std::optional<std::size_t> baseline_cell(std::size_t cell) const;
+  //! The comparisons of the key `compare`, entry after entry, each entry's τ in the scenario's order.
+  const std::vector<CellComparison>& comparisons() const { return comparisons_; }
+  //! The cell an "A=B" entry compares `cell` with (it is that entry's A), if one does.
+  std::optional<std::size_t> compared_cell(std::size_t cell) const { return compared_[cell]; }
 
   //! Pool images (ObservationModel indices) of a segment.
   std::span<const std::uint32_t> pool(std::uint32_t segment) const { return pools_[segment]; }
@@ -89,6 +103,7 @@ private:
   void resolve_hazard();
   void check_modalities() const;
   void build_cells();
+  void build_comparisons();
 
   Scenario scenario_;
   PerceptionInputs inputs_;
@@ -96,7 +111,9 @@ private:
   std::vector<std::uint32_t> pool_dataset_images_;
   std::optional<ObservationModel> observations_;
   std::vector<Cell> cells_;
-  std::optional<BaselineReference> baseline_;
+  std::optional<CellReference> baseline_;
+  std::vector<CellComparison> comparisons_;
+  std::vector<std::optional<std::size_t>> compared_; // per cell
   std::vector<std::uint32_t> fixed_images_;
   std::vector<std::array<std::vector<std::uint32_t>, kDangerLevels>> level_pools_;
   double hazard_horizon_ = 0;

@@ -43,6 +43,7 @@ struct ScenarioOverrides {
   std::optional<double> precision = std::nullopt;      //!< the key `precision`
   std::optional<std::uint64_t> max_runs = std::nullopt; //!< the key `max_runs` (with a precision target)
   std::optional<std::string> baseline = std::nullopt;  //!< the key `baseline` ("" for none; checked, scenario/baseline.hpp)
+  std::optional<std::vector<std::string>> comparisons = std::nullopt; //!< the key `compare` (scenario/comparisons.hpp)
 };
 
 //! Loads and resolves a scenario file with `overrides` applied.

@@ -119,6 +119,9 @@ struct Scenario {
   std::vector<PlannerSpec> planners;
   //! What every cell is compared with: "LABEL" or "LABEL/MODALITY" ("" = none; scenario/baseline.hpp).
   std::string baseline;
+  //! `compare = ["A=B", "baseline", …]`: the paired comparisons each sweep decides sequentially,
+  //! stopping their cells once decided (scenario/comparisons.hpp, docs/semantics.md §6.5).
+  std::vector<std::string> comparisons;
   //! `python = ["planners.py", …]`: Python files of planners, each relative to the file naming it,
   //! run before the planners are read (session/python_planners.hpp); as absolute paths.
   std::vector<std::string> python_files;

@@ -13,7 +13,7 @@
 //!   full-knowledge-below-vl10   VL-10 above full-knowledge (the paper: "sometimes")
 //! and the headline, VL-10's mean gain over the shortest-path baseline (the paper: +19 points).
 
-#include "hazsim/scenario/baseline.hpp"
+#include "hazsim/scenario/cell_reference.hpp"
 #include "hazsim/study/sweep_outcomes.hpp"
 
 #include <array>
@@ -58,6 +58,6 @@ std::array<ClaimTally, 4> tally_claims(const std::vector<const SweepOutcomes*>& 
 //! own baseline, or with `reference` (a planner label and modality) over that cell at each τ,
 //! paired run by run.
 std::optional<double> mean_gain(const SweepOutcomes& sweep, std::string_view planner, std::string_view modality,
-                                const std::optional<BaselineReference>& reference = std::nullopt);
+                                const std::optional<CellReference>& reference = std::nullopt);
 
 } // namespace hazsim

@@ -7,7 +7,7 @@
 //! headline row is VL-10's gain over the shortest-path baseline (the paper: +19 points).
 
 #include "hazsim/io/table.hpp"
-#include "hazsim/scenario/baseline.hpp"
+#include "hazsim/scenario/cell_reference.hpp"
 #include "hazsim/study/sweep_outcomes.hpp"
 
 #include <filesystem>
@@ -34,9 +34,9 @@ ReproductionColumn reproduction_column(const std::string& name, const std::files
 //! (paired run by run at each τ).
 struct ClaimsSubject {
   std::string planner = "risk-aware";
-  std::optional<BaselineReference> reference;
+  std::optional<CellReference> reference;
   //! "LABEL/MODALITY" as a reference; UsageError naming `option` otherwise.
-  static BaselineReference parse_reference(const std::string& text, std::string_view option);
+  static CellReference parse_reference(const std::string& text, std::string_view option);
 };
 
 //! UsageError naming `option` when no sweep of the columns has a cell of `label` (and `modality`,
