@@ -102,9 +102,13 @@ class Study:
 
 
 def study(path, out=None, threads: Optional[int] = None, restart: bool = False, *, runs: Optional[int] = None,
-          count: Optional[int] = None, files: Optional[dict] = None) -> Study:
+          count: Optional[int] = None, files: Optional[dict] = None, precision: Optional[float] = None,
+          max_runs: Optional[int] = None, compare=()) -> Study:
     """Runs (or continues) the family or leaderboard file `path` as `hazsim study` does, with the
     Python planners registered so far; out defaults to <results>/<name> as on the command line
-    (`$HAZSIM_RESULTS`, else results/ beside hazsim's sources)."""
+    (`$HAZSIM_RESULTS`, else results/ beside hazsim's sources). precision, max_runs and compare
+    (a list of "A=B" or "baseline") are `hazsim study`'s --precision, --max-runs and --compare:
+    every scenario of the study gets them as its keys (docs/semantics.md §6.4, §6.5)."""
     out = "" if out is None else str(out)
-    return Study(_hazsim._study(str(path), out, threads, restart, dict(files or {}), runs, count))
+    return Study(_hazsim._study(str(path), out, threads, restart, dict(files or {}), runs, count, precision,
+                                max_runs, list(compare)))

@@ -64,7 +64,8 @@ py::dict sweep(const std::shared_ptr<ScenarioHandle>& scenario, const std::files
     raise_interrupted(outcome.journal, "hazsim.sweep(..., resume=True)");
   }
   return py::dict(py::arg("results") = outcome.results, py::arg("summary_csv") = outcome.summary_csv,
-                  py::arg("summary_md") = outcome.summary_md, py::arg("reused") = outcome.reused,
+                  py::arg("summary_md") = outcome.summary_md, py::arg("comparisons_csv") = outcome.comparisons_csv,
+                  py::arg("reused") = outcome.reused,
                   py::arg("resumed_at") = outcome.resumed_at, py::arg("seconds") = outcome.sweep.seconds,
                   py::arg("threads") = outcome.sweep.threads,
                   py::arg("missions_simulated") = outcome.sweep.missions_simulated);
@@ -72,7 +73,8 @@ py::dict sweep(const std::shared_ptr<ScenarioHandle>& scenario, const std::files
 
 py::dict study(const std::filesystem::path& file, const std::filesystem::path& out, std::optional<int> threads,
                bool restart, const py::dict& files, std::optional<std::uint64_t> runs,
-               std::optional<std::uint32_t> count) {
+               std::optional<std::uint32_t> count, std::optional<double> precision,
+               std::optional<std::uint64_t> max_runs, const std::vector<std::string>& compare) {
   const ScopedThreadCount thread_count(threads);
   StudyFileOptions options;
   options.directory = out;
@@ -80,6 +82,7 @@ py::dict study(const std::filesystem::path& file, const std::filesystem::path& o
   options.restart = restart;
   options.runs = runs;
   options.count = count;
+  options.scenario_keys = stopping_keys(precision, max_runs, compare);
   options.stop_requested = &stop_requested;
   const StudyFileOutcome outcome = long_call([&] { return run_study_file(file, planner_registry(), options); });
   if (outcome.interrupted()) {
@@ -107,7 +110,8 @@ void bind_sweeps(py::module_& module) {
   module.def("_sweep", &sweep, py::arg("scenario"), py::arg("out"), py::arg("threads"), py::arg("resume"),
              py::arg("restart"), py::arg("reuse"), py::arg("block_runs"), py::arg("progress"));
   module.def("_study", &study, py::arg("file"), py::arg("out"), py::arg("threads"), py::arg("restart"),
-             py::arg("files"), py::arg("runs"), py::arg("count"));
+             py::arg("files"), py::arg("runs"), py::arg("count"), py::arg("precision"), py::arg("max_runs"),
+             py::arg("compare"));
 }
 
 } // namespace hazsim::python

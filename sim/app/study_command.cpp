@@ -36,6 +36,9 @@ struct StudyCommandOptions {
   int threads = 0;
   std::uint64_t runs = 0;  // leaderboards: replaces the file's runs
   std::uint32_t count = 0; // leaderboards: at most this many scenarios per family
+  std::optional<double> precision;       // every scenario's key precision
+  std::optional<std::uint64_t> max_runs; // its key max_runs
+  std::vector<std::string> comparisons;  // its key compare
   bool restart = false;
   bool quiet = false;
 };
@@ -122,6 +125,7 @@ void run(const StudyCommandOptions& options) {
   if (options.count > 0) {
     run.count = options.count;
   }
+  run.scenario_keys = stopping_keys(options.precision, options.max_runs, options.comparisons);
   run.stop_requested = &stop_requested;
   run.runner = across_ranks.get();
   if (!options.quiet) {
@@ -174,6 +178,15 @@ void add_study_command(CLI::App& app) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1'000'000'000}));
   command->add_option("--count", options->count, "leaderboards: at most this many scenarios of each family")
       ->check(CLI::Range(std::uint32_t{1}, kMaxFamilyScenarios));
+  command->add_option("--precision", options->precision,
+                      "give every scenario a precision target: each cell stops once its anytime-valid 95 % interval "
+                      "is within this of its rate (docs/semantics.md §6.4)");
+  command->add_option("--max-runs", options->max_runs, "cap the precision target's runs per cell")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--compare", options->comparisons,
+                      "give every scenario this sequential comparison, A=B or \"baseline\" (repeatable; "
+                      "docs/semantics.md §6.5)")
+      ->allow_extra_args(false);
   command->add_flag("--restart", options->restart, "discard the sweeps of an earlier run of this study first");
   command->add_flag("--quiet", options->quiet, "no progress lines");
   command->callback([options] { run(*options); });

@@ -4,6 +4,7 @@ records; Python planners are declared, checked and reported like C++ ones; a stu
 input raises the CLI's one-line errors. (The Env is python_env_test.py; the guide's examples
 python_docs_test.py.)"""
 
+import csv
 import filecmp
 import os
 import shutil
@@ -247,6 +248,19 @@ class PythonModule(unittest.TestCase):
             ours = records[records.planner == "test-hops"].success.to_numpy()
             theirs = records[records.planner == "shortest-path"].success.to_numpy()
             self.assertTrue((ours == theirs).all())
+        # hazsim study's --compare as a keyword: every scenario gets the key, and each sweep
+        # stopped the two cells once decided (or at the cap), its decisions in comparisons.csv.
+        compared = hazsim.study(family, out=self.path("study-compared"), files=self.files,
+                                compare=["test-hops=shortest-path"])
+        for results in compared.sweeps():
+            with open(os.path.join(results.directory, "comparisons.csv"), encoding="utf-8") as handle:
+                rows = list(csv.DictReader(handle))
+            self.assertTrue(rows)
+            self.assertEqual({row["cell"] for row in rows}, {"test-hops/no-sensor"})
+            # The two planners walk the same routes: never different, so never decided before the cap.
+            self.assertEqual({row["decision"] for row in rows}, {"undecided at the run cap"})
+        with self.assertRaises(Exception):
+            hazsim.study(family, out=self.path("never"), files=self.files, max_runs=10)
 
 
 if __name__ == "__main__":

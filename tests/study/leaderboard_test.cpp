@@ -3,6 +3,7 @@
 
 #include "hazsim/study/leaderboard.hpp"
 
+#include "hazsim/core/confidence_sequence.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/solve/mission_solver.hpp"
@@ -117,6 +118,28 @@ TEST_F(LeaderboardTest, RowsComparePlannersPairedWithTheBaselineAndTheOracle) {
                              "gap_closed,us_per_decision"));
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 42);
   EXPECT_THAT(read_file(outcome.markdown), HasSubstr("## blobs (60 missions per cell)"));
+}
+
+TEST_F(LeaderboardTest, APrecisionTargetStopsCellsAndTheRowsPairTheRunsBothSimulated) {
+  LeaderboardOptions options;
+  options.directory = inputs.dir / "precise";
+  options.files = inputs.files;
+  options.scenario_keys = stopping_keys(0.2, std::nullopt, {}); // `hazsim study --precision 0.2`
+  const LeaderboardOutcome outcome = run_leaderboard(spec(), registry, options);
+  const std::uint64_t cap = sequence_runs_for(0.2);
+  bool stopped_early = false;
+  for (const LeaderboardRow& r : outcome.rows) {
+    if (r.tau == 0) {
+      continue;
+    }
+    const std::uint64_t scenarios = r.scenario_set == "blobs" ? 2 : 1;
+    EXPECT_LE(r.runs, cap * scenarios) << r.planner << " " << r.modality;
+    stopped_early = stopped_early || r.runs < cap * scenarios;
+    // Gains pair only the runs both cells simulated: their intervals hold the estimate.
+    EXPECT_LE(r.gain_low, r.gain + 1e-12) << r.planner << " " << r.modality << " " << r.tau;
+    EXPECT_GE(r.gain_high, r.gain - 1e-12);
+  }
+  EXPECT_TRUE(stopped_early);
 }
 
 TEST_F(LeaderboardTest, ASecondRunReusesEverySweepAndGivesTheSameRows) {

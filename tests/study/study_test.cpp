@@ -2,6 +2,7 @@
 // (reproducible, whatever the count; valid scenario files), and a study whose scenario, swept
 // alone with the same command a user would type, gives the study's numbers.
 
+#include "hazsim/core/error.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
@@ -276,6 +277,37 @@ TEST_F(StudyTest, AStudysScenarioSweptAloneGivesTheStudysNumbers) {
   EXPECT_EQ(again.reused, 6u);
   EXPECT_EQ(read_text(again.study_csv), csv);
   EXPECT_EQ(read_text(again.gains_csv), read_text(outcome.gains_csv));
+}
+
+TEST_F(StudyTest, AStudysOptionsGiveEveryScenarioItsStoppingKeys) {
+  const FamilySpec f = family("kind = \"random-segments\"\nseed = 3\nintact_probability = 0.4", 2);
+  StudyOptions options;
+  options.directory = inputs.dir / "precise-study";
+  options.files = inputs.files;
+  options.scenario_keys =
+      stopping_keys(0.15, std::nullopt, {"risk-aware/oracle=shortest-path/no-sensor"});
+  const StudyOutcome outcome = run_study(f, registry, options);
+  ASSERT_EQ(outcome.members.size(), 4u);
+  for (std::size_t m = 0; m < outcome.members.size(); ++m) {
+    const StudyMember& member = outcome.members[m];
+    // Every written scenario, variants too, carries the keys, and its sweep stopped by them.
+    const Scenario scenario = load_scenario(member.scenario_file, registry);
+    EXPECT_EQ(scenario.precision, 0.15) << member.scenario_file;
+    EXPECT_EQ(scenario.comparisons, std::vector<std::string>{"risk-aware/oracle=shortest-path/no-sensor"});
+    EXPECT_TRUE(fs::exists(member.directory / "comparisons.csv"));
+    const SweepOutcomes& swept = outcome.outcomes[m];
+    std::uint64_t fewest = swept.runs;
+    for (std::size_t c = 0; c < swept.cells.size(); ++c) {
+      fewest = std::min(fewest, swept.cells[c].runs);
+      EXPECT_EQ(swept.success[c].size(), swept.cells[c].runs); // the runs the cell simulated, no skipped ones
+    }
+    EXPECT_LT(fewest, swept.runs) << member.scenario_file; // some cell stopped before the cap
+  }
+  // study.md says the cells took different runs, not one run count.
+  EXPECT_THAT(read_text(outcome.markdown), HasSubstr("(cells stopped by their precision target or comparisons, at most "));
+  EXPECT_THROW(stopping_keys(0.5, std::nullopt, {}), UsageError);
+  EXPECT_THROW(stopping_keys(std::nullopt, 100, {}), UsageError);
+  EXPECT_TRUE(stopping_keys(std::nullopt, std::nullopt, {}).empty());
 }
 
 TEST(StudyReport, QuantilesInterpolateBetweenOrderStatistics) {

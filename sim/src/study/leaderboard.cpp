@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -22,8 +24,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The keys every scenario of the leaderboard gets, whatever its file says.
-toml::table scenario_overrides(const LeaderboardSpec& spec, const LeaderboardSet& set, std::uint64_t runs) {
+// The keys every scenario of the leaderboard gets, whatever its file says (then the options' own).
+toml::table scenario_overrides(const LeaderboardSpec& spec, const LeaderboardSet& set, std::uint64_t runs,
+                               const toml::table& keys) {
   toml::table overrides;
   overrides.insert("runs", static_cast<std::int64_t>(runs));
   toml::array taus;
@@ -33,6 +36,9 @@ toml::table scenario_overrides(const LeaderboardSpec& spec, const LeaderboardSet
   overrides.insert("taus", std::move(taus));
   overrides.insert("planners", spec.planners_of(set));
   overrides.insert("baseline", spec.baseline);
+  for (auto&& [key, value] : keys) {
+    overrides.insert_or_assign(key.str(), value);
+  }
   return overrides;
 }
 
@@ -43,7 +49,7 @@ std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const 
   if (!set.family.empty()) {
     FamilySpec family = load_family(set.family);
     family.variants.clear(); // the leaderboard compares planners on each family's base variant
-    family.overrides = scenario_overrides(spec, set, runs); // runs and planners too, after the family's own
+    family.overrides = scenario_overrides(spec, set, runs, options.scenario_keys); // runs and planners too, after the family's own
     family.count = std::min({family.count, set.count.value_or(family.count), options.count.value_or(family.count)});
     return write_study_scenarios(family, registry, options.files, directory);
   }
@@ -65,7 +71,7 @@ std::vector<StudyMember> write_set_scenarios(const LeaderboardSpec& spec, const 
                     spec.file.filename().string(), source.string());
     write_file_atomically(member.scenario_file,
                           scenario_text_with_overrides(read_scenario_source(source).text, source,
-                                                       scenario_overrides(spec, set, runs), header));
+                                                       scenario_overrides(spec, set, runs, options.scenario_keys), header));
     members.push_back(std::move(member));
   }
   return members;
@@ -106,10 +112,23 @@ std::optional<PooledCell> pooled(const std::vector<SweepOutcomes>& members, std:
   return cell;
 }
 
+// The runs of scenario m that every one of `cells` simulated: all of them, or with a precision
+// target or comparisons (whose cells stop early) the shortest prefix.
+std::size_t common_runs(std::initializer_list<const std::vector<PooledCell>*> cells, std::size_t m) {
+  std::size_t runs = std::numeric_limits<std::size_t>::max();
+  for (const std::vector<PooledCell>* list : cells) {
+    for (const PooledCell& cell : *list) {
+      runs = std::min(runs, cell.success[m]->size());
+    }
+  }
+  return runs;
+}
+
 PairedComparison paired(const PooledCell& a, const PooledCell& b) {
   PairedCounts counts;
   for (std::size_t m = 0; m < a.success.size(); ++m) {
-    for (std::size_t run = 0; run < a.success[m]->size(); ++run) {
+    const std::size_t runs = std::min(a.success[m]->size(), b.success[m]->size());
+    for (std::size_t run = 0; run < runs; ++run) {
       counts.add((*a.success[m])[run] != 0, (*b.success[m])[run] != 0);
     }
   }
@@ -121,7 +140,7 @@ std::vector<double> differences_over_tau(const std::vector<PooledCell>& a, const
   std::vector<double> differences;
   const std::size_t members = a.front().success.size();
   for (std::size_t m = 0; m < members; ++m) {
-    for (std::size_t run = 0; run < a.front().success[m]->size(); ++run) {
+    for (std::size_t run = 0; run < common_runs({&a, &b}, m); ++run) {
       double sum = 0;
       for (std::size_t t = 0; t < a.size(); ++t) {
         sum += static_cast<double>((*a[t].success[m])[run]) - static_cast<double>((*b[t].success[m])[run]);
@@ -197,7 +216,9 @@ std::optional<LimitComparison> limit_comparison(const LeaderboardSpec& spec, con
     for (std::size_t i = 0; i < ts.size(); ++i) {
       optimum_sum += optima[i] / count;
     }
-    for (std::size_t run = 0; run < curve.cells.front().success[m]->size(); ++run) {
+    const std::size_t runs = curve.comparable ? common_runs({&curve.cells, &curve.references, &curve.oracles}, m)
+                                              : common_runs({&curve.cells}, m);
+    for (std::size_t run = 0; run < runs; ++run) {
       double d = 0, r = 0, h = 0;
       for (std::size_t i = 0; i < ts.size(); ++i) {
         const std::size_t t = ts[i];

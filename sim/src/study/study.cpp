@@ -1,5 +1,6 @@
 #include "hazsim/study/study.hpp"
 
+#include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/io/text_file.hpp"
 #include "hazsim/results/resumable_sweep.hpp"
@@ -27,6 +28,31 @@ bool resumable(const fs::path& directory, const Experiment& experiment) {
 }
 
 } // namespace
+
+toml::table stopping_keys(std::optional<double> precision, std::optional<std::uint64_t> max_runs,
+                          const std::vector<std::string>& comparisons) {
+  toml::table keys;
+  if (precision) {
+    if (!(*precision > 0 && *precision < 0.5)) {
+      throw UsageError(fmt::format("--precision {}: a half-width must lie in (0, 0.5), e.g. 0.02", *precision));
+    }
+    keys.insert("precision", *precision);
+  }
+  if (max_runs) {
+    if (!precision) {
+      throw UsageError("--max-runs caps a precision target's runs: give --precision too");
+    }
+    keys.insert("max_runs", static_cast<std::int64_t>(*max_runs));
+  }
+  if (!comparisons.empty()) {
+    toml::array entries;
+    for (const std::string& entry : comparisons) {
+      entries.push_back(entry);
+    }
+    keys.insert("compare", std::move(entries));
+  }
+  return keys;
+}
 
 std::vector<StudyMember> write_study_scenarios(const FamilySpec& family, const PlannerRegistry& registry,
                                                const ExperimentFiles& files, const fs::path& directory) {
@@ -77,7 +103,11 @@ StudyOutcome run_study(const FamilySpec& family, const PlannerRegistry& registry
   if (options.restart) {
     fs::remove_all(options.directory / "sweeps");
   }
-  outcome.members = write_study_scenarios(family, registry, options.files, options.directory);
+  FamilySpec keyed = family; // the options' keys after the family's own
+  for (auto&& [key, value] : options.scenario_keys) {
+    keyed.overrides.insert_or_assign(key.str(), value);
+  }
+  outcome.members = write_study_scenarios(keyed, registry, options.files, options.directory);
   write_file_atomically(options.directory / "family.toml", family.text); // what the study ran
   for (std::size_t m = 0; m < outcome.members.size(); ++m) {
     const StudyMember& member = outcome.members[m];

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace hazsim {
@@ -185,6 +186,26 @@ ExportTable claims_shares_table(const std::vector<ClaimRow>& rows) {
   return table;
 }
 
+// The runs the cells took: one number, or with precision targets or comparisons (which stop cells
+// early, docs/semantics.md §6.4, §6.5) their range and the missions in all.
+std::string runs_sentence(const StudyOutcome& outcome) {
+  std::uint64_t fewest = std::numeric_limits<std::uint64_t>::max(), most = 0, missions = 0, cap = 0;
+  for (const SweepOutcomes& sweep : outcome.outcomes) {
+    cap = std::max(cap, sweep.runs);
+    for (const SweepCellOutcome& cell : sweep.cells) {
+      fewest = std::min(fewest, cell.runs);
+      most = std::max(most, cell.runs);
+      missions += cell.runs;
+    }
+  }
+  if (most == 0 || fewest == most) {
+    return fmt::format("runs per cell: {}", most);
+  }
+  return fmt::format("runs per cell: {} to {} (cells stopped by their precision target or comparisons, at most {}), "
+                     "{} missions in all",
+                     fewest, most, cap, missions);
+}
+
 std::string markdown(const FamilySpec& family, const StudyOutcome& outcome, const std::vector<GainDistribution>& gains) {
   const GeneratorSpec& generator = family.generator;
   std::string md = fmt::format("# Study `{}`\n\n{}\n\n", family.name, family.description);
@@ -192,9 +213,8 @@ std::string markdown(const FamilySpec& family, const StudyOutcome& outcome, cons
   md += fmt::format("- generator `{}`, seed {} (fixed in the family file before any run), {} scenarios; variants: {}\n",
                     generator_kind_name(generator.kind), generator.seed, family.count,
                     fmt::join(variant_names(family), ", "));
-  md += fmt::format("- {} sweeps ({} simulated now, {} reused as they were); runs per cell: {}\n",
-                    outcome.members.size(), outcome.simulated, outcome.reused,
-                    outcome.outcomes.empty() ? 0 : outcome.outcomes.front().runs);
+  md += fmt::format("- {} sweeps ({} simulated now, {} reused as they were); {}\n", outcome.members.size(),
+                    outcome.simulated, outcome.reused, runs_sentence(outcome));
   if (outcome.vision_source == "surrogate") {
     md += "- vision estimates come from the calibrated SURROGATE of the CNN, not from a real network\n";
   }

@@ -20,7 +20,7 @@ PairedComparison SweepOutcomes::compare(std::size_t a, std::size_t b) const {
   PairedCounts counts;
   // A cell's runs are a prefix of the sweep's (a precision target may stop it early): the pairs
   // are the runs both cells simulated.
-  const std::uint64_t both = std::min(cells[a].runs, cells[b].runs);
+  const std::uint64_t both = std::min(success[a].size(), success[b].size());
   for (std::size_t r = 0; r < both; ++r) {
     counts.add(success[a][r] != 0, success[b][r] != 0);
   }
@@ -70,8 +70,8 @@ SweepOutcomes read_sweep_outcomes(const std::filesystem::path& results) {
       cell.baseline_rate = rate[*cell.baseline];
     }
     outcomes.cells.push_back(std::move(cell));
-    std::vector<std::uint8_t> column(outcomes.runs);
-    for (std::uint64_t r = 0; r < outcomes.runs; ++r) {
+    std::vector<std::uint8_t> column(std::min(runs[c], outcomes.runs)); // the runs it simulated
+    for (std::uint64_t r = 0; r < column.size(); ++r) {
       column[r] = success[r * count + c];
     }
     outcomes.success.push_back(std::move(column));

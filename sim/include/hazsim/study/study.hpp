@@ -40,7 +40,15 @@ struct StudySweepOptions {
   bool restart = false; //!< discard every sweep of an earlier run of the study first
   const std::atomic<bool>* stop_requested = nullptr; //!< polled between the sweeps' blocks
   SweepRunner* runner = nullptr; //!< who simulates each sweep's runs (ResumableSweepOptions::runner)
+  //! Top-level keys every scenario of the study is written with, after the family's (or the
+  //! leaderboard's) own: `hazsim study --precision`, `--max-runs`, `--compare` (stopping_keys).
+  toml::table scenario_keys;
 };
+
+//! The keys `precision`, `max_runs` and `compare` as the options give them (absent ones left out),
+//! checked as a scenario's would be (UsageError naming the option).
+toml::table stopping_keys(std::optional<double> precision, std::optional<std::uint64_t> max_runs,
+                          const std::vector<std::string>& comparisons);
 
 struct StudyOptions : StudySweepOptions {
   //! Called before each member is swept, with its position and whether its results were reused.

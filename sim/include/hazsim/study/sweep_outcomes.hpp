@@ -36,7 +36,9 @@ struct SweepOutcomes {
   std::string vision_source; //!< "surrogate", "import" or "none"
   std::uint64_t runs = 0;
   std::vector<SweepCellOutcome> cells;
-  std::vector<std::vector<std::uint8_t>> success; //!< [cell][run]: 1 when the mission got out
+  //! [cell][run]: 1 when the mission got out, over the runs the cell simulated (all of them, unless
+  //! a precision target or a comparison stopped it: then a prefix of the sweep's runs).
+  std::vector<std::vector<std::uint8_t>> success;
 
   //! The cell of planner label, modality and τ, if any.
   std::optional<std::size_t> find(std::string_view planner, std::string_view modality, int tau) const;
