@@ -11,28 +11,17 @@
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 
+#include "recorded_sweep.hpp"
 #include "sim_fixtures.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace hazsim {
 namespace {
 
 using ::testing::HasSubstr;
 using testing::SmallInputs;
-
-class KeepRecords final : public SweepSink {
-public:
-  void write_block(const RunBlock& block) override {
-    records.insert(records.end(), block.records.begin(), block.records.end());
-  }
-  std::vector<MissionRecord> records;
-};
 
 constexpr double kTarget = 0.12;
 constexpr std::uint64_t kBlock = 20;
@@ -47,32 +36,12 @@ protected:
                            registry);
   }
 
-  struct Swept {
-    SweepOutcome outcome;
-    std::vector<MissionRecord> records;
-  };
+  using Swept = testing::RecordedSweep;
   Swept sweep(const Experiment& experiment, int threads, std::uint64_t first_run = 0,
               std::vector<CellTotals> totals = {}) {
-#ifdef _OPENMP
-    omp_set_num_threads(threads);
-#else
-    (void)threads;
-#endif
-    KeepRecords sink;
-    SweepOptions options;
-    options.sink = &sink;
-    options.block_runs = kBlock;
-    options.first_run = first_run;
-    options.initial_totals = std::move(totals);
-    SweepOutcome outcome = run_sweep(experiment, registry, options);
-    return {std::move(outcome), std::move(sink.records)};
+    return testing::recorded_sweep(experiment, registry, threads, kBlock, first_run, std::move(totals));
   }
 
-  void TearDown() override {
-#ifdef _OPENMP
-    omp_set_num_threads(omp_get_num_procs());
-#endif
-  }
 };
 
 TEST_F(PrecisionSweepTest, EveryCellStopsAtABlockEndOnceItsIntervalIsWithinTheTarget) {
