@@ -112,4 +112,6 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hazsim.pc DESTINATION ${CMAKE_INSTALL_
 # the scenarios, the analysis scripts, the docs and the dataset importer.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/analysis ${PROJECT_SOURCE_DIR}/docs
         DESTINATION ${CMAKE_INSTALL_DATADIR}/hazsim PATTERN "__pycache__" EXCLUDE)
-install(FILES ${PROJECT_SOURCE_DIR}/tools/import_dataset.py DESTINATION ${CMAKE_INSTALL_DATADIR}/hazsim/tools)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/import_dataset.py ${PROJECT_SOURCE_DIR}/tools/igraph_pickle_to_map.py
+              ${PROJECT_SOURCE_DIR}/tools/pickle_tool.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/hazsim/tools)

@@ -11,24 +11,19 @@ stand-ins that decode the raw bytes of a scalar, and refuses every other global.
 On bad input it prints one line "FILE: problem" to stderr and exits with status 2.
 """
 
-import hashlib
 import io
-import json
 import math
-import os
 import pickle
 import struct
 import sys
+
+from pickle_tool import BadInput, check_opcodes, main
 
 JSON_FORMAT = "hazsim-dataset-json"
 JSON_VERSION = 1
 LEVELS = 5
 SPLITS = ("train", "val", "test")
 IMAGE_FIELDS = ("Danger Level", "Keywords", "img_path", "mode", "entropy", "median", "Language", "category")
-
-
-class BadInput(Exception):
-    """An input problem, reported as one line."""
 
 
 class NumpyDtype:
@@ -82,6 +77,7 @@ class RestrictedUnpickler(pickle.Unpickler):
 
 
 def load_pickle(data):
+    check_opcodes(data)
     try:
         return RestrictedUnpickler(io.BytesIO(data)).load()
     except BadInput:
@@ -151,38 +147,6 @@ def convert(tree, source_sha256):
     return {"format": JSON_FORMAT, "version": JSON_VERSION, "source_sha256": source_sha256, "images": images}
 
 
-def main(argv):
-    args = argv[1:]
-    out = None
-    if len(args) == 3 and args[1] == "--out":
-        out = args[2]
-        args = args[:1]
-    if len(args) != 1:
-        print("usage: import_dataset.py PICKLE [--out FILE]", file=sys.stderr)
-        return 2
-    source = args[0]
-    try:
-        try:
-            with open(source, "rb") as stream:
-                data = stream.read()
-        except OSError as error:
-            raise BadInput(error.strerror or str(error)) from None
-        if not data:
-            raise BadInput("empty file")
-        document = convert(load_pickle(data), hashlib.sha256(data).hexdigest())
-    except BadInput as error:
-        print(f"{source}: {error}", file=sys.stderr)
-        return 2
-    text = json.dumps(document, ensure_ascii=False, separators=(",", ":"))
-    if out is None:
-        sys.stdout.write(text)
-        return 0
-    temporary = f"{out}.tmp-{os.getpid()}"
-    with open(temporary, "w", encoding="utf-8") as stream:
-        stream.write(text)
-    os.replace(temporary, out)
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    sys.exit(main(sys.argv, "import_dataset.py",
+                  lambda data, sha256, _source: convert(load_pickle(data), sha256)))

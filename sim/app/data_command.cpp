@@ -10,9 +10,12 @@
 #include "hazsim/data/scene_summary.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
+#include "hazsim/map/igraph_pickle.hpp"
+#include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <memory>
@@ -100,11 +103,35 @@ void add_embeddings(CLI::App& data) {
   command->callback([options] { run_embeddings(*options); });
 }
 
+// The MESPP graphs (mespp_graphs/ of the data, igraph pickles) as maps in the cache, once each.
+void convert_mespp_graphs() {
+  const auto directory = resolve_data_path(std::string(kDataPathPrefix) + "mespp_graphs");
+  std::error_code error;
+  if (!directory || !std::filesystem::is_directory(*directory, error)) {
+    fmt::print("maps: no mespp_graphs/ in the data directory (the set-up fetches basfora/milp_mespp)\n");
+    return;
+  }
+  std::vector<std::filesystem::path> pickles;
+  for (const auto& entry : std::filesystem::directory_iterator(*directory)) {
+    if (is_pickle_name(entry.path())) {
+      pickles.push_back(entry.path());
+    }
+  }
+  std::sort(pickles.begin(), pickles.end());
+  for (const std::filesystem::path& pickle : pickles) {
+    const Graph graph = read_igraph_pickle(pickle);
+    fmt::print("maps: {} → {} ({} vertices, {} links)\n", pickle.filename().string(),
+               converted_pickle_map(pickle).string(), graph.vertex_count(), graph.links().size());
+  }
+}
+
 void add_prepare(CLI::App& data) {
-  auto* command = data.add_subcommand("prepare", "Import the dataset and convert the embeddings if needed");
+  auto* command = data.add_subcommand("prepare", "Import the dataset, convert the embeddings and the MESPP graphs "
+                                                 "if needed");
   command->callback([] {
     run_import(ImportOptions{});
     run_embeddings(EmbeddingOptions{});
+    convert_mespp_graphs();
   });
 }
 

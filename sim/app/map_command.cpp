@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 
+#include "hazsim/scenario/map_path.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/core/error.hpp"
 #include "hazsim/map/graph_stats.hpp"
@@ -29,7 +30,8 @@ struct MapChoice {
 
 void add_map_choice(CLI::App& command, MapChoice& choice) {
   command.add_option("file", choice.file,
-                     "a node-link .json map, a hazsim-map .h5 file, or the authors' *VGraph*.txt vertex file");
+                     "a node-link .json map, a hazsim-map .h5 file, a python-igraph pickle (.p), or the authors' *VGraph*.txt "
+                     "vertex file; \"@data/…\" is in the data directory");
   command.add_option("--edges", choice.edges, "the authors' edge file (default: the VGraph file's EGraph twin)");
   command.add_flag("--school", choice.school, "the authors' school graph from the data directory");
   command.add_option("--scenario", choice.scenario, "the map of a scenario, with its added vertices and exits");
@@ -40,6 +42,19 @@ struct LoadedMap {
   std::string name;
   std::string note = {}; //!< a line after the text statistics, when the map needs one
 };
+
+// A map file named on the command line: "@data/…" as a scenario's [map] writes it (scenario/map_path.hpp).
+std::filesystem::path map_argument(const std::string& path) {
+  if (!path.starts_with(kDataPathPrefix)) {
+    return path;
+  }
+  const auto resolved = resolve_data_path(path);
+  if (!resolved) {
+    throw UsageError(fmt::format("{}: no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)",
+                                 path));
+  }
+  return *resolved;
+}
 
 LoadedMap load_map(const MapChoice& choice) {
   const int given = (choice.file.empty() ? 0 : 1) + (choice.school ? 1 : 0) + (choice.scenario.empty() ? 0 : 1);
@@ -63,8 +78,9 @@ LoadedMap load_map(const MapChoice& choice) {
     Scenario scenario = load_scenario(choice.scenario, PlannerRegistry::with_builtins());
     return {std::move(scenario.graph), scenario.name};
   }
-  const std::filesystem::path file(choice.file);
-  return {read_map(file, choice.edges), file.stem().string()};
+  const std::filesystem::path file = map_argument(choice.file);
+  return {read_map(file, choice.edges.empty() ? std::filesystem::path() : map_argument(choice.edges)),
+          file.stem().string()};
 }
 
 std::string exit_ids(const Graph& graph) {
@@ -144,13 +160,14 @@ void add_convert(CLI::App& map) {
   auto output = std::make_shared<std::string>();
   auto* command = map.add_subcommand(
       "convert", "Convert a map between node-link JSON and the binary hazsim-map file (the form follows OUT's name)");
-  command->add_option("in", *input, "the map to read (.json, .h5, or the authors' *VGraph*.txt)")->required();
+  command->add_option("in", *input, "the map to read (.json, .h5, a python-igraph pickle .p, or the authors' *VGraph*.txt; \"@data/…\" is in "
+                                      "the data directory)")->required();
   command->add_option("out", *output, "the map to write: .h5 or .hdf5 for hazsim-map, else node-link JSON")->required();
   command->callback([input, output] {
     if (std::filesystem::path(*input) == std::filesystem::path(*output)) {
       throw UsageError("map convert: IN and OUT are the same file");
     }
-    const std::filesystem::path file(*input);
+    const std::filesystem::path file = map_argument(*input);
     const Graph graph = read_map(file);
     write_map(graph, *output, file.stem().string());
     fmt::print("map: {} ({} vertices, {} links, {})\n", *output, graph.vertex_count(), graph.links().size(),

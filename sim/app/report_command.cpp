@@ -7,6 +7,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
+#include "hazsim/core/python_tool.hpp"
 
 #include <fmt/format.h>
 
@@ -29,11 +30,6 @@ struct ReportOptions {
   std::string out;
   std::vector<std::string> python, plugins;
 };
-
-std::string python_interpreter() {
-  const char* chosen = std::getenv("HAZSIM_PYTHON");
-  return chosen && *chosen ? chosen : "/usr/bin/python3";
-}
 
 [[noreturn]] void run_report(const ReportOptions& options) {
   const std::filesystem::path directory = options.directory;

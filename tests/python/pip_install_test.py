@@ -61,7 +61,7 @@ class PipInstall(unittest.TestCase):
         self.assertEqual(imported.returncode, 0, imported.stderr)
         self.assertTrue(imported.stdout.strip().startswith(os.path.join(self.venv, "lib")), imported.stdout)
         for shipped in ["scenarios/iros22.toml", "analysis/plot_success_rate.py", "docs/semantics.md",
-                        "tools/import_dataset.py"]:
+                        "tools/import_dataset.py", "tools/igraph_pickle_to_map.py", "tools/pickle_tool.py"]:
             self.assertTrue(os.path.isfile(os.path.join(self.venv, "share", "hazsim", shipped)), shipped)
 
     def test_the_installed_cli_runs_python_planners_with_the_installed_package(self):

@@ -3,7 +3,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/core/paths.hpp"
-#include "hazsim/core/subprocess.hpp"
+#include "hazsim/core/python_tool.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -134,13 +134,6 @@ bool is_current_import(const fs::path& output, const std::string& source_sha256)
   }
 }
 
-std::string last_line(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) {
-    text.pop_back();
-  }
-  const auto newline = text.find_last_of('\n');
-  return newline == std::string::npos ? text : text.substr(newline + 1);
-}
 } // namespace
 
 ImportOutcome import_dataset(const fs::path& pickle, const fs::path& output, bool force) {
@@ -148,18 +141,8 @@ ImportOutcome import_dataset(const fs::path& pickle, const fs::path& output, boo
   if (!force && is_current_import(output, source_sha256)) {
     return ImportOutcome::up_to_date;
   }
-  const char* python = std::getenv("HAZSIM_PYTHON");
-  const fs::path script = paths::home_directory() / "tools" / "import_dataset.py";
-  const ProcessResult result =
-      run_process({python && *python ? python : "python3", script.string(), pickle.string()});
-  if (result.exit_status != 0) {
-    // The importer already says "FILE: problem" in one line; pass it on unchanged.
-    const std::string message = last_line(result.standard_error);
-    throw InputError(message.empty() ? pickle.string() + ": the importer failed with status " +
-                                           std::to_string(result.exit_status)
-                                     : message);
-  }
-  const Dataset dataset = dataset_from_import_json(result.standard_output, pickle.string());
+  const std::string converted = run_python_tool("tools/import_dataset.py", {pickle.string()}, pickle.string());
+  const Dataset dataset = dataset_from_import_json(converted, pickle.string());
   if (dataset.source_sha256() != source_sha256) {
     throw InputError(pickle.string(), "", "changed while it was being imported");
   }

@@ -1,5 +1,7 @@
 #include "hazsim/map/map_formats.hpp"
 
+#include "hazsim/map/igraph_pickle.hpp"
+
 #include "hazsim/core/error.hpp"
 #include "hazsim/io/atomic_file.hpp"
 #include "hazsim/io/text_file.hpp"
@@ -403,6 +405,9 @@ MapForm map_form(const fs::path& file) {
   if (is_map_file_name(file) || looks_like_hdf5(file)) {
     return MapForm::map_file;
   }
+  if (is_pickle_name(file)) {
+    return MapForm::igraph_pickle;
+  }
   return MapForm::authors;
 }
 
@@ -412,6 +417,8 @@ Graph read_map(const fs::path& file, const fs::path& edges_file) {
     return read_node_link(file);
   case MapForm::map_file:
     return read_map_file(file);
+  case MapForm::igraph_pickle:
+    return read_igraph_pickle(file);
   case MapForm::authors:
     break;
   }

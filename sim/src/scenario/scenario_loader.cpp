@@ -20,12 +20,12 @@ fs::path resolve_path(const std::string& path, const fs::path& scenario_file, co
     return scenario_file.parent_path() / path;
   }
   if (path.starts_with(kDataPathPrefix)) {
-    const auto root = paths::locate_data();
-    if (!root) {
+    const auto resolved = resolve_data_path(path);
+    if (!resolved) {
       throw InputError(scenario_file.string(), place,
                        "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)");
     }
-    return root->directory / path.substr(kDataPathPrefix.size());
+    return *resolved;
   }
   return path; // absolute
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes the binary cases of the bad-input catalogue (pickles, HDF5 datasets and perception caches).
+"""Writes the binary cases of the bad-input catalogue (pickles, graph pickles, HDF5 datasets and perception caches).
 
 Usage: make_cases.py DIRECTORY (a copy of this catalogue), with Debian's python3 (h5py).
 tests/app/bad_inputs_test.py runs it on a temporary copy before every run: the binary cases are made,
@@ -21,6 +21,10 @@ def image(**changes):
              "mode": 4, "entropy": 0.5, "median": 4.0, "Language": [("fire", 5)], "category": "test"}
     entry.update(changes)
     return entry
+
+
+# A pickle that stores the integer 1 in memo slot 2³¹ − 1 (LONG_BINPUT), then stops.
+MEMO_BOMB = b"\x80\x03K\x01r\xff\xff\xff\x7f."
 
 
 def write_pickle(root, name, tree):
@@ -48,6 +52,8 @@ def pickles(root):
     with open(os.path.join(root, "pickle", "numpy_complex.p"), "wb") as stream:
         stream.write(b"\x80\x03cnumpy.core.multiarray\nscalar\ncnumpy\ndtype\nX\x03\x00\x00\x00c16K\x00K\x01\x87R"
                      b"(K\x03X\x01\x00\x00\x00<NNNJ\xff\xff\xff\xffJ\xff\xff\xff\xffK\x00tbC\x10" + bytes(16) + b"\x86R.")
+    with open(os.path.join(root, "pickle", "memo_bomb.p"), "wb") as stream:
+        stream.write(MEMO_BOMB)
     good = pickle.dumps({"M": {"S": {"1": image()}}}, protocol=3)
     with open(os.path.join(root, "pickle", "truncated.p"), "wb") as stream:
         stream.write(good[: len(good) // 2])
@@ -185,10 +191,45 @@ def maps(root):
         stream.write(bytes(range(256)) * 4)
 
 
+def graph_pickles(root):
+    """python-igraph pickles (the MESPP graphs' format) that are not building graphs."""
+    import igraph  # python3-igraph, installed by the set-up
+    directory = os.path.join(root, "graph_pickle")
+    os.makedirs(directory, exist_ok=True)
+
+    def write(name, graph):
+        with open(os.path.join(directory, name), "wb") as stream:
+            stream.write(pickle.dumps(graph, protocol=3))
+
+    write("not_a_graph.p", {"vertices": 3, "links": [(0, 1)]})
+    write("directed.p", igraph.Graph(n=3, edges=[(0, 1), (1, 2)], directed=True))
+    write("loop.p", igraph.Graph(n=3, edges=[(0, 1), (1, 1)]))
+    write("repeated_link.p", igraph.Graph(n=3, edges=[(0, 1), (1, 0)]))
+    write("no_vertices.p", igraph.Graph(n=0))
+    repeated = igraph.Graph(n=3, edges=[(0, 1), (1, 2)])
+    repeated.vs["label"] = [1, 2, 2]
+    write("repeated_label.p", repeated)
+    disagreeing = igraph.Graph(n=3, edges=[(0, 1), (1, 2)])
+    disagreeing.vs["label"] = [1, 2, 3]
+    disagreeing.vs["neighbors"] = [[1], [0, 2], [0]]
+    write("neighbors_disagree.p", disagreeing)
+    # A pickle that would run a command when loaded by an unrestricted unpickler.
+    command = b"touch /tmp/hazsim-bad-input-ran"
+    with open(os.path.join(directory, "foreign_global.p"), "wb") as stream:
+        stream.write(b"\x80\x02cos\nsystem\nX" + struct.pack("<I", len(command)) + command + b"\x85R.")
+    # One memo index of 2³¹ − 1: CPython's unpickler would size its memo to it (gigabytes) first.
+    with open(os.path.join(directory, "memo_bomb.p"), "wb") as stream:
+        stream.write(MEMO_BOMB)
+    good = pickle.dumps(disagreeing, protocol=3)
+    with open(os.path.join(directory, "truncated.p"), "wb") as stream:
+        stream.write(good[: len(good) // 2])
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit("usage: make_cases.py DIRECTORY")
     pickles(sys.argv[1])
+    graph_pickles(sys.argv[1])
     datasets(sys.argv[1])
     caches(sys.argv[1])
     maps(sys.argv[1])

@@ -16,7 +16,7 @@ Dataset dataset_from_import_json(std::string_view json_text, std::string_view or
 enum class ImportOutcome { imported, up_to_date };
 
 //! Imports `pickle` into `output` unless `output` already holds a valid import of the same bytes
-//! (same SHA-256) and `force` is false. Runs `$HAZSIM_PYTHON` (default python3) on the importer.
+//! (same SHA-256) and `force` is false. Runs the importer with core/python_tool.hpp ($HAZSIM_PYTHON, else /usr/bin/python3).
 ImportOutcome import_dataset(const std::filesystem::path& pickle, const std::filesystem::path& output,
                              bool force);
 

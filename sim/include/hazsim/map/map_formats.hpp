@@ -1,7 +1,8 @@
 #pragma once
 //! \file map_formats.hpp
 //! The map formats hazsim reads and writes — node-link JSON, the authors' text files, the binary
-//! map file (map_file.hpp) — and the one reader that tells them apart by name or content.
+//! map file (map_file.hpp), and python-igraph pickles read through a converter (igraph_pickle.hpp)
+//! — and the one reader that tells them apart by name or content.
 //!
 //! The authors' school graph (basfora/milp_sim, `School_Image_{V,E}Graph_original.txt`): two text
 //! files, each a title line, a column line (`ID X Y`, `ID v1 v2`) and one whitespace-separated row
@@ -51,13 +52,14 @@ void write_map(const Graph& graph, const std::filesystem::path& file, const std:
 //! The edge file that belongs to an authors' vertex file: "…VGraph…" with "VGraph" → "EGraph".
 std::filesystem::path authors_edges_file(const std::filesystem::path& vertices_file);
 
-//! The three forms a map file can have.
-enum class MapForm { node_link, map_file, authors };
+//! The forms a map file can have.
+enum class MapForm { node_link, map_file, igraph_pickle, authors };
 //! The form of a map file by its name or content, as read_map decides it.
 MapForm map_form(const std::filesystem::path& file);
 
 //! Reads a map by its file name or content: `.json` is node-link; `.h5`, `.hdf5` or a file that
-//! starts with the HDF5 signature is a `hazsim-map` file (map_file.hpp); anything else is the
+//! starts with the HDF5 signature is a `hazsim-map` file (map_file.hpp); `.p`, `.pkl`, `.pickle` is
+//! a python-igraph pickle (igraph_pickle.hpp); anything else is the
 //! authors' vertex file, with its edge file beside it (authors_edges_file) unless `edges_file` is given.
 Graph read_map(const std::filesystem::path& file, const std::filesystem::path& edges_file = {});
 

@@ -5,6 +5,8 @@
 //! the scenario file that writes it. Reading a map, rebasing an extending scenario's paths and
 //! anchoring a generated scenario's all follow it.
 
+#include <filesystem>
+#include <optional>
 #include <string_view>
 
 namespace hazsim {
@@ -13,5 +15,10 @@ inline constexpr std::string_view kDataPathPrefix = "@data/";
 
 //! Whether `path` is relative to the scenario file that writes it (neither "@data/…" nor absolute).
 bool map_path_is_relative(std::string_view path);
+
+//! "@data/REST" as a file: REST in the data directory (paths::locate_data), or, when the data
+//! directory lacks it, in the cache's copy of the upstream data (where the set-up fetches a part an
+//! older data directory does not hold, e.g. mespp_graphs/). Nothing when no data directory is found.
+std::optional<std::filesystem::path> resolve_data_path(std::string_view path);
 
 } // namespace hazsim
