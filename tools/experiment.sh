@@ -3,9 +3,11 @@
 #   1. perception: the dataset, Table I (the surrogate CNN calibrated to it), Table II, the
 #      tempering exponents, Table III with the tempered rows, the reliability of ŝ, their plots;
 #   2. the paper's experiment (iros22), and the corridor fire that follows the paper's story, at
-#      1000 runs per cell, with Fig. 8 and one mission on the map;
+#      1000 runs per cell, with Fig. 8 and one mission on the map; the same on Hollinger's office
+#      and museum (the MESPP graphs);
 #   3. the scenario families at 1000 runs per cell (school-segments and school-blobs pre-registered,
-#      school-decision-points designed after measuring iros22), with their plots;
+#      school-decision-points designed after measuring iros22; blobs on the two Hollinger buildings
+#      pre-registered), with their plots;
 #   4. the planners' leaderboard, short (5 scenarios per family and of the small maps, 50 runs; make
 #      bench runs it whole);
 #   5. a planner written in Python, swept beside the built-ins from the Python module;
@@ -74,9 +76,12 @@ sweep() {
 sweep iros22
 sweep iros22-corridor-fire
 sweep iros22-spreading # the authors' smoke model, spreading while the team escapes
+sweep hollinger-office # Hollinger & Singh's office (basfora/milp_mespp G60V), no coordinates
+sweep hollinger-museum # and their museum (G70V)
 
 # study FAMILY: every scenario and variant of scenarios/families/FAMILY.toml, continued or reused.
-COLUMNS=(iros22="$RESULTS/iros22" "corridor fire"="$RESULTS/iros22-corridor-fire")
+COLUMNS=(iros22="$RESULTS/iros22" "corridor fire"="$RESULTS/iros22-corridor-fire"
+         "Hollinger office"="$RESULTS/hollinger-office" "Hollinger museum"="$RESULTS/hollinger-museum")
 study() {
   local name=$1 out="$RESULTS/$1"
   section "The family $name: hazsim study scenarios/families/$name.toml --out $out"
@@ -88,6 +93,8 @@ study school-segments
 study school-blobs
 study school-decision-points
 study school-fire-spread # time: a fire spreading from a random vertex at a random rate, and forecasting
+study hollinger-office-blobs # the same blobs on the other buildings
+study hollinger-museum-blobs
 time_study=$("$PYTHON" analysis/time_study.py "$RESULTS/school-fire-spread" "${SURROGATE[@]}")
 FIGURES+=("$(tail -n 1 <<<"$time_study")   (school-fire-spread: perception and forecasting against the fire's speed; tables in $(head -n 1 <<<"$time_study"))")
 
@@ -114,7 +121,8 @@ for figure in "${FIGURES[@]}"; do
 done
 echo "  $PERCEPTION/likelihoods.png   $PERCEPTION/fusion_vs_words.png   $PERCEPTION/reliability.png"
 echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table.md,reliability.csv}"
-echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading}/summary.md   $RESULTS/school-*/study.md"
+echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading,hollinger-office,hollinger-museum}/summary.md"
+echo "        $RESULTS/school-*/study.md   $RESULTS/hollinger-*-blobs/study.md"
 echo "        $RESULTS/school-fire-spread/time_study.md"
 echo "        $RESULTS/reproducing_the_paper.md   $RESULTS/leaderboard-short/leaderboard.md"
 echo "report: $report   (the paper's experiment on one self-contained page: open it in a browser)"
