@@ -11,6 +11,7 @@
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/paths.hpp"
 #include "hazsim/map/igraph_pickle.hpp"
+#include "hazsim/map/map_formats.hpp"
 #include "hazsim/scenario/map_path.hpp"
 
 #include <fmt/format.h>
@@ -119,9 +120,10 @@ void convert_mespp_graphs() {
   }
   std::sort(pickles.begin(), pickles.end());
   for (const std::filesystem::path& pickle : pickles) {
-    const Graph graph = read_igraph_pickle(pickle);
-    fmt::print("maps: {} → {} ({} vertices, {} links)\n", pickle.filename().string(),
-               converted_pickle_map(pickle).string(), graph.vertex_count(), graph.links().size());
+    const std::filesystem::path converted = converted_pickle_map(pickle);
+    const Graph graph = read_map(converted);
+    fmt::print("maps: {} → {} ({} vertices, {} links)\n", pickle.filename().string(), converted.string(),
+               graph.vertex_count(), graph.links().size());
   }
 }
 

@@ -148,20 +148,7 @@ TEST_F(ComparisonSweepTest, TheSameRunsOnAnyThreadCountAndAfterAResume) {
   ASSERT_EQ(one.records, two.records);
   const std::size_t cells = experiment.cells().size();
   // Resumed after 3 blocks from the totals a journal keeps, the compared counts among them.
-  std::vector<CellTotals> totals(cells);
-  for (std::uint64_t r = 0; r < 3 * kBlock; ++r) {
-    for (std::size_t c = 0; c < cells; ++c) {
-      const MissionRecord& record = one.records[r * cells + c];
-      if (record.skipped()) {
-        continue;
-      }
-      ++totals[c].runs;
-      totals[c].successes += record.success() ? 1 : 0;
-      if (const auto against = experiment.compared_cell(c); against && !one.records[r * cells + *against].skipped()) {
-        totals[c].versus_compared.add(record.success(), one.records[r * cells + *against].success());
-      }
-    }
-  }
+  const std::vector<CellTotals> totals = testing::totals_after(experiment, one, 3 * kBlock);
   const Swept resumed = sweep(experiment, 2, 3 * kBlock, totals);
   ASSERT_EQ(resumed.records.size(), one.records.size() - 3 * kBlock * cells);
   EXPECT_TRUE(std::equal(resumed.records.begin(), resumed.records.end(), one.records.begin() + 3 * kBlock * cells));

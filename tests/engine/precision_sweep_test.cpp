@@ -85,16 +85,7 @@ TEST_F(PrecisionSweepTest, TheSameRunsAndRecordsOnAnyThreadCountAndAfterAResume)
   EXPECT_EQ(one.records, two.records);
   const std::size_t cells = experiment.cells().size();
   // Resumed after 4 blocks from the totals a journal keeps: the unbroken sweep's records.
-  std::vector<CellTotals> totals(cells);
-  for (std::size_t c = 0; c < cells; ++c) {
-    for (std::uint64_t r = 0; r < 4 * kBlock; ++r) {
-      const MissionRecord& record = one.records[r * cells + c];
-      if (!record.skipped()) {
-        ++totals[c].runs;
-        totals[c].successes += record.success() ? 1 : 0;
-      }
-    }
-  }
+  const std::vector<CellTotals> totals = testing::totals_after(experiment, one, 4 * kBlock);
   const Swept resumed = sweep(experiment, 2, 4 * kBlock, totals);
   ASSERT_EQ(resumed.records.size(), one.records.size() - 4 * kBlock * cells);
   EXPECT_TRUE(std::equal(resumed.records.begin(), resumed.records.end(), one.records.begin() + 4 * kBlock * cells));

@@ -2,8 +2,9 @@
 //! \file recorded_sweep.hpp
 //! A sweep run on a given number of threads with every record kept in memory, in run order: for
 //! the tests that compare the runs of two sweeps (threads, resumes) or look at which runs a cell
-//! simulated.
+//! simulated, and the totals a resume starts from.
 
+#include "hazsim/engine/block_totals.hpp"
 #include "hazsim/engine/sweep.hpp"
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/session/thread_count.hpp"
@@ -40,6 +41,17 @@ inline RecordedSweep recorded_sweep(const Experiment& experiment, const PlannerR
   options.initial_totals = std::move(totals);
   SweepOutcome outcome = run_sweep(experiment, registry, options);
   return {std::move(outcome), std::move(sink.records)};
+}
+
+//! The totals after the first `runs` runs of `swept` (a sweep from run 0), as a journal keeps
+//! them for a resume: the sweep's own add_block_totals over those records.
+inline std::vector<CellTotals> totals_after(const Experiment& experiment, const RecordedSweep& swept,
+                                            std::uint64_t runs) {
+  const std::size_t cells = swept.outcome.totals.size();
+  std::vector<CellTotals> totals(cells);
+  const RunBlock block{0, runs, cells, std::span<const MissionRecord>(swept.records.data(), runs * cells), {}, {}};
+  add_block_totals(experiment, block, totals);
+  return totals;
 }
 
 } // namespace hazsim::testing

@@ -2,12 +2,10 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/hash.hpp"
-#include "hazsim/core/paths.hpp"
 #include "hazsim/core/python_tool.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
 #include <limits>
 
 namespace hazsim {

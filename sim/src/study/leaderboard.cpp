@@ -390,7 +390,6 @@ std::vector<fs::path> set_scenario_files(const LeaderboardSet& set, std::optiona
   return files;
 }
 
-
 LeaderboardOutcome run_leaderboard(const LeaderboardSpec& spec, const PlannerRegistry& registry,
                                    const LeaderboardOptions& options) {
   LeaderboardOutcome outcome;
