@@ -38,7 +38,7 @@ from matplotlib.cm import ScalarMappable  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from hazsim_files import description  # noqa: E402
-from plot_map import (COLOURS, NORM, TraceError, draw_killed, draw_panel, legend_handles,  # noqa: E402
+from plot_map import (COLOURS, NORM, TraceError, draw_killed, draw_panel, floor_link_handles, legend_handles,  # noqa: E402
                       map_layout, read_trace)
 
 FIGURE_SIZE = (8.0, 7.0)  # inches: a frame is FIGURE_SIZE × dpi pixels
@@ -216,7 +216,7 @@ def animation_figure(data, hazard=False, closures=False):
     colour_axis = figure.add_axes((0.88, 0.2, 0.025, 0.6))
     colourbar = figure.colorbar(ScalarMappable(norm=NORM, cmap=COLOURS), cax=colour_axis)
     colourbar.set_label(f"estimated survival ŝ_j at τ = {data['tau']}")
-    handles = legend_handles("where the team stands") + [
+    handles = legend_handles("where the team stands", floor_link_handles(data)) + [
         Line2D([], [], marker="o", linestyle="none", markerfacecolor="none", markeredgecolor=OBSERVED_COLOUR,
                markersize=11, markeredgewidth=1.8, label="observed on this arrival")]
     if hazard:

@@ -168,6 +168,8 @@ def map_layout(trace):
         x, y = spectral_layout(ids, trace["links"])
         layout = "spectral"
         title += "\nlayout: spectral, from the links (the map has no coordinates; lengths count arcs)"
+    x, floor_labels = floors_side_by_side(trace["vertices"], x, y)
+    links = [tuple(link[:2]) for link in trace["links"]]  # (source, target); the length is not drawn
     return {
         "title": title,
         "layout": layout,
@@ -176,9 +178,33 @@ def map_layout(trace):
         "x": x,
         "y": y,
         "exit": [bool(vertex["exit"]) for vertex in trace["vertices"]],
-        "links": [tuple(link[:2]) for link in trace["links"]],  # (source, target); the length is not drawn
+        "links": links,
+        "link_kinds": trace.get("link_kinds", ["walk"] * len(links)),
+        "floor_labels": floor_labels,
         "start": trace["start"],
     }
+
+
+FLOOR_GAP = 0.25  # between floors drawn side by side, as a fraction of one floor's width
+FLOOR_LINK_COLOURS = {"stairs": "tab:purple", "elevator": "tab:brown"}
+
+
+def floors_side_by_side(vertices, x, y):
+    """A building of several floors drawn as its floors side by side, the lowest on the left: each
+    floor's x is shifted by its rank times the widest floor's width (plus a gap). Returns the new x
+    and one label per floor, (x, y, text) above the floor's middle; a map with one floor (or none
+    given) keeps its x and has no label."""
+    floors = sorted({vertex["floor"] for vertex in vertices if "floor" in vertex})
+    if len(floors) < 2:
+        return x, []
+    floor_of = [vertex.get("floor", floors[0]) for vertex in vertices]
+    width = max(max(x) - min(x), 1e-9)
+    step = width * (1 + FLOOR_GAP)
+    rank = {floor: i for i, floor in enumerate(floors)}
+    shifted = [xi + rank[f] * step for xi, f in zip(x, floor_of)]
+    top = max(y) + 0.06 * max(max(y) - min(y), 1e-9)
+    labels = [(min(x) + rank[f] * step + width / 2, top, f"floor {f}") for f in floors]
+    return shifted, labels
 
 
 def map_figure_data(trace, step=None):
@@ -233,9 +259,19 @@ def draw_killed(axis, point, size):
 
 def draw_panel(axis, data, panel, size):
     where = dict(zip(data["ids"], zip(data["x"], data["y"])))
-    for source, target in data["links"]:
+    for (source, target), kind in zip(data["links"], data["link_kinds"]):
         (x0, y0), (x1, y1) = where[source], where[target]
-        axis.plot([x0, x1], [y0, y1], color="0.78", linewidth=0.9, zorder=1)
+        if kind == "walk":
+            axis.plot([x0, x1], [y0, y1], color="0.78", linewidth=0.9, zorder=1)
+        else:  # stairs and elevators join floors drawn side by side: a dashed arc above the floors
+            axis.annotate("", xy=(x1, y1), xytext=(x0, y0), zorder=0.9, gid=kind,
+                          arrowprops=dict(arrowstyle="-", linestyle="--", linewidth=0.8, alpha=0.6,
+                                          color=FLOOR_LINK_COLOURS[kind], connectionstyle="arc3,rad=-0.2"))
+    for label_x, label_y, text in data["floor_labels"]:
+        axis.text(label_x, label_y, text, ha="center", va="bottom", fontsize=7, color="0.3")
+    if data["floor_labels"]:  # room above the floors for the labels and the arcs
+        low, high = min(data["y"]), max(data["y"])
+        axis.set_ylim(low - 0.1 * (high - low), high + 0.45 * (high - low))
     draw_path(axis, panel["path"], where)
     mappable = draw_vertices(axis, data, panel, size)
     exits = [where[v] for v, is_exit in zip(data["ids"], data["exit"]) if is_exit]
@@ -267,7 +303,7 @@ def draw_panel(axis, data, panel, size):
     return mappable
 
 
-def legend_handles(stands="where the team stands (truth: start)"):
+def legend_handles(stands="where the team stands (truth: start)", floor_handles=()):
     ring = dict(marker="o", linestyle="none", markerfacecolor="none", markersize=9, markeredgewidth=2)
     return [
         Line2D([], [], color=PATH_COLOUR, linewidth=2.6, alpha=0.5, label="path so far"),
@@ -281,7 +317,13 @@ def legend_handles(stands="where the team stands (truth: start)"):
               label="not observed yet: ŝ of the prior"),
         Line2D([], [], marker="x", linestyle="none", color="black", markersize=9, markeredgewidth=2.5,
                label="killed here"),
-    ]
+    ] + list(floor_handles)
+
+
+def floor_link_handles(data):
+    """Legend entries for the kinds of link between floors that the map has."""
+    return [Line2D([], [], color=FLOOR_LINK_COLOURS[kind], linestyle="--", alpha=0.6, label=f"{kind} (between floors)")
+            for kind in ("stairs", "elevator") if kind in data["link_kinds"]]
 
 
 def draw_map(data):
@@ -299,7 +341,7 @@ def draw_map(data):
         mappable = draw_panel(axis, data, panel, size) or mappable
     for axis in list(axes.flat)[count:]:
         axis.set_axis_off()
-    handles = legend_handles()
+    handles = legend_handles(floor_handles=floor_link_handles(data))
     if spare:
         list(axes.flat)[-1].legend(handles=handles, loc="center", fontsize=8, frameon=False)
     else:

@@ -78,10 +78,12 @@ sweep iros22-corridor-fire
 sweep iros22-spreading # the authors' smoke model, spreading while the team escapes
 sweep hollinger-office # Hollinger & Singh's office (basfora/milp_mespp G60V), no coordinates
 sweep hollinger-museum # and their museum (G70V)
+sweep three-floors # a generated three-storey building: stairs between floors
 
 # study FAMILY: every scenario and variant of scenarios/families/FAMILY.toml, continued or reused.
 COLUMNS=(iros22="$RESULTS/iros22" "corridor fire"="$RESULTS/iros22-corridor-fire"
-         "Hollinger office"="$RESULTS/hollinger-office" "Hollinger museum"="$RESULTS/hollinger-museum")
+         "Hollinger office"="$RESULTS/hollinger-office" "Hollinger museum"="$RESULTS/hollinger-museum"
+         "three floors"="$RESULTS/three-floors")
 study() {
   local name=$1 out="$RESULTS/$1"
   section "The family $name: hazsim study scenarios/families/$name.toml --out $out"
@@ -95,6 +97,7 @@ study school-decision-points
 study school-fire-spread # time: a fire spreading from a random vertex at a random rate, and forecasting
 study hollinger-office-blobs # the same blobs on the other buildings
 study hollinger-museum-blobs
+study three-floors-blobs
 time_study=$("$PYTHON" analysis/time_study.py "$RESULTS/school-fire-spread" "${SURROGATE[@]}")
 FIGURES+=("$(tail -n 1 <<<"$time_study")   (school-fire-spread: perception and forecasting against the fire's speed; tables in $(head -n 1 <<<"$time_study"))")
 
@@ -121,8 +124,8 @@ for figure in "${FIGURES[@]}"; do
 done
 echo "  $PERCEPTION/likelihoods.png   $PERCEPTION/fusion_vs_words.png   $PERCEPTION/reliability.png"
 echo "tables: $PERCEPTION/{vision_calibration.csv,language_table.md,fusion_table.md,reliability.csv}"
-echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading,hollinger-office,hollinger-museum}/summary.md"
-echo "        $RESULTS/school-*/study.md   $RESULTS/hollinger-*-blobs/study.md"
+echo "        $RESULTS/{iros22,iros22-corridor-fire,iros22-spreading,hollinger-office,hollinger-museum,three-floors}/summary.md"
+echo "        $RESULTS/school-*/study.md   $RESULTS/hollinger-*-blobs/study.md   $RESULTS/three-floors-blobs/study.md"
 echo "        $RESULTS/school-fire-spread/time_study.md"
 echo "        $RESULTS/reproducing_the_paper.md   $RESULTS/leaderboard-short/leaderboard.md"
 echo "report: $report   (the paper's experiment on one self-contained page: open it in a browser)"

@@ -153,6 +153,26 @@ void add_generate(CLI::App& map) {
     fmt::print("map: {} ({} × {} grid: {} vertices, {} links, exits {}; centre vertex {})\n", *output, spec->rows,
                spec->columns, graph.vertex_count(), graph.links().size(), exit_ids(graph), grid_centre(*spec));
   });
+
+  auto building = std::make_shared<BuildingSpec>();
+  auto* floors = generate->add_subcommand(
+      "building", "F floors of a corridor with R rooms, joined by a stairwell at each end; exits on the ground floor");
+  // Ranges are checked by building_map, whose message names the problem.
+  floors->add_option("--floors", building->floors, "floors F (1 to 200; floor 0 is the ground floor)")->required();
+  floors->add_option("--rooms", building->rooms, "rooms R per floor (1 to 10000)")->required();
+  floors->add_option("--seed", building->seed, "draws the rooms' depths and connecting doors")->required();
+  floors->add_option("--elevator-time", building->elevator_time,
+                     "seconds per floor of an elevator in the corridor's middle (default 0: none)");
+  floors->add_option("--out", *output, "output file: .h5 or .hdf5 for a binary hazsim-map file, else node-link JSON")
+      ->required();
+  floors->callback([building, output] {
+    const Graph graph = building_map(*building);
+    write_map(graph, *output,
+              fmt::format("building {} floors x {} rooms, seed {}", building->floors, building->rooms, building->seed));
+    fmt::print("map: {} ({} floors × {} rooms: {} vertices, {} links, exits {}; top floor's last room {})\n", *output,
+               building->floors, building->rooms, graph.vertex_count(), graph.links().size(), exit_ids(graph),
+               building_room(*building, building->floors - 1, building->rooms - 1));
+  });
 }
 
 void add_convert(CLI::App& map) {

@@ -279,6 +279,40 @@ TEST_F(MissionTest, EventsComeInTimeThenSequenceOrder) {
   EXPECT_THAT(format_trace(experiment, trace), HasSubstr("depart"));
 }
 
+// A link with a time takes that time at any walking speed; shortest-path counts it as the distance
+// walked in that time, so a slow flight of stairs makes the other way the shorter.
+TEST_F(MissionTest, ALinkWithATimeTakesItsTimeAndShortestPathGoesRoundIt) {
+  std::string map = testing::diamond_map_json();
+  const std::string plain = R"({"source": "s", "target": "a"})";
+  map.replace(map.find(plain), plain.size(), R"({"source": "s", "target": "a", "kind": "stairs", "time": 10})");
+  testing::write_text(inputs.dir / "timed.json", map);
+  std::string text = inputs.scenario_text(scripted("a,e") + R"(
+[[planners]]
+name = "shortest-path"
+metric = "length"
+modalities = ["no-sensor"]
+)", "speed = 2.0\nstep_cap = 4\n");
+  text.replace(text.find("diamond.json"), 12, "timed.json");
+  const auto loaded = load(text);
+  const Experiment& experiment = *loaded->experiment;
+  const double diagonal = std::sqrt(2.0);
+  for (std::uint64_t run = 0; run < 8; ++run) {
+    const MissionRecord scripted_record = replay_mission(experiment, registry, 0, run, nullptr); // scripted, τ = 2
+    if (scripted_record.success()) {
+      EXPECT_DOUBLE_EQ(scripted_record.time, 10 + diagonal / 2); // the stairs' 10 s, then √2 m at 2 m/s
+      EXPECT_DOUBLE_EQ(scripted_record.path_length, 2 * diagonal); // the stairs' length is still derived
+    }
+    std::vector<TraceEntry> trace;
+    const MissionRecord shortest = replay_mission(experiment, registry, 2, run, &trace); // shortest-path, τ = 2
+    ASSERT_GE(trace.size(), 3u);
+    const auto depart = std::find_if(trace.begin(), trace.end(),
+                                     [](const TraceEntry& e) { return e.event.kind == EventKind::depart; });
+    ASSERT_NE(depart, trace.end());
+    EXPECT_EQ(experiment.graph().vertex(experiment.graph().arc(depart->event.arc).target).id, "b") << run;
+    (void)shortest;
+  }
+}
+
 TEST_F(MissionTest, EndsAtTheStepCapAndWhenStranded) {
   std::string text = inputs.scenario_text(scripted("a,s"), "step_cap = 5");
   text = std::regex_replace(text, std::regex("taus = \\[2, 4\\]"), "taus = [5]"); // τ = 5: nothing kills

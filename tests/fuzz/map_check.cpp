@@ -32,6 +32,7 @@ void check_invariants(const Graph& graph) {
       const Arc& arc = graph.arc(a);
       require(arc.source == v && arc.target < graph.vertex_count() && arc.target != v, "arcs join two vertices");
       require(std::isfinite(arc.length) && arc.length >= 0, "arc lengths are finite and non-negative");
+      require(std::isfinite(graph.arc_time(a, 1.0)) && graph.arc_time(a, 1.0) >= 0, "arc times are finite and non-negative");
     }
   }
 }
@@ -49,7 +50,7 @@ bool same_map(const Graph& a, const Graph& b) {
   }
   for (ArcIndex arc = 0; arc < a.arc_count(); ++arc) {
     if (a.arc(arc).source != b.arc(arc).source || a.arc(arc).target != b.arc(arc).target ||
-        a.arc(arc).length != b.arc(arc).length) {
+        a.arc(arc).length != b.arc(arc).length || a.arc_time(arc, 1.0) != b.arc_time(arc, 1.0)) {
       return false;
     }
   }

@@ -32,12 +32,12 @@ using testing::input_error_message;
 
 
 // Everything a map carries, links as a sorted set (a map's meaning does not depend on link order).
-using LinkTuple = std::tuple<std::string, std::string, bool, double>;
+using LinkTuple = std::tuple<std::string, std::string, bool, double, bool, double, LinkKind>;
 std::vector<LinkTuple> link_set(const Graph& graph) {
   std::vector<LinkTuple> links;
   for (const Link& link : graph.links()) {
     links.emplace_back(graph.vertex(link.source).id, graph.vertex(link.target).id, link.length.has_value(),
-                       link.length.value_or(-1));
+                       link.length.value_or(-1), link.time.has_value(), link.time.value_or(-1), link.kind);
   }
   std::sort(links.begin(), links.end());
   return links;
@@ -64,6 +64,7 @@ void expect_same_map(const Graph& a, const Graph& b) {
     EXPECT_EQ(a.arc(i).source, b.arc(i).source);
     EXPECT_EQ(a.arc(i).target, b.arc(i).target);
     EXPECT_EQ(a.arc(i).length, b.arc(i).length);
+    EXPECT_EQ(a.arc_time(i, 1.5), b.arc_time(i, 1.5));
   }
 }
 
@@ -102,6 +103,21 @@ TEST(MapFile, RoundTripsDirectedMapsAndGrids) {
   const Graph grid = grid_map(GridSpec{7, 9, 2.5});
   write_map(grid, dir / "g.hdf5", "grid");
   expect_same_map(grid, read_map(dir / "g.hdf5"));
+}
+
+TEST(MapFile, RoundTripsStairsElevatorsAndTimes) {
+  TempDir dir;
+  const Graph building = building_map(BuildingSpec{3, 5, 7, 12.5});
+  ASSERT_TRUE(building.has_link_times());
+  write_map(building, dir / "b.h5", "building");
+  expect_same_map(building, read_map(dir / "b.h5"));
+  write_map(building, dir / "b.json", "building");
+  expect_same_map(building, read_map(dir / "b.json"));
+  // A map without kinds or times writes neither dataset (older files keep their bytes).
+  write_map(grid_map(GridSpec{2, 2, 1}), dir / "g.h5", "grid");
+  const h5::Node root = h5::open_layout(dir / "g.h5", "hazsim-map", 1);
+  EXPECT_FALSE(root.has("link_kind"));
+  EXPECT_FALSE(root.has("link_time"));
 }
 
 TEST(MapFile, FormIsChosenByNameOrContent) {
@@ -151,7 +167,7 @@ TEST(MapFile, RefusesBadFilesNamingTheDataset) {
               HasSubstr("/exit: entry 1 is 2, not 0 or 1"));
   EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<std::uint8_t>(dir, "exit", {0, 1})); }), HasSubstr("/exit: shape"));
   EXPECT_THAT(input_error_message([&] { read_map_file(broken_copy<double>(dir, "link_length", {1, 1, -1, 1, 1, 1, 1})); }),
-              HasSubstr("/link_length: entry 2 is a negative length -1"));
+              HasSubstr("/link_length: entry 2: negative length -1"));
   // An undirected link given both ways is a duplicate.
   const Graph pair = parse_node_link(R"({"directed": true, "nodes": [{"id": 0}, {"id": 1}],
       "links": [{"source": 0, "target": 1}, {"source": 1, "target": 0}]})", "p.json");

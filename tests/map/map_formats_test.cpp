@@ -19,6 +19,7 @@ namespace hazsim {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::TempDir;
 using testing::write_text;
 using testing::input_error_message;
@@ -76,7 +77,44 @@ TEST(Graph, DirectedMapsKeepOneArcPerLink) {
               HasSubstr("m.json: start: no exit is reachable from the start '2'"));
 }
 
+TEST(Graph, LinksHaveAKindAndMayHaveATime) {
+  // A directed map whose two links between 1 and 2 take different times: each arc keeps its own.
+  const Graph graph = parse_node_link(R"({"directed": true, "nodes": [{"id": 1}, {"id": 2, "exit": true}, {"id": 3}],
+      "links": [{"source": 2, "target": 1, "kind": "elevator", "time": 20},
+                {"source": 1, "target": 2, "kind": "stairs", "time": 6, "length": 9},
+                {"source": 3, "target": 1, "length": 4}]})", "m.json");
+  ASSERT_TRUE(graph.has_link_times());
+  ASSERT_TRUE(graph.has_link_kinds());
+  const ArcIndex up = *graph.find_arc(*graph.find("1"), *graph.find("2"));
+  const ArcIndex down = *graph.find_arc(*graph.find("2"), *graph.find("1"));
+  const ArcIndex walk = *graph.find_arc(*graph.find("3"), *graph.find("1"));
+  EXPECT_EQ(graph.arc(up).length, 9.0);
+  EXPECT_EQ(graph.arc_time(up, 1.5), 6.0);
+  EXPECT_EQ(graph.arc_time(down, 1.5), 20.0);
+  EXPECT_EQ(graph.arc(down).length, 1.0); // no length, no coordinates: 1
+  EXPECT_EQ(graph.arc_time(walk, 2.0), 2.0);
+  EXPECT_EQ(graph.planning_length(down, 0.5), 10.0);
+  EXPECT_EQ(graph.planning_length(walk, 0.5), 4.0);
+  // Written back with its kinds and times.
+  const std::string text = node_link_json(graph, "m");
+  EXPECT_THAT(text, HasSubstr(R"("time": 20.0)"));
+  EXPECT_THAT(text, HasSubstr(R"("kind": "elevator")"));
+  const Graph plain = parse_node_link(R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 2}]})",
+                                      "m.json");
+  EXPECT_FALSE(plain.has_link_times());
+  EXPECT_FALSE(plain.has_link_kinds());
+  EXPECT_THAT(node_link_json(plain, "m"), Not(HasSubstr("kind")));
+}
+
 TEST(NodeLink, ErrorsNameTheFileAndTheElement) {
+  const std::string two = R"({"nodes": [{"id": 1}, {"id": 2}], "links": [{"source": 1, "target": 2, )";
+  EXPECT_THAT(node_link_error(two + R"("time": -1}]})"), HasSubstr("m.json: links[0]: negative time -1"));
+  EXPECT_THAT(node_link_error(two + R"("time": "5 s"}]})"), HasSubstr("links[0]: time must be a number, not string"));
+  EXPECT_THAT(node_link_error(two + R"("time": 2e12}]})"), HasSubstr("links[0]: time 2e+12 is above 1e+12 s"));
+  EXPECT_THAT(node_link_error(two + R"("kind": "lift", "time": 3}]})"),
+              HasSubstr(R"(links[0]: kind must be "walk", "stairs" or "elevator", not "lift")"));
+  EXPECT_THAT(node_link_error(two + R"("kind": 2, "time": 3}]})"), HasSubstr("kind must be"));
+  EXPECT_THAT(node_link_error(two + R"("kind": "elevator"}]})"), HasSubstr("links[0]: an elevator link needs a 'time'"));
   EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1}, {"id": 1}], "links": []})"),
               HasSubstr("m.json: nodes[1]: duplicate vertex id '1'"));
   EXPECT_THAT(node_link_error(R"({"nodes": [{"id": 1}, {"id": "1"}], "links": []})"), HasSubstr("duplicate vertex id"));

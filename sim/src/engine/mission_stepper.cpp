@@ -407,8 +407,8 @@ void MissionStepper::depart(const Event& event) {
   log(event, trace_ ? fmt::format("→ {} ({:.2f} {})", graph_.vertex(arc.target).id, arc.length,
                                   length_unit(experiment_.scenario()))
                     : "");
-  work_.events.schedule(event.time + arc.length / experiment_.scenario().speed, EventKind::arrive, arc.target,
-                        event.arc);
+  work_.events.schedule(event.time + graph_.arc_time(event.arc, experiment_.scenario().speed), EventKind::arrive,
+                        arc.target, event.arc);
 }
 
 void MissionStepper::arrive(const Event& event) {

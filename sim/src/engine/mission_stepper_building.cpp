@@ -43,7 +43,7 @@ void MissionStepper::turn_back(const Event& event) {
                     : "");
   returning_ = true;
   ++record_.steps;
-  work_.events.schedule(event.time + graph_.arc(*back).length / experiment_.scenario().speed, EventKind::arrive,
+  work_.events.schedule(event.time + graph_.arc_time(*back, experiment_.scenario().speed), EventKind::arrive,
                         arc.source, *back);
 }
 

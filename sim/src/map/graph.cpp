@@ -32,6 +32,50 @@ std::optional<VertexIndex> index_of_index_id(std::string_view id, std::size_t co
 
 } // namespace
 
+std::string_view link_kind_name(LinkKind kind) {
+  switch (kind) {
+  case LinkKind::walk: return "walk";
+  case LinkKind::stairs: return "stairs";
+  case LinkKind::elevator: return "elevator";
+  }
+  return "walk";
+}
+
+std::optional<LinkKind> link_kind_named(std::string_view name) {
+  for (LinkKind kind : {LinkKind::walk, LinkKind::stairs, LinkKind::elevator}) {
+    if (name == link_kind_name(kind)) {
+      return kind;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string link_length_problem(double length) {
+  if (!std::isfinite(length)) {
+    return "length is not finite";
+  }
+  if (length < 0) {
+    return fmt::format("negative length {:g}", length);
+  }
+  if (length > kMaxLinkLength) {
+    return fmt::format("length {:g} is above {:g} m", length, kMaxLinkLength);
+  }
+  return {};
+}
+
+std::string link_time_problem(double time) {
+  if (!std::isfinite(time)) {
+    return "time is not finite";
+  }
+  if (time < 0) {
+    return fmt::format("negative time {:g}", time);
+  }
+  if (time > kMaxLinkTime) {
+    return fmt::format("time {:g} is above {:g} s", time, kMaxLinkTime);
+  }
+  return {};
+}
+
 Graph::Graph(std::vector<Vertex> vertices, std::vector<Link> links, bool directed)
     : vertices_(std::move(vertices)), links_(std::move(links)), directed_(directed) {
   for (VertexIndex v = 0; v < vertices_.size() && ids_are_indices_; ++v) {
@@ -63,6 +107,10 @@ double Graph::link_length(const Link& link) const {
   return 1.0;
 }
 
+bool Graph::has_link_kinds() const {
+  return std::any_of(links_.begin(), links_.end(), [](const Link& link) { return link.kind != LinkKind::walk; });
+}
+
 void Graph::build_arcs() {
   arcs_.clear();
   arcs_.reserve(links_.size() * (directed_ ? 1 : 2));
@@ -73,9 +121,29 @@ void Graph::build_arcs() {
       arcs_.push_back(Arc{link.target, link.source, length});
     }
   }
-  std::sort(arcs_.begin(), arcs_.end(), [](const Arc& a, const Arc& b) {
+  const auto by_ends = [](const Arc& a, const Arc& b) {
     return a.source != b.source ? a.source < b.source : a.target < b.target;
-  });
+  };
+  std::sort(arcs_.begin(), arcs_.end(), by_ends);
+  arc_times_.clear();
+  if (std::any_of(links_.begin(), links_.end(), [](const Link& link) { return link.time.has_value(); })) {
+    // Each arc finds its link's time by its ends (the arcs are sorted, links are not).
+    arc_times_.assign(arcs_.size(), std::numeric_limits<double>::quiet_NaN());
+    for (const Link& link : links_) {
+      if (!link.time) {
+        continue;
+      }
+      for (const Arc end : {Arc{link.source, link.target, 0}, Arc{link.target, link.source, 0}}) {
+        const auto found = std::lower_bound(arcs_.begin(), arcs_.end(), end, by_ends);
+        if (found != arcs_.end() && found->source == end.source && found->target == end.target) {
+          arc_times_[static_cast<std::size_t>(found - arcs_.begin())] = *link.time;
+        }
+        if (directed_) {
+          break;
+        }
+      }
+    }
+  }
   const std::size_t n = vertices_.size();
   out_begin_.assign(n + 1, 0);
   in_begin_.assign(n + 1, 0);
@@ -218,27 +286,32 @@ VertexIndex GraphBuilder::require(std::string_view id, std::string_view place) c
   throw InputError(origin_, place, "unknown vertex id '" + std::string(id) + "'");
 }
 
-void GraphBuilder::add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
+void GraphBuilder::add_link(std::string_view source_id, std::string_view target_id, const LinkTraits& traits,
                             std::string_view place) {
   const VertexIndex source = require(source_id, place);
   const VertexIndex target = require(target_id, place);
   if (source == target) {
     throw InputError(origin_, place, "self-loop at vertex '" + std::string(source_id) + "'");
   }
-  if (length && !std::isfinite(*length)) {
-    throw InputError(origin_, place, "length is not finite");
+  if (traits.length) {
+    if (std::string problem = link_length_problem(*traits.length); !problem.empty()) {
+      throw InputError(origin_, place, problem);
+    }
   }
-  if (length && *length < 0) {
-    throw InputError(origin_, place, fmt::format("negative length {:g}", *length));
+  if (traits.time) {
+    if (std::string problem = link_time_problem(*traits.time); !problem.empty()) {
+      throw InputError(origin_, place, problem);
+    }
   }
-  if (length && *length > kMaxLinkLength) {
-    throw InputError(origin_, place, fmt::format("length {:g} is above {:g} m", *length, kMaxLinkLength));
+  if (traits.kind == LinkKind::elevator && !traits.time) {
+    throw InputError(origin_, place, "an elevator link needs a 'time' (seconds per ride; walking speed does not apply)");
   }
-  if (!add_link_key(link_key(Link{source, target, length}))) {
+  const Link link{source, target, traits.length, traits.time, traits.kind};
+  if (!add_link_key(link_key(link))) {
     throw InputError(origin_, place,
                      "duplicate link '" + std::string(source_id) + "' – '" + std::string(target_id) + "'");
   }
-  links_.push_back(Link{source, target, length});
+  links_.push_back(link);
 }
 
 void GraphBuilder::set_exit(std::string_view id, bool exit, std::string_view place) {

@@ -125,6 +125,18 @@ GraphStats compute_graph_stats(const Graph& graph) {
   if (graph.vertex_count() == 0) {
     stats.min_out_degree = 0;
   }
+  for (const Vertex& vertex : graph.vertices()) {
+    if (vertex.floor) {
+      stats.floors.push_back(*vertex.floor);
+    }
+  }
+  std::sort(stats.floors.begin(), stats.floors.end());
+  stats.floors.erase(std::unique(stats.floors.begin(), stats.floors.end()), stats.floors.end());
+  for (const Link& link : graph.links()) {
+    stats.stairs += link.kind == LinkKind::stairs ? 1 : 0;
+    stats.elevators += link.kind == LinkKind::elevator ? 1 : 0;
+    stats.timed_links += link.time ? 1 : 0;
+  }
   stats.strongly_connected = graph.vertex_count() > 0 && stats.components == 1 &&
                              (!graph.directed() || strongly_connected(graph));
   std::vector<std::uint32_t> hops;
@@ -170,6 +182,14 @@ std::string graph_stats_text(const GraphStats& stats, const Graph& graph) {
                       stats.length_diameter, stats.components > 1 ? " (within components)" : "");
   text += fmt::format("{:<20}{} of {}\n", "with coordinates", stats.positioned, stats.vertices);
   text += fmt::format("{:<20}{} ({})\n", "exits", stats.exits, exit_ids(graph));
+  // Only for maps that have them: every other map's text is unchanged.
+  if (!stats.floors.empty()) {
+    text += fmt::format("{:<20}{} ({})\n", "floors", stats.floors.size(), fmt::join(stats.floors, ", "));
+  }
+  if (stats.stairs + stats.elevators + stats.timed_links > 0) {
+    text += fmt::format("{:<20}{} walk, {} stairs, {} elevator; {} with a time of their own\n", "link kinds",
+                        stats.links - stats.stairs - stats.elevators, stats.stairs, stats.elevators, stats.timed_links);
+  }
   return text;
 }
 
@@ -193,6 +213,10 @@ std::string graph_stats_json(const GraphStats& stats, const Graph& graph) {
     exits.push_back(graph.vertex(e).id);
   }
   object["exits"] = exits;
+  object["floors"] = stats.floors;
+  object["stairs_links"] = stats.stairs;
+  object["elevator_links"] = stats.elevators;
+  object["timed_links"] = stats.timed_links;
   return object.dump(2) + "\n";
 }
 

@@ -41,6 +41,48 @@ std::vector<std::uint8_t> read_flags(const h5::Node& root, const char* name, std
   return values;
 }
 
+// Links in compressed rows by the source as written, each row by target.
+void write_links(const h5::Node& root, const Graph& graph) {
+  const std::size_t n = graph.vertex_count();
+  const auto& links = graph.links();
+  std::vector<std::uint32_t> order(links.size());
+  std::iota(order.begin(), order.end(), 0U);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return links[a].source != links[b].source ? links[a].source < links[b].source : links[a].target < links[b].target;
+  });
+  std::vector<std::uint64_t> offsets(n + 1, 0);
+  std::vector<std::uint32_t> targets(links.size());
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> lengths(links.size());
+  std::vector<double> times(links.size());
+  std::vector<std::uint8_t> kinds(links.size());
+  bool any_length = false;
+  bool any_time = false;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const Link& link = links[order[i]];
+    ++offsets[link.source + 1];
+    targets[i] = link.target;
+    lengths[i] = link.length.value_or(none);
+    times[i] = link.time.value_or(none);
+    kinds[i] = static_cast<std::uint8_t>(link.kind);
+    any_length = any_length || link.length.has_value();
+    any_time = any_time || link.time.has_value();
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  root.write<std::uint64_t>("link_offsets", offsets);
+  root.write<std::uint32_t>("link_targets", targets);
+  // Each optional dataset only when some link needs it, so that older maps keep their bytes.
+  if (any_length) {
+    root.write<double>("link_length", lengths);
+  }
+  if (any_time) {
+    root.write<double>("link_time", times);
+  }
+  if (graph.has_link_kinds()) {
+    root.write<std::uint8_t>("link_kind", kinds);
+  }
+}
+
 } // namespace
 
 void write_map_file(const Graph& graph, const fs::path& file, const std::string& name) {
@@ -88,30 +130,7 @@ void write_map_file(const Graph& graph, const fs::path& file, const std::string&
     }
     root.write<std::uint8_t>("exit", flags(graph, [](const Vertex& v) { return v.exit; }));
 
-    // Links in compressed rows by the source as written, each row by target.
-    const auto& links = graph.links();
-    std::vector<std::uint32_t> order(links.size());
-    std::iota(order.begin(), order.end(), 0U);
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return links[a].source != links[b].source ? links[a].source < links[b].source : links[a].target < links[b].target;
-    });
-    std::vector<std::uint64_t> offsets(n + 1, 0);
-    std::vector<std::uint32_t> targets(links.size());
-    std::vector<double> lengths(links.size());
-    bool any_length = false;
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      const Link& link = links[order[i]];
-      ++offsets[link.source + 1];
-      targets[i] = link.target;
-      lengths[i] = link.length.value_or(std::numeric_limits<double>::quiet_NaN());
-      any_length = any_length || link.length.has_value();
-    }
-    std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
-    root.write<std::uint64_t>("link_offsets", offsets);
-    root.write<std::uint32_t>("link_targets", targets);
-    if (any_length) {
-      root.write<double>("link_length", lengths);
-    }
+    write_links(root, graph);
   }
   output.commit();
 }
@@ -214,28 +233,37 @@ void read_vertex_attributes(const h5::Node& root, std::vector<Vertex>& vertices)
   }
 }
 
-// `link_length`: per link a given length (finite, ≥ 0, at most kMaxLinkLength) or NaN (derived).
-std::vector<double> read_link_lengths(const h5::Node& root, std::size_t links) {
-  std::vector<double> lengths;
-  if (root.has("link_length")) {
-    lengths = root.read_shaped<double>("link_length", {links});
+// `link_length` or `link_time`: per link a given value (finite, ≥ 0, within its bound) or NaN
+// (none: a derived length, a time of length / speed). Empty when the dataset is absent.
+std::vector<double> read_link_measures(const h5::Node& root, const char* name, std::size_t links,
+                                       std::string (*problem_of)(double)) {
+  std::vector<double> values;
+  if (root.has(name)) {
+    values = root.read_shaped<double>(name, {links});
   }
-  for (std::size_t l = 0; l < lengths.size(); ++l) {
-    const double length = lengths[l];
-    if (std::isnan(length)) {
+  for (std::size_t l = 0; l < values.size(); ++l) {
+    if (std::isnan(values[l])) {
       continue;
     }
-    if (!std::isfinite(length)) {
-      root.fail("link_length", fmt::format("entry {} is not finite", l));
-    }
-    if (length < 0) {
-      root.fail("link_length", fmt::format("entry {} is a negative length {:g}", l, length));
-    }
-    if (length > kMaxLinkLength) {
-      root.fail("link_length", fmt::format("entry {} ({:g}) is above {:g} m", l, length, kMaxLinkLength));
+    if (const std::string problem = problem_of(values[l]); !problem.empty()) {
+      root.fail(name, fmt::format("entry {}: {}", l, problem));
     }
   }
-  return lengths;
+  return values;
+}
+
+// `link_kind`: per link 0 (walk), 1 (stairs) or 2 (elevator); empty when absent (every link walks).
+std::vector<std::uint8_t> read_link_kinds(const h5::Node& root, std::size_t links) {
+  std::vector<std::uint8_t> kinds;
+  if (root.has("link_kind")) {
+    kinds = root.read_shaped<std::uint8_t>("link_kind", {links});
+  }
+  for (std::size_t l = 0; l < kinds.size(); ++l) {
+    if (kinds[l] > static_cast<std::uint8_t>(LinkKind::elevator)) {
+      root.fail("link_kind", fmt::format("entry {} is {}, not 0 (walk), 1 (stairs) or 2 (elevator)", l, kinds[l]));
+    }
+  }
+  return kinds;
 }
 
 // The compressed rows: `link_offsets` from 0, never decreasing; each row strictly increasing (no
@@ -260,7 +288,9 @@ std::vector<Link> read_links(const h5::Node& root, const std::vector<std::uint64
   if (targets.size() >= std::numeric_limits<ArcIndex>::max() / 2) {
     root.fail("link_targets", "too many links");
   }
-  const std::vector<double> lengths = read_link_lengths(root, targets.size());
+  const std::vector<double> lengths = read_link_measures(root, "link_length", targets.size(), link_length_problem);
+  const std::vector<double> times = read_link_measures(root, "link_time", targets.size(), link_time_problem);
+  const std::vector<std::uint8_t> kinds = read_link_kinds(root, targets.size());
   const auto row_has = [&](std::size_t row, std::uint32_t target) {
     return std::binary_search(targets.begin() + static_cast<std::ptrdiff_t>(offsets[row]),
                               targets.begin() + static_cast<std::ptrdiff_t>(offsets[row + 1]), target);
@@ -285,11 +315,20 @@ std::vector<Link> read_links(const h5::Node& root, const std::vector<std::uint64
         root.fail("link_targets", fmt::format("entry {}: duplicate link '{}' – '{}' (an undirected link given both ways)",
                                               l, vertices[v].id, vertices[target].id));
       }
-      std::optional<double> length;
+      Link link{source, target};
       if (!lengths.empty() && !std::isnan(lengths[l])) {
-        length = lengths[l];
+        link.length = lengths[l];
       }
-      links.push_back(Link{source, target, length});
+      if (!times.empty() && !std::isnan(times[l])) {
+        link.time = times[l];
+      }
+      if (!kinds.empty()) {
+        link.kind = static_cast<LinkKind>(kinds[l]);
+      }
+      if (link.kind == LinkKind::elevator && !link.time) {
+        root.fail("link_kind", fmt::format("entry {}: an elevator link needs a time (link_time)", l));
+      }
+      links.push_back(link);
     }
   }
   return links;

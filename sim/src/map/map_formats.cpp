@@ -172,19 +172,28 @@ void add_link_element(GraphBuilder& builder, const json& link, const std::string
   if (!link.is_object()) {
     throw InputError(origin, place, "a link must be an object, not " + json_type_name(link));
   }
-  require_known_keys(link, {"source", "target", "length"}, origin, place, "link attribute");
+  require_known_keys(link, {"source", "target", "length", "time", "kind"}, origin, place, "link attribute");
   if (!link.contains("source") || !link.contains("target")) {
     throw InputError(origin, place, "a link needs 'source' and 'target'");
   }
-  std::optional<double> length;
-  if (link.contains("length")) {
-    if (!link["length"].is_number()) {
-      throw InputError(origin, place, "length must be a number, not " + json_type_name(link["length"]));
+  LinkTraits traits;
+  for (const char* key : {"length", "time"}) {
+    if (link.contains(key)) {
+      if (!link[key].is_number()) {
+        throw InputError(origin, place, fmt::format("{} must be a number, not {}", key, json_type_name(link[key])));
+      }
+      (key == std::string_view("length") ? traits.length : traits.time) = link[key].get<double>();
     }
-    length = link["length"].get<double>();
+  }
+  if (link.contains("kind")) {
+    const auto kind = link["kind"].is_string() ? link_kind_named(link["kind"].get<std::string>()) : std::nullopt;
+    if (!kind) {
+      throw InputError(origin, place, "kind must be \"walk\", \"stairs\" or \"elevator\", not " + link["kind"].dump());
+    }
+    traits.kind = *kind;
   }
   builder.add_link(id_text(link["source"], origin, place, "source"), id_text(link["target"], origin, place, "target"),
-                   length, place);
+                   traits, place);
 }
 
 // Reads a node-link map from SAX events, one node or link at a time, into a GraphBuilder. Errors are
@@ -361,6 +370,12 @@ void put_node_link(std::ostream& out, const Graph& graph, const std::string& nam
     entry["target"] = id_value(links[l].target);
     if (links[l].length) {
       entry["length"] = *links[l].length;
+    }
+    if (links[l].time) {
+      entry["time"] = *links[l].time;
+    }
+    if (links[l].kind != LinkKind::walk) {
+      entry["kind"] = link_kind_name(links[l].kind);
     }
     return entry;
   });

@@ -43,7 +43,7 @@ bool ForecastPlanner::shut(const PlanningQuery& query, ArcIndex a, double depart
   if (!query.trajectory) {
     return false;
   }
-  const double arrival = departure + query.graph.arc(a).length / query.speed;
+  const double arrival = departure + query.graph.arc_time(a, query.speed);
   return query.trajectory->arc_closes_at(a) <= departure ||
          query.trajectory->vertex_closes_at(query.graph.arc(a).target) <= arrival;
 }
@@ -92,7 +92,7 @@ VertexIndex ForecastPlanner::search_in_time(const PlanningQuery& query) {
       if (settled_[w] || shut(query, a, from.time)) {
         continue;
       }
-      const double arrival = from.time + graph.arc(a).length / query.speed;
+      const double arrival = from.time + graph.arc_time(a, query.speed);
       const double cost = from.cost + survival_weight(predicted_survival(query, w, arrival), epsilon_);
       const Label candidate{cost, from.arcs + 1, arrival, u == query.current ? w : from.first};
       Label& label = labels_[w];

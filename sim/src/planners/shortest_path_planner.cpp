@@ -8,15 +8,20 @@
 namespace hazsim {
 
 void ShortestPathPlanner::begin_mission(const MissionStart& start) {
+  // A link with a time counts as the distance walked in that time (Graph::planning_length), so the
+  // speed matters on maps that have one; a speed not said is taken as 1 m/s.
+  const double speed = start.speed > 0 ? start.speed : 1.0;
   const bool same = searched_graph_ == &start.graph && arc_cost_.size() == start.graph.arc_count() &&
+                    (searched_speed_ == speed || !start.graph.has_link_times()) &&
                     std::equal(start.exits.begin(), start.exits.end(), searched_exits_.begin(), searched_exits_.end());
   if (same) {
     return;
   }
   arc_cost_.resize(start.graph.arc_count());
   for (ArcIndex a = 0; a < start.graph.arc_count(); ++a) {
-    arc_cost_[a] = metric_ == PathMetric::hops ? 1.0 : start.graph.arc(a).length;
+    arc_cost_[a] = metric_ == PathMetric::hops ? 1.0 : start.graph.planning_length(a, speed);
   }
+  searched_speed_ = speed;
   search_.run_arc_costs(start.graph, arc_cost_, start.exits);
   searched_graph_ = &start.graph;
   searched_exits_.assign(start.exits.begin(), start.exits.end());

@@ -56,6 +56,9 @@ json vertices_json(const Experiment& experiment, const Cell& c, const World& wor
       entry["x"] = vertex.x;
       entry["y"] = vertex.y;
     }
+    if (vertex.floor) {
+      entry["floor"] = *vertex.floor;
+    }
     vertices.push_back(std::move(entry));
   }
   return vertices;
@@ -227,6 +230,13 @@ std::string mission_trace_json(const Experiment& experiment, std::size_t cell, s
   document["start"] = graph.vertex(world.start).id;
   document["vertices"] = vertices_json(experiment, c, world);
   document["links"] = links;
+  if (graph.has_link_kinds()) { // per link "walk", "stairs" or "elevator", for the plots
+    json kinds = json::array();
+    for (const Link& link : graph.links()) {
+      kinds.push_back(link_kind_name(link.kind));
+    }
+    document["link_kinds"] = kinds;
+  }
   document["path"] = path;
   document["events"] = events;
   document["decisions"] = decisions;

@@ -16,6 +16,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace hazsim {
 namespace fs = std::filesystem;
 
@@ -127,6 +130,28 @@ void ResultsWriter::write_map() const {
   map.write("link_source", source);
   map.write("link_target", target);
   map.write("link_length", length);
+  // Only on maps that have them, so that every other results file keeps its datasets.
+  if (graph.has_link_times()) {
+    std::vector<double> times;
+    for (const Link& link : graph.links()) {
+      times.push_back(link.time.value_or(std::numeric_limits<double>::quiet_NaN()));
+    }
+    map.write("link_time", times);
+  }
+  if (graph.has_link_kinds()) {
+    std::vector<std::uint8_t> kinds;
+    for (const Link& link : graph.links()) {
+      kinds.push_back(static_cast<std::uint8_t>(link.kind));
+    }
+    map.write("link_kind", kinds);
+  }
+  if (std::any_of(graph.vertices().begin(), graph.vertices().end(), [](const Vertex& v) { return v.floor.has_value(); })) {
+    std::vector<std::int32_t> floors;
+    for (const Vertex& vertex : graph.vertices()) {
+      floors.push_back(vertex.floor.value_or(0));
+    }
+    map.write("floor", floors);
+  }
   std::vector<std::string> names, scenes;
   for (const SegmentSpec& segment : scenario.segments) {
     names.push_back(segment.name);

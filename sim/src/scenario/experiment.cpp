@@ -149,11 +149,11 @@ void Experiment::resolve_hazard() {
       own = test_images_of_level[level - 1];
     }
   }
-  double longest = 0;
+  double longest = 0; // the slowest arc's time
   for (ArcIndex a = 0; a < graph().arc_count(); ++a) {
-    longest = std::max(longest, graph().arc(a).length);
+    longest = std::max(longest, graph().arc_time(a, scenario_.speed));
   }
-  hazard_horizon_ = static_cast<double>(scenario_.step_cap) * longest / scenario_.speed;
+  hazard_horizon_ = static_cast<double>(scenario_.step_cap) * longest;
   // Each run's hazard is computed up to the horizon unless it settles first, which a negative draw
   // can prevent: bound the work of one run.
   constexpr double kMostHazardSteps = 1e5;

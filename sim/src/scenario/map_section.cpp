@@ -72,12 +72,22 @@ Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& so
   const std::size_t added_links = for_each_entry(map, "links", [&](TomlTableReader& entry) {
     const std::string source_id = entry.vertex_id(entry.require("source"), "source");
     const std::string target_id = entry.vertex_id(entry.require("target"), "target");
-    std::optional<double> length;
+    LinkTraits traits;
     if (const toml::node* node = entry.get("length")) {
-      length = entry.number(*node, "length");
+      traits.length = entry.number(*node, "length");
+    }
+    if (const toml::node* node = entry.get("time")) {
+      traits.time = entry.number(*node, "time");
+    }
+    if (const toml::node* node = entry.get("kind")) {
+      const auto kind = link_kind_named(entry.text(*node, "kind"));
+      if (!kind) {
+        entry.fail(*node, "kind", "must be \"walk\", \"stairs\" or \"elevator\"");
+      }
+      traits.kind = *kind;
     }
     entry.finish();
-    builder.add_link(source_id, target_id, length, entry.place(entry.table_line(), ""));
+    builder.add_link(source_id, target_id, traits, entry.place(entry.table_line(), ""));
   });
   map.finish();
   if (added_vertices + added_links > 0) {

@@ -183,6 +183,10 @@ def maps(root):
     map_file(root, "binary_short_x.h5", change=lambda a: a.update(x=np.zeros(5)))
     map_file(root, "binary_exit_flag_2.h5", change=lambda a: a.update(exit=np.array([0, 2, 0, 0, 0, 0], dtype=np.uint8)))
     map_file(root, "binary_negative_length.h5", change=lambda a: a.update(link_length=np.array([1, 1, -3, 1, 1, 1, 1.0])))
+    map_file(root, "binary_infinite_time.h5", change=lambda a: a.update(link_time=np.array([np.nan, 1, np.inf, 1, 1, 1, 1])))
+    map_file(root, "binary_link_kind_3.h5", change=lambda a: a.update(link_kind=np.array([0, 0, 1, 3, 0, 0, 0], dtype=np.uint8)))
+    map_file(root, "binary_elevator_without_time.h5",
+             change=lambda a: a.update(link_kind=np.array([0, 2, 0, 0, 0, 0, 0], dtype=np.uint8)))
     with open(os.path.join(root, "map", "binary_version_2.h5"), "rb") as stream:
         whole = stream.read()
     with open(os.path.join(root, "map", "binary_truncated.h5"), "wb") as stream:

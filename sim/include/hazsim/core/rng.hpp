@@ -35,6 +35,7 @@ enum class RandomPurpose : std::uint64_t {
   hazard_delay = 18,      //!< (run, from, to): the ignition-spread delay from a burning vertex to a neighbour
   hazard_ignition = 19,   //!< (run): the ignition vertices drawn from a segment
   study_generator = 20,   //!< (scenario, draw): a study generator's hazards (seeded by the family's generator seed)
+  map_generator = 21,     //!< (floor, room): a generated building's room depths and connecting doors
   user = 1000,            //!< first value free for extensions
 };
 

@@ -12,6 +12,7 @@
 //! in increasing (source, target) order need no table of pairs to be checked for duplicates: the
 //! tables, some 150 bytes per vertex, are only built for maps that need them.
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -33,6 +34,8 @@ inline constexpr VertexIndex kNoVertex = std::numeric_limits<VertexIndex>::max()
 //! and times along a mission, stays a finite number.
 inline constexpr double kMaxMapCoordinate = 1e12;
 inline constexpr double kMaxLinkLength = 1e12;
+//! The longest given link time, in seconds (10¹² s), for the same reason.
+inline constexpr double kMaxLinkTime = 1e12;
 
 //! One location of the map.
 struct Vertex {
@@ -45,11 +48,34 @@ struct Vertex {
   bool exit = false;       //!< reaching this vertex alive ends the mission successfully
 };
 
+//! What a link is in the building: walked along a floor, a flight of stairs, or an elevator ride.
+//! The kind says how a link is drawn and reported; how long it takes is its time (below).
+enum class LinkKind : std::uint8_t { walk = 0, stairs = 1, elevator = 2 };
+
+//! "walk", "stairs", "elevator".
+std::string_view link_kind_name(LinkKind kind);
+//! The kind with this name, if any.
+std::optional<LinkKind> link_kind_named(std::string_view name);
+
+//! How a link is written besides its ends: every field is optional in a file.
+struct LinkTraits {
+  std::optional<double> length; //!< metres; otherwise derived (see Graph::link_length)
+  std::optional<double> time;   //!< seconds to take the link whatever the walking speed; otherwise length / speed
+  LinkKind kind = LinkKind::walk;
+};
+
+//! Why a given length or time cannot be used ("is not finite", "is negative", …), or empty when
+//! it can; every map reader checks with these, so that each says the same.
+std::string link_length_problem(double length);
+std::string link_time_problem(double time);
+
 //! One link as written: an undirected link is walked both ways, a directed one from source to target.
 struct Link {
   VertexIndex source = 0;
   VertexIndex target = 0;
-  std::optional<double> length; //!< given in the file; otherwise derived (see Graph::link_length)
+  std::optional<double> length{}; //!< given in the file; otherwise derived (see Graph::link_length)
+  std::optional<double> time{};   //!< given in the file: seconds, at any walking speed (an elevator ride)
+  LinkKind kind = LinkKind::walk;
 };
 
 //! An arc: a link walked in one direction.
@@ -93,6 +119,21 @@ public:
   //! stairs an explicit length.
   double link_length(const Link& link) const;
 
+  //! How long the team takes to go along arc a at `speed` m/s: its link's time when one is given,
+  //! else length / speed. Every mission clock, forecast and horizon goes through here.
+  double arc_time(ArcIndex a, double speed) const {
+    return arc_times_.empty() || std::isnan(arc_times_[a]) ? arcs_[a].length / speed : arc_times_[a];
+  }
+  //! The length a planner minimises for arc a: its length, or for a link with a time the distance
+  //! walked at `speed` in that time (so that "shortest" means soonest on stairs and elevators too).
+  double planning_length(ArcIndex a, double speed) const {
+    return arc_times_.empty() || std::isnan(arc_times_[a]) ? arcs_[a].length : arc_times_[a] * speed;
+  }
+  //! True when some link has a time of its own.
+  bool has_link_times() const { return !arc_times_.empty(); }
+  //! True when some link is stairs or an elevator.
+  bool has_link_kinds() const;
+
   //! True when no link has a length of its own: none is given and no link joins two vertices with
   //! coordinates, so every arc counts 1 and "length" means arcs (a map of ids and links only).
   bool lengths_are_arcs() const;
@@ -105,6 +146,7 @@ private:
   std::vector<Link> links_;
   bool directed_ = false;
   std::vector<Arc> arcs_;               // sorted by (source, target)
+  std::vector<double> arc_times_;       // per arc its link's time, NaN if none; empty when no link has one
   std::vector<std::uint32_t> out_begin_; // per vertex, plus one past the end
   std::vector<ArcIndex> out_arc_ids_;
   std::vector<std::uint32_t> in_begin_;
@@ -126,6 +168,11 @@ public:
   //! Rejects unknown ids, self-loops, a duplicate link and a length that is not finite, negative
   //! or above kMaxLinkLength.
   void add_link(std::string_view source_id, std::string_view target_id, std::optional<double> length,
+                std::string_view place) {
+    add_link(source_id, target_id, LinkTraits{length, std::nullopt, LinkKind::walk}, place);
+  }
+  //! As above, with a time (finite, ≥ 0, at most kMaxLinkTime) and a kind; an elevator needs a time.
+  void add_link(std::string_view source_id, std::string_view target_id, const LinkTraits& traits,
                 std::string_view place);
   //! Sets whether links are arcs one way only; only before the first link is added (a streaming
   //! reader may learn it late).

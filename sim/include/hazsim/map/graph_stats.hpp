@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace hazsim {
 
@@ -19,6 +20,9 @@ struct GraphStats {
   std::size_t min_out_degree = 0, max_out_degree = 0;
   std::size_t exits = 0;
   std::size_t positioned = 0;          //!< vertices with coordinates
+  std::vector<int> floors;             //!< the floors vertices are on, increasing (empty: none given)
+  std::size_t stairs = 0, elevators = 0; //!< links of those kinds
+  std::size_t timed_links = 0;         //!< links with a time of their own
   //! The largest finite distance between two vertices, over pairs where one reaches the other,
   //! in arcs (hops) and in length. Exact by one search from every vertex up to
   //! kExactDiameterLimit vertices; beyond, a double-sweep lower bound (`diameter_exact` false).

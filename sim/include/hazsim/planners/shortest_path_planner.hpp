@@ -42,6 +42,7 @@ private:
   bool around_closures_ = false;
   const Graph* searched_graph_ = nullptr; // the costs ignore beliefs: one search per map suffices
   std::vector<VertexIndex> searched_exits_;
+  double searched_speed_ = 0;             // the speed its timed links were costed at
 };
 
 //! Registers `shortest-path` (parameter: metric = "hops" | "length").
