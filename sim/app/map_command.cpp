@@ -5,6 +5,7 @@
 #include "hazsim/scenario/map_path.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/core/error.hpp"
+#include "hazsim/map/floor_plan.hpp"
 #include "hazsim/map/graph_stats.hpp"
 #include "hazsim/map/map_generators.hpp"
 #include "hazsim/map/map_formats.hpp"
@@ -195,6 +196,29 @@ void add_convert(CLI::App& map) {
   });
 }
 
+void add_from_plan(CLI::App& map) {
+  auto input = std::make_shared<std::string>();
+  auto output = std::make_shared<std::string>();
+  auto* command = map.add_subcommand(
+      "from-plan", "A map from a floor plan (GeoJSON: rooms as polygons, doors and exits on their walls, stairs)");
+  command->add_option("plan", *input, "the plan, a GeoJSON FeatureCollection in metres (docs/data-formats.md)")
+      ->required();
+  command->add_option("--out", *output, "output file: .h5 or .hdf5 for a binary hazsim-map file, else node-link JSON")
+      ->required();
+  command->callback([input, output] {
+    const FloorPlan plan = read_floor_plan(*input);
+    const Graph graph = floor_plan_map(plan, *input);
+    write_map(graph, *output, std::filesystem::path(*input).stem().string());
+    std::size_t exits = 0;
+    for (const PlanDoor& door : plan.doors) {
+      exits += door.exit ? 1 : 0;
+    }
+    fmt::print("map: {} ({} rooms, {} doors, {} exits, {} stairs and elevators: {} vertices, {} links)\n", *output,
+               plan.rooms.size(), plan.doors.size() - exits, exits, plan.connections.size(), graph.vertex_count(),
+               graph.links().size());
+  });
+}
+
 } // namespace
 
 void add_map_command(CLI::App& app) {
@@ -204,6 +228,7 @@ void add_map_command(CLI::App& app) {
   add_export(*map);
   add_convert(*map);
   add_generate(*map);
+  add_from_plan(*map);
 }
 
 } // namespace hazsim::cli

@@ -8,47 +8,21 @@ import json
 import os
 import subprocess
 import sys
-import tempfile
 import unittest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import ROOT, TemporaryDirectoryTest, planners_without_perception, run_hazsim  # noqa: E402
+
 sys.path.insert(0, os.path.join(ROOT, "analysis"))
 import plot_map  # noqa: E402
 
 COMMITTED = os.path.join(ROOT, "scenarios", "buildings", "three-floors.json")
 GENERATE = ["map", "generate", "building", "--floors", "3", "--rooms", "8", "--seed", "20261225"]
 
-# The scenario with the modalities that need no perception cache.
-PLANNERS = """
-runs = 60
-
-[[planners]]
-name = "risk-aware"
-modalities = ["no-sensor", "full-knowledge", "oracle"]
-
-[[planners]]
-name = "shortest-path"
-metric = "length"
-modalities = ["no-sensor"]
-"""
+PLANNERS = planners_without_perception("length")
 
 
-def run_hazsim(*arguments, status=0):
-    done = subprocess.run([HAZSIM, *arguments], capture_output=True, text=True)
-    if done.returncode != status:
-        raise AssertionError(f"hazsim {' '.join(arguments)}: status {done.returncode}\n{done.stderr}")
-    return done
-
-
-class Buildings(unittest.TestCase):
-    def setUp(self):
-        self.directory = tempfile.TemporaryDirectory()
-        self.addCleanup(self.directory.cleanup)
-
-    def path(self, name):
-        return os.path.join(self.directory.name, name)
-
+class Buildings(TemporaryDirectoryTest):
     def test_the_committed_map_is_the_generators(self):
         run_hazsim(*GENERATE, "--out", self.path("again.json"))
         with open(COMMITTED, "rb") as committed, open(self.path("again.json"), "rb") as again:

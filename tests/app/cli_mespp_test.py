@@ -10,27 +10,17 @@ import json
 import os
 import pickle
 import subprocess
+import sys
 import tempfile
 import unittest
 
 import igraph
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-HAZSIM = os.environ.get("HAZSIM_CLI", os.path.join(ROOT, "build", "hazsim"))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cli_support import HAZSIM, ROOT, planners_without_perception  # noqa: E402
 
 # The Hollinger scenarios with the modalities that need no perception cache.
-PLANNERS = """
-runs = 60
-
-[[planners]]
-name = "risk-aware"
-modalities = ["no-sensor", "full-knowledge", "oracle"]
-
-[[planners]]
-name = "shortest-path"
-metric = "hops"
-modalities = ["no-sensor"]
-"""
+PLANNERS = planners_without_perception("hops")
 
 
 class MesppGraphs(unittest.TestCase):

@@ -14,20 +14,47 @@
 namespace hazsim::scenario_sections {
 namespace {
 
+// `rooms = ["A", …]`: every vertex whose room is one of these (a map from a floor plan names each
+// room's vertex so; the school's and the generated buildings' vertices carry their rooms too).
+std::vector<VertexIndex> vertices_in_rooms(TomlTableReader& reader, const Graph& graph, const toml::node& node) {
+  const toml::array& list = reader.array(node, "rooms");
+  std::vector<VertexIndex> vertices;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string room = reader.text(list[i], indexed_key("rooms", i));
+    const std::size_t before = vertices.size();
+    for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
+      if (graph.vertex(v).room == room) {
+        vertices.push_back(v);
+      }
+    }
+    if (vertices.size() == before) {
+      reader.fail(list[i], indexed_key("rooms", i), "no vertex of the map is in room '" + room + "'");
+    }
+  }
+  return vertices;
+}
+
 SegmentSpec read_segment(TomlTableReader& reader, const Graph& graph, bool& takes_remaining) {
   SegmentSpec segment;
   segment.line = reader.table_line();
   segment.file = reader.file();
   segment.name = reader.text(reader.require("name"), "name");
-  const toml::node& vertices = reader.require("vertices");
-  takes_remaining = vertices.is_string() && vertices.as_string()->get() == "remaining";
-  if (!takes_remaining) {
-    if (vertices.is_string()) {
-      reader.fail(vertices, "vertices", "must be an array of vertex ids or \"remaining\"");
-    }
-    segment.vertices = find_vertices(reader, graph, vertices, "vertices", read_vertex_ids(reader, vertices, "vertices"));
+  const toml::node* rooms = reader.get("rooms");
+  const toml::node* listed = reader.get("vertices");
+  if ((rooms == nullptr) == (listed == nullptr)) {
+    reader.fail_at(reader.table_line(), rooms ? "rooms" : "vertices",
+                   rooms ? "give 'vertices' or 'rooms', not both" : "give 'vertices' (ids or \"remaining\") or 'rooms'");
   }
-  segment.vertices_line = toml_line(vertices);
+  takes_remaining = listed && listed->is_string() && listed->as_string()->get() == "remaining";
+  if (rooms) {
+    segment.vertices = vertices_in_rooms(reader, graph, *rooms);
+  } else if (!takes_remaining) {
+    if (listed->is_string()) {
+      reader.fail(*listed, "vertices", "must be an array of vertex ids or \"remaining\"");
+    }
+    segment.vertices = find_vertices(reader, graph, *listed, "vertices", read_vertex_ids(reader, *listed, "vertices"));
+  }
+  segment.vertices_line = toml_line(rooms ? *rooms : *listed);
   const toml::node& scenes = reader.require("scenes");
   const toml::array& list = reader.array(scenes, "scenes");
   for (std::size_t i = 0; i < list.size(); ++i) {
