@@ -68,7 +68,9 @@ target_compile_definitions(libhazsim PRIVATE
 
 # The command line: a thin main over the library, one file per subcommand.
 file(GLOB HAZSIM_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-add_executable(hazsim_cli ${HAZSIM_APP_SOURCES})
+# `hazsim bench replan` measures against a yardstick written for the benchmark, apart from the library.
+add_executable(hazsim_cli ${HAZSIM_APP_SOURCES} ${PROJECT_SOURCE_DIR}/bench/replan_limit/lazy_dstar_lite.cpp)
+target_include_directories(hazsim_cli PRIVATE ${PROJECT_SOURCE_DIR}/bench/replan_limit)
 # The installed CLI finds the installed library beside it (plug-ins link the same library).
 set_target_properties(hazsim_cli PROPERTIES OUTPUT_NAME hazsim RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

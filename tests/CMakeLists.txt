@@ -6,8 +6,10 @@ include(GoogleTest)
 # tests/<folder>/ mirrors sim/src/<folder>/ (app/ the CLI's); support/ holds the shared fixtures.
 file(GLOB_RECURSE HAZSIM_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER HAZSIM_TEST_SOURCES EXCLUDE REGEX "/fuzz/")
-add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} support/test_support.cpp)
-target_include_directories(hazsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+# bench/'s yardstick for `hazsim bench replan` is tested here too (tests/bench/).
+add_executable(hazsim_tests ${HAZSIM_TEST_SOURCES} support/test_support.cpp
+               ${PROJECT_SOURCE_DIR}/bench/replan_limit/lazy_dstar_lite.cpp)
+target_include_directories(hazsim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/bench/replan_limit)
 # libsvm: the SVM tests compare hazsim's models with libsvm evaluating its kernels itself. SQLite:
 # the export tests read the databases back.
 target_link_libraries(hazsim_tests PRIVATE libhazsim hazsim_warnings GTest::gtest_main GTest::gmock

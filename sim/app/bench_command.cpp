@@ -11,6 +11,9 @@
 #include "hazsim/scenario/experiment_loader.hpp"
 #include "hazsim/scenario/scenario_loader.hpp"
 #include "hazsim/io/text_file.hpp"
+#include "hazsim/planners/risk_aware_planner.hpp"
+
+#include "lazy_dstar_lite.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -31,6 +34,7 @@ struct ReplanBenchOptions {
   std::string grid; // "RxC"
   std::uint64_t runs = 0;
   std::size_t full_limit = 0;
+  int rounds = 5;
   bool json = false;
 };
 
@@ -122,9 +126,11 @@ void run_replan_bench(const ReplanBenchOptions& options) {
   // The full search costs a whole search per call: on a large map it replays the first calls only.
   const std::size_t full_limit =
       options.full_limit > 0 ? options.full_limit : std::max<std::size_t>(100, 100'000'000 / std::max<std::size_t>(vertices, 1));
-  const ReplanComparison result = compare_replan_searches(recording, experiment.graph(), registry,
-                                                          experiment.scenario().planners.front().parameters,
-                                                          experiment.scenario().seed, full_limit);
+  const PlannerParameters& parameters = experiment.scenario().planners.front().parameters;
+  bench::LimitPlanner limit(RiskAwarePlanner::parameters().settings(parameters).epsilon);
+  const ReplanComparison result =
+      compare_replan_searches(recording, experiment.graph(), registry, parameters, experiment.scenario().seed,
+                              ReplanBenchSettings{full_limit, options.rounds, &limit});
   if (options.json) {
     nlohmann::ordered_json document = {
         {"map", map.name}, {"vertices", vertices}, {"replans", result.compared},
@@ -135,6 +141,10 @@ void run_replan_bench(const ReplanBenchOptions& options) {
         {"first_search_ns", result.first_search_ns}, {"overhead_ns", result.overhead_ns},
         {"new_beliefs", result.new_beliefs}, {"recorded_replans", result.replans}, {"missions", result.missions},
         {"recorded_agreement", result.recorded_agreement},
+        {"limit_ns", result.limit_ns}, {"ratio_limit", result.ratio_limit},
+        {"limit_agreement", result.limit_agreement}, {"start_ns", result.start_ns},
+        {"start_limit_ns", result.start_limit_ns}, {"starts", result.starts}, {"rounds", result.rounds},
+        {"time", "CPU time of one thread, medians over rounds"},
         {"modalities", spec.modalities}};
     fmt::print("{}\n", document.dump());
     return;
@@ -155,12 +165,17 @@ void run_replan_bench(const ReplanBenchOptions& options) {
                result.incremental_all_ns, result.replans, result.ratio_all);
   }
   fmt::print("  posing a replan alone {:11.0f} ns (no search; part of every figure above)\n", result.overhead_ns);
+  fmt::print("  lazy D* Lite (limit) {:12.0f} ns per replan (the benchmark's own, bench/replan_limit/, on the same\n"
+             "                       replans: incremental / limit {:.2f}x; agreement {:.6f})\n",
+             result.limit_ns, result.ratio_limit, result.limit_agreement);
+  fmt::print("  mission start        {:12.0f} ns incremental, {:.0f} ns limit ({} starts among the replans)\n",
+             result.start_ns, result.start_limit_ns, result.starts);
   fmt::print("  ratio {:.1f}x, agreement {:.6f} (same successor on {} of {}); incremental vs recorded {:.6f}\n",
              result.ratio, result.agreement, static_cast<std::size_t>(result.agreement * static_cast<double>(result.compared) + 0.5),
              result.compared, result.recorded_agreement);
-  fmt::print("  (wall time on this machine, one run: compare ratios, not absolute numbers)\n");
-  if (result.agreement != 1.0 || result.recorded_agreement != 1.0) {
-    throw std::runtime_error("bench replan: the incremental search disagreed with the full search");
+  fmt::print("  (CPU time of one thread, medians over {} rounds, each ratio paired within a round)\n", result.rounds);
+  if (result.agreement != 1.0 || result.recorded_agreement != 1.0 || result.limit_agreement != 1.0) {
+    throw std::runtime_error("bench replan: a search disagreed with the full search (agreement below 1 above)");
   }
 }
 
@@ -178,6 +193,8 @@ void add_bench_command(CLI::App& app) {
   replan->add_option("--runs", options->runs, "runs per cell (default: 100, 20 above 10^3 vertices, 5 above 10^5)");
   replan->add_option("--full-limit", options->full_limit,
                      "replans posed to the full search (default: all up to 1e8 / vertices, at least 100)");
+  replan->add_option("--rounds", options->rounds, "rounds of the same replans, each search once per round (default 5)")
+      ->check(CLI::Range(1, 1000));
   replan->add_flag("--json", options->json,
                    "one JSON line: map, vertices, replans, full_ns, incremental_ns, ratio, agreement, touched_mean, …");
   replan->callback([options] { run_replan_bench(*options); });

@@ -1,7 +1,7 @@
 """`hazsim bench replan`: replans recorded from real missions on a small grid, posed again to the
-full and to the incremental search. The timings are not checked (they are measurements); what is
-checked is that the command records something, that both searches agree on every replan, and the
-JSON line's keys and their consistency."""
+full and to the incremental search, and to the benchmark's own lazy D* Lite (the limit). The
+timings are not checked (they are measurements); what is checked is that the command records
+something, that every search agrees on every replan, and the JSON line's keys and their consistency."""
 
 import json
 import os
@@ -31,11 +31,16 @@ class BenchReplan(unittest.TestCase):
                               env=self.environment)
 
     def test_both_searches_agree_on_every_recorded_replan(self):
-        result = self.bench("--grid", "15x15", "--runs", "10", "--json")
+        result = self.bench("--grid", "15x15", "--runs", "10", "--rounds", "1", "--json")
         self.assertEqual(result.returncode, 0, result.stderr)
         line = json.loads(result.stdout)
-        for key in ["map", "vertices", "replans", "full_ns", "incremental_ns", "ratio", "agreement", "touched_mean"]:
+        for key in ["map", "vertices", "replans", "full_ns", "incremental_ns", "ratio", "agreement", "touched_mean",
+                    "limit_ns", "ratio_limit", "limit_agreement", "start_ns", "start_limit_ns", "starts", "rounds"]:
             self.assertIn(key, line)
+        self.assertEqual(line["rounds"], 1)
+        self.assertEqual(line["limit_agreement"], 1.0)
+        self.assertEqual(line["starts"], line["missions"])  # every recorded mission is among the replans
+        self.assertAlmostEqual(line["ratio_limit"], line["incremental_ns"] / line["limit_ns"], places=6)
         self.assertEqual(line["map"], "grid 15x15")
         self.assertEqual(line["vertices"], 225)
         self.assertGreater(line["replans"], 20)  # 10 runs × 2 τ of missions that walk and observe
@@ -56,9 +61,11 @@ class BenchReplan(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertIn("grid 9x9 (81 vertices)", result.stdout)
         self.assertIn("agreement 1.000000", result.stdout)
+        self.assertIn("lazy D* Lite (limit)", result.stdout)
+        self.assertIn("medians over 5 rounds", result.stdout)
 
     def test_exactly_one_map_is_required(self):
-        for arguments in [[], ["--grid", "3x3", "--school"], ["--grid", "3by3"]]:
+        for arguments in [[], ["--grid", "3x3", "--school"], ["--grid", "3by3"], ["--grid", "3x3", "--rounds", "0"]]:
             result = self.bench(*arguments)
             self.assertEqual(result.returncode, 2, arguments)
             self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)

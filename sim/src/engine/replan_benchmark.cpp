@@ -10,7 +10,9 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
+#include <memory>
 
 namespace hazsim {
 
@@ -49,45 +51,115 @@ private:
 };
 } // namespace
 
+namespace {
+double median(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+// Per-round figures, each a vector over rounds.
+struct Rounds {
+  std::vector<double> full, cold, warm, limit, posed, start, start_limit;
+  std::vector<double> ratio, ratio_cold, ratio_limit;
+};
+
+struct RoundsOutcome {
+  Rounds rounds;
+  std::size_t disagreements = 0, limit_disagreements = 0, compared = 0, starts = 0;
+  std::uint64_t expanded = 0; // by the warm search in the last round
+};
+
+// Every round poses the same first `limit` calls to the full search, a fresh incremental one, the
+// warm one and the yardstick, one after the other, so each ratio is paired within the round.
+RoundsOutcome replay_rounds(const ReplanRecording& recording, const Graph& graph,
+                            const std::function<std::unique_ptr<Planner>()>& fresh, Planner& full, Planner& warm,
+                            Planner* limit_planner, std::uint64_t seed, std::size_t limit, int count) {
+  const auto per_call = [](double seconds, std::size_t calls) {
+    return calls > 0 ? seconds * 1e9 / static_cast<double>(calls) : 0;
+  };
+  const auto expansions = [](const Planner& planner) {
+    const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(&planner);
+    return risk_aware ? risk_aware->search_expansions() : 0;
+  };
+  RoundsOutcome outcome;
+  Rounds& rounds = outcome.rounds;
+  for (int round = 0; round < count; ++round) {
+    const ReplayOutcome by_full = replay_calls(recording, graph, full, seed, limit);
+    // The incremental search cold: a fresh planner on the same calls, so its first search of each τ
+    // is among them.
+    const auto cold = fresh();
+    const ReplayOutcome by_cold = replay_calls(recording, graph, *cold, seed, limit);
+    const std::uint64_t expansions_before = expansions(warm);
+    const ReplayOutcome by_warm = replay_calls(recording, graph, warm, seed, limit);
+    outcome.expanded = expansions(warm) - expansions_before;
+    RecordedAnswers recorded(recording);
+    const ReplayOutcome posed = replay_calls(recording, graph, recorded, seed, limit);
+    const std::size_t calls = by_full.answers.size();
+    for (std::size_t i = 0; i < calls; ++i) {
+      outcome.disagreements +=
+          by_full.answers[i] == by_cold.answers[i] && by_full.answers[i] == by_warm.answers[i] ? 0 : 1;
+    }
+    rounds.full.push_back(per_call(by_full.seconds, calls));
+    rounds.cold.push_back(per_call(by_cold.seconds, calls));
+    rounds.warm.push_back(per_call(by_warm.seconds, calls));
+    rounds.posed.push_back(per_call(posed.seconds, calls));
+    rounds.start.push_back(per_call(by_warm.start_seconds, by_warm.starts));
+    rounds.ratio.push_back(rounds.warm.back() > 0 ? rounds.full.back() / rounds.warm.back() : 0);
+    rounds.ratio_cold.push_back(rounds.cold.back() > 0 ? rounds.full.back() / rounds.cold.back() : 0);
+    outcome.starts = by_warm.starts;
+    outcome.compared = calls;
+    if (limit_planner) {
+      const ReplayOutcome by_limit = replay_calls(recording, graph, *limit_planner, seed, limit);
+      for (std::size_t i = 0; i < calls; ++i) {
+        outcome.limit_disagreements += by_limit.answers[i] == by_full.answers[i] ? 0 : 1;
+      }
+      rounds.limit.push_back(per_call(by_limit.seconds, calls));
+      rounds.start_limit.push_back(per_call(by_limit.start_seconds, by_limit.starts));
+      rounds.ratio_limit.push_back(rounds.limit.back() > 0 ? rounds.warm.back() / rounds.limit.back() : 0);
+    }
+  }
+  return outcome;
+}
+} // namespace
+
 ReplanComparison compare_replan_searches(const ReplanRecording& recording, const Graph& graph,
                                          const PlannerRegistry& registry, PlannerParameters parameters,
-                                         std::uint64_t seed, std::size_t full_limit) {
+                                         std::uint64_t seed, const ReplanBenchSettings& settings) {
   ReplanComparison comparison;
   comparison.replans = recording.calls().size();
   comparison.missions = recording.missions();
+  comparison.rounds = std::max(1, settings.rounds);
   const auto make = [&](const char* search) {
     parameters.set("search", std::string(search));
     return registry.create("risk-aware", registry.resolve("risk-aware", parameters));
   };
   const auto full = make("full");
-  const auto cold = make("incremental");
   const auto warm = make("incremental");
-  const auto expansions = [](const Planner& planner) {
-    const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(&planner);
-    return risk_aware ? risk_aware->search_expansions() : 0;
-  };
-  const ReplayOutcome by_full = replay_calls(recording, graph, *full, seed, full_limit);
-  // The incremental search cold: a fresh planner on the same calls, so its first search of each τ
-  // is among them.
-  const ReplayOutcome by_cold = replay_calls(recording, graph, *cold, seed, full_limit);
-  // Then as in a sweep after its first runs: a planner that has answered every recorded call
-  // (timed, as the incremental search over all of them), so each τ's first search is done and
-  // checkpointed, answers the same calls again, each mission rolling back to its checkpoint.
+  // As in a sweep after its first runs: a planner that has answered every recorded call (timed,
+  // as the incremental search over all of them), so each τ's first search is done and
+  // checkpointed, then answers the compared calls again, each mission rolling back to its checkpoint.
   const ReplayOutcome every_call = replay_calls(recording, graph, *warm, seed);
-  const std::uint64_t expansions_before = expansions(*warm);
-  const ReplayOutcome by_warm = replay_calls(recording, graph, *warm, seed, full_limit);
-  const std::uint64_t expanded = expansions(*warm) - expansions_before;
+  if (settings.limit) {
+    replay_calls(recording, graph, *settings.limit, seed); // warmed alike
+  }
   const auto first_search = make("incremental");
   comparison.first_search_ns = replay_calls(recording, graph, *first_search, seed, 1).seconds * 1e9;
-  RecordedAnswers recorded(recording);
-  const ReplayOutcome posed = replay_calls(recording, graph, recorded, seed, full_limit);
-  comparison.compared = by_full.answers.size();
+  const std::size_t limit = settings.full_limit > 0 ? settings.full_limit : comparison.replans;
+  const auto per_call = [](double seconds, std::size_t calls) {
+    return calls > 0 ? seconds * 1e9 / static_cast<double>(calls) : 0;
+  };
+  const RoundsOutcome measured =
+      replay_rounds(recording, graph, [&] { return make("incremental"); }, *full, *warm, settings.limit, seed, limit,
+                    comparison.rounds);
+  const Rounds& rounds = measured.rounds;
+  comparison.starts = measured.starts;
+  comparison.compared = measured.compared;
   if (comparison.compared == 0 || comparison.replans == 0) {
     return comparison;
   }
-  std::size_t same = 0;
   for (std::size_t i = 0; i < comparison.compared; ++i) {
-    same += by_full.answers[i] == by_cold.answers[i] && by_full.answers[i] == by_warm.answers[i] ? 1 : 0;
     const RecordedCall& call = recording.calls()[i];
     comparison.new_beliefs +=
         call.starts_mission || i == 0 || call.belief_revision != recording.calls()[i - 1].belief_revision ? 1 : 0;
@@ -96,19 +168,25 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   for (std::size_t i = 0; i < comparison.replans; ++i) {
     as_recorded += every_call.answers[i] == recording.calls()[i].answer ? 1 : 0;
   }
-  const auto per_call = [](double seconds, std::size_t calls) { return seconds * 1e9 / static_cast<double>(calls); };
-  const auto ratio = [&](double ns) { return ns > 0 ? comparison.full_ns / ns : 0; };
-  comparison.full_ns = per_call(by_full.seconds, comparison.compared);
-  comparison.incremental_ns = per_call(by_warm.seconds, comparison.compared);
-  comparison.ratio = ratio(comparison.incremental_ns);
-  comparison.incremental_cold_ns = per_call(by_cold.seconds, comparison.compared);
-  comparison.ratio_cold = ratio(comparison.incremental_cold_ns);
+  const double posed_calls = static_cast<double>(comparison.compared) * comparison.rounds;
+  comparison.full_ns = median(rounds.full);
+  comparison.incremental_ns = median(rounds.warm);
+  comparison.ratio = median(rounds.ratio);
+  comparison.incremental_cold_ns = median(rounds.cold);
+  comparison.ratio_cold = median(rounds.ratio_cold);
   comparison.incremental_all_ns = per_call(every_call.seconds, comparison.replans);
-  comparison.ratio_all = ratio(comparison.incremental_all_ns);
-  comparison.overhead_ns = per_call(posed.seconds, comparison.compared);
-  comparison.agreement = static_cast<double>(same) / static_cast<double>(comparison.compared);
-  comparison.touched_mean = static_cast<double>(expanded) / static_cast<double>(comparison.compared);
+  comparison.ratio_all = comparison.incremental_all_ns > 0 ? comparison.full_ns / comparison.incremental_all_ns : 0;
+  comparison.overhead_ns = median(rounds.posed);
+  comparison.agreement = 1.0 - static_cast<double>(measured.disagreements) / posed_calls;
+  comparison.touched_mean = static_cast<double>(measured.expanded) / static_cast<double>(comparison.compared);
   comparison.recorded_agreement = static_cast<double>(as_recorded) / static_cast<double>(comparison.replans);
+  comparison.start_ns = median(rounds.start);
+  if (settings.limit) {
+    comparison.limit_ns = median(rounds.limit);
+    comparison.ratio_limit = median(rounds.ratio_limit);
+    comparison.start_limit_ns = median(rounds.start_limit);
+    comparison.limit_agreement = 1.0 - static_cast<double>(measured.limit_disagreements) / posed_calls;
+  }
   return comparison;
 }
 

@@ -3,7 +3,7 @@
 #include "hazsim/core/rng.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <time.h>
 #include <limits>
 #include <stdexcept>
 
@@ -54,6 +54,25 @@ VertexIndex RecordingPlanner::next_vertex(const PlanningQuery& query) {
   return answer;
 }
 
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+namespace {
+// What reading the thread clock twice costs (a system call each): the median of many pairs.
+double clock_pair_seconds() {
+  std::vector<double> pairs(201);
+  for (double& pair : pairs) {
+    const double begun = thread_cpu_seconds();
+    pair = thread_cpu_seconds() - begun;
+  }
+  std::nth_element(pairs.begin(), pairs.begin() + 100, pairs.end());
+  return pairs[100];
+}
+} // namespace
+
 ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph, Planner& planner, std::uint64_t seed,
                            std::size_t limit) {
   if (graph.vertex_count() != recording.vertex_count()) {
@@ -68,7 +87,8 @@ ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph,
   outcome.answers.reserve(count);
   std::vector<VertexIndex> changed;
   std::size_t applied = 0;
-  const auto began = std::chrono::steady_clock::now();
+  const double clock_pair = clock_pair_seconds();
+  const double began = thread_cpu_seconds();
   for (std::size_t i = 0; i < count; ++i) {
     const RecordedCall& call = calls[i];
     changed.clear();
@@ -77,6 +97,7 @@ ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph,
       belief[changes[applied].vertex] = changes[applied].belief;
       changed.push_back(changes[applied].vertex);
     }
+    const double start_began = call.starts_mission ? thread_cpu_seconds() : 0;
     if (call.starts_mission) {
       planner.begin_mission(MissionStart{graph, call.mission_start, call.tau, recording.exits()});
     }
@@ -86,8 +107,13 @@ ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph,
     const PlanningQuery query{graph, call.current, belief, survival, call.belief_revision, call.tau,
                               recording.exits(), call.step, random, changed, call.starts_mission};
     outcome.answers.push_back(planner.next_vertex(query));
+    if (call.starts_mission) {
+      outcome.start_seconds += std::max(0.0, thread_cpu_seconds() - start_began - clock_pair);
+      ++outcome.starts;
+    }
   }
-  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  // The starts' clock reads are part of the loop's time, not of the replay: take them out.
+  outcome.seconds = std::max(0.0, thread_cpu_seconds() - began - static_cast<double>(outcome.starts) * clock_pair);
   return outcome;
 }
 

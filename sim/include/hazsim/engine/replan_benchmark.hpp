@@ -3,8 +3,11 @@
 //! `hazsim bench replan`: the risk-aware planner's from-scratch search against its incremental one
 //! on the same replans. The replans are recorded from real missions (every risk-aware cell of an
 //! experiment, runs 0 … n − 1), then posed again, in order, to one planner of each kind; the two
-//! must answer alike on every call (the agreement, which must be 1), and their wall times per call
-//! are compared.
+//! must answer alike on every call (the agreement, which must be 1), and their times per call are
+//! compared: CPU time of the benchmark's thread, the median over rounds, each ratio paired within
+//! a round (a round replays the same calls to every search, one after the other). A yardstick
+//! planner may be given as well (the benchmark's own lazy D* Lite, bench/replan_limit/): it
+//! answers the same calls and must agree on every one; its time is the limit.
 
 #include "hazsim/planners/planner_registry.hpp"
 #include "hazsim/planners/replan_recording.hpp"
@@ -23,8 +26,9 @@ class Experiment;
 ReplanRecording record_risk_aware_replans(const Experiment& experiment, const PlannerRegistry& registry,
                                           std::uint64_t runs);
 
-//! What the comparison measured.
+//! What the comparison measured. Times are CPU nanoseconds per call, medians over the rounds.
 struct ReplanComparison {
+  int rounds = 0;
   std::size_t replans = 0;       //!< calls recorded
   std::size_t missions = 0;
   std::size_t compared = 0;      //!< calls posed to both searches (the first `full_limit`)
@@ -50,6 +54,23 @@ struct ReplanComparison {
   double agreement = 0;
   double recorded_agreement = 0; //!< share of all calls where the incremental search answered as recorded
   double touched_mean = 0;       //!< vertices the incremental search re-settled per call (compared calls)
+  //! The yardstick on the same calls as incremental_ns (warm as it is: it has answered every call
+  //! once); 0 when there is none. ratio_limit = incremental_ns / limit_ns, paired per round.
+  double limit_ns = 0;
+  double ratio_limit = 0;
+  double limit_agreement = 0;    //!< share of compared calls where it answered as the full search
+  //! A mission's start (begin_mission and its first call: the roll-back and the new beliefs), per
+  //! start among the compared calls, for the warm incremental search and for the yardstick.
+  double start_ns = 0;
+  double start_limit_ns = 0;
+  std::size_t starts = 0;
+};
+
+//! How the comparison runs.
+struct ReplanBenchSettings {
+  std::size_t full_limit = 0;    //!< calls posed in each round (the full search costs a whole search each)
+  int rounds = 5;
+  Planner* limit = nullptr;      //!< the yardstick, if any
 };
 
 //! Replays `recording` with `risk-aware` planners made from `parameters` (epsilon and the like)
@@ -57,7 +78,7 @@ struct ReplanComparison {
 //! `full_limit` calls (on a large map it costs a whole search per call).
 ReplanComparison compare_replan_searches(const ReplanRecording& recording, const Graph& graph,
                                          const PlannerRegistry& registry, PlannerParameters parameters,
-                                         std::uint64_t seed, std::size_t full_limit);
+                                         std::uint64_t seed, const ReplanBenchSettings& settings);
 
 } // namespace hazsim
 

@@ -83,8 +83,17 @@ private:
 //! What a replay gives: every answer, in call order, and the time it took.
 struct ReplayOutcome {
   std::vector<VertexIndex> answers;
-  double seconds = 0; //!< wall time of the planner calls and the belief updates before them
+  //! CPU time of this thread (its CPU clock: what other processes do on the machine does not
+  //! count) in the planner calls and the belief updates before them.
+  double seconds = 0;
+  //! Of that, the calls that start a mission (begin_mission and the first next_vertex), each
+  //! timed alone, less the cost of reading the clock twice (measured before the replay).
+  double start_seconds = 0;
+  std::size_t starts = 0; //!< calls that start a mission
 };
+
+//! The CPU time this thread has used, in seconds (CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds();
 
 //! Poses the first `limit` recorded calls (all by default) again to `planner`, in order, with the
 //! beliefs rebuilt from the recorded changes and begin_mission where a mission started. `seed` keys
