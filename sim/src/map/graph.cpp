@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <deque>
@@ -31,6 +32,11 @@ std::optional<VertexIndex> index_of_index_id(std::string_view id, std::size_t co
 }
 
 } // namespace
+
+std::uint64_t GraphSerial::next() {
+  static std::atomic<std::uint64_t> counter{0};
+  return counter.fetch_add(1, std::memory_order_relaxed) + 1;
+}
 
 std::string_view link_kind_name(LinkKind kind) {
   switch (kind) {

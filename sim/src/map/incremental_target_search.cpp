@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace hazsim {
 namespace {
@@ -243,6 +244,27 @@ void IncrementalTargetSearch::settle(VertexIndex v) {
 }
 
 VertexIndex IncrementalTargetSearch::best_successor(VertexIndex v) {
+  if (is_target_[v]) {
+    return best_successor_among_settled(v); // a target's label (0, 0) is no neighbour's offer
+  }
+  // Settling v alone is enough: once v is settled, every vertex keyed below v's label is
+  // consistent and final, and an out-neighbour offering exactly v's label has a label below it, so
+  // it is one of them and shows its final label. The best successor is the first out-neighbour
+  // (increasing index, as in the full search) whose offer is v's label; the others need no work.
+  settle(v);
+  if (g_[v].cost == kUnreachable) {
+    return kNoVertex;
+  }
+  for (ArcIndex a : graph_->out_arcs(v)) {
+    const VertexIndex w = graph_->arc(a).target;
+    if (g_[w].cost != kUnreachable && same(Label{entry_cost_[w] + g_[w].cost, g_[w].arcs + 1}, g_[v])) {
+      return w;
+    }
+  }
+  throw std::logic_error("IncrementalTargetSearch: a settled label is no out-neighbour's offer");
+}
+
+VertexIndex IncrementalTargetSearch::best_successor_among_settled(VertexIndex v) {
   VertexIndex best = kNoVertex;
   Label best_label{kUnreachable, kNoArcs};
   for (ArcIndex a : graph_->out_arcs(v)) { // increasing target index: the first of equals wins

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace hazsim {
@@ -79,22 +80,52 @@ void RiskAwarePlanner::start_slot(SearchSlot& slot, const PlanningQuery& query) 
   fill_entry_costs(query.survival);
   slot.search.reset(query.graph, entry_cost_, query.exits);
   slot.checkpoint_survival.clear();
+  slot.dirty.clear();
 }
 
 void RiskAwarePlanner::reweigh(SearchSlot& slot, VertexIndex v, double survival) {
   slot.weighed_survival[v] = survival;
   slot.search.set_entry_cost(v, weight(survival)); // only these logarithms are new
+  if (!slot.checkpoint_survival.empty() && !slot.is_dirty[v]) {
+    slot.is_dirty[v] = 1;
+    slot.dirty.push_back(v);
+  }
 }
 
-// The search's weights were computed from `before`; makes them those of `survival`, taking a
-// logarithm and repairing only where the two differ. `before` may be slot.weighed_survival.
-void RiskAwarePlanner::reweigh_all(SearchSlot& slot, std::span<const double> before, std::span<const double> survival) {
+// Makes the weights those of `survival`, taking a logarithm and repairing only where it differs
+// from what they were computed from (a caller that does not say what changed).
+void RiskAwarePlanner::reweigh_all(SearchSlot& slot, std::span<const double> survival) {
   for (std::size_t v = 0; v < survival.size(); ++v) {
-    if (survival[v] != before[v]) {
-      slot.search.set_entry_cost(static_cast<VertexIndex>(v), weight(survival[v]));
+    if (survival[v] != slot.weighed_survival[v]) {
+      reweigh(slot, static_cast<VertexIndex>(v), survival[v]);
     }
   }
-  slot.weighed_survival.assign(survival.begin(), survival.end());
+}
+
+// A mission's start: back to the checkpoint (the search by its undo log, the weighed survivals by
+// the dirty list), then the new mission's survivals where they differ from the checkpoint's. The
+// comparison skips equal 64-byte blocks with memcmp: a start reads the survivals once and touches
+// only what differs, instead of comparing every value and copying them all.
+void RiskAwarePlanner::roll_back(SearchSlot& slot, std::span<const double> survival) {
+  slot.search.restore();
+  for (VertexIndex v : slot.dirty) {
+    slot.weighed_survival[v] = slot.checkpoint_survival[v];
+    slot.is_dirty[v] = 0;
+  }
+  slot.dirty.clear();
+  const std::vector<double>& before = slot.checkpoint_survival;
+  constexpr std::size_t kBlock = 8; // doubles per 64 bytes
+  for (std::size_t start = 0; start < survival.size(); start += kBlock) {
+    const std::size_t end = std::min(survival.size(), start + kBlock);
+    if (std::memcmp(&survival[start], &before[start], (end - start) * sizeof(double)) == 0) {
+      continue;
+    }
+    for (std::size_t v = start; v < end; ++v) {
+      if (survival[v] != before[v]) {
+        reweigh(slot, static_cast<VertexIndex>(v), survival[v]);
+      }
+    }
+  }
 }
 
 void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
@@ -106,13 +137,12 @@ void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
     if (slot.checkpoint_survival.empty()) {
       start_slot(slot, query); // new, or its first answer never came
     } else {
-      slot.search.restore();
-      reweigh_all(slot, slot.checkpoint_survival, query.survival);
+      roll_back(slot, query.survival);
     }
   } else if (query.all_changed) {
-    // A caller that does not say what changed: compare every survival, as at a mission's start.
+    // A caller that does not say what changed: compare every survival.
     if (query.belief_revision != searched_revision_) {
-      reweigh_all(*slot_, slot_->weighed_survival, query.survival);
+      reweigh_all(*slot_, query.survival);
     }
   } else {
     for (VertexIndex v : query.changed) {
@@ -148,6 +178,8 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
     // The slot's first answer, with all it settled, is what later missions at this τ start from.
     slot_->search.checkpoint();
     slot_->checkpoint_survival = slot_->weighed_survival;
+    slot_->dirty.clear();
+    slot_->is_dirty.assign(slot_->weighed_survival.size(), 0);
   }
   return next;
 }

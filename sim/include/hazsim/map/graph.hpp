@@ -85,6 +85,30 @@ struct Arc {
   double length = 1;
 };
 
+//! A number no other Graph object of this process has had: each construction, copy, move and
+//! assignment takes a new one. Caches keyed by a graph compare it (graph_identity.hpp) instead
+//! of the graph's arcs, in O(1): a new Graph at a destroyed one's address still differs.
+class GraphSerial {
+public:
+  GraphSerial() : value_(next()) {}
+  GraphSerial(const GraphSerial&) : value_(next()) {}
+  GraphSerial(GraphSerial&&) noexcept : value_(next()) {}
+  GraphSerial& operator=(const GraphSerial&) {
+    value_ = next();
+    return *this;
+  }
+  GraphSerial& operator=(GraphSerial&&) noexcept {
+    value_ = next();
+    return *this;
+  }
+  ~GraphSerial() = default;
+  std::uint64_t value() const { return value_; }
+
+private:
+  static std::uint64_t next();
+  std::uint64_t value_;
+};
+
 class Graph {
 public:
   //! Builds a graph from checked vertices and links (use GraphBuilder, which checks them).
@@ -113,6 +137,9 @@ public:
   bool is_exit(VertexIndex v) const { return vertices_[v].exit; }
   //! Exit vertices in increasing index order.
   const std::vector<VertexIndex>& exits() const { return exits_; }
+
+  //! This object's serial (GraphSerial): equal for one object, unequal for any two.
+  std::uint64_t serial() const { return serial_.value(); }
 
   //! A link's length: the given length, else the Euclidean distance of its end points when both
   //! have positions, else 1 (a map without geometry counts hops). Floors are not a distance: give
@@ -153,6 +180,7 @@ private:
   std::vector<ArcIndex> in_arc_ids_;
   std::vector<VertexIndex> exits_;
   std::unordered_map<std::string, VertexIndex> index_of_id_; // empty while ids_are_indices_
+  GraphSerial serial_;
 };
 
 //! Assembles a graph from vertices and links read from a file, checking every element as it

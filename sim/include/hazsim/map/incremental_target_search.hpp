@@ -94,6 +94,9 @@ private:
   void sift_down(std::size_t slot, Entry entry);
   void remove_slot(std::size_t slot);
   void note(VertexIndex v);
+  // The best successor found by settling every out-neighbour (for a target, whose label no
+  // neighbour offers).
+  VertexIndex best_successor_among_settled(VertexIndex v);
 
   const Graph* graph_ = nullptr;
   std::vector<double> entry_cost_;

@@ -91,6 +91,10 @@ private:
     IncrementalTargetSearch search;
     std::vector<double> weighed_survival;    // what every weight of `search` was computed from
     std::vector<double> checkpoint_survival; // the same at the checkpoint (empty before it)
+    // The vertices whose weighed survival may differ from the checkpoint's, each once: a mission
+    // start puts back only these, so that it costs what changed, not the map.
+    std::vector<VertexIndex> dirty;
+    std::vector<std::uint8_t> is_dirty;
   };
   // Settling more vertices to explain a decision changes no answer (the labels' fixed point is
   // unique), so explain() may do it although it is const.
@@ -105,7 +109,8 @@ private:
   //! entry_cost_ = the weight of every survival.
   void fill_entry_costs(std::span<const double> survival);
   void reweigh(SearchSlot& slot, VertexIndex v, double survival);
-  void reweigh_all(SearchSlot& slot, std::span<const double> before, std::span<const double> survival);
+  void reweigh_all(SearchSlot& slot, std::span<const double> survival);
+  void roll_back(SearchSlot& slot, std::span<const double> survival);
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
