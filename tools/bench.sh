@@ -85,8 +85,10 @@ awk '$1 ~ /^BM_ReplanMission/ {
 rm -f "$replans"
 
 echo
-echo "== Replanning on recorded missions: the full against the incremental search (hazsim bench replan)"
-echo "   targets, as ratios within this run: school ≥ 3×, a 10^5-vertex grid ≥ 100×, a 10^6-vertex grid ≥ 1000×"
+echo "== Replanning on recorded missions: the full and the incremental search against the benchmark's lazy D* Lite"
+echo "   (hazsim bench replan: CPU time, medians over 5 rounds, ratios paired within a round)"
+echo "   targets: incremental / limit ≤ 1.2× on the school, ≤ 1.5× on grids of 10^5 and 10^6 vertices; a mission"
+echo "   start at 10^6 within 2× of the limit's"
 for map in --school "--grid 100x100" "--grid 316x317" "--grid 1000x1000"; do
   # shellcheck disable=SC2086 # the map option and its value are two words
   "$BUILD/hazsim" bench replan $map
