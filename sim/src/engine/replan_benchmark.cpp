@@ -52,6 +52,11 @@ private:
 } // namespace
 
 namespace {
+// Nanoseconds per call of `calls` calls that took `seconds` (0 without calls).
+double per_call(double seconds, std::size_t calls) {
+  return calls > 0 ? seconds * 1e9 / static_cast<double>(calls) : 0;
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0;
   std::sort(values.begin(), values.end());
@@ -76,9 +81,6 @@ struct RoundsOutcome {
 RoundsOutcome replay_rounds(const ReplanRecording& recording, const Graph& graph,
                             const std::function<std::unique_ptr<Planner>()>& fresh, Planner& full, Planner& warm,
                             Planner* limit_planner, std::uint64_t seed, std::size_t limit, int count) {
-  const auto per_call = [](double seconds, std::size_t calls) {
-    return calls > 0 ? seconds * 1e9 / static_cast<double>(calls) : 0;
-  };
   const auto expansions = [](const Planner& planner) {
     const auto* risk_aware = dynamic_cast<const RiskAwarePlanner*>(&planner);
     return risk_aware ? risk_aware->search_expansions() : 0;
@@ -147,9 +149,6 @@ ReplanComparison compare_replan_searches(const ReplanRecording& recording, const
   const auto first_search = make("incremental");
   comparison.first_search_ns = replay_calls(recording, graph, *first_search, seed, 1).seconds * 1e9;
   const std::size_t limit = settings.full_limit > 0 ? settings.full_limit : comparison.replans;
-  const auto per_call = [](double seconds, std::size_t calls) {
-    return calls > 0 ? seconds * 1e9 / static_cast<double>(calls) : 0;
-  };
   const RoundsOutcome measured =
       replay_rounds(recording, graph, [&] { return make("incremental"); }, *full, *warm, settings.limit, seed, limit,
                     comparison.rounds);

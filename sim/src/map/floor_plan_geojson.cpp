@@ -116,17 +116,14 @@ private:
     return points;
   }
 
-  // The geometry object of a feature, checked to be of one of `types`; null when `types` is empty.
+  static bool has_geometry(const json& feature) {
+    return feature.contains("geometry") && !feature["geometry"].is_null();
+  }
+
+  // The geometry object of a feature, checked to be of one of `types`.
   const json& geometry(const json& feature, std::initializer_list<std::string_view> types, const std::string& place,
                        std::string_view kind) const {
-    const bool has = feature.contains("geometry") && !feature["geometry"].is_null();
-    if (types.size() == 0) {
-      if (has) {
-        fail(place, fmt::format("a {} has no geometry (\"geometry\": null); it joins rooms 'from' and 'to'", kind));
-      }
-      return feature;
-    }
-    if (!has || !feature["geometry"].is_object() || !feature["geometry"].contains("type") ||
+    if (!has_geometry(feature) || !feature["geometry"].is_object() || !feature["geometry"].contains("type") ||
         !feature["geometry"].contains("coordinates")) {
       fail(place, fmt::format("a {} needs a geometry ({})", kind, fmt::join(types, " or ")));
     }
@@ -210,7 +207,10 @@ private:
   void connection(const json& feature, const json& properties, const std::string& place, LinkKind kind) {
     known_keys(properties, {"kind", "name", "from", "to", "length", "time"}, place,
                fmt::format("{} property", link_kind_name(kind)));
-    geometry(feature, {}, place, link_kind_name(kind));
+    if (has_geometry(feature)) {
+      fail(place, fmt::format("a {} has no geometry (\"geometry\": null); it joins rooms 'from' and 'to'",
+                              link_kind_name(kind)));
+    }
     if (!properties.contains("from") || !properties.contains("to")) {
       fail(place, fmt::format("{} need 'from' and 'to' (the names of the two rooms they join)", link_kind_name(kind)));
     }

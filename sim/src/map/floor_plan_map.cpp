@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace hazsim {
@@ -81,14 +82,10 @@ Room checked_room(const PlanRoom& plan, const std::string& origin) {
   return room;
 }
 
-bool same_floor(const std::optional<int>& a, const std::optional<int>& b) { return a == b; }
-
 // Two rooms of one floor may share walls but not floor area.
 void require_no_overlap(const std::vector<Room>& rooms, const std::string& origin) {
   std::vector<std::size_t> order(rooms.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    order[i] = i;
-  }
+  std::iota(order.begin(), order.end(), std::size_t{0});
   // Sweep along x: only rooms whose boxes overlap in x are compared.
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return rooms[a].box.min_corner().x() < rooms[b].box.min_corner().x(); });
@@ -99,7 +96,7 @@ void require_no_overlap(const std::vector<Room>& rooms, const std::string& origi
       if (b.box.min_corner().x() >= a.box.max_corner().x()) {
         break;
       }
-      if (!same_floor(a.plan->floor, b.plan->floor) || !bg::intersects(a.box, b.box)) {
+      if (a.plan->floor != b.plan->floor || !bg::intersects(a.box, b.box)) {
         continue;
       }
       std::vector<Polygon> shared;
@@ -134,7 +131,7 @@ Point centre_of(const Room& room) {
 std::vector<const Room*> rooms_of_door(const PlanDoor& door, const std::vector<Room>& rooms) {
   std::vector<const Room*> found;
   for (const Room& room : rooms) {
-    if (door.floor && !same_floor(door.floor, room.plan->floor)) {
+    if (door.floor && door.floor != room.plan->floor) {
       continue;
     }
     Box near = room.box;

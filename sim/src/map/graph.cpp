@@ -56,31 +56,25 @@ std::optional<LinkKind> link_kind_named(std::string_view name) {
   return std::nullopt;
 }
 
-std::string link_length_problem(double length) {
-  if (!std::isfinite(length)) {
-    return "length is not finite";
+namespace {
+// A given length or time: finite, ≥ 0, at most `most` (in `unit`).
+std::string measure_problem(double value, std::string_view what, double most, std::string_view unit) {
+  if (!std::isfinite(value)) {
+    return fmt::format("{} is not finite", what);
   }
-  if (length < 0) {
-    return fmt::format("negative length {:g}", length);
+  if (value < 0) {
+    return fmt::format("negative {} {:g}", what, value);
   }
-  if (length > kMaxLinkLength) {
-    return fmt::format("length {:g} is above {:g} m", length, kMaxLinkLength);
+  if (value > most) {
+    return fmt::format("{} {:g} is above {:g} {}", what, value, most, unit);
   }
   return {};
 }
+} // namespace
 
-std::string link_time_problem(double time) {
-  if (!std::isfinite(time)) {
-    return "time is not finite";
-  }
-  if (time < 0) {
-    return fmt::format("negative time {:g}", time);
-  }
-  if (time > kMaxLinkTime) {
-    return fmt::format("time {:g} is above {:g} s", time, kMaxLinkTime);
-  }
-  return {};
-}
+std::string link_length_problem(double length) { return measure_problem(length, "length", kMaxLinkLength, "m"); }
+
+std::string link_time_problem(double time) { return measure_problem(time, "time", kMaxLinkTime, "s"); }
 
 Graph::Graph(std::vector<Vertex> vertices, std::vector<Link> links, bool directed)
     : vertices_(std::move(vertices)), links_(std::move(links)), directed_(directed) {

@@ -101,6 +101,7 @@ VertexIndex building_room(const BuildingSpec& spec, std::uint32_t floor, std::ui
 Graph building_map(const BuildingSpec& spec) {
   check(spec);
   const std::uint32_t corridor = corridor_length(spec);
+  const std::uint32_t middle = corridor / 2; // the elevator lobby's and the entrance's corridor vertex
   const bool elevator = spec.elevator_time > 0;
   std::vector<Vertex> vertices;
   std::vector<Link> links;
@@ -148,7 +149,6 @@ Graph building_map(const BuildingSpec& spec) {
       }
     }
     if (elevator) {
-      const std::uint32_t middle = corridor / 2;
       const VertexIndex lobby = add(middle * kCorridorSpacing, kLobbyOffset, f, floor_name + " elevator");
       link(first + middle, lobby);
       if (f > 0) {
@@ -163,7 +163,6 @@ Graph building_map(const BuildingSpec& spec) {
   }
   vertices[0].exit = true;
   vertices[corridor - 1].exit = true;
-  const std::uint32_t middle = corridor / 2;
   const VertexIndex entrance = add(middle * kCorridorSpacing, -kEntranceDepth, 0, "F0 entrance");
   vertices[entrance].exit = true;
   link(middle, entrance);
