@@ -25,41 +25,40 @@ void IncrementalTargetSearch::reset(const Graph& graph, std::span<const double> 
                                     std::span<const VertexIndex> targets) {
   const std::size_t n = graph.vertex_count();
   graph_ = &graph;
-  entry_cost_.assign(entry_cost.begin(), entry_cost.end());
-  g_.assign(n, Label{kUnreachable, kNoArcs});
-  rhs_.assign(n, Label{kUnreachable, kNoArcs});
-  is_target_.assign(n, 0);
+  state_.resize(n);
+  for (VertexIndex v = 0; v < n; ++v) {
+    state_[v] = VertexState{entry_cost[v], kUnreachable, kUnreachable, kNoArcs, kNoArcs, kNotQueued, 0, 0};
+  }
   heap_.clear();
-  slot_.assign(n, kNotQueued);
   noting_ = false;
   saved_.clear();
   checkpoint_heap_.clear();
-  is_saved_.assign(n, 0);
   expansions_ = 0;
   for (VertexIndex target : targets) {
-    is_target_[target] = 1;
+    state_[target].is_target = 1;
     set_rhs(target, Label{0, 0});
   }
 }
 
 IncrementalTargetSearch::Label IncrementalTargetSearch::key(VertexIndex v) const {
-  return less(rhs_[v], g_[v]) ? rhs_[v] : g_[v];
+  const VertexState& s = state_[v];
+  return less(s.rhs(), s.g()) ? s.rhs() : s.g();
 }
 
-bool IncrementalTargetSearch::consistent(VertexIndex v) const { return same(g_[v], rhs_[v]); }
+bool IncrementalTargetSearch::consistent(VertexIndex v) const { return same(state_[v].g(), state_[v].rhs()); }
 
 // What u's out-neighbours offer it, from their settled labels: the rhs of LPA*.
 IncrementalTargetSearch::Label IncrementalTargetSearch::best_offer(VertexIndex u) const {
-  if (is_target_[u]) {
+  if (state_[u].is_target) {
     return Label{0, 0};
   }
   Label best{kUnreachable, kNoArcs};
   for (ArcIndex a : graph_->out_arcs(u)) {
-    const VertexIndex w = graph_->arc(a).target;
-    if (g_[w].cost == kUnreachable) {
+    const VertexState& w = state_[graph_->arc(a).target];
+    if (w.g_cost == kUnreachable) {
       continue;
     }
-    const Label offer{entry_cost_[w] + g_[w].cost, g_[w].arcs + 1}; // the full search's sum, in its order
+    const Label offer{w.entry_cost + w.g_cost, w.g_arcs + 1}; // the full search's sum, in its order
     if (less(offer, best)) {
       best = offer;
     }
@@ -69,7 +68,7 @@ IncrementalTargetSearch::Label IncrementalTargetSearch::best_offer(VertexIndex u
 
 void IncrementalTargetSearch::place(std::size_t slot, Entry entry) {
   heap_[slot] = entry;
-  slot_[entry.vertex] = static_cast<std::uint32_t>(slot);
+  state_[entry.vertex].slot = static_cast<std::uint32_t>(slot);
 }
 
 void IncrementalTargetSearch::sift_up(std::size_t slot, Entry entry) {
@@ -104,7 +103,7 @@ void IncrementalTargetSearch::sift_down(std::size_t slot, Entry entry) {
 }
 
 void IncrementalTargetSearch::remove_slot(std::size_t slot) {
-  slot_[heap_[slot].vertex] = kNotQueued;
+  state_[heap_[slot].vertex].slot = kNotQueued;
   const Entry last = heap_.back();
   heap_.pop_back();
   if (slot < heap_.size()) {
@@ -119,7 +118,7 @@ void IncrementalTargetSearch::remove_slot(std::size_t slot) {
 
 // After u's g or rhs changed: queued at its new key while inconsistent, out of the queue otherwise.
 void IncrementalTargetSearch::requeue(VertexIndex u) {
-  const std::uint32_t slot = slot_[u];
+  const std::uint32_t slot = state_[u].slot;
   if (consistent(u)) {
     if (slot != kNotQueued) {
       remove_slot(slot);
@@ -139,15 +138,16 @@ void IncrementalTargetSearch::requeue(VertexIndex u) {
 }
 
 void IncrementalTargetSearch::note(VertexIndex v) {
-  if (noting_ && !is_saved_[v]) {
-    is_saved_[v] = 1;
-    saved_.push_back(Saved{v, entry_cost_[v], g_[v], rhs_[v]});
+  VertexState& s = state_[v];
+  if (noting_ && !s.is_saved) {
+    s.is_saved = 1;
+    saved_.push_back(Saved{v, s.entry_cost, s.g(), s.rhs()});
   }
 }
 
 void IncrementalTargetSearch::checkpoint() {
   for (const Saved& saved : saved_) {
-    is_saved_[saved.vertex] = 0;
+    state_[saved.vertex].is_saved = 0;
   }
   saved_.clear();
   checkpoint_heap_ = heap_;
@@ -159,37 +159,38 @@ void IncrementalTargetSearch::restore() {
     return;
   }
   for (const Saved& saved : saved_) {
-    entry_cost_[saved.vertex] = saved.entry_cost;
-    g_[saved.vertex] = saved.g;
-    rhs_[saved.vertex] = saved.rhs;
-    is_saved_[saved.vertex] = 0;
+    VertexState& s = state_[saved.vertex];
+    s.entry_cost = saved.entry_cost;
+    s.set_g(saved.g);
+    s.set_rhs(saved.rhs);
+    s.is_saved = 0;
   }
   saved_.clear();
   // Every label is the checkpoint's again, so the checkpoint's queue is right again, as it was laid
   // out; only the slots of the vertices queued now or then need rewriting.
   for (const Entry& entry : heap_) {
-    slot_[entry.vertex] = kNotQueued;
+    state_[entry.vertex].slot = kNotQueued;
   }
   heap_ = checkpoint_heap_;
   for (std::size_t slot = 0; slot < heap_.size(); ++slot) {
-    slot_[heap_[slot].vertex] = static_cast<std::uint32_t>(slot);
+    state_[heap_[slot].vertex].slot = static_cast<std::uint32_t>(slot);
   }
 }
 
 void IncrementalTargetSearch::set_rhs(VertexIndex u, Label rhs) {
   note(u);
-  rhs_[u] = rhs;
+  state_[u].set_rhs(rhs);
   requeue(u);
 }
 
 void IncrementalTargetSearch::set_entry_cost(VertexIndex w, double cost) {
-  const double old = entry_cost_[w];
+  const double old = state_[w].entry_cost;
   if (old == cost) {
     return;
   }
   note(w);
-  entry_cost_[w] = cost;
-  const Label settled = g_[w];
+  state_[w].entry_cost = cost;
+  const Label settled = state_[w].g();
   if (settled.cost == kUnreachable) {
     return; // w offers nothing to anyone yet
   }
@@ -197,12 +198,13 @@ void IncrementalTargetSearch::set_entry_cost(VertexIndex w, double cost) {
   const Label new_offer{cost + settled.cost, settled.arcs + 1};
   for (ArcIndex a : graph_->in_arcs(w)) {
     const VertexIndex p = graph_->arc(a).source;
-    if (is_target_[p]) {
+    const VertexState& s = state_[p];
+    if (s.is_target) {
       continue;
     }
-    if (less(new_offer, rhs_[p])) {
+    if (less(new_offer, s.rhs())) {
       set_rhs(p, new_offer);
-    } else if (same(rhs_[p], old_offer) && less(old_offer, new_offer)) {
+    } else if (same(s.rhs(), old_offer) && less(old_offer, new_offer)) {
       set_rhs(p, best_offer(p)); // its best offer got dearer: look at all of them again
     }
   }
@@ -217,24 +219,27 @@ void IncrementalTargetSearch::settle(VertexIndex v) {
     remove_slot(0);
     ++expansions_;
     note(u);
-    if (less(rhs_[u], g_[u])) {
+    VertexState& s = state_[u];
+    if (less(s.rhs(), s.g())) {
       // Over-consistent: its label is final; tell the vertices with an arc into it.
-      g_[u] = rhs_[u];
-      const Label offer{entry_cost_[u] + g_[u].cost, g_[u].arcs + 1};
+      s.set_g(s.rhs());
+      const Label offer{s.entry_cost + s.g_cost, s.g_arcs + 1};
       for (ArcIndex a : graph_->in_arcs(u)) {
         const VertexIndex p = graph_->arc(a).source;
-        if (!is_target_[p] && less(offer, rhs_[p])) {
+        const VertexState& ps = state_[p];
+        if (!ps.is_target && less(offer, ps.rhs())) {
           set_rhs(p, offer);
         }
       }
     } else {
       // Under-consistent (its way out got dearer): unsettle it and whoever took its offer.
-      const Label old = g_[u];
-      g_[u] = Label{kUnreachable, kNoArcs};
-      const Label old_offer{entry_cost_[u] + old.cost, old.arcs + 1};
+      const Label old = s.g();
+      s.set_g(Label{kUnreachable, kNoArcs});
+      const Label old_offer{s.entry_cost + old.cost, old.arcs + 1};
       for (ArcIndex a : graph_->in_arcs(u)) {
         const VertexIndex p = graph_->arc(a).source;
-        if (!is_target_[p] && same(rhs_[p], old_offer)) {
+        const VertexState& ps = state_[p];
+        if (!ps.is_target && same(ps.rhs(), old_offer)) {
           set_rhs(p, best_offer(p));
         }
       }
@@ -244,7 +249,7 @@ void IncrementalTargetSearch::settle(VertexIndex v) {
 }
 
 VertexIndex IncrementalTargetSearch::best_successor(VertexIndex v) {
-  if (is_target_[v]) {
+  if (state_[v].is_target) {
     return best_successor_among_settled(v); // a target's label (0, 0) is no neighbour's offer
   }
   // Settling v alone is enough: once v is settled, every vertex keyed below v's label is
@@ -252,12 +257,14 @@ VertexIndex IncrementalTargetSearch::best_successor(VertexIndex v) {
   // it is one of them and shows its final label. The best successor is the first out-neighbour
   // (increasing index, as in the full search) whose offer is v's label; the others need no work.
   settle(v);
-  if (g_[v].cost == kUnreachable) {
+  const Label label = state_[v].g();
+  if (label.cost == kUnreachable) {
     return kNoVertex;
   }
   for (ArcIndex a : graph_->out_arcs(v)) {
     const VertexIndex w = graph_->arc(a).target;
-    if (g_[w].cost != kUnreachable && same(Label{entry_cost_[w] + g_[w].cost, g_[w].arcs + 1}, g_[v])) {
+    const VertexState& s = state_[w];
+    if (s.g_cost != kUnreachable && same(Label{s.entry_cost + s.g_cost, s.g_arcs + 1}, label)) {
       return w;
     }
   }
@@ -270,10 +277,11 @@ VertexIndex IncrementalTargetSearch::best_successor_among_settled(VertexIndex v)
   for (ArcIndex a : graph_->out_arcs(v)) { // increasing target index: the first of equals wins
     const VertexIndex w = graph_->arc(a).target;
     settle(w);
-    if (g_[w].cost == kUnreachable) {
+    const VertexState& s = state_[w];
+    if (s.g_cost == kUnreachable) {
       continue;
     }
-    const Label candidate{entry_cost_[w] + g_[w].cost, g_[w].arcs + 1};
+    const Label candidate{s.entry_cost + s.g_cost, s.g_arcs + 1};
     if (less(candidate, best_label)) {
       best = w;
       best_label = candidate;
@@ -286,10 +294,10 @@ VertexIndex IncrementalTargetSearch::target(VertexIndex v) {
   // Labels fall strictly along best successors, so this ends at a target (arcs 0).
   while (true) {
     settle(v);
-    if (g_[v].cost == kUnreachable) {
+    if (state_[v].g_cost == kUnreachable) {
       return kNoVertex;
     }
-    if (g_[v].arcs == 0) {
+    if (state_[v].g_arcs == 0) {
       return v;
     }
     v = best_successor(v);

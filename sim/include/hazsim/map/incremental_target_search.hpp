@@ -36,19 +36,19 @@ public:
   //! Entering w now costs `cost` (≥ 0). O(in-degree of w); the search itself waits for a query.
   void set_entry_cost(VertexIndex w, double cost);
   //! The entry cost of w as last set.
-  double entry_cost(VertexIndex w) const { return entry_cost_[w]; }
+  double entry_cost(VertexIndex w) const { return state_[w].entry_cost; }
 
   //! Settles v: expands queued vertices in label order until v's label is final.
   void settle(VertexIndex v);
   //! Least cost from v to a target (0 at a target; kUnreachable when none can be reached).
   double cost(VertexIndex v) {
     settle(v);
-    return g_[v].cost;
+    return state_[v].g_cost;
   }
   //! Arcs on that least-cost path (ties: fewest arcs).
   std::uint32_t arcs(VertexIndex v) {
     settle(v);
-    return g_[v].arcs;
+    return state_[v].g_arcs;
   }
   //! TargetSearch's best successor: the out-neighbour w minimising (entry_cost(w) + cost(w),
   //! 1 + arcs(w)), ties to the lower index; kNoVertex when no target is reachable.
@@ -84,6 +84,30 @@ private:
     Label key() const { return Label{cost, arcs}; }
   };
 
+  // Everything the search keeps of a vertex, in one record of 40 bytes: a settle or repair reads
+  // all of it for each in-neighbour it looks at, so on a large map one cache miss fetches it
+  // (separate arrays per field cost a miss each; measured at 10⁶ vertices, bench replan).
+  struct VertexState {
+    double entry_cost;
+    double g_cost;   // g: the settled label
+    double rhs_cost; // rhs: the best label the out-neighbours offer
+    std::uint32_t g_arcs;
+    std::uint32_t rhs_arcs;
+    std::uint32_t slot;     // its position in heap_, kNotQueued when consistent
+    std::uint8_t is_target;
+    std::uint8_t is_saved;  // noted in saved_ since the checkpoint
+    Label g() const { return Label{g_cost, g_arcs}; }
+    Label rhs() const { return Label{rhs_cost, rhs_arcs}; }
+    void set_g(Label label) {
+      g_cost = label.cost;
+      g_arcs = label.arcs;
+    }
+    void set_rhs(Label label) {
+      rhs_cost = label.cost;
+      rhs_arcs = label.arcs;
+    }
+  };
+
   Label key(VertexIndex v) const;
   bool consistent(VertexIndex v) const;
   Label best_offer(VertexIndex u) const;
@@ -99,16 +123,12 @@ private:
   VertexIndex best_successor_among_settled(VertexIndex v);
 
   const Graph* graph_ = nullptr;
-  std::vector<double> entry_cost_;
-  std::vector<Label> g_;
-  std::vector<Label> rhs_;
-  std::vector<std::uint8_t> is_target_;
+  std::vector<VertexState> state_;
   // An indexed binary min-heap on (key, vertex) holding exactly the inconsistent vertices, each
-  // once at its current key; slot_[v] is v's position in it (kNotQueued when v is consistent).
+  // once at its current key; state_[v].slot is v's position in it.
   // Removing and re-keying in place keeps the queue as small as the repair, across any number of
   // missions (a lazy-deletion heap kept every stale entry whose key was never reached).
   std::vector<Entry> heap_;
-  std::vector<std::uint32_t> slot_;
   std::vector<Entry> checkpoint_heap_; // the queue at the checkpoint, which restore() puts back
   // What restore() needs: each vertex changed since the checkpoint, once, with its values then.
   struct Saved {
@@ -119,7 +139,6 @@ private:
   };
   bool noting_ = false;
   std::vector<Saved> saved_;
-  std::vector<std::uint8_t> is_saved_;
   std::uint64_t expansions_ = 0;
 };
 
