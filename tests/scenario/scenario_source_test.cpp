@@ -23,6 +23,8 @@ using ::testing::Not;
 using ::testing::StartsWith;
 using testing::input_error_message;
 using testing::SmallInputs;
+using testing::diamond_map_json;
+using testing::write_text;
 namespace fs = std::filesystem;
 
 constexpr const char* kBase = R"(name = "base"
@@ -226,6 +228,23 @@ TEST_F(ScenarioSourceTest, TheInputsKeyChangesWithTheBaseFile) {
   seeded.replace(seeded.find("seed = 7"), 8, "seed = 8");
   write("base.toml", seeded);
   EXPECT_NE(key(), commented);
+}
+
+TEST_F(ScenarioSourceTest, TheInputsKeyFollowsTheMapsContentAndTheOverridesNotHowThePathIsTyped) {
+  write("base.toml", kBase);
+  const fs::path extended = write("more/extended.toml", kExtension);
+  const auto key = [&](const fs::path& file, const ScenarioOverrides& overrides = {}) {
+    return sweep_inputs_key(*load_experiment(file, inputs.files, registry, overrides)->experiment);
+  };
+  const fs::path base = inputs.dir / "base.toml";
+  EXPECT_EQ(key(inputs.dir / "more" / ".." / "." / "base.toml"), key(base));
+  const std::string before = key(extended);
+  EXPECT_NE(key(extended, ScenarioOverrides{.runs = 10}), before) << "--runs is part of what a sweep asked for";
+  EXPECT_NE(key(extended, ScenarioOverrides{.records = RecordsMode::none}), before);
+  std::string longer = diamond_map_json();
+  longer.replace(longer.find("\"length\": 3"), 11, "\"length\": 4");
+  write_text(inputs.dir / "diamond.json", longer);
+  EXPECT_NE(key(extended), before) << "the map is in the key by its content, not its name";
 }
 
 } // namespace

@@ -48,7 +48,7 @@ template <class Read> std::size_t for_each_entry(TomlTableReader& map, std::stri
 
 } // namespace
 
-Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source) {
+Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source, std::string& content_key) {
   MapReference reference;
   const toml::node& file = map.require("file");
   reference.scenario_file = map.file_of(file);
@@ -62,6 +62,11 @@ Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& so
   }
   ResolvedMap base = resolve(reference);
   source = std::move(base.source);
+  content_key = std::move(base.content_key);
+  if (!map.table().get("vertices") && !map.table().get("links")) {
+    map.finish();
+    return std::move(base.graph); // nothing added: the map as read, not built a second time
+  }
   // The additions' messages name the file of [[map.vertices]] (else [[map.links]]): with `extends`
   // the two lists may come from different files, and the builder names one.
   const toml::node* additions = map.table().get("vertices") ? map.table().get("vertices") : map.table().get("links");

@@ -23,7 +23,7 @@ namespace {
 // [map], then `exits`, `start` and `step_cap`, which name its vertices.
 void read_map_and_places(TomlTableReader& reader, const MapResolver& resolve, Scenario& scenario) {
   TomlTableReader map(reader.subtable(reader.require("map"), "map"), "map", reader.file());
-  Graph graph = scenario_sections::read_map(map, resolve, scenario.map_source);
+  Graph graph = scenario_sections::read_map(map, resolve, scenario.map_source, scenario.map_content_key);
   if (const toml::node* exits = reader.get("exits")) {
     GraphBuilder builder(reader.file_of(*exits), graph);
     builder.replace_exits(read_vertex_ids(reader, *exits, "exits"), reader.place(toml_line(*exits), "exits"));

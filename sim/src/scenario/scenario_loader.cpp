@@ -50,11 +50,14 @@ ResolvedMap read_referenced_map(const MapReference& reference) {
   if (!edges_file.empty()) {
     require(edges_file, reference.edges, reference.edges_scenario_file, reference.edges_place);
   }
-  ResolvedMap resolved{read_map(map_file, edges_file), ""};
-  resolved.source = fmt::format("{} (sha256 {})", paths::portable(map_file), sha256_file(map_file));
+  ResolvedMap resolved{read_map(map_file, edges_file), "", ""};
+  resolved.content_key = "sha256 " + sha256_file(map_file);
+  resolved.source = fmt::format("{} ({})", paths::portable(map_file), resolved.content_key);
   if (map_form(map_file) == MapForm::authors) {
     const fs::path edges = edges_file.empty() ? authors_edges_file(map_file) : edges_file;
-    resolved.source += fmt::format(", {} (sha256 {})", paths::portable(edges), sha256_file(edges));
+    const std::string edges_key = "sha256 " + sha256_file(edges);
+    resolved.source += fmt::format(", {} ({})", paths::portable(edges), edges_key);
+    resolved.content_key += ", edges " + edges_key;
   }
   return resolved;
 }

@@ -16,7 +16,7 @@
 namespace hazsim::scenario_sections {
 
 //! `[map]`: the base map (through `resolve`) and the scenario's added vertices and links.
-Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source);
+Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& source, std::string& content_key);
 
 //! One id or an array of ids, none twice.
 std::vector<std::string> read_vertex_ids(TomlTableReader& reader, const toml::node& node, std::string_view key);

@@ -26,6 +26,7 @@ struct MapReference {
 struct ResolvedMap {
   Graph graph;
   std::string source;
+  std::string content_key; //!< the files' SHA-256 alone, whatever path named them (a sweep's inputs key)
 };
 
 //! Reads the map a reference names; problems are InputErrors naming the scenario and the key.

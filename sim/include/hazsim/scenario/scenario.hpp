@@ -113,6 +113,7 @@ struct Scenario {
 
   Graph graph;                //!< with the scenario's added vertices and links and its exits
   std::string map_source;     //!< what the map was read from, e.g. the files and their SHA-256
+  std::string map_content_key; //!< the map files' SHA-256 alone (ResolvedMap::content_key)
   std::vector<VertexIndex> starts;
   std::vector<SegmentSpec> segments;
   std::vector<std::uint32_t> segment_of_vertex;
