@@ -151,7 +151,7 @@ told = {}
 // at its time, or when its vertex (a link: either end) is first at its level or above.
 std::vector<double> expected_closure_times(const Experiment& experiment, const World& world) {
   const auto first_at_or_above = [&](VertexIndex v, int level) {
-    if (experiment.observations().image(world.image[v]).mode >= level) {
+    if (experiment.observations().image(world.image(v)).mode >= level) {
       return 0.0;
     }
     for (const HazardChange& change : world.hazard.changes) {

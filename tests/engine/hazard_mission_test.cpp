@@ -52,7 +52,7 @@ protected:
 // What the timeline says vertex v shows at time t: its last change at or before t (a change at t
 // comes before the team's events at t), else its image at the start.
 std::uint32_t image_at(const World& world, VertexIndex v, double t) {
-  std::uint32_t image = world.image[v];
+  std::uint32_t image = world.image(v);
   for (const HazardChange& change : world.hazard.changes) {
     if (change.time > t) {
       break;
@@ -131,7 +131,7 @@ TEST_P(HazardMissionTest, EveryRunsTimelineIsItsHazardRunWithAnImageOfEachNewLev
     for (VertexIndex v = 0; v < experiment.graph().vertex_count(); ++v) {
       const std::vector<std::pair<double, int>> after_start(expected.changes[v].begin() + 1, expected.changes[v].end());
       EXPECT_EQ(from_timeline[v], after_start) << "run " << run << ", vertex " << v;
-      EXPECT_EQ(experiment.observations().image(world.image[v]).mode, expected.changes[v].front().second);
+      EXPECT_EQ(experiment.observations().image(world.image(v)).mode, expected.changes[v].front().second);
     }
   }
   EXPECT_GT(changes, 60u * 2); // the hazard changes in every run
@@ -153,7 +153,7 @@ TEST(HazardExperiment, AnInitialLevelGivesTheVertexAnImageOfThatLevelFromTheStar
     sample_world(experiment, run, world);
     for (VertexIndex v = 0; v < experiment.graph().vertex_count(); ++v) {
       const bool calm = experiment.scenario().segments[experiment.scenario().segment_of_vertex[v]].name == "calm";
-      EXPECT_EQ(experiment.observations().image(world.image[v]).mode, calm ? 3 : 5) << "run " << run << ", vertex " << v;
+      EXPECT_EQ(experiment.observations().image(world.image(v)).mode, calm ? 3 : 5) << "run " << run << ", vertex " << v;
     }
   }
 }
@@ -200,7 +200,7 @@ TEST_P(HazardMissionTest, TheDangerMetOnEntryIsThatOfTheImageShownThen) {
         }
         EXPECT_EQ(entry.danger->level, danger);
         ++entries;
-        changed_entries += image != world.image[v] ? 1 : 0;
+        changed_entries += image != world.image(v) ? 1 : 0;
       }
     }
   }

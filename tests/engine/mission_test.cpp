@@ -168,7 +168,7 @@ TEST_F(MissionTest, MissionBeliefsFollowTheModality) {
     MissionWorkspace workspace;
     std::vector<TraceEntry> trace;
     simulate_mission(experiment, c, world, *planner, workspace, &trace);
-    const PoolImage& image = experiment.observations().image(world.image[b]);
+    const PoolImage& image = experiment.observations().image(world.image(b));
     const DangerPmf& belief = workspace.belief[b]; // b is observed from the start s
     switch (cell.modality.kind) {
     case ModalityKind::no_sensor: expect_pmf_near(belief, DangerPmf{0.2, 0.2, 0.2, 0.2, 0.2}); break;
@@ -183,8 +183,8 @@ TEST_F(MissionTest, MissionBeliefsFollowTheModality) {
       EXPECT_GT(*std::max_element(belief.begin(), belief.end()), 0.2 + 1e-9) << experiment.cell_name(c);
     }
     if (cell.modality.knows_map()) {
-      const PoolImage& exit_image = experiment.observations().image(world.image[e]);
-      expect_pmf_near(workspace.belief[e], experiment.observations().initial_belief(cell.modality, world.image[e]));
+      const PoolImage& exit_image = experiment.observations().image(world.image(e));
+      expect_pmf_near(workspace.belief[e], experiment.observations().initial_belief(cell.modality, world.image(e)));
       EXPECT_EQ(exit_image.mode, 1);
     }
     EXPECT_DOUBLE_EQ(workspace.survival[b], survival_probability(belief, cell.tau));
@@ -242,7 +242,7 @@ TEST_F(MissionTest, PerRunImagesAverageTheProduct) {
       sample_world(experiment, run, world);
       double p = 1;
       for (const char* id : {"b", "e"}) {
-        p *= survival_probability(experiment.observations().image(world.image[*experiment.graph().find(id)]).truth, tau);
+        p *= survival_probability(experiment.observations().image(world.image(*experiment.graph().find(id))).truth, tau);
       }
       expected += p;
       variance += p * (1 - p);

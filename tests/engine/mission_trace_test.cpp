@@ -147,13 +147,13 @@ TEST_F(MissionTraceTest, EveryEventKeepsWhatTheTeamSensedAndMet) {
         EXPECT_EQ(entry.decision.has_value(), entry.event.kind == EventKind::replan && entry.detail != "step cap reached");
         for (const TraceObservation& observation : entry.observations) {
           ++observations;
-          const PoolImage& image = experiment.observations().image(world.image[observation.vertex]);
+          const PoolImage& image = experiment.observations().image(world.image(observation.vertex));
           EXPECT_EQ(observation.sensed.vision,
                     cell.modality.uses_vision() ? testing::kSmallVisionPredictions[image.dataset_index] : 0)
               << where;
           const std::uint32_t said = cell.modality.uses_language() ? static_cast<std::uint32_t>(cell.modality.words) : 0;
           EXPECT_EQ(observation.sensed.words.size(),
-                    std::min(said, experiment.observations().word_count(world.image[observation.vertex])))
+                    std::min(said, experiment.observations().word_count(world.image(observation.vertex))))
               << where;
           for (const auto& [keyword, level] : observation.sensed.words) {
             ++words;
@@ -170,10 +170,10 @@ TEST_F(MissionTraceTest, EveryEventKeepsWhatTheTeamSensedAndMet) {
           const TraceDangerDraw& danger = *entry.danger;
           EXPECT_EQ(danger.visit, visits[entry.event.vertex]++) << where;
           EXPECT_EQ(danger.level, danger_on_entry(experiment, world.run, entry.event.vertex, danger.visit,
-                                                  world.image[entry.event.vertex]))
+                                                  world.image(entry.event.vertex)))
               << where;
           EXPECT_EQ(danger.survived, danger.level <= cell.tau) << where;
-          EXPECT_EQ(danger.image, world.image[entry.event.vertex]) << where;
+          EXPECT_EQ(danger.image, world.image(entry.event.vertex)) << where;
           last_draw = &danger;
         }
         if (entry.decision) {

@@ -147,7 +147,7 @@ TEST(MissionTrajectory, IsTheRunsTimeline) {
       changes += world.hazard.changes.size();
       for (VertexIndex v = 0; v < experiment.graph().vertex_count(); ++v) {
         for (double t = 0; t < 8; t += 0.25) {
-          std::uint32_t image = world.image[v];
+          std::uint32_t image = world.image(v);
           for (const HazardChange& change : world.hazard.changes) {
             image = change.time <= t && change.vertex == v ? change.image : image;
           }

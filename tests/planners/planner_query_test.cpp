@@ -161,7 +161,7 @@ TEST_F(PlannerQuery, TellsTheCellTheRunTheRangeThePriorAndTheArcsLeft) {
 // another image: other true PMFs, other dangers, the same everywhere the team looked.
 World with_other_unseen_images(const Experiment& experiment, World world, const WatchingPlanner& seen,
                                const MissionRecord& record, std::size_t& changed) {
-  const std::size_t n = world.image.size();
+  const std::size_t n = world.images().size();
   std::vector<std::uint8_t> looked(n, 0);
   looked[world.start] = 1;
   looked[record.final_vertex] = 1;
@@ -170,9 +170,9 @@ World with_other_unseen_images(const Experiment& experiment, World world, const 
   }
   const std::uint32_t images = static_cast<std::uint32_t>(experiment.observations().image_count());
   changed = 0;
-  for (std::size_t v = 0; v < n; ++v) {
+  for (VertexIndex v = 0; v < n; ++v) {
     if (!looked[v]) {
-      world.image[v] = (world.image[v] + 1) % images;
+      world.set_image(v, (world.image(v) + 1) % images);
       ++changed;
     }
   }
@@ -248,9 +248,9 @@ TEST_F(PlannerQuery, TheDigestSeesAnObservedImage) {
     simulate_mission(experiment, vision, world, first, workspace);
     World other = world;
     const std::vector<std::uint8_t>& observed = first.queries.front().observed;
-    for (std::size_t v = 0; v < observed.size(); ++v) {
+    for (VertexIndex v = 0; v < observed.size(); ++v) {
       if (observed[v]) {
-        other.image[v] = (other.image[v] + 1) % static_cast<std::uint32_t>(experiment.observations().image_count());
+        other.set_image(v, (other.image(v) + 1) % static_cast<std::uint32_t>(experiment.observations().image_count()));
       }
     }
     WatchingPlanner second;

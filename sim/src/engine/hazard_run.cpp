@@ -59,7 +59,7 @@ HazardRun simulate_hazard_run(const Experiment& experiment, const HazardSpec& ha
   sample_world(experiment, run, world);
   std::vector<int> start_levels(scenario.graph.vertex_count());
   for (VertexIndex v = 0; v < start_levels.size(); ++v) {
-    start_levels[v] = experiment.observations().image(world.image[v]).mode;
+    start_levels[v] = experiment.observations().image(world.image(v)).mode;
   }
   HazardRun result;
   result.run = run;

@@ -122,7 +122,7 @@ void sample_hazard(const Experiment& experiment, World& world) {
   const std::size_t n = experiment.graph().vertex_count();
   std::vector<int> levels(n);
   for (VertexIndex v = 0; v < n; ++v) {
-    levels[v] = model.image(world.image[v]).mode;
+    levels[v] = model.image(world.image(v)).mode;
   }
   if (scenario.hazard.is_static()) { // closures only: the levels stay those of the drawn images
     time_closures(scenario.hazard, levels, world.hazard);
@@ -134,7 +134,7 @@ void sample_hazard(const Experiment& experiment, World& world) {
                                                : linear_spread_changes(experiment, world.run, levels);
   for (VertexIndex v = 0; v < n; ++v) {
     if (levels[v] != start_levels[v]) { // a level at time 0 the drawn image does not show
-      world.image[v] = draw_image(experiment, world.run, v, 0, levels[v]);
+      world.set_image(v, draw_image(experiment, world.run, v, 0, levels[v]));
     }
   }
   std::vector<std::uint32_t> versions(n, 0);

@@ -63,7 +63,8 @@ MissionStepper::MissionStepper(const Experiment& experiment, std::size_t cell, c
   work_.events.schedule(0.0, graph_.is_exit(world_.start) ? EventKind::exit : EventKind::observe, world_.start);
   if (dynamic_hazard_) {
     const std::size_t n = graph_.vertex_count();
-    work_.image.assign(world_.image.begin(), world_.image.end());
+    const std::span<const std::uint32_t> images = world_.images();
+    work_.image.assign(images.begin(), images.end());
     work_.version.assign(n, 0);
     work_.seen_version.assign(n, 0);
     work_.listed.assign(n, 0);
@@ -89,25 +90,43 @@ const PlanningQuery* MissionStepper::next_decision() {
 
 void MissionStepper::initialise_beliefs() {
   const std::size_t n = graph_.vertex_count();
-  work_.belief.resize(n);
-  work_.survival.resize(n);
-  work_.observed.assign(n, cell_.modality.knows_map() ? 1 : 0);
-  work_.observed_at.assign(n, cell_.modality.knows_map() ? 0.0 : kNeverObserved);
-  work_.visits.assign(n, 0);
   work_.changed.clear();
   if (cell_.modality.knows_map()) {
+    work_.untouched.valid = false;
+    work_.belief.resize(n);
+    work_.survival.resize(n);
+    work_.observed.assign(n, 1);
+    work_.observed_at.assign(n, 0.0);
+    work_.visits.assign(n, 0);
     for (VertexIndex v = 0; v < n; ++v) {
-      set_belief(v, model_.initial_belief(cell_.modality, world_.image[v]));
+      set_belief(v, model_.initial_belief(cell_.modality, world_.image(v)));
     }
   } else {
     const DangerPmf prior = model_.initial_belief(cell_.modality, 0);
     const double prior_survival = survival_probability(prior, cell_.tau);
-    std::fill(work_.belief.begin(), work_.belief.end(), prior);
-    std::fill(work_.survival.begin(), work_.survival.end(), prior_survival);
+    MissionWorkspace::Untouched& untouched = work_.untouched;
+    if (untouched.valid && untouched.vertices == n && untouched.belief == prior && untouched.survival == prior_survival) {
+      for (const VertexIndex v : work_.touched) { // the rest already holds the start's values
+        work_.belief[v] = prior;
+        work_.survival[v] = prior_survival;
+        work_.observed[v] = 0;
+        work_.observed_at[v] = kNeverObserved;
+        work_.visits[v] = 0;
+      }
+    } else {
+      work_.belief.assign(n, prior);
+      work_.survival.assign(n, prior_survival);
+      work_.observed.assign(n, 0);
+      work_.observed_at.assign(n, kNeverObserved);
+      work_.visits.assign(n, 0);
+      untouched = {true, n, prior, prior_survival};
+    }
   }
+  work_.touched.clear();
 }
 
 void MissionStepper::set_belief(VertexIndex v, const DangerPmf& belief) {
+  work_.touched.push_back(v);
   work_.belief[v] = belief;
   work_.survival[v] = survival_probability(belief, cell_.tau);
 }
@@ -239,6 +258,7 @@ const std::vector<VertexIndex>& MissionStepper::within_range(VertexIndex from) {
 
 void MissionStepper::sense(VertexIndex w, double time) {
   closures_.observe_vertex(w);
+  work_.touched.push_back(w);
   work_.observed_at[w] = time; // unchanged since it was last observed, or observed again below
   observe_vertex(w);
 }
@@ -424,6 +444,7 @@ void MissionStepper::arrive(const Event& event) {
 }
 
 void MissionStepper::check_survival(const Event& event) {
+  work_.touched.push_back(event.vertex);
   const std::uint32_t visit = work_.visits[event.vertex]++;
   const std::uint32_t shown_image = shown(event.vertex); // the image of the vertex as the team enters it
   const int danger = danger_on_entry(experiment_, world_.run, event.vertex, visit, shown_image);

@@ -14,7 +14,7 @@
 namespace hazsim {
 
 std::uint32_t MissionStepper::shown(VertexIndex v) const {
-  return dynamic_hazard_ ? work_.image[v] : world_.image[v];
+  return dynamic_hazard_ ? work_.image[v] : world_.image(v);
 }
 
 void MissionStepper::note_changed(VertexIndex v) {

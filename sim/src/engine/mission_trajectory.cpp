@@ -25,7 +25,7 @@ MissionTrajectory::MissionTrajectory(const Experiment& experiment, const World& 
   shown_.resize(begin_[n]);
   std::vector<std::uint32_t> next(begin_.begin(), begin_.end() - 1);
   for (VertexIndex v = 0; v < n; ++v) {
-    shown_[next[v]++] = Shown{0.0, survival_of(world.image[v])};
+    shown_[next[v]++] = Shown{0.0, survival_of(world.image(v))};
   }
   for (const HazardChange& change : world.hazard.changes) {
     shown_[next[change.vertex]++] = Shown{change.time, survival_of(change.image)};

@@ -6,22 +6,38 @@
 
 namespace hazsim {
 
+std::uint32_t World::draw_image(VertexIndex v) const {
+  const Scenario& scenario = experiment_->scenario();
+  const auto pool = experiment_->pool(scenario.segment_of_vertex[v]);
+  const std::uint32_t image =
+      pool.size() == 1 ? pool.front() : pool[RandomStream(scenario.seed, RandomPurpose::image_choice, run, v).below(pool.size())];
+  image_[v] = image;
+  return image;
+}
+
+std::span<const std::uint32_t> World::images() const {
+  if (!all_drawn_) {
+    for (VertexIndex v = 0; v < image_.size(); ++v) {
+      image(v);
+    }
+    all_drawn_ = true;
+  }
+  return image_;
+}
+
 void sample_world(const Experiment& experiment, std::uint64_t run, World& world) {
   const Scenario& scenario = experiment.scenario();
+  world.experiment_ = &experiment;
   world.run = run;
   const auto& starts = scenario.starts;
   world.start = starts.size() == 1 ? starts.front()
                                    : starts[RandomStream(scenario.seed, RandomPurpose::start_choice, run).below(starts.size())];
-  const std::size_t n = experiment.graph().vertex_count();
   if (scenario.images == ImageDraw::fixed) {
-    world.image.assign(experiment.fixed_images().begin(), experiment.fixed_images().end());
+    world.image_.assign(experiment.fixed_images().begin(), experiment.fixed_images().end());
+    world.all_drawn_ = true;
   } else {
-    world.image.resize(n);
-    for (VertexIndex v = 0; v < n; ++v) {
-      const auto pool = experiment.pool(scenario.segment_of_vertex[v]);
-      world.image[v] = pool.size() == 1 ? pool.front()
-                                        : pool[RandomStream(scenario.seed, RandomPurpose::image_choice, run, v).below(pool.size())];
-    }
+    world.image_.assign(experiment.graph().vertex_count(), World::kNotDrawn);
+    world.all_drawn_ = false;
   }
   sample_hazard(experiment, world);
 }

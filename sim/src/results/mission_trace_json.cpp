@@ -45,7 +45,7 @@ json vertices_json(const Experiment& experiment, const Cell& c, const World& wor
   json vertices = json::array();
   for (VertexIndex v = 0; v < graph.vertex_count(); ++v) {
     const Vertex& vertex = graph.vertex(v);
-    const PoolImage& image = experiment.observations().image(world.image[v]);
+    const PoolImage& image = experiment.observations().image(world.image(v));
     const Image& source = dataset.images()[image.dataset_index];
     json entry = {{"id", vertex.id}, {"exit", vertex.exit},
                   {"segment", experiment.scenario().segments[experiment.scenario().segment_of_vertex[v]].name},

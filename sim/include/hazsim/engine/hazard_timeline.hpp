@@ -56,10 +56,10 @@ struct HazardTimeline {
 IgnitionSpreadDraws draw_run_ignition_spread(const Scenario& scenario, const HazardSpec& hazard,
                                              const UndirectedAdjacency& adjacency, std::uint64_t run);
 
-//! Computes world.hazard for world.run, after world.image is drawn, up to the experiment's
+//! Computes world.hazard for world.run, from world's images at the start, up to the experiment's
 //! hazard horizon. A vertex whose level at time 0 its drawn image does not show (a segment's
 //! `initial`, or an ignition burning from time 0) is given an image of that level at time 0
-//! (world.image changes), so that what a vertex shows always has the ground truth of its hazard
+//! (World::set_image), so that what a vertex shows always has the ground truth of its hazard
 //! level. The run's closures are timed from the same levels. Nothing happens under the static
 //! hazard without closures.
 void sample_hazard(const Experiment& experiment, World& world);

@@ -82,6 +82,18 @@ struct MissionWorkspace {
   std::vector<std::uint8_t> closed, closed_arcs;           //!< what has closed so far, per vertex and arc
   std::vector<std::uint8_t> known_closed, known_closed_arcs; //!< what of it the team knows
   EventQueue events;
+  // So that a mission starts in time proportional to what the last one changed, not to the map:
+  // the vertices whose belief, ŝ, observed flag, observation time or visits a mission wrote, and
+  // what every other vertex holds since the arrays were last filled. Between missions the
+  // workspace belongs to the stepper: whoever else writes those arrays must set `untouched.valid`
+  // to false.
+  struct Untouched {
+    bool valid = false;
+    std::size_t vertices = 0;
+    DangerPmf belief{};
+    double survival = 0;
+  } untouched;
+  std::vector<VertexIndex> touched;
 };
 
 //! Simulates `cell` of the experiment in `world` with `planner` (an instance made for that

@@ -9,17 +9,41 @@
 #include "hazsim/map/graph.hpp"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace hazsim {
 
 class Experiment;
 
-struct World {
+//! A run's world. A vertex's image is drawn from its own stream, (run, vertex), the first time it
+//! is asked for: a mission that sees a few hundred vertices of a map of 10⁶ draws a few hundred
+//! images, not 10⁶, and every image is the one an eager draw of all of them gives. So a World is
+//! used by one thread at a time (its const reads may draw).
+class World {
+public:
   std::uint64_t run = 0;
   VertexIndex start = 0;
-  std::vector<std::uint32_t> image; //!< pool image (ObservationModel index) per vertex, at the start
-  HazardTimeline hazard;            //!< how the images change during the mission (empty when static)
+  HazardTimeline hazard; //!< how the images change during the mission (empty when static)
+
+  //! The pool image (ObservationModel index) vertex v shows at the start.
+  std::uint32_t image(VertexIndex v) const {
+    const std::uint32_t drawn = image_[v];
+    return drawn != kNotDrawn ? drawn : draw_image(v);
+  }
+  //! Every vertex's image at the start (drawing those not drawn yet).
+  std::span<const std::uint32_t> images() const;
+  //! Sets vertex v's image at the start (an evolving hazard's time-0 level; tests).
+  void set_image(VertexIndex v, std::uint32_t image) { image_[v] = image; }
+
+private:
+  friend void sample_world(const Experiment& experiment, std::uint64_t run, World& world);
+  static constexpr std::uint32_t kNotDrawn = 0xffffffffu;
+  std::uint32_t draw_image(VertexIndex v) const;
+
+  const Experiment* experiment_ = nullptr;
+  mutable std::vector<std::uint32_t> image_; // kNotDrawn until asked for
+  mutable bool all_drawn_ = false;
 };
 
 //! Fills `world` for `run` (reusing its storage), its evolving hazard included.
