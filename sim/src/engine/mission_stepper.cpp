@@ -92,6 +92,7 @@ void MissionStepper::initialise_beliefs() {
   const std::size_t n = graph_.vertex_count();
   work_.changed.clear();
   if (cell_.modality.knows_map()) {
+    start_survival_ = std::numeric_limits<double>::quiet_NaN(); // each vertex's own
     work_.untouched.valid = false;
     work_.belief.resize(n);
     work_.survival.resize(n);
@@ -104,6 +105,7 @@ void MissionStepper::initialise_beliefs() {
   } else {
     const DangerPmf prior = model_.initial_belief(cell_.modality, 0);
     const double prior_survival = survival_probability(prior, cell_.tau);
+    start_survival_ = prior_survival;
     MissionWorkspace::Untouched& untouched = work_.untouched;
     if (untouched.valid && untouched.vertices == n && untouched.belief == prior && untouched.survival == prior_survival) {
       for (const VertexIndex v : work_.touched) { // the rest already holds the start's values
@@ -364,6 +366,8 @@ void MissionStepper::replan(const Event& event) {
   query.all_changed = query.all_changed || query.closures_changed; // a planner must look at every way again
   query.hazard = start_.hazard;
   query.trajectory = trajectory_ ? &*trajectory_ : nullptr;
+  query.start_survival = start_survival_;
+  query.set_since_start = work_.touched;
   queried_ = true;
 }
 

@@ -37,6 +37,12 @@ void ReplanRecording::record(const PlanningQuery& query, VertexIndex answer, boo
   call.random_key = calls_.size();
   call.changes_end = changes_.size();
   call.answer = answer;
+  if (starts_mission) {
+    call.start_survival = query.start_survival;
+    call.set_begin = set_since_start_.size();
+    set_since_start_.insert(set_since_start_.end(), query.set_since_start.begin(), query.set_since_start.end());
+    call.set_end = set_since_start_.size();
+  }
   calls_.push_back(call);
   missions_ += starts_mission ? 1 : 0;
 }
@@ -104,8 +110,13 @@ ReplayOutcome replay_calls(const ReplanRecording& recording, const Graph& graph,
     RandomStream random(seed, RandomPurpose::planner, call.random_key);
     // What changed since the previous call is what changed since the mission's previous query,
     // except at a mission's first, where everything counts as changed (as in a mission).
-    const PlanningQuery query{graph, call.current, belief, survival, call.belief_revision, call.tau,
-                              recording.exits(), call.step, random, changed, call.starts_mission};
+    PlanningQuery query{graph, call.current, belief, survival, call.belief_revision, call.tau,
+                        recording.exits(), call.step, random, changed, call.starts_mission};
+    if (call.starts_mission) { // what the mission's first query said of its start
+      query.start_survival = call.start_survival;
+      query.set_since_start =
+          std::span(recording.set_since_start()).subspan(call.set_begin, call.set_end - call.set_begin);
+    }
     outcome.answers.push_back(planner.next_vertex(query));
     if (call.starts_mission) {
       outcome.start_seconds += std::max(0.0, thread_cpu_seconds() - start_began - clock_pair);

@@ -103,16 +103,30 @@ void RiskAwarePlanner::reweigh_all(SearchSlot& slot, std::span<const double> sur
 }
 
 // A mission's start: back to the checkpoint (the search by its undo log, the weighed survivals by
-// the dirty list), then the new mission's survivals where they differ from the checkpoint's. The
+// the dirty list), then the new mission's survivals where they differ from the checkpoint's. When
+// both missions began at one ŝ for all, only what either has set is compared; otherwise the
 // comparison skips equal 64-byte blocks with memcmp: a start reads the survivals once and touches
 // only what differs, instead of comparing every value and copying them all.
-void RiskAwarePlanner::roll_back(SearchSlot& slot, std::span<const double> survival) {
+void RiskAwarePlanner::roll_back(SearchSlot& slot, const PlanningQuery& query) {
   slot.search.restore();
   for (VertexIndex v : slot.dirty) {
     slot.weighed_survival[v] = slot.checkpoint_survival[v];
     slot.is_dirty[v] = 0;
   }
   slot.dirty.clear();
+  const std::span<const double> survival = query.survival;
+  if (!std::isnan(query.start_survival) && query.start_survival == slot.checkpoint_start_survival) {
+    // Both missions began with ŝ at this value everywhere: they differ at most where either has
+    // set ŝ since, so only those vertices are compared (a repeat compares equal the second time).
+    const auto compare = [&](VertexIndex v) {
+      if (survival[v] != slot.weighed_survival[v]) {
+        reweigh(slot, v, survival[v]);
+      }
+    };
+    std::for_each(slot.checkpoint_set.begin(), slot.checkpoint_set.end(), compare);
+    std::for_each(query.set_since_start.begin(), query.set_since_start.end(), compare);
+    return;
+  }
   const std::vector<double>& before = slot.checkpoint_survival;
   constexpr std::size_t kBlock = 8; // doubles per 64 bytes
   for (std::size_t start = 0; start < survival.size(); start += kBlock) {
@@ -137,7 +151,7 @@ void RiskAwarePlanner::search_incrementally(const PlanningQuery& query) {
     if (slot.checkpoint_survival.empty()) {
       start_slot(slot, query); // new, or its first answer never came
     } else {
-      roll_back(slot, query.survival);
+      roll_back(slot, query);
     }
   } else if (query.all_changed) {
     // A caller that does not say what changed: compare every survival.
@@ -178,6 +192,8 @@ VertexIndex RiskAwarePlanner::next_vertex(const PlanningQuery& query) {
     // The slot's first answer, with all it settled, is what later missions at this τ start from.
     slot_->search.checkpoint();
     slot_->checkpoint_survival = slot_->weighed_survival;
+    slot_->checkpoint_start_survival = query.start_survival;
+    slot_->checkpoint_set.assign(query.set_since_start.begin(), query.set_since_start.end());
     slot_->dirty.clear();
     slot_->is_dirty.assign(slot_->weighed_survival.size(), 0);
   }

@@ -11,6 +11,7 @@
 #include "hazsim/engine/mission_observation_simulator.hpp"
 #include "hazsim/engine/mission_trajectory.hpp"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -107,6 +108,7 @@ private:
   MissionRecord record_;
   VertexIndex current_ = 0;
   std::uint64_t belief_revision_ = 0;
+  double start_survival_ = std::numeric_limits<double>::quiet_NaN(); // PlanningQuery::start_survival
   bool queried_ = false; // the planner has been asked once in this mission
   bool finished_ = false;
   int last_danger_ = -1;

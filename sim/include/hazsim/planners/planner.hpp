@@ -114,6 +114,14 @@ struct PlanningQuery {
   const KnownHazard* hazard = nullptr;  //!< as in MissionStart
   //! The oracle's knowledge of the run's future; null for every other modality.
   const HazardTrajectory* trajectory = nullptr;
+  //! The ŝ every vertex had when the mission began, when that was one value for all (no sensor's
+  //! prior before any observation); NaN otherwise, or when the caller does not say. With it,
+  //! `set_since_start` lists every vertex whose ŝ has been set since the mission began (a
+  //! superset of those that changed, maybe with repeats): every other vertex still holds
+  //! start_survival. A planner may then compare this mission with an earlier one in time
+  //! proportional to what the two saw, not to the map.
+  double start_survival = std::numeric_limits<double>::quiet_NaN();
+  std::span<const VertexIndex> set_since_start = {};
 };
 
 //! How a mission ended (the values are those of results.h5).

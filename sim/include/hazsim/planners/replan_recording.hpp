@@ -37,6 +37,11 @@ struct RecordedCall {
   std::uint64_t random_key = 0; //!< the call's index: keys its planner stream in a replay
   std::size_t changes_end = 0;  //!< changes [end of the previous call's, this) come before it
   VertexIndex answer = kNoVertex; //!< what the recorded planner answered
+  //! At a mission's first call only (NaN and empty elsewhere: "not said"): the query's
+  //! start_survival, and its set_since_start as [set_begin, set_end) of ReplanRecording::set_since_start().
+  double start_survival = std::numeric_limits<double>::quiet_NaN();
+  std::size_t set_begin = 0;
+  std::size_t set_end = 0;
 };
 
 //! A sequence of calls on one map.
@@ -51,6 +56,7 @@ public:
   const std::vector<VertexIndex>& exits() const { return exits_; }
   const std::vector<RecordedCall>& calls() const { return calls_; }
   const std::vector<RecordedBeliefChange>& changes() const { return changes_; }
+  const std::vector<VertexIndex>& set_since_start() const { return set_since_start_; }
   //! Missions recorded (calls that start one).
   std::size_t missions() const { return missions_; }
 
@@ -58,6 +64,7 @@ private:
   std::vector<VertexIndex> exits_;
   std::vector<RecordedCall> calls_;
   std::vector<RecordedBeliefChange> changes_;
+  std::vector<VertexIndex> set_since_start_;
   std::vector<double> last_survival_; // what the previous call saw (NaN before the first: all change)
   std::vector<DangerPmf> last_belief_;
   std::size_t missions_ = 0;

@@ -95,6 +95,11 @@ private:
     // start puts back only these, so that it costs what changed, not the map.
     std::vector<VertexIndex> dirty;
     std::vector<std::uint8_t> is_dirty;
+    // The checkpoint mission's PlanningQuery::start_survival (NaN: not one value) and the vertices
+    // it had set by then: with another mission that began at the same value, the two differ at
+    // most there and where that one set ŝ.
+    double checkpoint_start_survival = 0;
+    std::vector<VertexIndex> checkpoint_set;
   };
   // Settling more vertices to explain a decision changes no answer (the labels' fixed point is
   // unique), so explain() may do it although it is const.
@@ -110,7 +115,7 @@ private:
   void fill_entry_costs(std::span<const double> survival);
   void reweigh(SearchSlot& slot, VertexIndex v, double survival);
   void reweigh_all(SearchSlot& slot, std::span<const double> survival);
-  void roll_back(SearchSlot& slot, std::span<const double> survival);
+  void roll_back(SearchSlot& slot, const PlanningQuery& query);
   std::uint64_t searched_revision_ = 0;
   bool searched_ = false;
 };
