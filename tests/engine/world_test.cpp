@@ -88,5 +88,30 @@ TEST_F(WorldTest, AWorkspaceReusedAcrossCellsAndRunsGivesTheMissionsOfFreshOnes)
   EXPECT_GT(missions, 100u);
 }
 
+TEST_F(WorldTest, DrawsSharedByTheCellsOfARunAreTheStreamsOwn) {
+  const Scenario& scenario = experiment.scenario();
+  const ObservationModel& model = experiment.observations();
+  World world;
+  std::vector<std::uint32_t> direct;
+  for (std::uint64_t run = 0; run < 20; ++run) {
+    sample_world(experiment, run, world);
+    for (VertexIndex v = 0; v < experiment.graph().vertex_count(); ++v) {
+      const std::uint32_t image = world.image(v);
+      for (std::uint64_t visit = 0; visit < 3; ++visit) { // a first visit's draw is kept; the others are not
+        EXPECT_EQ(world.danger_on_entry(v, visit, image), danger_on_entry(experiment, run, v, visit, image));
+      }
+      const std::uint32_t available = model.word_count(image);
+      for (std::uint32_t k : {2u, 1u, std::min(available, 7u)}) { // fewer, then more, than the cells hear
+        if (k > available) continue;
+        RandomStream words(scenario.seed, RandomPurpose::word_sampling, run, v);
+        sample_without_replacement(words, available, k, direct);
+        const std::span<const std::uint32_t> said = world.words_said(v, k);
+        ASSERT_GE(said.size(), k);
+        EXPECT_TRUE(std::equal(direct.begin(), direct.end(), said.begin())) << "run " << run << ", vertex " << v;
+      }
+    }
+  }
+}
+
 } // namespace
 } // namespace hazsim

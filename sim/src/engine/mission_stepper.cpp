@@ -285,11 +285,18 @@ void MissionStepper::observe_vertex(VertexIndex w) {
   ObservationDetail observation;
   if (senses()) {
     // The words said about w's image are the same in every cell of this run.
-    const std::uint64_t seed = experiment_.scenario().seed;
-    RandomStream words = version == 0 ? RandomStream(seed, RandomPurpose::word_sampling, world_.run, w)
-                                      : RandomStream(seed, RandomPurpose::hazard_words, world_.run, w, version);
     const double survival_before = work_.survival[w];
-    set_belief(w, model_.observe(cell_.modality, shown(w), words, work_.word_scratch, trace_ ? &observation : nullptr));
+    ObservationDetail* detail = trace_ ? &observation : nullptr;
+    if (version == 0) { // the run's words about its start image, drawn once for every cell (World::words_said)
+      const std::span<const std::uint32_t> said =
+          cell_.modality.uses_language()
+              ? world_.words_said(w, static_cast<std::uint32_t>(cell_.modality.words))
+              : std::span<const std::uint32_t>();
+      set_belief(w, model_.observe(cell_.modality, shown(w), said, detail));
+    } else {
+      RandomStream words(experiment_.scenario().seed, RandomPurpose::hazard_words, world_.run, w, version);
+      set_belief(w, model_.observe(cell_.modality, shown(w), words, work_.word_scratch, detail));
+    }
     ++belief_revision_;
     if (work_.survival[w] != survival_before) {
       note_changed(w);
@@ -451,7 +458,7 @@ void MissionStepper::check_survival(const Event& event) {
   work_.touched.push_back(event.vertex);
   const std::uint32_t visit = work_.visits[event.vertex]++;
   const std::uint32_t shown_image = shown(event.vertex); // the image of the vertex as the team enters it
-  const int danger = danger_on_entry(experiment_, world_.run, event.vertex, visit, shown_image);
+  const int danger = world_.danger_on_entry(event.vertex, visit, shown_image);
   last_danger_ = danger;
   const bool survives = danger <= cell_.tau;
   if (trace_) {

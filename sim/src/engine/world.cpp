@@ -25,10 +25,54 @@ std::span<const std::uint32_t> World::images() const {
   return image_;
 }
 
+int World::danger_on_entry(VertexIndex vertex, std::uint64_t visit, std::uint32_t image) const {
+  const Scenario& scenario = experiment_->scenario();
+  const bool static_world = scenario.world == WorldModel::static_world;
+  if (!static_world && visit > 0) { // a later visit of the per-transition world: rarely met twice
+    return hazsim::danger_on_entry(*experiment_, run, vertex, visit, image);
+  }
+  VertexDraws& draws = draws_[vertex];
+  if (draws.uniform_stamp != generation_) {
+    RandomStream stream = static_world ? RandomStream(scenario.seed, RandomPurpose::static_world, run, vertex)
+                                       : RandomStream(scenario.seed, RandomPurpose::survival, run, vertex, 0);
+    draws.entry_uniform = stream.uniform();
+    draws.uniform_stamp = generation_;
+  }
+  return experiment_->observations().draw_danger(image, draws.entry_uniform);
+}
+
+std::span<const std::uint32_t> World::words_said(VertexIndex vertex, std::uint32_t k) const {
+  VertexDraws& draws = draws_[vertex];
+  if (draws.words_stamp != generation_ || draws.words_count < k) {
+    const std::uint32_t available = experiment_->observations().word_count(image(vertex));
+    // As many as any cell hears, or k when the image has fewer words (which the draw refuses).
+    const std::uint32_t count = std::max(k, std::min(available, most_words_));
+    RandomStream words(experiment_->scenario().seed, RandomPurpose::word_sampling, run, vertex);
+    sample_without_replacement(words, available, count, scratch_);
+    draws.words_begin = static_cast<std::uint32_t>(said_.size());
+    draws.words_count = count;
+    draws.words_stamp = generation_;
+    said_.insert(said_.end(), scratch_.begin(), scratch_.end());
+  }
+  return std::span(said_).subspan(draws.words_begin, draws.words_count);
+}
+
 void sample_world(const Experiment& experiment, std::uint64_t run, World& world) {
   const Scenario& scenario = experiment.scenario();
   world.experiment_ = &experiment;
   world.run = run;
+  const std::size_t n = experiment.graph().vertex_count();
+  if (++world.generation_ == 0 || world.draws_.size() != n) { // wrapped, or another map: forget every draw
+    world.draws_.assign(n, World::VertexDraws{});
+    world.generation_ = 1;
+  }
+  world.said_.clear();
+  world.most_words_ = 0;
+  for (const Cell& cell : experiment.cells()) {
+    if (cell.modality.uses_language()) {
+      world.most_words_ = std::max(world.most_words_, static_cast<std::uint32_t>(cell.modality.words));
+    }
+  }
   const auto& starts = scenario.starts;
   world.start = starts.size() == 1 ? starts.front()
                                    : starts[RandomStream(scenario.seed, RandomPurpose::start_choice, run).below(starts.size())];

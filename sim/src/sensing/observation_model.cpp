@@ -59,6 +59,17 @@ DangerPmf ObservationModel::initial_belief(const Modality& modality, std::uint32
 
 DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool_image, RandomStream& words,
                                     std::vector<std::uint32_t>& scratch, ObservationDetail* detail) const {
+  scratch.clear();
+  if (modality.uses_language()) {
+    const PoolImage& image = images_[pool_image];
+    sample_without_replacement(words, image.words_end - image.words_begin, static_cast<std::uint32_t>(modality.words),
+                               scratch);
+  }
+  return observe(modality, pool_image, scratch, detail);
+}
+
+DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool_image,
+                                    std::span<const std::uint32_t> said, ObservationDetail* detail) const {
   const PoolImage& image = images_[pool_image];
   DangerPosterior posterior = start_; // the prior's logs, taken once
   if (modality.uses_vision() && image.vision != 0) {
@@ -73,9 +84,10 @@ DangerPmf ObservationModel::observe(const Modality& modality, std::uint32_t pool
     }
     // VLt-k raises the k words' joint likelihood to α_k: each word's likelihood to α_k.
     const double exponent = modality.tempered() ? tempering_->alpha_for(modality.words) : 1.0;
-    const std::uint32_t available = image.words_end - image.words_begin;
-    sample_without_replacement(words, available, static_cast<std::uint32_t>(modality.words), scratch);
-    for (std::uint32_t pick : scratch) {
+    if (said.size() < static_cast<std::size_t>(modality.words)) {
+      throw std::logic_error("ObservationModel::observe: fewer words said than the modality hears");
+    }
+    for (std::uint32_t pick : said.first(static_cast<std::size_t>(modality.words))) {
       const std::uint32_t at = image.words_begin + pick;
       posterior.observe_logs(language_logs_.row(word_prediction_[at]), exponent);
       if (detail) {

@@ -36,14 +36,40 @@ public:
   //! Sets vertex v's image at the start (an evolving hazard's time-0 level; tests).
   void set_image(VertexIndex v, std::uint32_t image) { image_[v] = image; }
 
+  //! The danger D met on entering `vertex` for the `visit`-th time (0-based), showing pool image
+  //! `image`: a draw from the image's true PMF by the uniform of the (run, vertex, visit) stream
+  //! (static world: of (run, vertex)). The uniform of a first visit is drawn once per run and
+  //! shared by every cell, which all meet the same draw.
+  int danger_on_entry(VertexIndex vertex, std::uint64_t visit, std::uint32_t image) const;
+  //! The words the human says about `vertex`'s image at the start (indices into its words, in
+  //! sample_without_replacement's order), at least `k` of them (k ≤ the image's word count):
+  //! drawn once per run, as many as any cell hears, and shared — L-k's words are the first k of
+  //! L-m's for m > k, so each cell's are the first of the same draw.
+  std::span<const std::uint32_t> words_said(VertexIndex vertex, std::uint32_t k) const;
+
 private:
   friend void sample_world(const Experiment& experiment, std::uint64_t run, World& world);
   static constexpr std::uint32_t kNotDrawn = 0xffffffffu;
   std::uint32_t draw_image(VertexIndex v) const;
 
+  // What a vertex has drawn in this run, valid when its stamp is the run's generation_ (so a new
+  // run forgets them all without touching every vertex).
+  struct VertexDraws {
+    std::uint32_t uniform_stamp = 0;
+    std::uint32_t words_stamp = 0;
+    double entry_uniform = 0;
+    std::uint32_t words_begin = 0; // in said_
+    std::uint32_t words_count = 0;
+  };
+
   const Experiment* experiment_ = nullptr;
   mutable std::vector<std::uint32_t> image_; // kNotDrawn until asked for
   mutable bool all_drawn_ = false;
+  mutable std::vector<VertexDraws> draws_;
+  mutable std::vector<std::uint32_t> said_;
+  mutable std::vector<std::uint32_t> scratch_;
+  std::uint32_t generation_ = 0;
+  std::uint32_t most_words_ = 0; // the most words a cell of the experiment hears
 };
 
 //! Fills `world` for `run` (reusing its storage), its evolving hazard included.

@@ -60,6 +60,10 @@ public:
   //! `words`, so L-k's words are the first k of L-m's for m > k and VL-k says L-k's words.
   DangerPmf observe(const Modality& modality, std::uint32_t pool_image, RandomStream& words,
                     std::vector<std::uint32_t>& scratch, ObservationDetail* detail = nullptr) const;
+  //! The same with the words already drawn: `said` holds at least the modality's k indices into
+  //! the image's words (sample_without_replacement's order), of which the first k are used.
+  DangerPmf observe(const Modality& modality, std::uint32_t pool_image, std::span<const std::uint32_t> said,
+                    ObservationDetail* detail = nullptr) const;
 
   //! Every belief observe() may return for `pool_image`, each once, with its probability: vision's
   //! one (y_V is fixed per image); with words, one per multiset of the k words' predictions y_L,
