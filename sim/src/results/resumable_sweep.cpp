@@ -101,6 +101,25 @@ std::optional<std::string> reuse_refusal(const Experiment& experiment, const fs:
   return std::nullopt;
 }
 
+enum class SummaryFiles { keep_existing, rewrite };
+
+// summary.csv, summary.md and, with comparisons, comparisons.csv from the cells, beside them;
+// keep_existing leaves a file that is there as it is.
+void write_summaries(const Experiment& experiment, ResumableSweepOutcome& outcome, SummaryFiles mode) {
+  const auto write = [mode](const fs::path& file, const auto& text) {
+    if (mode == SummaryFiles::rewrite || !fs::exists(file)) {
+      write_file_atomically(file, text());
+    }
+  };
+  write(outcome.summary_csv, [&] { return summary_csv(experiment, outcome.cells); });
+  write(outcome.summary_md, [&] { return summary_markdown(experiment, outcome.cells); });
+  if (!experiment.comparisons().empty()) {
+    outcome.comparisons_csv = outcome.summary_csv.parent_path() / "comparisons.csv";
+    write(outcome.comparisons_csv,
+          [&] { return comparisons_csv(experiment, summarise_comparisons(experiment, outcome.cells)); });
+  }
+}
+
 // The finished sweep in the directory as the outcome of this one, with its summaries in place.
 ResumableSweepOutcome reused_outcome(const Experiment& experiment, const ResumableSweepOptions& options,
                                      std::vector<CellTotals> totals) {
@@ -116,20 +135,7 @@ ResumableSweepOutcome reused_outcome(const Experiment& experiment, const Resumab
   outcome.summary_csv = options.directory / "summary.csv";
   outcome.summary_md = options.directory / "summary.md";
   require_finite_cells(experiment, outcome.cells, outcome.summary_csv.string());
-  // Kept as they are when present: they were written from these very cells.
-  if (!fs::exists(outcome.summary_csv)) {
-    write_file_atomically(outcome.summary_csv, summary_csv(experiment, outcome.cells));
-  }
-  if (!fs::exists(outcome.summary_md)) {
-    write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
-  }
-  if (!experiment.comparisons().empty()) {
-    outcome.comparisons_csv = options.directory / "comparisons.csv";
-    if (!fs::exists(outcome.comparisons_csv)) {
-      write_file_atomically(outcome.comparisons_csv,
-                            comparisons_csv(experiment, summarise_comparisons(experiment, outcome.cells)));
-    }
-  }
+  write_summaries(experiment, outcome, SummaryFiles::keep_existing); // they were written from these very cells
   return outcome;
 }
 
@@ -139,13 +145,7 @@ void write_results(const Experiment& experiment, const SweepJournal& journal, Re
   ResultsWriter writer(outcome.results, experiment);
   journal.replay_records([&writer](const RunBlock& block) { writer.write_block(block); });
   writer.finish(outcome.cells);
-  write_file_atomically(outcome.summary_csv, summary_csv(experiment, outcome.cells));
-  write_file_atomically(outcome.summary_md, summary_markdown(experiment, outcome.cells));
-  if (!experiment.comparisons().empty()) {
-    outcome.comparisons_csv = outcome.results.parent_path() / "comparisons.csv";
-    write_file_atomically(outcome.comparisons_csv,
-                          comparisons_csv(experiment, summarise_comparisons(experiment, outcome.cells)));
-  }
+  write_summaries(experiment, outcome, SummaryFiles::rewrite);
 }
 
 } // namespace
