@@ -111,6 +111,10 @@ bool Graph::has_link_kinds() const {
   return std::any_of(links_.begin(), links_.end(), [](const Link& link) { return link.kind != LinkKind::walk; });
 }
 
+bool Graph::has_floors() const {
+  return std::any_of(vertices_.begin(), vertices_.end(), [](const Vertex& vertex) { return vertex.floor.has_value(); });
+}
+
 void Graph::build_arcs() {
   arcs_.clear();
   arcs_.reserve(links_.size() * (directed_ ? 1 : 2));

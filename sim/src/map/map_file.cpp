@@ -117,7 +117,7 @@ void write_map_file(const Graph& graph, const fs::path& file, const std::string&
       root.write<double>("y", y);
       root.write<std::uint8_t>("has_position", flags(graph, [](const Vertex& v) { return v.has_position; }));
     }
-    if (std::any_of(vertices.begin(), vertices.end(), [](const Vertex& v) { return v.floor.has_value(); })) {
+    if (graph.has_floors()) {
       std::vector<std::int32_t> floors(n);
       std::transform(vertices.begin(), vertices.end(), floors.begin(), [](const Vertex& v) { return v.floor.value_or(0); });
       root.write<std::int32_t>("floor", floors);

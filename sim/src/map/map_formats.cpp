@@ -188,7 +188,7 @@ void add_link_element(GraphBuilder& builder, const json& link, const std::string
   if (link.contains("kind")) {
     const auto kind = link["kind"].is_string() ? link_kind_named(link["kind"].get<std::string>()) : std::nullopt;
     if (!kind) {
-      throw InputError(origin, place, "kind must be \"walk\", \"stairs\" or \"elevator\", not " + link["kind"].dump());
+      throw InputError(origin, place, fmt::format("kind must be {}, not {}", kLinkKindChoices, link["kind"].dump()));
     }
     traits.kind = *kind;
   }

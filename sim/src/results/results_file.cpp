@@ -145,7 +145,7 @@ void ResultsWriter::write_map() const {
     }
     map.write("link_kind", kinds);
   }
-  if (std::any_of(graph.vertices().begin(), graph.vertices().end(), [](const Vertex& v) { return v.floor.has_value(); })) {
+  if (graph.has_floors()) {
     std::vector<std::int32_t> floors;
     for (const Vertex& vertex : graph.vertices()) {
       floors.push_back(vertex.floor.value_or(0));

@@ -87,7 +87,7 @@ Graph read_map(TomlTableReader& map, const MapResolver& resolve, std::string& so
     if (const toml::node* node = entry.get("kind")) {
       const auto kind = link_kind_named(entry.text(*node, "kind"));
       if (!kind) {
-        entry.fail(*node, "kind", "must be \"walk\", \"stairs\" or \"elevator\"");
+        entry.fail(*node, "kind", fmt::format("must be {}", kLinkKindChoices));
       }
       traits.kind = *kind;
     }

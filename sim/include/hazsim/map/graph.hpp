@@ -56,6 +56,8 @@ enum class LinkKind : std::uint8_t { walk = 0, stairs = 1, elevator = 2 };
 std::string_view link_kind_name(LinkKind kind);
 //! The kind with this name, if any.
 std::optional<LinkKind> link_kind_named(std::string_view name);
+//! The names a kind may have, as the messages about a wrong one list them.
+inline constexpr std::string_view kLinkKindChoices = "\"walk\", \"stairs\" or \"elevator\"";
 
 //! How a link is written besides its ends: every field is optional in a file.
 struct LinkTraits {
@@ -160,6 +162,8 @@ public:
   bool has_link_times() const { return !arc_times_.empty(); }
   //! True when some link is stairs or an elevator.
   bool has_link_kinds() const;
+  //! Some vertex has a floor (a map of one floor may give none).
+  bool has_floors() const;
 
   //! True when no link has a length of its own: none is given and no link joins two vertices with
   //! coordinates, so every arc counts 1 and "length" means arcs (a map of ids and links only).
