@@ -51,8 +51,7 @@ std::filesystem::path map_argument(const std::string& path) {
   }
   const auto resolved = resolve_data_path(path);
   if (!resolved) {
-    throw UsageError(fmt::format("{}: no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)",
-                                 path));
+    throw UsageError(fmt::format("{}: {}", path, kNoDataDirectory));
   }
   return *resolved;
 }

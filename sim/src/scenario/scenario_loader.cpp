@@ -22,8 +22,7 @@ fs::path resolve_path(const std::string& path, const fs::path& scenario_file, co
   if (path.starts_with(kDataPathPrefix)) {
     const auto resolved = resolve_data_path(path);
     if (!resolved) {
-      throw InputError(scenario_file.string(), place,
-                       "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)");
+      throw InputError(scenario_file.string(), place, std::string(kNoDataDirectory));
     }
     return *resolved;
   }

@@ -12,6 +12,9 @@
 namespace hazsim {
 
 inline constexpr std::string_view kDataPathPrefix = "@data/";
+//! What a scenario or a command says when "@data/" names no directory.
+inline constexpr std::string_view kNoDataDirectory =
+    "no data directory found for '@data/' (set HAZSIM_DATA, or run `make setup`)";
 
 //! Whether `path` is relative to the scenario file that writes it (neither "@data/…" nor absolute).
 bool map_path_is_relative(std::string_view path);
