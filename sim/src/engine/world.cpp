@@ -6,6 +6,18 @@
 
 namespace hazsim {
 
+namespace {
+// u of the danger draw on the `visit`-th entry of `vertex`: the (run, vertex, visit) stream, or the
+// (run, vertex) stream in a static world.
+double entry_uniform(const Experiment& experiment, std::uint64_t run, VertexIndex vertex, std::uint64_t visit) {
+  const Scenario& scenario = experiment.scenario();
+  RandomStream stream = scenario.world == WorldModel::static_world
+                            ? RandomStream(scenario.seed, RandomPurpose::static_world, run, vertex)
+                            : RandomStream(scenario.seed, RandomPurpose::survival, run, vertex, visit);
+  return stream.uniform();
+}
+} // namespace
+
 std::uint32_t World::draw_image(VertexIndex v) const {
   const Scenario& scenario = experiment_->scenario();
   const auto pool = experiment_->pool(scenario.segment_of_vertex[v]);
@@ -26,16 +38,13 @@ std::span<const std::uint32_t> World::images() const {
 }
 
 int World::danger_on_entry(VertexIndex vertex, std::uint64_t visit, std::uint32_t image) const {
-  const Scenario& scenario = experiment_->scenario();
-  const bool static_world = scenario.world == WorldModel::static_world;
-  if (!static_world && visit > 0) { // a later visit of the per-transition world: rarely met twice
+  if (experiment_->scenario().world != WorldModel::static_world && visit > 0) {
+    // A later visit of the per-transition world has a draw of its own, rarely met twice.
     return hazsim::danger_on_entry(*experiment_, run, vertex, visit, image);
   }
   VertexDraws& draws = draws_[vertex];
   if (draws.uniform_stamp != generation_) {
-    RandomStream stream = static_world ? RandomStream(scenario.seed, RandomPurpose::static_world, run, vertex)
-                                       : RandomStream(scenario.seed, RandomPurpose::survival, run, vertex, 0);
-    draws.entry_uniform = stream.uniform();
+    draws.entry_uniform = entry_uniform(*experiment_, run, vertex, visit);
     draws.uniform_stamp = generation_;
   }
   return experiment_->observations().draw_danger(image, draws.entry_uniform);
@@ -80,7 +89,7 @@ void sample_world(const Experiment& experiment, std::uint64_t run, World& world)
     world.image_.assign(experiment.fixed_images().begin(), experiment.fixed_images().end());
     world.all_drawn_ = true;
   } else {
-    world.image_.assign(experiment.graph().vertex_count(), World::kNotDrawn);
+    world.image_.assign(n, World::kNotDrawn);
     world.all_drawn_ = false;
   }
   sample_hazard(experiment, world);
@@ -88,11 +97,7 @@ void sample_world(const Experiment& experiment, std::uint64_t run, World& world)
 
 int danger_on_entry(const Experiment& experiment, std::uint64_t run, VertexIndex vertex, std::uint64_t visit,
                     std::uint32_t image) {
-  const Scenario& scenario = experiment.scenario();
-  RandomStream stream = scenario.world == WorldModel::static_world
-                            ? RandomStream(scenario.seed, RandomPurpose::static_world, run, vertex)
-                            : RandomStream(scenario.seed, RandomPurpose::survival, run, vertex, visit);
-  return experiment.observations().draw_danger(image, stream.uniform());
+  return experiment.observations().draw_danger(image, entry_uniform(experiment, run, vertex, visit));
 }
 
 } // namespace hazsim

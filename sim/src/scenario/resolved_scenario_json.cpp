@@ -126,11 +126,7 @@ std::string resolved_scenario_json(const Scenario& scenario) {
   document["description"] = scenario.description;
   document["file"] = paths::portable(scenario.file); // the same in every checkout
   document["sha256"] = sha256_bytes(scenario.text);
-  for (const ScenarioKey& key : scenario_keys()) { // every value the file sets (scenario_keys.hpp)
-    if (nlohmann::ordered_json value = key.resolved(scenario); !value.is_null()) { // null: only in the text
-      document[std::string(key.name)] = std::move(value);
-    }
-  }
+  add_resolved_keys(scenario, document); // every value the file sets (scenario_keys.hpp)
   document["map"] = scenario.map_source;
   document["vertices"] = graph.vertex_count();
   document["starts"] = ids(scenario.starts);

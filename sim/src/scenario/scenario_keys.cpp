@@ -188,6 +188,14 @@ const std::array<ScenarioKey, 13> kKeys{{
 
 std::span<const ScenarioKey> scenario_keys() { return kKeys; }
 
+void add_resolved_keys(const Scenario& scenario, nlohmann::ordered_json& document) {
+  for (const ScenarioKey& key : kKeys) {
+    if (nlohmann::ordered_json value = key.resolved(scenario); !value.is_null()) {
+      document[std::string(key.name)] = std::move(value);
+    }
+  }
+}
+
 std::vector<std::string> scenario_python_files(const ScenarioSource& source) {
   const TomlTableReader reader(source.table, "", source.file);
   const toml::node* node = source.table.get("python");

@@ -20,11 +20,7 @@ std::string sweep_inputs_key(const Experiment& experiment) {
   // megabytes on a large map) is not copied here. The values a command line may override are
   // added as they were resolved.
   nlohmann::ordered_json settings = nlohmann::ordered_json::object();
-  for (const ScenarioKey& key : scenario_keys()) {
-    if (nlohmann::ordered_json value = key.resolved(scenario); !value.is_null()) {
-      settings[std::string(key.name)] = std::move(value);
-    }
-  }
+  add_resolved_keys(scenario, settings);
   settings["baseline"] = scenario.baseline;
   settings["compare"] = scenario.comparisons;
   std::string canonical = "hazsim-sweep-inputs v3\n";

@@ -38,6 +38,9 @@ struct ScenarioKey {
 std::span<const ScenarioKey> scenario_keys();
 //! The key called `name`, if it is one.
 const ScenarioKey* find_scenario_key(std::string_view name);
+//! Sets document[name] to every key's resolved value that is not null (null: only in the text),
+//! in the keys' order: the resolved scenario's one-value keys.
+void add_resolved_keys(const Scenario& scenario, nlohmann::ordered_json& document);
 
 //! The Python files of planners a scenario names (its key `python`), read before the scenario
 //! itself, whose planners they may define; InputError naming the file and line for a bad entry.
