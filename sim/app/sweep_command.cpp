@@ -135,6 +135,13 @@ void print_report(const Experiment& experiment, const ResumableSweepOutcome& res
              outcome.seconds, workers, rate_text,
              outcome.replans ? 1e6 * seconds * outcome.threads / static_cast<double>(outcome.replans) : 0.0,
              static_cast<double>(peak_memory_bytes()) / (1024.0 * 1024.0), outcome.ranks > 1 ? " (rank 0's)" : "");
+  if (outcome.ranks > 1 && outcome.blocks > 0) {
+    // What bounds a job's size (docs/mpi.md): rank 0's CPU per block, which no record passes through.
+    fmt::print("rank 0 coordinated {} blocks with {:.1f} ms of CPU ({:.0f} µs per block: messages, totals, journal; "
+               "polling not counted)\n",
+               outcome.blocks, 1e3 * outcome.coordination_cpu_seconds,
+               1e6 * outcome.coordination_cpu_seconds / static_cast<double>(outcome.blocks));
+  }
 }
 
 // A rank other than 0 of an MPI job: it loads the experiment from the same command line while rank

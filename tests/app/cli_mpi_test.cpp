@@ -95,34 +95,66 @@ TEST(MpiSweepUnderAnEvolvingHazard, RanksBlocksAndAResumeGiveTheBytesOfOneProces
   expect_same_results(reference, killed);
 }
 
-// SIGKILL of rank 2 once it has simulated its second block: the job ends, the journal holds whole
-// blocks only, and the same job resumes it to the bytes of one process.
+// SIGKILL of rank 2 once it has simulated its second block and written its shard, before it tells
+// rank 0: the job ends, the journal holds whole blocks only, and the same job resumes it to the
+// bytes of one process. Then SIGKILL of whichever rank writes block 3's shard, with the shard
+// still under its temporary name: the resumed job removes the temporary and simulates block 3 again.
 TEST_F(MpiSweep, AKilledRankLeavesAJournalThatResumes) {
   const fs::path out = inputs.dir / "rank-killed";
   const ProcessResult killed = mpirun(3, sweep_arguments(inputs, scenario, out), {"HAZSIM_TEST_KILL_AT=rank2-block:1"});
   EXPECT_NE(killed.exit_status, 0);
   EXPECT_FALSE(fs::exists(out / "results.h5"));
   ASSERT_TRUE(SweepJournal::exists(out)) << killed.standard_error;
-  EXPECT_LT(block_files(out).size(), 12u);
   const ProcessResult resumed = mpirun(3, sweep_arguments(inputs, scenario, out, {"--resume"}));
   ASSERT_EQ(resumed.exit_status, 0) << resumed.standard_error;
   expect_same_results(reference, out);
+
+  const fs::path torn = inputs.dir / "shard-torn";
+  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, torn), {"HAZSIM_TEST_KILL_AT=block-temporary:3"}).exit_status, 0);
+  ASSERT_TRUE(SweepJournal::exists(torn));
+  const std::vector<fs::path> kept = block_files(torn);
+  EXPECT_TRUE(std::none_of(kept.begin(), kept.end(), [](const fs::path& file) {
+    return file.filename() == "block-0000000000150.h5";
+  })) << "block 3 was never renamed into place";
+  const auto temporaries = std::count_if(fs::directory_iterator(SweepJournal::directory_of(torn)), fs::directory_iterator(),
+                                         [](const fs::directory_entry& entry) {
+                                           return entry.path().filename().string().find(".tmp-") != std::string::npos;
+                                         });
+  EXPECT_GE(temporaries, 1) << "the torn shard's temporary";
+  const ProcessResult again = mpirun(2, sweep_arguments(inputs, scenario, torn, {"--resume"}));
+  ASSERT_EQ(again.exit_status, 0) << again.standard_error;
+  expect_same_results(reference, torn);
 }
 
-// A journal is the same whoever wrote it: a job of 3 ranks killed while rank 0 commits its fifth
-// block goes on with 2 ranks, then (killed again) with one process; one process's journal goes
-// on with 3 ranks.
+// A journal is the same whoever wrote it. With records "none", rank 0 writes every file of it: a
+// job of 3 ranks killed while rank 0 commits its fifth block goes on with 2 ranks, killed again
+// at the ninth, then with one process. With records "all" the ranks write their blocks' shards
+// themselves, ahead of rank 0's commits: a job killed at rank 0's fifth commit leaves at least
+// five, which 2 ranks go on from. One process's journal goes on with 3 ranks.
 TEST_F(MpiSweep, AnyNumberOfRanksResumesAnyJournal) {
+  const std::vector<std::string> none{"--records", "none"};
+  const std::vector<std::string> none_resumed{"--records", "none", "--resume"};
+  const fs::path none_reference = inputs.dir / "reference-none";
+  ASSERT_EQ(sweep(inputs, scenario, none_reference, none).exit_status, 0);
   const fs::path out = inputs.dir / "three-two-one";
-  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, out), {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status, 0);
-  ASSERT_EQ(block_files(out).size(), 5u);
-  EXPECT_NE(mpirun(2, sweep_arguments(inputs, scenario, out, {"--resume"}), {"HAZSIM_TEST_KILL_AT=block-committed:8"})
+  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, out, none), {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status,
+            0);
+  ASSERT_EQ(block_files(out).size(), 1u) << "the checkpoint after block 4";
+  EXPECT_NE(mpirun(2, sweep_arguments(inputs, scenario, out, none_resumed), {"HAZSIM_TEST_KILL_AT=block-committed:8"})
                 .exit_status,
             0);
-  ASSERT_EQ(block_files(out).size(), 9u);
-  const ProcessResult alone = sweep(inputs, scenario, out, {"--resume"});
+  const ProcessResult alone = sweep(inputs, scenario, out, none_resumed);
   ASSERT_EQ(alone.exit_status, 0) << alone.standard_error;
-  expect_same_results(reference, out);
+  EXPECT_THAT(alone.standard_output, HasSubstr("resumed at run 450"));
+  expect_same_results(none_reference, out);
+
+  const fs::path shards = inputs.dir / "shards";
+  EXPECT_NE(mpirun(3, sweep_arguments(inputs, scenario, shards), {"HAZSIM_TEST_KILL_AT=block-committed:4"}).exit_status, 0);
+  EXPECT_GE(block_files(shards).size(), 5u) << "the blocks rank 0 committed, and the shards written ahead of it";
+  const ProcessResult two = mpirun(2, sweep_arguments(inputs, scenario, shards, {"--resume"}));
+  ASSERT_EQ(two.exit_status, 0) << two.standard_error;
+  EXPECT_THAT(two.standard_output, ::testing::ContainsRegex("resumed at run (2[5-9]|[3-6][0-9])0"));
+  expect_same_results(reference, shards);
 
   const fs::path other = inputs.dir / "one-three";
   EXPECT_EQ(sweep(inputs, scenario, other, {}, {"HAZSIM_TEST_KILL_AT=block-committed:2"}).exit_status, kKilled);

@@ -18,46 +18,58 @@ BlockMessage sample_block() {
   BlockMessage message;
   message.sweep = 7;
   message.threads = 32;
-  OwnedRunBlock& block = message.block;
+  FinishedBlock& block = message.block;
   block.first_run = 1'000'000'000'000ull;
   block.runs = 2;
-  block.cells = 3;
-  for (std::uint32_t i = 0; i < 6; ++i) {
-    block.records.push_back(MissionRecord{static_cast<MissionEnd>(i % 4), i, 2 * i, 0.1 * i + 1e-300,
-                                          std::numeric_limits<double>::max() / (i + 1), 4'000'000'000u - i});
+  block.totals.resize(3);
+  for (std::uint32_t c = 0; c < 3; ++c) {
+    CellTotals& total = block.totals[c];
+    total.runs = 2;
+    total.successes = c;
+    total.steps = 4'000'000'000'000ull + c;
+    total.trapped = c;
+    total.versus_baseline = PairedCounts{1, c, 2, 3};
+    total.versus_compared = PairedCounts{c, 5, 6, 7};
+    total.time.add(0.1 * c + 1e-300);
+    total.time.add(std::numeric_limits<double>::max() / (c + 1));
+    total.path_length.add(std::numeric_limits<double>::denorm_min());
   }
-  block.records.back() = MissionRecord{kRunSkipped}; // a run a precision sweep's cell skipped
-  block.starts = {5, 4'294'967'295u};
-  block.metrics = {-0.0, 1.0 / 3.0, 7.5};
   return message;
 }
 
-TEST(BlockMessages, ABlockRoundTripsExactly) {
+// The totals, their exact sums digit for digit, are what a block's message carries: no record.
+TEST(BlockMessages, ABlocksTotalsRoundTripExactly) {
   const BlockMessage sent = sample_block();
-  const BlockMessage received = decode_block(encode(sent));
+  const std::vector<std::byte> bytes = encode(sent);
+  const BlockMessage received = decode_block(bytes);
   EXPECT_EQ(received.sweep, 7u);
   EXPECT_EQ(received.threads, 32u);
   EXPECT_EQ(received.block.first_run, sent.block.first_run);
   EXPECT_EQ(received.block.runs, 2u);
-  EXPECT_EQ(received.block.cells, 3u);
-  EXPECT_EQ(received.block.records, sent.block.records);
-  EXPECT_EQ(received.block.starts, sent.block.starts);
-  ASSERT_EQ(received.block.metrics.size(), 3u);
-  EXPECT_TRUE(std::signbit(received.block.metrics[0])) << "the bits, not only the value";
-  EXPECT_EQ(received.block.metrics, sent.block.metrics);
+  ASSERT_EQ(received.block.totals.size(), 3u);
+  EXPECT_TRUE(received.block.totals == sent.block.totals);
+  EXPECT_EQ(received.block.totals[2].versus_compared.only_cell, 5u);
+  EXPECT_EQ(received.block.totals[0].path_length.value(), std::numeric_limits<double>::denorm_min());
+  // The same size however many runs the block holds.
+  BlockMessage bigger = sent;
+  bigger.block.runs = 1'000'000;
+  EXPECT_EQ(encode(bigger).size(), bytes.size());
 }
 
 TEST(BlockMessages, TasksAndFailuresRoundTrip) {
-  const TaskMessage task{3, "study/scenarios/007-narrow.toml", std::string(64, 'a'), BlockRange{150, 50}};
+  const TaskMessage task{3, "study/scenarios/007-narrow.toml", std::string(64, 'a'), "out/sweep.journal",
+                         BlockRange{150, 50, 3}};
   const TaskMessage got = decode_task(encode(task));
   EXPECT_EQ(got.sweep, 3u);
   EXPECT_EQ(got.scenario_file, task.scenario_file);
   EXPECT_EQ(got.inputs_key, task.inputs_key);
   EXPECT_EQ(got.range.first_run, 150u);
   EXPECT_EQ(got.range.runs, 50u);
+  EXPECT_EQ(got.range.index, 3u);
+  EXPECT_EQ(got.shard_directory, "out/sweep.journal");
   EXPECT_TRUE(got.range.running.empty()); // every cell
   // With a precision target the task says which cells the block runs.
-  const TaskMessage masked{3, "s.toml", std::string(64, 'a'), BlockRange{150, 50, {1, 0, 0, 1}}};
+  const TaskMessage masked{3, "s.toml", std::string(64, 'a'), "", BlockRange{150, 50, 3, {1, 0, 0, 1}}};
   EXPECT_EQ(decode_task(encode(masked)).range.running, (std::vector<std::uint8_t>{1, 0, 0, 1}));
   const FailureMessage failure{3, 150, FailureKind::planner, "planner 'x' answered vertex 9"};
   const FailureMessage back = decode_failure(encode(failure));
@@ -75,9 +87,9 @@ TEST(BlockMessages, DamagedBytesAreRefused) {
   longer.push_back(std::byte{0});
   EXPECT_THROW(decode_block(longer), std::runtime_error) << "a trailing byte";
   EXPECT_THROW(decode_task(bytes), std::runtime_error) << "a block is not a task";
-  std::vector<std::byte> bad_end = bytes;
-  bad_end[8 + 4 + 8 + 8 + 8 + 8] = std::byte{9}; // the first record's end
-  EXPECT_THROW(decode_block(bad_end), std::runtime_error);
+  std::vector<std::byte> more_cells = bytes;
+  more_cells[8 + 4 + 8 + 8] = std::byte{4}; // the cell count: 4 cells' totals are not there
+  EXPECT_THROW(decode_block(more_cells), std::runtime_error);
 }
 
 // A rank's error is rethrown on rank 0 as the same kind, naming the rank.

@@ -26,28 +26,22 @@ struct RecordingSink final : SweepSink {
 void expect_same_totals(const std::vector<CellTotals>& a, const std::vector<CellTotals>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t c = 0; c < a.size(); ++c) {
-    EXPECT_EQ(a[c].runs, b[c].runs) << c;
-    EXPECT_EQ(a[c].successes, b[c].successes) << c;
-    EXPECT_EQ(a[c].hazard, b[c].hazard) << c;
-    EXPECT_EQ(a[c].steps, b[c].steps) << c;
-    EXPECT_EQ(a[c].replans, b[c].replans) << c;
-    EXPECT_EQ(a[c].time, b[c].time) << c; // exact: sums in run order
-    EXPECT_EQ(a[c].path_length, b[c].path_length) << c;
-    EXPECT_EQ(a[c].versus_baseline.only_cell, b[c].versus_baseline.only_cell) << c;
-    EXPECT_EQ(a[c].versus_baseline.only_baseline, b[c].versus_baseline.only_baseline) << c;
+    EXPECT_TRUE(a[c] == b[c]) << "cell " << c; // every count, and the exact sums' every digit
   }
 }
 
-void expect_same_blocks(const std::vector<OwnedRunBlock>& a, const std::vector<OwnedRunBlock>& b) {
-  ASSERT_EQ(a.size(), b.size());
+// What the sink is handed: the blocks' runs and totals, cumulative and their own. Their records
+// stay with whoever simulated them (written to the journal's shard).
+void expect_same_blocks(const std::vector<OwnedRunBlock>& a, const std::vector<OwnedRunBlock>& handed_off) {
+  ASSERT_EQ(a.size(), handed_off.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     SCOPED_TRACE("block " + std::to_string(i));
-    EXPECT_EQ(a[i].first_run, b[i].first_run);
-    EXPECT_EQ(a[i].runs, b[i].runs);
-    EXPECT_EQ(a[i].records, b[i].records);
-    EXPECT_EQ(a[i].starts, b[i].starts);
-    EXPECT_EQ(a[i].metrics, b[i].metrics);
-    expect_same_totals(a[i].totals, b[i].totals);
+    EXPECT_EQ(a[i].first_run, handed_off[i].first_run);
+    EXPECT_EQ(a[i].runs, handed_off[i].runs);
+    EXPECT_TRUE(handed_off[i].records_elsewhere);
+    EXPECT_TRUE(handed_off[i].records.empty());
+    expect_same_totals(a[i].totals, handed_off[i].totals);
+    expect_same_totals(a[i].block_totals, handed_off[i].block_totals);
   }
 }
 
@@ -71,8 +65,9 @@ protected:
   RecordingSink unbroken_blocks;
   SweepOutcome unbroken = run_sweep(experiment, registry, in_blocks_of_30(&unbroken_blocks));
 
-  OwnedRunBlock simulated(const BlockRange& range) {
-    return simulate_block(experiment, registry, range.first_run, range.runs);
+  // What a rank tells rank 0 of a block (with records "none": no shard).
+  FinishedBlock simulated(const BlockRange& range) {
+    return *simulate_and_keep_block(experiment, registry, range, {}, {}, nullptr);
   }
 };
 
@@ -81,6 +76,7 @@ TEST_F(BlockSchedulerTest, ABlockSimulatedAloneIsTheSweepsBlock) {
   EXPECT_EQ(block.records, unbroken_blocks.blocks[3].records);
   EXPECT_EQ(block.starts, unbroken_blocks.blocks[3].starts);
   EXPECT_TRUE(block.totals.empty());
+  expect_same_totals(block.block_totals, unbroken_blocks.blocks[3].block_totals);
 }
 
 // Blocks go out in order and come back in reverse order: the sink still sees them in run order,

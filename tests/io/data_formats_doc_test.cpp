@@ -251,7 +251,14 @@ modalities = ["vision"]
                 .exit_status,
             testing::kKilled);
   ASSERT_EQ(testing::block_files(killed).size(), 1u);
-  expect_documented(document, testing::block_files(killed).front());
+  expect_documented(document, testing::block_files(killed).front()); // a block's shard
+  const fs::path checkpointed = inputs.dir / "killed-without-records";
+  EXPECT_EQ(testing::sweep(inputs, scenario, checkpointed, {"--block-runs", "40", "--records", "none"},
+                           {"HAZSIM_TEST_KILL_AT=block-committed:0"})
+                .exit_status,
+            testing::kKilled);
+  ASSERT_EQ(testing::block_files(checkpointed).size(), 1u);
+  expect_documented(document, testing::block_files(checkpointed).front()); // the totals' checkpoint
   run_ok({"export", (out / "results.h5").string(), "--format", "h5", "--out", (inputs.dir / "export.h5").string()});
   expect_documented(document, inputs.dir / "export.h5");
   // The inputs of the sweep, written as hazsim writes them.

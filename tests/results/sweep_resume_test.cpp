@@ -288,7 +288,7 @@ TEST(SweepResumeEngine, ResumedFromTotalsEqualsUnbrokenOnTwoThreads) {
   for (std::size_t c = 0; c < unbroken.totals.size(); ++c) {
     EXPECT_EQ(resumed.totals[c].successes, unbroken.totals[c].successes);
     EXPECT_EQ(resumed.totals[c].steps, unbroken.totals[c].steps);
-    EXPECT_EQ(resumed.totals[c].time, unbroken.totals[c].time); // exact: running sums in run order
+    EXPECT_EQ(resumed.totals[c].time, unbroken.totals[c].time); // exact sums: every digit
     EXPECT_EQ(resumed.totals[c].path_length, unbroken.totals[c].path_length);
     EXPECT_EQ(resumed.totals[c].versus_baseline.only_cell, unbroken.totals[c].versus_baseline.only_cell);
   }
@@ -322,7 +322,7 @@ TEST(ResultGuard, NonFiniteRecordsAndCellsAreNeverWritten) {
   records[cells + 1].time = std::nan("");
   const std::vector<VertexIndex> starts{0, 0};
   const std::vector<CellTotals> totals(cells);
-  const RunBlock block{0, 2, cells, records, starts, totals};
+  const RunBlock block{0, 2, cells, records, starts, totals, {}, totals};
   {
     ResultsWriter writer(inputs.dir / "out" / "results.h5", experiment);
     try {
@@ -346,7 +346,7 @@ TEST(ResultGuard, NonFiniteRecordsAndCellsAreNeverWritten) {
   SweepOutcome outcome;
   outcome.totals.assign(cells, CellTotals{});
   outcome.totals[2].runs = 2;
-  outcome.totals[2].time = -INFINITY;
+  outcome.totals[2].time.add(-INFINITY); // a sum that is no number
   std::vector<CellSummary> summary = summarise_cells(experiment, outcome);
   EXPECT_THROW(require_finite_cells(experiment, summary, "summary.csv"), NonFiniteResult);
   summary = summarise_cells(experiment, SweepOutcome{std::vector<CellTotals>(cells)});

@@ -68,7 +68,8 @@ inline std::vector<fs::path> block_files(const fs::path& out) {
   if (fs::exists(journal)) {
     for (const auto& entry : fs::directory_iterator(journal)) {
       const std::string name = entry.path().filename().string();
-      if (name.starts_with("block-") && name.ends_with(".h5")) { // not a temporary
+      // A block's shard (records "all") or the checkpoint after it ("none"); not a temporary.
+      if ((name.starts_with("block-") || name.starts_with("totals-")) && name.ends_with(".h5")) {
         files.push_back(entry.path());
       }
     }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cstring>
 #include <stdexcept>
 #include <type_traits>
@@ -90,8 +91,10 @@ std::vector<std::byte> encode(const TaskMessage& message) {
   out.put(message.sweep);
   out.put_string(message.scenario_file);
   out.put_string(message.inputs_key);
+  out.put_string(message.shard_directory.string());
   out.put(message.range.first_run);
   out.put(message.range.runs);
+  out.put(message.range.index);
   out.put(static_cast<std::uint64_t>(message.range.running.size()));
   for (const std::uint8_t running : message.range.running) {
     out.put(running);
@@ -105,8 +108,10 @@ TaskMessage decode_task(std::span<const std::byte> bytes) {
   message.sweep = in.get<std::uint64_t>();
   message.scenario_file = in.get_string();
   message.inputs_key = in.get_string();
+  message.shard_directory = in.get_string();
   message.range.first_run = in.get<std::uint64_t>();
   message.range.runs = in.get<std::uint64_t>();
+  message.range.index = in.get<std::uint64_t>();
   const auto cells = in.get<std::uint64_t>();
   if (cells > bytes.size()) {
     throw std::runtime_error("a damaged task message between MPI ranks (cell count)");
@@ -119,62 +124,69 @@ TaskMessage decode_task(std::span<const std::byte> bytes) {
   return message;
 }
 
+namespace {
+
+// The counts of one cell's totals, in one order for both directions.
+template <class Totals, class Visit> void each_count(Totals& total, Visit visit) {
+  for (auto* count : {&total.runs, &total.successes, &total.hazard, &total.step_cap, &total.stranded, &total.steps,
+                      &total.replans, &total.trapped}) {
+    visit(*count);
+  }
+  for (auto* pair : {&total.versus_baseline, &total.versus_compared}) {
+    for (auto* count : {&pair->both, &pair->only_cell, &pair->only_baseline, &pair->neither}) {
+      visit(*count);
+    }
+  }
+}
+
+constexpr std::size_t kCellTotalsBytes = 16 * sizeof(std::uint64_t) + 2 * ExactSum::kDigits * sizeof(std::uint32_t);
+
+} // namespace
+
 std::vector<std::byte> encode(const BlockMessage& message) {
-  const OwnedRunBlock& block = message.block;
+  const FinishedBlock& block = message.block;
   ByteWriter out;
-  out.reserve(64 + 29 * block.records.size() + 4 * block.starts.size() + 8 * block.metrics.size());
+  out.reserve(64 + kCellTotalsBytes * block.totals.size());
   out.put(message.sweep);
   out.put(message.threads);
   out.put(block.first_run);
   out.put(block.runs);
-  out.put<std::uint64_t>(block.cells);
-  out.put<std::uint64_t>(block.records.size());
-  for (const MissionRecord& record : block.records) { // field by field: no padding byte travels
-    out.put(static_cast<std::uint8_t>(record.end));
-    out.put(record.steps);
-    out.put(record.replans);
-    out.put(record.time);
-    out.put(record.path_length);
-    out.put(record.final_vertex);
+  out.put<std::uint64_t>(block.totals.size());
+  for (const CellTotals& total : block.totals) {
+    each_count(total, [&out](std::uint64_t count) { out.put(count); });
+    for (const ExactSum* sum : {&total.time, &total.path_length}) {
+      for (const std::uint32_t digit : sum->digits()) {
+        out.put(digit);
+      }
+    }
   }
-  out.put_array<VertexIndex>(block.starts);
-  out.put_array<double>(block.metrics);
   return out.take();
 }
 
 BlockMessage decode_block(std::span<const std::byte> bytes) {
   ByteReader in(bytes, "block");
   BlockMessage message;
-  OwnedRunBlock& block = message.block;
+  FinishedBlock& block = message.block;
   message.sweep = in.get<std::uint64_t>();
   message.threads = in.get<std::uint32_t>();
   block.first_run = in.get<std::uint64_t>();
   block.runs = in.get<std::uint64_t>();
-  block.cells = in.get<std::uint64_t>();
-  const auto records = in.get<std::uint64_t>();
-  constexpr std::size_t kRecordBytes = 1 + 4 + 4 + 8 + 8 + 4;
-  if (records != block.runs * block.cells || records > bytes.size() / kRecordBytes) {
-    throw std::runtime_error("a damaged block message between MPI ranks (record count)");
+  const auto cells = in.get<std::uint64_t>();
+  if (cells > bytes.size() / kCellTotalsBytes) {
+    throw std::runtime_error("a damaged block message between MPI ranks (cell count)");
   }
-  block.records.resize(records);
-  for (MissionRecord& record : block.records) {
-    const auto end = in.get<std::uint8_t>();
-    if (!is_end_code(end)) {
-      throw std::runtime_error("a damaged block message between MPI ranks (mission end)");
+  block.totals.resize(cells);
+  std::array<std::uint32_t, ExactSum::kDigits> digits{};
+  for (CellTotals& total : block.totals) {
+    each_count(total, [&in](std::uint64_t& count) { count = in.get<std::uint64_t>(); });
+    for (ExactSum* sum : {&total.time, &total.path_length}) {
+      for (std::uint32_t& digit : digits) {
+        digit = in.get<std::uint32_t>();
+      }
+      *sum = ExactSum::from_digits(digits);
     }
-    record.end = static_cast<MissionEnd>(end);
-    record.steps = in.get<std::uint32_t>();
-    record.replans = in.get<std::uint32_t>();
-    record.time = in.get<double>();
-    record.path_length = in.get<double>();
-    record.final_vertex = in.get<VertexIndex>();
   }
-  block.starts = in.get_array<VertexIndex>();
-  block.metrics = in.get_array<double>();
   in.finish();
-  if (block.starts.size() != block.runs) {
-    throw std::runtime_error("a damaged block message between MPI ranks (starts)");
-  }
   return message;
 }
 

@@ -51,7 +51,7 @@ std::optional<BlockRange> BlockScheduler::take(bool wait) {
       const std::uint64_t first = first_run_ + next_block_ * block_runs_;
       ++next_block_;
       ++out_;
-      return BlockRange{first, std::min(block_runs_, end_run_ - first),
+      return BlockRange{first, std::min(block_runs_, end_run_ - first), first / block_runs_,
                         cells_may_stop(experiment_) ? cells_still_running(experiment_, totals_)
                                                          : std::vector<std::uint8_t>{}};
     }
@@ -63,7 +63,7 @@ std::optional<BlockRange> BlockScheduler::take(bool wait) {
   }
 }
 
-void BlockScheduler::deliver(OwnedRunBlock block) {
+void BlockScheduler::deliver(FinishedBlock block) {
   std::unique_lock<std::mutex> lock(mutex_);
   const std::uint64_t index = block_index(block.first_run);
   --out_;
@@ -159,7 +159,7 @@ void BlockScheduler::hand_off_ready(std::unique_lock<std::mutex>& lock) {
   handing_off_ = true;
   // (The failed block itself never comes back, so the blocks before it are handed off, and none after.)
   for (auto next = waiting_.find(handed_off_); next != waiting_.end(); next = waiting_.find(handed_off_)) {
-    const OwnedRunBlock block = std::move(next->second);
+    const FinishedBlock block = std::move(next->second);
     waiting_.erase(next);
     lock.unlock();
     std::exception_ptr failure;
@@ -185,16 +185,19 @@ void BlockScheduler::hand_off_ready(std::unique_lock<std::mutex>& lock) {
   handing_off_ = false;
 }
 
-void BlockScheduler::hand_off(const OwnedRunBlock& block) {
-  RunBlock view = block.view();
-  add_block_totals(experiment_, view, totals_);
-  view.totals = totals_;
+void BlockScheduler::hand_off(const FinishedBlock& block) {
+  if (block.totals.size() != totals_.size()) {
+    throw std::logic_error("BlockScheduler: a block's totals do not have the experiment's cells");
+  }
+  add_totals(block.totals, totals_);
   if (options_.sink != nullptr) {
-    options_.sink->write_block(view);
+    options_.sink->write_block(RunBlock{block.first_run, block.runs, totals_.size(), {}, {}, totals_, {}, block.totals,
+                                        true});
   }
   runs_done_ = block.first_run + block.runs;
-  missions_simulated_ += static_cast<std::uint64_t>(std::count_if(
-      block.records.begin(), block.records.end(), [](const MissionRecord& record) { return !record.skipped(); }));
+  for (const CellTotals& total : block.totals) {
+    missions_simulated_ += total.runs; // a skipped run (a cell that had met its target) is no run of it
+  }
   if (options_.progress) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     options_.progress(SweepProgress{runs_done_, end_run_, seconds});
@@ -209,6 +212,7 @@ SweepOutcome BlockScheduler::outcome(int threads) const {
   SweepOutcome outcome;
   outcome.totals = totals_;
   outcome.runs_done = runs_done_;
+  outcome.blocks = handed_off_;
   outcome.interrupted = runs_done_ < end_run_;
   count_missions_and_replans(outcome);
   outcome.missions_simulated = missions_simulated_;

@@ -3,6 +3,7 @@
 
 #include "hazsim/core/error.hpp"
 #include "hazsim/core/fault_injection.hpp"
+#include "hazsim/core/resource_usage.hpp"
 #include "hazsim/distributed/block_simulation.hpp"
 #include "hazsim/scenario/experiment.hpp"
 
@@ -33,8 +34,8 @@ int threads_here() {
 // thread is not an OpenMP thread: it would start with OMP_NUM_THREADS, not with what --threads set
 // on the main thread, so it is given the main thread's count.
 void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& experiment,
-                              const PlannerRegistry& registry, const std::atomic<bool>* stop_requested,
-                              int threads) {
+                              const PlannerRegistry& registry, const SweepOptions& options,
+                              const std::string& inputs_key, int threads) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #else
@@ -42,8 +43,8 @@ void simulate_rank_zero_share(BlockScheduler& scheduler, const Experiment& exper
 #endif
   while (const std::optional<BlockRange> range = scheduler.take(true)) {
     try {
-      std::optional<OwnedRunBlock> block =
-          simulate_block_unless(experiment, registry, range->first_run, range->runs, stop_requested, range->running);
+      std::optional<FinishedBlock> block = simulate_and_keep_block(experiment, registry, *range, options.shard_directory,
+                                                                   inputs_key, options.stop_requested);
       if (block) {
         scheduler.deliver(std::move(*block));
       } else {
@@ -73,12 +74,16 @@ public:
       give_work();
       while (!scheduler_.settled()) {
         if (std::optional<MpiJob::Message> message = job_.poll()) {
+          // The CPU of answering (not of polling between messages, which follows the wall time).
+          const double began = thread_cpu_seconds();
           receive(std::move(*message));
+          give_work();
+          answering_cpu_ += thread_cpu_seconds() - began;
           backoff.reset();
         } else {
           backoff.sleep();
+          give_work(); // when rank 0's own block freed the window
         }
-        give_work(); // also when rank 0's own block freed the window
       }
     } catch (...) {
       drain();
@@ -97,6 +102,9 @@ public:
       throw;
     }
   }
+
+  //! The CPU time spent answering messages (decoding, delivering, sending the next tasks).
+  double answering_cpu() const { return answering_cpu_; }
 
   // The threads that simulated, over every rank that sent a block.
   int threads() const {
@@ -171,6 +179,7 @@ private:
   static constexpr int kTasksAhead = 2;
   std::vector<int> out_;               // per rank: the blocks out there
   std::vector<std::uint32_t> threads_; // per rank: the threads it simulated with
+  double answering_cpu_ = 0;
 };
 
 } // namespace
@@ -187,19 +196,25 @@ SweepOutcome MpiSweepRunner::run(const Experiment& experiment, const PlannerRegi
   // while the one before them is still out elsewhere.
   BlockScheduler scheduler(experiment, options, 3 * static_cast<std::uint64_t>(job_.size()),
                            HandOff::on_a_thread_of_its_own);
-  RankZeroLoop loop(job_, scheduler, TaskMessage{++sweeps_, experiment.scenario().file.string(),
-                                                 sweep_inputs_key(experiment), {}});
+  const std::string inputs_key = sweep_inputs_key(experiment);
+  double hand_off_cpu = 0; // the hand-off thread's CPU time: totals, journal, progress
+  RankZeroLoop loop(job_, scheduler,
+                    TaskMessage{++sweeps_, experiment.scenario().file.string(), inputs_key, options.shard_directory, {}});
   loop.give_first_work();
   {
     // Both joined (jthread) before the outcome is read: rank 0's own share, and the hand-off
     // (totals, journal, progress), which then keeps neither the message loop nor the share waiting.
     const std::jthread share(simulate_rank_zero_share, std::ref(scheduler), std::cref(experiment), std::cref(registry),
-                             options.stop_requested, threads_here());
-    const std::jthread hand_off([&scheduler] { scheduler.hand_off_until_settled(); });
+                             std::cref(options), std::cref(inputs_key), threads_here());
+    const std::jthread hand_off([&scheduler, &hand_off_cpu] {
+      scheduler.hand_off_until_settled();
+      hand_off_cpu = thread_cpu_seconds();
+    });
     loop.run();
   }
   SweepOutcome outcome = scheduler.outcome(loop.threads());
   outcome.ranks = job_.size();
+  outcome.coordination_cpu_seconds = loop.answering_cpu() + hand_off_cpu;
   return outcome;
 }
 
@@ -238,15 +253,14 @@ void serve_blocks(const MpiJob& job, const SweepResolver& resolve, const std::at
                                      "rank must read the same scenario, map, dataset and caches, with the same hazsim",
                                      task.scenario_file, key.substr(0, 12), task.inputs_key.substr(0, 12)));
       }
-      std::optional<OwnedRunBlock> simulated =
-          simulate_block_unless(sweep.experiment, sweep.registry, task.range.first_run, task.range.runs, stop_requested,
-                                task.range.running);
+      std::optional<FinishedBlock> simulated = simulate_and_keep_block(
+          sweep.experiment, sweep.registry, task.range, task.shard_directory, task.inputs_key, stop_requested);
       if (!simulated) { // a stop: answered at once, for mpirun gives the ranks a second to exit
         job.send(0, MessageTag::dropped, encode(DroppedMessage{task.sweep, task.range.first_run}));
         pass_on_stop();
         continue;
       }
-      reach_fault_point(fault_point, blocks_simulated++); // "rank<R>-block:<k>": its k-th block, not sent
+      reach_fault_point(fault_point, blocks_simulated++); // "rank<R>-block:<k>": its k-th block, kept, not sent
       job.send(0, MessageTag::block, encode(BlockMessage{task.sweep, static_cast<std::uint32_t>(threads_here()),
                                                          std::move(*simulated)}));
     } catch (...) {

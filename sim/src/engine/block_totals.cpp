@@ -29,8 +29,8 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
       total.trapped += record.end == MissionEnd::trapped ? 1 : 0;
       total.steps += record.steps;
       total.replans += record.replans;
-      total.time += record.time;
-      total.path_length += record.path_length;
+      total.time.add(record.time);
+      total.path_length.add(record.path_length);
       if (baseline[c] && !row[*baseline[c]].skipped()) {
         total.versus_baseline.add(record.success(), row[*baseline[c]].success());
       }
@@ -38,6 +38,28 @@ void add_block_totals(const Experiment& experiment, const RunBlock& block, std::
         total.versus_compared.add(record.success(), row[*compared[c]].success());
       }
     }
+  }
+}
+
+CellTotals& CellTotals::operator+=(const CellTotals& other) {
+  runs += other.runs;
+  successes += other.successes;
+  hazard += other.hazard;
+  step_cap += other.step_cap;
+  stranded += other.stranded;
+  steps += other.steps;
+  replans += other.replans;
+  time += other.time;
+  path_length += other.path_length;
+  versus_baseline += other.versus_baseline;
+  trapped += other.trapped;
+  versus_compared += other.versus_compared;
+  return *this;
+}
+
+void add_totals(std::span<const CellTotals> block, std::vector<CellTotals>& totals) {
+  for (std::size_t c = 0; c < totals.size(); ++c) {
+    totals[c] += block[c];
   }
 }
 

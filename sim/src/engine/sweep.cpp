@@ -229,19 +229,25 @@ private:
       stop();
       return;
     }
+    block_totals_.assign(cells_, CellTotals{});
     const RunBlock block{first,
                          count,
                          cells_,
                          std::span<const MissionRecord>(buffer.records.data(), count * cells_),
                          std::span<const VertexIndex>(buffer.starts.data(), count),
                          std::span<const CellTotals>(outcome_.totals),
-                         std::span<const double>(buffer.metrics.data(), count * metric_row_.width())};
+                         std::span<const double>(buffer.metrics.data(), count * metric_row_.width()),
+                         std::span<const CellTotals>(block_totals_)};
     try {
-      add_block_totals(experiment_, block, outcome_.totals);
+      // The block's own totals are what a shard of it keeps; the cumulative ones are the same bits
+      // as adding its records to them directly (exact sums).
+      add_block_totals(experiment_, block, block_totals_);
+      add_totals(block_totals_, outcome_.totals);
       if (options_.sink) {
         options_.sink->write_block(block);
       }
       outcome_.runs_done = first + count;
+      ++outcome_.blocks;
       outcome_.missions_simulated += count * static_cast<std::uint64_t>(std::count(running_.begin(), running_.end(), 1));
       if (stopping_) { // for the next block, which no thread starts before this one is handed off
         running_ = cells_still_running(experiment_, outcome_.totals);
@@ -284,6 +290,7 @@ private:
   const bool stopping_ = cells_may_stop(experiment_); // cells may stop (cell_stopping.hpp)
   std::vector<std::uint8_t> running_; // the cells the block being simulated runs; written between blocks
   SweepOutcome outcome_; // written by the thread handing a block off, one at a time
+  std::vector<CellTotals> block_totals_; // the block being handed off alone, per cell (by the same thread)
   std::array<BlockBuffer, kBuffers> buffers_;
   std::atomic<std::uint64_t> next_run_;
   // Changes of handed_off_ and stop_ are made under mutex_, so a waiting thread cannot miss one.

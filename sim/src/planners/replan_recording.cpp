@@ -1,9 +1,9 @@
 #include "hazsim/planners/replan_recording.hpp"
 
+#include "hazsim/core/resource_usage.hpp"
 #include "hazsim/core/rng.hpp"
 
 #include <algorithm>
-#include <time.h>
 #include <limits>
 #include <stdexcept>
 
@@ -58,12 +58,6 @@ VertexIndex RecordingPlanner::next_vertex(const PlanningQuery& query) {
   recording_.record(query, answer, starts_mission_, mission_start_);
   starts_mission_ = false;
   return answer;
-}
-
-double thread_cpu_seconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 namespace {

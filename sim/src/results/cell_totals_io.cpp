@@ -35,6 +35,43 @@ constexpr std::array<std::pair<const char*, std::uint64_t PairedCounts::*>, 4> k
     {"compared_neither", &PairedCounts::neither},
 }};
 
+// [cells × ExactSum::kDigits]: every cell's exact sum as its digits, least significant first.
+std::vector<std::uint32_t> digits_column(std::span<const CellTotals> totals, ExactSum CellTotals::*field) {
+  std::vector<std::uint32_t> values;
+  values.reserve(totals.size() * ExactSum::kDigits);
+  for (const CellTotals& total : totals) {
+    const auto digits = (total.*field).digits();
+    values.insert(values.end(), digits.begin(), digits.end());
+  }
+  return values;
+}
+
+std::vector<double> rounded_column(std::span<const CellTotals> totals, ExactSum CellTotals::*field) {
+  std::vector<double> values;
+  for (const CellTotals& total : totals) {
+    values.push_back((total.*field).value());
+  }
+  return values;
+}
+
+// An exact sum from its digits when the group has them (the journal), else from the rounded sum
+// (results.h5): exact enough to report, for value() gives that sum back.
+std::vector<ExactSum> read_sums(const h5::Node& group, const std::string& name, std::size_t cells) {
+  std::vector<ExactSum> sums(cells);
+  if (group.has(name + "_digits")) {
+    const auto digits = group.read_shaped<std::uint32_t>(name + "_digits", {cells, ExactSum::kDigits});
+    for (std::size_t c = 0; c < cells; ++c) {
+      sums[c] = ExactSum::from_digits(std::span(digits).subspan(c * ExactSum::kDigits, ExactSum::kDigits));
+    }
+    return sums;
+  }
+  const auto rounded = group.read_shaped<double>(name, {cells});
+  for (std::size_t c = 0; c < cells; ++c) {
+    sums[c].add(rounded[c]);
+  }
+  return sums;
+}
+
 } // namespace
 
 CellTotalsFields CellTotalsFields::of(const Experiment& experiment) {
@@ -51,8 +88,13 @@ void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals
   group.write("stranded", column(totals, &CellTotals::stranded));
   group.write("steps", column(totals, &CellTotals::steps));
   group.write("replans", column(totals, &CellTotals::replans));
-  group.write("time", column(totals, &CellTotals::time));
-  group.write("path_length", column(totals, &CellTotals::path_length));
+  group.write("time", rounded_column(totals, &CellTotals::time));
+  group.write("path_length", rounded_column(totals, &CellTotals::path_length));
+  if (fields.exact) {
+    const std::vector<hsize_t> shape{totals.size(), ExactSum::kDigits};
+    group.write("time_digits", digits_column(totals, &CellTotals::time), shape);
+    group.write("path_length_digits", digits_column(totals, &CellTotals::path_length), shape);
+  }
   group.write("both", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::both));
   group.write("only_cell", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::only_cell));
   group.write("only_baseline", paired_column(totals, &CellTotals::versus_baseline, &PairedCounts::only_baseline));
@@ -69,12 +111,11 @@ void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals
 
 std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cells) {
   const auto counts = [&](const char* name) { return group.read_shaped<std::uint64_t>(name, {cells}); };
-  const auto sums = [&](const char* name) { return group.read_shaped<double>(name, {cells}); };
   const auto runs = counts("runs"), successes = counts("successes"), hazard = counts("hazard"),
              step_cap = counts("step_cap"), stranded = counts("stranded"), steps = counts("steps"),
              replans = counts("replans"), both = counts("both"), only_cell = counts("only_cell"), only_baseline = counts("only_baseline"),
              neither = counts("neither");
-  const auto time = sums("time"), path_length = sums("path_length");
+  const auto time = read_sums(group, "time", cells), path_length = read_sums(group, "path_length", cells);
   std::vector<CellTotals> totals(cells);
   for (std::size_t c = 0; c < cells; ++c) {
     CellTotals& total = totals[c];

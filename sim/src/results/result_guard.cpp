@@ -19,9 +19,8 @@ void require_finite(double value, std::string_view destination, const std::strin
   }
 }
 
-} // namespace
-
-void require_finite_block(const Experiment& experiment, const RunBlock& block, std::string_view destination) {
+// The records' times and lengths and the planners' metrics.
+void require_finite_records(const Experiment& experiment, const RunBlock& block, std::string_view destination) {
   for (std::uint64_t r = 0; r < block.runs; ++r) {
     for (std::size_t c = 0; c < block.cells; ++c) {
       const MissionRecord& record = block.records[r * block.cells + c];
@@ -47,9 +46,20 @@ void require_finite_block(const Experiment& experiment, const RunBlock& block, s
                                  block.first_run + r, experiment.cell_name(c)));
     }
   }
-  for (std::size_t c = 0; c < block.totals.size(); ++c) {
-    require_finite(block.totals[c].time, destination, "summed time of cell " + experiment.cell_name(c));
-    require_finite(block.totals[c].path_length, destination, "summed path length of cell " + experiment.cell_name(c));
+}
+
+} // namespace
+
+void require_finite_block(const Experiment& experiment, const RunBlock& block, std::string_view destination) {
+  if (!block.records_elsewhere) { // else whoever kept the records checked them
+    require_finite_records(experiment, block, destination);
+  }
+  for (const std::span<const CellTotals> totals : {block.totals, block.block_totals}) {
+    for (std::size_t c = 0; c < totals.size(); ++c) {
+      require_finite(totals[c].time.value(), destination, "summed time of cell " + experiment.cell_name(c));
+      require_finite(totals[c].path_length.value(), destination,
+                     "summed path length of cell " + experiment.cell_name(c));
+    }
   }
 }
 
@@ -64,8 +74,8 @@ void require_finite_cells(const Experiment& experiment, const std::vector<CellSu
     check(cell.rate, "success rate");
     check(cell.interval.low, "ci_low");
     check(cell.interval.high, "ci_high");
-    check(cell.totals.time, "summed time");
-    check(cell.totals.path_length, "summed path length");
+    check(cell.totals.time.value(), "summed time");
+    check(cell.totals.path_length.value(), "summed path length");
     check(cell.versus_baseline.difference, "difference");
     check(cell.versus_baseline.difference_interval.low, "difference_ci_low");
     check(cell.versus_baseline.difference_interval.high, "difference_ci_high");

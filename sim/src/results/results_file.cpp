@@ -263,8 +263,8 @@ void ResultsWriter::finish(const std::vector<CellSummary>& cells) {
     ci_low.push_back(cell.interval.low);
     ci_high.push_back(cell.interval.high);
     mean_steps.push_back(static_cast<double>(total.steps) / n);
-    mean_time.push_back(total.time / n);
-    mean_length.push_back(total.path_length / n);
+    mean_time.push_back(total.time.value() / n);
+    mean_length.push_back(total.path_length.value() / n);
     baseline.push_back(cell.baseline ? static_cast<std::int64_t>(*cell.baseline) : -1);
     difference.push_back(cell.versus_baseline.difference);
     difference_low.push_back(cell.baseline ? cell.versus_baseline.difference_interval.low : 0.0);

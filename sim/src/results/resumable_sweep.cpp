@@ -176,6 +176,9 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
   sweep.first_run = journal.runs_done();
   sweep.initial_totals = journal.totals();
   sweep.stop_requested = options.stop_requested;
+  if (experiment.scenario().records == RecordsMode::all) {
+    sweep.shard_directory = SweepJournal::directory_of(options.directory);
+  }
   try {
     // The journal's fsyncs happen on a writer thread while the team simulates the next block;
     // leaving this scope (normally or by an exception) waits until every block is in the journal.
@@ -185,6 +188,9 @@ ResumableSweepOutcome run_resumable_sweep(const Experiment& experiment, const Pl
     SweepRunner& runner = options.runner ? *options.runner : local;
     outcome.sweep = runner.run(experiment, registry, sweep);
     behind.finish();
+    if (outcome.sweep.ranks > 1) { // rank 0's journal is part of its coordination
+      outcome.sweep.coordination_cpu_seconds += journal.write_cpu_seconds();
+    }
   } catch (...) {
     // A failure before any block was saved leaves nothing worth resuming; after, the saved
     // blocks are kept (a full disk, say, can be freed and the sweep resumed).

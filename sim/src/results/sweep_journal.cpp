@@ -6,10 +6,12 @@
 #include "hazsim/io/h5.hpp"
 #include "hazsim/core/hash.hpp"
 #include "hazsim/results/metric_columns_io.hpp"
-#include "hazsim/results/record_columns.hpp"
 #include "hazsim/results/result_guard.hpp"
 #include "hazsim/core/fault_injection.hpp"
 #include "hazsim/results/cell_totals_io.hpp"
+#include "hazsim/results/block_shard.hpp"
+#include "hazsim/engine/block_totals.hpp"
+#include "hazsim/core/resource_usage.hpp"
 #include "hazsim/core/version.hpp"
 
 #include <fmt/format.h>
@@ -29,8 +31,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kHeaderName = "journal.json";
-constexpr std::string_view kBlockPrefix = "block-";
-constexpr std::string_view kBlockSuffix = ".h5";
 
 std::string header_json(const JournalHeader& header) {
   nlohmann::ordered_json document;
@@ -79,70 +79,20 @@ JournalHeader parse_header(const fs::path& file) {
   }
 }
 
-// "block-0000000001234.h5" → 1234; anything else → nullopt.
-std::optional<std::uint64_t> block_first_run(const std::string& name) {
-  if (name.size() <= kBlockPrefix.size() + kBlockSuffix.size() || !name.starts_with(kBlockPrefix) ||
-      !name.ends_with(kBlockSuffix)) {
-    return std::nullopt;
-  }
-  const char* begin = name.data() + kBlockPrefix.size();
-  const char* end = name.data() + name.size() - kBlockSuffix.size();
-  std::uint64_t value = 0;
-  const auto [stop, error] = std::from_chars(begin, end, value);
-  if (error != std::errc{} || stop != end) {
-    return std::nullopt;
-  }
-  return value;
-}
-
-void write_records(const h5::Node& group, const Experiment& experiment, const RunBlock& block) {
-  const std::vector<hsize_t> shape{block.runs, block.cells};
-  const RecordColumns columns = RecordColumns::of(block.records);
-  group.write<std::uint32_t>("start", block.starts);
-  group.write("end", columns.end, shape);
-  group.write("steps", columns.steps, shape);
-  group.write("replans", columns.replans, shape);
-  group.write("final_vertex", columns.final_vertex, shape);
-  group.write("time", columns.time, shape);
-  group.write("path_length", columns.path_length, shape);
-  write_metric_columns(group, experiment, block);
-}
-
-std::vector<MissionRecord> read_records(const h5::Node& group, std::uint64_t runs, std::size_t cells) {
-  const std::vector<hsize_t> shape{runs, cells};
-  const auto end = group.read_shaped<std::uint8_t>("end", shape);
-  const auto steps = group.read_shaped<std::uint32_t>("steps", shape);
-  const auto replans = group.read_shaped<std::uint32_t>("replans", shape);
-  const auto final_vertex = group.read_shaped<std::uint32_t>("final_vertex", shape);
-  const auto time = group.read_shaped<double>("time", shape);
-  const auto path_length = group.read_shaped<double>("path_length", shape);
-  std::vector<MissionRecord> records(end.size());
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    if (!is_end_code(end[i])) {
-      group.fail("end", fmt::format("element {}: {} is not a mission end", i, end[i]));
-    }
-    records[i] = MissionRecord{static_cast<MissionEnd>(end[i]), steps[i], replans[i], time[i], path_length[i],
-                               final_vertex[i]};
-  }
-  return records;
-}
-
 std::uint64_t runs_of_block(const JournalHeader& header, std::uint64_t first_run) {
   return std::min(header.block_runs, header.runs - first_run);
 }
 
-// Opens a block file and checks that it is the block its name says, of this journal.
-h5::Node open_block(const fs::path& file, const JournalHeader& header, std::uint64_t first_run) {
-  h5::Node root = h5::Node::open_file(file);
-  h5::require_layout(root, kBlockFiletype, kBlockVersion);
+// With records "none", the checkpoint after each block: the cumulative totals, in a file of its own.
+constexpr std::string_view kTotalsPrefix = "totals-";
+constexpr std::string_view kTotalsFiletype = "hazsim-sweep-totals";
+constexpr std::int64_t kTotalsVersion = 1;
+
+// What the journal's files of the block at `first_run` must say. A first run off the journal's
+// grid of blocks gives runs 0, which no file says.
+BlockShardIdentity identity_of(const JournalHeader& header, std::uint64_t first_run) {
   const bool on_grid = first_run % header.block_runs == 0 && first_run < header.runs;
-  if (!on_grid || root.int_attribute("first_run") != static_cast<std::int64_t>(first_run) ||
-      root.int_attribute("runs") != static_cast<std::int64_t>(on_grid ? runs_of_block(header, first_run) : 0) ||
-      root.int_attribute("cells") != static_cast<std::int64_t>(header.cells) ||
-      root.string_attribute("inputs_key") != header.inputs_key) {
-    throw InputError(file.string(), "", "block file does not belong to this journal (remove it to redo its runs)");
-  }
-  return root;
+  return {first_run, on_grid ? runs_of_block(header, first_run) : 0, header.cells, header.inputs_key};
 }
 
 std::string shorten(const std::string& key) { return key.substr(0, 12); }
@@ -262,19 +212,21 @@ SweepJournal SweepJournal::open(const fs::path& out, const Experiment& experimen
   SweepJournal journal(directory_of(out), read_header(out), experiment);
   journal.lock();
   const JournalHeader& header = journal.header_;
+  const bool records = header.records == RecordsMode::all;
   std::vector<std::uint64_t> found;
   for (const fs::directory_entry& entry : fs::directory_iterator(journal.directory_)) {
     const std::string name = entry.path().filename().string();
     if (name.find(".tmp-") != std::string::npos) {
       fs::remove(entry.path()); // a write the crash interrupted
-    } else if (const std::optional<std::uint64_t> first = block_first_run(name)) {
+    } else if (const std::optional<std::uint64_t> first =
+                   records ? block_shard_first_run(name) : numbered_file_first_run(name, kTotalsPrefix)) {
       found.push_back(*first);
     }
   }
   std::sort(found.begin(), found.end());
   // With records, the blocks must follow each other from run 0; without, the latest is the checkpoint.
   std::size_t usable = 0;
-  if (header.records == RecordsMode::all) {
+  if (records) {
     for (std::uint64_t expected = 0; usable < found.size() && found[usable] == expected; ++usable) {
       expected += runs_of_block(header, expected);
     }
@@ -289,54 +241,55 @@ SweepJournal SweepJournal::open(const fs::path& out, const Experiment& experimen
     fs::remove(journal.block_path(found[i])); // after a gap: unusable without the missing block
   }
   found.resize(usable);
-  for (std::uint64_t first : found) {
-    const h5::Node root = open_block(journal.block_path(first), header, first); // each is whole and this journal's
-    if (header.records == RecordsMode::all) {
-      read_metric_rows(root.group("runs"), experiment, runs_of_block(header, first)); // with its metric columns
+  if (records) {
+    // Each is whole, this journal's and has the experiment's metric columns; the totals are the
+    // sum of the blocks' own, the same bits in any order (exact sums).
+    for (std::uint64_t first : found) {
+      const h5::Node root = open_block_shard(journal.block_path(first), identity_of(header, first));
+      read_metric_rows(root.group("runs"), experiment, runs_of_block(header, first));
+      add_totals(read_shard_totals(root, header.cells), journal.totals_);
     }
+  } else if (!found.empty()) {
+    const h5::Node root = open_block_file(journal.block_path(found.back()), kTotalsFiletype, kTotalsVersion,
+                                          identity_of(header, found.back()));
+    journal.totals_ = read_cell_totals(root.group("totals"), header.cells);
   }
   if (!found.empty()) {
-    const std::uint64_t last = found.back();
-    const h5::Node root = open_block(journal.block_path(last), header, last);
-    journal.totals_ = read_cell_totals(root.group("totals"), header.cells);
-    journal.runs_done_ = last + runs_of_block(header, last);
+    journal.runs_done_ = found.back() + runs_of_block(header, found.back());
   }
   journal.blocks_ = std::move(found);
   return journal;
 }
 
 fs::path SweepJournal::block_path(std::uint64_t first_run) const {
-  return directory_ / fmt::format("{}{:013}{}", kBlockPrefix, first_run, kBlockSuffix);
+  return header_.records == RecordsMode::all ? block_shard_path(directory_, first_run)
+                                             : numbered_file_path(directory_, kTotalsPrefix, first_run);
 }
 
 void SweepJournal::write_block(const RunBlock& block) {
+  const double began = thread_cpu_seconds();
+  write_block_timed(block);
+  write_cpu_seconds_ += thread_cpu_seconds() - began;
+}
+
+void SweepJournal::write_block_timed(const RunBlock& block) {
   if (block.first_run != runs_done_ || block.cells != header_.cells ||
       block.runs != runs_of_block(header_, block.first_run)) {
     throw std::logic_error("SweepJournal: blocks out of order or of the wrong size");
   }
   const fs::path destination = block_path(block.first_run);
-  require_finite_block(*experiment_, block, destination.string());
   const std::uint64_t index = block.first_run / header_.block_runs;
-  {
-    AtomicFile output(destination);
-    {
-      const h5::Node root = h5::Node::create_file(output.temporary_path());
-      h5::stamp_layout(root, kBlockFiletype, kBlockVersion);
-      root.set_attribute("first_run", static_cast<std::int64_t>(block.first_run));
-      root.set_attribute("runs", static_cast<std::int64_t>(block.runs));
-      root.set_attribute("cells", static_cast<std::int64_t>(block.cells));
-      root.set_attribute("inputs_key", header_.inputs_key);
-      write_cell_totals(root.create_group("totals"), block.totals, CellTotalsFields::of(*experiment_));
-      if (header_.records == RecordsMode::all) {
-        write_records(root.create_group("runs"), *experiment_, block);
-      }
-    } // closed before the fsync and rename
-    reach_fault_point("block-temporary", index);
-    output.commit();
-  }
-  if (header_.records == RecordsMode::none && !blocks_.empty()) {
-    fs::remove(block_path(blocks_.back())); // superseded by the new checkpoint
-    blocks_.clear();
+  if (header_.records == RecordsMode::none) {
+    write_checkpoint(block, destination, index);
+  } else if (!block.records_elsewhere) {
+    write_block_shard(directory_, header_.inputs_key, *experiment_, block, index);
+  } else {
+    require_finite_block(*experiment_, block, destination.string());
+    if (!fs::exists(destination)) { // written by the MPI rank that simulated the block
+      throw InputError(destination.string(), "",
+                       "the block file written by the rank that simulated it is not here: every rank must write to "
+                       "the same output directory, on a file system that all nodes share");
+    }
   }
   blocks_.push_back(block.first_run);
   runs_done_ = block.first_run + block.runs;
@@ -344,18 +297,39 @@ void SweepJournal::write_block(const RunBlock& block) {
   reach_fault_point("block-committed", index);
 }
 
+// Records "none": the totals after the block, in place of the previous block's.
+void SweepJournal::write_checkpoint(const RunBlock& block, const fs::path& destination, std::uint64_t index) {
+  require_finite_block(*experiment_, block, destination.string());
+  {
+    AtomicFile output(destination);
+    {
+      const h5::Node root = h5::Node::create_file(output.temporary_path());
+      stamp_block_identity(root, kTotalsFiletype, kTotalsVersion,
+                           {block.first_run, block.runs, block.cells, header_.inputs_key});
+      CellTotalsFields fields = CellTotalsFields::of(*experiment_);
+      fields.exact = true;
+      write_cell_totals(root.create_group("totals"), block.totals, fields);
+    } // closed before the fsync and rename
+    reach_fault_point("block-temporary", index);
+    output.commit();
+  }
+  if (!blocks_.empty()) {
+    fs::remove(block_path(blocks_.back())); // superseded by the new checkpoint
+    blocks_.clear();
+  }
+}
+
 void SweepJournal::replay_records(const std::function<void(const RunBlock&)>& visit) const {
   if (header_.records != RecordsMode::all) {
     return;
   }
+  std::vector<CellTotals> totals(header_.cells);
   for (std::uint64_t first : blocks_) {
-    const h5::Node root = open_block(block_path(first), header_, first);
-    const std::uint64_t runs = runs_of_block(header_, first);
-    const std::vector<MissionRecord> records = read_records(root.group("runs"), runs, header_.cells);
-    const std::vector<VertexIndex> starts = root.group("runs").read_shaped<VertexIndex>("start", {runs});
-    const std::vector<CellTotals> totals = read_cell_totals(root.group("totals"), header_.cells);
-    const std::vector<double> metrics = read_metric_rows(root.group("runs"), *experiment_, runs);
-    visit(RunBlock{first, runs, header_.cells, records, starts, totals, metrics});
+    const BlockShardIdentity identity = identity_of(header_, first);
+    OwnedRunBlock block = read_block_shard(open_block_shard(block_path(first), identity), *experiment_, identity);
+    add_totals(block.block_totals, totals);
+    block.totals = totals;
+    visit(block.view());
   }
 }
 

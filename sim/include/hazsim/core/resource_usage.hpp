@@ -9,4 +9,7 @@ namespace hazsim {
 //! The peak resident set size of this process so far, in bytes (getrusage).
 std::uint64_t peak_memory_bytes();
 
+//! The CPU time the calling thread has used, in seconds (CLOCK_THREAD_CPUTIME_ID).
+double thread_cpu_seconds();
+
 } // namespace hazsim

@@ -33,6 +33,14 @@ struct PairedCounts {
   void add(bool cell, bool baseline) {
     (cell ? (baseline ? both : only_cell) : (baseline ? only_baseline : neither)) += 1;
   }
+  PairedCounts& operator+=(const PairedCounts& other) {
+    both += other.both;
+    only_cell += other.only_cell;
+    only_baseline += other.only_baseline;
+    neither += other.neither;
+    return *this;
+  }
+  bool operator==(const PairedCounts&) const = default;
 };
 
 struct PairedComparison {

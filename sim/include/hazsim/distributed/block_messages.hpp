@@ -1,21 +1,21 @@
 #pragma once
 //! \file block_messages.hpp
 //! What the ranks of a distributed sweep say to each other, as bytes (docs/mpi.md, "Messages").
-//! Rank 0 sends a task (a block of a sweep) or shutdown; a rank answers with the simulated block,
-//! with its failure, or, at a stop, with the block given up; any rank may ask for a stop (it got
+//! Rank 0 sends a task (a block of a sweep) or shutdown; a rank answers with the simulated block's
+//! totals (having written its records to the journal itself), with its failure, or, at a stop, with the block given up; any rank may ask for a stop (it got
 //! SIGINT or SIGTERM). Every message
 //! names the sweep it belongs to (rank 0 numbers them, 1, 2, … within a job: one per member of a
-//! study). Records are packed field by field, so no padding byte travels; all ranks run the same
+//! study). Totals are packed field by field, so no padding byte travels; all ranks run the same
 //! binary on the same kind of machine, so numbers go as their native bytes.
 //!
 //! No MPI here: the byte layout is tested without a job.
 
 #include "hazsim/distributed/block_scheduler.hpp"
-#include "hazsim/engine/owned_run_block.hpp"
 
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
@@ -25,7 +25,7 @@ namespace hazsim {
 //! The MPI tag of each kind of message.
 enum class MessageTag : int {
   task = 1,     //!< rank 0 → rank: simulate this block
-  block = 2,    //!< rank → rank 0: the block, simulated
+  block = 2,    //!< rank → rank 0: the block, simulated: its totals
   failure = 3,  //!< rank → rank 0: the block could not be simulated
   stop = 4,     //!< rank → rank 0: stop the job between blocks (a signal reached this rank)
   shutdown = 5, //!< rank 0 → rank: the job is over
@@ -36,13 +36,16 @@ struct TaskMessage {
   std::uint64_t sweep = 0;
   std::string scenario_file; //!< the scenario rank 0 sweeps, as it names it
   std::string inputs_key;    //!< rank 0's sweep_inputs_key: a rank whose inputs differ refuses
+  //! Where the rank writes the block's shard (the journal's directory, records "all"); empty: it
+  //! keeps no records (records "none").
+  std::filesystem::path shard_directory;
   BlockRange range;
 };
 
 struct BlockMessage {
   std::uint64_t sweep = 0;
   std::uint32_t threads = 1; //!< the threads that simulated it
-  OwnedRunBlock block;       //!< totals empty
+  FinishedBlock block;       //!< its totals: its records, if kept, are in its shard
 };
 
 //! What kind of error a failure was, so that rank 0 rethrows the same kind (and exits the same way).

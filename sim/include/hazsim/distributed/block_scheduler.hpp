@@ -4,14 +4,15 @@
 //! blocks that come back. Blocks go out in increasing order to whichever rank asks first (dynamic
 //! distribution: a rank that draws cheap blocks takes more of them), at most `window` blocks ahead
 //! of the first one not yet handed off, so blocks that come back early wait in bounded memory.
-//! Blocks come back in any order and are handed off in run order — totals (block_totals.hpp), the
+//! Blocks come back in any order, as their totals only (the rank that simulated a block wrote its
+//! records to the journal itself, block_shard.hpp), and are handed off in run order — totals, the
 //! sink (the journal), progress, the stop request — as run_sweep hands its blocks off, so the
-//! outcome, and every file made from it, is the same bytes as one process's sweep.
+//! outcome, and every file made from it, is the same bytes as one process's sweep. Rank 0's work
+//! per block is then the same however many runs and cells the block holds.
 //!
 //! No MPI here: the message loop (mpi_sweep_runner.hpp) and rank 0's own simulating thread both
 //! call it, so every member is thread-safe.
 
-#include "hazsim/engine/owned_run_block.hpp"
 #include "hazsim/engine/sweep.hpp"
 
 #include <chrono>
@@ -29,9 +30,17 @@ namespace hazsim {
 struct BlockRange {
   std::uint64_t first_run = 0;
   std::uint64_t runs = 0;
+  std::uint64_t index = 0; //!< first_run / the sweep's block size: the block's number from run 0
   //! The cells it simulates, when cells may stop (cell_stopping.hpp, from the totals of every
   //! block before it); empty: every cell.
   std::vector<std::uint8_t> running = {};
+};
+
+//! A block simulated somewhere, as rank 0 learns of it: its runs and its own per-cell totals.
+struct FinishedBlock {
+  std::uint64_t first_run = 0;
+  std::uint64_t runs = 0;
+  std::vector<CellTotals> totals; //!< per cell, over this block's runs alone
 };
 
 //! Who hands the blocks off. By the delivering thread: deliver() returns once every block it made
@@ -51,9 +60,9 @@ public:
   //! is full) or ever; with `wait`, it waits while the window is full, and gives nothing only when
   //! no block will ever go out again (all are out, the sweep stops, or it failed).
   std::optional<BlockRange> take(bool wait);
-  //! A block taken before, simulated (its totals empty): kept until every block before it is back,
-  //! then handed off.
-  void deliver(OwnedRunBlock block);
+  //! A block taken before, simulated: kept until every block before it is back, then handed off
+  //! (to the sink as a RunBlock whose records are elsewhere).
+  void deliver(FinishedBlock block);
   //! A block taken before whose simulation failed. The failure of the lowest such block is the
   //! sweep's; the blocks before it are still handed off when they come back, the ones after are
   //! dropped.
@@ -79,7 +88,7 @@ private:
   std::uint64_t block_index(std::uint64_t first_run) const { return (first_run - first_run_) / block_runs_; }
   void hand_off_ready(std::unique_lock<std::mutex>& lock);
   bool settled_locked() const;
-  void hand_off(const OwnedRunBlock& block); // without the lock, by the one thread handing_off_
+  void hand_off(const FinishedBlock& block); // without the lock, by the one thread handing_off_
 
   bool stop_seen() const;
 
@@ -94,7 +103,7 @@ private:
   std::uint64_t next_block_ = 0;                  // the next block to go out
   std::uint64_t handed_off_ = 0;                  // blocks handed off, from block 0
   std::uint64_t out_ = 0;                         // blocks taken and not back yet
-  std::map<std::uint64_t, OwnedRunBlock> waiting_; // back, not yet handed off
+  std::map<std::uint64_t, FinishedBlock> waiting_; // back, not yet handed off
   bool stopping_ = false;
   bool handing_off_ = false; // a thread is handing blocks off (the totals and the sink are its)
   bool abandoned_ = false;

@@ -4,16 +4,20 @@
 //! runs one at a time in increasing order, with no barrier at block ends; each samples a run's
 //! world once and simulates it in every cell, so all cells of run r share one world. Records and
 //! the planners' per-run metrics are handed to a sink block by block, in run order, by one thread
-//! at a time (HDF5 is not thread-safe); per-cell totals are integer counts and sums taken in run
-//! order. Results are therefore bit-identical for any number of threads, and memory is
+//! at a time (HDF5 is not thread-safe); per-cell totals are integer counts and exact sums
+//! (ExactSum), which no order or grouping of the additions changes. Results are therefore
+//! bit-identical for any number of threads, and for any number of MPI ranks adding blocks' totals
+//! in any order, and memory is
 //! O(2 blocks · (cells + metrics) + threads · |V|) however many runs there are (the block being
 //! handed off and the next).
 
 #include "hazsim/engine/mission.hpp"
+#include "hazsim/core/exact_sum.hpp"
 #include "hazsim/core/stats.hpp"
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <span>
 #include <vector>
@@ -32,11 +36,16 @@ struct CellTotals {
   std::uint64_t stranded = 0;
   std::uint64_t steps = 0;   //!< summed over runs
   std::uint64_t replans = 0; //!< summed over runs
-  double time = 0;           //!< summed over runs, in run order
-  double path_length = 0;    //!< summed over runs, in run order
+  ExactSum time;             //!< summed over runs exactly; time.value() is the sum rounded once
+  ExactSum path_length;      //!< summed over runs exactly
   PairedCounts versus_baseline; //!< against Experiment::baseline_cell (all zero without one)
   std::uint64_t trapped = 0;    //!< every way out had closed (only a scenario with closures)
   PairedCounts versus_compared; //!< against Experiment::compared_cell (all zero without one)
+
+  //! Adds the totals of other runs (another block's): the same as adding their records one by
+  //! one, in any order, for every field is an integer count or an exact sum.
+  CellTotals& operator+=(const CellTotals& other);
+  bool operator==(const CellTotals&) const = default;
 };
 
 //! A block of consecutive runs: records[(run − first_run) · cells + cell].
@@ -50,6 +59,11 @@ struct RunBlock {
   //! The planners' per-run metrics, one MetricRow (metric_row.hpp) per run:
   //! metrics[(run − first_run) · width + offset[cell] + k]; empty when no planner declares any.
   std::span<const double> metrics = {};
+  std::span<const CellTotals> block_totals = {}; //!< per cell, over this block's runs alone
+  //! The block's records, starts and metrics are not in these spans: whoever simulated it kept
+  //! them itself (an MPI rank writes them to the journal's shard of the block, block_shard.hpp,
+  //! and sends rank 0 only `block_totals`).
+  bool records_elsewhere = false;
 };
 
 //! Receives the records, block after block in run order (from one thread at a time).
@@ -86,6 +100,10 @@ struct SweepOptions {
   //! The cells the first block simulates (empty: cell_stopping.hpp decides from `initial_totals`):
   //! a rank of an MPI job is told them with its block, whose totals before it it does not have.
   std::vector<std::uint8_t> running = {};
+  //! For a runner that spreads the blocks over MPI ranks: the journal's directory, where each rank
+  //! writes the records of the blocks it simulates itself (records "all"); empty: the records are
+  //! not kept. run_sweep ignores it: its blocks carry their records to the sink.
+  std::filesystem::path shard_directory = {};
 };
 
 struct SweepOutcome {
@@ -98,6 +116,11 @@ struct SweepOutcome {
   double seconds = 0; //!< wall time of the simulation (not of loading)
   int threads = 1; //!< that simulated (over every rank of an MPI job)
   int ranks = 1;   //!< MPI ranks that shared the runs (1: this process alone)
+  std::uint64_t blocks = 0; //!< handed off by this call
+  //! An MPI job: rank 0's CPU time outside its own share of the simulation — answering messages
+  //! and the hand-off (totals, journal, progress), not its polling between messages — in
+  //! seconds; 0 on one process.
+  double coordination_cpu_seconds = 0;
 };
 
 //! Runs the sweep (or its remainder from options.first_run). An exception in any mission (e.g. a PlannerError) stops it and is rethrown

@@ -99,8 +99,6 @@ struct ReplayOutcome {
   std::size_t starts = 0; //!< calls that start a mission
 };
 
-//! The CPU time this thread has used, in seconds (CLOCK_THREAD_CPUTIME_ID).
-double thread_cpu_seconds();
 
 //! Poses the first `limit` recorded calls (all by default) again to `planner`, in order, with the
 //! beliefs rebuilt from the recorded changes and begin_mission where a mission started. `seed` keys

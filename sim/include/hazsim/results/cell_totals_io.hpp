@@ -4,7 +4,7 @@
 //! set of names — runs, successes, hazard, step_cap, stranded, steps, replans, time, path_length,
 //! both, only_cell, only_baseline, neither, `trapped` for a scenario with closures, and
 //! compared_both, compared_only_cell, compared_only_other, compared_neither for one with "A=B"
-//! comparisons — in the
+//! comparisons, and in the journal the exact sums' digits — in the
 //! journal's block files (`totals/`) and in results.h5 (`cells/`). The one writer and reader of
 //! those fields.
 
@@ -24,13 +24,17 @@ class Experiment;
 struct CellTotalsFields {
   bool trapped = false;
   bool compared = false;
+  //! Also the exact sums' digits (time_digits, path_length_digits: [cells × ExactSum::kDigits]
+  //! uint32), beside the rounded sums: in the journal, whose totals later blocks add to; results.h5
+  //! keeps the rounded sums only.
+  bool exact = false;
   static CellTotalsFields of(const Experiment& experiment);
 };
 
 //! Writes every field of `totals` into `group`.
 void write_cell_totals(const h5::Node& group, std::span<const CellTotals> totals, CellTotalsFields fields);
 //! Reads them back; each dataset must hold exactly `cells` values (an optional field, when
-//! absent, is 0).
+//! absent, is 0). Without digits, an exact sum is the rounded sum (whose value() it gives back).
 std::vector<CellTotals> read_cell_totals(const h5::Node& group, std::size_t cells);
 
 } // namespace hazsim

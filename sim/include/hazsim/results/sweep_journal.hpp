@@ -2,13 +2,15 @@
 //! \file sweep_journal.hpp
 //! The journal that makes a sweep crash-safe and resumable: `<out>/sweep.journal/` holds
 //! `journal.json` (what the sweep is: hazsim's version and revision, the inputs key, the
-//! scenario's SHA-256, runs, block size, cells, records mode) and one HDF5 file per finished block
-//! (`block-<first run>.h5`, layout `hazsim-sweep-block` v2 in docs/data-formats.md) with the
-//! block's records, the planners' per-run metrics and the CUMULATIVE per-cell totals after it. Every file is written under a
-//! temporary name, fsynced, renamed and the directory fsynced (AtomicFile), so after a crash the
-//! journal holds whole blocks only. Resuming restores the totals of the last block exactly; as the
-//! totals are running sums in run order, the resumed sweep's results are bit-identical to an
-//! unbroken one's. With records "none" only the latest block file is kept (O(1) files).
+//! scenario's SHA-256, runs, block size, cells, records mode) and one HDF5 file per finished block.
+//! With records "all" that is the block's shard (block_shard.hpp: its records, metrics and own
+//! totals), written by whoever simulated it — in an MPI job, the rank that did, so that no record
+//! passes through rank 0. With records "none" it is a checkpoint of the cumulative totals after the
+//! block (`totals-<first run>.h5`), and only the latest is kept (O(1) files). Every file is
+//! written under a temporary name, fsynced, renamed and the directory fsynced (AtomicFile), so
+//! after a crash the journal holds whole blocks only. Resuming restores the totals exactly — the
+//! latest checkpoint, or the sum of the kept blocks' own totals, which are exact sums — so the
+//! resumed sweep's results are bit-identical to an unbroken one's.
 //!
 //! Fault injection for the tests: HAZSIM_TEST_KILL_AT=<point>:<block index> makes the process
 //! SIGKILL itself at a named point (core/fault_injection.hpp, docs/data-formats.md).
@@ -27,9 +29,7 @@
 namespace hazsim {
 
 inline constexpr std::string_view kJournalFormat = "hazsim-sweep-journal";
-inline constexpr std::int64_t kJournalVersion = 1;
-inline constexpr std::string_view kBlockFiletype = "hazsim-sweep-block";
-inline constexpr std::int64_t kBlockVersion = 2; // 2: paired counts named only_cell/only_baseline
+inline constexpr std::int64_t kJournalVersion = 2; // 2: block files hold their own totals, with exact sums
 
 //! What `journal.json` says about the sweep it belongs to.
 struct JournalHeader {
@@ -82,8 +82,12 @@ public:
   //! The per-cell totals over those runs (all zero when none is done).
   const std::vector<CellTotals>& totals() const { return totals_; }
 
-  //! Writes the block's file atomically (and, without records, removes the previous one).
+  //! Records the block as done. With records "all", writes its shard, atomically, or, when the
+  //! block's records are elsewhere (an MPI rank wrote the shard), checks that the shard is there;
+  //! with "none", writes the checkpoint of `block.totals` and removes the previous one.
   void write_block(const RunBlock& block) override;
+  //! The CPU time write_block has taken so far, on whichever thread called it (seconds).
+  double write_cpu_seconds() const { return write_cpu_seconds_; }
   //! Hands every block's records to `visit` in run order, one block in memory at a time
   //! (records "all" only; with "none" there is nothing to replay).
   void replay_records(const std::function<void(const RunBlock&)>& visit) const;
@@ -92,7 +96,9 @@ public:
 
 private:
   SweepJournal(std::filesystem::path directory, JournalHeader header, const Experiment& experiment);
-  std::filesystem::path block_path(std::uint64_t first_run) const;
+  std::filesystem::path block_path(std::uint64_t first_run) const; // the block's file, of either kind
+  void write_block_timed(const RunBlock& block);
+  void write_checkpoint(const RunBlock& block, const std::filesystem::path& destination, std::uint64_t index);
   void lock();
 
   std::filesystem::path directory_;
@@ -102,6 +108,7 @@ private:
   std::vector<CellTotals> totals_;
   std::vector<std::uint64_t> blocks_; //!< first runs of the block files kept, ascending
   int lock_fd_ = -1;
+  double write_cpu_seconds_ = 0;
 };
 
 } // namespace hazsim
