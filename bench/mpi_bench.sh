@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make bench`, the MPI part (docs/mpi.md, "Measured"): the paper's sweep (scenarios/iros22.toml,
 # 64 cells × 1000 runs) on one process and across 1, 2 and 3 MPI ranks, and the cost of one block
-# — the slope of the sweep's time over its number of blocks, on one process and across 2 ranks.
+# — the slope of the sweep's time over its number of blocks, on one process and across 2 ranks —
+# and rank 0's CPU per block against the block's record volume (records "all", 3 ranks).
 # On a 2-core machine, 3 ranks (and 2 ranks × 2 threads) oversubscribe the cores: those rows
 # measure the overhead of sharing, not a speed-up. Times are the sweep's own ("simulated … in X s":
 # from the first block out to the last one handed off), medians of 5; nothing is asserted.
@@ -67,3 +68,21 @@ awk -v single="$(printf '%s' "$single_points" | awk '$1 == 500 { print $2 }')" \
     -v across="$(printf '%s' "$mpi_points" | awk '$1 == 500 { print $2 }')" \
   'BEGIN { printf "   at 500 blocks of 2 runs the journal sets the pace: %.2f ms per block on one process, %.2f ms across 2 ranks\n",
            1000 * single / 500, 1000 * across / 500 }'
+
+echo
+echo "== Rank 0's CPU per block against the records in it: records \"all\", 40 blocks of 10 to 1000 runs × 64 cells,"
+echo "   3 ranks of 1 thread (oversubscribed); rank 0's own line (answering messages, totals, journal; not its"
+echo "   polling nor its share of the simulation), median of 5"
+# rank_zero_us BLOCK_RUNS: the median µs per block rank 0 reports over 40 blocks of BLOCK_RUNS runs (the
+# same number of blocks each time, so that the job's fixed costs weigh the same on each figure).
+rank_zero_us() {
+  for run in 1 2 3 4 5; do
+    rm -rf "$OUT/sweep"
+    OMP_NUM_THREADS=1 "${MPIRUN[@]}" -np 3 "$BUILD/hazsim" sweep "$SCENARIO" --out "$OUT/sweep" --runs $((40 * $1)) \
+      --records all --block-runs "$1" --quiet | grep -oP '^rank 0 coordinated .*\(\K[0-9.]+(?= µs per block)'
+  done | sort -g | sed -n 3p
+}
+for block_runs in 10 50 250 1000; do
+  printf '   blocks of %4d runs (%6d records): %6s µs of rank 0 CPU per block\n' "$block_runs" "$((block_runs * 64))" \
+    "$(rank_zero_us "$block_runs")"
+done

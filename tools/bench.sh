@@ -109,8 +109,9 @@ echo
 if command -v mpirun >/dev/null 2>&1 && [ -f "$RESULTS/perception/vision_cache.h5" ]; then
   echo "== MPI: the same sweep across ranks, and the cost of a block (bench/mpi_bench.sh)"
   HAZSIM_BUILD_DIR="$BUILD" bench/mpi_bench.sh
-  echo "== MPI: rank 0's work per record (decode, hand-off with the totals) and a rank's encoding (Google Benchmark)"
-  "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_EncodeBlock|BM_RankZeroHandOff|BM_SimulateBlock' --benchmark_min_time=1
+  echo "== MPI: rank 0's work per block (decode a block's totals, hand it off) for blocks of 10 and 1000 runs, and a"
+  echo "   rank's (totals and message, its shard written) (Google Benchmark)"
+  "$BUILD/bench/hazsim_bench" --benchmark_filter='BM_Rank|BM_SimulateBlock' --benchmark_min_time=1
   echo
 fi
 
