@@ -20,7 +20,7 @@ set -euo pipefail
 
 HAZSIM=${HAZSIM:-build/hazsim}          # the same build on every node (a shared file system)
 FAMILY=${FAMILY:-scenarios/families/school-segments.toml}
-OUT=${OUT:-results/study-cluster}       # on the shared file system: rank 0 writes it, every rank reads its scenarios/
+OUT=${OUT:-results/study-cluster}       # on the shared file system: every rank writes its blocks there and reads its scenarios/
 
 export OMP_NUM_THREADS=${SLURM_CPUS_PER_TASK:-1}
 export OMP_PROC_BIND=close OMP_PLACES=cores

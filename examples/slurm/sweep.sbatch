@@ -20,7 +20,7 @@ set -euo pipefail
 
 HAZSIM=${HAZSIM:-build/hazsim}         # the same build on every node (a shared file system)
 SCENARIO=${SCENARIO:-scenarios/iros22.toml}
-OUT=${OUT:-results/iros22-cluster}     # on the shared file system: rank 0 writes it
+OUT=${OUT:-results/iros22-cluster}     # on the shared file system: every rank writes its blocks there
 RUNS=${RUNS:-}                         # e.g. RUNS=1000000 to override the scenario's runs
 BLOCK_RUNS=${BLOCK_RUNS:-}             # a few blocks per rank balance the load (docs/mpi.md)
 RESUME=${RESUME:-0}
