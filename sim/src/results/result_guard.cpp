@@ -54,12 +54,12 @@ void require_finite_block(const Experiment& experiment, const RunBlock& block, s
   if (!block.records_elsewhere) { // else whoever kept the records checked them
     require_finite_records(experiment, block, destination);
   }
-  for (const std::span<const CellTotals> totals : {block.totals, block.block_totals}) {
-    for (std::size_t c = 0; c < totals.size(); ++c) {
-      require_finite(totals[c].time.value(), destination, "summed time of cell " + experiment.cell_name(c));
-      require_finite(totals[c].path_length.value(), destination,
-                     "summed path length of cell " + experiment.cell_name(c));
-    }
+  // The cumulative totals include the block's own (a sum that is no number or infinite stays so),
+  // so they are checked alone when there are any; a rank's block has only its own.
+  const std::span<const CellTotals> totals = block.totals.empty() ? block.block_totals : block.totals;
+  for (std::size_t c = 0; c < totals.size(); ++c) {
+    require_finite(totals[c].time.value(), destination, "summed time of cell " + experiment.cell_name(c));
+    require_finite(totals[c].path_length.value(), destination, "summed path length of cell " + experiment.cell_name(c));
   }
 }
 
